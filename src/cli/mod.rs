@@ -1,0 +1,74 @@
+//! Command-line parsing (clap) and the commands. Exit codes: 0 success, 1 the input has problems
+//! (diagnostics, a failed run), 2 usage or IO errors.
+
+mod check;
+mod source;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "seqasub",
+    version,
+    about = "Localise objects by touch: sequential adaptive submodularity over an action hierarchy",
+    after_help = "Examples:\n  seqasub check hierarchies/peg_in_hole.hier\n  seqasub parse hierarchies/hand_table.hier --emit json"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Emit {
+    Ron,
+    Json,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check hierarchy files and report every problem found
+    #[command(
+        after_help = "Examples:\n  seqasub check hierarchies/*.hier\n  seqasub check my.hier --format json\n\nExit status: 0 when every file is valid, 1 when any has diagnostics, 2 on usage or IO errors."
+    )]
+    Check {
+        /// The `.hier` files to check
+        #[arg(required = true)]
+        files: Vec<std::path::PathBuf>,
+        /// `text` renders diagnostics for people (stderr); `json` prints records for editors (stdout)
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Compile a hierarchy file and print its task tree
+    #[command(
+        after_help = "Examples:\n  seqasub parse hierarchies/peg_in_hole.hier\n  seqasub parse hierarchies/hand_table.hier --emit json"
+    )]
+    Parse {
+        /// The `.hier` file
+        file: std::path::PathBuf,
+        /// The output format of the tree
+        #[arg(long, value_enum, default_value_t = Emit::Ron)]
+        emit: Emit,
+    },
+}
+
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match cli.command {
+        Command::Check { files, format } => check::check(&files, format),
+        Command::Parse { file, emit } => check::parse(&file, emit),
+    }
+}

@@ -1,0 +1,79 @@
+//! Reading a hierarchy file and compiling it, with IO errors and diagnostics reported the same
+//! way by every command.
+
+use seqasub::TaskTree;
+use seqasub::diagnostics::{Diagnostic, render};
+use std::io::IsTerminal;
+use std::path::Path;
+
+/// Why a file could not be compiled.
+pub enum SourceError {
+    /// The file could not be read: a usage or IO error (exit 2).
+    Io(String),
+    /// The file has diagnostics (exit 1).
+    Diagnostics {
+        name: String,
+        text: String,
+        diagnostics: Vec<Diagnostic>,
+    },
+}
+
+/// Read a file as UTF-8 text, with a message naming the file on failure.
+pub fn read(path: &Path) -> Result<String, String> {
+    let name = path.display();
+    if path.is_dir() {
+        return Err(format!(
+            "error: `{name}` is a directory, not a hierarchy file"
+        ));
+    }
+    let bytes = std::fs::read(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => format!("error: cannot read `{name}`: no such file"),
+        _ => format!("error: cannot read `{name}`: {e}"),
+    })?;
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+pub fn load(path: &Path) -> Result<(String, TaskTree), SourceError> {
+    let text = read(path).map_err(SourceError::Io)?;
+    match seqasub::compile(&text) {
+        Ok(tree) => Ok((text, tree)),
+        Err(diagnostics) => Err(SourceError::Diagnostics {
+            name: path.display().to_string(),
+            text,
+            diagnostics,
+        }),
+    }
+}
+
+/// Whether stderr wants colour.
+pub fn colour() -> bool {
+    std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none()
+}
+
+/// Print a load error to stderr and give its exit code.
+pub fn report(error: &SourceError) -> u8 {
+    match error {
+        SourceError::Io(message) => {
+            eprintln!("{message}");
+            2
+        }
+        SourceError::Diagnostics {
+            name,
+            text,
+            diagnostics,
+        } => {
+            eprint!("{}", render(diagnostics, name, text, colour()));
+            let n = diagnostics.len();
+            eprintln!(
+                "error: `{name}` has {n} problem{}",
+                if n == 1 { "" } else { "s" }
+            );
+            1
+        }
+    }
+}

@@ -1,0 +1,667 @@
+//! Typing and lowering of expressions: units to SI, dimension checks, constant folding. An
+//! expression that does not depend on a world parameter becomes `Expr::Const`.
+
+use super::Compiler;
+use crate::diagnostics::{Problem, Span, suggest};
+use crate::syntax::ast::{self, BinaryOp, ExprKind};
+use crate::tree::{Dimension, Expr};
+use std::fmt;
+
+/// A physical dimension as exponents of length, angle and time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Dim {
+    pub length: i8,
+    pub angle: i8,
+    pub time: i8,
+}
+
+impl Dim {
+    pub const NONE: Dim = Dim {
+        length: 0,
+        angle: 0,
+        time: 0,
+    };
+    pub const LENGTH: Dim = Dim {
+        length: 1,
+        angle: 0,
+        time: 0,
+    };
+    pub const ANGLE: Dim = Dim {
+        length: 0,
+        angle: 1,
+        time: 0,
+    };
+    pub const TIME: Dim = Dim {
+        length: 0,
+        angle: 0,
+        time: 1,
+    };
+    pub const SPEED: Dim = Dim {
+        length: 1,
+        angle: 0,
+        time: -1,
+    };
+
+    fn mul(self, other: Dim) -> Dim {
+        Dim {
+            length: self.length.saturating_add(other.length),
+            angle: self.angle.saturating_add(other.angle),
+            time: self.time.saturating_add(other.time),
+        }
+    }
+
+    fn div(self, other: Dim) -> Dim {
+        Dim {
+            length: self.length.saturating_sub(other.length),
+            angle: self.angle.saturating_sub(other.angle),
+            time: self.time.saturating_sub(other.time),
+        }
+    }
+
+    pub fn from_dimension(d: Dimension) -> Dim {
+        match d {
+            Dimension::Dimensionless => Dim::NONE,
+            Dimension::Length => Dim::LENGTH,
+            Dimension::Angle => Dim::ANGLE,
+        }
+    }
+}
+
+impl fmt::Display for Dim {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Dim::NONE => f.write_str("a plain number"),
+            Dim::LENGTH => f.write_str("a length"),
+            Dim::ANGLE => f.write_str("an angle"),
+            Dim::TIME => f.write_str("a duration"),
+            Dim::SPEED => f.write_str("a speed"),
+            d => {
+                let mut parts = Vec::new();
+                for (name, exponent) in [("m", d.length), ("rad", d.angle), ("s", d.time)] {
+                    match exponent {
+                        0 => {}
+                        1 => parts.push(name.to_string()),
+                        e => parts.push(format!("{name}^{e}")),
+                    }
+                }
+                write!(f, "a quantity in {}", parts.join(" "))
+            }
+        }
+    }
+}
+
+/// A dimension, or `Any` for a bare `0`, which fits every dimension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DimOrAny {
+    Any,
+    Is(Dim),
+}
+
+impl DimOrAny {
+    pub fn fits(self, expected: Dim) -> bool {
+        match self {
+            DimOrAny::Any => true,
+            DimOrAny::Is(d) => d == expected,
+        }
+    }
+
+    pub fn describe(self) -> String {
+        match self {
+            DimOrAny::Any => "zero".into(),
+            DimOrAny::Is(d) => d.to_string(),
+        }
+    }
+}
+
+/// A lowered expression: a scalar or a vector, each component with its dimension.
+#[derive(Clone, Debug)]
+pub enum Value {
+    Scalar(Expr, DimOrAny),
+    Vector(Vec<(Expr, DimOrAny)>),
+}
+
+const UNITS: &[(&str, f64, Dim)] = &[
+    ("m", 1.0, Dim::LENGTH),
+    ("cm", 0.01, Dim::LENGTH),
+    ("mm", 0.001, Dim::LENGTH),
+    ("deg", std::f64::consts::PI / 180.0, Dim::ANGLE),
+    ("rad", 1.0, Dim::ANGLE),
+    ("s", 1.0, Dim::TIME),
+    ("m/s", 1.0, Dim::SPEED),
+    ("cm/s", 0.01, Dim::SPEED),
+    ("mm/s", 0.001, Dim::SPEED),
+];
+
+const FUNCTIONS: &[&str] = &["min", "max", "abs", "sqrt", "sin", "cos"];
+
+fn fold1(a: Expr, f: fn(f64) -> f64, make: fn(Box<Expr>) -> Expr) -> Expr {
+    match a {
+        Expr::Const(x) => Expr::Const(f(x)),
+        a => make(Box::new(a)),
+    }
+}
+
+fn fold2(a: Expr, b: Expr, f: fn(f64, f64) -> f64, make: fn(Box<Expr>, Box<Expr>) -> Expr) -> Expr {
+    match (a, b) {
+        (Expr::Const(x), Expr::Const(y)) => Expr::Const(f(x, y)),
+        (a, b) => make(Box::new(a), Box::new(b)),
+    }
+}
+
+/// The first name an expression refers to, as written.
+pub fn first_name(e: &ast::Expr) -> Option<&ast::Ident> {
+    match &e.kind {
+        ExprKind::Number { .. } => None,
+        ExprKind::Name(ident) => Some(ident),
+        ExprKind::Neg(a) => first_name(a),
+        ExprKind::Binary(_, a, b) => first_name(a).or_else(|| first_name(b)),
+        ExprKind::Call(_, args) | ExprKind::Vector(args) => args.iter().find_map(first_name),
+    }
+}
+
+/// The first parameter an expression depends on.
+pub fn first_param(e: &Expr) -> Option<usize> {
+    match e {
+        Expr::Const(_) => None,
+        Expr::Param(i) => Some(*i),
+        Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => first_param(a),
+        Expr::Add(a, b)
+        | Expr::Sub(a, b)
+        | Expr::Mul(a, b)
+        | Expr::Div(a, b)
+        | Expr::Min(a, b)
+        | Expr::Max(a, b) => first_param(a).or_else(|| first_param(b)),
+    }
+}
+
+impl Compiler<'_> {
+    /// Lower an expression; `None` when a diagnostic was reported.
+    pub(super) fn lower(&mut self, e: &ast::Expr) -> Option<Value> {
+        match &e.kind {
+            ExprKind::Number { text, unit } => {
+                let value: f64 = match text.parse() {
+                    Ok(v) => v,
+                    Err(_) => {
+                        return self.fail(
+                            Problem::NotFinite {
+                                what: "this number",
+                            },
+                            e.span,
+                        );
+                    }
+                };
+                if !value.is_finite() {
+                    return self.fail(
+                        Problem::NotFinite {
+                            what: "this number",
+                        },
+                        e.span,
+                    );
+                }
+                match unit {
+                    None if value == 0.0 => Some(Value::Scalar(Expr::Const(0.0), DimOrAny::Any)),
+                    None => Some(Value::Scalar(Expr::Const(value), DimOrAny::Is(Dim::NONE))),
+                    Some(unit) => match UNITS.iter().find(|(name, _, _)| *name == unit.name) {
+                        Some((_, factor, dim)) => Some(Value::Scalar(
+                            Expr::Const(value * factor),
+                            DimOrAny::Is(*dim),
+                        )),
+                        None => {
+                            let suggestion = suggest(&unit.name, UNITS.iter().map(|(n, _, _)| *n));
+                            self.fail(
+                                Problem::UnknownUnit {
+                                    unit: unit.name.clone(),
+                                    suggestion,
+                                },
+                                unit.span,
+                            )
+                        }
+                    },
+                }
+            }
+            ExprKind::Name(ident) => match self.param_index.get(ident.name.as_str()) {
+                Some(&index) if self.param_failed.get(index).copied().unwrap_or(false) => None,
+                Some(&index) => Some(Value::Scalar(
+                    Expr::Param(index),
+                    DimOrAny::Is(Dim::from_dimension(self.param_dims[index])),
+                )),
+                None => {
+                    let suggestion = suggest(&ident.name, self.param_index.keys().copied());
+                    self.fail(
+                        Problem::UnknownParameter {
+                            name: ident.name.clone(),
+                            suggestion,
+                        },
+                        ident.span,
+                    )
+                }
+            },
+            ExprKind::Neg(inner) => match self.lower(inner)? {
+                Value::Scalar(x, d) => Some(Value::Scalar(fold1(x, |v| -v, Expr::Neg), d)),
+                Value::Vector(items) => Some(Value::Vector(
+                    items
+                        .into_iter()
+                        .map(|(x, d)| (fold1(x, |v| -v, Expr::Neg), d))
+                        .collect(),
+                )),
+            },
+            ExprKind::Binary(op, left, right) => {
+                let l = self.lower(left);
+                let r = self.lower(right);
+                let (l, r) = (l?, r?);
+                match (l, r) {
+                    (Value::Scalar(a, da), Value::Scalar(b, db)) => {
+                        let (expr, dim) = self.binary(*op, a, da, b, db, e.span)?;
+                        Some(Value::Scalar(expr, dim))
+                    }
+                    (Value::Vector(a), Value::Vector(b))
+                        if matches!(op, BinaryOp::Add | BinaryOp::Sub) =>
+                    {
+                        if a.len() != b.len() {
+                            return self.fail(
+                                Problem::TypeMismatch {
+                                    what: "both sides of a vector sum",
+                                    expected: format!("{}-vectors", a.len()),
+                                    found: format!("a {}-vector", b.len()),
+                                },
+                                right.span,
+                            );
+                        }
+                        let mut out = Vec::new();
+                        for ((x, dx), (y, dy)) in a.into_iter().zip(b) {
+                            out.push(self.binary(*op, x, dx, y, dy, e.span)?);
+                        }
+                        Some(Value::Vector(out))
+                    }
+                    (Value::Vector(v), Value::Scalar(s, ds))
+                        if matches!(op, BinaryOp::Mul | BinaryOp::Div) =>
+                    {
+                        let mut out = Vec::new();
+                        for (x, dx) in v {
+                            out.push(self.binary(*op, x, dx, s.clone(), ds, e.span)?);
+                        }
+                        Some(Value::Vector(out))
+                    }
+                    (Value::Scalar(s, ds), Value::Vector(v)) if *op == BinaryOp::Mul => {
+                        let mut out = Vec::new();
+                        for (x, dx) in v {
+                            out.push(self.binary(*op, s.clone(), ds, x, dx, e.span)?);
+                        }
+                        Some(Value::Vector(out))
+                    }
+                    (a, _) => {
+                        let (what, at) = if matches!(a, Value::Vector(_)) {
+                            ("the right-hand side", right.span)
+                        } else {
+                            ("the left-hand side", left.span)
+                        };
+                        let _ = at;
+                        self.fail(
+                            Problem::TypeMismatch {
+                                what,
+                                expected: format!("of the same kind for `{}`", op.symbol()),
+                                found: "a vector and a number".into(),
+                            },
+                            e.span,
+                        )
+                    }
+                }
+            }
+            ExprKind::Vector(items) => {
+                let mut out = Vec::new();
+                let mut ok = true;
+                for item in items {
+                    match self.lower(item) {
+                        Some(Value::Scalar(x, d)) => out.push((x, d)),
+                        Some(Value::Vector(_)) => {
+                            ok = false;
+                            self.report(
+                                Problem::TypeMismatch {
+                                    what: "a vector component",
+                                    expected: "a number".into(),
+                                    found: "a vector".into(),
+                                },
+                                item.span,
+                            );
+                        }
+                        None => ok = false,
+                    }
+                }
+                ok.then_some(Value::Vector(out))
+            }
+            ExprKind::Call(function, args) => self.call(function, args, e.span),
+        }
+    }
+
+    fn binary(
+        &mut self,
+        op: BinaryOp,
+        a: Expr,
+        da: DimOrAny,
+        b: Expr,
+        db: DimOrAny,
+        span: Span,
+    ) -> Option<(Expr, DimOrAny)> {
+        match op {
+            BinaryOp::Add | BinaryOp::Sub => {
+                let dim = match (da, db) {
+                    (DimOrAny::Any, d) | (d, DimOrAny::Any) => d,
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) if x == y => da,
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) => {
+                        let verb = if op == BinaryOp::Add {
+                            "add"
+                        } else {
+                            "subtract"
+                        };
+                        return self.fail(
+                            Problem::DimensionMismatch {
+                                op: verb,
+                                left: x.to_string(),
+                                right: y.to_string(),
+                            },
+                            span,
+                        );
+                    }
+                };
+                let expr = if op == BinaryOp::Add {
+                    fold2(a, b, |x, y| x + y, Expr::Add)
+                } else {
+                    fold2(a, b, |x, y| x - y, Expr::Sub)
+                };
+                Some((expr, dim))
+            }
+            BinaryOp::Mul | BinaryOp::Div => {
+                let dim = match (da, db) {
+                    (DimOrAny::Any, _) | (_, DimOrAny::Any) => DimOrAny::Any,
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) => DimOrAny::Is(if op == BinaryOp::Mul {
+                        x.mul(y)
+                    } else {
+                        x.div(y)
+                    }),
+                };
+                let expr = if op == BinaryOp::Mul {
+                    fold2(a, b, |x, y| x * y, Expr::Mul)
+                } else {
+                    fold2(a, b, |x, y| x / y, Expr::Div)
+                };
+                Some((expr, dim))
+            }
+        }
+    }
+
+    fn call(&mut self, function: &ast::Ident, args: &[ast::Expr], span: Span) -> Option<Value> {
+        let name = function.name.as_str();
+        if !FUNCTIONS.contains(&name) {
+            let suggestion = suggest(name, FUNCTIONS.iter().copied());
+            return self.fail(
+                Problem::UnknownFunction {
+                    name: name.to_string(),
+                    suggestion,
+                },
+                function.span,
+            );
+        }
+        let binary = matches!(name, "min" | "max");
+        let expected_arity = if binary { 2 } else { 1 };
+        if args.len() != expected_arity {
+            return self.fail(
+                Problem::WrongArity {
+                    function: name.to_string(),
+                    expected: if binary {
+                        "two arguments"
+                    } else {
+                        "one argument"
+                    },
+                    found: args.len(),
+                },
+                span,
+            );
+        }
+        let mut lowered = Vec::new();
+        for arg in args {
+            match self.lower(arg)? {
+                Value::Scalar(x, d) => lowered.push((x, d, arg.span)),
+                Value::Vector(_) => {
+                    return self.fail(
+                        Problem::TypeMismatch {
+                            what: "an argument of a function",
+                            expected: "a number".into(),
+                            found: "a vector".into(),
+                        },
+                        arg.span,
+                    );
+                }
+            }
+        }
+        let (a, da, a_span) = lowered.remove(0);
+        match name {
+            "min" | "max" => {
+                let (b, db, _) = lowered.remove(0);
+                let dim = match (da, db) {
+                    (DimOrAny::Any, d) | (d, DimOrAny::Any) => d,
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) if x == y => da,
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) => {
+                        return self.fail(
+                            Problem::DimensionMismatch {
+                                op: "compare",
+                                left: x.to_string(),
+                                right: y.to_string(),
+                            },
+                            span,
+                        );
+                    }
+                };
+                let expr = if name == "min" {
+                    fold2(a, b, f64::min, Expr::Min)
+                } else {
+                    fold2(a, b, f64::max, Expr::Max)
+                };
+                Some(Value::Scalar(expr, dim))
+            }
+            "abs" => Some(Value::Scalar(fold1(a, f64::abs, Expr::Abs), da)),
+            "sqrt" => {
+                let dim = match da {
+                    DimOrAny::Any => DimOrAny::Any,
+                    DimOrAny::Is(d) if d.length % 2 == 0 && d.angle % 2 == 0 && d.time % 2 == 0 => {
+                        DimOrAny::Is(Dim {
+                            length: d.length / 2,
+                            angle: d.angle / 2,
+                            time: d.time / 2,
+                        })
+                    }
+                    DimOrAny::Is(d) => {
+                        return self.fail(
+                            Problem::UnitMismatch {
+                                what: "the argument of `sqrt`",
+                                expected: "a plain number or a squared quantity".into(),
+                                found: d.to_string(),
+                            },
+                            a_span,
+                        );
+                    }
+                };
+                Some(Value::Scalar(fold1(a, f64::sqrt, Expr::Sqrt), dim))
+            }
+            _ => {
+                if !(da.fits(Dim::ANGLE) || da.fits(Dim::NONE)) {
+                    return self.fail(
+                        Problem::UnitMismatch {
+                            what: "the argument of a trigonometric function",
+                            expected: "an angle".into(),
+                            found: da.describe(),
+                        },
+                        a_span,
+                    );
+                }
+                let expr = if name == "sin" {
+                    fold1(a, f64::sin, Expr::Sin)
+                } else {
+                    fold1(a, f64::cos, Expr::Cos)
+                };
+                Some(Value::Scalar(expr, DimOrAny::Is(Dim::NONE)))
+            }
+        }
+    }
+
+    /// A scalar of the expected dimension (a parameter expression allowed).
+    pub(super) fn scalar(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<Expr> {
+        match self.lower(e)? {
+            Value::Scalar(x, d) => {
+                if !d.fits(dim) {
+                    return self.fail(
+                        Problem::UnitMismatch {
+                            what,
+                            expected: dim.to_string(),
+                            found: d.describe(),
+                        },
+                        e.span,
+                    );
+                }
+                Some(x)
+            }
+            Value::Vector(items) => self.fail(
+                Problem::TypeMismatch {
+                    what,
+                    expected: "a number".into(),
+                    found: format!("a {}-vector", items.len()),
+                },
+                e.span,
+            ),
+        }
+    }
+
+    /// A scalar known before the run, finite.
+    pub(super) fn constant(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<f64> {
+        let x = self.scalar(e, what, dim)?;
+        self.require_constant(&x, what, e.span)
+    }
+
+    fn require_constant(&mut self, x: &Expr, what: &'static str, span: Span) -> Option<f64> {
+        match x {
+            Expr::Const(v) if v.is_finite() => Some(*v),
+            Expr::Const(_) => self.fail(Problem::NotFinite { what }, span),
+            other => {
+                let param = first_param(other)
+                    .and_then(|i| self.param_names.get(i).cloned())
+                    .unwrap_or_default();
+                self.fail(Problem::NotConstant { what, param }, span)
+            }
+        }
+    }
+
+    pub(super) fn positive(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<f64> {
+        let v = self.constant(e, what, dim)?;
+        if v <= 0.0 {
+            return self.fail(Problem::NotPositive { what, value: v }, e.span);
+        }
+        Some(v)
+    }
+
+    /// A constant in a range given as `(low, high, low_inclusive, high_inclusive, words)`.
+    pub(super) fn in_range(
+        &mut self,
+        e: &ast::Expr,
+        what: &'static str,
+        dim: Dim,
+        (low, high, range): (f64, f64, &'static str),
+        low_inclusive: bool,
+        high_inclusive: bool,
+    ) -> Option<f64> {
+        let v = self.constant(e, what, dim)?;
+        let above = if low_inclusive { v >= low } else { v > low };
+        let below = if high_inclusive { v <= high } else { v < high };
+        if !(above && below) {
+            return self.fail(
+                Problem::OutOfRange {
+                    what,
+                    value: v,
+                    range,
+                },
+                e.span,
+            );
+        }
+        Some(v)
+    }
+
+    /// A whole number of at least one and at most `limit`.
+    pub(super) fn count(&mut self, e: &ast::Expr, what: &'static str, limit: u64) -> Option<u64> {
+        let v = self.constant(e, what, Dim::NONE)?;
+        if v.fract() != 0.0 {
+            return self.fail(Problem::NotInteger { what, value: v }, e.span);
+        }
+        if v < 1.0 {
+            return self.fail(Problem::NotPositive { what, value: v }, e.span);
+        }
+        if v > limit as f64 {
+            return self.fail(
+                Problem::OverLimit {
+                    what,
+                    value: v,
+                    limit,
+                },
+                e.span,
+            );
+        }
+        Some(v as u64)
+    }
+
+    /// A 3-vector whose components have the given dimension (parameter expressions allowed).
+    pub(super) fn vec3(
+        &mut self,
+        e: &ast::Expr,
+        what: &'static str,
+        dim: Dim,
+    ) -> Option<[Expr; 3]> {
+        match self.lower(e)? {
+            Value::Vector(items) if items.len() == 3 => {
+                let mut out = Vec::new();
+                for (x, d) in items {
+                    if !d.fits(dim) {
+                        return self.fail(
+                            Problem::UnitMismatch {
+                                what,
+                                expected: format!("{dim} in every component"),
+                                found: format!("{} in one", d.describe()),
+                            },
+                            e.span,
+                        );
+                    }
+                    out.push(x);
+                }
+                let [a, b, c]: [Expr; 3] = out.try_into().ok()?;
+                Some([a, b, c])
+            }
+            Value::Vector(items) => self.fail(
+                Problem::TypeMismatch {
+                    what,
+                    expected: "a 3-vector `[x, y, z]`".into(),
+                    found: format!("a {}-vector", items.len()),
+                },
+                e.span,
+            ),
+            Value::Scalar(..) => self.fail(
+                Problem::TypeMismatch {
+                    what,
+                    expected: "a 3-vector `[x, y, z]`".into(),
+                    found: "a number".into(),
+                },
+                e.span,
+            ),
+        }
+    }
+
+    /// A 3-vector known before the run.
+    pub(super) fn const_vec3(
+        &mut self,
+        e: &ast::Expr,
+        what: &'static str,
+        dim: Dim,
+    ) -> Option<[f64; 3]> {
+        let v = self.vec3(e, what, dim)?;
+        let mut out = [0.0; 3];
+        for (slot, x) in out.iter_mut().zip(&v) {
+            *slot = self.require_constant(x, what, e.span)?;
+        }
+        Some(out)
+    }
+}

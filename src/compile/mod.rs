@@ -1,0 +1,1130 @@
+//! The front end's second half: AST to `TaskTree`. Resolves names, checks units, types, values and
+//! the shape of the hierarchy, and collects every diagnostic in one pass. Pure: no IO, no geometry.
+
+mod expr;
+mod hierarchy;
+
+use crate::diagnostics::{Diagnostic, Problem, Span, suggest};
+use crate::syntax::ast::{
+    self, Clause, CostDecl, DirectionDecl, GuardDecl, SelectDecl, StartKind, TermKind,
+};
+use crate::tree::*;
+use expr::{Dim, DimOrAny, Value};
+use std::collections::HashMap;
+
+/// The most particles a file may ask for (memory grows as particles times actions).
+pub const MAX_PARTICLES: u64 = 1_000_000;
+/// The most candidate actions one lower-level task may have.
+pub const MAX_ACTIONS: u64 = 10_000;
+/// The largest action budget of a task.
+pub const MAX_BUDGET: u64 = 100_000;
+/// The longest POMDP horizon at a higher-level task.
+pub const MAX_HORIZON: u64 = 16;
+/// The most children a `select pomdp` task may have (its state space is 2^children).
+pub const MAX_POMDP_CHILDREN: usize = 12;
+/// The largest seed (integers above 2^53 cannot be written exactly as numbers).
+pub const MAX_SEED: u64 = 1 << 53;
+
+/// Compile source text into a task tree, or every diagnostic found.
+pub fn compile(source: &str) -> Result<TaskTree, Vec<Diagnostic>> {
+    let file = crate::syntax::parse(source)?;
+    compile_ast(&file)
+}
+
+/// Compile a parsed file.
+pub fn compile_ast(file: &ast::File) -> Result<TaskTree, Vec<Diagnostic>> {
+    let mut compiler = Compiler::default();
+    let tree = compiler.file(file);
+    let mut diagnostics = compiler.diagnostics;
+    diagnostics.sort_by_key(|d| (d.span.start, d.span.end));
+    match tree {
+        Some(tree) if diagnostics.is_empty() => Ok(tree),
+        _ if diagnostics.is_empty() => Err(vec![Diagnostic::new(
+            Problem::Internal {
+                message: "compilation failed without a diagnostic".into(),
+            },
+            Span::default(),
+        )]),
+        _ => Err(diagnostics),
+    }
+}
+
+#[derive(Default)]
+pub(crate) struct Compiler<'a> {
+    diagnostics: Vec<Diagnostic>,
+    param_index: HashMap<&'a str, usize>,
+    param_names: Vec<String>,
+    param_dims: Vec<Dimension>,
+    /// Parameters whose declaration had an error: references to them report nothing more.
+    param_failed: Vec<bool>,
+}
+
+/// A task after its own clauses are lowered, before the hierarchy is checked.
+struct Pending<'a> {
+    decl: &'a ast::TaskDecl,
+    localizes: Option<Vec<ParamId>>,
+    until: Vec<(Termination, Vec<(ParamId, Span)>)>,
+    cost: Option<CostModel>,
+    children: Option<Vec<&'a ast::Ident>>,
+    select: Option<Selection>,
+    goal: Option<VecExpr>,
+    sampler: Option<(Sampler, Option<&'a ast::Ident>)>,
+    has_actions: bool,
+}
+
+const PROBE_FIELDS: &[&str] = &["ball", "noise", "miss", "home", "speed"];
+const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
+const BOX_FIELDS: &[&str] = &["center", "size", "yaw"];
+
+impl<'a> Compiler<'a> {
+    fn report(&mut self, problem: Problem, span: Span) {
+        self.diagnostics.push(Diagnostic::new(problem, span));
+    }
+
+    fn fail<T>(&mut self, problem: Problem, span: Span) -> Option<T> {
+        self.report(problem, span);
+        None
+    }
+
+    fn file(&mut self, file: &'a ast::File) -> Option<TaskTree> {
+        let start = Span::new(0, 0);
+        for extra in file.worlds.iter().skip(1) {
+            self.report(
+                Problem::DuplicateSection { section: "world" },
+                extra.keyword,
+            );
+        }
+        for extra in file.probes.iter().skip(1) {
+            self.report(
+                Problem::DuplicateSection { section: "probe" },
+                extra.keyword,
+            );
+        }
+        for extra in file.beliefs.iter().skip(1) {
+            self.report(
+                Problem::DuplicateSection { section: "belief" },
+                extra.keyword,
+            );
+        }
+        let world = file.worlds.first();
+        if world.is_none() {
+            self.report(
+                Problem::MissingSection {
+                    section: "world",
+                    example: "world { param z ~ normal(0.7 m, 10 cm) floor at 0 m }",
+                },
+                start,
+            );
+        }
+        let (params, covariance, shapes) = match world {
+            Some(w) => self.world(w),
+            None => (Some(Vec::new()), Some(Vec::new()), Some(Vec::new())),
+        };
+        let probe = match file.probes.first() {
+            Some(p) => self.probe(p),
+            None => {
+                self.report(
+                    Problem::MissingSection {
+                        section: "probe",
+                        example: "probe { ball 1 cm noise 2 mm home [0, 0, 1.3 m] }",
+                    },
+                    start,
+                );
+                None
+            }
+        };
+        let belief = self.belief(file.beliefs.first());
+        let tasks = self.tasks(&file.tasks);
+        Some(TaskTree {
+            params: params?,
+            covariance: covariance?,
+            shapes: shapes?,
+            probe: probe?,
+            belief: belief?,
+            tasks: tasks.as_ref()?.0.clone(),
+            root: tasks?.1,
+        })
+    }
+
+    // ------------------------------------------------------------ world
+
+    #[allow(clippy::type_complexity)]
+    fn world(
+        &mut self,
+        world: &'a ast::World,
+    ) -> (
+        Option<Vec<Param>>,
+        Option<Vec<Vec<f64>>>,
+        Option<Vec<Shape>>,
+    ) {
+        // Register names first, so that shapes may use any parameter.
+        for decl in &world.params {
+            if self.param_index.contains_key(decl.name.name.as_str()) {
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateParameter {
+                            name: decl.name.name.clone(),
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(
+                        world
+                            .params
+                            .iter()
+                            .find(|p| p.name.name == decl.name.name)
+                            .map_or(decl.span, |p| p.name.span),
+                        "first declared here",
+                    ),
+                );
+                continue;
+            }
+            self.param_index
+                .insert(decl.name.name.as_str(), self.param_names.len());
+            self.param_names.push(decl.name.name.clone());
+            self.param_dims.push(Dimension::Dimensionless);
+            self.param_failed.push(false);
+        }
+        // The dimension of each parameter comes from its prior.
+        let mut params = Vec::new();
+        let mut ok = true;
+        let mut seen = std::collections::HashSet::new();
+        for decl in &world.params {
+            if !seen.insert(decl.name.name.as_str()) {
+                continue;
+            }
+            match self.param(decl) {
+                Some(p) => {
+                    let index = params.len();
+                    self.param_dims[index] = p.dimension;
+
+                    params.push(p);
+                }
+                None => {
+                    ok = false;
+                    let index = params.len();
+                    self.param_failed[index] = true;
+                    params.push(Param {
+                        name: decl.name.name.clone(),
+                        doc: None,
+                        dimension: Dimension::Dimensionless,
+                        mean: 0.0,
+                        std: 1.0,
+                        bounds: None,
+                    });
+                }
+            }
+        }
+        let covariance = self.covariance(world, &params);
+        let shapes = self.shapes(world);
+        (ok.then_some(params), covariance, shapes)
+    }
+
+    fn param(&mut self, decl: &ast::ParamDecl) -> Option<Param> {
+        let bounds = decl.bounds.iter().flat_map(|(a, b, _)| [a, b]);
+        for e in [&decl.mean, &decl.std].into_iter().chain(bounds) {
+            if let Some(name) = expr::first_name(e) {
+                return self.fail(
+                    Problem::NotConstant {
+                        what: "a prior",
+                        param: name.name.clone(),
+                    },
+                    name.span,
+                );
+            }
+        }
+        let mean = self.lower(&decl.mean);
+        let std = self.lower(&decl.std);
+        let (mean, std) = (mean?, std?);
+        let (Value::Scalar(mean_expr, mean_dim), Value::Scalar(std_expr, std_dim)) = (mean, std)
+        else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a prior's mean and standard deviation",
+                    expected: "numbers".into(),
+                    found: "a vector".into(),
+                },
+                decl.mean.span.to(decl.std.span),
+            );
+        };
+        let dim = match (mean_dim, std_dim) {
+            (DimOrAny::Is(a), DimOrAny::Is(b)) if a != b => {
+                return self.fail(
+                    Problem::DimensionMismatch {
+                        op: "compare",
+                        left: a.to_string(),
+                        right: b.to_string(),
+                    },
+                    decl.mean.span.to(decl.std.span),
+                );
+            }
+            (DimOrAny::Is(a), _) | (_, DimOrAny::Is(a)) => a,
+            _ => Dim::NONE,
+        };
+        let dimension = match dim {
+            Dim::LENGTH => Dimension::Length,
+            Dim::ANGLE => Dimension::Angle,
+            Dim::NONE => Dimension::Dimensionless,
+            other => {
+                return self.fail(
+                    Problem::UnitMismatch {
+                        what: "a parameter",
+                        expected: "a length, an angle or a plain number".into(),
+                        found: other.to_string(),
+                    },
+                    decl.mean.span,
+                );
+            }
+        };
+        let _ = (mean_expr, std_expr);
+        let mean = self.constant(&decl.mean, "a prior's mean", dim);
+        let std = self.positive(&decl.std, "a prior's standard deviation", dim);
+        let (mean, std) = (mean?, std?);
+        let bounds = match &decl.bounds {
+            None => None,
+            Some((low, high, span)) => {
+                let low = self.constant(low, "a lower bound", dim);
+                let high = self.constant(high, "an upper bound", dim);
+                let (low, high) = (low?, high?);
+                if low >= high {
+                    return self.fail(
+                        Problem::InvalidBounds {
+                            param: decl.name.name.clone(),
+                            reason: format!("the low end {low} is not below the high end {high}"),
+                        },
+                        *span,
+                    );
+                }
+                if mean < low || mean > high {
+                    return self.fail(
+                        Problem::InvalidBounds {
+                            param: decl.name.name.clone(),
+                            reason: format!("the mean {mean} lies outside [{low}, {high}]"),
+                        },
+                        *span,
+                    );
+                }
+                Some((low, high))
+            }
+        };
+        Some(Param {
+            name: decl.name.name.clone(),
+            doc: decl.doc.clone(),
+            dimension,
+            mean,
+            std,
+            bounds,
+        })
+    }
+
+    fn covariance(&mut self, world: &'a ast::World, params: &[Param]) -> Option<Vec<Vec<f64>>> {
+        let n = params.len();
+        let mut correlation = vec![vec![0.0; n]; n];
+        for (i, row) in correlation.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        let mut given: HashMap<(usize, usize), Span> = HashMap::new();
+        let mut ok = true;
+        for decl in &world.correlations {
+            let a = self.param_ref(&decl.first);
+            let b = self.param_ref(&decl.second);
+            let rho = self.in_range(
+                &decl.value,
+                "a correlation",
+                Dim::NONE,
+                (-1.0, 1.0, "(-1, 1)"),
+                false,
+                false,
+            );
+            let (Some(a), Some(b), Some(rho)) = (a, b, rho) else {
+                ok = false;
+                continue;
+            };
+            if a == b {
+                ok = false;
+                self.report(
+                    Problem::OutOfRange {
+                        what: "a correlation of a parameter with itself",
+                        value: rho,
+                        range: "other parameters only",
+                    },
+                    decl.second.span,
+                );
+                continue;
+            }
+            let key = (a.min(b), a.max(b));
+            if let Some(first) = given.get(&key) {
+                ok = false;
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateField {
+                            section: "world",
+                            field: format!("correlate {}, {}", decl.first.name, decl.second.name),
+                        },
+                        decl.span,
+                    )
+                    .with_related(first, "first given here"),
+                );
+                continue;
+            }
+            given.insert(key, decl.span);
+            correlation[a][b] = rho;
+            correlation[b][a] = rho;
+        }
+        let covariance: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| correlation[i][j] * params[i].std * params[j].std)
+                    .collect()
+            })
+            .collect();
+        if ok && !given.is_empty() {
+            let matrix = nalgebra::DMatrix::from_fn(n, n, |i, j| correlation[i][j]);
+            if nalgebra::linalg::Cholesky::new(matrix).is_none() {
+                let mut involved: Vec<usize> = given.keys().flat_map(|(a, b)| [*a, *b]).collect();
+                involved.sort();
+                involved.dedup();
+                let span = world.correlations.first().map_or(world.keyword, |c| c.span);
+                let span = world.correlations.iter().fold(span, |s, c| s.to(c.span));
+                self.report(
+                    Problem::NotPositiveDefinite {
+                        params: involved
+                            .iter()
+                            .map(|&i| format!("`{}`", params[i].name))
+                            .collect(),
+                    },
+                    span,
+                );
+                return None;
+            }
+        }
+        ok.then_some(covariance)
+    }
+
+    fn param_ref(&mut self, ident: &ast::Ident) -> Option<ParamId> {
+        match self.param_index.get(ident.name.as_str()) {
+            Some(&i) => Some(i),
+            None => {
+                let suggestion = suggest(&ident.name, self.param_index.keys().copied());
+                self.fail(
+                    Problem::UnknownParameter {
+                        name: ident.name.clone(),
+                        suggestion,
+                    },
+                    ident.span,
+                )
+            }
+        }
+    }
+
+    fn shapes(&mut self, world: &'a ast::World) -> Option<Vec<Shape>> {
+        let mut shapes = Vec::new();
+        let mut ok = true;
+        let mut names: HashMap<&str, Span> = HashMap::new();
+        for decl in &world.shapes {
+            match decl {
+                ast::ShapeDecl::Floor { doc, height, .. } => {
+                    match self.scalar(height, "the floor's height", Dim::LENGTH) {
+                        Some(height) => shapes.push(Shape::Floor {
+                            doc: doc.clone(),
+                            height,
+                        }),
+                        None => ok = false,
+                    }
+                }
+                ast::ShapeDecl::Box {
+                    doc,
+                    name,
+                    fields,
+                    span,
+                } => {
+                    if let Some(first) = names.get(name.name.as_str()) {
+                        let first = *first;
+                        self.diagnostics.push(
+                            Diagnostic::new(
+                                Problem::DuplicateShape {
+                                    name: name.name.clone(),
+                                },
+                                name.span,
+                            )
+                            .with_related(first, "first declared here"),
+                        );
+                        ok = false;
+                        continue;
+                    }
+                    names.insert(name.name.as_str(), name.span);
+                    let fields = self.fields("box", fields, BOX_FIELDS);
+                    let center = fields
+                        .get("center")
+                        .and_then(|e| self.vec3(e, "a box's centre", Dim::LENGTH));
+                    let size = fields
+                        .get("size")
+                        .and_then(|e| self.vec3(e, "a box's size", Dim::LENGTH));
+                    let yaw = match fields.get("yaw") {
+                        Some(e) => self.scalar(e, "a box's yaw", Dim::ANGLE),
+                        None => Some(Expr::Const(0.0)),
+                    };
+                    if let Some(size) = &size {
+                        for component in size {
+                            if let Expr::Const(v) = component
+                                && *v <= 0.0
+                            {
+                                self.report(
+                                    Problem::NotPositive {
+                                        what: "a box's size",
+                                        value: *v,
+                                    },
+                                    fields.get("size").map_or(*span, |e| e.span),
+                                );
+                                ok = false;
+                                break;
+                            }
+                        }
+                    }
+                    for (field, example) in [
+                        ("center", "center [0, 0, 0.7 m]"),
+                        ("size", "size [1 m, 1 m, 4 cm]"),
+                    ] {
+                        if !fields.contains_key(field) {
+                            self.report(
+                                Problem::MissingField {
+                                    owner: format!("box `{}`", name.name),
+                                    field,
+                                    example,
+                                },
+                                name.span,
+                            );
+                            ok = false;
+                        }
+                    }
+                    match (center, size, yaw) {
+                        (Some(center), Some(size), Some(yaw)) => shapes.push(Shape::Box {
+                            name: name.name.clone(),
+                            doc: doc.clone(),
+                            center,
+                            size,
+                            yaw,
+                        }),
+                        _ => ok = false,
+                    }
+                }
+            }
+        }
+        ok.then_some(shapes)
+    }
+
+    /// Check a section's fields for unknown and duplicate keys; return the first of each.
+    fn fields(
+        &mut self,
+        section: &'static str,
+        fields: &'a [ast::Field],
+        known: &'static [&'static str],
+    ) -> HashMap<&'static str, &'a ast::Expr> {
+        let mut out: HashMap<&'static str, &'a ast::Expr> = HashMap::new();
+        let mut spans: HashMap<&'static str, Span> = HashMap::new();
+        for field in fields {
+            let Some(key) = known.iter().find(|k| **k == field.key.name) else {
+                self.report(
+                    Problem::UnknownField {
+                        section,
+                        field: field.key.name.clone(),
+                        known,
+                    },
+                    field.key.span,
+                );
+                continue;
+            };
+            if let Some(first) = spans.get(key) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateField {
+                            section,
+                            field: field.key.name.clone(),
+                        },
+                        field.key.span,
+                    )
+                    .with_related(first, "first given here"),
+                );
+                continue;
+            }
+            spans.insert(key, field.key.span);
+            out.insert(key, &field.value);
+        }
+        out
+    }
+
+    // ------------------------------------------------------------ probe and belief
+
+    fn probe(&mut self, section: &'a ast::Section) -> Option<Probe> {
+        let fields = self.fields("probe", &section.fields, PROBE_FIELDS);
+        let mut missing = false;
+        for (field, example) in [
+            ("ball", "ball 1 cm"),
+            ("noise", "noise 2 mm"),
+            ("home", "home [0, 0, 1.3 m]"),
+        ] {
+            if !fields.contains_key(field) {
+                self.report(
+                    Problem::MissingField {
+                        owner: "the probe".into(),
+                        field,
+                        example,
+                    },
+                    section.keyword,
+                );
+                missing = true;
+            }
+        }
+        let radius = fields
+            .get("ball")
+            .and_then(|e| self.positive(e, "the probe's radius", Dim::LENGTH));
+        let noise = fields
+            .get("noise")
+            .and_then(|e| self.positive(e, "the sensor noise", Dim::LENGTH));
+        let miss = match fields.get("miss") {
+            Some(e) => self.in_range(
+                e,
+                "the miss probability",
+                Dim::NONE,
+                (0.0, 0.5, "[0, 0.5)"),
+                true,
+                false,
+            ),
+            None => Some(0.01),
+        };
+        let home = fields
+            .get("home")
+            .and_then(|e| self.const_vec3(e, "the probe's home", Dim::LENGTH));
+        let speed = match fields.get("speed") {
+            Some(e) => self.positive(e, "the probe's speed", Dim::SPEED),
+            None => Some(0.1),
+        };
+        if missing {
+            return None;
+        }
+        Some(Probe {
+            radius: radius?,
+            noise: noise?,
+            miss: miss?,
+            home: home?,
+            speed: speed?,
+        })
+    }
+
+    fn belief(&mut self, section: Option<&'a ast::Section>) -> Option<BeliefSettings> {
+        let fields = match section {
+            Some(s) => self.fields("belief", &s.fields, BELIEF_FIELDS),
+            None => HashMap::new(),
+        };
+        let particles = match fields.get("particles") {
+            Some(e) => self
+                .count(e, "the particle count", MAX_PARTICLES)
+                .map(|n| n as usize),
+            None => Some(1000),
+        };
+        let resample_ess = match fields.get("resample when ess <") {
+            Some(e) => self.in_range(
+                e,
+                "the resampling threshold",
+                Dim::NONE,
+                (0.0, 1.0, "(0, 1]"),
+                false,
+                true,
+            ),
+            None => Some(0.5),
+        };
+        let jitter = match fields.get("jitter") {
+            Some(e) => self.in_range(e, "the jitter", Dim::NONE, (0.0, 2.0, "[0, 2]"), true, true),
+            None => Some(0.2),
+        };
+        let seed = match fields.get("seed") {
+            Some(e) => {
+                let v = self.constant(e, "the seed", Dim::NONE);
+                match v {
+                    Some(v) if v.fract() != 0.0 => self.fail(
+                        Problem::NotInteger {
+                            what: "the seed",
+                            value: v,
+                        },
+                        e.span,
+                    ),
+                    Some(v) if v < 0.0 => self.fail(
+                        Problem::OutOfRange {
+                            what: "the seed",
+                            value: v,
+                            range: "[0, 2^53]",
+                        },
+                        e.span,
+                    ),
+                    Some(v) if v > MAX_SEED as f64 => self.fail(
+                        Problem::OverLimit {
+                            what: "the seed",
+                            value: v,
+                            limit: MAX_SEED,
+                        },
+                        e.span,
+                    ),
+                    Some(v) => Some(Some(v as u64)),
+                    None => None,
+                }
+            }
+            None => Some(None),
+        };
+        Some(BeliefSettings {
+            particles: particles?,
+            resample_ess: resample_ess?,
+            jitter: jitter?,
+            seed: seed?,
+        })
+    }
+
+    // ------------------------------------------------------------ tasks
+
+    fn tasks(&mut self, decls: &'a [ast::TaskDecl]) -> Option<(Vec<Task>, TaskId)> {
+        let mut pending = Vec::new();
+        let mut index: HashMap<&str, usize> = HashMap::new();
+        for decl in decls {
+            if let Some(&first) = index.get(decl.name.name.as_str()) {
+                let first_span = decls[first_decl(decls, first, &pending)].name.span;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateTask {
+                            name: decl.name.name.clone(),
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(first_span, "first declared here"),
+                );
+                continue;
+            }
+            index.insert(decl.name.name.as_str(), pending.len());
+            pending.push(self.task(decl));
+        }
+        hierarchy::check(self, pending, &index)
+    }
+
+    fn task(&mut self, decl: &'a ast::TaskDecl) -> Pending<'a> {
+        let mut p = Pending {
+            decl,
+            localizes: None,
+            until: Vec::new(),
+            cost: None,
+            children: None,
+            select: None,
+            goal: None,
+            sampler: None,
+            has_actions: false,
+        };
+        let mut seen: HashMap<&'static str, Span> = HashMap::new();
+        for clause in &decl.clauses {
+            if let Some(first) = seen.get(clause.name()) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateClause {
+                            clause: clause.name(),
+                        },
+                        clause.keyword(),
+                    )
+                    .with_related(first, "first given here"),
+                );
+                continue;
+            }
+            seen.insert(clause.name(), clause.keyword());
+            match clause {
+                Clause::Children { names, .. } => p.children = Some(names.iter().collect()),
+                Clause::Localizes { names, .. } => {
+                    let mut ids = Vec::new();
+                    for name in names {
+                        if let Some(id) = self.param_ref(name)
+                            && !ids.contains(&id)
+                        {
+                            ids.push(id);
+                        }
+                    }
+                    p.localizes = Some(ids);
+                }
+                Clause::Select { selection, .. } => p.select = self.selection(selection),
+                Clause::Goal { target, .. } => p.goal = self.vec3(target, "the goal", Dim::LENGTH),
+                Clause::Cost { model, .. } => p.cost = self.cost(model),
+                Clause::Until { terms, .. } => {
+                    for term in terms {
+                        if let Some(t) = self.term(term) {
+                            p.until.push(t);
+                        }
+                    }
+                }
+                Clause::Actions {
+                    keyword,
+                    count,
+                    start,
+                    motion,
+                } => {
+                    p.has_actions = true;
+                    p.sampler = self.sampler(&decl.name.name, *keyword, count, start, motion);
+                }
+            }
+        }
+        p
+    }
+
+    fn selection(&mut self, selection: &'a SelectDecl) -> Option<Selection> {
+        match selection {
+            SelectDecl::Greedy => Some(Selection::Greedy),
+            SelectDecl::Pomdp { options } => {
+                let fields = self.fields("pomdp", options, &["horizon", "epsilon"]);
+                let horizon = match fields.get("horizon") {
+                    Some(e) => self.count(e, "the horizon", MAX_HORIZON).map(|h| h as u32),
+                    None => Some(4),
+                };
+                let epsilon = match fields.get("epsilon") {
+                    Some(e) => self
+                        .in_range(e, "epsilon", Dim::NONE, (0.0, 1.0, "(0, 1)"), false, false)
+                        .map(Some),
+                    None => Some(None),
+                };
+                Some(Selection::Pomdp {
+                    horizon: horizon?,
+                    epsilon: epsilon?,
+                })
+            }
+        }
+    }
+
+    fn cost(&mut self, model: &'a CostDecl) -> Option<CostModel> {
+        Some(match model {
+            CostDecl::Unit => CostModel::Unit,
+            CostDecl::PathLength => CostModel::PathLength,
+            CostDecl::Time => CostModel::Time,
+            CostDecl::ExpectedActions => CostModel::ExpectedActions,
+            CostDecl::Constant(e) => {
+                CostModel::Constant(self.positive(e, "a constant cost", Dim::NONE)?)
+            }
+        })
+    }
+
+    fn params_of(&mut self, names: &[ast::Ident]) -> Option<Vec<(ParamId, Span)>> {
+        let mut out = Vec::new();
+        let mut ok = true;
+        for name in names {
+            match self.param_ref(name) {
+                Some(id) => out.push((id, name.span)),
+                None => ok = false,
+            }
+        }
+        ok.then_some(out)
+    }
+
+    /// The one dimension shared by the listed parameters, for a threshold's unit.
+    fn shared_dim(&mut self, params: &[(ParamId, Span)], what: &'static str) -> Option<Dim> {
+        let first = Dim::from_dimension(self.param_dims[params.first()?.0]);
+        for (id, span) in params {
+            let d = Dim::from_dimension(self.param_dims[*id]);
+            if d != first {
+                return self.fail(
+                    Problem::UnitMismatch {
+                        what,
+                        expected: format!("parameters of one dimension ({first})"),
+                        found: d.to_string(),
+                    },
+                    *span,
+                );
+            }
+        }
+        Some(first)
+    }
+
+    fn term(&mut self, term: &'a ast::TermDecl) -> Option<(Termination, Vec<(ParamId, Span)>)> {
+        match &term.kind {
+            TermKind::Std { params, below } => {
+                let params = self.params_of(params)?;
+                let dim = self.shared_dim(&params, "the parameters of one `std` threshold")?;
+                let below = self.positive(below, "a standard-deviation threshold", dim)?;
+                Some((
+                    Termination::Std {
+                        params: params.iter().map(|p| p.0).collect(),
+                        below,
+                    },
+                    params,
+                ))
+            }
+            TermKind::Entropy { params, below } => {
+                let params = self.params_of(params)?;
+                let below = self.constant(below, "an entropy threshold (nats)", Dim::NONE)?;
+                Some((
+                    Termination::Entropy {
+                        params: params.iter().map(|p| p.0).collect(),
+                        below,
+                    },
+                    params,
+                ))
+            }
+            TermKind::Mass {
+                params,
+                tolerance,
+                above,
+            } => {
+                let params = self.params_of(params)?;
+                let dim = self.shared_dim(&params, "the parameters of one `p(...)` threshold")?;
+                let tolerance = self.positive(tolerance, "a tolerance", dim);
+                let above = self.in_range(
+                    above,
+                    "a probability threshold",
+                    Dim::NONE,
+                    (0.0, 1.0, "(0, 1)"),
+                    false,
+                    false,
+                );
+                Some((
+                    Termination::Mass {
+                        params: params.iter().map(|p| p.0).collect(),
+                        tolerance: tolerance?,
+                        above: above?,
+                    },
+                    params,
+                ))
+            }
+            TermKind::Budget(e) => Some((
+                Termination::Budget(self.count(e, "a budget", MAX_BUDGET)? as u32),
+                Vec::new(),
+            )),
+            TermKind::Gain(e) => {
+                let v = self.in_range(
+                    e,
+                    "a gain threshold (nats)",
+                    Dim::NONE,
+                    (0.0, f64::INFINITY, "[0, inf)"),
+                    true,
+                    false,
+                )?;
+                Some((Termination::Gain(v), Vec::new()))
+            }
+        }
+    }
+
+    fn sampler(
+        &mut self,
+        task: &str,
+        keyword: Span,
+        count: &'a ast::Expr,
+        starts: &'a [ast::StartDecl],
+        motions: &'a [ast::MotionDecl],
+    ) -> Option<(Sampler, Option<&'a ast::Ident>)> {
+        let count = self
+            .count(count, "the number of actions", MAX_ACTIONS)
+            .map(|n| n as usize);
+        for extra in starts.iter().skip(1) {
+            self.report(
+                Problem::DuplicateField {
+                    section: "actions",
+                    field: "start".into(),
+                },
+                extra.keyword,
+            );
+        }
+        for extra in motions.iter().skip(1) {
+            self.report(
+                Problem::DuplicateField {
+                    section: "actions",
+                    field: "move".into(),
+                },
+                extra.keyword,
+            );
+        }
+        let owner = format!("the actions of `{task}`");
+        let Some(start) = starts.first() else {
+            return self.fail(
+                Problem::MissingField {
+                    owner,
+                    field: "start",
+                    example: "start at [0, 0, 1.2 m]",
+                },
+                keyword,
+            );
+        };
+        let Some(motion) = motions.first() else {
+            return self.fail(
+                Problem::MissingField {
+                    owner,
+                    field: "move",
+                    example: "move down until contact within 1 m",
+                },
+                keyword,
+            );
+        };
+        let mut anchor = None;
+        let start_spec = match &start.kind {
+            StartKind::Anchor(name) => {
+                anchor = Some(name);
+                Some(StartSpec::Anchored { task: usize::MAX })
+            }
+            StartKind::Fixed(e) => self
+                .const_vec3(e, "a start point", Dim::LENGTH)
+                .map(StartSpec::Fixed),
+            StartKind::Uniform(a, b) => {
+                let low = self.const_vec3(a, "a corner of the start box", Dim::LENGTH);
+                let high = self.const_vec3(b, "a corner of the start box", Dim::LENGTH);
+                let (low, high) = (low?, high?);
+                if (0..3).any(|i| low[i] > high[i]) {
+                    return self.fail(
+                        Problem::OutOfRange {
+                            what: "the upper corner of the start box",
+                            value: high[0],
+                            range: "at or above the lower corner in x, y and z",
+                        },
+                        b.span,
+                    );
+                }
+                Some(StartSpec::Uniform { low, high })
+            }
+            StartKind::Linspace(a, b) => {
+                let from = self.const_vec3(a, "an end of the start segment", Dim::LENGTH);
+                let to = self.const_vec3(b, "an end of the start segment", Dim::LENGTH);
+                Some(StartSpec::Linspace {
+                    from: from?,
+                    to: to?,
+                })
+            }
+            StartKind::Grid(a, b, counts) => {
+                let low = self.const_vec3(a, "a corner of the start grid", Dim::LENGTH);
+                let high = self.const_vec3(b, "a corner of the start grid", Dim::LENGTH);
+                let n = self.const_vec3(counts, "the grid's counts", Dim::NONE);
+                let n = n?;
+                let mut grid = [1u32; 3];
+                for i in 0..3 {
+                    if n[i].fract() != 0.0 {
+                        return self.fail(
+                            Problem::NotInteger {
+                                what: "a grid count",
+                                value: n[i],
+                            },
+                            counts.span,
+                        );
+                    }
+                    if n[i] < 1.0 {
+                        return self.fail(
+                            Problem::NotPositive {
+                                what: "a grid count",
+                                value: n[i],
+                            },
+                            counts.span,
+                        );
+                    }
+                    if n[i] > MAX_ACTIONS as f64 {
+                        return self.fail(
+                            Problem::OverLimit {
+                                what: "a grid count",
+                                value: n[i],
+                                limit: MAX_ACTIONS,
+                            },
+                            counts.span,
+                        );
+                    }
+                    grid[i] = n[i] as u32;
+                }
+                Some(StartSpec::Grid {
+                    low: low?,
+                    high: high?,
+                    counts: grid,
+                })
+            }
+        };
+        let direction = self.direction(&motion.direction);
+        let max_length = self.positive(
+            &motion.max_length,
+            "the maximum length of a motion",
+            Dim::LENGTH,
+        );
+        let speed = match &motion.speed {
+            Some(e) => self.positive(e, "a motion's speed", Dim::SPEED).map(Some),
+            None => Some(None),
+        };
+        let guard = match motion.guard {
+            GuardDecl::Contact => Guard::Contact,
+            GuardDecl::Release => Guard::Release,
+        };
+        Some((
+            Sampler {
+                count: count?,
+                start: start_spec?,
+                direction: direction?,
+                guard,
+                max_length: max_length?,
+                speed: speed?,
+            },
+            anchor,
+        ))
+    }
+
+    fn direction(&mut self, decl: &'a DirectionDecl) -> Option<DirectionSpec> {
+        match decl {
+            DirectionDecl::Down => Some(DirectionSpec::Fixed([0.0, 0.0, -1.0])),
+            DirectionDecl::Up => Some(DirectionSpec::Fixed([0.0, 0.0, 1.0])),
+            DirectionDecl::Vector(e) => {
+                let v = self.const_vec3(e, "a direction", Dim::NONE)?;
+                let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                if norm <= 0.0 {
+                    return self.fail(
+                        Problem::NotPositive {
+                            what: "the length of a direction",
+                            value: norm,
+                        },
+                        e.span,
+                    );
+                }
+                Some(DirectionSpec::Fixed([
+                    v[0] / norm,
+                    v[1] / norm,
+                    v[2] / norm,
+                ]))
+            }
+            DirectionDecl::Heading(e) => Some(DirectionSpec::Heading(self.constant(
+                e,
+                "a heading",
+                Dim::ANGLE,
+            )?)),
+            DirectionDecl::HeadingUniform(a, b) | DirectionDecl::HeadingLinspace(a, b) => {
+                let low = self.constant(a, "a heading", Dim::ANGLE);
+                let high = self.constant(b, "a heading", Dim::ANGLE);
+                let (low, high) = (low?, high?);
+                if high <= low {
+                    return self.fail(
+                        Problem::OutOfRange {
+                            what: "the upper heading",
+                            value: high,
+                            range: "above the lower heading",
+                        },
+                        b.span,
+                    );
+                }
+                Some(if matches!(decl, DirectionDecl::HeadingUniform(..)) {
+                    DirectionSpec::HeadingUniform { low, high }
+                } else {
+                    DirectionSpec::HeadingLinspace { low, high }
+                })
+            }
+            DirectionDecl::Cone { axis, half_angle } => {
+                let axis = match self.direction(axis)? {
+                    DirectionSpec::Fixed(v) => v,
+                    _ => return None,
+                };
+                let half_angle = self.in_range(
+                    half_angle,
+                    "a cone's half angle",
+                    Dim::ANGLE,
+                    (0.0, std::f64::consts::PI, "[0 deg, 180 deg]"),
+                    true,
+                    true,
+                )?;
+                Some(DirectionSpec::Cone { axis, half_angle })
+            }
+        }
+    }
+}
+
+/// The declaration index of the first task with pending index `first`.
+fn first_decl(decls: &[ast::TaskDecl], first: usize, pending: &[Pending]) -> usize {
+    let name = &pending[first].decl.name.name;
+    decls.iter().position(|d| &d.name.name == name).unwrap_or(0)
+}

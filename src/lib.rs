@@ -1,0 +1,11 @@
+//! `seqasub`: touch-based localisation with sequential adaptive submodularity over an action
+//! hierarchy. The pipeline is text -> AST (`syntax`) -> task tree (`compile`, `tree`) -> interpreter
+//! <-> backend -> log and report; see `ARCHITECTURE.md`.
+
+pub mod compile;
+pub mod diagnostics;
+pub mod syntax;
+pub mod tree;
+
+pub use compile::compile;
+pub use tree::TaskTree;

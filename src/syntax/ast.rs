@@ -1,0 +1,272 @@
+//! The abstract syntax tree of a `.hier` file, as written: every node keeps its source span, and no
+//! name is resolved, no unit converted and no check made. The compiler (`crate::compile`) does that.
+
+use crate::diagnostics::Span;
+
+/// A name as written, with where it was written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ident {
+    pub name: String,
+    pub span: Span,
+}
+
+/// A binary operator of the expression language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinaryOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+}
+
+impl BinaryOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BinaryOp::Add => "+",
+            BinaryOp::Sub => "-",
+            BinaryOp::Mul => "*",
+            BinaryOp::Div => "/",
+        }
+    }
+}
+
+/// An expression with its span.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    /// A number as written (`text`), with its unit if any.
+    Number {
+        text: String,
+        unit: Option<Ident>,
+    },
+    /// A reference to a parameter.
+    Name(Ident),
+    Neg(Box<Expr>),
+    Binary(BinaryOp, Box<Expr>, Box<Expr>),
+    Call(Ident, Vec<Expr>),
+    Vector(Vec<Expr>),
+}
+
+/// A `key value` field of a section (probe, belief, box, pomdp options).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Field {
+    pub key: Ident,
+    pub value: Expr,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct File {
+    pub worlds: Vec<World>,
+    pub probes: Vec<Section>,
+    pub beliefs: Vec<Section>,
+    pub tasks: Vec<TaskDecl>,
+}
+
+/// A `probe { ... }` or `belief { ... }` section.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Section {
+    pub keyword: Span,
+    pub fields: Vec<Field>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    pub keyword: Span,
+    pub params: Vec<ParamDecl>,
+    pub correlations: Vec<CorrelationDecl>,
+    pub shapes: Vec<ShapeDecl>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamDecl {
+    pub doc: Option<String>,
+    pub name: Ident,
+    pub mean: Expr,
+    pub std: Expr,
+    pub bounds: Option<(Expr, Expr, Span)>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct CorrelationDecl {
+    pub first: Ident,
+    pub second: Ident,
+    pub value: Expr,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShapeDecl {
+    Box {
+        doc: Option<String>,
+        name: Ident,
+        fields: Vec<Field>,
+        span: Span,
+    },
+    Floor {
+        doc: Option<String>,
+        height: Expr,
+        span: Span,
+    },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskDecl {
+    pub doc: Option<String>,
+    pub is_root: Option<Span>,
+    pub name: Ident,
+    pub clauses: Vec<Clause>,
+    pub span: Span,
+}
+
+/// One clause of a task, with the span of its keyword (`Clause::keyword`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Clause {
+    Children {
+        keyword: Span,
+        names: Vec<Ident>,
+    },
+    Select {
+        keyword: Span,
+        selection: SelectDecl,
+    },
+    Goal {
+        keyword: Span,
+        target: Expr,
+    },
+    Localizes {
+        keyword: Span,
+        names: Vec<Ident>,
+    },
+    Actions {
+        keyword: Span,
+        count: Expr,
+        start: Vec<StartDecl>,
+        motion: Vec<MotionDecl>,
+    },
+    Cost {
+        keyword: Span,
+        model: CostDecl,
+    },
+    Until {
+        keyword: Span,
+        terms: Vec<TermDecl>,
+    },
+}
+
+impl Clause {
+    pub fn keyword(&self) -> Span {
+        match self {
+            Clause::Children { keyword, .. }
+            | Clause::Select { keyword, .. }
+            | Clause::Goal { keyword, .. }
+            | Clause::Localizes { keyword, .. }
+            | Clause::Actions { keyword, .. }
+            | Clause::Cost { keyword, .. }
+            | Clause::Until { keyword, .. } => *keyword,
+        }
+    }
+
+    /// The clause's keyword as written, for messages.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Clause::Children { .. } => "children",
+            Clause::Select { .. } => "select",
+            Clause::Goal { .. } => "goal",
+            Clause::Localizes { .. } => "localizes",
+            Clause::Actions { .. } => "actions",
+            Clause::Cost { .. } => "cost",
+            Clause::Until { .. } => "until",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum SelectDecl {
+    Greedy,
+    Pomdp { options: Vec<Field> },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartDecl {
+    pub keyword: Span,
+    pub kind: StartKind,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum StartKind {
+    Anchor(Ident),
+    Fixed(Expr),
+    Uniform(Expr, Expr),
+    Linspace(Expr, Expr),
+    Grid(Expr, Expr, Expr),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionDecl {
+    pub keyword: Span,
+    pub direction: DirectionDecl,
+    pub guard: GuardDecl,
+    pub guard_span: Span,
+    pub max_length: Expr,
+    pub speed: Option<Expr>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum DirectionDecl {
+    Down,
+    Up,
+    Heading(Expr),
+    HeadingUniform(Expr, Expr),
+    HeadingLinspace(Expr, Expr),
+    Cone {
+        axis: Box<DirectionDecl>,
+        half_angle: Expr,
+    },
+    Vector(Expr),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GuardDecl {
+    Contact,
+    Release,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum CostDecl {
+    Unit,
+    PathLength,
+    Time,
+    Constant(Expr),
+    ExpectedActions,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermDecl {
+    pub span: Span,
+    pub kind: TermKind,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TermKind {
+    Std {
+        params: Vec<Ident>,
+        below: Expr,
+    },
+    Entropy {
+        params: Vec<Ident>,
+        below: Expr,
+    },
+    Mass {
+        params: Vec<Ident>,
+        tolerance: Expr,
+        above: Expr,
+    },
+    Budget(Expr),
+    Gain(Expr),
+}

@@ -1,0 +1,7 @@
+//! The front end's first half: text to AST. Pure: takes a string, returns the tree or diagnostics;
+//! no files, no clocks, no randomness, no geometry.
+
+pub mod ast;
+mod parser;
+
+pub use parser::{MAX_NESTING, parse};

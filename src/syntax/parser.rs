@@ -1,0 +1,618 @@
+//! Parse text into the AST with pest, and turn pest's errors into diagnostics worded for users.
+
+use super::ast::*;
+use crate::diagnostics::{Diagnostic, Problem, Span};
+use pest::Parser as _;
+use pest::iterators::{Pair, Pairs};
+use pest::pratt_parser::{Assoc, Op, PrattParser};
+use std::sync::OnceLock;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/seqasub.pest"]
+struct HierParser;
+
+/// The deepest nesting of brackets the parser accepts; deeper input is rejected before parsing so
+/// that a hostile file cannot exhaust the stack.
+pub const MAX_NESTING: usize = 64;
+
+/// Parse a whole file. On a syntax error the one diagnostic pest can give is returned.
+pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
+    if let Some(span) = too_deep(source) {
+        return Err(vec![Diagnostic::new(
+            Problem::TooDeep { limit: MAX_NESTING },
+            span,
+        )]);
+    }
+    pest::set_error_detail(true);
+    match HierParser::parse(Rule::file, source) {
+        Ok(mut pairs) => match pairs.next() {
+            Some(file) => Ok(build_file(file)),
+            None => Err(vec![internal(
+                "the parser returned no tree",
+                Span::default(),
+            )]),
+        },
+        Err(error) => Err(vec![syntax_diagnostic(source, &error)]),
+    }
+}
+
+fn internal(message: &str, span: Span) -> Diagnostic {
+    Diagnostic::new(
+        Problem::Internal {
+            message: message.to_string(),
+        },
+        span,
+    )
+}
+
+fn too_deep(source: &str) -> Option<Span> {
+    let mut depth = 0usize;
+    let mut in_comment = false;
+    for (offset, c) in source.char_indices() {
+        match c {
+            '\n' => in_comment = false,
+            '/' if source[offset..].starts_with("//") => in_comment = true,
+            '(' | '[' | '{' if !in_comment => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Some(Span::new(offset, offset + 1));
+                }
+            }
+            ')' | ']' | '}' if !in_comment => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// A grammar rule in the words of a user.
+fn rule_words(rule: Rule) -> Option<&'static str> {
+    Some(match rule {
+        Rule::EOI => "end of file",
+        Rule::item | Rule::file => "`world`, `probe`, `belief` or `task`",
+        Rule::world_item | Rule::param | Rule::shape | Rule::correlate => {
+            "a parameter, correlation or shape"
+        }
+        Rule::box_field | Rule::box_key => "a box field (`center`, `size`, `yaw`)",
+        Rule::probe_field | Rule::probe_key => {
+            "a probe field (`ball`, `noise`, `miss`, `home`, `speed`)"
+        }
+        Rule::belief_field | Rule::belief_key | Rule::resample_key => {
+            "a belief field (`particles`, `resample when ess <`, `jitter`, `seed`)"
+        }
+        Rule::task_field => "a task clause",
+        Rule::ident | Rule::ident_list | Rule::name => "a name",
+        Rule::expr | Rule::operand | Rule::quantity | Rule::number | Rule::call | Rule::vector => {
+            "an expression"
+        }
+        Rule::infix | Rule::add | Rule::sub | Rule::mul | Rule::div => "an operator",
+        Rule::unit => "a unit",
+        Rule::direction | Rule::dir_vector => {
+            "a direction (`down`, `up`, `heading ...`, `cone(...)` or a vector)"
+        }
+        Rule::guard => "`until contact` or `until release`",
+        Rule::start => "a start (`at`, `uniform`, `linspace`, `grid`)",
+        Rule::term => "a termination term (`std`, `entropy`, `p`, `budget`, `gain`)",
+        Rule::doc | Rule::docs => "a doc comment",
+        Rule::keyword => return None,
+        _ => return None,
+    })
+}
+
+fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>) -> Diagnostic {
+    let offset = match error.location {
+        pest::error::InputLocation::Pos(p) => p,
+        pest::error::InputLocation::Span((s, _)) => s,
+    };
+    let mut expected: Vec<String> = Vec::new();
+    fn push(expected: &mut Vec<String>, word: String) {
+        if !expected.contains(&word) {
+            expected.push(word);
+        }
+    }
+    if let Some(attempts) = error.parse_attempts() {
+        for token in attempts.expected_tokens() {
+            let token = token.to_string();
+            // Literal tokens only: ranges print as `a..z` and built-in rules as `BUILTIN_RULE`.
+            let noise = ["BUILTIN_RULE", "//", "///", "_", "e", "E", "."];
+            if !token.trim().is_empty()
+                && !noise.contains(&token.as_str())
+                && !(token.len() == 4 && token.contains(".."))
+            {
+                push(&mut expected, format!("`{token}`"));
+            }
+        }
+        for stack in attempts.call_stacks() {
+            let rule = stack.deepest.get_rule().copied().or(stack.parent);
+            if let Some(words) = rule.and_then(rule_words) {
+                push(&mut expected, words.to_string());
+            }
+        }
+    }
+    if expected.is_empty()
+        && let pest::error::ErrorVariant::ParsingError { positives, .. } = &error.variant
+    {
+        for rule in positives {
+            if let Some(words) = rule_words(*rule) {
+                push(&mut expected, words.to_string());
+            }
+        }
+    }
+    expected.sort();
+    let found = found_words(source, offset);
+    let end = source[offset..]
+        .char_indices()
+        .nth(1)
+        .map_or(source.len(), |(i, _)| offset + i)
+        .max(offset);
+    let end = if found.starts_with('`') {
+        offset + token_at(source, offset).len()
+    } else {
+        end
+    };
+    Diagnostic::new(
+        Problem::Syntax { expected, found },
+        Span::new(offset, end.min(source.len())),
+    )
+}
+
+fn token_at(source: &str, offset: usize) -> &str {
+    let rest = &source[offset..];
+    let word_len = rest
+        .char_indices()
+        .find(|(_, c)| !(c.is_alphanumeric() || *c == '_' || *c == '.'))
+        .map_or(rest.len(), |(i, _)| i);
+    if word_len > 0 {
+        &rest[..word_len]
+    } else {
+        rest.chars().next().map_or("", |c| &rest[..c.len_utf8()])
+    }
+}
+
+fn found_words(source: &str, offset: usize) -> String {
+    if offset >= source.len() {
+        return "end of file".to_string();
+    }
+    let token = token_at(source, offset);
+    match token.chars().next() {
+        Some('\n') | Some('\r') => "end of line".to_string(),
+        _ => format!("`{}`", token.escape_debug()),
+    }
+}
+
+// ---------------------------------------------------------------- building the AST
+
+fn span(pair: &Pair<Rule>) -> Span {
+    pair.as_span().into()
+}
+
+fn ident(pair: Pair<Rule>) -> Ident {
+    Ident {
+        name: pair.as_str().to_string(),
+        span: span(&pair),
+    }
+}
+
+fn docs(pair: Pair<Rule>) -> Option<String> {
+    let lines: Vec<String> = pair
+        .into_inner()
+        .map(|d| d.as_str().trim_start_matches("///").trim().to_string())
+        .collect();
+    if lines.is_empty() {
+        None
+    } else {
+        Some(lines.join("\n"))
+    }
+}
+
+/// The next child, which the grammar guarantees to exist.
+fn next<'i>(pairs: &mut Pairs<'i, Rule>) -> Pair<'i, Rule> {
+    pairs.next().expect("the grammar guarantees this child")
+}
+
+fn build_file(file: Pair<Rule>) -> File {
+    let mut out = File::default();
+    for item in file.into_inner() {
+        match item.as_rule() {
+            Rule::world => out.worlds.push(build_world(item)),
+            Rule::probe => out.probes.push(build_section(item)),
+            Rule::belief => out.beliefs.push(build_section(item)),
+            Rule::task => out.tasks.push(build_task(item)),
+            _ => {}
+        }
+    }
+    out
+}
+
+fn keyword_span(pair: &Pair<Rule>, keyword: &str) -> Span {
+    let start = pair.as_span().start();
+    Span::new(start, start + keyword.len())
+}
+
+fn build_world(pair: Pair<Rule>) -> World {
+    let mut world = World {
+        keyword: keyword_span(&pair, "world"),
+        params: Vec::new(),
+        correlations: Vec::new(),
+        shapes: Vec::new(),
+    };
+    for item in pair.into_inner() {
+        let item_span = span(&item);
+        match item.as_rule() {
+            Rule::param => {
+                let mut inner = item.into_inner();
+                let doc = docs(next(&mut inner));
+                let name = ident(next(&mut inner));
+                let mut prior = next(&mut inner).into_inner();
+                let mean = build_expr(next(&mut prior));
+                let std = build_expr(next(&mut prior));
+                let bounds = inner.next().map(|b| {
+                    let bounds_span = span(&b);
+                    let mut b = b.into_inner();
+                    (
+                        build_expr(next(&mut b)),
+                        build_expr(next(&mut b)),
+                        bounds_span,
+                    )
+                });
+                world.params.push(ParamDecl {
+                    doc,
+                    name,
+                    mean,
+                    std,
+                    bounds,
+                    span: item_span,
+                });
+            }
+            Rule::correlate => {
+                let mut inner = item.into_inner();
+                world.correlations.push(CorrelationDecl {
+                    first: ident(next(&mut inner)),
+                    second: ident(next(&mut inner)),
+                    value: build_expr(next(&mut inner)),
+                    span: item_span,
+                });
+            }
+            Rule::shape => {
+                let mut inner = item.into_inner();
+                let doc = docs(next(&mut inner));
+                let body = next(&mut inner);
+                let body_span = span(&body);
+                match body.as_rule() {
+                    Rule::box_shape => {
+                        let mut inner = body.into_inner();
+                        let name = ident(next(&mut inner));
+                        let fields = inner.map(build_field).collect();
+                        world.shapes.push(ShapeDecl::Box {
+                            doc,
+                            name,
+                            fields,
+                            span: body_span,
+                        });
+                    }
+                    _ => {
+                        let height = build_expr(next(&mut body.into_inner()));
+                        world.shapes.push(ShapeDecl::Floor {
+                            doc,
+                            height,
+                            span: body_span,
+                        });
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    world
+}
+
+fn build_field(pair: Pair<Rule>) -> Field {
+    let mut inner = pair.into_inner();
+    let key = next(&mut inner);
+    let key = Ident {
+        name: key
+            .as_str()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" "),
+        span: span(&key),
+    };
+    Field {
+        key,
+        value: build_expr(next(&mut inner)),
+    }
+}
+
+fn build_section(pair: Pair<Rule>) -> Section {
+    let keyword = if pair.as_rule() == Rule::probe {
+        "probe"
+    } else {
+        "belief"
+    };
+    Section {
+        keyword: keyword_span(&pair, keyword),
+        fields: pair.into_inner().map(build_field).collect(),
+    }
+}
+
+fn build_task(pair: Pair<Rule>) -> TaskDecl {
+    let task_span = span(&pair);
+    let mut inner = pair.into_inner().peekable();
+    let doc = docs(next_peek(&mut inner));
+    let is_root = match inner.peek() {
+        Some(p) if p.as_rule() == Rule::root_kw => Some(span(&next_peek(&mut inner))),
+        _ => None,
+    };
+    let name = ident(next_peek(&mut inner));
+    let clauses = inner.map(build_clause).collect();
+    TaskDecl {
+        doc,
+        is_root,
+        name,
+        clauses,
+        span: task_span,
+    }
+}
+
+fn next_peek<'i>(pairs: &mut std::iter::Peekable<Pairs<'i, Rule>>) -> Pair<'i, Rule> {
+    pairs.next().expect("the grammar guarantees this child")
+}
+
+fn idents(pair: Pair<Rule>) -> Vec<Ident> {
+    pair.into_inner().map(ident).collect()
+}
+
+fn build_clause(pair: Pair<Rule>) -> Clause {
+    let rule = pair.as_rule();
+    let word = pair
+        .as_str()
+        .split(|c: char| !c.is_alphanumeric() && c != '_')
+        .next()
+        .unwrap_or("");
+    let keyword = keyword_span(&pair, word);
+    let mut inner = pair.into_inner();
+    match rule {
+        Rule::children => Clause::Children {
+            keyword,
+            names: idents(next(&mut inner)),
+        },
+        Rule::localizes => Clause::Localizes {
+            keyword,
+            names: idents(next(&mut inner)),
+        },
+        Rule::goal => Clause::Goal {
+            keyword,
+            target: build_expr(next(&mut inner)),
+        },
+        Rule::select => {
+            let choice = next(&mut inner);
+            let selection = match choice.as_rule() {
+                Rule::select_greedy => SelectDecl::Greedy,
+                _ => SelectDecl::Pomdp {
+                    options: choice.into_inner().map(build_field).collect(),
+                },
+            };
+            Clause::Select { keyword, selection }
+        }
+        Rule::actions => {
+            let count = build_expr(next(&mut inner));
+            let mut start = Vec::new();
+            let mut motion = Vec::new();
+            for field in inner {
+                match field.as_rule() {
+                    Rule::start => start.push(build_start(field)),
+                    _ => motion.push(build_motion(field)),
+                }
+            }
+            Clause::Actions {
+                keyword,
+                count,
+                start,
+                motion,
+            }
+        }
+        Rule::cost => {
+            let model = next(&mut inner);
+            let model = match model.as_rule() {
+                Rule::cost_unit => CostDecl::Unit,
+                Rule::cost_path => CostDecl::PathLength,
+                Rule::cost_time => CostDecl::Time,
+                Rule::cost_expected => CostDecl::ExpectedActions,
+                _ => CostDecl::Constant(build_expr(next(&mut model.into_inner()))),
+            };
+            Clause::Cost { keyword, model }
+        }
+        _ => Clause::Until {
+            keyword,
+            terms: inner.map(build_term).collect(),
+        },
+    }
+}
+
+fn build_start(pair: Pair<Rule>) -> StartDecl {
+    let keyword = keyword_span(&pair, "start");
+    let spec = next(&mut pair.into_inner());
+    let rule = spec.as_rule();
+    let mut inner = spec.into_inner();
+    let kind = match rule {
+        Rule::start_anchor => StartKind::Anchor(ident(next(&mut inner))),
+        Rule::start_fixed => StartKind::Fixed(build_expr(next(&mut inner))),
+        Rule::start_uniform => {
+            StartKind::Uniform(build_expr(next(&mut inner)), build_expr(next(&mut inner)))
+        }
+        Rule::start_linspace => {
+            StartKind::Linspace(build_expr(next(&mut inner)), build_expr(next(&mut inner)))
+        }
+        _ => StartKind::Grid(
+            build_expr(next(&mut inner)),
+            build_expr(next(&mut inner)),
+            build_expr(next(&mut inner)),
+        ),
+    };
+    StartDecl { keyword, kind }
+}
+
+fn build_direction(pair: Pair<Rule>) -> DirectionDecl {
+    let pair = if pair.as_rule() == Rule::direction {
+        next(&mut pair.into_inner())
+    } else {
+        pair
+    };
+    let rule = pair.as_rule();
+    match rule {
+        Rule::dir_down => DirectionDecl::Down,
+        Rule::dir_up => DirectionDecl::Up,
+        Rule::dir_vector | Rule::expr => {
+            let expr = if rule == Rule::expr {
+                pair
+            } else {
+                next(&mut pair.into_inner())
+            };
+            DirectionDecl::Vector(build_expr(expr))
+        }
+        Rule::dir_heading => {
+            let angle = next(&mut pair.into_inner());
+            match angle.as_rule() {
+                Rule::angle_uniform => {
+                    let mut a = angle.into_inner();
+                    DirectionDecl::HeadingUniform(
+                        build_expr(next(&mut a)),
+                        build_expr(next(&mut a)),
+                    )
+                }
+                Rule::angle_linspace => {
+                    let mut a = angle.into_inner();
+                    DirectionDecl::HeadingLinspace(
+                        build_expr(next(&mut a)),
+                        build_expr(next(&mut a)),
+                    )
+                }
+                _ => DirectionDecl::Heading(build_expr(angle)),
+            }
+        }
+        _ => {
+            let mut inner = pair.into_inner();
+            let axis = build_direction(next(&mut inner));
+            DirectionDecl::Cone {
+                axis: Box::new(axis),
+                half_angle: build_expr(next(&mut inner)),
+            }
+        }
+    }
+}
+
+fn build_motion(pair: Pair<Rule>) -> MotionDecl {
+    let keyword = keyword_span(&pair, "move");
+    let mut inner = pair.into_inner();
+    let direction = build_direction(next(&mut inner));
+    let guard_pair = next(&mut inner);
+    let guard_span = span(&guard_pair);
+    let guard = match next(&mut guard_pair.into_inner()).as_rule() {
+        Rule::guard_contact => GuardDecl::Contact,
+        _ => GuardDecl::Release,
+    };
+    let max_length = build_expr(next(&mut inner));
+    let speed = inner.next().map(|s| build_expr(next(&mut s.into_inner())));
+    MotionDecl {
+        keyword,
+        direction,
+        guard,
+        guard_span,
+        max_length,
+        speed,
+    }
+}
+
+fn build_term(pair: Pair<Rule>) -> TermDecl {
+    let term_span = span(&pair);
+    let rule = pair.as_rule();
+    let mut inner = pair.into_inner();
+    let kind = match rule {
+        Rule::term_std => TermKind::Std {
+            params: idents(next(&mut inner)),
+            below: build_expr(next(&mut inner)),
+        },
+        Rule::term_entropy => TermKind::Entropy {
+            params: idents(next(&mut inner)),
+            below: build_expr(next(&mut inner)),
+        },
+        Rule::term_prob => TermKind::Mass {
+            params: idents(next(&mut inner)),
+            tolerance: build_expr(next(&mut inner)),
+            above: build_expr(next(&mut inner)),
+        },
+        Rule::term_budget => TermKind::Budget(build_expr(next(&mut inner))),
+        _ => TermKind::Gain(build_expr(next(&mut inner))),
+    };
+    TermDecl {
+        span: term_span,
+        kind,
+    }
+}
+
+fn pratt() -> &'static PrattParser<Rule> {
+    static PRATT: OnceLock<PrattParser<Rule>> = OnceLock::new();
+    PRATT.get_or_init(|| {
+        PrattParser::new()
+            .op(Op::infix(Rule::add, Assoc::Left) | Op::infix(Rule::sub, Assoc::Left))
+            .op(Op::infix(Rule::mul, Assoc::Left) | Op::infix(Rule::div, Assoc::Left))
+            .op(Op::prefix(Rule::neg))
+    })
+}
+
+fn build_expr(pair: Pair<Rule>) -> Expr {
+    pratt()
+        .map_primary(build_operand)
+        .map_prefix(|op, rhs| Expr {
+            span: span(&op).to(rhs.span),
+            kind: ExprKind::Neg(Box::new(rhs)),
+        })
+        .map_infix(|lhs, op, rhs| {
+            let op = match op.as_rule() {
+                Rule::add => BinaryOp::Add,
+                Rule::sub => BinaryOp::Sub,
+                Rule::mul => BinaryOp::Mul,
+                _ => BinaryOp::Div,
+            };
+            Expr {
+                span: lhs.span.to(rhs.span),
+                kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+            }
+        })
+        .parse(pair.into_inner())
+}
+
+fn build_operand(pair: Pair<Rule>) -> Expr {
+    let pair_span = span(&pair);
+    match pair.as_rule() {
+        Rule::expr => build_expr(pair),
+        Rule::quantity => {
+            let mut inner = pair.into_inner();
+            let number = next(&mut inner);
+            let unit = inner.next().map(ident);
+            Expr {
+                kind: ExprKind::Number {
+                    text: number.as_str().to_string(),
+                    unit,
+                },
+                span: pair_span,
+            }
+        }
+        Rule::name => Expr {
+            kind: ExprKind::Name(ident(next(&mut pair.into_inner()))),
+            span: pair_span,
+        },
+        Rule::vector => Expr {
+            kind: ExprKind::Vector(pair.into_inner().map(build_expr).collect()),
+            span: pair_span,
+        },
+        _ => {
+            let mut inner = pair.into_inner();
+            let function = ident(next(&mut inner));
+            Expr {
+                kind: ExprKind::Call(function, inner.map(build_expr).collect()),
+                span: pair_span,
+            }
+        }
+    }
+}
