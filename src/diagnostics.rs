@@ -40,6 +40,9 @@ pub enum Problem {
     TooDeep {
         limit: usize,
     },
+    TooLong {
+        limit: usize,
+    },
     UnknownParameter {
         name: String,
         suggestion: Option<String>,
@@ -209,10 +212,7 @@ impl Problem {
             "seqasub::unknown_parameter",
             "a name that is not a declared world parameter",
         ),
-        (
-            "seqasub::unknown_task",
-            "a name that is not a declared task",
-        ),
+        ("seqasub::unknown_task", "a name that is not a declared task"),
         (
             "seqasub::unknown_function",
             "a call of a function the expression language does not have",
@@ -221,58 +221,31 @@ impl Problem {
             "seqasub::unknown_unit",
             "a unit that is not one of m, cm, mm, deg, rad, s, m/s, cm/s, mm/s",
         ),
-        (
-            "seqasub::unknown_field",
-            "a field that the section does not have",
-        ),
-        (
-            "seqasub::duplicate_parameter",
-            "two parameters with the same name",
-        ),
+        ("seqasub::unknown_field", "a field that the section does not have"),
+        ("seqasub::duplicate_parameter", "two parameters with the same name"),
         ("seqasub::duplicate_task", "two tasks with the same name"),
         ("seqasub::duplicate_shape", "two shapes with the same name"),
-        (
-            "seqasub::duplicate_field",
-            "a field given twice in one section",
-        ),
+        ("seqasub::duplicate_field", "a field given twice in one section"),
         (
             "seqasub::duplicate_section",
             "a `world`, `probe` or `belief` section given twice",
         ),
-        (
-            "seqasub::duplicate_clause",
-            "a clause given twice in one task",
-        ),
+        ("seqasub::duplicate_clause", "a clause given twice in one task"),
         (
             "seqasub::missing_section",
             "a required section (`world`, `probe`) is absent",
         ),
-        (
-            "seqasub::missing_field",
-            "a required field or clause is absent",
-        ),
+        ("seqasub::missing_field", "a required field or clause is absent"),
         ("seqasub::hierarchy_cycle", "a task is its own descendant"),
-        (
-            "seqasub::unreachable_task",
-            "a task that the root never reaches",
-        ),
+        ("seqasub::unreachable_task", "a task that the root never reaches"),
         ("seqasub::no_root", "no task is marked `root`"),
-        (
-            "seqasub::multiple_roots",
-            "more than one task is marked `root`",
-        ),
-        (
-            "seqasub::multiple_parents",
-            "a task listed as a child of two tasks",
-        ),
+        ("seqasub::multiple_roots", "more than one task is marked `root`"),
+        ("seqasub::multiple_parents", "a task listed as a child of two tasks"),
         (
             "seqasub::task_without_body",
             "a task with neither `children` nor `actions`",
         ),
-        (
-            "seqasub::mixed_task",
-            "a task with both `children` and `actions`",
-        ),
+        ("seqasub::mixed_task", "a task with both `children` and `actions`"),
         (
             "seqasub::clause_not_allowed",
             "a clause that this kind of task cannot have",
@@ -293,10 +266,7 @@ impl Problem {
             "seqasub::not_positive",
             "a quantity that must be positive is zero or negative",
         ),
-        (
-            "seqasub::not_finite",
-            "a number that is infinite or not a number",
-        ),
+        ("seqasub::not_finite", "a number that is infinite or not a number"),
         ("seqasub::not_integer", "a count that is not a whole number"),
         ("seqasub::out_of_range", "a value outside its allowed range"),
         ("seqasub::over_limit", "a count above the documented limit"),
@@ -332,13 +302,12 @@ impl Problem {
     ];
 
     pub fn details(&self) -> Details {
-        let d =
-            |code: &'static str, message: String, label: String, help: Option<String>| Details {
-                code,
-                message,
-                label,
-                help,
-            };
+        let d = |code: &'static str, message: String, label: String, help: Option<String>| Details {
+            code,
+            message,
+            label,
+            help,
+        };
         match self {
             Problem::Syntax { expected, found } => {
                 let list = match expected.len() {
@@ -358,6 +327,12 @@ impl Problem {
                 format!("brackets nest more than {limit} levels deep"),
                 "this bracket is too deep".into(),
                 Some("split the expression; no hierarchy file needs this depth".into()),
+            ),
+            Problem::TooLong { limit } => d(
+                "seqasub::too_long",
+                format!("this expression has more than {limit} operators"),
+                "too long".into(),
+                Some("split it; no hierarchy file needs an expression this long".into()),
             ),
             Problem::UnknownParameter { name, suggestion } => d(
                 "seqasub::unknown_parameter",
@@ -382,8 +357,9 @@ impl Problem {
                 "seqasub::unknown_unit",
                 format!("unknown unit `{unit}`"),
                 "not a unit seqasub knows".into(),
-                did_you_mean(suggestion)
-                    .or_else(|| Some("the units are `m`, `cm`, `mm`, `deg`, `rad`, `s`, `m/s`, `cm/s` and `mm/s`".into())),
+                did_you_mean(suggestion).or_else(|| {
+                    Some("the units are `m`, `cm`, `mm`, `deg`, `rad`, `s`, `m/s`, `cm/s` and `mm/s`".into())
+                }),
             ),
             Problem::UnknownField { section, field, known } => d(
                 "seqasub::unknown_field",
@@ -452,7 +428,9 @@ impl Problem {
                 "seqasub::unreachable_task",
                 format!("task `{name}` is never reached from the root `{root}`"),
                 "no task lists this one as a child".into(),
-                Some(format!("list `{name}` under `children` of a task below `{root}`, or delete it")),
+                Some(format!(
+                    "list `{name}` under `children` of a task below `{root}`, or delete it"
+                )),
             ),
             Problem::NoRoot => d(
                 "seqasub::no_root",
@@ -466,7 +444,11 @@ impl Problem {
                 "second root".into(),
                 Some("a hierarchy has one root; remove `root` from one of them".into()),
             ),
-            Problem::MultipleParents { name, first_parent, second_parent } => d(
+            Problem::MultipleParents {
+                name,
+                first_parent,
+                second_parent,
+            } => d(
                 "seqasub::multiple_parents",
                 format!("task `{name}` is a child of both `{first_parent}` and `{second_parent}`"),
                 "listed a second time here".into(),
@@ -476,7 +458,10 @@ impl Problem {
                 "seqasub::task_without_body",
                 format!("task `{name}` has neither children nor actions"),
                 "this task has nothing to do".into(),
-                Some("give a lower-level task `actions N { start ... move ... }` or a higher-level one `children A, B`".into()),
+                Some(
+                    "give a lower-level task `actions N { start ... move ... }` or a higher-level one `children A, B`"
+                        .into(),
+                ),
             ),
             Problem::MixedTask { name } => d(
                 "seqasub::mixed_task",
@@ -556,7 +541,11 @@ impl Problem {
                 format!("expected {expected}"),
                 None,
             ),
-            Problem::WrongArity { function, expected, found } => d(
+            Problem::WrongArity {
+                function,
+                expected,
+                found,
+            } => d(
                 "seqasub::wrong_arity",
                 format!("`{function}` takes {expected}, found {found}"),
                 "wrong number of arguments".into(),
@@ -570,7 +559,10 @@ impl Problem {
             ),
             Problem::NotPositiveDefinite { params } => d(
                 "seqasub::not_positive_definite",
-                format!("the correlations between {} do not form a positive-definite covariance", params.join(", ")),
+                format!(
+                    "the correlations between {} do not form a positive-definite covariance",
+                    params.join(", ")
+                ),
                 "part of an impossible correlation structure".into(),
                 Some("correlations must be consistent with each other; make them smaller in magnitude".into()),
             ),
@@ -702,10 +694,7 @@ impl miette::Diagnostic for Report<'_> {
     }
 
     fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
-        self.details
-            .help
-            .as_ref()
-            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
+        self.details.help.as_ref().map(|h| Box::new(h) as Box<dyn fmt::Display>)
     }
 
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
@@ -724,10 +713,7 @@ impl miette::Diagnostic for Report<'_> {
             clamp(self.diagnostic.span),
         )];
         for (span, label) in &self.diagnostic.related {
-            labels.push(miette::LabeledSpan::new_with_span(
-                Some(label.clone()),
-                clamp(*span),
-            ));
+            labels.push(miette::LabeledSpan::new_with_span(Some(label.clone()), clamp(*span)));
         }
         Some(Box::new(labels.into_iter()))
     }
@@ -789,15 +775,9 @@ mod tests {
 
     #[test]
     fn suggestions_follow_the_threshold() {
-        assert_eq!(
-            suggest("Detect_z", ["Detect_Z", "Detect_E"]),
-            Some("Detect_Z".into())
-        );
+        assert_eq!(suggest("Detect_z", ["Detect_Z", "Detect_E"]), Some("Detect_Z".into()));
         assert_eq!(suggest("foo", ["Detect_Z", "z"]), None);
-        assert_eq!(
-            suggest("hieght", ["height", "width"]),
-            Some("height".into())
-        );
+        assert_eq!(suggest("hieght", ["height", "width"]), Some("height".into()));
     }
 
     #[test]

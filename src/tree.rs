@@ -294,8 +294,7 @@ impl TaskTree {
         let config = ron::ser::PrettyConfig::new()
             .indentor("  ".to_string())
             .struct_names(false);
-        ron::ser::to_string_pretty(self, config)
-            .unwrap_or_else(|e| format!("// RON serialisation failed: {e}"))
+        ron::ser::to_string_pretty(self, config).unwrap_or_else(|e| format!("// RON serialisation failed: {e}"))
     }
 
     pub fn from_ron(text: &str) -> Result<TaskTree, ron::error::SpannedError> {

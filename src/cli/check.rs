@@ -35,9 +35,7 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
         match source::load(path) {
             Ok((_, tree)) => match format {
                 Format::Text => println!("ok: {name}: {}", summary(&tree)),
-                Format::Json => {
-                    records.push(serde_json::json!({ "file": name, "ok": true, "diagnostics": [] }))
-                }
+                Format::Json => records.push(serde_json::json!({ "file": name, "ok": true, "diagnostics": [] })),
             },
             Err(error) => {
                 let code = match (&error, format) {
@@ -49,18 +47,13 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
                         },
                         Format::Json,
                     ) => {
-                        let list: Vec<_> =
-                            diagnostics.iter().map(|d| d.to_json(name, text)).collect();
-                        records.push(
-                            serde_json::json!({ "file": name, "ok": false, "diagnostics": list }),
-                        );
+                        let list: Vec<_> = diagnostics.iter().map(|d| d.to_json(name, text)).collect();
+                        records.push(serde_json::json!({ "file": name, "ok": false, "diagnostics": list }));
                         1
                     }
                     (SourceError::Io(message), Format::Json) => {
                         eprintln!("{message}");
-                        records.push(
-                            serde_json::json!({ "file": name, "ok": false, "error": message }),
-                        );
+                        records.push(serde_json::json!({ "file": name, "ok": false, "error": message }));
                         2
                     }
                     (error, Format::Text) => source::report(error),
@@ -70,15 +63,12 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
         }
     }
     if format == Format::Json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&records).unwrap_or_default()
-        );
+        println!("{}", serde_json::to_string_pretty(&records).unwrap_or_default());
     }
     ExitCode::from(worst)
 }
 
-pub fn parse(path: &PathBuf, emit: Emit) -> ExitCode {
+pub fn parse(path: &std::path::Path, emit: Emit) -> ExitCode {
     match source::load(path) {
         Ok((_, tree)) => {
             match emit {

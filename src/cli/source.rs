@@ -22,9 +22,7 @@ pub enum SourceError {
 pub fn read(path: &Path) -> Result<String, String> {
     let name = path.display();
     if path.is_dir() {
-        return Err(format!(
-            "error: `{name}` is a directory, not a hierarchy file"
-        ));
+        return Err(format!("error: `{name}` is a directory, not a hierarchy file"));
     }
     let bytes = std::fs::read(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => format!("error: cannot read `{name}`: no such file"),
@@ -69,10 +67,7 @@ pub fn report(error: &SourceError) -> u8 {
         } => {
             eprint!("{}", render(diagnostics, name, text, colour()));
             let n = diagnostics.len();
-            eprintln!(
-                "error: `{name}` has {n} problem{}",
-                if n == 1 { "" } else { "s" }
-            );
+            eprintln!("error: `{name}` has {n} problem{}", if n == 1 { "" } else { "s" });
             1
         }
     }

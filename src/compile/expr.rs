@@ -165,12 +165,9 @@ pub fn first_param(e: &Expr) -> Option<usize> {
         Expr::Const(_) => None,
         Expr::Param(i) => Some(*i),
         Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => first_param(a),
-        Expr::Add(a, b)
-        | Expr::Sub(a, b)
-        | Expr::Mul(a, b)
-        | Expr::Div(a, b)
-        | Expr::Min(a, b)
-        | Expr::Max(a, b) => first_param(a).or_else(|| first_param(b)),
+        Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) | Expr::Min(a, b) | Expr::Max(a, b) => {
+            first_param(a).or_else(|| first_param(b))
+        }
     }
 }
 
@@ -182,30 +179,17 @@ impl Compiler<'_> {
                 let value: f64 = match text.parse() {
                     Ok(v) => v,
                     Err(_) => {
-                        return self.fail(
-                            Problem::NotFinite {
-                                what: "this number",
-                            },
-                            e.span,
-                        );
+                        return self.fail(Problem::NotFinite { what: "this number" }, e.span);
                     }
                 };
                 if !value.is_finite() {
-                    return self.fail(
-                        Problem::NotFinite {
-                            what: "this number",
-                        },
-                        e.span,
-                    );
+                    return self.fail(Problem::NotFinite { what: "this number" }, e.span);
                 }
                 match unit {
                     None if value == 0.0 => Some(Value::Scalar(Expr::Const(0.0), DimOrAny::Any)),
                     None => Some(Value::Scalar(Expr::Const(value), DimOrAny::Is(Dim::NONE))),
                     Some(unit) => match UNITS.iter().find(|(name, _, _)| *name == unit.name) {
-                        Some((_, factor, dim)) => Some(Value::Scalar(
-                            Expr::Const(value * factor),
-                            DimOrAny::Is(*dim),
-                        )),
+                        Some((_, factor, dim)) => Some(Value::Scalar(Expr::Const(value * factor), DimOrAny::Is(*dim))),
                         None => {
                             let suggestion = suggest(&unit.name, UNITS.iter().map(|(n, _, _)| *n));
                             self.fail(
@@ -254,9 +238,7 @@ impl Compiler<'_> {
                         let (expr, dim) = self.binary(*op, a, da, b, db, e.span)?;
                         Some(Value::Scalar(expr, dim))
                     }
-                    (Value::Vector(a), Value::Vector(b))
-                        if matches!(op, BinaryOp::Add | BinaryOp::Sub) =>
-                    {
+                    (Value::Vector(a), Value::Vector(b)) if matches!(op, BinaryOp::Add | BinaryOp::Sub) => {
                         if a.len() != b.len() {
                             return self.fail(
                                 Problem::TypeMismatch {
@@ -273,9 +255,7 @@ impl Compiler<'_> {
                         }
                         Some(Value::Vector(out))
                     }
-                    (Value::Vector(v), Value::Scalar(s, ds))
-                        if matches!(op, BinaryOp::Mul | BinaryOp::Div) =>
-                    {
+                    (Value::Vector(v), Value::Scalar(s, ds)) if matches!(op, BinaryOp::Mul | BinaryOp::Div) => {
                         let mut out = Vec::new();
                         for (x, dx) in v {
                             out.push(self.binary(*op, x, dx, s.clone(), ds, e.span)?);
@@ -348,11 +328,7 @@ impl Compiler<'_> {
                     (DimOrAny::Any, d) | (d, DimOrAny::Any) => d,
                     (DimOrAny::Is(x), DimOrAny::Is(y)) if x == y => da,
                     (DimOrAny::Is(x), DimOrAny::Is(y)) => {
-                        let verb = if op == BinaryOp::Add {
-                            "add"
-                        } else {
-                            "subtract"
-                        };
+                        let verb = if op == BinaryOp::Add { "add" } else { "subtract" };
                         return self.fail(
                             Problem::DimensionMismatch {
                                 op: verb,
@@ -373,11 +349,9 @@ impl Compiler<'_> {
             BinaryOp::Mul | BinaryOp::Div => {
                 let dim = match (da, db) {
                     (DimOrAny::Any, _) | (_, DimOrAny::Any) => DimOrAny::Any,
-                    (DimOrAny::Is(x), DimOrAny::Is(y)) => DimOrAny::Is(if op == BinaryOp::Mul {
-                        x.mul(y)
-                    } else {
-                        x.div(y)
-                    }),
+                    (DimOrAny::Is(x), DimOrAny::Is(y)) => {
+                        DimOrAny::Is(if op == BinaryOp::Mul { x.mul(y) } else { x.div(y) })
+                    }
                 };
                 let expr = if op == BinaryOp::Mul {
                     fold2(a, b, |x, y| x * y, Expr::Mul)
@@ -407,11 +381,7 @@ impl Compiler<'_> {
             return self.fail(
                 Problem::WrongArity {
                     function: name.to_string(),
-                    expected: if binary {
-                        "two arguments"
-                    } else {
-                        "one argument"
-                    },
+                    expected: if binary { "two arguments" } else { "one argument" },
                     found: args.len(),
                 },
                 span,
@@ -462,13 +432,11 @@ impl Compiler<'_> {
             "sqrt" => {
                 let dim = match da {
                     DimOrAny::Any => DimOrAny::Any,
-                    DimOrAny::Is(d) if d.length % 2 == 0 && d.angle % 2 == 0 && d.time % 2 == 0 => {
-                        DimOrAny::Is(Dim {
-                            length: d.length / 2,
-                            angle: d.angle / 2,
-                            time: d.time / 2,
-                        })
-                    }
+                    DimOrAny::Is(d) if d.length % 2 == 0 && d.angle % 2 == 0 && d.time % 2 == 0 => DimOrAny::Is(Dim {
+                        length: d.length / 2,
+                        angle: d.angle / 2,
+                        time: d.time / 2,
+                    }),
                     DimOrAny::Is(d) => {
                         return self.fail(
                             Problem::UnitMismatch {
@@ -571,14 +539,7 @@ impl Compiler<'_> {
         let above = if low_inclusive { v >= low } else { v > low };
         let below = if high_inclusive { v <= high } else { v < high };
         if !(above && below) {
-            return self.fail(
-                Problem::OutOfRange {
-                    what,
-                    value: v,
-                    range,
-                },
-                e.span,
-            );
+            return self.fail(Problem::OutOfRange { what, value: v, range }, e.span);
         }
         Some(v)
     }
@@ -593,25 +554,13 @@ impl Compiler<'_> {
             return self.fail(Problem::NotPositive { what, value: v }, e.span);
         }
         if v > limit as f64 {
-            return self.fail(
-                Problem::OverLimit {
-                    what,
-                    value: v,
-                    limit,
-                },
-                e.span,
-            );
+            return self.fail(Problem::OverLimit { what, value: v, limit }, e.span);
         }
         Some(v as u64)
     }
 
     /// A 3-vector whose components have the given dimension (parameter expressions allowed).
-    pub(super) fn vec3(
-        &mut self,
-        e: &ast::Expr,
-        what: &'static str,
-        dim: Dim,
-    ) -> Option<[Expr; 3]> {
+    pub(super) fn vec3(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<[Expr; 3]> {
         match self.lower(e)? {
             Value::Vector(items) if items.len() == 3 => {
                 let mut out = Vec::new();
@@ -651,12 +600,7 @@ impl Compiler<'_> {
     }
 
     /// A 3-vector known before the run.
-    pub(super) fn const_vec3(
-        &mut self,
-        e: &ast::Expr,
-        what: &'static str,
-        dim: Dim,
-    ) -> Option<[f64; 3]> {
+    pub(super) fn const_vec3(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<[f64; 3]> {
         let v = self.vec3(e, what, dim)?;
         let mut out = [0.0; 3];
         for (slot, x) in out.iter_mut().zip(&v) {

@@ -16,24 +16,17 @@ pub(super) fn check(
     let mut ok = c.diagnostics.is_empty();
 
     // One root.
-    let roots: Vec<usize> = (0..n)
-        .filter(|&i| pending[i].decl.is_root.is_some())
-        .collect();
+    let roots: Vec<usize> = (0..n).filter(|&i| pending[i].decl.is_root.is_some()).collect();
     let root = match roots.first() {
         Some(&r) => r,
         None => {
-            let span = pending
-                .first()
-                .map_or(Span::default(), |p| p.decl.name.span);
+            let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
             c.report(Problem::NoRoot, span);
             return None;
         }
     };
     for &extra in &roots[1..] {
-        let span = pending[extra]
-            .decl
-            .is_root
-            .unwrap_or(pending[extra].decl.name.span);
+        let span = pending[extra].decl.is_root.unwrap_or(pending[extra].decl.name.span);
         c.diagnostics.push(
             Diagnostic::new(
                 Problem::MultipleRoots {
@@ -75,6 +68,8 @@ pub(super) fn check(
     // Children and parents.
     let mut children: Vec<Vec<(usize, Span)>> = vec![Vec::new(); n];
     let mut parent: Vec<Option<usize>> = vec![None; n];
+    // Every edge as written, for the cycle check (a second parent is reported, but may close a cycle).
+    let mut edges: Vec<Vec<(usize, Span)>> = vec![Vec::new(); n];
     for (i, p) in pending.iter().enumerate() {
         let Some(names) = &p.children else { continue };
         for name in names {
@@ -101,6 +96,7 @@ pub(super) fn check(
                 ok = false;
                 continue;
             }
+            edges[i].push((child, name.span));
             match parent[child] {
                 Some(first) if first != i => {
                     c.report(
@@ -123,16 +119,20 @@ pub(super) fn check(
     // Cycles.
     let mut in_cycle = vec![false; n];
     let mut reported: BTreeSet<Vec<usize>> = BTreeSet::new();
-    for start in 0..n {
-        let mut path = vec![start];
-        find_cycles(
-            c,
-            &pending,
-            &children,
-            &mut path,
-            &mut in_cycle,
-            &mut reported,
-        );
+    let mut colour = vec![0u8; n];
+    for start in std::iter::once(root).chain(0..n) {
+        if colour[start] == 0 {
+            let mut path = vec![start];
+            find_cycles(
+                c,
+                &pending,
+                &edges,
+                &mut path,
+                &mut colour,
+                &mut in_cycle,
+                &mut reported,
+            );
+        }
     }
     if !reported.is_empty() {
         ok = false;
@@ -159,10 +159,8 @@ pub(super) fn check(
             ok = false;
         }
     }
-    if reported.len() > 0 || parent[root].is_some() {
-        if parent[root].is_some() && reported.is_empty() {
-            // The root listed as somebody's child closes a cycle through the root, already reported.
-        }
+    // A root listed as a child closes a cycle or hangs below an unreachable task: both reported.
+    if !reported.is_empty() || parent[root].is_some() {
         return None;
     }
 
@@ -198,7 +196,7 @@ pub(super) fn check(
             );
             ok = false;
         }
-        if p.has_actions {
+        if p.has_actions && p.children.is_none() {
             if let Some(span) = clause_span("select") {
                 c.report(
                     Problem::ClauseNotAllowed {
@@ -292,10 +290,7 @@ pub(super) fn check(
         }
         chain
     };
-    let mut requires: Vec<Vec<Vec<usize>>> = children
-        .iter()
-        .map(|ch| vec![Vec::new(); ch.len()])
-        .collect();
+    let mut requires: Vec<Vec<Vec<usize>>> = children.iter().map(|ch| vec![Vec::new(); ch.len()]).collect();
     let mut anchors: Vec<Option<usize>> = vec![None; n];
     for (t, p) in pending.iter().enumerate() {
         let Some((_, Some(name))) = &p.sampler else {
@@ -369,10 +364,7 @@ pub(super) fn check(
                 Problem::AnchorNotBefore {
                     task: names[0].clone(),
                     anchor: names.get(1).cloned().unwrap_or_default(),
-                    reason: format!(
-                        "the branches {} each wait for the other",
-                        names.join(" and ")
-                    ),
+                    reason: format!("the branches {} each wait for the other", names.join(" and ")),
                 },
                 span,
             );
@@ -396,10 +388,7 @@ pub(super) fn check(
             if let StartSpec::Anchored { task } = &mut sampler.start {
                 *task = anchors[i]?;
             }
-            TaskKind::Lower {
-                sampler,
-                goal: p.goal,
-            }
+            TaskKind::Lower { sampler, goal: p.goal }
         } else {
             TaskKind::Higher {
                 children: children[i].iter().map(|(ch, _)| *ch).collect(),
@@ -425,50 +414,49 @@ pub(super) fn check(
     Some((tasks, root))
 }
 
+/// Depth-first search with colours (0 new, 1 on the path, 2 done): each back edge closes a cycle.
+/// Linear in the number of tasks and edges, whatever the shape of the file.
 fn find_cycles(
     c: &mut Compiler,
     pending: &[Pending],
-    children: &[Vec<(usize, Span)>],
+    edges: &[Vec<(usize, Span)>],
     path: &mut Vec<usize>,
+    colour: &mut [u8],
     in_cycle: &mut [bool],
     reported: &mut BTreeSet<Vec<usize>>,
 ) {
-    if path.len() > pending.len() + 1 {
-        return;
-    }
     let Some(&current) = path.last() else { return };
-    for &(child, span) in &children[current] {
-        if let Some(pos) = path.iter().position(|&p| p == child) {
-            let cycle: Vec<usize> = path[pos..].to_vec();
-            let mut key = cycle.clone();
-            key.sort();
-            if reported.insert(key) {
-                for &t in &cycle {
-                    in_cycle[t] = true;
+    colour[current] = 1;
+    for &(child, span) in &edges[current] {
+        match colour[child] {
+            1 => {
+                let pos = path.iter().position(|&p| p == child).unwrap_or(0);
+                let cycle: Vec<usize> = path[pos..].to_vec();
+                let mut key = cycle.clone();
+                key.sort();
+                if reported.insert(key) {
+                    for &t in &cycle {
+                        in_cycle[t] = true;
+                    }
+                    let mut names: Vec<String> = cycle.iter().map(|&t| pending[t].decl.name.name.clone()).collect();
+                    names.push(pending[child].decl.name.name.clone());
+                    c.report(Problem::HierarchyCycle { path: names }, span);
                 }
-                let mut names: Vec<String> = cycle
-                    .iter()
-                    .map(|&t| pending[t].decl.name.name.clone())
-                    .collect();
-                names.push(pending[child].decl.name.name.clone());
-                c.report(Problem::HierarchyCycle { path: names }, span);
             }
-            continue;
+            0 => {
+                path.push(child);
+                find_cycles(c, pending, edges, path, colour, in_cycle, reported);
+                path.pop();
+            }
+            _ => {}
         }
-        path.push(child);
-        find_cycles(c, pending, children, path, in_cycle, reported);
-        path.pop();
     }
+    colour[current] = 2;
 }
 
 /// A cycle in the precondition graph of one task's children, if any.
 fn requires_cycle(requires: &[Vec<usize>]) -> Option<Vec<usize>> {
-    fn visit(
-        k: usize,
-        requires: &[Vec<usize>],
-        state: &mut [u8],
-        path: &mut Vec<usize>,
-    ) -> Option<Vec<usize>> {
+    fn visit(k: usize, requires: &[Vec<usize>], state: &mut [u8], path: &mut Vec<usize>) -> Option<Vec<usize>> {
         state[k] = 1;
         path.push(k);
         for &r in &requires[k] {

@@ -5,9 +5,7 @@ mod expr;
 mod hierarchy;
 
 use crate::diagnostics::{Diagnostic, Problem, Span, suggest};
-use crate::syntax::ast::{
-    self, Clause, CostDecl, DirectionDecl, GuardDecl, SelectDecl, StartKind, TermKind,
-};
+use crate::syntax::ast::{self, Clause, CostDecl, DirectionDecl, GuardDecl, SelectDecl, StartKind, TermKind};
 use crate::tree::*;
 use expr::{Dim, DimOrAny, Value};
 use std::collections::HashMap;
@@ -22,6 +20,8 @@ pub const MAX_BUDGET: u64 = 100_000;
 pub const MAX_HORIZON: u64 = 16;
 /// The most children a `select pomdp` task may have (its state space is 2^children).
 pub const MAX_POMDP_CHILDREN: usize = 12;
+/// The most tasks a file may declare (the hierarchy checks recurse over the tree).
+pub const MAX_TASKS: usize = 1000;
 /// The largest seed (integers above 2^53 cannot be written exactly as numbers).
 pub const MAX_SEED: u64 = 1 << 53;
 
@@ -89,22 +89,13 @@ impl<'a> Compiler<'a> {
     fn file(&mut self, file: &'a ast::File) -> Option<TaskTree> {
         let start = Span::new(0, 0);
         for extra in file.worlds.iter().skip(1) {
-            self.report(
-                Problem::DuplicateSection { section: "world" },
-                extra.keyword,
-            );
+            self.report(Problem::DuplicateSection { section: "world" }, extra.keyword);
         }
         for extra in file.probes.iter().skip(1) {
-            self.report(
-                Problem::DuplicateSection { section: "probe" },
-                extra.keyword,
-            );
+            self.report(Problem::DuplicateSection { section: "probe" }, extra.keyword);
         }
         for extra in file.beliefs.iter().skip(1) {
-            self.report(
-                Problem::DuplicateSection { section: "belief" },
-                extra.keyword,
-            );
+            self.report(Problem::DuplicateSection { section: "belief" }, extra.keyword);
         }
         let world = file.worlds.first();
         if world.is_none() {
@@ -149,14 +140,7 @@ impl<'a> Compiler<'a> {
     // ------------------------------------------------------------ world
 
     #[allow(clippy::type_complexity)]
-    fn world(
-        &mut self,
-        world: &'a ast::World,
-    ) -> (
-        Option<Vec<Param>>,
-        Option<Vec<Vec<f64>>>,
-        Option<Vec<Shape>>,
-    ) {
+    fn world(&mut self, world: &'a ast::World) -> (Option<Vec<Param>>, Option<Vec<Vec<f64>>>, Option<Vec<Shape>>) {
         // Register names first, so that shapes may use any parameter.
         for decl in &world.params {
             if self.param_index.contains_key(decl.name.name.as_str()) {
@@ -178,8 +162,7 @@ impl<'a> Compiler<'a> {
                 );
                 continue;
             }
-            self.param_index
-                .insert(decl.name.name.as_str(), self.param_names.len());
+            self.param_index.insert(decl.name.name.as_str(), self.param_names.len());
             self.param_names.push(decl.name.name.clone());
             self.param_dims.push(Dimension::Dimensionless);
             self.param_failed.push(false);
@@ -235,8 +218,7 @@ impl<'a> Compiler<'a> {
         let mean = self.lower(&decl.mean);
         let std = self.lower(&decl.std);
         let (mean, std) = (mean?, std?);
-        let (Value::Scalar(mean_expr, mean_dim), Value::Scalar(std_expr, std_dim)) = (mean, std)
-        else {
+        let (Value::Scalar(mean_expr, mean_dim), Value::Scalar(std_expr, std_dim)) = (mean, std) else {
             return self.fail(
                 Problem::TypeMismatch {
                     what: "a prior's mean and standard deviation",
@@ -388,10 +370,7 @@ impl<'a> Compiler<'a> {
                 let span = world.correlations.iter().fold(span, |s, c| s.to(c.span));
                 self.report(
                     Problem::NotPositiveDefinite {
-                        params: involved
-                            .iter()
-                            .map(|&i| format!("`{}`", params[i].name))
-                            .collect(),
+                        params: involved.iter().map(|&i| format!("`{}`", params[i].name)).collect(),
                     },
                     span,
                 );
@@ -481,10 +460,7 @@ impl<'a> Compiler<'a> {
                             }
                         }
                     }
-                    for (field, example) in [
-                        ("center", "center [0, 0, 0.7 m]"),
-                        ("size", "size [1 m, 1 m, 4 cm]"),
-                    ] {
+                    for (field, example) in [("center", "center [0, 0, 0.7 m]"), ("size", "size [1 m, 1 m, 4 cm]")] {
                         if !fields.contains_key(field) {
                             self.report(
                                 Problem::MissingField {
@@ -618,9 +594,7 @@ impl<'a> Compiler<'a> {
             None => HashMap::new(),
         };
         let particles = match fields.get("particles") {
-            Some(e) => self
-                .count(e, "the particle count", MAX_PARTICLES)
-                .map(|n| n as usize),
+            Some(e) => self.count(e, "the particle count", MAX_PARTICLES).map(|n| n as usize),
             None => Some(1000),
         };
         let resample_ess = match fields.get("resample when ess <") {
@@ -682,6 +656,17 @@ impl<'a> Compiler<'a> {
     // ------------------------------------------------------------ tasks
 
     fn tasks(&mut self, decls: &'a [ast::TaskDecl]) -> Option<(Vec<Task>, TaskId)> {
+        if decls.len() > MAX_TASKS {
+            let span = decls[MAX_TASKS].name.span;
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the number of tasks",
+                    value: decls.len() as f64,
+                    limit: MAX_TASKS as u64,
+                },
+                span,
+            );
+        }
         let mut pending = Vec::new();
         let mut index: HashMap<&str, usize> = HashMap::new();
         for decl in decls {
@@ -721,13 +706,8 @@ impl<'a> Compiler<'a> {
             if let Some(first) = seen.get(clause.name()) {
                 let first = *first;
                 self.diagnostics.push(
-                    Diagnostic::new(
-                        Problem::DuplicateClause {
-                            clause: clause.name(),
-                        },
-                        clause.keyword(),
-                    )
-                    .with_related(first, "first given here"),
+                    Diagnostic::new(Problem::DuplicateClause { clause: clause.name() }, clause.keyword())
+                        .with_related(first, "first given here"),
                 );
                 continue;
             }
@@ -798,9 +778,7 @@ impl<'a> Compiler<'a> {
             CostDecl::PathLength => CostModel::PathLength,
             CostDecl::Time => CostModel::Time,
             CostDecl::ExpectedActions => CostModel::ExpectedActions,
-            CostDecl::Constant(e) => {
-                CostModel::Constant(self.positive(e, "a constant cost", Dim::NONE)?)
-            }
+            CostDecl::Constant(e) => CostModel::Constant(self.positive(e, "a constant cost", Dim::NONE)?),
         })
     }
 
@@ -809,6 +787,8 @@ impl<'a> Compiler<'a> {
         let mut ok = true;
         for name in names {
             match self.param_ref(name) {
+                // A parameter whose declaration failed has no dimension to check against.
+                Some(id) if self.param_failed[id] => ok = false,
                 Some(id) => out.push((id, name.span)),
                 None => ok = false,
             }
@@ -932,7 +912,7 @@ impl<'a> Compiler<'a> {
                 extra.keyword,
             );
         }
-        let owner = format!("the actions of `{task}`");
+        let owner = format!("the sampler of `{task}`");
         let Some(start) = starts.first() else {
             return self.fail(
                 Problem::MissingField {
@@ -959,9 +939,7 @@ impl<'a> Compiler<'a> {
                 anchor = Some(name);
                 Some(StartSpec::Anchored { task: usize::MAX })
             }
-            StartKind::Fixed(e) => self
-                .const_vec3(e, "a start point", Dim::LENGTH)
-                .map(StartSpec::Fixed),
+            StartKind::Fixed(e) => self.const_vec3(e, "a start point", Dim::LENGTH).map(StartSpec::Fixed),
             StartKind::Uniform(a, b) => {
                 let low = self.const_vec3(a, "a corner of the start box", Dim::LENGTH);
                 let high = self.const_vec3(b, "a corner of the start box", Dim::LENGTH);
@@ -981,10 +959,7 @@ impl<'a> Compiler<'a> {
             StartKind::Linspace(a, b) => {
                 let from = self.const_vec3(a, "an end of the start segment", Dim::LENGTH);
                 let to = self.const_vec3(b, "an end of the start segment", Dim::LENGTH);
-                Some(StartSpec::Linspace {
-                    from: from?,
-                    to: to?,
-                })
+                Some(StartSpec::Linspace { from: from?, to: to? })
             }
             StartKind::Grid(a, b, counts) => {
                 let low = self.const_vec3(a, "a corner of the start grid", Dim::LENGTH);
@@ -1031,11 +1006,7 @@ impl<'a> Compiler<'a> {
             }
         };
         let direction = self.direction(&motion.direction);
-        let max_length = self.positive(
-            &motion.max_length,
-            "the maximum length of a motion",
-            Dim::LENGTH,
-        );
+        let max_length = self.positive(&motion.max_length, "the maximum length of a motion", Dim::LENGTH);
         let speed = match &motion.speed {
             Some(e) => self.positive(e, "a motion's speed", Dim::SPEED).map(Some),
             None => Some(None),
@@ -1073,17 +1044,9 @@ impl<'a> Compiler<'a> {
                         e.span,
                     );
                 }
-                Some(DirectionSpec::Fixed([
-                    v[0] / norm,
-                    v[1] / norm,
-                    v[2] / norm,
-                ]))
+                Some(DirectionSpec::Fixed([v[0] / norm, v[1] / norm, v[2] / norm]))
             }
-            DirectionDecl::Heading(e) => Some(DirectionSpec::Heading(self.constant(
-                e,
-                "a heading",
-                Dim::ANGLE,
-            )?)),
+            DirectionDecl::Heading(e) => Some(DirectionSpec::Heading(self.constant(e, "a heading", Dim::ANGLE)?)),
             DirectionDecl::HeadingUniform(a, b) | DirectionDecl::HeadingLinspace(a, b) => {
                 let low = self.constant(a, "a heading", Dim::ANGLE);
                 let high = self.constant(b, "a heading", Dim::ANGLE);

@@ -224,10 +224,7 @@ pub enum DirectionDecl {
     Heading(Expr),
     HeadingUniform(Expr, Expr),
     HeadingLinspace(Expr, Expr),
-    Cone {
-        axis: Box<DirectionDecl>,
-        half_angle: Expr,
-    },
+    Cone { axis: Box<DirectionDecl>, half_angle: Expr },
     Vector(Expr),
 }
 

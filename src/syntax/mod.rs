@@ -4,4 +4,4 @@
 pub mod ast;
 mod parser;
 
-pub use parser::{MAX_NESTING, parse};
+pub use parser::{MAX_NESTING, MAX_OPERATORS, parse};

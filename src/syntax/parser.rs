@@ -15,22 +15,27 @@ struct HierParser;
 /// that a hostile file cannot exhaust the stack.
 pub const MAX_NESTING: usize = 64;
 
+/// The most operators one expression may have (the AST of an expression is walked recursively).
+pub const MAX_OPERATORS: usize = 256;
+
 /// Parse a whole file. On a syntax error the one diagnostic pest can give is returned.
 pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
     if let Some(span) = too_deep(source) {
-        return Err(vec![Diagnostic::new(
-            Problem::TooDeep { limit: MAX_NESTING },
-            span,
-        )]);
+        return Err(vec![Diagnostic::new(Problem::TooDeep { limit: MAX_NESTING }, span)]);
     }
     pest::set_error_detail(true);
     match HierParser::parse(Rule::file, source) {
         Ok(mut pairs) => match pairs.next() {
-            Some(file) => Ok(build_file(file)),
-            None => Err(vec![internal(
-                "the parser returned no tree",
-                Span::default(),
-            )]),
+            Some(file) => {
+                for pair in file.clone().into_inner().flatten() {
+                    if pair.as_rule() == Rule::expr && pair.clone().into_inner().count() > 2 * MAX_OPERATORS + 1 {
+                        let problem = Problem::TooLong { limit: MAX_OPERATORS };
+                        return Err(vec![Diagnostic::new(problem, span(&pair))]);
+                    }
+                }
+                Ok(build_file(file))
+            }
+            None => Err(vec![internal("the parser returned no tree", Span::default())]),
         },
         Err(error) => Err(vec![syntax_diagnostic(source, &error)]),
     }
@@ -70,26 +75,18 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         Rule::EOI => "end of file",
         Rule::item | Rule::file => "`world`, `probe`, `belief` or `task`",
-        Rule::world_item | Rule::param | Rule::shape | Rule::correlate => {
-            "a parameter, correlation or shape"
-        }
+        Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
         Rule::box_field | Rule::box_key => "a box field (`center`, `size`, `yaw`)",
-        Rule::probe_field | Rule::probe_key => {
-            "a probe field (`ball`, `noise`, `miss`, `home`, `speed`)"
-        }
+        Rule::probe_field | Rule::probe_key => "a probe field (`ball`, `noise`, `miss`, `home`, `speed`)",
         Rule::belief_field | Rule::belief_key | Rule::resample_key => {
             "a belief field (`particles`, `resample when ess <`, `jitter`, `seed`)"
         }
         Rule::task_field => "a task clause",
         Rule::ident | Rule::ident_list | Rule::name => "a name",
-        Rule::expr | Rule::operand | Rule::quantity | Rule::number | Rule::call | Rule::vector => {
-            "an expression"
-        }
+        Rule::expr | Rule::operand | Rule::quantity | Rule::number | Rule::call | Rule::vector => "an expression",
         Rule::infix | Rule::add | Rule::sub | Rule::mul | Rule::div => "an operator",
         Rule::unit => "a unit",
-        Rule::direction | Rule::dir_vector => {
-            "a direction (`down`, `up`, `heading ...`, `cone(...)` or a vector)"
-        }
+        Rule::direction | Rule::dir_vector => "a direction (`down`, `up`, `heading ...`, `cone(...)` or a vector)",
         Rule::guard => "`until contact` or `until release`",
         Rule::start => "a start (`at`, `uniform`, `linspace`, `grid`)",
         Rule::term => "a termination term (`std`, `entropy`, `p`, `budget`, `gain`)",
@@ -115,10 +112,8 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>) -> Diagnost
             let token = token.to_string();
             // Literal tokens only: ranges print as `a..z` and built-in rules as `BUILTIN_RULE`.
             let noise = ["BUILTIN_RULE", "//", "///", "_", "e", "E", "."];
-            if !token.trim().is_empty()
-                && !noise.contains(&token.as_str())
-                && !(token.len() == 4 && token.contains(".."))
-            {
+            let is_range = token.len() == 4 && token.contains("..");
+            if !(token.trim().is_empty() || noise.contains(&token.as_str()) || is_range) {
                 push(&mut expected, format!("`{token}`"));
             }
         }
@@ -138,6 +133,16 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>) -> Diagnost
             }
         }
     }
+    // A literal already named by a rule's words (`ball` in "a probe field (`ball`, ...)"), or an
+    // operator when something else could come, is noise.
+    let words: Vec<String> = expected.iter().filter(|w| !w.starts_with('`')).cloned().collect();
+    let operators = ["`*`", "`+`", "`/`", "`-`"];
+    let has_other = expected.iter().any(|w| !operators.contains(&w.as_str()));
+    expected.retain(|w| {
+        let named_by_rule = w.starts_with('`') && words.iter().any(|rule| rule.contains(w.as_str()));
+        let stray_operator = has_other && operators.contains(&w.as_str()) && words.iter().all(|r| r != "an operator");
+        !(named_by_rule || stray_operator)
+    });
     expected.sort();
     let found = found_words(source, offset);
     let end = source[offset..]
@@ -198,11 +203,7 @@ fn docs(pair: Pair<Rule>) -> Option<String> {
         .into_inner()
         .map(|d| d.as_str().trim_start_matches("///").trim().to_string())
         .collect();
-    if lines.is_empty() {
-        None
-    } else {
-        Some(lines.join("\n"))
-    }
+    if lines.is_empty() { None } else { Some(lines.join("\n")) }
 }
 
 /// The next child, which the grammar guarantees to exist.
@@ -249,11 +250,7 @@ fn build_world(pair: Pair<Rule>) -> World {
                 let bounds = inner.next().map(|b| {
                     let bounds_span = span(&b);
                     let mut b = b.into_inner();
-                    (
-                        build_expr(next(&mut b)),
-                        build_expr(next(&mut b)),
-                        bounds_span,
-                    )
+                    (build_expr(next(&mut b)), build_expr(next(&mut b)), bounds_span)
                 });
                 world.params.push(ParamDecl {
                     doc,
@@ -310,11 +307,7 @@ fn build_field(pair: Pair<Rule>) -> Field {
     let mut inner = pair.into_inner();
     let key = next(&mut inner);
     let key = Ident {
-        name: key
-            .as_str()
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" "),
+        name: key.as_str().split_whitespace().collect::<Vec<_>>().join(" "),
         span: span(&key),
     };
     Field {
@@ -437,12 +430,8 @@ fn build_start(pair: Pair<Rule>) -> StartDecl {
     let kind = match rule {
         Rule::start_anchor => StartKind::Anchor(ident(next(&mut inner))),
         Rule::start_fixed => StartKind::Fixed(build_expr(next(&mut inner))),
-        Rule::start_uniform => {
-            StartKind::Uniform(build_expr(next(&mut inner)), build_expr(next(&mut inner)))
-        }
-        Rule::start_linspace => {
-            StartKind::Linspace(build_expr(next(&mut inner)), build_expr(next(&mut inner)))
-        }
+        Rule::start_uniform => StartKind::Uniform(build_expr(next(&mut inner)), build_expr(next(&mut inner))),
+        Rule::start_linspace => StartKind::Linspace(build_expr(next(&mut inner)), build_expr(next(&mut inner))),
         _ => StartKind::Grid(
             build_expr(next(&mut inner)),
             build_expr(next(&mut inner)),
@@ -475,17 +464,11 @@ fn build_direction(pair: Pair<Rule>) -> DirectionDecl {
             match angle.as_rule() {
                 Rule::angle_uniform => {
                     let mut a = angle.into_inner();
-                    DirectionDecl::HeadingUniform(
-                        build_expr(next(&mut a)),
-                        build_expr(next(&mut a)),
-                    )
+                    DirectionDecl::HeadingUniform(build_expr(next(&mut a)), build_expr(next(&mut a)))
                 }
                 Rule::angle_linspace => {
                     let mut a = angle.into_inner();
-                    DirectionDecl::HeadingLinspace(
-                        build_expr(next(&mut a)),
-                        build_expr(next(&mut a)),
-                    )
+                    DirectionDecl::HeadingLinspace(build_expr(next(&mut a)), build_expr(next(&mut a)))
                 }
                 _ => DirectionDecl::Heading(build_expr(angle)),
             }
@@ -544,10 +527,7 @@ fn build_term(pair: Pair<Rule>) -> TermDecl {
         Rule::term_budget => TermKind::Budget(build_expr(next(&mut inner))),
         _ => TermKind::Gain(build_expr(next(&mut inner))),
     };
-    TermDecl {
-        span: term_span,
-        kind,
-    }
+    TermDecl { span: term_span, kind }
 }
 
 fn pratt() -> &'static PrattParser<Rule> {

@@ -1,0 +1,112 @@
+//! Integration tests that drive the `seqasub` binary.
+
+use std::process::{Command, Output};
+
+fn seqasub(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_seqasub"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("run seqasub")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn check_accepts_every_shipped_hierarchy() {
+    let o = seqasub(&[
+        "check",
+        "hierarchies/hand_table.hier",
+        "hierarchies/peg_in_hole.hier",
+        "hierarchies/peg_in_hole_pomdp.hier",
+        "hierarchies/box_on_table.hier",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o).lines().filter(|l| l.starts_with("ok: ")).count(), 4);
+}
+
+#[test]
+fn check_reports_all_diagnostics_and_exits_1() {
+    let o = seqasub(&[
+        "check",
+        "hierarchies/hand_table.hier",
+        "tests/data/err/many_errors.hier",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    for code in [
+        "seqasub::not_positive",
+        "seqasub::dimension_mismatch",
+        "seqasub::unknown_field",
+        "seqasub::unknown_task",
+        "seqasub::unknown_unit",
+    ] {
+        assert!(err.contains(code), "missing {code} in {err}");
+    }
+    assert!(err.contains("tests/data/err/many_errors.hier:3:25"), "{err}");
+    assert!(stdout(&o).contains("ok: hierarchies/hand_table.hier"));
+}
+
+#[test]
+fn check_json_gives_machine_readable_diagnostics() {
+    let o = seqasub(&["check", "--format", "json", "tests/data/err/unknown_task_child.hier"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json");
+    let d = &v[0]["diagnostics"][0];
+    assert_eq!(d["code"], "seqasub::unknown_task");
+    assert_eq!(d["file"], "tests/data/err/unknown_task_child.hier");
+    assert_eq!(d["line"], 7);
+    assert!(d["column"].as_u64().is_some() && d["span"]["start"].as_u64().is_some());
+    assert_eq!(d["help"], "did you mean `Detect_Z`?");
+}
+
+#[test]
+fn io_errors_exit_2_with_a_clear_message() {
+    let dir = std::env::temp_dir().join(format!("seqasub-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let binary = dir.join("binary.hier");
+    std::fs::write(&binary, [0x77, 0x6f, 0xff, 0xfe]).expect("write");
+    let cases = [
+        ("no/such/file.hier".to_string(), "no such file"),
+        (dir.display().to_string(), "is a directory"),
+        (binary.display().to_string(), "not UTF-8"),
+    ];
+    for (path, message) in cases {
+        let o = seqasub(&["check", &path]);
+        assert_eq!(o.status.code(), Some(2), "{path}");
+        assert!(stderr(&o).contains(message), "{path}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+    }
+    let o = seqasub(&["check"]);
+    assert_eq!(o.status.code(), Some(2), "usage error");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn parse_emits_ron_and_json() {
+    let ron = seqasub(&["parse", "hierarchies/peg_in_hole.hier"]);
+    assert_eq!(ron.status.code(), Some(0));
+    let tree = seqasub::TaskTree::from_ron(&stdout(&ron)).expect("valid RON");
+    assert_eq!(tree.params.len(), 5);
+    let json = seqasub(&["parse", "hierarchies/peg_in_hole.hier", "--emit", "json"]);
+    let back: seqasub::TaskTree = serde_json::from_str(&stdout(&json)).expect("valid JSON tree");
+    assert_eq!(back, tree);
+    let bad = seqasub(&["parse", "tests/data/err/no_root.hier"]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(stderr(&bad).contains("seqasub::no_root"));
+}
+
+#[test]
+fn every_command_has_help_with_an_example() {
+    for command in ["check", "parse"] {
+        let o = seqasub(&[command, "--help"]);
+        assert_eq!(o.status.code(), Some(0));
+        assert!(stdout(&o).contains("Examples:"), "{command}");
+    }
+}
