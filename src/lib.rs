@@ -9,3 +9,11 @@ pub mod tree;
 
 pub use compile::compile;
 pub use tree::TaskTree;
+pub mod backend;
+pub mod belief;
+pub mod gain;
+pub mod interp;
+pub mod log;
+pub mod math;
+pub mod trajectory;
+pub mod world;

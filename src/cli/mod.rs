@@ -2,6 +2,7 @@
 //! (diagnostics, a failed run), 2 usage or IO errors.
 
 mod check;
+mod run;
 mod source;
 
 use clap::{Parser, Subcommand};
@@ -56,6 +57,11 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Emit::Ron)]
         emit: Emit,
     },
+    /// Run a hierarchy with SeqASUB against a contact backend
+    #[command(
+        after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier\n  seqasub run hierarchies/hand_table.hier --truth z=0.7 --seed 3 --format json\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n\nExit status: 0 when the run completed, 1 when the file has diagnostics or the run failed, 2 on usage or IO errors."
+    )]
+    Run(run::RunArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -70,5 +76,6 @@ pub fn main() -> ExitCode {
     match cli.command {
         Command::Check { files, format } => check::check(&files, format),
         Command::Parse { file, emit } => check::parse(&file, emit),
+        Command::Run(args) => run::run(&args),
     }
 }

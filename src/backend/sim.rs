@@ -1,0 +1,67 @@
+//! The geometric simulator: the true world built with parry from `--truth`; each motion reports the
+//! guard's distance plus Gaussian noise of the file's sigma (clamped to the segment), and leaves the
+//! probe where it stopped. It does not simulate misfires.
+
+use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
+use crate::math::{point, vector};
+use crate::world::{Segment, World};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+pub struct Simulator {
+    world: World,
+    radius: f64,
+    noise: f64,
+    rng: ChaCha8Rng,
+}
+
+impl Simulator {
+    pub fn new(tree: &crate::tree::TaskTree, truth: &[f64], noise_seed: u64) -> Simulator {
+        Simulator {
+            world: World::new(tree, truth),
+            radius: tree.probe.radius,
+            noise: tree.probe.noise,
+            rng: ChaCha8Rng::seed_from_u64(noise_seed),
+        }
+    }
+}
+
+impl Backend for Simulator {
+    fn name(&self) -> &str {
+        "sim"
+    }
+
+    fn execute(&mut self, _step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+        let segment = Segment {
+            start: point(t.start),
+            direction: vector(t.direction),
+            max_length: t.max_length,
+            guard: t.guard,
+        };
+        let truth = self.world.observe(self.radius, &segment);
+        let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError(format!("sensor noise: {e}")))?;
+        let (fired, distance, travelled) = match truth {
+            Some(d) => {
+                let noisy = (d + normal.sample(&mut self.rng)).clamp(0.0, t.max_length);
+                (true, Some(noisy), d)
+            }
+            None => (false, None, t.max_length),
+        };
+        let end = [
+            t.start[0] + t.direction[0] * travelled,
+            t.start[1] + t.direction[1] * travelled,
+            t.start[2] + t.direction[2] * travelled,
+        ];
+        Ok(Observation {
+            fired,
+            distance,
+            end,
+            force: None,
+        })
+    }
+
+    fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        Ok(GoalReport { reached: target })
+    }
+}

@@ -1,0 +1,264 @@
+//! The belief over world parameters: a weighted particle set with weights kept in log space.
+//!
+//! - Drawn from the prior (a multivariate normal from the tree's covariance, truncated to the bounds by
+//!   rejection; a particle still outside after `MAX_REJECTIONS` draws is clamped to the bounds).
+//! - Normalised with log-sum-exp, so no weight underflows to a NaN.
+//! - Resampled systematically when the effective sample size falls below the file's fraction; the
+//!   interpreter then regularises the set with Metropolis moves (`interp::rejuvenate`).
+//! - Entropy of any subset: the Gaussian approximation `1/2 log((2 pi e)^k det(Sigma_P + R))`, with
+//!   `R = diag(r^2)` and `r` one hundredth of each parameter's prior standard deviation, so that a
+//!   localised parameter cannot drive it to minus infinity.
+
+use crate::tree::TaskTree;
+use nalgebra::{DMatrix, DVector};
+use rand::RngExt;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Draws per particle before a truncated prior sample is clamped to its bounds.
+pub const MAX_REJECTIONS: usize = 1000;
+/// The entropy regulariser as a fraction of each parameter's prior standard deviation.
+pub const RESOLUTION_FRACTION: f64 = 0.01;
+
+#[derive(Clone, Debug)]
+pub struct Belief {
+    pub dim: usize,
+    /// Row-major: particle `i` is `particles[i * dim..(i + 1) * dim]`.
+    pub particles: Vec<f64>,
+    /// Normalised log-weights (log-sum-exp is zero).
+    pub log_weights: Vec<f64>,
+    /// `exp(log_weights)`, summing to one.
+    pub weights: Vec<f64>,
+    pub bounds: Vec<Option<(f64, f64)>>,
+    /// Per-parameter entropy resolution `r`.
+    pub resolution: Vec<f64>,
+}
+
+/// The Cholesky factor of a covariance, with a small ridge if it is only semi-definite.
+pub fn cholesky(cov: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = cov.nrows();
+    let scale = (0..n).map(|i| cov[(i, i)].abs()).fold(0.0, f64::max).max(1e-300);
+    let mut ridge = 0.0;
+    for _ in 0..12 {
+        let m = cov + DMatrix::identity(n, n) * ridge;
+        if let Some(c) = nalgebra::linalg::Cholesky::new(m) {
+            return c.l();
+        }
+        ridge = if ridge == 0.0 { scale * 1e-12 } else { ridge * 100.0 };
+    }
+    DMatrix::from_diagonal(&DVector::from_iterator(n, (0..n).map(|i| cov[(i, i)].max(0.0).sqrt())))
+}
+
+fn in_bounds(bounds: &[Option<(f64, f64)>], x: &[f64]) -> bool {
+    bounds
+        .iter()
+        .zip(x)
+        .all(|(b, v)| b.is_none_or(|(lo, hi)| *v >= lo && *v <= hi))
+}
+
+impl Belief {
+    /// `n` particles from the tree's prior, equally weighted.
+    pub fn from_prior(tree: &TaskTree, n: usize, rng: &mut impl RngExt) -> Belief {
+        let dim = tree.params.len();
+        let mean: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
+        let cov = DMatrix::from_fn(dim, dim, |i, j| tree.covariance[i][j]);
+        let bounds: Vec<_> = tree.params.iter().map(|p| p.bounds).collect();
+        let mut belief = Belief {
+            dim,
+            particles: Vec::with_capacity(n * dim),
+            log_weights: vec![-(n as f64).ln(); n],
+            weights: vec![1.0 / n as f64; n],
+            bounds,
+            resolution: tree.params.iter().map(|p| p.std * RESOLUTION_FRACTION).collect(),
+        };
+        let l = cholesky(&cov);
+        for _ in 0..n {
+            let x = belief.draw_truncated(&mean, &l, rng);
+            belief.particles.extend_from_slice(&x);
+        }
+        belief
+    }
+
+    /// One draw of `mean + L z` within the bounds.
+    pub fn draw_truncated(&self, mean: &[f64], l: &DMatrix<f64>, rng: &mut impl RngExt) -> Vec<f64> {
+        let dim = mean.len();
+        let mut x = vec![0.0; dim];
+        for _ in 0..MAX_REJECTIONS {
+            let z: Vec<f64> = (0..dim).map(|_| StandardNormal.sample(rng)).collect();
+            for i in 0..dim {
+                x[i] = mean[i] + (0..=i).map(|j| l[(i, j)] * z[j]).sum::<f64>();
+            }
+            if in_bounds(&self.bounds, &x) {
+                return x;
+            }
+        }
+        for (v, b) in x.iter_mut().zip(&self.bounds) {
+            if let Some((lo, hi)) = b {
+                *v = v.clamp(*lo, *hi);
+            }
+        }
+        x
+    }
+
+    pub fn len(&self) -> usize {
+        self.log_weights.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.log_weights.is_empty()
+    }
+
+    pub fn particle(&self, i: usize) -> &[f64] {
+        &self.particles[i * self.dim..(i + 1) * self.dim]
+    }
+
+    /// Add per-particle log-likelihoods and renormalise.
+    pub fn update(&mut self, log_likelihood: &[f64]) {
+        for (w, l) in self.log_weights.iter_mut().zip(log_likelihood) {
+            *w += l;
+        }
+        self.normalise();
+    }
+
+    /// Log-sum-exp normalisation. Non-finite log-weights (which no likelihood here produces) are
+    /// treated as impossible; if every weight is impossible the set falls back to uniform.
+    pub fn normalise(&mut self) {
+        let max = self
+            .log_weights
+            .iter()
+            .copied()
+            .filter(|w| w.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max);
+        if !max.is_finite() {
+            let uniform = -(self.len() as f64).ln();
+            self.log_weights.iter_mut().for_each(|w| *w = uniform);
+        } else {
+            let sum: f64 = self
+                .log_weights
+                .iter()
+                .filter(|w| w.is_finite())
+                .map(|w| (w - max).exp())
+                .sum();
+            let lse = max + sum.ln();
+            for w in &mut self.log_weights {
+                *w = if w.is_finite() { *w - lse } else { f64::NEG_INFINITY };
+            }
+        }
+        self.weights = self.log_weights.iter().map(|w| w.exp()).collect();
+    }
+
+    /// Effective sample size `1 / sum w^2`, in `[1, N]`.
+    pub fn ess(&self) -> f64 {
+        let s: f64 = self.weights.iter().map(|w| w * w).sum();
+        if s > 0.0 {
+            (1.0 / s).clamp(1.0, self.len() as f64)
+        } else {
+            1.0
+        }
+    }
+
+    pub fn mean(&self) -> Vec<f64> {
+        let mut m = vec![0.0; self.dim];
+        for (i, w) in self.weights.iter().enumerate() {
+            for (k, v) in self.particle(i).iter().enumerate() {
+                m[k] += w * v;
+            }
+        }
+        m
+    }
+
+    /// Weighted covariance of the listed parameters.
+    pub fn covariance(&self, params: &[usize]) -> DMatrix<f64> {
+        let mean = self.mean();
+        let k = params.len();
+        let mut c = DMatrix::zeros(k, k);
+        for (i, w) in self.weights.iter().enumerate() {
+            let p = self.particle(i);
+            for a in 0..k {
+                let da = p[params[a]] - mean[params[a]];
+                for b in 0..=a {
+                    c[(a, b)] += w * da * (p[params[b]] - mean[params[b]]);
+                }
+            }
+        }
+        for a in 0..k {
+            for b in 0..a {
+                c[(b, a)] = c[(a, b)];
+            }
+        }
+        c
+    }
+
+    pub fn std(&self) -> Vec<f64> {
+        let all: Vec<usize> = (0..self.dim).collect();
+        let c = self.covariance(&all);
+        (0..self.dim).map(|i| c[(i, i)].max(0.0).sqrt()).collect()
+    }
+
+    /// Gaussian-approximation entropy (nats) of the listed parameters.
+    pub fn entropy(&self, params: &[usize]) -> f64 {
+        gaussian_entropy(
+            &self.covariance(params),
+            &params.iter().map(|&p| self.resolution[p]).collect::<Vec<_>>(),
+        )
+    }
+
+    /// Systematic resampling: the indices of the chosen parents, then equal weights.
+    pub fn resample_systematic(&mut self, rng: &mut impl RngExt) -> Vec<usize> {
+        let n = self.len();
+        let u0: f64 = rng.random::<f64>() / n as f64;
+        let mut cumulative = 0.0;
+        let mut j = 0;
+        let mut chosen = Vec::with_capacity(n);
+        for i in 0..n {
+            let u = u0 + i as f64 / n as f64;
+            while j + 1 < n && cumulative + self.weights[j] < u {
+                cumulative += self.weights[j];
+                j += 1;
+            }
+            chosen.push(j);
+        }
+        let mut next = Vec::with_capacity(self.particles.len());
+        for &c in &chosen {
+            next.extend_from_slice(self.particle(c));
+        }
+        self.particles = next;
+        self.log_weights = vec![-(n as f64).ln(); n];
+        self.weights = vec![1.0 / n as f64; n];
+        chosen
+    }
+
+    /// Whether a parameter vector lies within the prior's bounds.
+    pub fn in_bounds(&self, x: &[f64]) -> bool {
+        in_bounds(&self.bounds, x)
+    }
+
+    /// Replace the whole set by draws around `center` with the covariance `cov` (recovery).
+    pub fn redraw(&mut self, center: &[f64], cov: &DMatrix<f64>, rng: &mut impl RngExt) {
+        let n = self.len();
+        let l = cholesky(cov);
+        let mut next = Vec::with_capacity(self.particles.len());
+        for _ in 0..n {
+            next.extend(self.draw_truncated(center, &l, rng));
+        }
+        self.particles = next;
+        self.log_weights = vec![-(n as f64).ln(); n];
+        self.weights = vec![1.0 / n as f64; n];
+    }
+}
+
+/// `1/2 log((2 pi e)^k det(cov + diag(r^2)))`.
+pub fn gaussian_entropy(cov: &DMatrix<f64>, resolution: &[f64]) -> f64 {
+    let k = cov.nrows();
+    if k == 0 {
+        return 0.0;
+    }
+    let mut m = cov.clone();
+    for i in 0..k {
+        m[(i, i)] += resolution[i] * resolution[i];
+    }
+    let log_det = match nalgebra::linalg::Cholesky::new(m.clone()) {
+        Some(c) => 2.0 * c.l().diagonal().iter().map(|d| d.ln()).sum::<f64>(),
+        None => (0..k).map(|i| (resolution[i] * resolution[i]).max(1e-300).ln()).sum(),
+    };
+    0.5 * (k as f64 * (2.0 * std::f64::consts::PI * std::f64::consts::E).ln() + log_det)
+}

@@ -1,0 +1,270 @@
+//! The observation model and information gain (eq. 12).
+//!
+//! Observation model for a guarded motion whose guard, in some particle's world, would fire at
+//! distance `p` (or never, `None`): with probability `1 - m` the sensor reports `p` plus Gaussian noise
+//! (or `None`); with probability `m` (the file's `miss`) it misfires: a predicted event is reported as
+//! `None` (`m / 2`) or at a uniform distance along the segment (`m / 2`, density `m / 2L`), and a
+//! predicted `None` is reported at a uniform distance (density `m / L`). Every likelihood is positive
+//! when `m > 0`, so no observation can zero every weight.
+//!
+//! Information gain `H(Phi) - E_o[H(Phi | o)]` uses the particles' own predicted observations as the
+//! quadrature points of the expectation. `information_gain_exact` does exactly that, `O(N^2)` per
+//! action; it is the reference of the tests. `information_gain` groups the outcomes into bins of
+//! `sigma / 4` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
+//! from the particles within `WINDOW` sigma, plus closed-form sums for the rest (prefix sums of the
+//! sufficient statistics). It is within 1 % (or 1e-3 nats) of the exact value on the shipped
+//! problems (tested).
+
+use crate::belief::gaussian_entropy;
+use nalgebra::DMatrix;
+
+/// Half-width, in sigma, of the window of particles whose Gaussian term is evaluated.
+pub const WINDOW: f64 = 6.0;
+/// Width of an outcome bin, in sigma.
+pub const BIN: f64 = 0.25;
+
+/// The sensor of one action: noise, miss probability and the segment's length.
+#[derive(Clone, Copy, Debug)]
+pub struct Sensor {
+    pub sigma: f64,
+    pub miss: f64,
+    pub max_length: f64,
+}
+
+impl Sensor {
+    fn density_floor(&self) -> f64 {
+        self.miss / (2.0 * self.max_length)
+    }
+
+    /// `p(observed | predicted)`; `f64::INFINITY` stands for "no event" on either side.
+    pub fn likelihood(&self, observed: f64, predicted: f64) -> f64 {
+        let m = self.miss;
+        match (observed.is_finite(), predicted.is_finite()) {
+            (true, true) => {
+                let z = (observed - predicted) / self.sigma;
+                (1.0 - m) * (-0.5 * z * z).exp() / (self.sigma * (2.0 * std::f64::consts::PI).sqrt())
+                    + self.density_floor()
+            }
+            (false, true) => m / 2.0,
+            (true, false) => m / self.max_length,
+            (false, false) => 1.0 - m,
+        }
+    }
+
+    pub fn log_likelihood(&self, observed: f64, predicted: f64) -> f64 {
+        let m = self.miss;
+        match (observed.is_finite(), predicted.is_finite()) {
+            (true, true) => {
+                let z = (observed - predicted) / self.sigma;
+                let log_gauss = (1.0 - m).ln() - 0.5 * z * z - (self.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln();
+                let floor = self.density_floor();
+                if floor > 0.0 {
+                    let log_floor = floor.ln();
+                    let hi = log_gauss.max(log_floor);
+                    hi + ((log_gauss - hi).exp() + (log_floor - hi).exp()).ln()
+                } else {
+                    log_gauss
+                }
+            }
+            _ => self.likelihood(observed, predicted).ln(),
+        }
+    }
+}
+
+/// Weighted sufficient statistics of a particle subset: `sum w`, `sum w x`, `sum w x x^T`.
+#[derive(Clone, Debug)]
+struct Stats {
+    w: f64,
+    s: Vec<f64>,
+    q: Vec<f64>,
+}
+
+impl Stats {
+    fn zero(k: usize) -> Stats {
+        Stats {
+            w: 0.0,
+            s: vec![0.0; k],
+            q: vec![0.0; k * k],
+        }
+    }
+
+    fn add(&mut self, scale: f64, x: &[f64]) {
+        let k = self.s.len();
+        self.w += scale;
+        for a in 0..k {
+            self.s[a] += scale * x[a];
+            for b in 0..=a {
+                self.q[a * k + b] += scale * x[a] * x[b];
+            }
+        }
+    }
+
+    fn add_stats(&mut self, scale: f64, other: &Stats) {
+        self.w += scale * other.w;
+        for (a, b) in self.s.iter_mut().zip(&other.s) {
+            *a += scale * b;
+        }
+        for (a, b) in self.q.iter_mut().zip(&other.q) {
+            *a += scale * b;
+        }
+    }
+
+    fn difference(&self, other: &Stats) -> Stats {
+        let mut d = self.clone();
+        d.add_stats(-1.0, other);
+        d
+    }
+
+    fn entropy(&self, resolution: &[f64]) -> f64 {
+        let k = self.s.len();
+        if self.w <= 0.0 {
+            return gaussian_entropy(&DMatrix::zeros(k, k), resolution);
+        }
+        let mean: Vec<f64> = self.s.iter().map(|s| s / self.w).collect();
+        let cov = DMatrix::from_fn(k, k, |a, b| {
+            let (a, b) = if a >= b { (a, b) } else { (b, a) };
+            (self.q[a * k + b] / self.w - mean[a] * mean[b]).max(if a == b { 0.0 } else { f64::NEG_INFINITY })
+        });
+        gaussian_entropy(&cov, resolution)
+    }
+}
+
+/// The task's parameters of every particle, centred on the weighted mean (row-major, `k` columns).
+pub fn centred_values(weights: &[f64], particles: &[f64], dim: usize, params: &[usize]) -> Vec<f64> {
+    let k = params.len();
+    let n = weights.len();
+    let mut mean = vec![0.0; k];
+    for i in 0..n {
+        for (a, &p) in params.iter().enumerate() {
+            mean[a] += weights[i] * particles[i * dim + p];
+        }
+    }
+    let mut out = Vec::with_capacity(n * k);
+    for i in 0..n {
+        for (a, &p) in params.iter().enumerate() {
+            out.push(particles[i * dim + p] - mean[a]);
+        }
+    }
+    out
+}
+
+/// Prior entropy of the centred values.
+pub fn entropy_of(weights: &[f64], values: &[f64], k: usize, resolution: &[f64]) -> f64 {
+    let mut all = Stats::zero(k);
+    for (i, w) in weights.iter().enumerate() {
+        all.add(*w, &values[i * k..(i + 1) * k]);
+    }
+    all.entropy(resolution)
+}
+
+/// Information gain by binned outcomes and windowed posteriors: near-linear in the particle count.
+pub fn information_gain(
+    weights: &[f64],
+    values: &[f64],
+    k: usize,
+    resolution: &[f64],
+    predicted: &[f64],
+    sensor: &Sensor,
+) -> f64 {
+    let n = weights.len();
+    let mut all = Stats::zero(k);
+    let mut none = Stats::zero(k);
+    let mut order: Vec<usize> = Vec::with_capacity(n);
+    for i in 0..n {
+        let x = &values[i * k..(i + 1) * k];
+        all.add(weights[i], x);
+        if predicted[i].is_finite() {
+            order.push(i);
+        } else {
+            none.add(weights[i], x);
+        }
+    }
+    let prior = all.entropy(resolution);
+    order.sort_by(|&a, &b| predicted[a].total_cmp(&predicted[b]).then(a.cmp(&b)));
+    // Prefix sums of the events' statistics in sorted order.
+    let mut prefix = Vec::with_capacity(order.len() + 1);
+    let mut running = Stats::zero(k);
+    prefix.push(running.clone());
+    for &i in &order {
+        running.add(weights[i], &values[i * k..(i + 1) * k]);
+        prefix.push(running.clone());
+    }
+    let events = running;
+    let m = sensor.miss;
+    let floor = sensor.density_floor();
+    let norm = 1.0 / (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt());
+    let mut expected = 0.0;
+    // Outcome bins over the sorted events.
+    let width = BIN * sensor.sigma;
+    let (mut lo, mut hi) = (0usize, 0usize);
+    let mut start = 0usize;
+    while start < order.len() {
+        let first = predicted[order[start]];
+        let mut end = start;
+        let (mut w_bin, mut o_bin) = (0.0, 0.0);
+        while end < order.len() && predicted[order[end]] < first + width {
+            w_bin += weights[order[end]];
+            o_bin += weights[order[end]] * predicted[order[end]];
+            end += 1;
+        }
+        let outcome = if w_bin > 0.0 { o_bin / w_bin } else { first };
+        start = end;
+        if w_bin <= 0.0 {
+            continue;
+        }
+        while lo < order.len() && predicted[order[lo]] < outcome - WINDOW * sensor.sigma {
+            lo += 1;
+        }
+        hi = hi.max(lo);
+        while hi < order.len() && predicted[order[hi]] <= outcome + WINDOW * sensor.sigma {
+            hi += 1;
+        }
+        let mut post = Stats::zero(k);
+        for &i in &order[lo..hi] {
+            let z = (outcome - predicted[i]) / sensor.sigma;
+            post.add(
+                weights[i] * ((1.0 - m) * norm * (-0.5 * z * z).exp() + floor),
+                &values[i * k..(i + 1) * k],
+            );
+        }
+        let outside = events.difference(&prefix[hi].difference(&prefix[lo]));
+        post.add_stats(floor, &outside);
+        post.add_stats(m / sensor.max_length, &none);
+        expected += w_bin * post.entropy(resolution);
+    }
+    if none.w > 0.0 {
+        let mut post = Stats::zero(k);
+        post.add_stats(1.0 - m, &none);
+        post.add_stats(m / 2.0, &events);
+        expected += none.w * post.entropy(resolution);
+    }
+    (prior - expected).max(0.0)
+}
+
+/// The exact `O(N^2)` information gain: every particle's prediction is an outcome. Reference only.
+pub fn information_gain_exact(
+    weights: &[f64],
+    values: &[f64],
+    k: usize,
+    resolution: &[f64],
+    predicted: &[f64],
+    sensor: &Sensor,
+) -> f64 {
+    let n = weights.len();
+    let prior = entropy_of(weights, values, k, resolution);
+    let mut expected = 0.0;
+    for j in 0..n {
+        if weights[j] <= 0.0 {
+            continue;
+        }
+        let mut post = Stats::zero(k);
+        for i in 0..n {
+            post.add(
+                weights[i] * sensor.likelihood(predicted[j], predicted[i]),
+                &values[i * k..(i + 1) * k],
+            );
+        }
+        expected += weights[j] * post.entropy(resolution);
+    }
+    prior - expected
+}

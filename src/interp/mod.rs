@@ -1,0 +1,610 @@
+//! Algorithm 1 (SeqASUB): execute a task tree against a backend.
+//!
+//! A lower-level task draws its action set when it starts, then repeatedly picks the unexecuted
+//! action with the largest information gain (over the parameters it localises) per expected cost
+//! (eq. 13), executes it, and updates the belief, until a termination term holds, its actions run
+//! out, or no action gains more than the task's `gain` threshold (`DEFAULT_MIN_GAIN` if none).
+//! A higher-level task picks among its eligible children greedily (eq. 15) or with a small POMDP
+//! (Section III-C.1, `higher.rs`); each child runs at most once. The root then reaches its goal in
+//! the estimated world (the posterior mean).
+//!
+//! Unexplained observations: when no particle predicts the observation within `EXPLAINED_SIGMA`
+//! sigma (or predicts its kind, event or none), the run logs a `recovery` event, redraws the
+//! particles around the current estimate with the prior's covariance, and reweights them by every
+//! observation so far; the run goes on either way and the event says whether the new set explains
+//! the history.
+
+mod higher;
+mod rejuvenate;
+
+use crate::backend::{Backend, BackendError, Observation, Trajectory};
+use crate::belief::Belief;
+use crate::gain::{Sensor, centred_values, information_gain};
+use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
+use crate::math::{point, vector};
+use crate::trajectory::{Candidate, action_cost, distance, sample};
+use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
+use crate::world::{Segment, World};
+use nalgebra::DMatrix;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// A task stops when its best action gains less than this (nats), unless it sets `gain < ...`.
+pub const DEFAULT_MIN_GAIN: f64 = 1e-4;
+/// An observation is explained when some particle predicts it within this many sigma.
+pub const EXPLAINED_SIGMA: f64 = 5.0;
+/// How many candidates each action event lists.
+const TOP_CANDIDATES: usize = 3;
+
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub seed: u64,
+    pub particles: usize,
+    pub file: String,
+    pub file_hash: String,
+    /// The true parameters, when known (simulation): used only for the report's errors.
+    pub truth: Option<Vec<f64>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TaskReport {
+    pub task: String,
+    pub succeeded: bool,
+    pub reason: String,
+    pub actions: usize,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    pub mean: f64,
+    pub std: f64,
+}
+
+/// The outcome of a run; its JSON form is `seqasub run --format json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunReport {
+    pub seed: u64,
+    pub particles: usize,
+    pub goal: [f64; 3],
+    /// Distance from the goal reached to the goal in the true world, when the truth is known.
+    pub goal_error_m: Option<f64>,
+    pub primitive_actions: usize,
+    pub total_cost: f64,
+    /// Length of every transfer and guarded motion (m).
+    pub path_length_m: f64,
+    pub task_order: Vec<String>,
+    /// Every task that ran reached its localisation threshold.
+    pub succeeded: bool,
+    pub truth: Option<BTreeMap<String, f64>>,
+    pub posterior: BTreeMap<String, Estimate>,
+    pub tasks: Vec<TaskReport>,
+    pub resamplings: usize,
+    pub recoveries: usize,
+}
+
+#[derive(Debug)]
+pub enum RunError {
+    Backend { step: usize, message: String },
+    Log(std::io::Error),
+    Invalid(String),
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Backend { step, message } => write!(f, "backend failed at step {step}: {message}"),
+            RunError::Log(e) => write!(f, "cannot write the run log: {e}"),
+            RunError::Invalid(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
+
+/// Derive an independent seed for one use of the run's seed (splitmix64).
+pub fn derive_seed(seed: u64, stream: u64) -> u64 {
+    let mut z = seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// Streams of the run's seed.
+pub const STREAM_PLANNER: u64 = 1;
+pub const STREAM_TRUTH: u64 = 2;
+pub const STREAM_NOISE: u64 = 3;
+
+struct Executed {
+    segment: Segment,
+    observed: f64,
+}
+
+pub struct Interpreter<'a> {
+    tree: &'a TaskTree,
+    belief: Belief,
+    rng: ChaCha8Rng,
+    backend: &'a mut dyn Backend,
+    observers: Vec<&'a mut dyn Observer>,
+    options: RunOptions,
+    probe: [f64; 3],
+    last_contact: Vec<Option<[f64; 3]>>,
+    outcome: Vec<Option<bool>>,
+    history: Vec<Executed>,
+    step: usize,
+    total_cost: f64,
+    path_length: f64,
+    task_order: Vec<String>,
+    reports: Vec<TaskReport>,
+    resamplings: usize,
+    recoveries: usize,
+    prior_mean: Vec<f64>,
+    prior_precision: DMatrix<f64>,
+}
+
+impl<'a> Interpreter<'a> {
+    pub fn new(
+        tree: &'a TaskTree,
+        backend: &'a mut dyn Backend,
+        observers: Vec<&'a mut dyn Observer>,
+        options: RunOptions,
+    ) -> Interpreter<'a> {
+        let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_PLANNER));
+        let belief = Belief::from_prior(tree, options.particles, &mut rng);
+        let d = tree.params.len();
+        let prior_cov = DMatrix::from_fn(d, d, |i, j| tree.covariance[i][j]);
+        let prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        Interpreter {
+            prior_mean: tree.params.iter().map(|p| p.mean).collect(),
+            prior_precision,
+            tree,
+            belief,
+            rng,
+            backend,
+            observers,
+            probe: tree.probe.home,
+            last_contact: vec![None; tree.tasks.len()],
+            outcome: vec![None; tree.tasks.len()],
+            history: Vec::new(),
+            step: 0,
+            total_cost: 0.0,
+            path_length: 0.0,
+            task_order: Vec::new(),
+            reports: Vec::new(),
+            resamplings: 0,
+            recoveries: 0,
+            options,
+        }
+    }
+
+    fn emit(&mut self, event: Event) -> Result<(), RunError> {
+        for o in &mut self.observers {
+            o.event(&event).map_err(RunError::Log)?;
+        }
+        Ok(())
+    }
+
+    fn summary(&self) -> BeliefSummary {
+        let all: Vec<usize> = (0..self.belief.dim).collect();
+        BeliefSummary {
+            mean: self.belief.mean(),
+            std: self.belief.std(),
+            entropy: self.belief.entropy(&all),
+            ess: self.belief.ess(),
+        }
+    }
+
+    fn names(&self) -> Vec<String> {
+        self.tree.params.iter().map(|p| p.name.clone()).collect()
+    }
+
+    fn named(&self, values: &[f64]) -> BTreeMap<String, f64> {
+        self.names().into_iter().zip(values.iter().copied()).collect()
+    }
+
+    /// Run the whole tree, then reach the goal.
+    pub fn run(mut self) -> Result<RunReport, RunError> {
+        let truth = self.options.truth.as_ref().map(|t| self.named(t));
+        let header = Event::Header {
+            version: crate::log::LOG_VERSION,
+            file_hash: self.options.file_hash.clone(),
+            file: self.options.file.clone(),
+            seed: self.options.seed,
+            particles: self.options.particles,
+            backend: self.backend.name().to_string(),
+            param_names: self.names(),
+            truth: truth.clone(),
+            prior: self.summary(),
+            tree: Box::new(self.tree.clone()),
+        };
+        self.emit(header)?;
+        let root = self.tree.root;
+        self.execute(root, 0)?;
+        let estimate = self.belief.mean();
+        let goal = self.tree.tasks[root]
+            .goal()
+            .map(|g| eval_vec(g, &estimate))
+            .unwrap_or(self.probe);
+        let reached = self
+            .backend
+            .reach(goal)
+            .map_err(|BackendError(message)| RunError::Backend {
+                step: self.step + 1,
+                message,
+            })?
+            .reached;
+        let goal_error = self
+            .options
+            .truth
+            .as_ref()
+            .and_then(|t| self.tree.tasks[root].goal().map(|g| distance(reached, eval_vec(g, t))));
+        self.probe = reached;
+        self.emit(Event::Goal {
+            target: goal,
+            reached,
+            error_m: goal_error,
+        })?;
+        let std = self.belief.std();
+        let posterior = self
+            .names()
+            .into_iter()
+            .enumerate()
+            .map(|(i, name)| {
+                (
+                    name,
+                    Estimate {
+                        mean: estimate[i],
+                        std: std[i],
+                    },
+                )
+            })
+            .collect();
+        Ok(RunReport {
+            seed: self.options.seed,
+            particles: self.options.particles,
+            goal,
+            goal_error_m: goal_error,
+            primitive_actions: self.step,
+            total_cost: self.total_cost,
+            path_length_m: self.path_length,
+            task_order: self.task_order.clone(),
+            succeeded: self.reports.iter().all(|r| r.succeeded),
+            truth,
+            posterior,
+            tasks: self.reports.clone(),
+            resamplings: self.resamplings,
+            recoveries: self.recoveries,
+        })
+    }
+
+    fn execute(&mut self, task: TaskId, depth: usize) -> Result<bool, RunError> {
+        let t = &self.tree.tasks[task];
+        self.task_order.push(t.name.clone());
+        let candidates = match &t.kind {
+            TaskKind::Lower { sampler, .. } => Some(sampler.count),
+            TaskKind::Higher { .. } => None,
+        };
+        self.emit(Event::TaskEntered {
+            task: t.name.clone(),
+            depth,
+            candidates,
+        })?;
+        let (succeeded, reason, actions) = match &t.kind {
+            TaskKind::Lower { .. } => self.execute_lower(task)?,
+            TaskKind::Higher { .. } => self.execute_higher(task, depth)?,
+        };
+        self.outcome[task] = Some(succeeded);
+        let name = self.tree.tasks[task].name.clone();
+        self.reports.push(TaskReport {
+            task: name.clone(),
+            succeeded,
+            reason: reason.clone(),
+            actions,
+        });
+        self.emit(Event::TaskLeft {
+            task: name,
+            succeeded,
+            reason,
+            actions,
+        })?;
+        Ok(succeeded)
+    }
+
+    /// The first localisation term that holds, described.
+    fn localised(&self, until: &[Termination]) -> Option<String> {
+        let names = |ps: &[usize]| {
+            ps.iter()
+                .map(|&p| self.tree.params[p].name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        for term in until {
+            match term {
+                Termination::Std { params, below } => {
+                    let std = self.belief.std();
+                    if params.iter().all(|&p| std[p] < *below) {
+                        return Some(format!("std({}) < {}", names(params), below));
+                    }
+                }
+                Termination::Entropy { params, below } => {
+                    if self.belief.entropy(params) < *below {
+                        return Some(format!("entropy({}) < {}", names(params), below));
+                    }
+                }
+                Termination::Mass {
+                    params,
+                    tolerance,
+                    above,
+                } => {
+                    let mean = self.belief.mean();
+                    let mass: f64 = (0..self.belief.len())
+                        .filter(|&i| {
+                            params
+                                .iter()
+                                .all(|&p| (self.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
+                        })
+                        .map(|i| self.belief.weights[i])
+                        .sum();
+                    if mass > *above {
+                        return Some(format!("p({} +- {}) > {}", names(params), tolerance, above));
+                    }
+                }
+                Termination::Budget(_) | Termination::Gain(_) => {}
+            }
+        }
+        None
+    }
+
+    fn execute_lower(&mut self, task: TaskId) -> Result<(bool, String, usize), RunError> {
+        let tree = self.tree;
+        let t = &tree.tasks[task];
+        let TaskKind::Lower { sampler, .. } = &t.kind else {
+            return Err(RunError::Invalid("internal error: not a lower-level task".into()));
+        };
+        let anchor = match sampler.start {
+            crate::tree::StartSpec::Anchored { task: a } => self.last_contact[a],
+            _ => None,
+        };
+        let candidates = match sample(sampler, anchor, tree.probe.speed, &mut self.rng) {
+            Ok(c) => c,
+            Err(message) => return Ok((false, message, 0)),
+        };
+        let has_localisation = t.until.iter().any(Termination::is_localisation);
+        let budget = t
+            .until
+            .iter()
+            .filter_map(|u| {
+                if let Termination::Budget(b) = u {
+                    Some(*b as usize)
+                } else {
+                    None
+                }
+            })
+            .min();
+        let min_gain = t
+            .until
+            .iter()
+            .find_map(|u| if let Termination::Gain(g) = u { Some(*g) } else { None })
+            .unwrap_or(DEFAULT_MIN_GAIN);
+        let mut executed = vec![false; candidates.len()];
+        let mut predictions: Option<Vec<Vec<f64>>> = None;
+        let mut done = 0usize;
+        let sensor_for = |c: &Candidate| Sensor {
+            sigma: tree.probe.noise,
+            miss: tree.probe.miss,
+            max_length: c.max_length,
+        };
+        let reason = loop {
+            if let Some(reason) = self.localised(&t.until) {
+                return Ok((true, reason, done));
+            }
+            if budget.is_some_and(|b| done >= b) {
+                break format!("budget of {done} actions spent");
+            }
+            if executed.iter().all(|e| *e) {
+                break "every candidate action executed".to_string();
+            }
+            if predictions.is_none() {
+                predictions = Some(self.predict(&candidates, &executed));
+            }
+            let preds = predictions
+                .as_ref()
+                .ok_or_else(|| RunError::Invalid("internal error: no predictions".into()))?;
+            let values = centred_values(
+                &self.belief.weights,
+                &self.belief.particles,
+                self.belief.dim,
+                &t.localizes,
+            );
+            let resolution: Vec<f64> = t.localizes.iter().map(|&p| self.belief.resolution[p]).collect();
+            let k = t.localizes.len();
+            let mut scores: Vec<CandidateScore> = Vec::new();
+            for (index, c) in candidates.iter().enumerate() {
+                if executed[index] {
+                    continue;
+                }
+                let gain = information_gain(
+                    &self.belief.weights,
+                    &values,
+                    k,
+                    &resolution,
+                    &preds[index],
+                    &sensor_for(c),
+                );
+                let cost = self.expected_cost(t.cost, c, &preds[index]);
+                scores.push(CandidateScore {
+                    index,
+                    gain,
+                    cost,
+                    score: gain / cost.max(1e-12),
+                });
+            }
+            scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
+            let best = scores[0].clone();
+            if best.gain < min_gain {
+                break format!("no action gains more than {min_gain} nats");
+            }
+            let c = candidates[best.index];
+            let trajectory = Trajectory {
+                from: self.probe,
+                start: c.start,
+                direction: c.direction,
+                max_length: c.max_length,
+                guard: c.guard,
+                speed: c.speed,
+            };
+            self.step += 1;
+            let observation = self
+                .backend
+                .execute(self.step, &trajectory)
+                .map_err(|BackendError(message)| RunError::Backend {
+                    step: self.step,
+                    message,
+                })?;
+            validate(&observation, &trajectory).map_err(|message| RunError::Backend {
+                step: self.step,
+                message,
+            })?;
+            executed[best.index] = true;
+            done += 1;
+            let transfer = distance(self.probe, c.start);
+            let travelled = distance(c.start, observation.end);
+            let cost = action_cost(t.cost, transfer, travelled, c.speed);
+            self.total_cost += cost;
+            self.path_length += transfer + travelled;
+            self.probe = observation.end;
+            if observation.fired && c.guard == crate::tree::Guard::Contact {
+                self.last_contact[task] = Some(observation.end);
+            }
+            let sensor = sensor_for(&c);
+            let observed = observation.value();
+            let pred = &preds[best.index];
+            let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
+            let explained = explains(pred, observed, tree.probe.noise);
+            self.belief.update(&log_likelihood);
+            let segment = Segment {
+                start: point(c.start),
+                direction: vector(c.direction),
+                max_length: c.max_length,
+                guard: c.guard,
+            };
+            self.history.push(Executed { segment, observed });
+            let summary = self.summary();
+            let event = Event::Action {
+                step: self.step,
+                task: t.name.clone(),
+                index: best.index,
+                trajectory,
+                observation,
+                cost,
+                top: scores.into_iter().take(TOP_CANDIDATES).collect(),
+                belief: summary,
+            };
+            self.emit(event)?;
+            if !explained {
+                self.recover()?;
+                predictions = None;
+            }
+            let ess = self.belief.ess();
+            if ess < tree.belief.resample_ess * self.belief.len() as f64 {
+                self.rejuvenate(rejuvenate::MOVE_SWEEPS)?;
+                predictions = None;
+            }
+        };
+        let succeeded = self.localised(&t.until).is_some() || (!has_localisation && done > 0);
+        Ok((succeeded, reason, done))
+    }
+
+    /// Predicted observations of the unexecuted candidates for every particle.
+    fn predict(&self, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
+        let n = self.belief.len();
+        let radius = self.tree.probe.radius;
+        let segments: Vec<Segment> = candidates
+            .iter()
+            .map(|c| Segment {
+                start: point(c.start),
+                direction: vector(c.direction),
+                max_length: c.max_length,
+                guard: c.guard,
+            })
+            .collect();
+        let mut out = vec![vec![f64::INFINITY; n]; candidates.len()];
+        for i in 0..n {
+            let world = World::new(self.tree, self.belief.particle(i));
+            for (a, s) in segments.iter().enumerate() {
+                if !executed[a] {
+                    out[a][i] = world.observe(radius, s).unwrap_or(f64::INFINITY);
+                }
+            }
+        }
+        out
+    }
+
+    /// Expected cost of a candidate before it runs: its transfer plus the expected travel.
+    fn expected_cost(&self, model: CostModel, c: &Candidate, predictions: &[f64]) -> f64 {
+        let transfer = distance(self.probe, c.start);
+        let travel: f64 = predictions
+            .iter()
+            .zip(&self.belief.weights)
+            .map(|(p, w)| w * if p.is_finite() { *p } else { c.max_length })
+            .sum();
+        action_cost(model, transfer, travel, c.speed)
+    }
+
+    /// Recovery from an unexplained observation: resample by the weights the observation left
+    /// (the least-bad particles), then run `RECOVERY_SWEEPS` Metropolis sweeps against the full
+    /// posterior, the first half with proposals `RECOVERY_SCALE` times wider, so the set can move to
+    /// where every observation, the new one included, is explained.
+    fn recover(&mut self) -> Result<(), RunError> {
+        self.recoveries += 1;
+        self.rejuvenate_scaled(rejuvenate::RECOVERY_SWEEPS, rejuvenate::RECOVERY_SCALE)?;
+        let sigma = self.tree.probe.noise;
+        let radius = self.tree.probe.radius;
+        let mut explained_all = true;
+        if let Some(last) = self.history.last() {
+            let predictions: Vec<f64> = (0..self.belief.len())
+                .map(|i| {
+                    World::new(self.tree, self.belief.particle(i))
+                        .observe(radius, &last.segment)
+                        .unwrap_or(f64::INFINITY)
+                })
+                .collect();
+            explained_all = explains(&predictions, last.observed, sigma);
+        }
+        let reason = "no particle explains the observation".to_string();
+        self.emit(Event::Recovery {
+            step: self.step,
+            reason,
+            explained_after: explained_all,
+        })
+    }
+}
+
+/// Whether some particle predicts the observation within `EXPLAINED_SIGMA` sigma (or its kind).
+fn explains(predictions: &[f64], observed: f64, sigma: f64) -> bool {
+    predictions.iter().any(|p| match (observed.is_finite(), p.is_finite()) {
+        (true, true) => (observed - p).abs() <= EXPLAINED_SIGMA * sigma,
+        (false, false) => true,
+        _ => false,
+    })
+}
+
+/// A backend's observation must be physically possible.
+fn validate(o: &Observation, t: &Trajectory) -> Result<(), String> {
+    if let Some(d) = o.distance
+        && (!d.is_finite() || d < 0.0 || d > t.max_length * (1.0 + 1e-9) + 1e-9)
+    {
+        return Err(format!(
+            "impossible observation: distance {d} outside [0, {}]",
+            t.max_length
+        ));
+    }
+    if o.fired && o.distance.is_none() {
+        return Err("impossible observation: the guard fired but no distance was given".into());
+    }
+    if o.end.iter().any(|v| !v.is_finite()) {
+        return Err("impossible observation: the probe's end position is not finite".into());
+    }
+    Ok(())
+}

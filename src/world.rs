@@ -1,0 +1,220 @@
+//! The world of one particle (or of the truth): the tree's shapes evaluated at a parameter vector,
+//! as parry shapes, and the observation a guarded motion would produce in it.
+//!
+//! `until contact`: the probe ball is cast along the segment against every box and the floor; the
+//! observation is the distance travelled at first touch. `until release`: the probe slides on the top
+//! face of the box under its start (the highest whose footprint contains the start), and the
+//! observation is the distance at which its centre leaves that face's outline (yawed boxes
+//! included). A probe that starts over no box has nothing to slide on and releases at once
+//! (distance 0); one on the floor never releases. Motions blocked by other shapes while sliding are
+//! not modelled.
+
+use crate::math::{EPSILON, Point, Pose, Vector, point};
+use crate::tree::{Guard, Shape, TaskTree, eval_vec};
+use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
+use parry3d_f64::shape::{Ball, Cuboid};
+
+/// A box of the world, posed.
+#[derive(Clone, Debug)]
+pub struct WorldBox {
+    pub pose: Pose,
+    pub cuboid: Cuboid,
+    /// Height of the top face.
+    pub top: f64,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct World {
+    pub boxes: Vec<WorldBox>,
+    /// The floor's height, if the world has one (the highest if several).
+    pub floor: Option<f64>,
+}
+
+/// A guarded straight motion, after the transfer to its start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pub start: Point,
+    /// Unit direction.
+    pub direction: Vector,
+    pub max_length: f64,
+    pub guard: Guard,
+}
+
+impl World {
+    /// Build the world for one parameter vector. Shapes whose sizes come out non-positive or not
+    /// finite for this vector are left out (the particle's world has no such box).
+    pub fn new(tree: &TaskTree, params: &[f64]) -> World {
+        let mut world = World::default();
+        for shape in &tree.shapes {
+            match shape {
+                Shape::Box { center, size, yaw, .. } => {
+                    let c = eval_vec(center, params);
+                    let s = eval_vec(size, params);
+                    let yaw = yaw.eval(params);
+                    let finite = c.iter().chain(&s).all(|v| v.is_finite()) && yaw.is_finite();
+                    if !finite || s.iter().any(|v| *v <= 0.0) {
+                        continue;
+                    }
+                    let pose = Pose::new(Vector::new(c[0], c[1], c[2]), Vector::z() * yaw);
+                    let cuboid = Cuboid::new(Vector::new(s[0] / 2.0, s[1] / 2.0, s[2] / 2.0));
+                    world.boxes.push(WorldBox {
+                        pose,
+                        cuboid,
+                        top: c[2] + s[2] / 2.0,
+                    });
+                }
+                Shape::Floor { height, .. } => {
+                    let h = height.eval(params);
+                    if h.is_finite() {
+                        world.floor = Some(world.floor.map_or(h, |f: f64| f.max(h)));
+                    }
+                }
+            }
+        }
+        world
+    }
+
+    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
+    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
+        match segment.guard {
+            Guard::Contact => self.contact(radius, segment),
+            Guard::Release => self.release(radius, segment),
+        }
+    }
+
+    fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let ball = Ball::new(radius);
+        let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
+        let mut best: Option<f64> = None;
+        for b in &self.boxes {
+            let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
+            if let Ok(Some(hit)) = cast_shapes(
+                &ball_pose,
+                &s.direction,
+                &ball,
+                &b.pose,
+                &Vector::zeros(),
+                &b.cuboid,
+                options,
+            ) && best.is_none_or(|d| hit.time_of_impact < d)
+            {
+                best = Some(hit.time_of_impact.max(0.0));
+            }
+        }
+        if let Some(h) = self.floor {
+            let gap = s.start.z - radius - h;
+            let t = if gap <= EPSILON {
+                Some(0.0)
+            } else if s.direction.z < -EPSILON {
+                Some(gap / -s.direction.z)
+            } else {
+                None
+            };
+            if let Some(t) = t
+                && t <= s.max_length
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        best
+    }
+
+    fn release(&self, radius: f64, s: &Segment) -> Option<f64> {
+        // The supporting box: the highest top whose footprint contains the start, at or below the probe.
+        let support = self
+            .boxes
+            .iter()
+            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
+            .max_by(|a, b| a.top.total_cmp(&b.top));
+        let Some(b) = support else {
+            // Nothing under the probe but (maybe) the floor: on the floor it slides forever.
+            return match self.floor {
+                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+                _ => Some(0.0),
+            };
+        };
+        // Where the probe centre's horizontal path leaves the box's outline: cast from inside the
+        // cuboid (not solid, so the ray reports the exit), at the box's mid-height.
+        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
+        let speed = horizontal.norm();
+        if speed <= EPSILON {
+            return None;
+        }
+        let origin = point([s.start.x, s.start.y, b.pose.translation.z]);
+        let ray = Ray::new(origin, horizontal);
+        let exit = b.cuboid.cast_ray(&b.pose, &ray, s.max_length, false)?;
+        Some(exit.max(0.0))
+    }
+}
+
+/// Whether the point's horizontal projection lies inside the box's yawed outline.
+fn footprint_contains(b: &WorldBox, p: &Point) -> bool {
+    let local = b.pose.inverse_transform_point(&point([p.x, p.y, b.pose.translation.z]));
+    let h = b.cuboid.half_extents;
+    local.x.abs() <= h.x && local.y.abs() <= h.y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tree::Guard;
+
+    fn table(z: f64, yaw: f64) -> World {
+        let pose = Pose::new(Vector::new(0.0, 0.0, z - 0.02), Vector::z() * yaw);
+        World {
+            boxes: vec![WorldBox {
+                pose,
+                cuboid: Cuboid::new(Vector::new(0.4, 0.6, 0.02)),
+                top: z,
+            }],
+            floor: Some(0.0),
+        }
+    }
+
+    #[test]
+    fn downward_contact_on_a_table_top() {
+        let w = table(0.7, 0.0);
+        let s = Segment {
+            start: point([0.1, 0.0, 1.2]),
+            direction: -Vector::z(),
+            max_length: 1.2,
+            guard: Guard::Contact,
+        };
+        let d = w.observe(0.01, &s).expect("hits");
+        assert!((d - 0.49).abs() < 1e-6, "{d}");
+    }
+
+    #[test]
+    fn downward_contact_beside_the_table_finds_the_floor() {
+        let w = table(0.7, 0.0);
+        let s = Segment {
+            start: point([1.0, 0.0, 1.2]),
+            direction: -Vector::z(),
+            max_length: 1.5,
+            guard: Guard::Contact,
+        };
+        assert!((w.observe(0.01, &s).expect("floor") - 1.19).abs() < 1e-9);
+        let short = Segment { max_length: 0.5, ..s };
+        assert_eq!(w.observe(0.01, &short), None);
+    }
+
+    #[test]
+    fn release_at_the_edge_of_an_axis_aligned_and_a_yawed_table() {
+        let s = Segment {
+            start: point([0.1, 0.0, 0.71]),
+            direction: Vector::x(),
+            max_length: 1.5,
+            guard: Guard::Release,
+        };
+        assert!((table(0.7, 0.0).observe(0.01, &s).expect("edge") - 0.3).abs() < 1e-9);
+        // Rotated by 90 degrees, the half extent along x is 0.6.
+        let yawed = table(0.7, std::f64::consts::FRAC_PI_2);
+        assert!((yawed.observe(0.01, &s).expect("edge") - 0.5).abs() < 1e-9);
+        let off = Segment {
+            start: point([2.0, 0.0, 0.71]),
+            ..s
+        };
+        assert_eq!(table(0.7, 0.0).observe(0.01, &off), Some(0.0));
+    }
+}
