@@ -118,6 +118,7 @@ fn parse_quantity(text: &str) -> Option<f64> {
 /// Tells a person what is happening, one line per event.
 struct Narrator {
     names: Vec<String>,
+    angles: Vec<bool>,
     quiet: bool,
 }
 
@@ -131,10 +132,14 @@ impl Observer for Narrator {
             return Ok(());
         }
         let stds = |std: &[f64]| {
-            self.names
-                .iter()
-                .zip(std)
-                .map(|(n, s)| format!("{n} {:.1} mm", s * 1000.0))
+            (self.names.iter().zip(&self.angles).zip(std))
+                .map(|((n, angle), s)| {
+                    if *angle {
+                        format!("{n} {:.2} deg", s.to_degrees())
+                    } else {
+                        format!("{n} {:.1} mm", s * 1000.0)
+                    }
+                })
                 .collect::<Vec<_>>()
                 .join(", ")
         };
@@ -296,6 +301,11 @@ fn execute(
     };
     let mut narrator = Narrator {
         names: tree.params.iter().map(|p| p.name.clone()).collect(),
+        angles: tree
+            .params
+            .iter()
+            .map(|p| p.dimension == seqasub::tree::Dimension::Angle)
+            .collect(),
         quiet: args.quiet || args.format == Format::Json,
     };
     let mut log = match &args.log {
