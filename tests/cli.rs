@@ -104,9 +104,109 @@ fn parse_emits_ron_and_json() {
 
 #[test]
 fn every_command_has_help_with_an_example() {
-    for command in ["check", "parse"] {
+    for command in ["check", "parse", "run"] {
         let o = seqasub(&[command, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{command}");
     }
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("not JSON ({e}): {}\n{}", stdout(o), stderr(o)))
+}
+
+#[test]
+fn run_json_has_the_documented_fields() {
+    let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--seed", "3", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert!(v["goal_error_m"].as_f64().is_some_and(|e| (0.0..0.05).contains(&e)));
+    assert!(v["primitive_actions"].as_u64().is_some_and(|n| n >= 2));
+    assert!(v["total_cost"].as_f64().is_some());
+    assert_eq!(v["task_order"], serde_json::json!(["Root", "Detect_Z", "Detect_E"]));
+    assert!(v["succeeded"].is_boolean());
+    assert_eq!(v["seed"], 3);
+    for name in ["w", "l", "x", "y", "z"] {
+        assert!(v["truth"][name].as_f64().is_some(), "truth {name}");
+        assert!(v["posterior"][name]["mean"].as_f64().is_some() && v["posterior"][name]["std"].as_f64().is_some());
+    }
+    // The missing truth was drawn and said so.
+    assert!(stderr(&o).contains("drawn from the prior"));
+}
+
+#[test]
+fn run_is_deterministic_and_the_log_is_json_lines() {
+    let dir = std::env::temp_dir().join(format!("seqasub-run-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let (a, b) = (dir.join("a.jsonl"), dir.join("b.jsonl"));
+    let mut outputs = Vec::new();
+    for log in [&a, &b] {
+        let o = seqasub(&[
+            "run",
+            "hierarchies/hand_table.hier",
+            "--truth",
+            "z=72cm",
+            "--seed",
+            "9",
+            "--format",
+            "json",
+            "--log",
+            &log.display().to_string(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        outputs.push(stdout(&o));
+    }
+    assert_eq!(outputs[0], outputs[1]);
+    let (la, lb) = (std::fs::read(&a).expect("log a"), std::fs::read(&b).expect("log b"));
+    assert_eq!(la, lb, "byte-identical logs");
+    let text = String::from_utf8(la).expect("utf8");
+    let events: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("a JSON line"))
+        .collect();
+    assert_eq!(events[0]["event"], "header");
+    assert_eq!(events[0]["truth"]["z"], 0.72);
+    assert!(
+        events
+            .iter()
+            .any(|e| e["event"] == "action" && e["trajectory"]["max_length"].is_number())
+    );
+    assert_eq!(events.last().expect("events")["event"], "goal");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_rejects_bad_truth_and_bad_files_clearly() {
+    let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--truth", "ww=0.8"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("`ww`") && stderr(&o).contains("did you mean `w`?") && stderr(&o).contains("w, l, x, y, z"),
+        "{}",
+        stderr(&o)
+    );
+    let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--truth", "w=wide"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not a number"));
+    let o = seqasub(&["run", "tests/data/err/many_errors.hier"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("seqasub::unknown_unit"));
+    let o = seqasub(&["run", "missing.hier"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--particles", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--log", "/no/such/dir/log.jsonl"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cannot create the log `/no/such/dir/log.jsonl`"));
+}
+
+#[test]
+fn run_text_narrates_the_hierarchy() {
+    let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--seed", "1"]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = stdout(&o);
+    for needle in ["> Detect_Z", "> Detect_E", "< Detect_E", "goal", "std:"] {
+        assert!(out.contains(needle), "missing {needle:?} in\n{out}");
+    }
+    let quiet = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--seed", "1", "--quiet"]);
+    assert!(stdout(&quiet).lines().count() < 10);
 }

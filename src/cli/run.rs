@@ -273,7 +273,17 @@ pub fn run(args: &RunArgs) -> ExitCode {
     for note in &notes {
         eprintln!("{note}");
     }
-    match execute(args, &text, &tree, seed, particles, truth) {
+    let log = match &args.log {
+        Some(path) => match std::fs::File::create(path) {
+            Ok(file) => Some(JsonLines::new(std::io::BufWriter::new(file))),
+            Err(e) => {
+                eprintln!("error: cannot create the log `{}`: {e}", path.display());
+                return ExitCode::from(2);
+            }
+        },
+        None => None,
+    };
+    match execute(args, &text, &tree, seed, particles, truth, log) {
         Ok(report) => {
             match args.format {
                 Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
@@ -295,6 +305,7 @@ fn execute(
     seed: u64,
     particles: usize,
     truth: Vec<f64>,
+    mut log: Option<JsonLines<std::io::BufWriter<std::fs::File>>>,
 ) -> Result<RunReport, String> {
     let mut backend = match args.backend {
         BackendKind::Sim => Simulator::new(tree, &truth, derive_seed(seed, STREAM_NOISE)),
@@ -307,13 +318,6 @@ fn execute(
             .map(|p| p.dimension == seqasub::tree::Dimension::Angle)
             .collect(),
         quiet: args.quiet || args.format == Format::Json,
-    };
-    let mut log = match &args.log {
-        Some(path) => Some(JsonLines::new(std::io::BufWriter::new(
-            std::fs::File::create(path)
-                .map_err(|e| format!("error: cannot create the log `{}`: {e}", path.display()))?,
-        ))),
-        None => None,
     };
     let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
     if let Some(log) = log.as_mut() {

@@ -27,7 +27,7 @@ use nalgebra::DMatrix;
 pub const DEFAULT_EPSILON: f64 = 0.05;
 pub const MISSING_PENALTY: f64 = 10.0;
 
-impl Interpreter<'_> {
+impl Interpreter<'_, '_> {
     pub(super) fn execute_higher(&mut self, task: TaskId, depth: usize) -> Result<(bool, String, usize), RunError> {
         let tree = self.tree;
         let t = &tree.tasks[task];

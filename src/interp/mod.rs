@@ -121,12 +121,12 @@ struct Executed {
     observed: f64,
 }
 
-pub struct Interpreter<'a> {
+pub struct Interpreter<'a, 'o> {
     tree: &'a TaskTree,
     belief: Belief,
     rng: ChaCha8Rng,
     backend: &'a mut dyn Backend,
-    observers: Vec<&'a mut dyn Observer>,
+    observers: Vec<&'o mut dyn Observer>,
     options: RunOptions,
     probe: [f64; 3],
     last_contact: Vec<Option<[f64; 3]>>,
@@ -143,13 +143,13 @@ pub struct Interpreter<'a> {
     prior_precision: DMatrix<f64>,
 }
 
-impl<'a> Interpreter<'a> {
+impl<'a, 'o> Interpreter<'a, 'o> {
     pub fn new(
         tree: &'a TaskTree,
         backend: &'a mut dyn Backend,
-        observers: Vec<&'a mut dyn Observer>,
+        observers: Vec<&'o mut dyn Observer>,
         options: RunOptions,
-    ) -> Interpreter<'a> {
+    ) -> Interpreter<'a, 'o> {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_PLANNER));
         let belief = Belief::from_prior(tree, options.particles, &mut rng);
         let d = tree.params.len();

@@ -22,7 +22,7 @@ pub const RECOVERY_SWEEPS: usize = 20;
 /// How much wider the proposals of the first half of a recovery's sweeps are.
 pub const RECOVERY_SCALE: f64 = 4.0;
 
-impl Interpreter<'_> {
+impl Interpreter<'_, '_> {
     /// Log prior density (up to a constant); minus infinity outside the bounds.
     fn log_prior(&self, x: &[f64]) -> f64 {
         if !self.belief.in_bounds(x) {

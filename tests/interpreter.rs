@@ -1,0 +1,264 @@
+//! The interpreter through its public surface: a file and a seed in, a run out. Acceptance runs of
+//! the paper's two problems, determinism, recovery from an unexplained observation, and the fast
+//! information gain against the exact reference.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use seqasub::backend::sim::Simulator;
+use seqasub::backend::{Backend, BackendError, GoalReport, Observation, Trajectory};
+use seqasub::belief::Belief;
+use seqasub::gain::{Sensor, centred_values, information_gain, information_gain_exact};
+use seqasub::interp::{Interpreter, RunOptions, RunReport, STREAM_NOISE, derive_seed};
+use seqasub::log::{Event, JsonLines, Observer, Recorder};
+use seqasub::math::{point, vector};
+use seqasub::tree::{TaskKind, TaskTree};
+use seqasub::world::{Segment, World};
+
+fn load(path: &str) -> TaskTree {
+    let text = std::fs::read_to_string(path).expect("read");
+    seqasub::compile(&text).unwrap_or_else(|d| panic!("{path}: {d:?}"))
+}
+
+fn truth_from_prior(tree: &TaskTree, seed: u64) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, seqasub::interp::STREAM_TRUTH));
+    Belief::from_prior(tree, 1, &mut rng).particle(0).to_vec()
+}
+
+fn run_with(tree: &TaskTree, seed: u64, truth: Vec<f64>, observers: Vec<&mut dyn Observer>) -> RunReport {
+    let mut backend = Simulator::new(tree, &truth, derive_seed(seed, STREAM_NOISE));
+    let options = RunOptions {
+        seed,
+        particles: tree.belief.particles,
+        file: "test".into(),
+        file_hash: "0".into(),
+        truth: Some(truth),
+    };
+    Interpreter::new(tree, &mut backend, observers, options)
+        .run()
+        .expect("run")
+}
+
+fn run(tree: &TaskTree, seed: u64) -> RunReport {
+    let truth = truth_from_prior(tree, seed);
+    run_with(tree, seed, truth, Vec::new())
+}
+
+#[test]
+fn hand_table_reaches_the_goal_within_a_centimetre_in_every_run() {
+    let tree = load("hierarchies/hand_table.hier");
+    for seed in 1..=20 {
+        let r = run(&tree, seed);
+        let error = r.goal_error_m.expect("error");
+        assert!(error < 0.01, "seed {seed}: goal error {error}");
+        assert_eq!(r.task_order, ["Root", "Detect_Z"]);
+    }
+}
+
+fn peg_in_hole_acceptance(path: &str) {
+    let tree = load(path);
+    let mut good = 0;
+    let mut actions = 0;
+    let mut failures = Vec::new();
+    for seed in 1..=20 {
+        let r = run(&tree, seed);
+        assert_eq!(r.task_order, ["Root", "Detect_Z", "Detect_E"], "seed {seed}");
+        let truth = r.truth.as_ref().expect("truth");
+        let params_ok = truth.iter().all(|(k, t)| (r.posterior[k].mean - t).abs() < 0.01);
+        let goal_ok = r.goal_error_m.expect("error") < 0.01;
+        if params_ok && goal_ok {
+            good += 1;
+        } else {
+            failures.push(seed);
+        }
+        actions += r.primitive_actions;
+    }
+    assert!(
+        good >= 19,
+        "{path}: only {good} of 20 runs within 1 cm (failed seeds {failures:?})"
+    );
+    let mean = actions as f64 / 20.0;
+    assert!(mean <= 10.0, "{path}: {mean} primitive actions on average");
+}
+
+#[test]
+fn peg_in_hole_localises_the_table_in_19_of_20_runs() {
+    peg_in_hole_acceptance("hierarchies/peg_in_hole.hier");
+}
+
+#[test]
+fn peg_in_hole_with_a_pomdp_root_localises_the_table_in_19_of_20_runs() {
+    peg_in_hole_acceptance("hierarchies/peg_in_hole_pomdp.hier");
+}
+
+#[test]
+fn the_greedy_root_prefers_detect_z_by_gain_over_cost() {
+    let tree = load("hierarchies/peg_in_hole.hier");
+    let mut recorder = Recorder::default();
+    run_with(&tree, 3, truth_from_prior(&tree, 3), vec![&mut recorder]);
+    let first = recorder.0.iter().find_map(|e| match e {
+        Event::Choice {
+            task, scores, chosen, ..
+        } if task == "Root" => Some((scores.clone(), chosen.clone())),
+        _ => None,
+    });
+    let (scores, chosen) = first.expect("a choice at the root");
+    assert_eq!(chosen, "Detect_Z");
+    assert_eq!(scores[0].expected_cost, 1.0, "eq. 17");
+    assert_eq!(scores[1].expected_cost, 50.5, "eq. 16: (100 + 1) / 2");
+    assert!(!scores[1].eligible, "Detect_E waits for Detect_Z's contact");
+}
+
+#[test]
+fn same_file_seed_and_truth_give_identical_logs() {
+    let tree = load("hierarchies/peg_in_hole.hier");
+    let mut logs = Vec::new();
+    for _ in 0..2 {
+        let mut bytes = Vec::new();
+        {
+            let mut log = JsonLines::new(&mut bytes);
+            let report = run_with(&tree, 5, truth_from_prior(&tree, 5), vec![&mut log]);
+            bytes_push_report(&report);
+        }
+        logs.push(bytes);
+    }
+    assert!(!logs[0].is_empty());
+    assert_eq!(logs[0], logs[1]);
+    let text = String::from_utf8(logs[0].clone()).expect("utf8");
+    for line in text.lines() {
+        let _: Event = serde_json::from_str(line).expect("every line is an event");
+    }
+    assert!(text.lines().next().is_some_and(|l| l.contains("\"event\":\"header\"")));
+}
+
+fn bytes_push_report(report: &RunReport) {
+    assert!(report.primitive_actions > 0);
+}
+
+/// A backend that reports a contact where no hypothesis puts one.
+struct Liar {
+    inner: Simulator,
+    lie_at: usize,
+}
+
+impl Backend for Liar {
+    fn name(&self) -> &str {
+        "liar"
+    }
+    fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+        let mut o = self.inner.execute(step, t)?;
+        if step == self.lie_at {
+            o.fired = true;
+            o.distance = Some(t.max_length * 0.999);
+        }
+        Ok(o)
+    }
+    fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        self.inner.reach(target)
+    }
+}
+
+#[test]
+fn an_unexplained_observation_is_reported_and_recovered_from() {
+    let tree = load("hierarchies/hand_table.hier");
+    let truth = vec![0.7];
+    let mut backend = Liar {
+        inner: Simulator::new(&tree, &truth, 1),
+        lie_at: 1,
+    };
+    let mut recorder = Recorder::default();
+    let options = RunOptions {
+        seed: 1,
+        particles: 500,
+        file: "t".into(),
+        file_hash: "0".into(),
+        truth: Some(truth),
+    };
+    let report = Interpreter::new(&tree, &mut backend, vec![&mut recorder], options)
+        .run()
+        .expect("the run goes on");
+    assert!(report.recoveries >= 1);
+    assert!(recorder.0.iter().any(|e| matches!(e, Event::Recovery { step: 1, .. })));
+    for e in &recorder.0 {
+        if let Event::Action { belief, .. } = e {
+            assert!(
+                belief.mean.iter().chain(&belief.std).all(|v| v.is_finite()),
+                "no NaN after a lie"
+            );
+            assert!(belief.ess >= 1.0);
+        }
+    }
+    assert!(report.goal.iter().all(|v| v.is_finite()));
+}
+
+/// The candidate segments of a lower-level task, with anchored starts at `anchor`.
+fn segments(tree: &TaskTree, task: &str, anchor: [f64; 3]) -> Vec<Segment> {
+    let id = tree.task_by_name(task).expect("task");
+    let TaskKind::Lower { sampler, .. } = &tree.tasks[id].kind else {
+        panic!("lower")
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    seqasub::trajectory::sample(sampler, Some(anchor), 0.1, &mut rng)
+        .expect("sample")
+        .into_iter()
+        .map(|c| Segment {
+            start: point(c.start),
+            direction: vector(c.direction),
+            max_length: c.max_length,
+            guard: c.guard,
+        })
+        .collect()
+}
+
+fn compare_gains(tree: &TaskTree, task: &str, belief: &Belief, anchor: [f64; 3]) {
+    let id = tree.task_by_name(task).expect("task");
+    let params = &tree.tasks[id].localizes;
+    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
+    let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    let worlds: Vec<World> = (0..belief.len())
+        .map(|i| World::new(tree, belief.particle(i)))
+        .collect();
+    let mut largest: f64 = 0.0;
+    for (a, s) in segments(tree, task, anchor).iter().enumerate().step_by(7) {
+        let predicted: Vec<f64> = worlds
+            .iter()
+            .map(|w| w.observe(tree.probe.radius, s).unwrap_or(f64::INFINITY))
+            .collect();
+        let sensor = Sensor {
+            sigma: tree.probe.noise,
+            miss: tree.probe.miss,
+            max_length: s.max_length,
+        };
+        let fast = information_gain(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);
+        let exact = information_gain_exact(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);
+        let tolerance = (0.01 * exact.abs()).max(1e-3);
+        assert!(
+            (fast - exact).abs() <= tolerance,
+            "{task}[{a}]: fast {fast} vs exact {exact}"
+        );
+        largest = largest.max(exact);
+    }
+    assert!(
+        largest > 0.1,
+        "{task}: the comparison is vacuous (largest gain {largest})"
+    );
+}
+
+#[test]
+fn fast_information_gain_is_within_one_percent_of_the_exact_reference() {
+    let tree = load("hierarchies/peg_in_hole.hier");
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let mut belief = Belief::from_prior(&tree, 400, &mut rng);
+    let contact = [0.02, -0.01, 0.71];
+    compare_gains(&tree, "Detect_Z", &belief, contact);
+    compare_gains(&tree, "Detect_E", &belief, contact);
+    // After a contact, the weights are far from uniform.
+    let z = tree.param_by_name("z").expect("z");
+    let log_likelihood: Vec<f64> = (0..belief.len())
+        .map(|i| -0.5 * ((belief.particle(i)[z] - 0.70) / 0.01).powi(2))
+        .collect();
+    belief.update(&log_likelihood);
+    compare_gains(&tree, "Detect_E", &belief, contact);
+    let hand = load("hierarchies/hand_table.hier");
+    let belief = Belief::from_prior(&hand, 400, &mut rng);
+    compare_gains(&hand, "Detect_Z", &belief, contact);
+}
