@@ -610,7 +610,7 @@ impl<'a> Compiler<'a> {
         };
         let jitter = match fields.get("jitter") {
             Some(e) => self.in_range(e, "the jitter", Dim::NONE, (0.0, 2.0, "[0, 2]"), true, true),
-            None => Some(0.2),
+            None => Some(1.0),
         };
         let seed = match fields.get("seed") {
             Some(e) => {
