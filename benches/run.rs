@@ -6,8 +6,15 @@ use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed};
 use std::time::Instant;
 
 fn main() {
-    let repeats: usize = std::env::var("SEQASUB_BENCH_REPEATS").ok().and_then(|v| v.parse().ok()).unwrap_or(15);
-    for file in ["hierarchies/hand_table.hier", "hierarchies/peg_in_hole.hier", "hierarchies/peg_in_hole_pomdp.hier"] {
+    let repeats: usize = std::env::var("SEQASUB_BENCH_REPEATS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(15);
+    for file in [
+        "hierarchies/hand_table.hier",
+        "hierarchies/peg_in_hole.hier",
+        "hierarchies/peg_in_hole_pomdp.hier",
+    ] {
         let text = std::fs::read_to_string(file).expect("read");
         let tree = seqasub::compile(&text).expect("compile");
         let mut times = Vec::new();
@@ -15,10 +22,17 @@ fn main() {
         for seed in 0..repeats as u64 {
             let truth: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
             let mut backend = Simulator::new(&tree, &truth, derive_seed(seed, STREAM_NOISE));
-            let options =
-                RunOptions { seed, particles: tree.belief.particles, file: file.into(), file_hash: String::new(), truth: Some(truth) };
+            let options = RunOptions {
+                seed,
+                particles: tree.belief.particles,
+                file: file.into(),
+                file_hash: String::new(),
+                truth: Some(truth),
+            };
             let start = Instant::now();
-            let report = Interpreter::new(&tree, &mut backend, Vec::new(), options).run().expect("run");
+            let report = Interpreter::new(&tree, &mut backend, Vec::new(), options)
+                .run()
+                .expect("run");
             times.push(start.elapsed().as_secs_f64());
             actions += report.primitive_actions;
         }

@@ -7,7 +7,11 @@ fn the_examples_in_the_language_reference_compile() {
     for (i, block) in text.split("```hier\n").skip(1).enumerate() {
         let code = block.split("```").next().expect("closed block");
         if let Err(d) = seqasub::compile(code) {
-            panic!("example {} does not compile:\n{}", i + 1, seqasub::diagnostics::render(&d, "example.hier", code, false));
+            panic!(
+                "example {} does not compile:\n{}",
+                i + 1,
+                seqasub::diagnostics::render(&d, "example.hier", code, false)
+            );
         }
         blocks += 1;
     }

@@ -106,6 +106,9 @@ fn the_greedy_root_prefers_detect_z_by_gain_over_cost() {
     assert_eq!(scores[0].expected_cost, 1.0, "eq. 17");
     assert_eq!(scores[1].expected_cost, 50.5, "eq. 16: (100 + 1) / 2");
     assert!(!scores[1].eligible, "Detect_E waits for Detect_Z's contact");
+    // Eq. 15 alone already prefers Detect_Z: Detect_E gains more, but costs 50.5 times as much.
+    assert!(scores[1].gain > scores[0].gain, "{scores:?}");
+    assert!(scores[0].score > scores[1].gain / scores[1].expected_cost, "{scores:?}");
 }
 
 #[test]
