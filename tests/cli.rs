@@ -104,7 +104,7 @@ fn parse_emits_ron_and_json() {
 
 #[test]
 fn every_command_has_help_with_an_example() {
-    for command in ["check", "parse", "run"] {
+    for command in ["check", "parse", "run", "replay"] {
         let o = seqasub(&[command, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{command}");
@@ -209,4 +209,93 @@ fn run_text_narrates_the_hierarchy() {
     }
     let quiet = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--seed", "1", "--quiet"]);
     assert!(stdout(&quiet).lines().count() < 10);
+}
+
+#[test]
+fn a_logged_run_replays_to_the_same_output_and_divergence_is_named() {
+    let dir = std::env::temp_dir().join(format!("seqasub-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let log = dir.join("a.jsonl");
+    let log_arg = log.display().to_string();
+    let recorded = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--seed",
+        "4",
+        "--format",
+        "json",
+        "--log",
+        &log_arg,
+    ]);
+    assert_eq!(recorded.status.code(), Some(0), "{}", stderr(&recorded));
+    let replayed = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "replay",
+        "--replay",
+        &log_arg,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(replayed.status.code(), Some(0), "{}", stderr(&replayed));
+    assert_eq!(stdout(&recorded), stdout(&replayed), "replay gives the same JSON");
+    let check = seqasub(&["replay", &log_arg]);
+    assert_eq!(check.status.code(), Some(0), "{}", stderr(&check));
+    assert!(stdout(&check).starts_with("identical:"));
+    let with_file = seqasub(&["replay", &log_arg, "--file", "hierarchies/peg_in_hole.hier"]);
+    assert_eq!(with_file.status.code(), Some(0), "{}", stderr(&with_file));
+
+    // A log that ends early: the step and what the interpreter asked for are named.
+    let text = std::fs::read_to_string(&log).expect("log");
+    let short = dir.join("short.jsonl");
+    std::fs::write(&short, text.lines().take(6).collect::<Vec<_>>().join("\n")).expect("write");
+    let o = seqasub(&["replay", &short.display().to_string()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("diverged at step 2") && stderr(&o).contains("the log ends after step 1"),
+        "{}",
+        stderr(&o)
+    );
+    // Another seed chooses other trajectories.
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "replay",
+        "--replay",
+        &log_arg,
+        "--seed",
+        "5",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("replay diverged at step 1: the log holds"),
+        "{}",
+        stderr(&o)
+    );
+    // Another file.
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "replay",
+        "--replay",
+        &log_arg,
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("hash"));
+    let o = seqasub(&["replay", &log_arg, "--file", "hierarchies/hand_table.hier"]);
+    assert_eq!(o.status.code(), Some(1));
+    // Not a log.
+    let o = seqasub(&["replay", "hierarchies/hand_table.hier"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("line 1 of the log is not a run event"),
+        "{}",
+        stderr(&o)
+    );
+    let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--backend", "replay"]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1,6 +1,7 @@
 //! Contact backends: what executes a guarded motion and reports what the sensor felt. A backend
 //! sees trajectories and observations only, never the hierarchy.
 
+pub mod replay;
 pub mod sim;
 
 use crate::tree::Guard;

@@ -2,6 +2,7 @@
 //! (diagnostics, a failed run), 2 usage or IO errors.
 
 mod check;
+mod replay;
 mod run;
 mod source;
 
@@ -59,9 +60,14 @@ enum Command {
     },
     /// Run a hierarchy with SeqASUB against a contact backend
     #[command(
-        after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier\n  seqasub run hierarchies/hand_table.hier --truth z=0.7 --seed 3 --format json\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n\nExit status: 0 when the run completed, 1 when the file has diagnostics or the run failed, 2 on usage or IO errors."
+        after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier\n  seqasub run hierarchies/hand_table.hier --truth z=0.7 --seed 3 --format json\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub run hierarchies/peg_in_hole.hier --backend replay --replay run.jsonl\n\nExit status: 0 when the run completed, 1 when the file has diagnostics or the run failed, 2 on usage or IO errors."
     )]
     Run(run::RunArgs),
+    /// Re-check a run log: replay its observations and compare every decision
+    #[command(
+        after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub replay run.jsonl\n  seqasub replay run.jsonl --file hierarchies/peg_in_hole.hier\n\nExit status: 0 when the replay is identical, 1 when it diverged, 2 on usage or IO errors."
+    )]
+    Replay(replay::ReplayArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -77,5 +83,6 @@ pub fn main() -> ExitCode {
         Command::Check { files, format } => check::check(&files, format),
         Command::Parse { file, emit } => check::parse(&file, emit),
         Command::Run(args) => run::run(&args),
+        Command::Replay(args) => replay::replay(&args),
     }
 }

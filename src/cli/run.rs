@@ -4,6 +4,8 @@ use super::Format;
 use super::source;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use seqasub::backend::Backend;
+use seqasub::backend::replay::{Recording, Replay};
 use seqasub::backend::sim::Simulator;
 use seqasub::belief::Belief;
 use seqasub::diagnostics::suggest;
@@ -39,12 +41,17 @@ pub struct RunArgs {
     /// Print only the final summary (text format)
     #[arg(long)]
     pub quiet: bool,
+    /// The run log to replay, with `--backend replay`
+    #[arg(long)]
+    pub replay: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum BackendKind {
     /// The geometric simulator
     Sim,
+    /// Serve the observations of a recorded run log (`--replay LOG`)
+    Replay,
 }
 
 /// Parse `--truth` into a full parameter vector; missing names are drawn from the prior.
@@ -249,13 +256,96 @@ impl Observer for Narrator {
     }
 }
 
+/// Read and parse a run log, with a message naming the file on failure.
+pub fn read_recording(path: &std::path::Path) -> Result<Recording, String> {
+    let text = source::read(path)?;
+    Recording::parse(&text).map_err(|e| format!("error: `{}`: {e}", path.display()))
+}
+
+/// What a replay takes from the log's header: seed, particles and truth.
+pub struct Recorded {
+    pub seed: u64,
+    pub particles: usize,
+    pub truth: Option<Vec<f64>>,
+    pub file_hash: String,
+}
+
+pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, String> {
+    let Event::Header {
+        seed,
+        particles,
+        truth,
+        file_hash,
+        ..
+    } = recording.header()
+    else {
+        return Err("error: the log has no header".into());
+    };
+    let truth = match truth {
+        Some(map) => {
+            let mut values = Vec::new();
+            for p in &tree.params {
+                let v = map
+                    .get(&p.name)
+                    .ok_or_else(|| format!("error: the log's truth has no value for `{}`", p.name))?;
+                values.push(*v);
+            }
+            Some(values)
+        }
+        None => None,
+    };
+    Ok(Recorded {
+        seed: *seed,
+        particles: *particles,
+        truth,
+        file_hash: file_hash.clone(),
+    })
+}
+
 pub fn run(args: &RunArgs) -> ExitCode {
     let (text, tree) = match source::load(&args.file) {
         Ok(loaded) => loaded,
         Err(error) => return ExitCode::from(source::report(&error)),
     };
-    let seed = args.seed.or(tree.belief.seed).unwrap_or(0);
-    let particles = args.particles.unwrap_or(tree.belief.particles);
+    let file_hash = seqasub::log::fingerprint(&text);
+    let replay = match (args.backend, &args.replay) {
+        (BackendKind::Replay, Some(path)) => match read_recording(path).and_then(|r| Ok((recorded(&r, &tree)?, r))) {
+            Ok(r) => Some(r),
+            Err(message) => {
+                eprintln!("{message}");
+                return ExitCode::from(2);
+            }
+        },
+        (BackendKind::Replay, None) => {
+            eprintln!("error: `--backend replay` needs `--replay LOG`, the run log to replay");
+            return ExitCode::from(2);
+        }
+        (_, Some(_)) => {
+            eprintln!("error: `--replay LOG` needs `--backend replay`");
+            return ExitCode::from(2);
+        }
+        _ => None,
+    };
+    if let Some((header, _)) = &replay {
+        if header.file_hash != file_hash {
+            eprintln!(
+                "error: replay diverged before step 1: the log was recorded from a file with hash {}, `{}` has hash {file_hash}",
+                header.file_hash,
+                args.file.display()
+            );
+            return ExitCode::from(1);
+        }
+        if args.truth.is_some() {
+            eprintln!("error: `--truth` cannot be given with `--backend replay`: the truth is the log's");
+            return ExitCode::from(2);
+        }
+    }
+    let recorded_seed = replay.as_ref().map(|(h, _)| h.seed);
+    let seed = args.seed.or(recorded_seed).or(tree.belief.seed).unwrap_or(0);
+    let particles = args
+        .particles
+        .or(replay.as_ref().map(|(h, _)| h.particles))
+        .unwrap_or(tree.belief.particles);
     if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
         eprintln!(
             "error: `--particles {particles}` must be between 1 and {}",
@@ -263,16 +353,21 @@ pub fn run(args: &RunArgs) -> ExitCode {
         );
         return ExitCode::from(2);
     }
-    let (truth, notes) = match parse_truth(&tree, args.truth.as_deref(), seed) {
-        Ok(t) => t,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(2);
-        }
+    let truth = match &replay {
+        Some((header, _)) => header.truth.clone(),
+        None => match parse_truth(&tree, args.truth.as_deref(), seed) {
+            Ok((truth, notes)) => {
+                for note in &notes {
+                    eprintln!("{note}");
+                }
+                Some(truth)
+            }
+            Err(message) => {
+                eprintln!("{message}");
+                return ExitCode::from(2);
+            }
+        },
     };
-    for note in &notes {
-        eprintln!("{note}");
-    }
     let log = match &args.log {
         Some(path) => match std::fs::File::create(path) {
             Ok(file) => Some(JsonLines::new(std::io::BufWriter::new(file))),
@@ -283,32 +378,13 @@ pub fn run(args: &RunArgs) -> ExitCode {
         },
         None => None,
     };
-    match execute(args, &text, &tree, seed, particles, truth, log) {
-        Ok(report) => {
-            match args.format {
-                Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
-                Format::Text => print_summary(&report),
-            }
-            ExitCode::SUCCESS
-        }
-        Err(message) => {
-            eprintln!("{message}");
-            ExitCode::from(1)
-        }
-    }
-}
-
-fn execute(
-    args: &RunArgs,
-    text: &str,
-    tree: &TaskTree,
-    seed: u64,
-    particles: usize,
-    truth: Vec<f64>,
-    mut log: Option<JsonLines<std::io::BufWriter<std::fs::File>>>,
-) -> Result<RunReport, String> {
-    let mut backend = match args.backend {
-        BackendKind::Sim => Simulator::new(tree, &truth, derive_seed(seed, STREAM_NOISE)),
+    let mut backend: Box<dyn Backend> = match &replay {
+        Some((_, recording)) => Box::new(Replay::new(recording)),
+        None => Box::new(Simulator::new(
+            &tree,
+            truth.as_deref().unwrap_or(&[]),
+            derive_seed(seed, STREAM_NOISE),
+        )),
     };
     let mut narrator = Narrator {
         names: tree.params.iter().map(|p| p.name.clone()).collect(),
@@ -319,6 +395,7 @@ fn execute(
             .collect(),
         quiet: args.quiet || args.format == Format::Json,
     };
+    let mut log = log;
     let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
     if let Some(log) = log.as_mut() {
         observers.push(log);
@@ -327,12 +404,22 @@ fn execute(
         seed,
         particles,
         file: args.file.display().to_string(),
-        file_hash: seqasub::log::fingerprint(text),
-        truth: Some(truth),
+        file_hash,
+        truth,
     };
-    Interpreter::new(tree, &mut backend, observers, options)
-        .run()
-        .map_err(|e| format!("error: {e}"))
+    match Interpreter::new(&tree, backend.as_mut(), observers, options).run() {
+        Ok(report) => {
+            match args.format {
+                Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
+                Format::Text => print_summary(&report),
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
 }
 
 fn print_summary(report: &RunReport) {

@@ -1,0 +1,131 @@
+//! `seqasub replay LOG`: re-check a run log on its own. The hierarchy is the tree recorded in the
+//! log's header (or `--file`, whose hash must match); the interpreter runs against the recorded
+//! observations and every event it emits must equal the recorded one.
+
+use super::run::{read_recording, recorded};
+use super::source;
+use seqasub::backend::replay::Replay;
+use seqasub::interp::{Interpreter, RunOptions};
+use seqasub::log::{Event, Recorder};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct ReplayArgs {
+    /// The run log (JSON Lines) to re-check
+    pub log: PathBuf,
+    /// Compile this hierarchy file instead of using the tree in the log's header
+    #[arg(long)]
+    pub file: Option<PathBuf>,
+}
+
+/// The header without what may legitimately differ between a run and its replay.
+fn comparable(event: &Event) -> Event {
+    match event.clone() {
+        Event::Header {
+            version,
+            file_hash,
+            seed,
+            particles,
+            param_names,
+            truth,
+            prior,
+            tree,
+            ..
+        } => Event::Header {
+            version,
+            file_hash,
+            file: String::new(),
+            seed,
+            particles,
+            backend: String::new(),
+            param_names,
+            truth,
+            prior,
+            tree,
+        },
+        other => other,
+    }
+}
+
+pub fn replay(args: &ReplayArgs) -> ExitCode {
+    let recording = match read_recording(&args.log) {
+        Ok(r) => r,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    let Event::Header {
+        tree, file_hash, file, ..
+    } = recording.header()
+    else {
+        eprintln!("error: `{}` has no header", args.log.display());
+        return ExitCode::from(2);
+    };
+    let tree = match &args.file {
+        Some(path) => match source::load(path) {
+            Ok((text, compiled)) => {
+                let hash = seqasub::log::fingerprint(&text);
+                if &hash != file_hash {
+                    eprintln!(
+                        "diverged: the log was recorded from a file with hash {file_hash}, `{}` has hash {hash}",
+                        path.display()
+                    );
+                    return ExitCode::from(1);
+                }
+                compiled
+            }
+            Err(error) => return ExitCode::from(source::report(&error)),
+        },
+        None => (**tree).clone(),
+    };
+    let header = match recorded(&recording, &tree) {
+        Ok(h) => h,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut backend = Replay::new(&recording);
+    let steps = backend.len();
+    let mut events = Recorder::default();
+    let options = RunOptions {
+        seed: header.seed,
+        particles: header.particles,
+        file: file.clone(),
+        file_hash: header.file_hash.clone(),
+        truth: header.truth.clone(),
+    };
+    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run();
+    let replayed: Vec<Event> = events.0.iter().map(comparable).collect();
+    let original: Vec<Event> = recording.events.iter().map(comparable).collect();
+    if let Some(k) = (0..replayed.len().min(original.len())).find(|&k| replayed[k] != original[k]) {
+        let json = |e: &Event| serde_json::to_string(e).unwrap_or_default();
+        eprintln!(
+            "diverged at event {} of the log:\n  log:    {}\n  replay: {}",
+            k + 1,
+            json(&original[k]),
+            json(&replayed[k])
+        );
+        return ExitCode::from(1);
+    }
+    if let Err(e) = result {
+        eprintln!("diverged: {e}");
+        return ExitCode::from(1);
+    }
+    if replayed.len() != original.len() {
+        eprintln!(
+            "diverged: the log has {} events, the replay {}",
+            original.len(),
+            replayed.len()
+        );
+        return ExitCode::from(1);
+    }
+    println!(
+        "identical: {} events, {steps} steps replayed from `{}`",
+        original.len(),
+        args.log.display()
+    );
+    ExitCode::SUCCESS
+}
