@@ -1,18 +1,19 @@
 //! The observation model and information gain (eq. 12).
 //!
 //! Observation model for a guarded motion whose guard, in some particle's world, would fire at
-//! distance `p` (or never, `None`): with probability `1 - m` the sensor reports `p` plus Gaussian noise
-//! (or `None`); with probability `m` (the file's `miss`) it misfires: a predicted event is reported as
-//! `None` (`m / 2`) or at a uniform distance along the segment (`m / 2`, density `m / 2L`), and a
-//! predicted `None` is reported at a uniform distance (density `m / L`). Every likelihood is positive
-//! when `m > 0`, so no observation can zero every weight.
+//! distance `p` (or never, `None`): with probability `1 - m` the sensor reports `p` plus Gaussian
+//! noise (or `None`); with probability `m` (the file's `miss`) it misfires: a predicted event is
+//! reported as `None`, a predicted `None` as an event at a uniform distance along the segment
+//! (density `m / L`). A reported distance is thus explained only by particles that predict it
+//! within a few sigma: an earlier version also let any distance be a misfire (a uniform floor), and
+//! the belief then settled on worlds that explained two edges away as misfires.
 //!
 //! Information gain `H(Phi) - E_o[H(Phi | o)]` uses the particles' own predicted observations as the
 //! quadrature points of the expectation. `information_gain_exact` does exactly that, `O(N^2)` per
 //! action; it is the reference of the tests. `information_gain` groups the outcomes into bins of
 //! `sigma / 4` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
-//! from the particles within `WINDOW` sigma, plus closed-form sums for the rest (prefix sums of the
-//! sufficient statistics). It is within 1 % (or 1e-3 nats) of the exact value on the shipped
+//! from the particles within `WINDOW` sigma (the Gaussian term of the others is below 1e-7 of
+//! its peak). It is within 1 % (or 1e-3 nats) of the exact value on the shipped
 //! problems (tested).
 
 use crate::belief::gaussian_entropy;
@@ -32,10 +33,6 @@ pub struct Sensor {
 }
 
 impl Sensor {
-    fn density_floor(&self) -> f64 {
-        self.miss / (2.0 * self.max_length)
-    }
-
     /// `p(observed | predicted)`; `f64::INFINITY` stands for "no event" on either side.
     pub fn likelihood(&self, observed: f64, predicted: f64) -> f64 {
         let m = self.miss;
@@ -43,28 +40,18 @@ impl Sensor {
             (true, true) => {
                 let z = (observed - predicted) / self.sigma;
                 (1.0 - m) * (-0.5 * z * z).exp() / (self.sigma * (2.0 * std::f64::consts::PI).sqrt())
-                    + self.density_floor()
             }
-            (false, true) => m / 2.0,
+            (false, true) => m,
             (true, false) => m / self.max_length,
             (false, false) => 1.0 - m,
         }
     }
 
     pub fn log_likelihood(&self, observed: f64, predicted: f64) -> f64 {
-        let m = self.miss;
         match (observed.is_finite(), predicted.is_finite()) {
             (true, true) => {
                 let z = (observed - predicted) / self.sigma;
-                let log_gauss = (1.0 - m).ln() - 0.5 * z * z - (self.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln();
-                let floor = self.density_floor();
-                if floor > 0.0 {
-                    let log_floor = floor.ln();
-                    let hi = log_gauss.max(log_floor);
-                    hi + ((log_gauss - hi).exp() + (log_floor - hi).exp()).ln()
-                } else {
-                    log_gauss
-                }
+                (1.0 - self.miss).ln() - 0.5 * z * z - (self.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln()
             }
             _ => self.likelihood(observed, predicted).ln(),
         }
@@ -107,12 +94,6 @@ impl Stats {
         for (a, b) in self.q.iter_mut().zip(&other.q) {
             *a += scale * b;
         }
-    }
-
-    fn difference(&self, other: &Stats) -> Stats {
-        let mut d = self.clone();
-        d.add_stats(-1.0, other);
-        d
     }
 
     fn entropy(&self, resolution: &[f64]) -> f64 {
@@ -181,17 +162,11 @@ pub fn information_gain(
     }
     let prior = all.entropy(resolution);
     order.sort_by(|&a, &b| predicted[a].total_cmp(&predicted[b]).then(a.cmp(&b)));
-    // Prefix sums of the events' statistics in sorted order.
-    let mut prefix = Vec::with_capacity(order.len() + 1);
-    let mut running = Stats::zero(k);
-    prefix.push(running.clone());
+    let mut events = Stats::zero(k);
     for &i in &order {
-        running.add(weights[i], &values[i * k..(i + 1) * k]);
-        prefix.push(running.clone());
+        events.add(weights[i], &values[i * k..(i + 1) * k]);
     }
-    let events = running;
     let m = sensor.miss;
-    let floor = sensor.density_floor();
     let norm = 1.0 / (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt());
     let mut expected = 0.0;
     // Outcome bins over the sorted events.
@@ -223,19 +198,17 @@ pub fn information_gain(
         for &i in &order[lo..hi] {
             let z = (outcome - predicted[i]) / sensor.sigma;
             post.add(
-                weights[i] * ((1.0 - m) * norm * (-0.5 * z * z).exp() + floor),
+                weights[i] * (1.0 - m) * norm * (-0.5 * z * z).exp(),
                 &values[i * k..(i + 1) * k],
             );
         }
-        let outside = events.difference(&prefix[hi].difference(&prefix[lo]));
-        post.add_stats(floor, &outside);
         post.add_stats(m / sensor.max_length, &none);
         expected += w_bin * post.entropy(resolution);
     }
     if none.w > 0.0 {
         let mut post = Stats::zero(k);
         post.add_stats(1.0 - m, &none);
-        post.add_stats(m / 2.0, &events);
+        post.add_stats(m, &events);
         expected += none.w * post.entropy(resolution);
     }
     (prior - expected).max(0.0)

@@ -1,6 +1,8 @@
 //! The geometric simulator: the true world built with parry from `--truth`; each motion reports the
 //! guard's distance plus Gaussian noise of the file's sigma (clamped to the segment), and leaves the
-//! probe where it stopped. It does not simulate misfires.
+//! probe where it stopped. It does not simulate misfires. The noise of step `k` comes from its own
+//! stream (`noise_seed`, `k`), so a step's observation does not depend on how many steps this
+//! simulator instance has served: a run resumed from its log meets the same noise.
 
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
 use crate::math::{point, vector};
@@ -13,7 +15,7 @@ pub struct Simulator {
     world: World,
     radius: f64,
     noise: f64,
-    rng: ChaCha8Rng,
+    noise_seed: u64,
 }
 
 impl Simulator {
@@ -22,7 +24,7 @@ impl Simulator {
             world: World::new(tree, truth),
             radius: tree.probe.radius,
             noise: tree.probe.noise,
-            rng: ChaCha8Rng::seed_from_u64(noise_seed),
+            noise_seed,
         }
     }
 }
@@ -32,7 +34,8 @@ impl Backend for Simulator {
         "sim"
     }
 
-    fn execute(&mut self, _step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+    fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(crate::interp::derive_seed(self.noise_seed, step as u64));
         let segment = Segment {
             start: point(t.start),
             direction: vector(t.direction),
@@ -43,7 +46,7 @@ impl Backend for Simulator {
         let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError(format!("sensor noise: {e}")))?;
         let (fired, distance, travelled) = match truth {
             Some(d) => {
-                let noisy = (d + normal.sample(&mut self.rng)).clamp(0.0, t.max_length);
+                let noisy = (d + normal.sample(&mut rng)).clamp(0.0, t.max_length);
                 (true, Some(noisy), d)
             }
             None => (false, None, t.max_length),

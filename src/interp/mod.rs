@@ -8,11 +8,11 @@
 //! (Section III-C.1, `higher.rs`); each child runs at most once. The root then reaches its goal in
 //! the estimated world (the posterior mean).
 //!
-//! Unexplained observations: when no particle predicts the observation within `EXPLAINED_SIGMA`
-//! sigma (or predicts its kind, event or none), the run logs a `recovery` event, redraws the
-//! particles around the current estimate with the prior's covariance, and reweights them by every
-//! observation so far; the run goes on either way and the event says whether the new set explains
-//! the history.
+//! Each observation is assimilated by adaptive tempering with resample-move (`rejuvenate.rs`).
+//! Unexplained observations: when less than `CONSISTENT_MASS` of the belief predicts some
+//! observation of the history within `EXPLAINED_SIGMA` sigma (or its kind, event or none), the run
+//! logs a `recovery` event, draws a fresh set from the prior and anneals it into the whole history
+//! (`recover`); the run goes on either way and the event says whether the new set explains it.
 
 mod higher;
 mod rejuvenate;
@@ -141,6 +141,16 @@ pub struct Interpreter<'a, 'o> {
     recoveries: usize,
     prior_mean: Vec<f64>,
     prior_precision: DMatrix<f64>,
+    /// While annealing, the history from `temper_from` on counts with the exponent `temper_last`.
+    temper_last: f64,
+    temper_from: usize,
+    /// The step of the last recovery.
+    recovered_at: Option<usize>,
+    /// The Metropolis proposal's scale (times the weighted covariance's square root), adapted to the
+    /// acceptance rate; starts at the file's `jitter`.
+    proposal_scale: f64,
+    /// Events held back until the current action's event is out.
+    deferred: Option<Vec<Event>>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -157,6 +167,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
         Interpreter {
             prior_mean: tree.params.iter().map(|p| p.mean).collect(),
+            temper_last: 1.0,
+            temper_from: 0,
+            recovered_at: None,
+            proposal_scale: tree.belief.jitter,
+            deferred: None,
             prior_precision,
             tree,
             belief,
@@ -179,6 +194,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     fn emit(&mut self, event: Event) -> Result<(), RunError> {
+        if let Some(deferred) = &mut self.deferred {
+            deferred.push(event);
+            return Ok(());
+        }
         for o in &mut self.observers {
             o.event(&event).map_err(RunError::Log)?;
         }
@@ -481,8 +500,6 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             let observed = observation.value();
             let pred = &preds[best.index];
             let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
-            let explained = explains(pred, observed, tree.probe.noise);
-            self.belief.update(&log_likelihood);
             let segment = Segment {
                 start: point(c.start),
                 direction: vector(c.direction),
@@ -490,6 +507,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 guard: c.guard,
             };
             self.history.push(Executed { segment, observed });
+            // Events of the assimilation (resamplings, a recovery) follow the action's own event.
+            self.deferred = Some(Vec::new());
+            let assimilated = self.assimilate(log_likelihood);
+            let pending = self.deferred.take().unwrap_or_default();
+            assimilated?;
+            predictions = None;
             let summary = self.summary();
             let event = Event::Action {
                 step: self.step,
@@ -502,14 +525,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 belief: summary,
             };
             self.emit(event)?;
-            if !explained {
-                self.recover()?;
-                predictions = None;
-            }
-            let ess = self.belief.ess();
-            if ess < tree.belief.resample_ess * self.belief.len() as f64 {
-                self.rejuvenate(rejuvenate::MOVE_SWEEPS)?;
-                predictions = None;
+            for e in pending {
+                self.emit(e)?;
             }
         };
         let succeeded = self.localised(&t.until).is_some() || (!has_localisation && done > 0);
@@ -552,31 +569,29 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         action_cost(model, transfer, travel, c.speed)
     }
 
-    /// Recovery from an unexplained observation: resample by the weights the observation left
-    /// (the least-bad particles), then run `RECOVERY_SWEEPS` Metropolis sweeps against the full
-    /// posterior, the first half with proposals `RECOVERY_SCALE` times wider, so the set can move to
-    /// where every observation, the new one included, is explained.
-    fn recover(&mut self) -> Result<(), RunError> {
-        self.recoveries += 1;
-        self.rejuvenate_scaled(rejuvenate::RECOVERY_SWEEPS, rejuvenate::RECOVERY_SCALE)?;
-        let sigma = self.tree.probe.noise;
-        let radius = self.tree.probe.radius;
-        let mut explained_all = true;
-        if let Some(last) = self.history.last() {
-            let predictions: Vec<f64> = (0..self.belief.len())
-                .map(|i| {
-                    World::new(self.tree, self.belief.particle(i))
-                        .observe(radius, &last.segment)
-                        .unwrap_or(f64::INFINITY)
-                })
-                .collect();
-            explained_all = explains(&predictions, last.observed, sigma);
+    /// Recovery when the belief no longer explains an observation (a mode was lost, or the
+    /// observation surprised every particle): draw a fresh set from the prior and anneal it into the
+    /// whole history. A run recovers at most once per step; if the fresh set does not explain the
+    /// history either, the run goes on with it and the event says so.
+    fn recover(&mut self, unexplained: usize) -> Result<(), RunError> {
+        if self.recovered_at == Some(self.step) {
+            return Ok(());
         }
-        let reason = "no particle explains the observation".to_string();
+        self.recovered_at = Some(self.step);
+        self.recoveries += 1;
+        let n = self.belief.len();
+        self.belief = Belief::from_prior(self.tree, n, &mut self.rng);
+        self.proposal_scale = self.tree.belief.jitter;
+        self.temper_from = 0;
+        self.temper_last = 0.0;
+        let log_likelihood = self.tempered_log_likelihood();
+        self.anneal(0, log_likelihood)?;
+        let still = self.unexplained_step();
+        let reason = format!("the belief no longer explains the observation of step {unexplained}");
         self.emit(Event::Recovery {
             step: self.step,
             reason,
-            explained_after: explained_all,
+            explained_after: still.is_none(),
         })
     }
 }

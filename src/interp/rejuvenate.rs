@@ -16,11 +16,18 @@ use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 
 /// Metropolis sweeps after each resampling.
-pub const MOVE_SWEEPS: usize = 5;
-/// Sweeps after an unexplained observation (see `Interpreter::recover`).
-pub const RECOVERY_SWEEPS: usize = 20;
-/// How much wider the proposals of the first half of a recovery's sweeps are.
-pub const RECOVERY_SCALE: f64 = 4.0;
+pub const MOVE_SWEEPS: usize = 3;
+/// At most this many sweeps, however few particles moved.
+pub const MAX_SWEEPS: usize = 15;
+/// The narrowest proposal, as a fraction of the file's jitter.
+pub const MIN_SCALE: f64 = 0.02;
+/// The most tempering stages one observation is split into.
+pub const MAX_TEMPER_STAGES: usize = 12;
+/// The smallest tempering step, as a fraction of what remains.
+pub const MIN_TEMPER_STEP: f64 = 0.05;
+/// An observation is explained by the belief when at least this much of its weight predicts it
+/// within `EXPLAINED_SIGMA` sigma (or predicts its kind, event or none).
+pub const CONSISTENT_MASS: f64 = 0.05;
 
 impl Interpreter<'_, '_> {
     /// Log prior density (up to a constant); minus infinity outside the bounds.
@@ -38,16 +45,134 @@ impl Interpreter<'_, '_> {
         let radius = self.tree.probe.radius;
         self.history
             .iter()
-            .map(|e| {
+            .enumerate()
+            .map(|(k, e)| {
                 let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
                 let sensor = Sensor {
                     sigma: self.tree.probe.noise,
                     miss: self.tree.probe.miss,
                     max_length: e.segment.max_length,
                 };
-                sensor.log_likelihood(e.observed, p)
+                let weight = if k >= self.temper_from { self.temper_last } else { 1.0 };
+                weight * sensor.log_likelihood(e.observed, p)
             })
             .sum()
+    }
+
+    /// Per particle, the log-likelihood of the history from `temper_from` on.
+    pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
+        let radius = self.tree.probe.radius;
+        (0..self.belief.len())
+            .map(|i| {
+                let world = World::new(self.tree, self.belief.particle(i));
+                self.history[self.temper_from..]
+                    .iter()
+                    .map(|e| {
+                        let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
+                        let sensor = Sensor {
+                            sigma: self.tree.probe.noise,
+                            miss: self.tree.probe.miss,
+                            max_length: e.segment.max_length,
+                        };
+                        sensor.log_likelihood(e.observed, p)
+                    })
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// Anneal the belief into the history from `from` on (its log-likelihood per particle given):
+    /// raise that likelihood to the largest power that keeps the effective sample size at the
+    /// file's threshold, resample-move against the tempered posterior, and repeat until the power
+    /// reaches one (at most `MAX_TEMPER_STAGES` stages). A sharp observation thus never collapses
+    /// the set onto a few particles in one step.
+    pub(super) fn anneal(&mut self, from: usize, mut log_likelihood: Vec<f64>) -> Result<(), RunError> {
+        let threshold = self.tree.belief.resample_ess * self.belief.len() as f64;
+        self.temper_from = from;
+        let mut lambda = 0.0;
+        let mut stage = 0;
+        while lambda < 1.0 {
+            stage += 1;
+            let remaining = 1.0 - lambda;
+            let delta = if stage >= MAX_TEMPER_STAGES || self.ess_after(&log_likelihood, remaining) >= threshold {
+                remaining
+            } else {
+                let (mut lo, mut hi) = (0.0, remaining);
+                for _ in 0..40 {
+                    let mid = 0.5 * (lo + hi);
+                    if self.ess_after(&log_likelihood, mid) >= threshold {
+                        lo = mid
+                    } else {
+                        hi = mid
+                    }
+                }
+                lo.max(MIN_TEMPER_STEP * remaining).min(remaining)
+            };
+            let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
+            self.belief.update(&scaled);
+            lambda = if delta >= remaining { 1.0 } else { lambda + delta };
+            self.temper_last = lambda;
+            if lambda < 1.0 || self.belief.ess() < threshold {
+                self.rejuvenate(MOVE_SWEEPS)?;
+                if lambda < 1.0 {
+                    log_likelihood = self.tempered_log_likelihood();
+                }
+            }
+        }
+        self.temper_last = 1.0;
+        self.temper_from = self.history.len();
+        Ok(())
+    }
+
+    /// Assimilate the last observation (already in the history), then check that the belief
+    /// still explains every observation; if one is explained by less than `CONSISTENT_MASS` of
+    /// the weight, the run recovers (`Interpreter::recover`).
+    pub(super) fn assimilate(&mut self, log_likelihood: Vec<f64>) -> Result<(), RunError> {
+        let last = self.history.len().saturating_sub(1);
+        self.anneal(last, log_likelihood)?;
+        if let Some(step) = self.unexplained_step() {
+            self.recover(step)?;
+        }
+        Ok(())
+    }
+
+    /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
+    pub(super) fn unexplained_step(&self) -> Option<usize> {
+        let radius = self.tree.probe.radius;
+        let sigma = self.tree.probe.noise;
+        let mut mass = vec![0.0; self.history.len()];
+        for i in 0..self.belief.len() {
+            let world = World::new(self.tree, self.belief.particle(i));
+            for (k, e) in self.history.iter().enumerate() {
+                let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
+                if super::explains(&[p], e.observed, sigma) {
+                    mass[k] += self.belief.weights[i];
+                }
+            }
+        }
+        mass.iter().position(|m| *m < CONSISTENT_MASS).map(|k| k + 1)
+    }
+
+    /// The effective sample size if the weights were multiplied by `exp(delta * l)`.
+    fn ess_after(&self, log_likelihood: &[f64], delta: f64) -> f64 {
+        let logs: Vec<f64> = self
+            .belief
+            .log_weights
+            .iter()
+            .zip(log_likelihood)
+            .map(|(w, l)| w + delta * l)
+            .collect();
+        let max = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if !max.is_finite() {
+            return 1.0;
+        }
+        let (mut s1, mut s2) = (0.0, 0.0);
+        for l in &logs {
+            let e = (l - max).exp();
+            s1 += e;
+            s2 += e * e;
+        }
+        if s2 > 0.0 { s1 * s1 / s2 } else { 1.0 }
     }
 
     /// Systematic resampling, then Metropolis moves against the full posterior.
@@ -61,28 +186,32 @@ impl Interpreter<'_, '_> {
         let d = self.belief.dim;
         let all: Vec<usize> = (0..d).collect();
         let h = self.tree.belief.jitter;
-        let mut cov = self.belief.covariance(&all) * (h * h);
+        let mut cov = self.belief.covariance(&all);
         for i in 0..d {
-            cov[(i, i)] += (self.belief.resolution[i] * h).powi(2);
+            cov[(i, i)] += self.belief.resolution[i].powi(2);
         }
         let l: DMatrix<f64> = cholesky(&cov);
-        let l_wide = &l * wide;
-        self.belief.resample_systematic(&mut self.rng);
+        let parents = self.belief.resample_systematic(&mut self.rng);
         let n = self.belief.len();
         let mut accepted = 0usize;
+        let mut proposed = 0usize;
+        let mut moved = vec![false; n];
         if h > 0.0 && sweeps > 0 {
             let mut log_target: Vec<f64> = (0..n)
                 .map(|i| self.log_prior(self.belief.particle(i)) + self.log_history(self.belief.particle(i)))
                 .collect();
-            for sweep in 0..sweeps {
-                let l = if wide != 1.0 && sweep < sweeps / 2 { &l_wide } else { &l };
+            let mut sweep = 0;
+            loop {
+                let scale = self.proposal_scale * if wide != 1.0 && sweep < sweeps / 2 { wide } else { 1.0 };
+                let mut accepted_here = 0usize;
                 for i in 0..n {
                     let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut self.rng)).collect();
                     let x = self.belief.particle(i);
                     let proposal: Vec<f64> = (0..d)
-                        .map(|a| x[a] + (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
+                        .map(|a| x[a] + scale * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
                         .collect();
                     let u: f64 = self.rng.random();
+                    proposed += 1;
                     let prior = self.log_prior(&proposal);
                     if !prior.is_finite() {
                         continue;
@@ -91,14 +220,28 @@ impl Interpreter<'_, '_> {
                     if u.ln() < target - log_target[i] {
                         self.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
                         log_target[i] = target;
-                        accepted += 1;
+                        accepted_here += 1;
+                        moved[i] = true;
                     }
+                }
+                accepted += accepted_here;
+                sweep += 1;
+                // Keep the acceptance rate near a quarter: narrower after a poor sweep, wider after an easy one.
+                let rate = accepted_here as f64 / n as f64;
+                if rate < 0.15 {
+                    self.proposal_scale = (self.proposal_scale * 0.6).max(MIN_SCALE * h);
+                } else if rate > 0.4 {
+                    self.proposal_scale = (self.proposal_scale * 1.5).min(h);
+                }
+                let distinct = distinct_particles(&parents, &moved);
+                if sweep >= MAX_SWEEPS || (sweep >= sweeps && distinct * 2 >= n) {
+                    break;
                 }
             }
         }
         self.resamplings += 1;
-        let acceptance = if sweeps > 0 && h > 0.0 {
-            accepted as f64 / (n * sweeps) as f64
+        let acceptance = if proposed > 0 {
+            accepted as f64 / proposed as f64
         } else {
             0.0
         };
@@ -108,4 +251,17 @@ impl Interpreter<'_, '_> {
             acceptance,
         })
     }
+}
+
+/// How many particles differ after resampling and moves: every moved one, plus one per parent
+/// among the unmoved.
+fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
+    let mut unmoved: Vec<usize> = parents
+        .iter()
+        .zip(moved)
+        .filter(|(_, m)| !**m)
+        .map(|(p, _)| *p)
+        .collect();
+    unmoved.dedup();
+    moved.iter().filter(|m| **m).count() + unmoved.len()
 }
