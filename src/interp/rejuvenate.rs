@@ -1,10 +1,12 @@
-//! Resample-move: after systematic resampling, every particle takes `MOVE_SWEEPS` Metropolis steps
-//! whose target is the exact posterior (truncated prior times the likelihood of every observation
-//! so far) and whose proposal is `N(0, h^2 Sigma)`: `Sigma` is the weighted covariance before
-//! resampling and `h` the file's `jitter`. The moves are the regularisation: they spread copies of
-//! the same parent apart (the jitter of a regularised particle filter) but, being accepted or
-//! rejected against the whole history, they never leave the posterior, so the set keeps its
-//! diversity without drifting away from the data.
+//! Assimilating observations: adaptive tempering with resample-move, and the check that the belief
+//! still explains the history.
+//!
+//! After systematic resampling every particle takes Metropolis steps whose target is the exact
+//! (tempered) posterior, the truncated prior times the likelihood of every observation so far, and
+//! whose proposal is `N(0, s^2 Sigma)`: `Sigma` the weighted covariance before resampling, `s` adapted
+//! to the acceptance rate (starting at and never above the file's `jitter`). The moves are the
+//! regularisation: they spread copies of the same parent apart, but being accepted or rejected
+//! against the whole history they never leave the posterior.
 
 use super::{Interpreter, RunError};
 use crate::belief::cholesky;
@@ -177,11 +179,6 @@ impl Interpreter<'_, '_> {
 
     /// Systematic resampling, then Metropolis moves against the full posterior.
     pub(super) fn rejuvenate(&mut self, sweeps: usize) -> Result<(), RunError> {
-        self.rejuvenate_scaled(sweeps, 1.0)
-    }
-
-    /// As `rejuvenate`, the first half of the sweeps with proposals `wide` times wider.
-    pub(super) fn rejuvenate_scaled(&mut self, sweeps: usize, wide: f64) -> Result<(), RunError> {
         let ess = self.belief.ess();
         let d = self.belief.dim;
         let all: Vec<usize> = (0..d).collect();
@@ -202,7 +199,7 @@ impl Interpreter<'_, '_> {
                 .collect();
             let mut sweep = 0;
             loop {
-                let scale = self.proposal_scale * if wide != 1.0 && sweep < sweeps / 2 { wide } else { 1.0 };
+                let scale = self.proposal_scale;
                 let mut accepted_here = 0usize;
                 for i in 0..n {
                     let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut self.rng)).collect();
