@@ -1,6 +1,8 @@
 //! Contact backends: what executes a guarded motion and reports what the sensor felt. A backend
 //! sees trajectories and observations only, never the hierarchy.
 
+pub mod process;
+pub mod protocol;
 pub mod replay;
 pub mod sim;
 

@@ -126,3 +126,41 @@ impl Backend for Replay {
         }
     }
 }
+
+/// Resuming an interrupted run: the recorded steps are served (and verified) from the log, the
+/// rest by the live backend.
+pub struct Resume {
+    replay: Replay,
+    live: Box<dyn Backend>,
+}
+
+impl Resume {
+    pub fn new(recording: &Recording, live: Box<dyn Backend>) -> Resume {
+        Resume {
+            replay: Replay::new(recording),
+            live,
+        }
+    }
+}
+
+impl Backend for Resume {
+    fn name(&self) -> &str {
+        self.live.name()
+    }
+
+    fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError> {
+        if step <= self.replay.len() {
+            self.replay.execute(step, trajectory)
+        } else {
+            self.live.execute(step, trajectory)
+        }
+    }
+
+    fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        if self.replay.goal.is_some() {
+            self.replay.reach(target)
+        } else {
+            self.live.reach(target)
+        }
+    }
+}

@@ -5,7 +5,8 @@ use super::source;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::backend::Backend;
-use seqasub::backend::replay::{Recording, Replay};
+use seqasub::backend::process::Process;
+use seqasub::backend::replay::{Recording, Replay, Resume};
 use seqasub::backend::sim::Simulator;
 use seqasub::belief::Belief;
 use seqasub::diagnostics::suggest;
@@ -44,6 +45,16 @@ pub struct RunArgs {
     /// The run log to replay, with `--backend replay`
     #[arg(long)]
     pub replay: Option<PathBuf>,
+    /// The bridge command of `--backend process`, run with `sh -c` (see docs/protocol.md)
+    #[arg(long)]
+    pub cmd: Option<String>,
+    /// Seconds to wait for each reply of the bridge
+    #[arg(long, default_value_t = 30.0)]
+    pub timeout: f64,
+    /// Continue an interrupted run: replay the steps of this log (verifying them), then go on with
+    /// the backend, appending to the same log
+    #[arg(long, conflicts_with_all = ["log", "replay"])]
+    pub resume: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -52,6 +63,8 @@ pub enum BackendKind {
     Sim,
     /// Serve the observations of a recorded run log (`--replay LOG`)
     Replay,
+    /// An external bridge process speaking the JSON Lines protocol (`--cmd`)
+    Process,
 }
 
 /// Parse `--truth` into a full parameter vector; missing names are drawn from the prior.
@@ -262,6 +275,49 @@ pub fn read_recording(path: &std::path::Path) -> Result<Recording, String> {
     Recording::parse(&text).map_err(|e| format!("error: `{}`: {e}", path.display()))
 }
 
+/// Open a log to append to, first cutting a partial last line (a crash mid-write).
+fn open_for_append(path: &std::path::Path) -> std::io::Result<std::fs::File> {
+    let bytes = std::fs::read(path)?;
+    let keep = bytes.iter().rposition(|b| *b == b'\n').map_or(0, |i| i + 1);
+    let file = std::fs::OpenOptions::new().write(true).open(path)?;
+    file.set_len(keep as u64)?;
+    drop(file);
+    std::fs::OpenOptions::new().append(true).open(path)
+}
+
+/// The log of a resumed run: the events already in the log are checked against the resumed
+/// run's and not written again; the rest are appended.
+struct Resumed {
+    expected: Vec<Event>,
+    seen: usize,
+    out: JsonLines<std::io::BufWriter<std::fs::File>>,
+}
+
+impl Resumed {
+    fn new(recording: &Recording, file: std::fs::File) -> Resumed {
+        Resumed {
+            expected: recording.events.clone(),
+            seen: 0,
+            out: JsonLines::new(std::io::BufWriter::new(file)),
+        }
+    }
+}
+
+impl Observer for Resumed {
+    fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        let index = self.seen;
+        self.seen += 1;
+        match self.expected.get(index) {
+            Some(recorded) if index == 0 || recorded == event => Ok(()),
+            Some(_) => Err(std::io::Error::other(format!(
+                "the resumed run differs from the log at event {}",
+                index + 1
+            ))),
+            None => self.out.event(event),
+        }
+    }
+}
+
 /// What a replay takes from the log's header: seed, particles and truth.
 pub struct Recorded {
     pub seed: u64,
@@ -308,11 +364,23 @@ pub fn run(args: &RunArgs) -> ExitCode {
         Err(error) => return ExitCode::from(source::report(&error)),
     };
     let file_hash = seqasub::log::fingerprint(&text);
+    let source_log = match (args.backend, &args.replay, &args.resume) {
+        (BackendKind::Replay, Some(path), _) | (_, _, Some(path)) => Some(path),
+        _ => None,
+    };
     let replay = match (args.backend, &args.replay) {
-        (BackendKind::Replay, Some(path)) => match read_recording(path).and_then(|r| Ok((recorded(&r, &tree)?, r))) {
-            Ok(r) => Some(r),
-            Err(message) => {
-                eprintln!("{message}");
+        _ if source_log.is_some() => match source_log.map(|p| read_recording(p)).and_then(Result::ok) {
+            Some(r) => match recorded(&r, &tree) {
+                Ok(h) => Some((h, r)),
+                Err(message) => {
+                    eprintln!("{message}");
+                    return ExitCode::from(2);
+                }
+            },
+            None => {
+                if let Some(Err(message)) = source_log.map(|p| read_recording(p)) {
+                    eprintln!("{message}");
+                }
                 return ExitCode::from(2);
             }
         },
@@ -336,7 +404,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
             return ExitCode::from(1);
         }
         if args.truth.is_some() {
-            eprintln!("error: `--truth` cannot be given with `--backend replay`: the truth is the log's");
+            eprintln!("error: `--truth` cannot be given when replaying or resuming: the truth is the log's");
             return ExitCode::from(2);
         }
     }
@@ -355,6 +423,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     let truth = match &replay {
         Some((header, _)) => header.truth.clone(),
+        None if args.backend == BackendKind::Process && args.truth.is_none() => None,
         None => match parse_truth(&tree, args.truth.as_deref(), seed) {
             Ok((truth, notes)) => {
                 for note in &notes {
@@ -368,23 +437,54 @@ pub fn run(args: &RunArgs) -> ExitCode {
             }
         },
     };
-    let log = match &args.log {
-        Some(path) => match std::fs::File::create(path) {
-            Ok(file) => Some(JsonLines::new(std::io::BufWriter::new(file))),
+    let log = match (&args.log, &args.resume) {
+        (Some(path), _) => match std::fs::File::create(path) {
+            Ok(file) => Some(Box::new(JsonLines::new(std::io::BufWriter::new(file))) as Box<dyn Observer>),
             Err(e) => {
                 eprintln!("error: cannot create the log `{}`: {e}", path.display());
                 return ExitCode::from(2);
             }
         },
-        None => None,
+        (None, Some(path)) => match (open_for_append(path), &replay) {
+            (Ok(file), Some((_, recording))) => Some(Box::new(Resumed::new(recording, file)) as Box<dyn Observer>),
+            (Err(e), _) => {
+                eprintln!("error: cannot append to the log `{}`: {e}", path.display());
+                return ExitCode::from(2);
+            }
+            _ => None,
+        },
+        (None, None) => None,
     };
-    let mut backend: Box<dyn Backend> = match &replay {
-        Some((_, recording)) => Box::new(Replay::new(recording)),
-        None => Box::new(Simulator::new(
-            &tree,
-            truth.as_deref().unwrap_or(&[]),
-            derive_seed(seed, STREAM_NOISE),
-        )),
+    let live: Result<Box<dyn Backend>, String> = match (args.backend, &replay) {
+        (BackendKind::Replay, Some((_, recording))) if args.resume.is_none() => Ok(Box::new(Replay::new(recording))),
+        (BackendKind::Replay, _) => Err("error: `--resume` goes on with a live backend: `sim` or `process`".into()),
+        (BackendKind::Process, _) => match &args.cmd {
+            Some(cmd) if args.timeout > 0.0 && args.timeout.is_finite() => {
+                Process::spawn(cmd, std::time::Duration::from_secs_f64(args.timeout))
+                    .map(|p| Box::new(p) as Box<dyn Backend>)
+                    .map_err(|e| format!("error: {e}"))
+            }
+            Some(_) => Err(format!(
+                "error: `--timeout {}` must be a positive number of seconds",
+                args.timeout
+            )),
+            None => Err("error: `--backend process` needs `--cmd \"...\"`, the bridge command".into()),
+        },
+        (BackendKind::Sim, _) => match &truth {
+            Some(t) => Ok(Box::new(Simulator::new(&tree, t, derive_seed(seed, STREAM_NOISE)))),
+            None => Err("error: the simulator needs a truth, and the log has none".into()),
+        },
+    };
+    let live = match live {
+        Ok(b) => b,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(1);
+        }
+    };
+    let mut backend: Box<dyn Backend> = match (&args.resume, &replay) {
+        (Some(_), Some((_, recording))) => Box::new(Resume::new(recording, live)),
+        _ => live,
     };
     let mut narrator = Narrator {
         names: tree.params.iter().map(|p| p.name.clone()).collect(),
@@ -398,7 +498,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     let mut log = log;
     let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
     if let Some(log) = log.as_mut() {
-        observers.push(log);
+        observers.push(log.as_mut());
     }
     let options = RunOptions {
         seed,

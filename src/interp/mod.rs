@@ -95,7 +95,7 @@ impl std::fmt::Display for RunError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             RunError::Backend { step, message } => write!(f, "backend failed at step {step}: {message}"),
-            RunError::Log(e) => write!(f, "cannot write the run log: {e}"),
+            RunError::Log(e) => write!(f, "run log: {e}"),
             RunError::Invalid(m) => f.write_str(m),
         }
     }

@@ -1,0 +1,304 @@
+//! The external-process backend: spawns a bridge command (`sh -c CMD`, from the command line only)
+//! and speaks the JSON Lines protocol of `docs/protocol.md` over its stdin and stdout. The bridge's
+//! stderr is passed through, each line prefixed with `[bridge]`. Every fault is a `BackendError`
+//! naming the step and what went wrong: the bridge fails to start, exits, hangs past the timeout,
+//! prints a line that is not JSON or not the protocol, replies to another id, or speaks another
+//! protocol version.
+
+use super::protocol::{GuardName, Motion, PROTOCOL_VERSION, Reply, Request, Transfer};
+use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
+use std::io::{BufRead, BufReader, Write};
+use std::os::unix::process::CommandExt;
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
+use std::time::Duration;
+
+enum Line {
+    Text(String),
+    Closed,
+}
+
+pub struct Process {
+    child: Child,
+    stdin: Option<ChildStdin>,
+    lines: Receiver<Line>,
+    timeout: Duration,
+    next_id: u64,
+    capabilities: Vec<String>,
+    pub bridge: String,
+}
+
+fn truncate(line: &str) -> String {
+    let mut s: String = line.chars().take(120).collect();
+    if s.len() < line.len() {
+        s.push_str("...");
+    }
+    s
+}
+
+impl Process {
+    /// Spawn the bridge and shake hands.
+    pub fn spawn(command: &str, timeout: Duration) -> Result<Process, BackendError> {
+        // Its own process group, so that stopping the bridge stops whatever `sh -c` started.
+        let mut child = Command::new("sh")
+            .arg("-c")
+            .arg(command)
+            .process_group(0)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .map_err(|e| BackendError(format!("cannot start the bridge `{command}`: {e}")))?;
+        let stdout = child
+            .stdout
+            .take()
+            .ok_or_else(|| BackendError("the bridge has no stdout".into()))?;
+        let stderr = child
+            .stderr
+            .take()
+            .ok_or_else(|| BackendError("the bridge has no stderr".into()))?;
+        let (sender, lines) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines() {
+                match line {
+                    Ok(l) => {
+                        if sender.send(Line::Text(l)).is_err() {
+                            return;
+                        }
+                    }
+                    Err(_) => break,
+                }
+            }
+            let _ = sender.send(Line::Closed);
+        });
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+                eprintln!("[bridge] {line}");
+            }
+        });
+        let stdin = child.stdin.take();
+        let mut process = Process {
+            child,
+            stdin,
+            lines,
+            timeout,
+            next_id: 1,
+            capabilities: Vec::new(),
+            bridge: String::new(),
+        };
+        process.send(
+            &Request::Hello {
+                protocol: PROTOCOL_VERSION,
+                client: format!("seqasub {}", env!("CARGO_PKG_VERSION")),
+            },
+            "the handshake",
+        )?;
+        match process.receive("the handshake")? {
+            Reply::Hello {
+                protocol,
+                bridge,
+                capabilities,
+            } => {
+                if protocol != PROTOCOL_VERSION {
+                    process.kill();
+                    return Err(BackendError(format!(
+                        "the bridge speaks protocol version {protocol}; this seqasub speaks version {PROTOCOL_VERSION}"
+                    )));
+                }
+                process.capabilities = capabilities;
+                process.bridge = bridge;
+                Ok(process)
+            }
+            other => Err(process.unexpected("the handshake", &other)),
+        }
+    }
+
+    /// Stop the bridge and everything in its process group.
+    fn kill(&mut self) {
+        let _ = Command::new("kill")
+            .args(["-KILL", "--", &format!("-{}", self.child.id())])
+            .stderr(Stdio::null())
+            .status();
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    fn exit_status(&mut self) -> String {
+        std::thread::sleep(Duration::from_millis(50));
+        match self.child.try_wait() {
+            Ok(Some(status)) => match status.code() {
+                Some(127) => "exit status 127: command not found?".to_string(),
+                Some(code) => format!("exit status {code}"),
+                None => "killed by a signal".to_string(),
+            },
+            _ => "still running".to_string(),
+        }
+    }
+
+    fn send(&mut self, request: &Request, at: &str) -> Result<(), BackendError> {
+        let line = serde_json::to_string(request).map_err(|e| BackendError(format!("cannot encode a request: {e}")))?;
+        let result = match self.stdin.as_mut() {
+            Some(stdin) => writeln!(stdin, "{line}").and_then(|_| stdin.flush()),
+            None => Err(std::io::Error::other("stdin closed")),
+        };
+        result.map_err(|_| {
+            let status = self.exit_status();
+            BackendError(format!(
+                "the bridge exited ({status}) before {at}: it no longer reads its input"
+            ))
+        })
+    }
+
+    fn receive(&mut self, at: &str) -> Result<Reply, BackendError> {
+        match self.lines.recv_timeout(self.timeout) {
+            Ok(Line::Text(line)) => {
+                let value: serde_json::Value = serde_json::from_str(&line).map_err(|_| {
+                    BackendError(format!(
+                        "the bridge printed a line that is not JSON during {at}: `{}`",
+                        truncate(&line)
+                    ))
+                })?;
+                let reply: Reply = serde_json::from_value(value).map_err(|e| {
+                    BackendError(format!(
+                        "the bridge printed a line that is not a protocol message during {at} ({e}): `{}`",
+                        truncate(&line)
+                    ))
+                })?;
+                if let Reply::Error { message, .. } = &reply {
+                    return Err(BackendError(format!(
+                        "the bridge reported an error during {at}: {message}"
+                    )));
+                }
+                Ok(reply)
+            }
+            Ok(Line::Closed) | Err(RecvTimeoutError::Disconnected) => {
+                let status = self.exit_status();
+                Err(BackendError(format!(
+                    "the bridge exited ({status}) during {at}, before replying"
+                )))
+            }
+            Err(RecvTimeoutError::Timeout) => {
+                self.kill();
+                Err(BackendError(format!(
+                    "the bridge did not reply within {:.1} s during {at} (see --timeout); it was stopped",
+                    self.timeout.as_secs_f64()
+                )))
+            }
+        }
+    }
+
+    fn unexpected(&mut self, at: &str, reply: &Reply) -> BackendError {
+        self.kill();
+        BackendError(format!(
+            "the bridge sent `{}` during {at}",
+            serde_json::to_string(reply).unwrap_or_default()
+        ))
+    }
+
+    fn check_id(&mut self, at: &str, expected: u64, got: u64) -> Result<(), BackendError> {
+        if expected != got {
+            self.kill();
+            return Err(BackendError(format!(
+                "the bridge replied to request id {got} during {at}, but seqasub waits for id {expected}"
+            )));
+        }
+        Ok(())
+    }
+}
+
+impl Backend for Process {
+    fn name(&self) -> &str {
+        "process"
+    }
+
+    fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+        let guard = GuardName::from(t.guard);
+        let needed = match guard {
+            GuardName::Contact => "contact",
+            GuardName::Release => "release",
+        };
+        if !self.capabilities.iter().any(|c| c == needed) {
+            return Err(BackendError(format!(
+                "the bridge does not announce the `{needed}` capability that step {step} needs"
+            )));
+        }
+        let id = self.next_id;
+        self.next_id += 1;
+        let at = format!("step {step} (request id {id})");
+        let request = Request::Execute {
+            id,
+            step,
+            transfer: Transfer {
+                from: t.from,
+                to: t.start,
+            },
+            motion: Motion {
+                start: t.start,
+                direction: t.direction,
+                max_length: t.max_length,
+                guard,
+                speed: t.speed,
+            },
+        };
+        self.send(&request, &at)?;
+        match self.receive(&at)? {
+            Reply::Observation {
+                id: got,
+                fired,
+                distance,
+                end,
+                force,
+                ..
+            } => {
+                self.check_id(&at, id, got)?;
+                Ok(Observation {
+                    fired,
+                    distance,
+                    end,
+                    force,
+                })
+            }
+            other => Err(self.unexpected(&at, &other)),
+        }
+    }
+
+    fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        let id = self.next_id;
+        self.next_id += 1;
+        let at = format!("the goal motion (request id {id})");
+        self.send(&Request::Goal { id, target }, &at)?;
+        match self.receive(&at)? {
+            Reply::Reached { id: got, reached } => {
+                self.check_id(&at, id, got)?;
+                if reached.iter().any(|v| !v.is_finite()) {
+                    return Err(BackendError(format!(
+                        "the bridge reported an impossible position during {at}"
+                    )));
+                }
+                Ok(GoalReport { reached })
+            }
+            other => Err(self.unexpected(&at, &other)),
+        }
+    }
+}
+
+impl Drop for Process {
+    fn drop(&mut self) {
+        if self.stdin.is_some() {
+            let line = serde_json::to_string(&Request::Shutdown).unwrap_or_default();
+            if let Some(stdin) = self.stdin.as_mut() {
+                let _ = writeln!(stdin, "{line}");
+                let _ = stdin.flush();
+            }
+            self.stdin = None;
+        }
+        for _ in 0..20 {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(25));
+        }
+        self.kill();
+        let _ = self.child.wait();
+    }
+}

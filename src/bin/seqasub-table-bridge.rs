@@ -1,0 +1,192 @@
+//! The reference bridge: a process that speaks seqasub's JSON Lines protocol (`docs/protocol.md`)
+//! and simulates a table world with sensor noise, knowing nothing of any hierarchy. The tests use
+//! it as a real child process, including its fault modes.
+//!
+//! ```sh
+//! seqasub run hierarchies/peg_in_hole.hier --backend process \
+//!   --cmd "target/release/seqasub-table-bridge --table 0.01,-0.02,0.72,0.85,1.15 --seed 3"
+//! ```
+
+use clap::Parser;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+use seqasub::backend::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
+use seqasub::math::{Pose, Vector, point, vector};
+use seqasub::tree::Guard;
+use seqasub::world::{Segment, World, WorldBox};
+use std::io::{BufRead, Write};
+
+#[derive(Parser)]
+#[command(about = "A simulated table world behind seqasub's process protocol")]
+struct Args {
+    /// The table: centre x, centre y, top height, width (x), length (y), and optionally yaw in degrees
+    #[arg(long, default_value = "0,0,0.7,0.8,1.2")]
+    table: String,
+    /// Thickness of the table top (m)
+    #[arg(long, default_value_t = 0.04)]
+    thickness: f64,
+    /// Probe radius (m)
+    #[arg(long, default_value_t = 0.01)]
+    radius: f64,
+    /// Standard deviation of the reported distance (m)
+    #[arg(long, default_value_t = 0.002)]
+    noise: f64,
+    /// Seed of the noise; step k's noise depends on the seed and k only
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Wait this long before each reply (ms)
+    #[arg(long, default_value_t = 0)]
+    delay_ms: u64,
+    /// Fault: exit with status 3 instead of answering request K + 1
+    #[arg(long)]
+    die_after: Option<u64>,
+    /// Fault: stop answering after K requests
+    #[arg(long)]
+    hang_after: Option<u64>,
+    /// Fault: print a line that is not JSON after K requests
+    #[arg(long)]
+    garbage_after: Option<u64>,
+    /// Fault: print JSON that is not a protocol message after K requests
+    #[arg(long)]
+    off_protocol_after: Option<u64>,
+    /// Fault: answer the wrong id after K requests
+    #[arg(long)]
+    wrong_id_after: Option<u64>,
+    /// Fault: report a negative distance after K requests
+    #[arg(long)]
+    negative_after: Option<u64>,
+    /// The protocol version to announce
+    #[arg(long, default_value_t = PROTOCOL_VERSION)]
+    protocol: u32,
+}
+
+fn world(args: &Args) -> Result<World, String> {
+    let v: Vec<f64> = args
+        .table
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("--table: {e}"))?;
+    if v.len() < 5 {
+        return Err("--table needs x,y,z,w,l[,yaw_deg]".into());
+    }
+    let yaw = v.get(5).copied().unwrap_or(0.0).to_radians();
+    let half = Vector::new(v[3] / 2.0, v[4] / 2.0, args.thickness / 2.0);
+    let pose = Pose::new(Vector::new(v[0], v[1], v[2] - args.thickness / 2.0), Vector::z() * yaw);
+    let table = WorldBox {
+        pose,
+        cuboid: parry3d_f64::shape::Cuboid::new(half),
+        top: v[2],
+    };
+    Ok(World {
+        boxes: vec![table],
+        floor: Some(0.0),
+    })
+}
+
+fn main() {
+    let args = Args::parse();
+    let world = match world(&args) {
+        Ok(w) => w,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
+    let stdin = std::io::stdin();
+    let mut out = std::io::stdout();
+    let mut served = 0u64;
+    let say = |reply: &Reply, out: &mut std::io::Stdout| {
+        let _ = writeln!(out, "{}", serde_json::to_string(reply).unwrap_or_default());
+        let _ = out.flush();
+    };
+    for line in stdin.lock().lines().map_while(Result::ok) {
+        let request: Request = match serde_json::from_str(&line) {
+            Ok(r) => r,
+            Err(e) => {
+                say(
+                    &Reply::Error {
+                        id: None,
+                        message: format!("not a request: {e}"),
+                    },
+                    &mut out,
+                );
+                continue;
+            }
+        };
+        if matches!(request, Request::Execute { .. } | Request::Goal { .. }) {
+            served += 1;
+            if args.die_after.is_some_and(|k| served > k) {
+                eprintln!("dying as asked, at request {served}");
+                std::process::exit(3);
+            }
+            if args.hang_after.is_some_and(|k| served > k) {
+                eprintln!("hanging as asked, at request {served}");
+                std::thread::sleep(std::time::Duration::from_secs(3600));
+            }
+            if args.garbage_after.is_some_and(|k| served > k) {
+                let _ = writeln!(out, "Traceback (most recent call last): oops");
+                let _ = out.flush();
+                continue;
+            }
+            if args.off_protocol_after.is_some_and(|k| served > k) {
+                let _ = writeln!(out, "{{\"type\": \"weather\", \"sunny\": true}}");
+                let _ = out.flush();
+                continue;
+            }
+            if args.delay_ms > 0 {
+                std::thread::sleep(std::time::Duration::from_millis(args.delay_ms));
+            }
+        }
+        match request {
+            Request::Hello { .. } => say(
+                &Reply::Hello {
+                    protocol: args.protocol,
+                    bridge: "seqasub-table-bridge".into(),
+                    capabilities: vec!["contact".into(), "release".into()],
+                },
+                &mut out,
+            ),
+            Request::Execute { id, step, motion, .. } => {
+                let guard = match motion.guard {
+                    GuardName::Contact => Guard::Contact,
+                    GuardName::Release => Guard::Release,
+                };
+                let segment = Segment {
+                    start: point(motion.start),
+                    direction: vector(motion.direction),
+                    max_length: motion.max_length,
+                    guard,
+                };
+                let truth = world.observe(args.radius, &segment);
+                let mut rng = ChaCha8Rng::seed_from_u64(seqasub::interp::derive_seed(args.seed, step as u64));
+                let noise = Normal::new(0.0, args.noise).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
+                let travelled = truth.unwrap_or(motion.max_length);
+                let end = [0, 1, 2].map(|k| motion.start[k] + motion.direction[k] * travelled);
+                let mut distance = truth.map(|d| (d + noise).clamp(0.0, motion.max_length));
+                if args.negative_after.is_some_and(|k| served > k) {
+                    distance = Some(-0.1);
+                }
+                let id = if args.wrong_id_after.is_some_and(|k| served > k) {
+                    id + 100
+                } else {
+                    id
+                };
+                say(
+                    &Reply::Observation {
+                        id,
+                        fired: truth.is_some() || distance.is_some(),
+                        distance,
+                        end,
+                        contact_point: None,
+                        force: None,
+                    },
+                    &mut out,
+                );
+            }
+            Request::Goal { id, target } => say(&Reply::Reached { id, reached: target }, &mut out),
+            Request::Shutdown => return,
+        }
+    }
+}
