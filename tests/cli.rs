@@ -299,3 +299,244 @@ fn a_logged_run_replays_to_the_same_output_and_divergence_is_named() {
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
+
+fn bridge(extra: &str) -> String {
+    format!("{BRIDGE} --table 0.01,-0.02,0.72,0.85,1.15 --seed 3 {extra}")
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("seqasub-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    dir
+}
+
+#[test]
+fn a_run_through_the_reference_bridge_replays_cleanly() {
+    let dir = temp_dir("bridge");
+    let log = dir.join("p.jsonl").display().to_string();
+    let cmd = bridge("");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--log",
+        &log,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    // The bridge's table is [x, y, z] = [0.01, -0.02, 0.72]: the goal is its centre.
+    let goal: Vec<f64> = v["goal"]
+        .as_array()
+        .expect("goal")
+        .iter()
+        .map(|g| g.as_f64().expect("number"))
+        .collect();
+    for (g, t) in goal.iter().zip([0.01, -0.02, 0.72]) {
+        assert!((g - t).abs() < 0.01, "goal {goal:?}");
+    }
+    let check = seqasub(&["replay", &log]);
+    assert_eq!(check.status.code(), Some(0), "{}", stderr(&check));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn every_bridge_fault_is_a_clear_error_with_the_log_intact() {
+    let dir = temp_dir("faults");
+    let cases = [
+        ("--die-after 3", "the bridge exited (exit status 3) during step 4"),
+        ("--hang-after 2", "did not reply within 1.0 s during step 3"),
+        ("--garbage-after 1", "not JSON during step 2"),
+        ("--off-protocol-after 1", "not a protocol message during step 2"),
+        (
+            "--wrong-id-after 2",
+            "replied to request id 103 during step 3 (request id 3), but seqasub waits for id 3",
+        ),
+        ("--negative-after 2", "impossible observation: distance -0.1"),
+        (
+            "--protocol 99",
+            "the bridge speaks protocol version 99; this seqasub speaks version 1",
+        ),
+    ];
+    for (fault, message) in cases {
+        let log = dir.join("f.jsonl");
+        let _ = std::fs::remove_file(&log);
+        let cmd = bridge(fault);
+        let log_arg = log.display().to_string();
+        let o = seqasub(&[
+            "run",
+            "hierarchies/peg_in_hole.hier",
+            "--backend",
+            "process",
+            "--cmd",
+            &cmd,
+            "--timeout",
+            "1",
+            "--log",
+            &log_arg,
+            "--quiet",
+        ]);
+        assert_eq!(o.status.code(), Some(1), "{fault}: {}", stderr(&o));
+        assert!(stderr(&o).contains(message), "{fault}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+        let text = std::fs::read_to_string(&log).unwrap_or_default();
+        for line in text.lines() {
+            let _: serde_json::Value = serde_json::from_str(line).expect("the log up to the fault is valid");
+        }
+        if fault != "--protocol 99" {
+            let steps = text.lines().filter(|l| l.contains("\"event\":\"action\"")).count();
+            let expected_steps = fault
+                .rsplit(' ')
+                .next()
+                .and_then(|k| k.parse::<usize>().ok())
+                .expect("k");
+            assert_eq!(
+                steps, expected_steps,
+                "{fault}: the actions before the fault are logged"
+            );
+        }
+    }
+    // The bridge's stderr is passed through, marked.
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &bridge("--die-after 1"),
+        "--quiet",
+    ]);
+    assert!(stderr(&o).contains("[bridge] dying as asked"), "{}", stderr(&o));
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        "no-such-bridge-command-here",
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("command not found"), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_killed_run_resumes_to_the_uninterrupted_result() {
+    let dir = temp_dir("resume");
+    let cmd = bridge("--delay-ms 100");
+    let full = dir.join("full.jsonl").display().to_string();
+    let uninterrupted = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--log",
+        &full,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(uninterrupted.status.code(), Some(0), "{}", stderr(&uninterrupted));
+    let total_steps = std::fs::read_to_string(&full)
+        .expect("log")
+        .lines()
+        .filter(|l| l.contains("\"event\":\"action\""))
+        .count();
+    // Kill after a step chosen from the clock, somewhere inside the run.
+    let kill_after = 1
+        + (std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.subsec_nanos() as usize)
+            % (total_steps - 1));
+    let partial = dir.join("partial.jsonl");
+    let partial_arg = partial.display().to_string();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_seqasub"))
+        .args([
+            "run",
+            "hierarchies/peg_in_hole.hier",
+            "--backend",
+            "process",
+            "--cmd",
+            &cmd,
+            "--log",
+            &partial_arg,
+            "--quiet",
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let start = std::time::Instant::now();
+    loop {
+        let steps = std::fs::read_to_string(&partial)
+            .unwrap_or_default()
+            .lines()
+            .filter(|l| l.contains("\"event\":\"action\""))
+            .count();
+        if steps >= kill_after || start.elapsed().as_secs() > 60 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().expect("SIGKILL");
+    let _ = child.wait();
+    let resumed = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--resume",
+        &partial_arg,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        resumed.status.code(),
+        Some(0),
+        "killed after step {kill_after}: {}",
+        stderr(&resumed)
+    );
+    assert_eq!(
+        stdout(&resumed),
+        stdout(&uninterrupted),
+        "killed after step {kill_after}"
+    );
+    assert_eq!(
+        std::fs::read(&partial).expect("partial"),
+        std::fs::read(&full).expect("full"),
+        "the completed log equals the uninterrupted one"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_log_cut_mid_line_resumes_with_the_simulator() {
+    let dir = temp_dir("cut");
+    let full = dir.join("full.jsonl").display().to_string();
+    let args = ["run", "hierarchies/peg_in_hole.hier", "--seed", "8", "--format", "json"];
+    let uninterrupted = seqasub(&[&args[..], &["--log", &full]].concat());
+    assert_eq!(uninterrupted.status.code(), Some(0));
+    let bytes = std::fs::read(&full).expect("log");
+    let cut = dir.join("cut.jsonl");
+    std::fs::write(&cut, &bytes[..bytes.len() * 3 / 5]).expect("write");
+    let cut_arg = cut.display().to_string();
+    let resumed = seqasub(&[&args[..4], &["--format", "json", "--resume", &cut_arg]].concat());
+    assert_eq!(resumed.status.code(), Some(0), "{}", stderr(&resumed));
+    assert_eq!(stdout(&resumed), stdout(&uninterrupted));
+    assert_eq!(std::fs::read(&cut).expect("cut"), bytes);
+    // Resuming a complete log replays it to the same result and appends nothing.
+    let again = seqasub(&[&args[..4], &["--format", "json", "--resume", &cut_arg]].concat());
+    assert_eq!(stdout(&again), stdout(&uninterrupted));
+    assert_eq!(std::fs::read(&cut).expect("cut"), bytes);
+    let _ = std::fs::remove_dir_all(&dir);
+}

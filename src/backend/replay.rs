@@ -12,10 +12,16 @@ pub struct Recording {
 }
 
 impl Recording {
-    /// Parse a log; a line that is not an event is an error naming the line.
+    /// Parse a log; a line that is not an event is an error naming the line, except an unfinished
+    /// last line (no line break after it: the writer was killed mid-line), which is left out.
     pub fn parse(text: &str) -> Result<Recording, String> {
+        let complete = match text.rfind('\n') {
+            Some(i) if i + 1 < text.len() && serde_json::from_str::<Event>(&text[i + 1..]).is_err() => &text[..i + 1],
+            None if !text.is_empty() && serde_json::from_str::<Event>(text).is_err() && !text.ends_with('\n') => "",
+            _ => text,
+        };
         let mut events = Vec::new();
-        for (i, line) in text.lines().enumerate() {
+        for (i, line) in complete.lines().enumerate() {
             if line.trim().is_empty() {
                 continue;
             }
