@@ -27,6 +27,7 @@ fn main() {
                 particles: tree.belief.particles,
                 file: file.into(),
                 file_hash: String::new(),
+                source: String::new(),
                 truth: Some(truth),
             };
             let start = Instant::now();

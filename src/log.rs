@@ -46,6 +46,9 @@ pub enum Event {
         /// FNV-1a 64 of the hierarchy file's text.
         file_hash: String,
         file: String,
+        /// The hierarchy file's text.
+        #[serde(default)]
+        source: String,
         seed: u64,
         particles: usize,
         backend: String,

@@ -31,6 +31,7 @@ fn run_with(tree: &TaskTree, seed: u64, truth: Vec<f64>, observers: Vec<&mut dyn
         particles: tree.belief.particles,
         file: "test".into(),
         file_hash: "0".into(),
+        source: String::new(),
         truth: Some(truth),
     };
     Interpreter::new(tree, &mut backend, observers, options)
@@ -174,6 +175,7 @@ fn an_unexplained_observation_is_reported_and_recovered_from() {
         particles: 500,
         file: "t".into(),
         file_hash: "0".into(),
+        source: String::new(),
         truth: Some(truth),
     };
     let report = Interpreter::new(&tree, &mut backend, vec![&mut recorder], options)

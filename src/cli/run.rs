@@ -505,6 +505,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
         particles,
         file: args.file.display().to_string(),
         file_hash,
+        source: text.clone(),
         truth,
     };
     match Interpreter::new(&tree, backend.as_mut(), observers, options).run() {

@@ -44,6 +44,8 @@ pub struct RunOptions {
     pub particles: usize,
     pub file: String,
     pub file_hash: String,
+    /// The hierarchy file's text, kept in the log's header so that a replay can recompile it.
+    pub source: String,
     /// The true parameters, when known (simulation): used only for the report's errors.
     pub truth: Option<Vec<f64>>,
 }
@@ -228,6 +230,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let header = Event::Header {
             version: crate::log::LOG_VERSION,
             file_hash: self.options.file_hash.clone(),
+            source: self.options.source.clone(),
             file: self.options.file.clone(),
             seed: self.options.seed,
             particles: self.options.particles,
