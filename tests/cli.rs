@@ -540,3 +540,29 @@ fn a_log_cut_mid_line_resumes_with_the_simulator() {
     assert_eq!(std::fs::read(&cut).expect("cut"), bytes);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn replay_recompiles_the_source_recorded_in_the_log() {
+    let dir = temp_dir("source");
+    let log = dir.join("h.jsonl");
+    let log_arg = log.display().to_string();
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--log", &log_arg, "--quiet"]);
+    assert_eq!(o.status.code(), Some(0));
+    let text = std::fs::read_to_string(&log).expect("log");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut header: serde_json::Value = serde_json::from_str(&lines[0]).expect("header");
+    assert!(header["source"].as_str().is_some_and(|s| s.contains("task Detect_Z")));
+    header["source"] = serde_json::Value::String(
+        header["source"]
+            .as_str()
+            .expect("source")
+            .replace("noise 2 mm", "noise 3 mm"),
+    );
+    lines[0] = header.to_string();
+    let edited = dir.join("edited.jsonl");
+    std::fs::write(&edited, lines.join("\n") + "\n").expect("write");
+    let o = seqasub(&["replay", &edited.display().to_string()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("compiles to another tree"), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}

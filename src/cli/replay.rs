@@ -1,6 +1,7 @@
-//! `seqasub replay LOG`: re-check a run log on its own. The hierarchy is the tree recorded in the
-//! log's header (or `--file`, whose hash must match); the interpreter runs against the recorded
-//! observations and every event it emits must equal the recorded one.
+//! `seqasub replay LOG`: re-check a run log on its own. The hierarchy is recompiled from the source
+//! recorded in the log's header (and must give the recorded tree), or from `--file`, whose hash must
+//! match; the interpreter runs against the recorded observations and every event it emits must
+//! equal the recorded one.
 
 use super::run::{read_recording, recorded};
 use super::source;
@@ -31,11 +32,13 @@ fn comparable(event: &Event) -> Event {
             truth,
             prior,
             tree,
+            source,
             ..
         } => Event::Header {
             version,
             file_hash,
             file: String::new(),
+            source,
             seed,
             particles,
             backend: String::new(),
@@ -57,7 +60,11 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         }
     };
     let Event::Header {
-        tree, file_hash, file, ..
+        tree,
+        file_hash,
+        file,
+        source: recorded_source,
+        ..
     } = recording.header()
     else {
         eprintln!("error: `{}` has no header", args.log.display());
@@ -78,6 +85,22 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
             }
             Err(error) => return ExitCode::from(source::report(&error)),
         },
+        // Recompile the source recorded in the header; it must give the recorded tree.
+        None if !recorded_source.is_empty() => match seqasub::compile(recorded_source) {
+            Ok(compiled) if compiled == **tree => compiled,
+            Ok(_) => {
+                eprintln!("diverged: the hierarchy recorded in the log compiles to another tree with this seqasub");
+                return ExitCode::from(1);
+            }
+            Err(diagnostics) => {
+                let name = format!("{file} (recorded in the log)");
+                eprint!(
+                    "{}",
+                    seqasub::diagnostics::render(&diagnostics, &name, recorded_source, source::colour())
+                );
+                return ExitCode::from(1);
+            }
+        },
         None => (**tree).clone(),
     };
     let header = match recorded(&recording, &tree) {
@@ -95,6 +118,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         particles: header.particles,
         file: file.clone(),
         file_hash: header.file_hash.clone(),
+        source: recorded_source.clone(),
         truth: header.truth.clone(),
     };
     let result = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run();
