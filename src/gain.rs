@@ -13,7 +13,9 @@
 //! action; it is the reference of the tests. `information_gain` groups the outcomes into bins of
 //! `sigma / 4` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
 //! from the particles within `WINDOW` sigma (the Gaussian term of the others is below 1e-7 of
-//! its peak). It is within 1 % (or 1e-3 nats) of the exact value on the shipped
+//! its peak), grouped: particles whose predictions lie within `sigma / 32` of each other share one
+//! kernel value, at their weighted mean prediction, and enter as one set of sufficient statistics.
+//! The cost per action is thus at most (outcome bins) x (groups in a window) x k^2, whatever N. It is within 1 % (or 1e-3 nats) of the exact value on the shipped
 //! problems (tested).
 
 use crate::belief::gaussian_entropy;
@@ -23,6 +25,8 @@ use nalgebra::DMatrix;
 pub const WINDOW: f64 = 6.0;
 /// Width of an outcome bin, in sigma.
 pub const BIN: f64 = 0.25;
+/// Width of a particle group (particles whose predictions are this close share one kernel value), in sigma.
+pub const GROUP: f64 = 1.0 / 32.0;
 
 /// The sensor of one action: noise, miss probability and the segment's length.
 #[derive(Clone, Copy, Debug)]
@@ -162,45 +166,60 @@ pub fn information_gain(
     }
     let prior = all.entropy(resolution);
     order.sort_by(|&a, &b| predicted[a].total_cmp(&predicted[b]).then(a.cmp(&b)));
+    // Particle groups: runs of the sorted events within `GROUP` sigma, each with its statistics and
+    // its weighted mean prediction.
+    let group_width = GROUP * sensor.sigma;
+    let mut groups: Vec<(f64, Stats)> = Vec::new();
     let mut events = Stats::zero(k);
-    for &i in &order {
-        events.add(weights[i], &values[i * k..(i + 1) * k]);
+    let mut start = 0usize;
+    while start < order.len() {
+        let first = predicted[order[start]];
+        let mut stats = Stats::zero(k);
+        let mut mean = 0.0;
+        let mut end = start;
+        while end < order.len() && predicted[order[end]] < first + group_width {
+            let i = order[end];
+            stats.add(weights[i], &values[i * k..(i + 1) * k]);
+            mean += weights[i] * predicted[i];
+            end += 1;
+        }
+        let mean = if stats.w > 0.0 { mean / stats.w } else { first };
+        events.add_stats(1.0, &stats);
+        groups.push((mean, stats));
+        start = end;
     }
     let m = sensor.miss;
     let norm = 1.0 / (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt());
     let mut expected = 0.0;
-    // Outcome bins over the sorted events.
+    // Outcome bins over the groups.
     let width = BIN * sensor.sigma;
     let (mut lo, mut hi) = (0usize, 0usize);
     let mut start = 0usize;
-    while start < order.len() {
-        let first = predicted[order[start]];
+    while start < groups.len() {
+        let first = groups[start].0;
         let mut end = start;
         let (mut w_bin, mut o_bin) = (0.0, 0.0);
-        while end < order.len() && predicted[order[end]] < first + width {
-            w_bin += weights[order[end]];
-            o_bin += weights[order[end]] * predicted[order[end]];
+        while end < groups.len() && groups[end].0 < first + width {
+            w_bin += groups[end].1.w;
+            o_bin += groups[end].1.w * groups[end].0;
             end += 1;
         }
-        let outcome = if w_bin > 0.0 { o_bin / w_bin } else { first };
         start = end;
         if w_bin <= 0.0 {
             continue;
         }
-        while lo < order.len() && predicted[order[lo]] < outcome - WINDOW * sensor.sigma {
+        let outcome = o_bin / w_bin;
+        while lo < groups.len() && groups[lo].0 < outcome - WINDOW * sensor.sigma {
             lo += 1;
         }
         hi = hi.max(lo);
-        while hi < order.len() && predicted[order[hi]] <= outcome + WINDOW * sensor.sigma {
+        while hi < groups.len() && groups[hi].0 <= outcome + WINDOW * sensor.sigma {
             hi += 1;
         }
         let mut post = Stats::zero(k);
-        for &i in &order[lo..hi] {
-            let z = (outcome - predicted[i]) / sensor.sigma;
-            post.add(
-                weights[i] * (1.0 - m) * norm * (-0.5 * z * z).exp(),
-                &values[i * k..(i + 1) * k],
-            );
+        for (mean, stats) in &groups[lo..hi] {
+            let z = (outcome - mean) / sensor.sigma;
+            post.add_stats((1.0 - m) * norm * (-0.5 * z * z).exp(), stats);
         }
         post.add_stats(m / sensor.max_length, &none);
         expected += w_bin * post.entropy(resolution);

@@ -83,24 +83,36 @@ impl World {
     }
 
     fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let ball = Ball::new(radius);
-        let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
         let mut best: Option<f64> = None;
         for b in &self.boxes {
-            let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
-            if let Ok(Some(hit)) = cast_shapes(
-                &ball_pose,
-                &s.direction,
-                &ball,
-                &b.pose,
-                &Vector::zeros(),
-                &b.cuboid,
-                options,
-            ) && best.is_none_or(|d| hit.time_of_impact < d)
+            let hit = match cast_ball_box_closed_form(b, radius, s) {
+                Cast::Hit(t) => Some(t),
+                Cast::Miss => None,
+                Cast::EdgeOrCorner => cast_ball_box_parry(b, radius, s),
+            };
+            if let Some(t) = hit
+                && best.is_none_or(|d| t < d)
             {
-                best = Some(hit.time_of_impact.max(0.0));
+                best = Some(t);
             }
         }
+        self.floor_contact(radius, s, best)
+    }
+
+    /// The ball cast against every box with parry alone (the reference of the closed form).
+    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for b in &self.boxes {
+            if let Some(t) = cast_ball_box_parry(b, radius, s)
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        self.floor_contact(radius, s, best)
+    }
+
+    fn floor_contact(&self, radius: f64, s: &Segment, mut best: Option<f64>) -> Option<f64> {
         if let Some(h) = self.floor {
             let gap = s.start.z - radius - h;
             let t = if gap <= EPSILON {
@@ -145,6 +157,75 @@ impl World {
         let ray = Ray::new(origin, horizontal);
         let exit = b.cuboid.cast_ray(&b.pose, &ray, s.max_length, false)?;
         Some(exit.max(0.0))
+    }
+}
+
+enum Cast {
+    Hit(f64),
+    Miss,
+    /// The first touch is on an edge or a corner: the closed form leaves those to parry.
+    EdgeOrCorner,
+}
+
+/// Ball against box by parry's shape cast.
+fn cast_ball_box_parry(b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
+    let ball = Ball::new(radius);
+    let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
+    let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
+    match cast_shapes(
+        &ball_pose,
+        &s.direction,
+        &ball,
+        &b.pose,
+        &Vector::zeros(),
+        &b.cuboid,
+        options,
+    ) {
+        Ok(Some(hit)) => Some(hit.time_of_impact.max(0.0)),
+        _ => None,
+    }
+}
+
+/// Ball against box in closed form: the ray of the ball's centre against the box grown by the
+/// radius. Exact when the first touch is on a face (the common case: a probe coming down on a table);
+/// an edge or corner touch is reported as such, for parry to resolve.
+fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
+    let origin = b.pose.inverse_transform_point(&s.start);
+    let direction = b.pose.inverse_transform_vector(&s.direction);
+    let h = b.cuboid.half_extents;
+    // Already touching: the distance from the centre to the box is at most the radius.
+    let outside = Vector::new(
+        (origin.x.abs() - h.x).max(0.0),
+        (origin.y.abs() - h.y).max(0.0),
+        (origin.z.abs() - h.z).max(0.0),
+    );
+    if outside.norm() <= radius {
+        return Cast::Hit(0.0);
+    }
+    let grown = [h.x + radius, h.y + radius, h.z + radius];
+    let (o, d) = ([origin.x, origin.y, origin.z], [direction.x, direction.y, direction.z]);
+    let (mut enter, mut exit) = (0.0f64, s.max_length);
+    for a in 0..3 {
+        if d[a].abs() < 1e-15 {
+            if o[a].abs() > grown[a] {
+                return Cast::Miss;
+            }
+        } else {
+            let t1 = (-grown[a] - o[a]) / d[a];
+            let t2 = (grown[a] - o[a]) / d[a];
+            enter = enter.max(t1.min(t2));
+            exit = exit.min(t1.max(t2));
+        }
+    }
+    if enter > exit {
+        return Cast::Miss;
+    }
+    let hit = [o[0] + enter * d[0], o[1] + enter * d[1], o[2] + enter * d[2]];
+    let beyond = (0..3).filter(|&a| hit[a].abs() > [h.x, h.y, h.z][a] + 1e-12).count();
+    if beyond <= 1 {
+        Cast::Hit(enter)
+    } else {
+        Cast::EdgeOrCorner
     }
 }
 
