@@ -1,6 +1,7 @@
 //! Command-line parsing (clap) and the commands. Exit codes: 0 success, 1 the input has problems
 //! (diagnostics, a failed run), 2 usage or IO errors.
 
+mod bench;
 mod check;
 mod replay;
 mod run;
@@ -68,6 +69,11 @@ enum Command {
         after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub replay run.jsonl\n  seqasub replay run.jsonl --file hierarchies/peg_in_hole.hier\n\nExit status: 0 when the replay is identical, 1 when it diverged, 2 on usage or IO errors."
     )]
     Replay(replay::ReplayArgs),
+    /// Time the kernels of a run: prediction, information gain, belief update, whole run
+    #[command(
+        after_help = "Examples:\n  seqasub bench hierarchies/peg_in_hole.hier\n  seqasub bench hierarchies/peg_in_hole.hier --particles 10000 --actions 1000 --jobs 2 --format json"
+    )]
+    Bench(bench::BenchArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -84,5 +90,6 @@ pub fn main() -> ExitCode {
         Command::Parse { file, emit } => check::parse(&file, emit),
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
+        Command::Bench(args) => bench::bench(&args),
     }
 }

@@ -433,34 +433,26 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             let preds = predictions
                 .as_ref()
                 .ok_or_else(|| RunError::Invalid("internal error: no predictions".into()))?;
-            let values = centred_values(
-                &self.belief.weights,
-                &self.belief.particles,
-                self.belief.dim,
+            let gains = gains(
+                &self.belief,
                 &t.localizes,
+                &candidates,
+                &executed,
+                preds,
+                tree.probe.noise,
+                tree.probe.miss,
             );
-            let resolution: Vec<f64> = t.localizes.iter().map(|&p| self.belief.resolution[p]).collect();
-            let k = t.localizes.len();
             let mut scores: Vec<CandidateScore> = Vec::new();
             for (index, c) in candidates.iter().enumerate() {
-                if executed[index] {
-                    continue;
+                if let Some(gain) = gains[index] {
+                    let cost = self.expected_cost(t.cost, c, &preds[index]);
+                    scores.push(CandidateScore {
+                        index,
+                        gain,
+                        cost,
+                        score: gain / cost.max(1e-12),
+                    });
                 }
-                let gain = information_gain(
-                    &self.belief.weights,
-                    &values,
-                    k,
-                    &resolution,
-                    &preds[index],
-                    &sensor_for(c),
-                );
-                let cost = self.expected_cost(t.cost, c, &preds[index]);
-                scores.push(CandidateScore {
-                    index,
-                    gain,
-                    cost,
-                    score: gain / cost.max(1e-12),
-                });
             }
             scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
             let best = scores[0].clone();
@@ -538,27 +530,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 
     /// Predicted observations of the unexecuted candidates for every particle.
     fn predict(&self, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
-        let n = self.belief.len();
-        let radius = self.tree.probe.radius;
-        let segments: Vec<Segment> = candidates
-            .iter()
-            .map(|c| Segment {
-                start: point(c.start),
-                direction: vector(c.direction),
-                max_length: c.max_length,
-                guard: c.guard,
-            })
-            .collect();
-        let mut out = vec![vec![f64::INFINITY; n]; candidates.len()];
-        for i in 0..n {
-            let world = World::new(self.tree, self.belief.particle(i));
-            for (a, s) in segments.iter().enumerate() {
-                if !executed[a] {
-                    out[a][i] = world.observe(radius, s).unwrap_or(f64::INFINITY);
-                }
-            }
-        }
-        out
+        predict(self.tree, &self.belief, candidates, executed)
     }
 
     /// Expected cost of a candidate before it runs: its transfer plus the expected travel.
@@ -597,6 +569,80 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             explained_after: still.is_none(),
         })
     }
+}
+
+/// The predicted observation of every unexecuted candidate for every particle
+/// (`[candidate][particle]`, `INFINITY` for no event), computed in parallel over particles; each
+/// value depends on its particle and candidate only, so the result is the same on any thread count.
+pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
+    use rayon::prelude::*;
+    let radius = tree.probe.radius;
+    let segments: Vec<Segment> = candidates
+        .iter()
+        .map(|c| Segment {
+            start: point(c.start),
+            direction: vector(c.direction),
+            max_length: c.max_length,
+            guard: c.guard,
+        })
+        .collect();
+    let rows: Vec<Vec<f64>> = (0..belief.len())
+        .into_par_iter()
+        .map(|i| {
+            let world = World::new(tree, belief.particle(i));
+            segments
+                .iter()
+                .zip(executed)
+                .map(|(s, done)| {
+                    if *done {
+                        f64::INFINITY
+                    } else {
+                        world.observe(radius, s).unwrap_or(f64::INFINITY)
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    (0..candidates.len())
+        .map(|a| rows.iter().map(|r| r[a]).collect())
+        .collect()
+}
+
+/// The information gain over `params` of every unexecuted candidate (`None` for executed ones),
+/// in parallel over candidates; each gain is computed by one thread, so the result is the same on
+/// any thread count.
+pub fn gains(
+    belief: &Belief,
+    params: &[usize],
+    candidates: &[Candidate],
+    executed: &[bool],
+    predictions: &[Vec<f64>],
+    sigma: f64,
+    miss: f64,
+) -> Vec<Option<f64>> {
+    use rayon::prelude::*;
+    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
+    let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    (0..candidates.len())
+        .into_par_iter()
+        .map(|a| {
+            (!executed[a]).then(|| {
+                let sensor = Sensor {
+                    sigma,
+                    miss,
+                    max_length: candidates[a].max_length,
+                };
+                information_gain(
+                    &belief.weights,
+                    &values,
+                    params.len(),
+                    &resolution,
+                    &predictions[a],
+                    &sensor,
+                )
+            })
+        })
+        .collect()
 }
 
 /// Whether some particle predicts the observation within `EXPLAINED_SIGMA` sigma (or its kind).

@@ -1,0 +1,278 @@
+//! `seqasub bench`: time the kernels of a run on one hierarchy file, as medians over repeats after
+//! a warm-up: (a) predicting the observations of `M` candidate actions for `N` particles, (b) the
+//! information gain of all `M` candidates, (c) one belief update (reweighting by an observation,
+//! then systematic resampling; the Metropolis moves that follow in a run are part of (d)), and
+//! (d) one whole simulated run of the file. `--particles` and `--actions` override the particle
+//! count and the action count of the largest lower-level task.
+
+use super::Format;
+use super::source;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use seqasub::backend::sim::Simulator;
+use seqasub::belief::Belief;
+use seqasub::gain::Sensor;
+use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed, gains, predict};
+use seqasub::math::{point, vector};
+use seqasub::trajectory::sample;
+use seqasub::tree::{StartSpec, TaskKind, TaskTree};
+use seqasub::world::{Segment, World};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(clap::Args)]
+pub struct BenchArgs {
+    /// The `.hier` file
+    pub file: PathBuf,
+    /// Number of particles (default: the file's)
+    #[arg(long)]
+    pub particles: Option<usize>,
+    /// Number of candidate actions of the largest lower-level task (default: the file's)
+    #[arg(long)]
+    pub actions: Option<usize>,
+    /// Timed repeats of each kernel, after one warm-up
+    #[arg(long, default_value_t = 5)]
+    pub repeat: usize,
+    /// Worker threads (default: every core)
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// `text` prints a table; `json` one document
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+#[derive(serde::Serialize)]
+struct Timings {
+    file: String,
+    particles: usize,
+    actions: usize,
+    jobs: usize,
+    repeat: usize,
+    predict_s: f64,
+    gain_s: f64,
+    update_s: f64,
+    run_s: f64,
+    primitive_actions: usize,
+    peak_rss_bytes: Option<u64>,
+}
+
+fn median(mut times: Vec<f64>) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+fn time(repeat: usize, mut f: impl FnMut()) -> f64 {
+    f();
+    median(
+        (0..repeat)
+            .map(|_| {
+                let start = Instant::now();
+                f();
+                start.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+/// Peak resident memory of this process, from `/proc/self/status` (Linux).
+fn peak_rss() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
+pub fn bench(args: &BenchArgs) -> ExitCode {
+    let (_, mut tree) = match source::load(&args.file) {
+        Ok(loaded) => loaded,
+        Err(error) => return ExitCode::from(source::report(&error)),
+    };
+    let particles = args.particles.unwrap_or(tree.belief.particles);
+    if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
+        eprintln!(
+            "error: `--particles {particles}` must be between 1 and {}",
+            seqasub::compile::MAX_PARTICLES
+        );
+        return ExitCode::from(2);
+    }
+    if args.repeat == 0 || args.jobs == Some(0) {
+        eprintln!("error: `--repeat` and `--jobs` must be at least 1");
+        return ExitCode::from(2);
+    }
+    let largest = tree
+        .tasks
+        .iter()
+        .enumerate()
+        .filter_map(|(i, t)| match &t.kind {
+            TaskKind::Lower { sampler, .. } => Some((sampler.count, i)),
+            TaskKind::Higher { .. } => None,
+        })
+        .max_by_key(|(count, i)| (*count, std::cmp::Reverse(*i)))
+        .map(|(_, i)| i);
+    let Some(largest) = largest else {
+        eprintln!("error: `{}` has no lower-level task to time", args.file.display());
+        return ExitCode::from(1);
+    };
+    if let Some(m) = args.actions {
+        if m == 0 || m as u64 > seqasub::compile::MAX_ACTIONS {
+            eprintln!(
+                "error: `--actions {m}` must be between 1 and {}",
+                seqasub::compile::MAX_ACTIONS
+            );
+            return ExitCode::from(2);
+        }
+        if let TaskKind::Lower { sampler, .. } = &mut tree.tasks[largest].kind {
+            sampler.count = m;
+        }
+    }
+    tree.belief.particles = particles;
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let pool = match rayon::ThreadPoolBuilder::new().num_threads(jobs).build() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: cannot start {jobs} threads: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let timings = pool.install(|| measure(&tree, largest, particles, jobs, args));
+    match timings {
+        Ok(t) => {
+            match args.format {
+                Format::Json => println!("{}", serde_json::to_string_pretty(&t).unwrap_or_default()),
+                Format::Text => {
+                    println!(
+                        "seqasub bench {} ({} particles, {} actions, {} threads, median of {})",
+                        t.file, t.particles, t.actions, t.jobs, t.repeat
+                    );
+                    println!("  predict  {:>10.3} ms", t.predict_s * 1e3);
+                    println!("  gain     {:>10.3} ms", t.gain_s * 1e3);
+                    println!("  update   {:>10.3} ms", t.update_s * 1e3);
+                    println!(
+                        "  run      {:>10.3} ms  ({} primitive actions)",
+                        t.run_s * 1e3,
+                        t.primitive_actions
+                    );
+                    if let Some(rss) = t.peak_rss_bytes {
+                        println!("  peak RSS {:>10.1} MiB", rss as f64 / (1024.0 * 1024.0));
+                    }
+                }
+            }
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn measure(
+    tree: &TaskTree,
+    largest: usize,
+    particles: usize,
+    jobs: usize,
+    args: &BenchArgs,
+) -> Result<Timings, String> {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let belief = Belief::from_prior(tree, particles, &mut rng);
+    let mean: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
+    let mean_world = World::new(tree, &mean);
+    let TaskKind::Lower { sampler, .. } = &tree.tasks[largest].kind else {
+        return Err("internal error: not a lower-level task".into());
+    };
+    // An anchored sampler starts where its anchor's first action touches the prior-mean world.
+    let anchor = match sampler.start {
+        StartSpec::Anchored { task } => match &tree.tasks[task].kind {
+            TaskKind::Lower {
+                sampler: anchor_sampler,
+                ..
+            } => {
+                let first = sample(anchor_sampler, None, tree.probe.speed, &mut rng)?;
+                first.first().map(|c| {
+                    let s = Segment {
+                        start: point(c.start),
+                        direction: vector(c.direction),
+                        max_length: c.max_length,
+                        guard: c.guard,
+                    };
+                    let d = mean_world.observe(tree.probe.radius, &s).unwrap_or(c.max_length);
+                    [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
+                })
+            }
+            TaskKind::Higher { .. } => None,
+        },
+        _ => None,
+    };
+    let candidates = sample(sampler, anchor, tree.probe.speed, &mut rng)?;
+    let executed = vec![false; candidates.len()];
+    let params = &tree.tasks[largest].localizes;
+    let predict_s = time(args.repeat, || {
+        std::hint::black_box(predict(tree, &belief, &candidates, &executed));
+    });
+    let predictions = predict(tree, &belief, &candidates, &executed);
+    let gain_s = time(args.repeat, || {
+        std::hint::black_box(gains(
+            &belief,
+            params,
+            &candidates,
+            &executed,
+            &predictions,
+            tree.probe.noise,
+            tree.probe.miss,
+        ));
+    });
+    let c = candidates[0];
+    let s = Segment {
+        start: point(c.start),
+        direction: vector(c.direction),
+        max_length: c.max_length,
+        guard: c.guard,
+    };
+    let observed = mean_world.observe(tree.probe.radius, &s).unwrap_or(f64::INFINITY);
+    let sensor = Sensor {
+        sigma: tree.probe.noise,
+        miss: tree.probe.miss,
+        max_length: c.max_length,
+    };
+    let log_likelihood: Vec<f64> = predictions[0]
+        .iter()
+        .map(|p| sensor.log_likelihood(observed, *p))
+        .collect();
+    let update_s = time(args.repeat, || {
+        let mut b = belief.clone();
+        let mut r = ChaCha8Rng::seed_from_u64(2);
+        b.update(&log_likelihood);
+        std::hint::black_box(b.resample_systematic(&mut r));
+    });
+    let mut actions = 0;
+    let run_s = time(args.repeat, || {
+        let mut backend = Simulator::new(tree, &mean, derive_seed(0, STREAM_NOISE));
+        let options = RunOptions {
+            seed: 0,
+            particles,
+            file: String::new(),
+            file_hash: String::new(),
+            source: String::new(),
+            truth: Some(mean.clone()),
+        };
+        if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), options).run() {
+            actions = report.primitive_actions;
+        }
+    });
+    Ok(Timings {
+        file: args.file.display().to_string(),
+        particles,
+        actions: candidates.len(),
+        jobs,
+        repeat: args.repeat,
+        predict_s,
+        gain_s,
+        update_s,
+        run_s,
+        primitive_actions: actions,
+        peak_rss_bytes: peak_rss(),
+    })
+}
