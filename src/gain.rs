@@ -62,56 +62,50 @@ impl Sensor {
     }
 }
 
-/// Weighted sufficient statistics of a particle subset: `sum w`, `sum w x`, `sum w x x^T`.
-#[derive(Clone, Debug)]
-struct Stats {
-    w: f64,
-    s: Vec<f64>,
-    q: Vec<f64>,
+/// Weighted sufficient statistics of a particle subset, flat: `[sum w, sum w x (k), sum w x x^T
+/// (lower triangle, k (k + 1) / 2)]`. Flat slices, so that thousands of groups need no allocation.
+fn stride(k: usize) -> usize {
+    1 + k + k * (k + 1) / 2
 }
 
-impl Stats {
-    fn zero(k: usize) -> Stats {
-        Stats {
-            w: 0.0,
-            s: vec![0.0; k],
-            q: vec![0.0; k * k],
+fn stats_add(stats: &mut [f64], k: usize, scale: f64, x: &[f64]) {
+    stats[0] += scale;
+    let (s, q) = stats[1..].split_at_mut(k);
+    let mut t = 0;
+    for a in 0..k {
+        let sx = scale * x[a];
+        s[a] += sx;
+        for b in 0..=a {
+            q[t] += sx * x[b];
+            t += 1;
         }
     }
+}
 
-    fn add(&mut self, scale: f64, x: &[f64]) {
-        let k = self.s.len();
-        self.w += scale;
-        for a in 0..k {
-            self.s[a] += scale * x[a];
-            for b in 0..=a {
-                self.q[a * k + b] += scale * x[a] * x[b];
-            }
-        }
+fn stats_add_scaled(stats: &mut [f64], scale: f64, other: &[f64]) {
+    for (a, b) in stats.iter_mut().zip(other) {
+        *a += scale * b;
     }
+}
 
-    fn add_stats(&mut self, scale: f64, other: &Stats) {
-        self.w += scale * other.w;
-        for (a, b) in self.s.iter_mut().zip(&other.s) {
-            *a += scale * b;
-        }
-        for (a, b) in self.q.iter_mut().zip(&other.q) {
-            *a += scale * b;
+fn stats_entropy(stats: &[f64], k: usize, resolution: &[f64]) -> f64 {
+    let w = stats[0];
+    if w <= 0.0 {
+        return gaussian_entropy(&DMatrix::zeros(k, k), resolution);
+    }
+    let mean: Vec<f64> = stats[1..1 + k].iter().map(|s| s / w).collect();
+    let q = &stats[1 + k..];
+    let mut cov = DMatrix::zeros(k, k);
+    let mut t = 0;
+    for a in 0..k {
+        for b in 0..=a {
+            let v = q[t] / w - mean[a] * mean[b];
+            cov[(a, b)] = if a == b { v.max(0.0) } else { v };
+            cov[(b, a)] = cov[(a, b)];
+            t += 1;
         }
     }
-
-    fn entropy(&self, resolution: &[f64]) -> f64 {
-        let k = self.s.len();
-        if self.w <= 0.0 {
-            return gaussian_entropy(&DMatrix::zeros(k, k), resolution);
-        }
-        let mean: Vec<f64> = self.s.iter().map(|s| s / self.w).collect();
-        let cov = DMatrix::from_fn(k, k, |a, b| {
-            let (a, b) = if a >= b { (a, b) } else { (b, a) };
-            (self.q[a * k + b] / self.w - mean[a] * mean[b]).max(if a == b { 0.0 } else { f64::NEG_INFINITY })
-        });
-        gaussian_entropy(&cov, resolution)
-    }
+    gaussian_entropy(&cov, resolution)
 }
 
 /// The task's parameters of every particle, centred on the weighted mean (row-major, `k` columns).
@@ -135,14 +129,15 @@ pub fn centred_values(weights: &[f64], particles: &[f64], dim: usize, params: &[
 
 /// Prior entropy of the centred values.
 pub fn entropy_of(weights: &[f64], values: &[f64], k: usize, resolution: &[f64]) -> f64 {
-    let mut all = Stats::zero(k);
+    let mut all = vec![0.0; stride(k)];
     for (i, w) in weights.iter().enumerate() {
-        all.add(*w, &values[i * k..(i + 1) * k]);
+        stats_add(&mut all, k, *w, &values[i * k..(i + 1) * k]);
     }
-    all.entropy(resolution)
+    stats_entropy(&all, k, resolution)
 }
 
-/// Information gain by binned outcomes and windowed posteriors: near-linear in the particle count.
+/// Information gain by binned outcomes and windowed, grouped posteriors: near-linear in the
+/// particle count.
 pub fn information_gain(
     weights: &[f64],
     values: &[f64],
@@ -152,56 +147,62 @@ pub fn information_gain(
     sensor: &Sensor,
 ) -> f64 {
     let n = weights.len();
-    let mut all = Stats::zero(k);
-    let mut none = Stats::zero(k);
-    let mut order: Vec<usize> = Vec::with_capacity(n);
+    let width_of = stride(k);
+    let mut all = vec![0.0; width_of];
+    let mut none = vec![0.0; width_of];
+    let mut order: Vec<(f64, u32)> = Vec::with_capacity(n);
     for i in 0..n {
         let x = &values[i * k..(i + 1) * k];
-        all.add(weights[i], x);
+        stats_add(&mut all, k, weights[i], x);
         if predicted[i].is_finite() {
-            order.push(i);
+            order.push((predicted[i], i as u32));
         } else {
-            none.add(weights[i], x);
+            stats_add(&mut none, k, weights[i], x);
         }
     }
-    let prior = all.entropy(resolution);
-    order.sort_by(|&a, &b| predicted[a].total_cmp(&predicted[b]).then(a.cmp(&b)));
+    let prior = stats_entropy(&all, k, resolution);
+    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     // Particle groups: runs of the sorted events within `GROUP` sigma, each with its statistics and
     // its weighted mean prediction.
     let group_width = GROUP * sensor.sigma;
-    let mut groups: Vec<(f64, Stats)> = Vec::new();
-    let mut events = Stats::zero(k);
+    let mut means: Vec<f64> = Vec::new();
+    let mut groups: Vec<f64> = Vec::new();
+    let mut events = vec![0.0; width_of];
     let mut start = 0usize;
     while start < order.len() {
-        let first = predicted[order[start]];
-        let mut stats = Stats::zero(k);
+        let first = order[start].0;
+        let offset = groups.len();
+        groups.resize(offset + width_of, 0.0);
         let mut mean = 0.0;
         let mut end = start;
-        while end < order.len() && predicted[order[end]] < first + group_width {
-            let i = order[end];
-            stats.add(weights[i], &values[i * k..(i + 1) * k]);
-            mean += weights[i] * predicted[i];
+        while end < order.len() && order[end].0 < first + group_width {
+            let (p, i) = (order[end].0, order[end].1 as usize);
+            stats_add(&mut groups[offset..], k, weights[i], &values[i * k..(i + 1) * k]);
+            mean += weights[i] * p;
             end += 1;
         }
-        let mean = if stats.w > 0.0 { mean / stats.w } else { first };
-        events.add_stats(1.0, &stats);
-        groups.push((mean, stats));
+        let w = groups[offset];
+        means.push(if w > 0.0 { mean / w } else { first });
+        stats_add_scaled(&mut events, 1.0, &groups[offset..offset + width_of]);
         start = end;
     }
+    let group = |g: usize| &groups[g * width_of..(g + 1) * width_of];
     let m = sensor.miss;
     let norm = 1.0 / (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt());
     let mut expected = 0.0;
+    let mut post = vec![0.0; width_of];
     // Outcome bins over the groups.
     let width = BIN * sensor.sigma;
     let (mut lo, mut hi) = (0usize, 0usize);
     let mut start = 0usize;
-    while start < groups.len() {
-        let first = groups[start].0;
+    while start < means.len() {
+        let first = means[start];
         let mut end = start;
         let (mut w_bin, mut o_bin) = (0.0, 0.0);
-        while end < groups.len() && groups[end].0 < first + width {
-            w_bin += groups[end].1.w;
-            o_bin += groups[end].1.w * groups[end].0;
+        while end < means.len() && means[end] < first + width {
+            let w = group(end)[0];
+            w_bin += w;
+            o_bin += w * means[end];
             end += 1;
         }
         start = end;
@@ -209,26 +210,26 @@ pub fn information_gain(
             continue;
         }
         let outcome = o_bin / w_bin;
-        while lo < groups.len() && groups[lo].0 < outcome - WINDOW * sensor.sigma {
+        while lo < means.len() && means[lo] < outcome - WINDOW * sensor.sigma {
             lo += 1;
         }
         hi = hi.max(lo);
-        while hi < groups.len() && groups[hi].0 <= outcome + WINDOW * sensor.sigma {
+        while hi < means.len() && means[hi] <= outcome + WINDOW * sensor.sigma {
             hi += 1;
         }
-        let mut post = Stats::zero(k);
-        for (mean, stats) in &groups[lo..hi] {
-            let z = (outcome - mean) / sensor.sigma;
-            post.add_stats((1.0 - m) * norm * (-0.5 * z * z).exp(), stats);
+        post.iter_mut().for_each(|v| *v = 0.0);
+        for g in lo..hi {
+            let z = (outcome - means[g]) / sensor.sigma;
+            stats_add_scaled(&mut post, (1.0 - m) * norm * (-0.5 * z * z).exp(), group(g));
         }
-        post.add_stats(m / sensor.max_length, &none);
-        expected += w_bin * post.entropy(resolution);
+        stats_add_scaled(&mut post, m / sensor.max_length, &none);
+        expected += w_bin * stats_entropy(&post, k, resolution);
     }
-    if none.w > 0.0 {
-        let mut post = Stats::zero(k);
-        post.add_stats(1.0 - m, &none);
-        post.add_stats(m, &events);
-        expected += none.w * post.entropy(resolution);
+    if none[0] > 0.0 {
+        post.iter_mut().for_each(|v| *v = 0.0);
+        stats_add_scaled(&mut post, 1.0 - m, &none);
+        stats_add_scaled(&mut post, m, &events);
+        expected += none[0] * stats_entropy(&post, k, resolution);
     }
     (prior - expected).max(0.0)
 }
@@ -249,14 +250,16 @@ pub fn information_gain_exact(
         if weights[j] <= 0.0 {
             continue;
         }
-        let mut post = Stats::zero(k);
+        let mut post = vec![0.0; stride(k)];
         for i in 0..n {
-            post.add(
+            stats_add(
+                &mut post,
+                k,
                 weights[i] * sensor.likelihood(predicted[j], predicted[i]),
                 &values[i * k..(i + 1) * k],
             );
         }
-        expected += weights[j] * post.entropy(resolution);
+        expected += weights[j] * stats_entropy(&post, k, resolution);
     }
     prior - expected
 }

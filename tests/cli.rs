@@ -566,3 +566,78 @@ fn replay_recompiles_the_source_recorded_in_the_log() {
     assert!(stderr(&o).contains("compiles to another tree"), "{}", stderr(&o));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn bench_reports_every_timing_as_json() {
+    let o = seqasub(&[
+        "bench",
+        "hierarchies/hand_table.hier",
+        "--repeat",
+        "1",
+        "--particles",
+        "200",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    for key in ["predict_s", "gain_s", "update_s", "run_s"] {
+        assert!(v[key].as_f64().is_some_and(|t| t >= 0.0), "{key}");
+    }
+    assert_eq!(v["particles"], 200);
+    assert_eq!(v["actions"], 10);
+    assert!(v["jobs"].as_u64().is_some_and(|j| j >= 1));
+    assert!(v.get("peak_rss_bytes").is_some());
+    let o = seqasub(&[
+        "bench",
+        "hierarchies/peg_in_hole.hier",
+        "--repeat",
+        "1",
+        "--particles",
+        "100",
+        "--actions",
+        "7",
+        "--jobs",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        json(&o)["actions"],
+        7,
+        "--actions overrides the largest lower-level task"
+    );
+    let o = seqasub(&["bench", "hierarchies/peg_in_hole.hier", "--actions", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn results_are_identical_on_any_thread_count() {
+    let dir = temp_dir("threads");
+    let mut outputs = Vec::new();
+    for threads in ["1", "2", "3"] {
+        let log = dir.join(format!("t{threads}.jsonl"));
+        let o = Command::new(env!("CARGO_BIN_EXE_seqasub"))
+            .args([
+                "run",
+                "hierarchies/peg_in_hole.hier",
+                "--seed",
+                "11",
+                "--format",
+                "json",
+                "--log",
+                &log.display().to_string(),
+            ])
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .expect("run");
+        assert_eq!(o.status.code(), Some(0));
+        outputs.push((stdout(&o), std::fs::read(&log).expect("log")));
+    }
+    assert!(
+        outputs.windows(2).all(|w| w[0] == w[1]),
+        "JSON and logs differ between thread counts"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

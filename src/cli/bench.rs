@@ -247,6 +247,8 @@ fn measure(
         b.update(&log_likelihood);
         std::hint::black_box(b.resample_systematic(&mut r));
     });
+    // The run holds its own predictions: free these first, so the peak is the run's.
+    drop(predictions);
     let mut actions = 0;
     let run_s = time(args.repeat, || {
         let mut backend = Simulator::new(tree, &mean, derive_seed(0, STREAM_NOISE));

@@ -572,8 +572,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 }
 
 /// The predicted observation of every unexecuted candidate for every particle
-/// (`[candidate][particle]`, `INFINITY` for no event), computed in parallel over particles; each
-/// value depends on its particle and candidate only, so the result is the same on any thread count.
+/// (`[candidate][particle]`, `INFINITY` for no event; empty for executed candidates), computed in
+/// parallel over candidates; each value depends on its particle and candidate only, so the result
+/// is the same on any thread count.
 pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
@@ -586,25 +587,25 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], execu
             guard: c.guard,
         })
         .collect();
-    let rows: Vec<Vec<f64>> = (0..belief.len())
+    // The worlds once per particle, then one column per candidate: the result is the only large
+    // allocation (candidates x particles).
+    let worlds: Vec<World> = (0..belief.len())
         .into_par_iter()
-        .map(|i| {
-            let world = World::new(tree, belief.particle(i));
-            segments
-                .iter()
-                .zip(executed)
-                .map(|(s, done)| {
-                    if *done {
-                        f64::INFINITY
-                    } else {
-                        world.observe(radius, s).unwrap_or(f64::INFINITY)
-                    }
-                })
-                .collect()
-        })
+        .map(|i| World::new(tree, belief.particle(i)))
         .collect();
-    (0..candidates.len())
-        .map(|a| rows.iter().map(|r| r[a]).collect())
+    segments
+        .par_iter()
+        .zip(executed)
+        .map(|(s, done)| {
+            if *done {
+                Vec::new()
+            } else {
+                worlds
+                    .iter()
+                    .map(|w| w.observe(radius, s).unwrap_or(f64::INFINITY))
+                    .collect()
+            }
+        })
         .collect()
 }
 
