@@ -162,6 +162,25 @@ pub enum TaskKind {
 }
 
 impl Task {
+    /// The smallest `budget` term, if any.
+    pub fn budget(&self) -> Option<usize> {
+        self.until
+            .iter()
+            .filter_map(|u| {
+                if let Termination::Budget(b) = u {
+                    Some(*b as usize)
+                } else {
+                    None
+                }
+            })
+            .min()
+    }
+
+    /// Whether any term is a localisation threshold (`std`, `entropy`, `p`).
+    pub fn has_localisation(&self) -> bool {
+        self.until.iter().any(Termination::is_localisation)
+    }
+
     pub fn goal(&self) -> Option<&VecExpr> {
         match &self.kind {
             TaskKind::Higher { goal, .. } | TaskKind::Lower { goal, .. } => goal.as_ref(),

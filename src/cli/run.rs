@@ -231,7 +231,7 @@ impl Observer for Narrator {
                 ess_before, acceptance, ..
             } => {
                 println!(
-                    "         resampled (ESS was {ess_before:.1}; {:.0} % of moves accepted)",
+                    "         resampled at ESS {ess_before:.0}, then moved ({:.0} % of Metropolis moves accepted)",
                     acceptance * 100.0
                 )
             }

@@ -40,18 +40,8 @@ impl Interpreter<'_, '_> {
         else {
             return Err(RunError::Invalid("internal error: not a higher-level task".into()));
         };
-        let budget = t
-            .until
-            .iter()
-            .filter_map(|u| {
-                if let Termination::Budget(b) = u {
-                    Some(*b as usize)
-                } else {
-                    None
-                }
-            })
-            .min();
-        let has_localisation = t.until.iter().any(Termination::is_localisation);
+        let budget = t.budget();
+        let has_localisation = t.has_localisation();
         let mut ran = vec![false; children.len()];
         let mut runs = 0usize;
         let reason = loop {

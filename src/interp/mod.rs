@@ -392,18 +392,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             Ok(c) => c,
             Err(message) => return Ok((false, message, 0)),
         };
-        let has_localisation = t.until.iter().any(Termination::is_localisation);
-        let budget = t
-            .until
-            .iter()
-            .filter_map(|u| {
-                if let Termination::Budget(b) = u {
-                    Some(*b as usize)
-                } else {
-                    None
-                }
-            })
-            .min();
+        let has_localisation = t.has_localisation();
+        let budget = t.budget();
         let min_gain = t
             .until
             .iter()
