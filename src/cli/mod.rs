@@ -15,7 +15,7 @@ use std::process::ExitCode;
     name = "seqasub",
     version,
     about = "Localise objects by touch: sequential adaptive submodularity over an action hierarchy",
-    after_help = "Examples:\n  seqasub check hierarchies/peg_in_hole.hier\n  seqasub parse hierarchies/hand_table.hier --emit json"
+    after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier\n  seqasub check hierarchies/peg_in_hole.hier\n  seqasub parse hierarchies/hand_table.hier --emit json"
 )]
 struct Cli {
     #[command(subcommand)]

@@ -49,7 +49,7 @@ impl Interpreter<'_, '_> {
                 return Ok((true, reason, runs));
             }
             if budget.is_some_and(|b| runs >= b) {
-                break format!("budget of {runs} subtasks spent");
+                break format!("budget of {runs} subtask{} spent", if runs == 1 { "" } else { "s" });
             }
             let succeeded: Vec<bool> = children.iter().map(|&c| self.outcome[c] == Some(true)).collect();
             let eligible: Vec<bool> = (0..children.len())

@@ -333,6 +333,19 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         Ok(succeeded)
     }
 
+    /// A threshold in the unit of the parameters it is about (mm for lengths, degrees for angles).
+    fn quantity(&self, params: &[usize], value: f64) -> String {
+        let short = |v: f64| {
+            let text = format!("{v:.4}");
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        };
+        match params.first().map(|&p| self.tree.params[p].dimension) {
+            Some(crate::tree::Dimension::Length) => format!("{} mm", short(value * 1000.0)),
+            Some(crate::tree::Dimension::Angle) => format!("{} deg", short(value.to_degrees())),
+            _ => short(value),
+        }
+    }
+
     /// The first localisation term that holds, described.
     fn localised(&self, until: &[Termination]) -> Option<String> {
         let names = |ps: &[usize]| {
@@ -346,7 +359,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 Termination::Std { params, below } => {
                     let std = self.belief.std();
                     if params.iter().all(|&p| std[p] < *below) {
-                        return Some(format!("std({}) < {}", names(params), below));
+                        return Some(format!("std({}) < {}", names(params), self.quantity(params, *below)));
                     }
                 }
                 Termination::Entropy { params, below } => {
@@ -369,7 +382,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                         .map(|i| self.belief.weights[i])
                         .sum();
                     if mass > *above {
-                        return Some(format!("p({} +- {}) > {}", names(params), tolerance, above));
+                        return Some(format!(
+                            "p({} +- {}) > {}",
+                            names(params),
+                            self.quantity(params, *tolerance),
+                            above
+                        ));
                     }
                 }
                 Termination::Budget(_) | Termination::Gain(_) => {}
@@ -412,7 +430,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 return Ok((true, reason, done));
             }
             if budget.is_some_and(|b| done >= b) {
-                break format!("budget of {done} actions spent");
+                break format!("budget of {done} action{} spent", if done == 1 { "" } else { "s" });
             }
             if executed.iter().all(|e| *e) {
                 break "every candidate action executed".to_string();
