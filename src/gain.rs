@@ -11,10 +11,11 @@
 //! Information gain `H(Phi) - E_o[H(Phi | o)]` uses the particles' own predicted observations as the
 //! quadrature points of the expectation. `information_gain_exact` does exactly that, `O(N^2)` per
 //! action; it is the reference of the tests. `information_gain` groups the outcomes into bins of
-//! `sigma / 4` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
+//! `sigma / 2` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
 //! from the particles within `WINDOW` sigma (the Gaussian term of the others is below 1e-7 of
-//! its peak), grouped: particles whose predictions lie within `sigma / 32` of each other share one
-//! kernel value, at their weighted mean prediction, and enter as one set of sufficient statistics.
+//! its peak), grouped: particles whose predictions lie within `sigma / 16` of each other share one
+//! kernel value (tabulated, interpolated), at their weighted mean prediction, and enter as one set
+//! of sufficient statistics.
 //! The cost per action is thus at most (outcome bins) x (groups in a window) x k^2, whatever N. It is within 1 % (or 1e-3 nats) of the exact value on the shipped
 //! problems (tested).
 
@@ -24,9 +25,30 @@ use nalgebra::DMatrix;
 /// Half-width, in sigma, of the window of particles whose Gaussian term is evaluated.
 pub const WINDOW: f64 = 6.0;
 /// Width of an outcome bin, in sigma.
-pub const BIN: f64 = 0.25;
+pub const BIN: f64 = 0.5;
 /// Width of a particle group (particles whose predictions are this close share one kernel value), in sigma.
-pub const GROUP: f64 = 1.0 / 32.0;
+pub const GROUP: f64 = 1.0 / 16.0;
+/// Steps per sigma of the tabulated Gaussian kernel (linear interpolation in between).
+const KERNEL_STEPS: f64 = 64.0;
+
+/// `exp(-z^2 / 2)` for `|z| <= WINDOW`, tabulated once.
+fn kernel(z: f64) -> f64 {
+    use std::sync::OnceLock;
+    static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        let n = (WINDOW * KERNEL_STEPS) as usize + 2;
+        (0..n)
+            .map(|i| (-0.5 * (i as f64 / KERNEL_STEPS).powi(2)).exp())
+            .collect()
+    });
+    let x = z.abs() * KERNEL_STEPS;
+    let i = x as usize;
+    if i + 1 >= table.len() {
+        return (-0.5 * z * z).exp();
+    }
+    let f = x - i as f64;
+    table[i] * (1.0 - f) + table[i + 1] * f
+}
 
 /// The sensor of one action: noise, miss probability and the segment's length.
 #[derive(Clone, Copy, Debug)]
@@ -220,7 +242,7 @@ pub fn information_gain(
         post.iter_mut().for_each(|v| *v = 0.0);
         for g in lo..hi {
             let z = (outcome - means[g]) / sensor.sigma;
-            stats_add_scaled(&mut post, (1.0 - m) * norm * (-0.5 * z * z).exp(), group(g));
+            stats_add_scaled(&mut post, (1.0 - m) * norm * kernel(z), group(g));
         }
         stats_add_scaled(&mut post, m / sensor.max_length, &none);
         expected += w_bin * stats_entropy(&post, k, resolution);
