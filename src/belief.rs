@@ -231,19 +231,6 @@ impl Belief {
     pub fn in_bounds(&self, x: &[f64]) -> bool {
         in_bounds(&self.bounds, x)
     }
-
-    /// Replace the whole set by draws around `center` with the covariance `cov` (recovery).
-    pub fn redraw(&mut self, center: &[f64], cov: &DMatrix<f64>, rng: &mut impl RngExt) {
-        let n = self.len();
-        let l = cholesky(cov);
-        let mut next = Vec::with_capacity(self.particles.len());
-        for _ in 0..n {
-            next.extend(self.draw_truncated(center, &l, rng));
-        }
-        self.particles = next;
-        self.log_weights = vec![-(n as f64).ln(); n];
-        self.weights = vec![1.0 / n as f64; n];
-    }
 }
 
 /// `1/2 log((2 pi e)^k det(cov + diag(r^2)))`.
