@@ -368,31 +368,23 @@ pub fn run(args: &RunArgs) -> ExitCode {
         (BackendKind::Replay, Some(path), _) | (_, _, Some(path)) => Some(path),
         _ => None,
     };
-    let replay = match (args.backend, &args.replay) {
-        _ if source_log.is_some() => match source_log.map(|p| read_recording(p)).and_then(Result::ok) {
-            Some(r) => match recorded(&r, &tree) {
-                Ok(h) => Some((h, r)),
-                Err(message) => {
-                    eprintln!("{message}");
-                    return ExitCode::from(2);
-                }
-            },
-            None => {
-                if let Some(Err(message)) = source_log.map(|p| read_recording(p)) {
-                    eprintln!("{message}");
-                }
+    let replay = match source_log {
+        Some(path) => match read_recording(path).and_then(|r| recorded(&r, &tree).map(|h| (h, r))) {
+            Ok(pair) => Some(pair),
+            Err(message) => {
+                eprintln!("{message}");
                 return ExitCode::from(2);
             }
         },
-        (BackendKind::Replay, None) => {
+        None if args.backend == BackendKind::Replay => {
             eprintln!("error: `--backend replay` needs `--replay LOG`, the run log to replay");
             return ExitCode::from(2);
         }
-        (_, Some(_)) => {
+        None if args.replay.is_some() => {
             eprintln!("error: `--replay LOG` needs `--backend replay`");
             return ExitCode::from(2);
         }
-        _ => None,
+        None => None,
     };
     if let Some((header, _)) = &replay {
         if header.file_hash != file_hash {
