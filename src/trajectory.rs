@@ -17,6 +17,18 @@ pub struct Candidate {
     pub speed: f64,
 }
 
+impl Candidate {
+    /// The guarded motion as geometry.
+    pub fn segment(&self) -> crate::world::Segment {
+        crate::world::Segment {
+            start: crate::math::point(self.start),
+            direction: crate::math::vector(self.direction),
+            max_length: self.max_length,
+            guard: self.guard,
+        }
+    }
+}
+
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
     a + (b - a) * t
 }

@@ -10,7 +10,6 @@ use seqasub::belief::Belief;
 use seqasub::gain::{Sensor, centred_values, information_gain, information_gain_exact};
 use seqasub::interp::{Interpreter, RunOptions, RunReport, STREAM_NOISE, derive_seed};
 use seqasub::log::{Event, JsonLines, Observer, Recorder};
-use seqasub::math::{point, vector};
 use seqasub::tree::{TaskKind, TaskTree};
 use seqasub::world::{Segment, World};
 
@@ -205,12 +204,7 @@ fn segments(tree: &TaskTree, task: &str, anchor: [f64; 3]) -> Vec<Segment> {
     seqasub::trajectory::sample(sampler, Some(anchor), 0.1, &mut rng)
         .expect("sample")
         .into_iter()
-        .map(|c| Segment {
-            start: point(c.start),
-            direction: vector(c.direction),
-            max_length: c.max_length,
-            guard: c.guard,
-        })
+        .map(|c| c.segment())
         .collect()
 }
 

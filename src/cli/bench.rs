@@ -13,10 +13,9 @@ use seqasub::backend::sim::Simulator;
 use seqasub::belief::Belief;
 use seqasub::gain::Sensor;
 use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed, gains, predict};
-use seqasub::math::{point, vector};
 use seqasub::trajectory::sample;
 use seqasub::tree::{StartSpec, TaskKind, TaskTree};
-use seqasub::world::{Segment, World};
+use seqasub::world::World;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -89,11 +88,8 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
         Err(error) => return ExitCode::from(source::report(&error)),
     };
     let particles = args.particles.unwrap_or(tree.belief.particles);
-    if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
-        eprintln!(
-            "error: `--particles {particles}` must be between 1 and {}",
-            seqasub::compile::MAX_PARTICLES
-        );
+    if let Err(message) = source::check_particles(particles) {
+        eprintln!("{message}");
         return ExitCode::from(2);
     }
     if args.repeat == 0 || args.jobs == Some(0) {
@@ -192,12 +188,7 @@ fn measure(
             } => {
                 let first = sample(anchor_sampler, None, tree.probe.speed, &mut rng)?;
                 first.first().map(|c| {
-                    let s = Segment {
-                        start: point(c.start),
-                        direction: vector(c.direction),
-                        max_length: c.max_length,
-                        guard: c.guard,
-                    };
+                    let s = c.segment();
                     let d = mean_world.observe(tree.probe.radius, &s).unwrap_or(c.max_length);
                     [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
                 })
@@ -225,12 +216,7 @@ fn measure(
         ));
     });
     let c = candidates[0];
-    let s = Segment {
-        start: point(c.start),
-        direction: vector(c.direction),
-        max_length: c.max_length,
-        guard: c.guard,
-    };
+    let s = c.segment();
     let observed = mean_world.observe(tree.probe.radius, &s).unwrap_or(f64::INFINITY);
     let sensor = Sensor {
         sigma: tree.probe.noise,

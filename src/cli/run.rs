@@ -406,11 +406,8 @@ pub fn run(args: &RunArgs) -> ExitCode {
         .particles
         .or(replay.as_ref().map(|(h, _)| h.particles))
         .unwrap_or(tree.belief.particles);
-    if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
-        eprintln!(
-            "error: `--particles {particles}` must be between 1 and {}",
-            seqasub::compile::MAX_PARTICLES
-        );
+    if let Err(message) = source::check_particles(particles) {
+        eprintln!("{message}");
         return ExitCode::from(2);
     }
     let truth = match &replay {

@@ -72,3 +72,14 @@ pub fn report(error: &SourceError) -> u8 {
         }
     }
 }
+
+/// A `--particles` value within the documented limit, or the message saying why not.
+pub fn check_particles(particles: usize) -> Result<usize, String> {
+    if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
+        return Err(format!(
+            "error: `--particles {particles}` must be between 1 and {}",
+            seqasub::compile::MAX_PARTICLES
+        ));
+    }
+    Ok(particles)
+}

@@ -21,7 +21,6 @@ use crate::backend::{Backend, BackendError, Observation, Trajectory};
 use crate::belief::Belief;
 use crate::gain::{Sensor, centred_values, information_gain};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
-use crate::math::{point, vector};
 use crate::trajectory::{Candidate, action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, World};
@@ -503,12 +502,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             let observed = observation.value();
             let pred = &preds[best.index];
             let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
-            let segment = Segment {
-                start: point(c.start),
-                direction: vector(c.direction),
-                max_length: c.max_length,
-                guard: c.guard,
-            };
+            let segment = c.segment();
             self.history.push(Executed { segment, observed });
             // Events of the assimilation (resamplings, a recovery) follow the action's own event.
             self.deferred = Some(Vec::new());
@@ -586,15 +580,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
-    let segments: Vec<Segment> = candidates
-        .iter()
-        .map(|c| Segment {
-            start: point(c.start),
-            direction: vector(c.direction),
-            max_length: c.max_length,
-            guard: c.guard,
-        })
-        .collect();
+    let segments: Vec<Segment> = candidates.iter().map(Candidate::segment).collect();
     // The worlds once per particle, then one column per candidate: the result is the only large
     // allocation (candidates x particles).
     let worlds: Vec<World> = (0..belief.len())
