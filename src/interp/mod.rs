@@ -122,6 +122,19 @@ struct Executed {
     observed: f64,
 }
 
+impl Executed {
+    /// Log-likelihood of this observation in one world.
+    fn log_likelihood(&self, probe: &crate::tree::Probe, world: &World) -> f64 {
+        let predicted = world.observe(probe.radius, &self.segment).unwrap_or(f64::INFINITY);
+        let sensor = Sensor {
+            sigma: probe.noise,
+            miss: probe.miss,
+            max_length: self.segment.max_length,
+        };
+        sensor.log_likelihood(self.observed, predicted)
+    }
+}
+
 pub struct Interpreter<'a, 'o> {
     tree: &'a TaskTree,
     belief: Belief,

@@ -10,7 +10,6 @@
 
 use super::{Interpreter, RunError};
 use crate::belief::cholesky;
-use crate::gain::Sensor;
 use crate::log::Event;
 use crate::world::World;
 use nalgebra::{DMatrix, DVector};
@@ -41,43 +40,28 @@ impl Interpreter<'_, '_> {
         -0.5 * (d.transpose() * &self.prior_precision * &d)[(0, 0)]
     }
 
-    /// Log-likelihood of every observation so far for one parameter vector.
+    /// Log-likelihood of every observation so far for one parameter vector (the history from
+    /// `temper_from` on raised to `temper_last`).
     pub(super) fn log_history(&self, x: &[f64]) -> f64 {
         let world = World::new(self.tree, x);
-        let radius = self.tree.probe.radius;
         self.history
             .iter()
             .enumerate()
             .map(|(k, e)| {
-                let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
-                let sensor = Sensor {
-                    sigma: self.tree.probe.noise,
-                    miss: self.tree.probe.miss,
-                    max_length: e.segment.max_length,
-                };
                 let weight = if k >= self.temper_from { self.temper_last } else { 1.0 };
-                weight * sensor.log_likelihood(e.observed, p)
+                weight * e.log_likelihood(&self.tree.probe, &world)
             })
             .sum()
     }
 
     /// Per particle, the log-likelihood of the history from `temper_from` on.
     pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
-        let radius = self.tree.probe.radius;
         (0..self.belief.len())
             .map(|i| {
                 let world = World::new(self.tree, self.belief.particle(i));
                 self.history[self.temper_from..]
                     .iter()
-                    .map(|e| {
-                        let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
-                        let sensor = Sensor {
-                            sigma: self.tree.probe.noise,
-                            miss: self.tree.probe.miss,
-                            max_length: e.segment.max_length,
-                        };
-                        sensor.log_likelihood(e.observed, p)
-                    })
+                    .map(|e| e.log_likelihood(&self.tree.probe, &world))
                     .sum()
             })
             .collect()
