@@ -29,6 +29,7 @@ fn main() {
                 file_hash: String::new(),
                 source: String::new(),
                 truth: Some(truth),
+                ..Default::default()
             };
             let start = Instant::now();
             let report = Interpreter::new(&tree, &mut backend, Vec::new(), options)

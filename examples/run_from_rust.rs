@@ -33,6 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         file_hash: seqasub::log::fingerprint(&source),
         source: source.clone(),
         truth: Some(truth),
+        ..Default::default()
     };
     let report = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run()?;
     for event in &events.0 {

@@ -11,6 +11,7 @@ pub use compile::compile;
 pub use tree::TaskTree;
 pub mod backend;
 pub mod belief;
+pub mod experiment;
 pub mod gain;
 pub mod interp;
 pub mod log;

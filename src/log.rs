@@ -56,6 +56,9 @@ pub enum Event {
         truth: Option<BTreeMap<String, f64>>,
         prior: BeliefSummary,
         tree: Box<TaskTree>,
+        /// The policy that chose the actions (`seqasub run --policy`); older logs are hierarchical.
+        #[serde(default = "hierarchical")]
+        policy: String,
     },
     TaskEntered {
         task: String,
@@ -100,6 +103,10 @@ pub enum Event {
         reached: [f64; 3],
         error_m: Option<f64>,
     },
+}
+
+fn hierarchical() -> String {
+    "hierarchical".to_string()
 }
 
 /// Something that watches a run: the log file, the text narrator, a test.

@@ -32,6 +32,7 @@ fn run_with(tree: &TaskTree, seed: u64, truth: Vec<f64>, observers: Vec<&mut dyn
         file_hash: "0".into(),
         source: String::new(),
         truth: Some(truth),
+        ..Default::default()
     };
     Interpreter::new(tree, &mut backend, observers, options)
         .run()
@@ -176,6 +177,7 @@ fn an_unexplained_observation_is_reported_and_recovered_from() {
         file_hash: "0".into(),
         source: String::new(),
         truth: Some(truth),
+        ..Default::default()
     };
     let report = Interpreter::new(&tree, &mut backend, vec![&mut recorder], options)
         .run()

@@ -245,6 +245,7 @@ fn measure(
             file_hash: String::new(),
             source: String::new(),
             truth: Some(mean.clone()),
+            ..Default::default()
         };
         if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), options).run() {
             actions = report.primitive_actions;

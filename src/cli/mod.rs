@@ -3,6 +3,7 @@
 
 mod bench;
 mod check;
+mod experiment;
 mod replay;
 mod run;
 mod source;
@@ -74,6 +75,11 @@ enum Command {
         after_help = "Examples:\n  seqasub bench hierarchies/peg_in_hole.hier\n  seqasub bench hierarchies/peg_in_hole.hier --particles 10000 --actions 1000 --jobs 2 --format json"
     )]
     Bench(bench::BenchArgs),
+    /// Compare policies over many simulated runs: CSV, a summary table and SVG figures
+    #[command(
+        after_help = "Examples:\n  seqasub experiment hierarchies/peg_in_hole.hier --policies hierarchical,flat --runs 20 --out results\n  seqasub experiment hierarchies/hand_table.hier --policies hierarchical,pomdp-qmdp,dual-execution --out hand\n  seqasub experiment hierarchies/peg_in_hole.hier --out part1 --shard 1/2   (then: seqasub experiment merge part1 part2 --out results)\n\nExit status: 0 when every run completed, 1 when the file has diagnostics or a run failed, 2 on usage or IO errors."
+    )]
+    Experiment(experiment::ExperimentArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -91,5 +97,6 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
         Command::Bench(args) => bench::bench(&args),
+        Command::Experiment(args) => experiment::experiment(&args),
     }
 }

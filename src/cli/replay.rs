@@ -33,8 +33,10 @@ fn comparable(event: &Event) -> Event {
             prior,
             tree,
             source,
+            policy,
             ..
         } => Event::Header {
+            policy,
             version,
             file_hash,
             file: String::new(),
@@ -120,6 +122,8 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file_hash: header.file_hash.clone(),
         source: recorded_source.clone(),
         truth: header.truth.clone(),
+        policy: header.policy,
+        ..Default::default()
     };
     let result = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run();
     let replayed: Vec<Event> = events.0.iter().map(comparable).collect();

@@ -2,15 +2,12 @@
 
 use super::Format;
 use super::source;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use seqasub::backend::Backend;
 use seqasub::backend::process::Process;
 use seqasub::backend::replay::{Recording, Replay, Resume};
 use seqasub::backend::sim::Simulator;
-use seqasub::belief::Belief;
 use seqasub::diagnostics::suggest;
-use seqasub::interp::{Interpreter, RunOptions, RunReport, STREAM_NOISE, STREAM_TRUTH, derive_seed};
+use seqasub::interp::{Interpreter, Policy, RunOptions, RunReport, STREAM_NOISE, derive_seed, draw_truth};
 use seqasub::log::{Event, JsonLines, Observer};
 use seqasub::tree::TaskTree;
 use std::collections::BTreeMap;
@@ -33,6 +30,10 @@ pub struct RunArgs {
     /// Number of particles (overrides the file's `particles`)
     #[arg(long)]
     pub particles: Option<usize>,
+    /// How actions are chosen: hierarchical (SeqASUB), or a baseline: flat, pomdp-qmdp,
+    /// dual-execution, random (docs/experiments.md)
+    #[arg(long)]
+    pub policy: Option<Policy>,
     /// Write the run log (JSON Lines, one event per line) to this file
     #[arg(long)]
     pub log: Option<PathBuf>,
@@ -84,7 +85,7 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
                 known.join(", ")
             ));
         };
-        let value = parse_quantity(value.trim()).ok_or_else(|| {
+        let value = source::parse_quantity(value.trim()).ok_or_else(|| {
             format!(
                 "error: `--truth` value `{}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)",
                 value.trim()
@@ -94,9 +95,7 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
             return Err(format!("error: `--truth` gives `{name}` twice"));
         }
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, STREAM_TRUTH));
-    let drawn = Belief::from_prior(tree, 1, &mut rng);
-    let mut truth = drawn.particle(0).to_vec();
+    let mut truth = draw_truth(tree, seed);
     let mut notes = Vec::new();
     for (i, p) in tree.params.iter().enumerate() {
         match given.get(&i) {
@@ -118,21 +117,6 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
         }
     }
     Ok((truth, notes))
-}
-
-fn parse_quantity(text: &str) -> Option<f64> {
-    let split = text.find(|c: char| c.is_ascii_alphabetic()).unwrap_or(text.len());
-    let (number, unit) = text.split_at(split);
-    let value: f64 = number.trim().parse().ok()?;
-    let factor = match unit.trim() {
-        "" | "m" | "rad" => 1.0,
-        "cm" => 0.01,
-        "mm" => 0.001,
-        "deg" => std::f64::consts::PI / 180.0,
-        _ => return None,
-    };
-    let v = value * factor;
-    v.is_finite().then_some(v)
 }
 
 /// Tells a person what is happening, one line per event.
@@ -324,6 +308,7 @@ pub struct Recorded {
     pub particles: usize,
     pub truth: Option<Vec<f64>>,
     pub file_hash: String,
+    pub policy: Policy,
 }
 
 pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, String> {
@@ -332,11 +317,13 @@ pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, Stri
         particles,
         truth,
         file_hash,
+        policy,
         ..
     } = recording.header()
     else {
         return Err("error: the log has no header".into());
     };
+    let policy = Policy::parse(policy).map_err(|e| format!("error: the log's header: {e}"))?;
     let truth = match truth {
         Some(map) => {
             let mut values = Vec::new();
@@ -355,6 +342,7 @@ pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, Stri
         particles: *particles,
         truth,
         file_hash: file_hash.clone(),
+        policy,
     })
 }
 
@@ -399,6 +387,18 @@ pub fn run(args: &RunArgs) -> ExitCode {
             eprintln!("error: `--truth` cannot be given when replaying or resuming: the truth is the log's");
             return ExitCode::from(2);
         }
+    }
+    let recorded_policy = replay.as_ref().map(|(h, _)| h.policy);
+    if let (Some(asked), Some(logged)) = (args.policy, recorded_policy)
+        && asked != logged
+    {
+        eprintln!("error: `--policy {asked}` differs from the log's policy `{logged}`");
+        return ExitCode::from(2);
+    }
+    let policy = args.policy.or(recorded_policy).unwrap_or_default();
+    if let Err(message) = policy.check(&tree) {
+        eprintln!("error: {message}");
+        return ExitCode::from(2);
     }
     let recorded_seed = replay.as_ref().map(|(h, _)| h.seed);
     let seed = args.seed.or(recorded_seed).or(tree.belief.seed).unwrap_or(0);
@@ -496,6 +496,8 @@ pub fn run(args: &RunArgs) -> ExitCode {
         file_hash,
         source: text.clone(),
         truth,
+        policy,
+        ..Default::default()
     };
     match Interpreter::new(&tree, backend.as_mut(), observers, options).run() {
         Ok(report) => {

@@ -83,3 +83,19 @@ pub fn check_particles(particles: usize) -> Result<usize, String> {
     }
     Ok(particles)
 }
+
+/// A length or angle as the command line takes it: SI, or with `m`, `cm`, `mm`, `deg`, `rad`.
+pub fn parse_quantity(text: &str) -> Option<f64> {
+    let split = text.find(|c: char| c.is_ascii_alphabetic()).unwrap_or(text.len());
+    let (number, unit) = text.split_at(split);
+    let value: f64 = number.trim().parse().ok()?;
+    let factor = match unit.trim() {
+        "" | "m" | "rad" => 1.0,
+        "cm" => 0.01,
+        "mm" => 0.001,
+        "deg" => std::f64::consts::PI / 180.0,
+        _ => return None,
+    };
+    let v = value * factor;
+    v.is_finite().then_some(v)
+}

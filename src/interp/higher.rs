@@ -23,6 +23,7 @@ use crate::log::{ChildScore, Event};
 use crate::trajectory::distance;
 use crate::tree::{CostModel, Selection, StartSpec, TaskId, TaskKind, Termination};
 use nalgebra::DMatrix;
+use rand::RngExt;
 
 pub const DEFAULT_EPSILON: f64 = 0.05;
 pub const MISSING_PENALTY: f64 = 10.0;
@@ -62,8 +63,9 @@ impl Interpreter<'_, '_> {
                     "no child is eligible (a precondition failed)".to_string()
                 };
             }
+            let started = std::time::Instant::now();
             let costs: Vec<f64> = children.iter().map(|&c| self.task_expected_cost(c)).collect();
-            let (scores, chosen, strategy) = match select {
+            let (scores, mut chosen, mut strategy) = match select {
                 Selection::Greedy => {
                     let mut scores = Vec::new();
                     for (k, &c) in children.iter().enumerate() {
@@ -106,6 +108,13 @@ impl Interpreter<'_, '_> {
                     (scores, chosen, format!("pomdp(horizon {horizon})"))
                 }
             };
+            if self.options.policy == super::Policy::Random {
+                let open: Vec<usize> = (0..children.len()).filter(|&k| eligible[k]).collect();
+                chosen = open[self.policy_rng.random_range(0..open.len())];
+                strategy = "random".to_string();
+            }
+            self.plan_time += started.elapsed();
+            self.decisions += 1;
             let child = children[chosen];
             self.emit(Event::Choice {
                 task: t.name.clone(),

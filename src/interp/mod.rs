@@ -14,8 +14,11 @@
 //! logs a `recovery` event, draws a fresh set from the prior and anneals it into the whole history
 //! (`recover`); the run goes on either way and the event says whether the new set explains it.
 
+mod baselines;
 mod higher;
 mod rejuvenate;
+
+pub use baselines::Policy;
 
 use crate::backend::{Backend, BackendError, Observation, Trajectory};
 use crate::belief::Belief;
@@ -25,7 +28,7 @@ use crate::trajectory::{Candidate, action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, World};
 use nalgebra::DMatrix;
-use rand::SeedableRng;
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -37,7 +40,7 @@ pub const EXPLAINED_SIGMA: f64 = 5.0;
 /// How many candidates each action event lists.
 const TOP_CANDIDATES: usize = 3;
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct RunOptions {
     pub seed: u64,
     pub particles: usize,
@@ -47,7 +50,27 @@ pub struct RunOptions {
     pub source: String,
     /// The true parameters, when known (simulation): used only for the report's errors.
     pub truth: Option<Vec<f64>>,
+    /// How actions are chosen: SeqASUB (`Hierarchical`, the default) or a baseline.
+    pub policy: Policy,
+    /// A cap on the run's primitive actions (every policy stops there), besides the file's budgets.
+    pub max_actions: Option<usize>,
+    /// Keep a few hypotheses at the start and after every lower-level task (`RunReport::snapshots`).
+    pub snapshots: bool,
 }
+
+/// Hypotheses of the belief at one moment of a run, for plots: `SNAPSHOT_PARTICLES` particles
+/// taken at evenly spaced quantiles of the weight (no randomness, so a run is unchanged by it).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// `start`, or the name of the task that just ended.
+    pub label: String,
+    /// Primitive actions executed so far.
+    pub step: usize,
+    pub particles: Vec<Vec<f64>>,
+}
+
+/// How many hypotheses a snapshot keeps.
+pub const SNAPSHOT_PARTICLES: usize = 40;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TaskReport {
@@ -83,6 +106,15 @@ pub struct RunReport {
     pub tasks: Vec<TaskReport>,
     pub resamplings: usize,
     pub recoveries: usize,
+    /// Wall-clock seconds spent choosing actions and subtasks (not in the JSON: it is the one
+    /// quantity that differs between identical runs).
+    #[serde(skip)]
+    pub plan_time_s: f64,
+    /// How many choices were made (actions, subtasks, and the final choices to stop).
+    #[serde(skip)]
+    pub decisions: usize,
+    #[serde(skip)]
+    pub snapshots: Vec<Snapshot>,
 }
 
 #[derive(Debug)]
@@ -116,6 +148,15 @@ pub fn derive_seed(seed: u64, stream: u64) -> u64 {
 pub const STREAM_PLANNER: u64 = 1;
 pub const STREAM_TRUTH: u64 = 2;
 pub const STREAM_NOISE: u64 = 3;
+/// The random choices of the `random` policy and the particles of the `pomdp-qmdp` macro actions.
+pub const STREAM_POLICY: u64 = 4;
+
+/// The simulated truth of a run with this seed: one draw from the prior (`seqasub run` without
+/// `--truth`, and every run of `seqasub experiment`).
+pub fn draw_truth(tree: &TaskTree, seed: u64) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, STREAM_TRUTH));
+    Belief::from_prior(tree, 1, &mut rng).particle(0).to_vec()
+}
 
 struct Executed {
     segment: Segment,
@@ -165,6 +206,11 @@ pub struct Interpreter<'a, 'o> {
     proposal_scale: f64,
     /// Events held back until the current action's event is out.
     deferred: Option<Vec<Event>>,
+    /// The `random` policy's choices and the `pomdp-qmdp` macro actions' particles.
+    policy_rng: ChaCha8Rng,
+    plan_time: std::time::Duration,
+    decisions: usize,
+    snapshots: Vec<Snapshot>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -186,6 +232,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             recovered_at: None,
             proposal_scale: tree.belief.jitter,
             deferred: None,
+            policy_rng: ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_POLICY)),
+            plan_time: std::time::Duration::ZERO,
+            decisions: 0,
+            snapshots: Vec::new(),
             prior_precision,
             tree,
             belief,
@@ -251,10 +301,20 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             truth: truth.clone(),
             prior: self.summary(),
             tree: Box::new(self.tree.clone()),
+            policy: self.options.policy.name().to_string(),
         };
         self.emit(header)?;
+        self.options.policy.check(self.tree).map_err(RunError::Invalid)?;
+        self.snapshot("start");
         let root = self.tree.root;
-        self.execute(root, 0)?;
+        match self.options.policy {
+            Policy::Hierarchical | Policy::Random => {
+                self.execute(root, 0)?;
+            }
+            Policy::Flat => self.execute_flat()?,
+            Policy::DualExecution => self.execute_dual()?,
+            Policy::PomdpQmdp => self.execute_qmdp()?,
+        }
         let estimate = self.belief.mean();
         let goal = self.tree.tasks[root]
             .goal()
@@ -309,7 +369,48 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             tasks: self.reports.clone(),
             resamplings: self.resamplings,
             recoveries: self.recoveries,
+            plan_time_s: self.plan_time.as_secs_f64(),
+            decisions: self.decisions,
+            snapshots: std::mem::take(&mut self.snapshots),
         })
+    }
+
+    /// Keep a few hypotheses for plots (when asked for).
+    fn snapshot(&mut self, label: &str) {
+        if !self.options.snapshots {
+            return;
+        }
+        let n = self.belief.len();
+        let mut particles = Vec::with_capacity(SNAPSHOT_PARTICLES);
+        let mut cumulative = 0.0;
+        let mut j = 0;
+        for k in 0..SNAPSHOT_PARTICLES {
+            let u = (k as f64 + 0.5) / SNAPSHOT_PARTICLES as f64;
+            while j + 1 < n && cumulative + self.belief.weights[j] < u {
+                cumulative += self.belief.weights[j];
+                j += 1;
+            }
+            particles.push(self.belief.particle(j).to_vec());
+        }
+        self.snapshots.push(Snapshot {
+            label: label.to_string(),
+            step: self.step,
+            particles,
+        });
+    }
+
+    /// Time one decision.
+    fn timed<T>(&mut self, choose: impl FnOnce(&mut Self) -> T) -> T {
+        let start = std::time::Instant::now();
+        let out = choose(self);
+        self.plan_time += start.elapsed();
+        self.decisions += 1;
+        out
+    }
+
+    /// Whether the run's cap on primitive actions (`RunOptions::max_actions`) is reached.
+    fn capped(&self) -> bool {
+        self.options.max_actions.is_some_and(|m| self.step >= m)
     }
 
     fn execute(&mut self, task: TaskId, depth: usize) -> Result<bool, RunError> {
@@ -337,11 +438,14 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             actions,
         });
         self.emit(Event::TaskLeft {
-            task: name,
+            task: name.clone(),
             succeeded,
             reason,
             actions,
         })?;
+        if matches!(self.tree.tasks[task].kind, TaskKind::Lower { .. }) {
+            self.snapshot(&name);
+        }
         Ok(succeeded)
     }
 
@@ -423,124 +527,180 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             Err(message) => return Ok((false, message, 0)),
         };
         let has_localisation = t.has_localisation();
-        let budget = t.budget();
-        let min_gain = t
-            .until
-            .iter()
-            .find_map(|u| if let Termination::Gain(g) = u { Some(*g) } else { None })
-            .unwrap_or(DEFAULT_MIN_GAIN);
+        let until = t.until.clone();
+        let localised = |me: &Self| me.localised(&until);
+        let (done, reason) = self.greedy_actions(
+            ActionSet {
+                task: Some(task),
+                name: &t.name,
+                candidates: &candidates,
+                localizes: &t.localizes,
+                cost: t.cost,
+                budget: t.budget(),
+                min_gain: min_gain(&t.until),
+            },
+            &localised,
+        )?;
+        if let Some(reason) = localised(self) {
+            return Ok((true, reason, done));
+        }
+        let succeeded = !has_localisation && done > 0;
+        Ok((succeeded, reason, done))
+    }
+
+    /// Choose and execute actions from one action set until `localised` says why to stop, the
+    /// set's budget or the run's cap is spent, every candidate ran, or no candidate gains more than
+    /// the set's `min_gain`. The choice is greedy in gain over expected cost (eq. 13), or uniform
+    /// under the `random` policy. Returns the actions executed and why the loop ended.
+    fn greedy_actions(
+        &mut self,
+        set: ActionSet<'_>,
+        localised: &dyn Fn(&Self) -> Option<String>,
+    ) -> Result<(usize, String), RunError> {
+        let candidates = set.candidates;
         let mut executed = vec![false; candidates.len()];
-        let mut predictions: Option<Vec<Vec<f64>>> = None;
         let mut done = 0usize;
-        let sensor_for = |c: &Candidate| Sensor {
-            sigma: tree.probe.noise,
-            miss: tree.probe.miss,
-            max_length: c.max_length,
-        };
+        let random = self.options.policy == Policy::Random;
         let reason = loop {
-            if let Some(reason) = self.localised(&t.until) {
-                return Ok((true, reason, done));
+            if let Some(reason) = localised(self) {
+                break reason;
             }
-            if budget.is_some_and(|b| done >= b) {
+            if set.budget.is_some_and(|b| done >= b) {
                 break format!("budget of {done} action{} spent", if done == 1 { "" } else { "s" });
+            }
+            if self.capped() {
+                break format!("the run's cap of {} primitive actions reached", self.step);
             }
             if executed.iter().all(|e| *e) {
                 break "every candidate action executed".to_string();
             }
-            if predictions.is_none() {
-                predictions = Some(self.predict(&candidates, &executed));
-            }
-            let preds = predictions
-                .as_ref()
-                .ok_or_else(|| RunError::Invalid("internal error: no predictions".into()))?;
-            let gains = gains(
-                &self.belief,
-                &t.localizes,
-                &candidates,
-                &executed,
-                preds,
-                tree.probe.noise,
-                tree.probe.miss,
-            );
-            let mut scores: Vec<CandidateScore> = Vec::new();
-            for (index, c) in candidates.iter().enumerate() {
-                if let Some(gain) = gains[index] {
-                    let cost = self.expected_cost(t.cost, c, &preds[index]);
-                    scores.push(CandidateScore {
-                        index,
-                        gain,
-                        cost,
-                        score: gain / cost.max(1e-12),
-                    });
+            let (chosen, preds, scores) = if random {
+                self.timed(|me| {
+                    let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
+                    let index = open[me.policy_rng.random_range(0..open.len())];
+                    let only: Vec<bool> = (0..candidates.len()).map(|i| i != index).collect();
+                    let mut preds = me.predict(candidates, &only);
+                    (index, std::mem::take(&mut preds[index]), Vec::new())
+                })
+            } else {
+                let (scores, mut preds) = self.timed(|me| {
+                    let preds = me.predict(candidates, &executed);
+                    let gains = gains(
+                        &me.belief,
+                        set.localizes,
+                        candidates,
+                        &executed,
+                        &preds,
+                        me.tree.probe.noise,
+                        me.tree.probe.miss,
+                    );
+                    let mut scores: Vec<CandidateScore> = Vec::new();
+                    for (index, c) in candidates.iter().enumerate() {
+                        if let Some(gain) = gains[index] {
+                            let cost = me.expected_cost(set.cost, c, &preds[index]);
+                            scores.push(CandidateScore {
+                                index,
+                                gain,
+                                cost,
+                                score: gain / cost.max(1e-12),
+                            });
+                        }
+                    }
+                    scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
+                    (scores, preds)
+                });
+                let best = scores[0].clone();
+                if best.gain < set.min_gain {
+                    break format!("no action gains more than {} nats", set.min_gain);
                 }
-            }
-            scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
-            let best = scores[0].clone();
-            if best.gain < min_gain {
-                break format!("no action gains more than {min_gain} nats");
-            }
-            let c = candidates[best.index];
-            let trajectory = Trajectory {
-                from: self.probe,
-                start: c.start,
-                direction: c.direction,
-                max_length: c.max_length,
-                guard: c.guard,
-                speed: c.speed,
+                let pred = std::mem::take(&mut preds[best.index]);
+                (best.index, pred, scores)
             };
-            self.step += 1;
-            let observation = self
-                .backend
-                .execute(self.step, &trajectory)
-                .map_err(|BackendError(message)| RunError::Backend {
-                    step: self.step,
-                    message,
-                })?;
-            validate(&observation, &trajectory).map_err(|message| RunError::Backend {
+            executed[chosen] = true;
+            done += 1;
+            let top = scores.into_iter().take(TOP_CANDIDATES).collect();
+            self.perform(set.task, set.name, chosen, candidates[chosen], set.cost, &preds, top)?;
+        };
+        Ok((done, reason))
+    }
+
+    /// Execute one candidate (its predicted observation per particle given), charge its cost
+    /// under `model`, assimilate the observation, and log the action.
+    #[allow(clippy::too_many_arguments)]
+    fn perform(
+        &mut self,
+        task: Option<TaskId>,
+        name: &str,
+        index: usize,
+        c: Candidate,
+        model: CostModel,
+        pred: &[f64],
+        top: Vec<CandidateScore>,
+    ) -> Result<Observation, RunError> {
+        let trajectory = Trajectory {
+            from: self.probe,
+            start: c.start,
+            direction: c.direction,
+            max_length: c.max_length,
+            guard: c.guard,
+            speed: c.speed,
+        };
+        self.step += 1;
+        let observation = self
+            .backend
+            .execute(self.step, &trajectory)
+            .map_err(|BackendError(message)| RunError::Backend {
                 step: self.step,
                 message,
             })?;
-            executed[best.index] = true;
-            done += 1;
-            let transfer = distance(self.probe, c.start);
-            let travelled = distance(c.start, observation.end);
-            let cost = action_cost(t.cost, transfer, travelled, c.speed);
-            self.total_cost += cost;
-            self.path_length += transfer + travelled;
-            self.probe = observation.end;
-            if observation.fired && c.guard == crate::tree::Guard::Contact {
-                self.last_contact[task] = Some(observation.end);
-            }
-            let sensor = sensor_for(&c);
-            let observed = observation.value();
-            let pred = &preds[best.index];
-            let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
-            let segment = c.segment();
-            self.history.push(Executed { segment, observed });
-            // Events of the assimilation (resamplings, a recovery) follow the action's own event.
-            self.deferred = Some(Vec::new());
-            let assimilated = self.assimilate(log_likelihood);
-            let pending = self.deferred.take().unwrap_or_default();
-            assimilated?;
-            predictions = None;
-            let summary = self.summary();
-            let event = Event::Action {
-                step: self.step,
-                task: t.name.clone(),
-                index: best.index,
-                trajectory,
-                observation,
-                cost,
-                top: scores.into_iter().take(TOP_CANDIDATES).collect(),
-                belief: summary,
-            };
-            self.emit(event)?;
-            for e in pending {
-                self.emit(e)?;
-            }
+        validate(&observation, &trajectory).map_err(|message| RunError::Backend {
+            step: self.step,
+            message,
+        })?;
+        let transfer = distance(self.probe, c.start);
+        let travelled = distance(c.start, observation.end);
+        let cost = action_cost(model, transfer, travelled, c.speed);
+        self.total_cost += cost;
+        self.path_length += transfer + travelled;
+        self.probe = observation.end;
+        if let Some(task) = task
+            && observation.fired
+            && c.guard == crate::tree::Guard::Contact
+        {
+            self.last_contact[task] = Some(observation.end);
+        }
+        let sensor = Sensor {
+            sigma: self.tree.probe.noise,
+            miss: self.tree.probe.miss,
+            max_length: c.max_length,
         };
-        let succeeded = self.localised(&t.until).is_some() || (!has_localisation && done > 0);
-        Ok((succeeded, reason, done))
+        let observed = observation.value();
+        let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
+        self.history.push(Executed {
+            segment: c.segment(),
+            observed,
+        });
+        // Events of the assimilation (resamplings, a recovery) follow the action's own event.
+        self.deferred = Some(Vec::new());
+        let assimilated = self.assimilate(log_likelihood);
+        let pending = self.deferred.take().unwrap_or_default();
+        assimilated?;
+        let summary = self.summary();
+        let event = Event::Action {
+            step: self.step,
+            task: name.to_string(),
+            index,
+            trajectory,
+            observation,
+            cost,
+            top,
+            belief: summary,
+        };
+        self.emit(event)?;
+        for e in pending {
+            self.emit(e)?;
+        }
+        Ok(observation)
     }
 
     /// Predicted observations of the unexecuted candidates for every particle.
@@ -584,6 +744,26 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             explained_after: still.is_none(),
         })
     }
+}
+
+/// One lower-level action set and how to choose from it.
+struct ActionSet<'s> {
+    /// The task whose contact point the actions set (`None` for a baseline's own set).
+    task: Option<TaskId>,
+    name: &'s str,
+    candidates: &'s [Candidate],
+    localizes: &'s [usize],
+    cost: CostModel,
+    budget: Option<usize>,
+    min_gain: f64,
+}
+
+/// A task's `gain < ...` threshold, else `DEFAULT_MIN_GAIN`.
+fn min_gain(until: &[Termination]) -> f64 {
+    until
+        .iter()
+        .find_map(|u| if let Termination::Gain(g) = u { Some(*g) } else { None })
+        .unwrap_or(DEFAULT_MIN_GAIN)
 }
 
 /// The predicted observation of every unexecuted candidate for every particle

@@ -1,0 +1,255 @@
+//! `seqasub experiment`: compare policies over many simulated runs (see `docs/experiments.md`).
+
+use super::source;
+use seqasub::experiment::{self, Plan, Results};
+use seqasub::interp::Policy;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct ExperimentArgs {
+    #[command(subcommand)]
+    pub command: Option<ExperimentCommand>,
+    #[command(flatten)]
+    pub run: RunExperiment,
+}
+
+#[derive(clap::Subcommand)]
+pub enum ExperimentCommand {
+    /// Combine the directories of `--shard` runs into one experiment (equal to the unsharded one)
+    #[command(
+        after_help = "Example:\n  seqasub experiment hierarchies/peg_in_hole.hier --out part1 --shard 1/2\n  seqasub experiment hierarchies/peg_in_hole.hier --out part2 --shard 2/2\n  seqasub experiment merge part1 part2 --out results"
+    )]
+    Merge {
+        /// The shard directories
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Where to write the merged experiment
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(clap::Args)]
+pub struct RunExperiment {
+    /// The `.hier` file
+    #[arg(required = true)]
+    pub file: Option<PathBuf>,
+    /// Comma-separated policies: hierarchical, flat, pomdp-qmdp, dual-execution, random
+    /// [default: every policy that can run on the file]
+    #[arg(long, value_delimiter = ',')]
+    pub policies: Vec<Policy>,
+    /// Ground truths drawn from the prior; every policy meets the same ones
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Seed of the experiment; run k's seed is derived from it and k (runs.csv's `seed` column)
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Directory for the CSV files, summary.md and the SVG figures
+    #[arg(long, required = true)]
+    pub out: Option<PathBuf>,
+    /// Threads (runs in parallel); results do not depend on it [default: the machine's cores]
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// At most this many primitive actions per run, for every policy [default: the file's budgets]
+    #[arg(long)]
+    pub budget: Option<usize>,
+    /// Particles per run [default: the file's `particles`]
+    #[arg(long)]
+    pub particles: Option<usize>,
+    /// A run succeeds when its goal error is at most this (e.g. `1cm`, `5mm`, `0.01`)
+    #[arg(long, default_value = "1cm")]
+    pub tolerance: String,
+    /// Run only shard i of n (1-based), a contiguous slice of the runs; combine with `merge`
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Do not measure planning times (they are the one output that differs between identical runs)
+    #[arg(long)]
+    pub no_timing: bool,
+}
+
+fn parse_shard(text: &str) -> Result<[usize; 2], String> {
+    let bad = || format!("error: `--shard {text}` must be `i/n` with 1 <= i <= n, e.g. `2/4`");
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if i == 0 || n == 0 || i > n {
+        return Err(bad());
+    }
+    Ok([i, n])
+}
+
+pub fn experiment(args: &ExperimentArgs) -> ExitCode {
+    match &args.command {
+        Some(ExperimentCommand::Merge { dirs, out }) => merge(dirs, out),
+        None => run(&args.run),
+    }
+}
+
+fn run(args: &RunExperiment) -> ExitCode {
+    let (Some(file), Some(out)) = (&args.file, &args.out) else {
+        eprintln!("error: `seqasub experiment` needs a FILE and `--out DIR`");
+        return ExitCode::from(2);
+    };
+    let (text, tree) = match source::load(file) {
+        Ok(loaded) => loaded,
+        Err(error) => return ExitCode::from(source::report(&error)),
+    };
+    let usage = |message: String| {
+        eprintln!("{message}");
+        ExitCode::from(2)
+    };
+    if args.runs == 0 {
+        return usage("error: `--runs` must be at least 1".into());
+    }
+    if args.jobs == Some(0) {
+        return usage("error: `--jobs` must be at least 1".into());
+    }
+    if args.budget == Some(0) {
+        return usage("error: `--budget` must be at least 1".into());
+    }
+    if let Some(n) = args.particles
+        && let Err(message) = source::check_particles(n)
+    {
+        return usage(message);
+    }
+    let tolerance = match source::parse_quantity(&args.tolerance) {
+        Some(t) if t > 0.0 && t.is_finite() => t,
+        _ => {
+            return usage(format!(
+                "error: `--tolerance {}` must be a positive length (e.g. `1cm`, `5mm`, `0.01`)",
+                args.tolerance
+            ));
+        }
+    };
+    let shard = match args.shard.as_deref().map(parse_shard).transpose() {
+        Ok(s) => s,
+        Err(message) => return usage(message),
+    };
+    let policies = if args.policies.is_empty() {
+        let mut chosen = Vec::new();
+        for p in Policy::ALL {
+            match p.check(&tree) {
+                Ok(()) => chosen.push(p),
+                Err(why) => eprintln!("note: leaving out {p}: {why}"),
+            }
+        }
+        chosen
+    } else {
+        let mut seen = Vec::new();
+        for p in &args.policies {
+            if seen.contains(p) {
+                return usage(format!("error: `--policies` lists `{p}` twice"));
+            }
+            if let Err(why) = p.check(&tree) {
+                return usage(format!("error: {why}"));
+            }
+            seen.push(*p);
+        }
+        seen
+    };
+    let plan = Plan {
+        file: file.display().to_string(),
+        source: text,
+        policies,
+        runs: args.runs,
+        seed: args.seed,
+        particles: args.particles,
+        budget: args.budget,
+        tolerance_m: tolerance,
+        timing: !args.no_timing,
+        shard,
+    };
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let terminal = std::io::stderr().is_terminal();
+    let progress = |done: usize, total: usize| {
+        if terminal {
+            let width = 30;
+            let filled = done * width / total.max(1);
+            let mut err = std::io::stderr().lock();
+            let _ = write!(
+                err,
+                "\r[{}{}] {done}/{total} runs",
+                "#".repeat(filled),
+                " ".repeat(width - filled)
+            );
+            if done == total {
+                let _ = writeln!(err);
+            }
+            let _ = err.flush();
+        }
+    };
+    let (results, failures) = match experiment::run(&tree, &plan, jobs, &progress) {
+        Ok(r) => r,
+        Err(message) => return usage(format!("error: {message}")),
+    };
+    let code = finish(&results, &tree, out);
+    for f in &failures {
+        eprintln!(
+            "error: run {} (seed {}) of policy {} failed: {}",
+            f.run, f.seed, f.policy, f.message
+        );
+    }
+    if !failures.is_empty() {
+        eprintln!(
+            "error: {} of {} runs failed; the others are in `{}`",
+            failures.len(),
+            failures.len() + results.runs.len(),
+            out.display()
+        );
+        return ExitCode::from(1);
+    }
+    code
+}
+
+/// Write the directory and print the summary.
+fn finish(results: &Results, tree: &seqasub::TaskTree, out: &std::path::Path) -> ExitCode {
+    match results.write(tree, out) {
+        Ok(files) => {
+            print!("{}", results.summary(tree));
+            eprintln!("wrote {} to `{}`", files.join(", "), out.display());
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
+    let mut parts = Vec::new();
+    for dir in dirs {
+        match Results::read(dir) {
+            Ok(r) => parts.push(r),
+            Err(message) => {
+                eprintln!("error: {message}");
+                return ExitCode::from(2);
+            }
+        }
+    }
+    let merged = match experiment::merge(parts) {
+        Ok(m) => m,
+        Err(message) => {
+            eprintln!("error: cannot merge: {message}");
+            return ExitCode::from(1);
+        }
+    };
+    let tree = match seqasub::compile(&merged.manifest.source) {
+        Ok(t) => t,
+        Err(_) => {
+            eprintln!(
+                "error: the hierarchy recorded in the manifests (`{}`) no longer compiles with this seqasub",
+                merged.manifest.file
+            );
+            return ExitCode::from(1);
+        }
+    };
+    finish(&merged, &tree, out)
+}
