@@ -57,6 +57,7 @@ fn uncertainty(r: &Results) -> String {
         .enumerate()
         .map(|(k, (p, curve))| {
             let mut s = Series::line(p.name(), colour(k), Vec::new());
+            s.width = (4.0 - 0.6 * k as f64).max(1.2);
             for (step, (mean, lo, hi)) in curve.into_iter().enumerate() {
                 s.points.push((step as f64, mean));
                 s.band.push((step as f64, lo, hi));
@@ -75,6 +76,7 @@ fn uncertainty(r: &Results) -> String {
         series,
         x_range: None,
         y_range: Some((0.0, 1.0)),
+        x_integer: true,
     }
     .render(760.0, 460.0)
 }
@@ -143,7 +145,10 @@ fn typical_runs(r: &Results, tree: &TaskTree) -> String {
         };
         let points = heights(r, tree, p, run);
         longest = longest.max(points.len() as f64 - 1.0);
-        series.push(Series::line(p.name(), colour(k), points));
+        let mut s = Series::line(p.name(), colour(k), points);
+        // Wider lines first, so that policies that move alike stay visible.
+        s.width = (4.5 - 0.8 * k as f64).max(1.2);
+        series.push(s);
     }
     let first = r.runs.first();
     if let Some(g) = first.and_then(|x| true_goal_height(r, tree, x.policy, x.run)) {
@@ -163,6 +168,7 @@ fn typical_runs(r: &Results, tree: &TaskTree) -> String {
         series,
         x_range: Some((0.0, longest)),
         y_range: None,
+        x_integer: true,
     }
     .render(760.0, 460.0)
 }
@@ -196,8 +202,9 @@ fn truths(r: &Results, tree: &TaskTree) -> String {
             series,
             x_range: None,
             y_range: None,
+            x_integer: true,
         }
-        .render(760.0, 480.0);
+        .render(860.0, 480.0);
     }
     // Larger problems: the median absolute error of every parameter over the runs.
     let tracks: Vec<Track> = runs.iter().filter_map(|&run| track(r, tree, policy, run)).collect();
@@ -251,6 +258,7 @@ fn truths(r: &Results, tree: &TaskTree) -> String {
         series,
         x_range: None,
         y_range: None,
+        x_integer: true,
     }
     .render(760.0, 460.0)
 }
@@ -303,6 +311,7 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
                     width: 1.0,
                     opacity: 0.3,
                     dashed: false,
+                    markers: false,
                 });
             }
         }
@@ -314,6 +323,7 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
                 width: 2.0,
                 opacity: 1.0,
                 dashed: true,
+                markers: false,
             });
         }
         let probe: Vec<(f64, f64)> = path.iter().filter(|(s, _)| *s <= first.step).map(|(_, p)| *p).collect();
@@ -324,11 +334,13 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
             width: 2.0,
             opacity: 1.0,
             dashed: false,
+            markers: true,
         });
         let title = if first.label == "start" {
             "prior".to_string()
         } else {
-            format!("after {} ({} actions)", first.label, first.step)
+            let plural = if first.step == 1 { "" } else { "s" };
+            format!("after {} ({} action{plural})", first.label, first.step)
         };
         list.push(Panel { title, shapes });
     }

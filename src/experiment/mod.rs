@@ -16,11 +16,9 @@ mod stats;
 mod svg;
 
 use crate::backend::sim::Simulator;
-use crate::belief::gaussian_entropy;
 use crate::interp::{Interpreter, Policy, RunOptions, STREAM_NOISE, derive_seed, draw_truth};
 use crate::log::{Event, Observer};
 use crate::tree::{TaskTree, Termination};
-use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -81,8 +79,10 @@ pub struct RunRow {
     pub run: usize,
     pub seed: u64,
     pub primitive_actions: usize,
+    /// The actions' costs plus the goal motion's (`RunReport::goal_cost`).
     pub total_cost: f64,
     pub goal_error_m: f64,
+    /// The goal error is at most the manifest's tolerance.
     pub succeeded: bool,
     pub plan_time_s: f64,
 }
@@ -144,11 +144,9 @@ pub struct RunFailure {
     pub message: String,
 }
 
-/// The entropy (nats, over every parameter) of a belief that just meets the file's localisation
-/// thresholds: each parameter's standard deviation at the smallest `std` threshold set on it (or
-/// half the smallest `p(... +- tol)` tolerance), its prior standard deviation if none.
-pub fn target_entropy(tree: &TaskTree) -> f64 {
-    let d = tree.params.len();
+/// Every parameter's target spread: the smallest `std` threshold any task sets on it (or half the
+/// smallest `p(... +- tol)` tolerance); its prior standard deviation if none does.
+pub fn target_std(tree: &TaskTree) -> Vec<f64> {
     let mut target: Vec<f64> = tree.params.iter().map(|p| p.std).collect();
     for t in &tree.tasks {
         for term in &t.until {
@@ -162,21 +160,36 @@ pub fn target_entropy(tree: &TaskTree) -> f64 {
             }
         }
     }
-    let cov = DMatrix::from_fn(d, d, |i, j| if i == j { target[i] * target[i] } else { 0.0 });
-    let resolution: Vec<f64> = tree
-        .params
-        .iter()
-        .map(|p| p.std * crate::belief::RESOLUTION_FRACTION)
-        .collect();
-    gaussian_entropy(&cov, &resolution)
+    target
 }
 
-/// `(H_0 - H_t) / (H_0 - H_*)`, clipped to [0, 1].
-pub fn relative_reduction(h0: f64, ht: f64, target: f64) -> f64 {
-    if h0 - target <= 0.0 {
+/// Relative uncertainty reduction: over the parameters, the mean of
+/// `(H0_p - Ht_p) / (H0_p - H*_p)` clipped to [0, 1], with `H_p` the Gaussian entropy of parameter
+/// `p`'s marginal, `1/2 ln(2 pi e (std^2 + r^2))` (`r` the entropy resolution), at the prior (`0`),
+/// now (`t`) and at its target spread (`*`, `target_std`). It is 0 at the prior and 1 exactly when
+/// every parameter is as certain as the file asks; a parameter localised beyond its target
+/// cannot make up for another that is not. A parameter whose target is not below its prior
+/// spread counts as 1.
+pub fn relative_reduction(prior: &[f64], now: &[f64], target: &[f64], resolution: &[f64]) -> f64 {
+    let h = |s: f64, r: f64| 0.5 * (s * s + r * r).ln();
+    let d = prior.len();
+    if d == 0 {
         return 0.0;
     }
-    ((h0 - ht) / (h0 - target)).clamp(0.0, 1.0)
+    let mut sum = 0.0;
+    for p in 0..d {
+        let (h0, ht, hs) = (
+            h(prior[p], resolution[p]),
+            h(now[p], resolution[p]),
+            h(target[p], resolution[p]),
+        );
+        sum += if h0 - hs <= 0.0 {
+            1.0
+        } else {
+            ((h0 - ht) / (h0 - hs)).clamp(0.0, 1.0)
+        };
+    }
+    sum / d as f64
 }
 
 /// Collects one run's rows from its events.
@@ -186,8 +199,9 @@ struct Collector<'t> {
     run: usize,
     seed: u64,
     truth: Vec<f64>,
-    target: f64,
-    h0: f64,
+    target: Vec<f64>,
+    resolution: Vec<f64>,
+    prior_std: Vec<f64>,
     steps: Vec<StepRow>,
     params: Vec<ParamRow>,
 }
@@ -202,7 +216,7 @@ impl Collector<'_> {
             task: task.to_string(),
             cost,
             entropy: summary.entropy,
-            uncertainty_reduction: relative_reduction(self.h0, summary.entropy, self.target),
+            uncertainty_reduction: relative_reduction(&self.prior_std, &summary.std, &self.target, &self.resolution),
             probe,
         });
         for (i, p) in self.tree.params.iter().enumerate() {
@@ -224,7 +238,7 @@ impl Observer for Collector<'_> {
     fn event(&mut self, event: &Event) -> std::io::Result<()> {
         match event {
             Event::Header { prior, .. } => {
-                self.h0 = prior.entropy;
+                self.prior_std = prior.std.clone();
                 let home = self.tree.probe.home;
                 self.belief(0, "prior", 0.0, &prior.clone(), home);
             }
@@ -268,8 +282,13 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         run,
         seed,
         truth: truth.clone(),
-        target: target_entropy(tree),
-        h0: 0.0,
+        target: target_std(tree),
+        resolution: tree
+            .params
+            .iter()
+            .map(|p| p.std * crate::belief::RESOLUTION_FRACTION)
+            .collect(),
+        prior_std: Vec::new(),
         steps: Vec::new(),
         params: Vec::new(),
     };
@@ -311,7 +330,7 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         run,
         seed,
         primitive_actions: report.primitive_actions,
-        total_cost: report.total_cost,
+        total_cost: report.total_cost + report.goal_cost,
         goal_error_m: report.goal_error_m.unwrap_or(f64::NAN),
         succeeded: report.goal_error_m.is_some_and(|e| e <= manifest.tolerance_m),
         plan_time_s: if manifest.timing { report.plan_time_s } else { 0.0 },
@@ -526,11 +545,9 @@ impl Results {
                 let _ = writeln!(s, "| {p} | 0 | | | | | | |");
                 continue;
             }
-            let col = |f: &dyn Fn(&RunRow) -> f64, digits: usize| {
+            let col = |f: &dyn Fn(&RunRow) -> f64| {
                 let values: Vec<f64> = rows.iter().map(|r| f(r)).filter(|v| v.is_finite()).collect();
-                stats::mean_ci(&values).map_or("n/a".to_string(), |(mean, half)| {
-                    format!("{mean:.digits$} ± {half:.digits$}")
-                })
+                stats::mean_ci(&values).map_or("n/a".to_string(), |(mean, half)| stats::format_ci(mean, half))
             };
             let successes = rows.iter().filter(|r| r.succeeded).count();
             let (lo, hi) = stats::wilson(successes, rows.len());
@@ -539,24 +556,32 @@ impl Results {
                 s,
                 "| {p} | {} | {} | {} | {} | {:.0}% [{:.0}, {:.0}] | {} | {} |",
                 rows.len(),
-                col(&|r| r.primitive_actions as f64, 2),
-                col(&|r| r.total_cost, 3),
-                col(&|r| r.goal_error_m * 1000.0, 1),
+                col(&|r| r.primitive_actions as f64),
+                col(&|r| r.total_cost),
+                col(&|r| r.goal_error_m * 1000.0),
                 100.0 * successes as f64 / rows.len() as f64,
                 100.0 * lo,
                 100.0 * hi,
-                timing(col(
-                    &|r| 1000.0 * r.plan_time_s / (r.primitive_actions.max(1) as f64),
-                    2
-                )),
-                timing(col(&|r| r.plan_time_s, 3)),
+                timing(col(&|r| 1000.0 * r.plan_time_s / (r.primitive_actions.max(1) as f64))),
+                timing(col(&|r| r.plan_time_s)),
             );
         }
+        let targets: Vec<String> = tree
+            .params
+            .iter()
+            .zip(target_std(tree))
+            .map(|(p, t)| match p.dimension {
+                crate::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
+                crate::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
+                _ => format!("{} {t}", p.name),
+            })
+            .collect();
         let _ = writeln!(
             s,
-            "\nRelative uncertainty reduction (H_0 - H_t) / (H_0 - H_*), H_* = {:.3} nats (the file's thresholds), \
-             mean over runs after k primitive actions (a finished run keeps its last value):\n",
-            target_entropy(tree)
+            "\nRelative uncertainty reduction after k primitive actions: per parameter (H0 - Ht) / (H0 - H*) of its \
+             marginal, clipped to [0, 1], averaged over the parameters (targets: {}); mean over runs, 95% CI; \
+             a finished run keeps its last value:\n",
+            targets.join(", ")
         );
         let curves = figures::uncertainty_curves(self);
         let marks: Vec<usize> = [1usize, 2, 4, 8, 16, 32]
@@ -580,6 +605,7 @@ impl Results {
             }
             s.push('\n');
         }
+        s.push('\n');
         s
     }
 
@@ -738,8 +764,15 @@ pub fn merge(parts: Vec<Results>) -> Result<Results, String> {
         .filter(|&r| covered[r] > 1)
         .map(|r| r.to_string())
         .collect();
+    let runs = |list: &[String]| {
+        if list.len() == 1 {
+            format!("run {} is", list[0])
+        } else {
+            format!("runs {} are", list.join(", "))
+        }
+    };
     if !twice.is_empty() {
-        return Err(format!("runs {} are in more than one directory", twice.join(", ")));
+        return Err(format!("{} in more than one directory", runs(&twice)));
     }
     let missing: Vec<String> = (1..=manifest.runs)
         .filter(|&r| covered[r] == 0)
@@ -747,9 +780,38 @@ pub fn merge(parts: Vec<Results>) -> Result<Results, String> {
         .collect();
     if !missing.is_empty() {
         return Err(format!(
-            "runs {} are in none of the directories (a shard is missing)",
-            missing.join(", ")
+            "{} in none of the directories (a shard is missing)",
+            runs(&missing)
         ));
     }
     Ok(Results::combine(manifest, parts))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_reduction_is_zero_at_the_prior_one_at_the_targets_and_clipped() {
+        let prior = [0.1, 0.1];
+        let target = [0.005, 0.005];
+        let r = [0.001, 0.001];
+        assert_eq!(relative_reduction(&prior, &prior, &target, &r), 0.0);
+        assert!((relative_reduction(&prior, &target, &target, &r) - 1.0).abs() < 1e-12);
+        // One parameter far past its target does not make up for the other.
+        let half = relative_reduction(&prior, &[0.0001, 0.1], &target, &r);
+        assert!((half - 0.5).abs() < 1e-12, "{half}");
+        // Broader than the prior counts as no reduction.
+        assert_eq!(relative_reduction(&prior, &[0.2, 0.2], &target, &r), 0.0);
+    }
+
+    #[test]
+    fn shards_partition_the_runs() {
+        for runs in [1, 4, 7, 20] {
+            for n in 1..=5 {
+                let all: Vec<usize> = (1..=n).flat_map(|i| shard_range(runs, i, n)).collect();
+                assert_eq!(all, (1..=runs).collect::<Vec<_>>(), "{runs} runs in {n} shards");
+            }
+        }
+    }
 }

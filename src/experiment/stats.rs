@@ -30,6 +30,25 @@ pub fn mean_ci(values: &[f64]) -> Option<(f64, f64)> {
     Some((mean, t975(n - 1) * (var / n as f64).sqrt()))
 }
 
+/// `mean ± half` with the half-width to two significant digits and the mean to the same decimals
+/// (three significant digits when the half-width is zero).
+pub fn format_ci(mean: f64, half: f64) -> String {
+    let magnitude = |v: f64| {
+        if v > 0.0 && v.is_finite() {
+            v.log10().floor() as i32
+        } else {
+            0
+        }
+    };
+    let decimals = if half > 0.0 {
+        1 - magnitude(half)
+    } else {
+        2 - magnitude(mean.abs())
+    };
+    let d = decimals.clamp(0, 6) as usize;
+    format!("{mean:.d$} ± {half:.d$}")
+}
+
 /// Wilson's 95% interval of a proportion `k / n`.
 pub fn wilson(k: usize, n: usize) -> (f64, f64) {
     if n == 0 {
@@ -56,5 +75,9 @@ mod tests {
         let (lo, hi) = wilson(10, 20);
         assert!((lo - 0.299).abs() < 1e-3 && (hi - 0.701).abs() < 1e-3, "{lo} {hi}");
         assert_eq!(wilson(20, 20).1, 1.0);
+        assert_eq!(format_ci(5.05, 0.105), "5.05 ± 0.10");
+        assert_eq!(format_ci(0.0123, 0.0004), "0.01230 ± 0.00040");
+        assert_eq!(format_ci(5.0, 0.0), "5.00 ± 0.00");
+        assert_eq!(format_ci(120.1, 31.6), "120 ± 32");
     }
 }

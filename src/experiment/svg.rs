@@ -5,8 +5,8 @@
 use std::fmt::Write as _;
 
 /// Colour-blind-safe palette (Okabe-Ito), in series order.
-pub const PALETTE: [&str; 8] = [
-    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000",
+pub const PALETTE: [&str; 10] = [
+    "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#882255", "#999933", "#332288", "#777777",
 ];
 
 pub fn colour(k: usize) -> &'static str {
@@ -17,16 +17,19 @@ fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// About five round tick values covering `[lo, hi]`.
-pub fn ticks(lo: f64, hi: f64) -> Vec<f64> {
+/// About five round tick values covering `[lo, hi]` (whole numbers only, with `integer`).
+pub fn ticks(lo: f64, hi: f64, integer: bool) -> Vec<f64> {
     let span = (hi - lo).abs().max(1e-12);
     let raw = span / 5.0;
     let magnitude = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+    let mut step = [1.0, 2.0, 2.5, 5.0, 10.0]
         .into_iter()
         .map(|m| m * magnitude)
         .find(|s| span / s <= 6.0)
         .unwrap_or(10.0 * magnitude);
+    if integer {
+        step = step.max(1.0).round();
+    }
     let mut out = Vec::new();
     let mut v = (lo / step).ceil() * step;
     while v <= hi + step * 1e-9 {
@@ -50,6 +53,7 @@ struct Frame {
     height: f64,
     x: (f64, f64),
     y: (f64, f64),
+    x_integer: bool,
 }
 
 impl Frame {
@@ -67,7 +71,7 @@ impl Frame {
             r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="none" stroke="#444" stroke-width="1"/>"##,
             self.left, self.top, self.width, self.height
         );
-        for t in ticks(self.x.0, self.x.1) {
+        for t in ticks(self.x.0, self.x.1, self.x_integer) {
             let x = self.px(t);
             let bottom = self.top + self.height;
             let _ = writeln!(
@@ -78,7 +82,7 @@ impl Frame {
                 label(t)
             );
         }
-        for t in ticks(self.y.0, self.y.1) {
+        for t in ticks(self.y.0, self.y.1, false) {
             let y = self.py(t);
             let right = self.left + self.width;
             let _ = writeln!(
@@ -142,16 +146,24 @@ fn header(s: &mut String, width: f64, height: f64, title: &str) {
     );
 }
 
-/// A legend in the top right of a frame.
+/// The width a legend of these entries takes.
+fn legend_width(entries: &[(String, String, bool)]) -> f64 {
+    if entries.is_empty() {
+        return 0.0;
+    }
+    let longest = entries.iter().map(|e| e.0.chars().count()).max().unwrap_or(0) as f64;
+    40.0 + 6.8 * longest
+}
+
+/// A legend to the right of a frame.
 fn legend(s: &mut String, f: &Frame, entries: &[(String, String, bool)]) {
     if entries.is_empty() {
         return;
     }
-    let longest = entries.iter().map(|e| e.0.chars().count()).max().unwrap_or(0) as f64;
-    let w = 40.0 + 6.5 * longest;
+    let w = legend_width(entries);
     let h = 8.0 + 17.0 * entries.len() as f64;
-    let x = f.left + f.width - w - 8.0;
-    let y = f.top + 8.0;
+    let x = f.left + f.width + 12.0;
+    let y = f.top;
     let _ = writeln!(
         s,
         r##"<rect x="{x:.1}" y="{y:.1}" width="{w:.1}" height="{h:.1}" fill="white" fill-opacity="0.9" stroke="#999"/>"##
@@ -207,6 +219,8 @@ pub struct Chart {
     /// Fixed ranges; otherwise the data's, padded.
     pub x_range: Option<(f64, f64)>,
     pub y_range: Option<(f64, f64)>,
+    /// Ticks of the x axis at whole numbers (steps).
+    pub x_integer: bool,
 }
 
 fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
@@ -236,13 +250,20 @@ impl Chart {
                 .map(|p| p.1)
                 .chain(r.band.iter().flat_map(|b| [b.1, b.2]))
         });
+        let entries: Vec<(String, String, bool)> = self
+            .series
+            .iter()
+            .filter(|r| !r.unlisted)
+            .map(|r| (r.name.clone(), r.colour.clone(), r.dashed))
+            .collect();
         let f = Frame {
             left: 72.0,
             top: 40.0,
-            width: width - 72.0 - 20.0,
+            width: width - 72.0 - 24.0 - legend_width(&entries),
             height: height - 40.0 - 56.0,
             x: self.x_range.unwrap_or_else(|| range(xs, 0.0)),
             y: self.y_range.unwrap_or_else(|| range(ys, 0.05)),
+            x_integer: self.x_integer,
         };
         f.axes(&mut s, &self.x_label, &self.y_label);
         for r in &self.series {
@@ -265,12 +286,6 @@ impl Chart {
         for r in &self.series {
             f.polyline(&mut s, &r.points, &r.colour, r.width, r.dashed, 1.0);
         }
-        let entries: Vec<(String, String, bool)> = self
-            .series
-            .iter()
-            .filter(|r| !r.unlisted)
-            .map(|r| (r.name.clone(), r.colour.clone(), r.dashed))
-            .collect();
         legend(&mut s, &f, &entries);
         s.push_str("</svg>\n");
         s
@@ -285,6 +300,8 @@ pub struct Shape {
     pub width: f64,
     pub opacity: f64,
     pub dashed: bool,
+    /// Mark every point with a dot.
+    pub markers: bool,
 }
 
 pub struct Panel {
@@ -332,6 +349,7 @@ pub fn panels(
             height: side,
             x,
             y,
+            x_integer: false,
         };
         f.axes(&mut s, x_label, if col == 0 { y_label } else { "" });
         let _ = writeln!(
@@ -347,6 +365,17 @@ pub fn panels(
                 points.push(points[0]);
             }
             f.polyline(&mut s, &points, &shape.colour, shape.width, shape.dashed, shape.opacity);
+            if shape.markers {
+                for (px, py) in &shape.points {
+                    let _ = writeln!(
+                        s,
+                        r#"<circle cx="{:.2}" cy="{:.2}" r="3.5" fill="{}"/>"#,
+                        f.px(*px),
+                        f.py(*py),
+                        shape.colour
+                    );
+                }
+            }
         }
     }
     if !legend_entries.is_empty() {
@@ -376,9 +405,10 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_cover_the_range() {
-        let labels: Vec<String> = ticks(0.0, 1.0).into_iter().map(label).collect();
+        let labels: Vec<String> = ticks(0.0, 1.0, false).into_iter().map(label).collect();
         assert_eq!(labels, ["0", "0.2", "0.4", "0.6", "0.8", "1"]);
-        let t = ticks(0.62, 0.83);
+        assert_eq!(ticks(0.0, 3.0, true), vec![0.0, 1.0, 2.0, 3.0]);
+        let t = ticks(0.62, 0.83, false);
         assert!(t.len() >= 3 && t.len() <= 7, "{t:?}");
         assert!(t.iter().all(|v| *v >= 0.62 && *v <= 0.83));
     }

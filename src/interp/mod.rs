@@ -95,8 +95,13 @@ pub struct RunReport {
     /// Distance from the goal reached to the goal in the true world, when the truth is known.
     pub goal_error_m: Option<f64>,
     pub primitive_actions: usize,
+    /// The actions' costs under their tasks' cost models.
     pub total_cost: f64,
-    /// Length of every transfer and guarded motion (m).
+    /// The goal motion's cost when the last action's model measures motion (`path_length`, `time`),
+    /// else 0: under count-based models the goal motion is not an action.
+    #[serde(default)]
+    pub goal_cost: f64,
+    /// Length of every transfer and guarded motion, and of the goal motion (m).
     pub path_length_m: f64,
     pub task_order: Vec<String>,
     /// Every task that ran reached its localisation threshold.
@@ -211,6 +216,10 @@ pub struct Interpreter<'a, 'o> {
     plan_time: std::time::Duration,
     decisions: usize,
     snapshots: Vec<Snapshot>,
+    /// The cost model of the last action executed.
+    last_model: Option<CostModel>,
+    /// The covariance the next Metropolis moves propose from, when not the belief's own.
+    proposal_spread: Option<DMatrix<f64>>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -236,6 +245,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             plan_time: std::time::Duration::ZERO,
             decisions: 0,
             snapshots: Vec::new(),
+            last_model: None,
+            proposal_spread: None,
             prior_precision,
             tree,
             belief,
@@ -333,6 +344,14 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             .truth
             .as_ref()
             .and_then(|t| self.tree.tasks[root].goal().map(|g| distance(reached, eval_vec(g, t))));
+        // The goal motion costs what the last action's cost model charges for motion.
+        let goal_cost = match self.last_model {
+            Some(model @ (CostModel::PathLength | CostModel::Time)) => {
+                action_cost(model, 0.0, distance(self.probe, reached), self.tree.probe.speed)
+            }
+            _ => 0.0,
+        };
+        self.path_length += distance(self.probe, reached);
         self.probe = reached;
         self.emit(Event::Goal {
             target: goal,
@@ -361,6 +380,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             goal_error_m: goal_error,
             primitive_actions: self.step,
             total_cost: self.total_cost,
+            goal_cost,
             path_length_m: self.path_length,
             task_order: self.task_order.clone(),
             succeeded: self.reports.iter().all(|r| r.succeeded),
@@ -660,6 +680,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let transfer = distance(self.probe, c.start);
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
+        self.last_model = Some(model);
         self.total_cost += cost;
         self.path_length += transfer + travelled;
         self.probe = observation.end;

@@ -26,6 +26,9 @@ pub const MIN_SCALE: f64 = 0.02;
 pub const MAX_TEMPER_STAGES: usize = 12;
 /// The smallest tempering step, as a fraction of what remains.
 pub const MIN_TEMPER_STEP: f64 = 0.05;
+/// A tempering stage whose effective sample size falls below this fraction of the particles
+/// proposes its moves from the covariance before the stage.
+pub const DEGENERATE_ESS: f64 = 0.02;
 /// An observation is explained by the belief when at least this much of its weight predicts it
 /// within `EXPLAINED_SIGMA` sigma (or predicts its kind, event or none).
 pub const CONSISTENT_MASS: f64 = 0.05;
@@ -95,7 +98,13 @@ impl Interpreter<'_, '_> {
                 lo.max(MIN_TEMPER_STEP * remaining).min(remaining)
             };
             let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
+            let all: Vec<usize> = (0..self.belief.dim).collect();
+            let spread_before = self.belief.covariance(&all);
             self.belief.update(&scaled);
+            // A stage that leaves very few particles with weight (an observation far sharper than
+            // the belief) would shrink the proposal to those few: propose from the spread before it.
+            let degenerate = self.belief.ess() < DEGENERATE_ESS * self.belief.len() as f64;
+            self.proposal_spread = degenerate.then_some(spread_before);
             lambda = if delta >= remaining { 1.0 } else { lambda + delta };
             self.temper_last = lambda;
             if lambda < 1.0 || self.belief.ess() < threshold {
@@ -167,7 +176,10 @@ impl Interpreter<'_, '_> {
         let d = self.belief.dim;
         let all: Vec<usize> = (0..d).collect();
         let h = self.tree.belief.jitter;
-        let mut cov = self.belief.covariance(&all);
+        let mut cov = self
+            .proposal_spread
+            .take()
+            .unwrap_or_else(|| self.belief.covariance(&all));
         for i in 0..d {
             cov[(i, i)] += self.belief.resolution[i].powi(2);
         }
