@@ -326,7 +326,26 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
                 markers: false,
             });
         }
-        let probe: Vec<(f64, f64)> = path.iter().filter(|(s, _)| *s <= first.step).map(|(_, p)| *p).collect();
+        let mut probe: Vec<(f64, f64)> = path.iter().filter(|(s, _)| *s <= first.step).map(|(_, p)| *p).collect();
+        if stage + 1 == stages
+            && let Some(goal) = tree.tasks[tree.root].goal()
+        {
+            // The last panel ends with the goal motion, and marks the true goal.
+            if let Some((_, last)) = t.means.last() {
+                let g = eval_vec(goal, last);
+                probe.push((g[0], g[1]));
+            }
+            let g = eval_vec(goal, &t.truth);
+            shapes.push(Shape {
+                points: vec![(g[0], g[1])],
+                closed: false,
+                colour: "#000000".into(),
+                width: 1.0,
+                opacity: 1.0,
+                dashed: false,
+                markers: true,
+            });
+        }
         shapes.push(Shape {
             points: probe,
             closed: false,
@@ -346,8 +365,8 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
     }
     let entries = vec![
         ("hypotheses (40 by weight)".to_string(), colour(0).to_string(), false),
-        ("truth".to_string(), "#000000".to_string(), true),
-        ("probe path".to_string(), colour(1).to_string(), false),
+        ("truth (dot: its goal)".to_string(), "#000000".to_string(), true),
+        ("probe path (last panel: to the goal)".to_string(), colour(1).to_string(), false),
     ];
     Some(panels(
         &format!("{policy}, run {run}: the world seen from above"),
