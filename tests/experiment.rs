@@ -242,6 +242,40 @@ fn a_run_seed_reproduces_the_run_on_its_own() {
 }
 
 #[test]
+fn every_policy_logs_runs_that_replay_identically() {
+    let dir = scratch("exp_replay");
+    for policy in POLICIES.split(',') {
+        let log = dir.join(format!("{policy}.jsonl"));
+        let log = log.to_str().expect("path");
+        let o = seqasub(&[
+            "run",
+            "hierarchies/hand_table.hier",
+            "--policy",
+            policy,
+            "--seed",
+            "5",
+            "--particles",
+            "300",
+            "--log",
+            log,
+            "--quiet",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{policy}: {}", stderr(&o));
+        let header = std::fs::read_to_string(log).expect("log");
+        assert!(
+            header
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .contains(&format!("\"policy\":\"{policy}\"")),
+            "the header names the policy"
+        );
+        let o = seqasub(&["replay", log]);
+        assert_eq!(o.status.code(), Some(0), "{policy}: {}", stderr(&o));
+    }
+}
+
+#[test]
 fn bad_requests_are_refused_with_the_reason() {
     let out = scratch("exp_bad");
     let out = out.to_str().expect("path");

@@ -518,10 +518,16 @@ fn print_summary(report: &RunReport) {
     let error = report
         .goal_error_m
         .map_or("unknown".to_string(), |e| format!("{:.1} mm", e * 1000.0));
+    let goal = if report.goal_cost > 0.0 {
+        format!(" (+ {:.3} for the goal motion)", report.goal_cost)
+    } else {
+        String::new()
+    };
     println!(
-        "{}: {} primitive actions, cost {:.3}, path {:.2} m, goal error {error}",
+        "{}: {} primitive action{}, cost {:.3}{goal}, path {:.2} m, goal error {error}",
         if report.succeeded { "localised" } else { "NOT localised" },
         report.primitive_actions,
+        if report.primitive_actions == 1 { "" } else { "s" },
         report.total_cost,
         report.path_length_m
     );

@@ -366,7 +366,11 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
     let entries = vec![
         ("hypotheses (40 by weight)".to_string(), colour(0).to_string(), false),
         ("truth (dot: its goal)".to_string(), "#000000".to_string(), true),
-        ("probe path (last panel: to the goal)".to_string(), colour(1).to_string(), false),
+        (
+            "probe path (last panel: to the goal)".to_string(),
+            colour(1).to_string(),
+            false,
+        ),
     ];
     Some(panels(
         &format!("{policy}, run {run}: the world seen from above"),
