@@ -10,14 +10,16 @@
 //!
 //! Information gain `H(Phi) - E_o[H(Phi | o)]` uses the particles' own predicted observations as the
 //! quadrature points of the expectation. `information_gain_exact` does exactly that, `O(N^2)` per
-//! action; it is the reference of the tests. `information_gain` groups the outcomes into bins of
-//! `sigma / 2` (weight: the bin's total, point: its weighted mean) and evaluates each bin's posterior
-//! from the particles within `WINDOW` sigma (the Gaussian term of the others is below 1e-7 of
-//! its peak), grouped: particles whose predictions lie within `sigma / 16` of each other share one
-//! kernel value (tabulated, interpolated), at their weighted mean prediction, and enter as one set
-//! of sufficient statistics.
-//! The cost per action is thus at most (outcome bins) x (groups in a window) x k^2, whatever N. It is within 1 % (or 1e-3 nats) of the exact value on the shipped
-//! problems (tested).
+//! action; it is the reference of the tests. `information_gain` (and `Prepared::gain`, which shares
+//! the whole belief's statistics between the candidates of one selection) groups the particles
+//! that predict an event into cells of `GROUP` sigma on the prediction axis (a counting sort,
+//! `O(N)`), each cell one set of weighted sufficient statistics at its weighted mean prediction;
+//! groups the outcomes into bins of `BIN` sigma (weight: the bin's total, point: its weighted mean);
+//! and evaluates each bin's posterior from the groups within `WINDOW` sigma (the Gaussian term of
+//! the others is below 2e-8 of its peak, far below the misfire term), with a tabulated kernel. The
+//! cost per action is thus `O(N)` plus (outcome bins) x (groups in a window) x k^2. On the shipped
+//! problems it is within 0.7 % (or 1e-3 nats) of the exact value, with 400 and 1000 particles, at
+//! the prior and after a sharp update (tested within 1 %).
 
 use crate::belief::gaussian_entropy;
 use nalgebra::DMatrix;
@@ -25,29 +27,76 @@ use nalgebra::DMatrix;
 /// Half-width, in sigma, of the window of particles whose Gaussian term is evaluated.
 pub const WINDOW: f64 = 6.0;
 /// Width of an outcome bin, in sigma.
-pub const BIN: f64 = 0.5;
-/// Width of a particle group (particles whose predictions are this close share one kernel value), in sigma.
-pub const GROUP: f64 = 1.0 / 16.0;
+pub const BIN: f64 = 1.0;
+/// Width of a particle group (the particles whose predictions fall in one cell this wide share one
+/// kernel value), in sigma.
+pub const GROUP: f64 = 1.0 / 4.0;
 /// Steps per sigma of the tabulated Gaussian kernel (linear interpolation in between).
 const KERNEL_STEPS: f64 = 64.0;
 
-/// `exp(-z^2 / 2)` for `|z| <= WINDOW`, tabulated once.
-fn kernel(z: f64) -> f64 {
+/// `exp(-z^2 / 2)` at `z = i / KERNEL_STEPS` for `|z| <= WINDOW` (and one step beyond), once.
+fn kernel_table() -> &'static [f64] {
     use std::sync::OnceLock;
     static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
-    let table = TABLE.get_or_init(|| {
+    TABLE.get_or_init(|| {
         let n = (WINDOW * KERNEL_STEPS) as usize + 2;
         (0..n)
             .map(|i| (-0.5 * (i as f64 / KERNEL_STEPS).powi(2)).exp())
             .collect()
-    });
+    })
+}
+
+/// `exp(-z^2 / 2)`, interpolated linearly in the table.
+#[inline(always)]
+fn kernel(table: &[f64], z: f64) -> f64 {
     let x = z.abs() * KERNEL_STEPS;
     let i = x as usize;
-    if i + 1 >= table.len() {
-        return (-0.5 * z * z).exp();
+    match (table.get(i), table.get(i + 1)) {
+        (Some(a), Some(b)) => {
+            let f = x - i as f64;
+            a + (b - a) * f
+        }
+        _ => (-0.5 * z * z).exp(),
     }
-    let f = x - i as f64;
-    table[i] * (1.0 - f) + table[i + 1] * f
+}
+
+/// `post += sum over groups lo..hi of scale * kernel((outcome - mean) / sigma) * stats`, with the
+/// statistics' width `S` known to the compiler (the common parameter counts), or any width.
+#[allow(clippy::too_many_arguments)]
+fn window_sum<const S: usize>(
+    post: &mut [f64],
+    stats: &[f64],
+    means: &[f64],
+    range: std::ops::Range<usize>,
+    outcome: f64,
+    sigma: f64,
+    scale: f64,
+    table: &[f64],
+) {
+    let inv = 1.0 / sigma;
+    if S == 0 {
+        let width = post.len();
+        for g in range {
+            let c = scale * kernel(table, (outcome - means[g]) * inv);
+            for (p, v) in post.iter_mut().zip(&stats[g * width..(g + 1) * width]) {
+                *p += c * v;
+            }
+        }
+        return;
+    }
+    let Ok(acc) = <&mut [f64; S]>::try_from(&mut post[..]) else {
+        return;
+    };
+    let mut local = *acc;
+    for g in range {
+        let c = scale * kernel(table, (outcome - means[g]) * inv);
+        if let Ok(v) = <&[f64; S]>::try_from(&stats[g * S..(g + 1) * S]) {
+            for t in 0..S {
+                local[t] += c * v[t];
+            }
+        }
+    }
+    *acc = local;
 }
 
 /// The sensor of one action: noise, miss probability and the segment's length.
@@ -110,7 +159,67 @@ fn stats_add_scaled(stats: &mut [f64], scale: f64, other: &[f64]) {
     }
 }
 
+/// Parameter counts up to this have their entropies computed on the stack.
+const STACK_K: usize = 8;
+
 fn stats_entropy(stats: &[f64], k: usize, resolution: &[f64]) -> f64 {
+    let w = stats[0];
+    if k == 0 {
+        return 0.0;
+    }
+    if k > STACK_K || w <= 0.0 {
+        return stats_entropy_matrix(stats, k, resolution);
+    }
+    // `1/2 log((2 pi e)^k det(cov + diag(r^2)))` by an in-place Cholesky factorisation, as
+    // `gaussian_entropy` computes it, without allocating.
+    let mut mean = [0.0; STACK_K];
+    for a in 0..k {
+        mean[a] = stats[1 + a] / w;
+    }
+    let q = &stats[1 + k..];
+    let mut m = [0.0; STACK_K * STACK_K];
+    let mut t = 0;
+    for a in 0..k {
+        for b in 0..=a {
+            let v = q[t] / w - mean[a] * mean[b];
+            m[a * STACK_K + b] = if a == b {
+                v.max(0.0) + resolution[a] * resolution[a]
+            } else {
+                v
+            };
+            t += 1;
+        }
+    }
+    // The determinant as a product of the factor's squared diagonal, one logarithm at the end (the
+    // diagonal is at least the resolution squared, so k <= 8 factors stay far from underflow).
+    let mut det = 1.0;
+    for a in 0..k {
+        let mut d = m[a * STACK_K + a];
+        for c in 0..a {
+            d -= m[a * STACK_K + c] * m[a * STACK_K + c];
+        }
+        if d <= 0.0 || !d.is_finite() {
+            return stats_entropy_matrix(stats, k, resolution);
+        }
+        let l = d.sqrt();
+        m[a * STACK_K + a] = l;
+        det *= d;
+        for b in a + 1..k {
+            let mut v = m[b * STACK_K + a];
+            for c in 0..a {
+                v -= m[b * STACK_K + c] * m[a * STACK_K + c];
+            }
+            m[b * STACK_K + a] = v / l;
+        }
+    }
+    if !(det > 0.0 && det.is_finite()) {
+        return stats_entropy_matrix(stats, k, resolution);
+    }
+    0.5 * (k as f64 * (2.0 * std::f64::consts::PI * std::f64::consts::E).ln() + det.ln())
+}
+
+/// `stats_entropy` through nalgebra: any `k`, and the cases the stack version hands over.
+fn stats_entropy_matrix(stats: &[f64], k: usize, resolution: &[f64]) -> f64 {
     let w = stats[0];
     if w <= 0.0 {
         return gaussian_entropy(&DMatrix::zeros(k, k), resolution);
@@ -158,8 +267,135 @@ pub fn entropy_of(weights: &[f64], values: &[f64], k: usize, resolution: &[f64])
     stats_entropy(&all, k, resolution)
 }
 
-/// Information gain by binned outcomes and windowed, grouped posteriors: near-linear in the
-/// particle count.
+/// `x.floor() as i64` without a call into libm (baseline x86-64 has no rounding instruction).
+fn floor(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) > x { t - 1 } else { t }
+}
+
+/// The particles with an event, grouped into cells of `GROUP` sigma on the prediction axis, in
+/// order of prediction: each group's sufficient statistics (flat, `stride(k)` per group), its
+/// weighted mean prediction, and the statistics of all of them. A counting sort over the cells,
+/// `O(N + cells)`; a sort of the cell keys when the predictions spread over far more cells than
+/// there are particles.
+struct Groups {
+    stats: Vec<f64>,
+    means: Vec<f64>,
+    events: Vec<f64>,
+    /// How many particles predict an event.
+    count: usize,
+}
+
+fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
+    let width_of = stride(k);
+    let key = |p: f64| floor(p / cell);
+    let (mut min, mut max) = (i64::MAX, i64::MIN);
+    let mut count = 0usize;
+    for &p in predicted {
+        if p.is_finite() {
+            let c = key(p);
+            min = min.min(c);
+            max = max.max(c);
+            count += 1;
+        }
+    }
+    let mut order: Vec<u32> = Vec::with_capacity(count);
+    if count > 0 {
+        let range = (max - min) as u64 + 1;
+        if range <= 4 * count as u64 + 1024 {
+            let mut starts = vec![0u32; range as usize + 1];
+            for &p in predicted {
+                if p.is_finite() {
+                    starts[(key(p) - min) as usize + 1] += 1;
+                }
+            }
+            for c in 1..starts.len() {
+                starts[c] += starts[c - 1];
+            }
+            order.resize(count, 0);
+            for (i, &p) in predicted.iter().enumerate() {
+                if p.is_finite() {
+                    let slot = &mut starts[(key(p) - min) as usize];
+                    order[*slot as usize] = i as u32;
+                    *slot += 1;
+                }
+            }
+        } else {
+            let mut keyed: Vec<(i64, u32)> = predicted
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.is_finite())
+                .map(|(i, p)| (key(*p), i as u32))
+                .collect();
+            keyed.sort_unstable();
+            order.extend(keyed.into_iter().map(|(_, i)| i));
+        }
+    }
+    let mut out = Groups {
+        stats: Vec::new(),
+        means: Vec::new(),
+        events: vec![0.0; width_of],
+        count,
+    };
+    let mut start = 0usize;
+    while start < order.len() {
+        let c = key(predicted[order[start] as usize]);
+        let offset = out.stats.len();
+        out.stats.resize(offset + width_of, 0.0);
+        let (mut mean, mut end) = (0.0, start);
+        while end < order.len() && key(predicted[order[end] as usize]) == c {
+            let i = order[end] as usize;
+            stats_add(&mut out.stats[offset..], k, weights[i], &values[i * k..(i + 1) * k]);
+            mean += weights[i] * predicted[i];
+            end += 1;
+        }
+        let w = out.stats[offset];
+        out.means.push(if w > 0.0 {
+            mean / w
+        } else {
+            predicted[order[start] as usize]
+        });
+        stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..offset + width_of]);
+        start = end;
+    }
+    out
+}
+
+/// What every candidate of one selection shares: the statistics and entropy of the whole belief.
+pub struct Prepared<'b> {
+    pub weights: &'b [f64],
+    pub values: &'b [f64],
+    pub k: usize,
+    pub resolution: &'b [f64],
+    all: Vec<f64>,
+    prior: f64,
+}
+
+impl<'b> Prepared<'b> {
+    pub fn new(weights: &'b [f64], values: &'b [f64], k: usize, resolution: &'b [f64]) -> Prepared<'b> {
+        let mut all = vec![0.0; stride(k)];
+        for (i, w) in weights.iter().enumerate() {
+            stats_add(&mut all, k, *w, &values[i * k..(i + 1) * k]);
+        }
+        let prior = stats_entropy(&all, k, resolution);
+        Prepared {
+            weights,
+            values,
+            k,
+            resolution,
+            all,
+            prior,
+        }
+    }
+
+    /// The information gain of one candidate (`information_gain`).
+    pub fn gain(&self, predicted: &[f64], sensor: &Sensor) -> f64 {
+        gain_prepared(self, predicted, sensor)
+    }
+}
+
+/// Information gain by binned outcomes and windowed, grouped posteriors: linear in the particle
+/// count.
 pub fn information_gain(
     weights: &[f64],
     values: &[f64],
@@ -168,60 +404,49 @@ pub fn information_gain(
     predicted: &[f64],
     sensor: &Sensor,
 ) -> f64 {
-    let n = weights.len();
+    Prepared::new(weights, values, k, resolution).gain(predicted, sensor)
+}
+
+fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) -> f64 {
+    let Prepared {
+        weights,
+        values,
+        k,
+        resolution,
+        ..
+    } = *prepared;
     let width_of = stride(k);
-    let mut all = vec![0.0; width_of];
-    let mut none = vec![0.0; width_of];
-    let mut order: Vec<(f64, u32)> = Vec::with_capacity(n);
-    for i in 0..n {
-        let x = &values[i * k..(i + 1) * k];
-        stats_add(&mut all, k, weights[i], x);
-        if predicted[i].is_finite() {
-            order.push((predicted[i], i as u32));
-        } else {
-            stats_add(&mut none, k, weights[i], x);
-        }
-    }
-    let prior = stats_entropy(&all, k, resolution);
-    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    // Particle groups: runs of the sorted events within `GROUP` sigma, each with its statistics and
-    // its weighted mean prediction.
-    let group_width = GROUP * sensor.sigma;
-    let mut means: Vec<f64> = Vec::new();
-    let mut groups: Vec<f64> = Vec::new();
-    let mut events = vec![0.0; width_of];
-    let mut start = 0usize;
-    while start < order.len() {
-        let first = order[start].0;
-        let offset = groups.len();
-        groups.resize(offset + width_of, 0.0);
-        let mut mean = 0.0;
-        let mut end = start;
-        while end < order.len() && order[end].0 < first + group_width {
-            let (p, i) = (order[end].0, order[end].1 as usize);
-            stats_add(&mut groups[offset..], k, weights[i], &values[i * k..(i + 1) * k]);
-            mean += weights[i] * p;
-            end += 1;
-        }
-        let w = groups[offset];
-        means.push(if w > 0.0 { mean / w } else { first });
-        stats_add_scaled(&mut events, 1.0, &groups[offset..offset + width_of]);
-        start = end;
-    }
-    let group = |g: usize| &groups[g * width_of..(g + 1) * width_of];
+    let prior = prepared.prior;
+    let sigma = sensor.sigma;
+    let Groups {
+        stats,
+        means,
+        events,
+        count,
+    } = groups(weights, values, k, predicted, GROUP * sigma);
+    // The particles without an event: all of them but those with one.
+    let none: Vec<f64> = if count == predicted.len() {
+        vec![0.0; width_of]
+    } else if count == 0 {
+        prepared.all.clone()
+    } else {
+        prepared.all.iter().zip(&events).map(|(a, e)| a - e).collect()
+    };
+    let group = |g: usize| &stats[g * width_of..(g + 1) * width_of];
+    let table = kernel_table();
     let m = sensor.miss;
-    let norm = 1.0 / (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt());
+    let norm = 1.0 / (sigma * (2.0 * std::f64::consts::PI).sqrt());
     let mut expected = 0.0;
     let mut post = vec![0.0; width_of];
-    // Outcome bins over the groups.
-    let width = BIN * sensor.sigma;
+    // Outcome bins: cells of `BIN` sigma over the groups' mean predictions.
+    let bin = |p: f64| floor(p / (BIN * sigma));
     let (mut lo, mut hi) = (0usize, 0usize);
     let mut start = 0usize;
     while start < means.len() {
-        let first = means[start];
+        let b = bin(means[start]);
         let mut end = start;
         let (mut w_bin, mut o_bin) = (0.0, 0.0);
-        while end < means.len() && means[end] < first + width {
+        while end < means.len() && bin(means[end]) == b {
             let w = group(end)[0];
             w_bin += w;
             o_bin += w * means[end];
@@ -232,17 +457,23 @@ pub fn information_gain(
             continue;
         }
         let outcome = o_bin / w_bin;
-        while lo < means.len() && means[lo] < outcome - WINDOW * sensor.sigma {
+        while lo < means.len() && means[lo] < outcome - WINDOW * sigma {
             lo += 1;
         }
         hi = hi.max(lo);
-        while hi < means.len() && means[hi] <= outcome + WINDOW * sensor.sigma {
+        while hi < means.len() && means[hi] <= outcome + WINDOW * sigma {
             hi += 1;
         }
         post.iter_mut().for_each(|v| *v = 0.0);
-        for g in lo..hi {
-            let z = (outcome - means[g]) / sensor.sigma;
-            stats_add_scaled(&mut post, (1.0 - m) * norm * kernel(z), group(g));
+        let scale = (1.0 - m) * norm;
+        match width_of {
+            // k = 1, 2, 3, 4, 5
+            3 => window_sum::<3>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            6 => window_sum::<6>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            10 => window_sum::<10>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            15 => window_sum::<15>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            21 => window_sum::<21>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            _ => window_sum::<0>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
         }
         stats_add_scaled(&mut post, m / sensor.max_length, &none);
         expected += w_bin * stats_entropy(&post, k, resolution);

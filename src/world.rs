@@ -4,7 +4,7 @@
 //! `until contact`: the probe ball is cast along the segment against every box and the floor; the
 //! observation is the distance travelled at first touch. `until release`: the probe slides on the top
 //! face of the box under its start (the highest whose footprint contains the start), and the
-//! observation is the distance at which its centre leaves that face's outline (yawed boxes
+//! observation is the distance at which its centre leaves that face's outline, in closed form (none if it stays on within the motion; yawed boxes
 //! included). A probe that starts over no box has nothing to slide on and releases at once
 //! (distance 0); one on the floor never releases. Motions blocked by other shapes while sliding are
 //! not modelled.
@@ -153,11 +153,52 @@ impl World {
         if speed <= EPSILON {
             return None;
         }
+        let exit = exit_closed_form(b, &s.start, &horizontal)?;
+        (exit < s.max_length).then_some(exit.max(0.0))
+    }
+
+    /// `release` with parry's ray cast for the exit (the reference of the closed form).
+    pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let support = self
+            .boxes
+            .iter()
+            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
+            .max_by(|a, b| a.top.total_cmp(&b.top));
+        let Some(b) = support else {
+            return match self.floor {
+                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+                _ => Some(0.0),
+            };
+        };
+        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
+        if horizontal.norm() <= EPSILON {
+            return None;
+        }
         let origin = point([s.start.x, s.start.y, b.pose.translation.z]);
         let ray = Ray::new(origin, horizontal);
+        // From inside a hollow cuboid parry clamps an exit beyond the limit to the limit itself.
         let exit = b.cuboid.cast_ray(&b.pose, &ray, s.max_length, false)?;
-        Some(exit.max(0.0))
+        (exit < s.max_length).then_some(exit.max(0.0))
     }
+}
+
+/// Where a horizontal motion from a point inside a box's outline leaves it: the first of the
+/// outline's sides its path crosses, in the box's frame (`t` in units of the motion, whose
+/// horizontal part is `horizontal`).
+fn exit_closed_form(b: &WorldBox, start: &Point, horizontal: &Vector) -> Option<f64> {
+    let origin = b
+        .pose
+        .inverse_transform_point(&point([start.x, start.y, b.pose.translation.z]));
+    let d = b.pose.inverse_transform_vector(horizontal);
+    let h = b.cuboid.half_extents;
+    let mut exit = f64::INFINITY;
+    for (o, d, h) in [(origin.x, d.x, h.x), (origin.y, d.y, h.y)] {
+        if d.abs() > 1e-15 {
+            let side = if d > 0.0 { h } else { -h };
+            exit = exit.min((side - o) / d);
+        }
+    }
+    exit.is_finite().then_some(exit)
 }
 
 enum Cast {
@@ -278,6 +319,31 @@ mod tests {
         assert!((w.observe(0.01, &s).expect("floor") - 1.19).abs() < 1e-9);
         let short = Segment { max_length: 0.5, ..s };
         assert_eq!(w.observe(0.01, &short), None);
+    }
+
+    #[test]
+    fn closed_form_release_matches_parry() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for _ in 0..2000 {
+            let w = table(rng.random_range(0.3..1.0), rng.random_range(-3.2..3.2));
+            let heading: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+            let s = Segment {
+                start: point([
+                    rng.random_range(-0.7..0.7),
+                    rng.random_range(-0.7..0.7),
+                    w.boxes[0].top + 0.01,
+                ]),
+                direction: Vector::new(heading.cos(), heading.sin(), 0.0),
+                max_length: rng.random_range(0.05..1.5),
+                guard: Guard::Release,
+            };
+            let (fast, slow) = (w.observe(0.01, &s), w.release_parry(0.01, &s));
+            match (fast, slow) {
+                (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{a} vs {b}"),
+                (a, b) => assert_eq!(a, b, "{s:?} {:?}", w.boxes[0]),
+            }
+        }
     }
 
     #[test]

@@ -262,4 +262,11 @@ fn fast_information_gain_is_within_one_percent_of_the_exact_reference() {
     let hand = load("hierarchies/hand_table.hier");
     let belief = Belief::from_prior(&hand, 400, &mut rng);
     compare_gains(&hand, "Detect_Z", &belief, contact);
+    // A thousand particles after a sharp height measurement: few carry the weight.
+    let mut belief = Belief::from_prior(&tree, 1000, &mut rng);
+    let log_likelihood: Vec<f64> = (0..belief.len())
+        .map(|i| -0.5 * ((belief.particle(i)[z] - 0.70) / 0.003).powi(2))
+        .collect();
+    belief.update(&log_likelihood);
+    compare_gains(&tree, "Detect_E", &belief, contact);
 }

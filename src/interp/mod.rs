@@ -22,7 +22,7 @@ pub use baselines::Policy;
 
 use crate::backend::{Backend, BackendError, Observation, Trajectory};
 use crate::belief::Belief;
-use crate::gain::{Sensor, centred_values, information_gain};
+use crate::gain::{Prepared, Sensor, centred_values};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::trajectory::{Candidate, action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
@@ -832,6 +832,7 @@ pub fn gains(
     use rayon::prelude::*;
     let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
     let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
     (0..candidates.len())
         .into_par_iter()
         .map(|a| {
@@ -841,14 +842,7 @@ pub fn gains(
                     miss,
                     max_length: candidates[a].max_length,
                 };
-                information_gain(
-                    &belief.weights,
-                    &values,
-                    params.len(),
-                    &resolution,
-                    &predictions[a],
-                    &sensor,
-                )
+                prepared.gain(&predictions[a], &sensor)
             })
         })
         .collect()
