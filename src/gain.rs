@@ -275,9 +275,9 @@ fn floor(x: f64) -> i64 {
 
 /// The particles with an event, grouped into cells of `GROUP` sigma on the prediction axis, in
 /// order of prediction: each group's sufficient statistics (flat, `stride(k)` per group), its
-/// weighted mean prediction, and the statistics of all of them. A counting sort over the cells,
-/// `O(N + cells)`; a sort of the cell keys when the predictions spread over far more cells than
-/// there are particles.
+/// weighted mean prediction, and the statistics of all of them. Accumulated cell by cell in one
+/// pass, `O(N + cells)`; by a sort of the cell keys when the predictions spread over far more
+/// cells than there are particles.
 struct Groups {
     stats: Vec<f64>,
     means: Vec<f64>,
@@ -299,52 +299,64 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
             count += 1;
         }
     }
-    let mut order: Vec<u32> = Vec::with_capacity(count);
-    if count > 0 {
-        let range = (max - min) as u64 + 1;
-        if range <= 4 * count as u64 + 1024 {
-            let mut starts = vec![0u32; range as usize + 1];
-            for &p in predicted {
-                if p.is_finite() {
-                    starts[(key(p) - min) as usize + 1] += 1;
-                }
-            }
-            for c in 1..starts.len() {
-                starts[c] += starts[c - 1];
-            }
-            order.resize(count, 0);
-            for (i, &p) in predicted.iter().enumerate() {
-                if p.is_finite() {
-                    let slot = &mut starts[(key(p) - min) as usize];
-                    order[*slot as usize] = i as u32;
-                    *slot += 1;
-                }
-            }
-        } else {
-            let mut keyed: Vec<(i64, u32)> = predicted
-                .iter()
-                .enumerate()
-                .filter(|(_, p)| p.is_finite())
-                .map(|(i, p)| (key(*p), i as u32))
-                .collect();
-            keyed.sort_unstable();
-            order.extend(keyed.into_iter().map(|(_, i)| i));
-        }
-    }
     let mut out = Groups {
         stats: Vec::new(),
         means: Vec::new(),
         events: vec![0.0; width_of],
         count,
     };
+    if count == 0 {
+        return out;
+    }
+    let range = (max - min) as usize + 1;
+    if range <= 2 * count + 256 {
+        // Few cells: accumulate every particle into its cell in index order (sequential reads),
+        // then keep the occupied cells in order.
+        let mut cells = vec![0.0; range * width_of];
+        let mut sums = vec![0.0; range];
+        let mut occupied = vec![false; range];
+        for (i, &p) in predicted.iter().enumerate() {
+            if p.is_finite() {
+                let c = (key(p) - min) as usize;
+                stats_add(
+                    &mut cells[c * width_of..(c + 1) * width_of],
+                    k,
+                    weights[i],
+                    &values[i * k..(i + 1) * k],
+                );
+                sums[c] += weights[i] * p;
+                occupied[c] = true;
+            }
+        }
+        for c in (0..range).filter(|&c| occupied[c]) {
+            let cell_stats = &cells[c * width_of..(c + 1) * width_of];
+            let w = cell_stats[0];
+            out.means.push(if w > 0.0 {
+                sums[c] / w
+            } else {
+                (min + c as i64) as f64 * cell + 0.5 * cell
+            });
+            out.stats.extend_from_slice(cell_stats);
+            stats_add_scaled(&mut out.events, 1.0, cell_stats);
+        }
+        return out;
+    }
+    // Predictions spread over far more cells than there are particles: sort the keys.
+    let mut keyed: Vec<(i64, u32)> = predicted
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.is_finite())
+        .map(|(i, p)| (key(*p), i as u32))
+        .collect();
+    keyed.sort_unstable();
     let mut start = 0usize;
-    while start < order.len() {
-        let c = key(predicted[order[start] as usize]);
+    while start < keyed.len() {
+        let c = keyed[start].0;
         let offset = out.stats.len();
         out.stats.resize(offset + width_of, 0.0);
         let (mut mean, mut end) = (0.0, start);
-        while end < order.len() && key(predicted[order[end] as usize]) == c {
-            let i = order[end] as usize;
+        while end < keyed.len() && keyed[end].0 == c {
+            let i = keyed[end].1 as usize;
             stats_add(&mut out.stats[offset..], k, weights[i], &values[i * k..(i + 1) * k]);
             mean += weights[i] * predicted[i];
             end += 1;
@@ -353,7 +365,7 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
         out.means.push(if w > 0.0 {
             mean / w
         } else {
-            predicted[order[start] as usize]
+            c as f64 * cell + 0.5 * cell
         });
         stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..offset + width_of]);
         start = end;

@@ -14,13 +14,60 @@ use crate::tree::{Guard, Shape, TaskTree, eval_vec};
 use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
 use parry3d_f64::shape::{Ball, Cuboid};
 
-/// A box of the world, posed.
+/// A box of the world, posed (boxes turn about the vertical only).
 #[derive(Clone, Debug)]
 pub struct WorldBox {
     pub pose: Pose,
     pub cuboid: Cuboid,
     /// Height of the top face.
     pub top: f64,
+    /// The centre, the half extents and the yaw's cosine and sine, for the closed forms.
+    centre: [f64; 3],
+    half: [f64; 3],
+    cos: f64,
+    sin: f64,
+}
+
+impl WorldBox {
+    pub fn new(centre: [f64; 3], half: [f64; 3], yaw: f64) -> WorldBox {
+        let translation = Vector::new(centre[0], centre[1], centre[2]);
+        let (pose, sin, cos) = if yaw == 0.0 {
+            (Pose::new(translation, Vector::zeros()), 0.0, 1.0)
+        } else {
+            let (sin, cos) = yaw.sin_cos();
+            (Pose::new(translation, Vector::z() * yaw), sin, cos)
+        };
+        WorldBox {
+            pose,
+            cuboid: Cuboid::new(Vector::new(half[0], half[1], half[2])),
+            top: centre[2] + half[2],
+            centre,
+            half,
+            cos,
+            sin,
+        }
+    }
+
+    /// A point in the box's frame.
+    #[inline]
+    fn local_point(&self, p: [f64; 3]) -> [f64; 3] {
+        let (x, y) = (p[0] - self.centre[0], p[1] - self.centre[1]);
+        [
+            self.cos * x + self.sin * y,
+            -self.sin * x + self.cos * y,
+            p[2] - self.centre[2],
+        ]
+    }
+
+    /// A direction in the box's frame.
+    #[inline]
+    fn local_vector(&self, d: [f64; 3]) -> [f64; 3] {
+        [
+            self.cos * d[0] + self.sin * d[1],
+            -self.sin * d[0] + self.cos * d[1],
+            d[2],
+        ]
+    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -45,6 +92,16 @@ impl World {
     /// finite for this vector are left out (the particle's world has no such box).
     pub fn new(tree: &TaskTree, params: &[f64]) -> World {
         let mut world = World::default();
+        world.rebuild(tree, params);
+        world
+    }
+
+    /// `World::new` in place, reusing this world's storage (the Metropolis moves build one world
+    /// per proposal).
+    pub fn rebuild(&mut self, tree: &TaskTree, params: &[f64]) {
+        let world = self;
+        world.boxes.clear();
+        world.floor = None;
         for shape in &tree.shapes {
             match shape {
                 Shape::Box { center, size, yaw, .. } => {
@@ -55,13 +112,9 @@ impl World {
                     if !finite || s.iter().any(|v| *v <= 0.0) {
                         continue;
                     }
-                    let pose = Pose::new(Vector::new(c[0], c[1], c[2]), Vector::z() * yaw);
-                    let cuboid = Cuboid::new(Vector::new(s[0] / 2.0, s[1] / 2.0, s[2] / 2.0));
-                    world.boxes.push(WorldBox {
-                        pose,
-                        cuboid,
-                        top: c[2] + s[2] / 2.0,
-                    });
+                    world
+                        .boxes
+                        .push(WorldBox::new(c, [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0], yaw));
                 }
                 Shape::Floor { height, .. } => {
                     let h = height.eval(params);
@@ -71,7 +124,6 @@ impl World {
                 }
             }
         }
-        world
     }
 
     /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
@@ -186,16 +238,13 @@ impl World {
 /// outline's sides its path crosses, in the box's frame (`t` in units of the motion, whose
 /// horizontal part is `horizontal`).
 fn exit_closed_form(b: &WorldBox, start: &Point, horizontal: &Vector) -> Option<f64> {
-    let origin = b
-        .pose
-        .inverse_transform_point(&point([start.x, start.y, b.pose.translation.z]));
-    let d = b.pose.inverse_transform_vector(horizontal);
-    let h = b.cuboid.half_extents;
+    let origin = b.local_point([start.x, start.y, b.centre[2]]);
+    let d = b.local_vector([horizontal.x, horizontal.y, 0.0]);
     let mut exit = f64::INFINITY;
-    for (o, d, h) in [(origin.x, d.x, h.x), (origin.y, d.y, h.y)] {
-        if d.abs() > 1e-15 {
-            let side = if d > 0.0 { h } else { -h };
-            exit = exit.min((side - o) / d);
+    for a in 0..2 {
+        if d[a].abs() > 1e-15 {
+            let side = if d[a] > 0.0 { b.half[a] } else { -b.half[a] };
+            exit = exit.min((side - origin[a]) / d[a]);
         }
     }
     exit.is_finite().then_some(exit)
@@ -231,20 +280,19 @@ fn cast_ball_box_parry(b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
 /// radius. Exact when the first touch is on a face (the common case: a probe coming down on a table);
 /// an edge or corner touch is reported as such, for parry to resolve.
 fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
-    let origin = b.pose.inverse_transform_point(&s.start);
-    let direction = b.pose.inverse_transform_vector(&s.direction);
-    let h = b.cuboid.half_extents;
+    let o = b.local_point([s.start.x, s.start.y, s.start.z]);
+    let d = b.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let h = b.half;
     // Already touching: the distance from the centre to the box is at most the radius.
-    let outside = Vector::new(
-        (origin.x.abs() - h.x).max(0.0),
-        (origin.y.abs() - h.y).max(0.0),
-        (origin.z.abs() - h.z).max(0.0),
-    );
-    if outside.norm() <= radius {
+    let outside = [
+        (o[0].abs() - h[0]).max(0.0),
+        (o[1].abs() - h[1]).max(0.0),
+        (o[2].abs() - h[2]).max(0.0),
+    ];
+    if outside[0] * outside[0] + outside[1] * outside[1] + outside[2] * outside[2] <= radius * radius {
         return Cast::Hit(0.0);
     }
-    let grown = [h.x + radius, h.y + radius, h.z + radius];
-    let (o, d) = ([origin.x, origin.y, origin.z], [direction.x, direction.y, direction.z]);
+    let grown = [h[0] + radius, h[1] + radius, h[2] + radius];
     let (mut enter, mut exit) = (0.0f64, s.max_length);
     for a in 0..3 {
         if d[a].abs() < 1e-15 {
@@ -262,7 +310,7 @@ fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
         return Cast::Miss;
     }
     let hit = [o[0] + enter * d[0], o[1] + enter * d[1], o[2] + enter * d[2]];
-    let beyond = (0..3).filter(|&a| hit[a].abs() > [h.x, h.y, h.z][a] + 1e-12).count();
+    let beyond = (0..3).filter(|&a| hit[a].abs() > h[a] + 1e-12).count();
     if beyond <= 1 {
         Cast::Hit(enter)
     } else {
@@ -272,9 +320,8 @@ fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
 
 /// Whether the point's horizontal projection lies inside the box's yawed outline.
 fn footprint_contains(b: &WorldBox, p: &Point) -> bool {
-    let local = b.pose.inverse_transform_point(&point([p.x, p.y, b.pose.translation.z]));
-    let h = b.cuboid.half_extents;
-    local.x.abs() <= h.x && local.y.abs() <= h.y
+    let local = b.local_point([p.x, p.y, b.centre[2]]);
+    local[0].abs() <= b.half[0] && local[1].abs() <= b.half[1]
 }
 
 #[cfg(test)]
@@ -283,13 +330,8 @@ mod tests {
     use crate::tree::Guard;
 
     fn table(z: f64, yaw: f64) -> World {
-        let pose = Pose::new(Vector::new(0.0, 0.0, z - 0.02), Vector::z() * yaw);
         World {
-            boxes: vec![WorldBox {
-                pose,
-                cuboid: Cuboid::new(Vector::new(0.4, 0.6, 0.02)),
-                top: z,
-            }],
+            boxes: vec![WorldBox::new([0.0, 0.0, z - 0.02], [0.4, 0.6, 0.02], yaw)],
             floor: Some(0.0),
         }
     }

@@ -1,19 +1,13 @@
 //! The closed-form ball-versus-box cast agrees with parry's shape cast.
 
 use proptest::prelude::*;
-use seqasub::math::{Pose, Vector, point};
+use seqasub::math::{Vector, point};
 use seqasub::tree::Guard;
 use seqasub::world::{Segment, World, WorldBox};
 
 fn world(center: [f64; 3], half: [f64; 3], yaw: f64) -> World {
-    let pose = Pose::new(Vector::new(center[0], center[1], center[2]), Vector::z() * yaw);
-    let cuboid = parry3d_f64::shape::Cuboid::new(Vector::new(half[0], half[1], half[2]));
     World {
-        boxes: vec![WorldBox {
-            pose,
-            cuboid,
-            top: center[2] + half[2],
-        }],
+        boxes: vec![WorldBox::new(center, half, yaw)],
         floor: None,
     }
 }

@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use seqasub::backend::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
-use seqasub::math::{Pose, Vector, point, vector};
+use seqasub::math::{point, vector};
 use seqasub::tree::Guard;
 use seqasub::world::{Segment, World, WorldBox};
 use std::io::{BufRead, Write};
@@ -72,13 +72,8 @@ fn world(args: &Args) -> Result<World, String> {
         return Err("--table needs x,y,z,w,l[,yaw_deg]".into());
     }
     let yaw = v.get(5).copied().unwrap_or(0.0).to_radians();
-    let half = Vector::new(v[3] / 2.0, v[4] / 2.0, args.thickness / 2.0);
-    let pose = Pose::new(Vector::new(v[0], v[1], v[2] - args.thickness / 2.0), Vector::z() * yaw);
-    let table = WorldBox {
-        pose,
-        cuboid: parry3d_f64::shape::Cuboid::new(half),
-        top: v[2],
-    };
+    let half = [v[3] / 2.0, v[4] / 2.0, args.thickness / 2.0];
+    let table = WorldBox::new([v[0], v[1], v[2] - args.thickness / 2.0], half, yaw);
     Ok(World {
         boxes: vec![table],
         floor: Some(0.0),

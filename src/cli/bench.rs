@@ -1,6 +1,7 @@
 //! `seqasub bench`: time the kernels of a run on one hierarchy file, as medians over repeats after
 //! a warm-up: (a) predicting the observations of `M` candidate actions for `N` particles, (b) the
-//! information gain of all `M` candidates, (c) one belief update (reweighting by an observation,
+//! information gain of all `M` candidates, (a + b) one selection step as a run takes it, prediction
+//! and gain fused per candidate (`step_s`), (c) one belief update (reweighting by an observation,
 //! then systematic resampling; the Metropolis moves that follow in a run are part of (d)), and
 //! (d) one whole simulated run of the file. `--particles` and `--actions` override the particle
 //! count and the action count of the largest lower-level task.
@@ -12,7 +13,7 @@ use rand_chacha::ChaCha8Rng;
 use seqasub::backend::sim::Simulator;
 use seqasub::belief::Belief;
 use seqasub::gain::Sensor;
-use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed, gains, predict};
+use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed, gains, predict, score_candidates};
 use seqasub::trajectory::sample;
 use seqasub::tree::{StartSpec, TaskKind, TaskTree};
 use seqasub::world::World;
@@ -50,6 +51,9 @@ struct Timings {
     repeat: usize,
     predict_s: f64,
     gain_s: f64,
+    /// One selection step as the interpreter takes it: prediction and gain of every candidate,
+    /// fused per candidate.
+    step_s: f64,
     update_s: f64,
     run_s: f64,
     primitive_actions: usize,
@@ -145,6 +149,10 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
                     );
                     println!("  predict  {:>10.3} ms", t.predict_s * 1e3);
                     println!("  gain     {:>10.3} ms", t.gain_s * 1e3);
+                    println!(
+                        "  step     {:>10.3} ms  (prediction and gain fused, as a run selects)",
+                        t.step_s * 1e3
+                    );
                     println!("  update   {:>10.3} ms", t.update_s * 1e3);
                     println!(
                         "  run      {:>10.3} ms  ({} primitive actions)",
@@ -215,6 +223,17 @@ fn measure(
             tree.probe.miss,
         ));
     });
+    let step_s = time(args.repeat, || {
+        std::hint::black_box(score_candidates(
+            tree,
+            &belief,
+            params,
+            &candidates,
+            &executed,
+            tree.probe.home,
+            tree.tasks[largest].cost,
+        ));
+    });
     let c = candidates[0];
     let s = c.segment();
     let observed = mean_world.observe(tree.probe.radius, &s).unwrap_or(f64::INFINITY);
@@ -259,6 +278,7 @@ fn measure(
         repeat: args.repeat,
         predict_s,
         gain_s,
+        step_s,
         update_s,
         run_s,
         primitive_actions: actions,

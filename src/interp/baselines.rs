@@ -419,7 +419,7 @@ impl Interpreter<'_, '_> {
     }
 
     /// The predicted observation of one candidate for every particle.
-    fn predict_one(&self, c: &Candidate) -> Vec<f64> {
+    pub(super) fn predict_one(&self, c: &Candidate) -> Vec<f64> {
         let mut preds = super::predict(self.tree, &self.belief, std::slice::from_ref(c), &[false]);
         preds.pop().unwrap_or_default()
     }

@@ -603,37 +603,37 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     (index, std::mem::take(&mut preds[index]), Vec::new())
                 })
             } else {
-                let (scores, mut preds) = self.timed(|me| {
-                    let preds = me.predict(candidates, &executed);
-                    let gains = gains(
+                let scores = self.timed(|me| {
+                    let scored = score_candidates(
+                        me.tree,
                         &me.belief,
                         set.localizes,
                         candidates,
                         &executed,
-                        &preds,
-                        me.tree.probe.noise,
-                        me.tree.probe.miss,
+                        me.probe,
+                        set.cost,
                     );
-                    let mut scores: Vec<CandidateScore> = Vec::new();
-                    for (index, c) in candidates.iter().enumerate() {
-                        if let Some(gain) = gains[index] {
-                            let cost = me.expected_cost(set.cost, c, &preds[index]);
-                            scores.push(CandidateScore {
+                    let mut scores: Vec<CandidateScore> = scored
+                        .into_iter()
+                        .enumerate()
+                        .filter_map(|(index, s)| {
+                            s.map(|(gain, cost)| CandidateScore {
                                 index,
                                 gain,
                                 cost,
                                 score: gain / cost.max(1e-12),
-                            });
-                        }
-                    }
+                            })
+                        })
+                        .collect();
                     scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
-                    (scores, preds)
+                    scores
                 });
                 let best = scores[0].clone();
                 if best.gain < set.min_gain {
                     break format!("no action gains more than {} nats", set.min_gain);
                 }
-                let pred = std::mem::take(&mut preds[best.index]);
+                // The chosen candidate's predictions again, for its observation's likelihood.
+                let pred = self.predict_one(&candidates[best.index]);
                 (best.index, pred, scores)
             };
             executed[chosen] = true;
@@ -729,17 +729,6 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         predict(self.tree, &self.belief, candidates, executed)
     }
 
-    /// Expected cost of a candidate before it runs: its transfer plus the expected travel.
-    fn expected_cost(&self, model: CostModel, c: &Candidate, predictions: &[f64]) -> f64 {
-        let transfer = distance(self.probe, c.start);
-        let travel: f64 = predictions
-            .iter()
-            .zip(&self.belief.weights)
-            .map(|(p, w)| w * if p.is_finite() { *p } else { c.max_length })
-            .sum();
-        action_cost(model, transfer, travel, c.speed)
-    }
-
     /// Recovery when the belief no longer explains an observation (a mode was lost, or the
     /// observation surprised every particle): draw a fresh set from the prior and anneal it into the
     /// whole history. A run recovers at most once per step; if the fresh set does not explain the
@@ -813,6 +802,62 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], execu
                     .map(|w| w.observe(radius, s).unwrap_or(f64::INFINITY))
                     .collect()
             }
+        })
+        .collect()
+}
+
+/// Expected cost of a candidate before it runs, from `probe`: its transfer plus the expected travel.
+fn expected_cost(model: CostModel, probe: [f64; 3], c: &Candidate, predictions: &[f64], weights: &[f64]) -> f64 {
+    let transfer = distance(probe, c.start);
+    let travel: f64 = predictions
+        .iter()
+        .zip(weights)
+        .map(|(p, w)| w * if p.is_finite() { *p } else { c.max_length })
+        .sum();
+    action_cost(model, transfer, travel, c.speed)
+}
+
+/// One selection step: the information gain over `params` and the expected cost (from `probe`,
+/// under `model`) of every unexecuted candidate (`None` for executed ones). Each candidate's
+/// predictions are computed, used and dropped by one thread, so memory stays `O(N)` per thread
+/// and the values are those of `predict` then `gains`, on any thread count.
+pub fn score_candidates(
+    tree: &TaskTree,
+    belief: &Belief,
+    params: &[usize],
+    candidates: &[Candidate],
+    executed: &[bool],
+    probe: [f64; 3],
+    model: CostModel,
+) -> Vec<Option<(f64, f64)>> {
+    use rayon::prelude::*;
+    let radius = tree.probe.radius;
+    let worlds: Vec<World> = (0..belief.len())
+        .into_par_iter()
+        .map(|i| World::new(tree, belief.particle(i)))
+        .collect();
+    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
+    let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
+    candidates
+        .par_iter()
+        .zip(executed)
+        .map(|(c, done)| {
+            if *done {
+                return None;
+            }
+            let segment = c.segment();
+            let predictions: Vec<f64> = worlds
+                .iter()
+                .map(|w| w.observe(radius, &segment).unwrap_or(f64::INFINITY))
+                .collect();
+            let sensor = Sensor {
+                sigma: tree.probe.noise,
+                miss: tree.probe.miss,
+                max_length: c.max_length,
+            };
+            let gain = prepared.gain(&predictions, &sensor);
+            Some((gain, expected_cost(model, probe, c, &predictions, &belief.weights)))
         })
         .collect()
 }

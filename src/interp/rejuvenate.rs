@@ -12,7 +12,7 @@ use super::{Interpreter, RunError};
 use crate::belief::cholesky;
 use crate::log::Event;
 use crate::world::World;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 
@@ -24,6 +24,8 @@ pub const MAX_SWEEPS: usize = 15;
 pub const MIN_SCALE: f64 = 0.02;
 /// The most tempering stages one observation is split into.
 pub const MAX_TEMPER_STAGES: usize = 12;
+/// Bisection steps for a tempering stage's power (precision: 2^-16 of what remains).
+pub const BISECTIONS: usize = 16;
 /// The smallest tempering step, as a fraction of what remains.
 pub const MIN_TEMPER_STEP: f64 = 0.05;
 /// A tempering stage whose effective sample size falls below this fraction of the particles
@@ -39,32 +41,45 @@ impl Interpreter<'_, '_> {
         if !self.belief.in_bounds(x) {
             return f64::NEG_INFINITY;
         }
-        let d = DVector::from_iterator(x.len(), x.iter().zip(&self.prior_mean).map(|(a, m)| a - m));
-        -0.5 * (d.transpose() * &self.prior_precision * &d)[(0, 0)]
+        // -1/2 d^T P d without allocating (one call per Metropolis proposal).
+        let n = x.len();
+        let mut quadratic = 0.0;
+        for a in 0..n {
+            let da = x[a] - self.prior_mean[a];
+            let mut row = 0.0;
+            for b in 0..n {
+                row += self.prior_precision[(a, b)] * (x[b] - self.prior_mean[b]);
+            }
+            quadratic += da * row;
+        }
+        -0.5 * quadratic
     }
 
     /// Log-likelihood of every observation so far for one parameter vector (the history from
     /// `temper_from` on raised to `temper_last`).
-    pub(super) fn log_history(&self, x: &[f64]) -> f64 {
-        let world = World::new(self.tree, x);
+    pub(super) fn log_history(&self, x: &[f64], world: &mut World) -> f64 {
+        world.rebuild(self.tree, x);
+        let world = &*world;
         self.history
             .iter()
             .enumerate()
             .map(|(k, e)| {
                 let weight = if k >= self.temper_from { self.temper_last } else { 1.0 };
-                weight * e.log_likelihood(&self.tree.probe, &world)
+                weight * e.log_likelihood(&self.tree.probe, world)
             })
             .sum()
     }
 
     /// Per particle, the log-likelihood of the history from `temper_from` on.
     pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
+        let mut world = World::default();
         (0..self.belief.len())
             .map(|i| {
-                let world = World::new(self.tree, self.belief.particle(i));
+                world.rebuild(self.tree, self.belief.particle(i));
+                let world = &world;
                 self.history[self.temper_from..]
                     .iter()
-                    .map(|e| e.log_likelihood(&self.tree.probe, &world))
+                    .map(|e| e.log_likelihood(&self.tree.probe, world))
                     .sum()
             })
             .collect()
@@ -87,7 +102,7 @@ impl Interpreter<'_, '_> {
                 remaining
             } else {
                 let (mut lo, mut hi) = (0.0, remaining);
-                for _ in 0..40 {
+                for _ in 0..BISECTIONS {
                     let mid = 0.5 * (lo + hi);
                     if self.ess_after(&log_likelihood, mid) >= threshold {
                         lo = mid
@@ -136,8 +151,9 @@ impl Interpreter<'_, '_> {
         let radius = self.tree.probe.radius;
         let sigma = self.tree.probe.noise;
         let mut mass = vec![0.0; self.history.len()];
+        let mut world = World::default();
         for i in 0..self.belief.len() {
-            let world = World::new(self.tree, self.belief.particle(i));
+            world.rebuild(self.tree, self.belief.particle(i));
             for (k, e) in self.history.iter().enumerate() {
                 let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
                 if super::explains(&[p], e.observed, sigma) {
@@ -150,19 +166,19 @@ impl Interpreter<'_, '_> {
 
     /// The effective sample size if the weights were multiplied by `exp(delta * l)`.
     fn ess_after(&self, log_likelihood: &[f64], delta: f64) -> f64 {
-        let logs: Vec<f64> = self
-            .belief
-            .log_weights
-            .iter()
-            .zip(log_likelihood)
-            .map(|(w, l)| w + delta * l)
-            .collect();
-        let max = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let logs = || {
+            self.belief
+                .log_weights
+                .iter()
+                .zip(log_likelihood)
+                .map(move |(w, l)| w + delta * l)
+        };
+        let max = logs().fold(f64::NEG_INFINITY, f64::max);
         if !max.is_finite() {
             return 1.0;
         }
         let (mut s1, mut s2) = (0.0, 0.0);
-        for l in &logs {
+        for l in logs() {
             let e = (l - max).exp();
             s1 += e;
             s2 += e * e;
@@ -190,8 +206,11 @@ impl Interpreter<'_, '_> {
         let mut proposed = 0usize;
         let mut moved = vec![false; n];
         if h > 0.0 && sweeps > 0 {
+            let mut scratch = World::default();
             let mut log_target: Vec<f64> = (0..n)
-                .map(|i| self.log_prior(self.belief.particle(i)) + self.log_history(self.belief.particle(i)))
+                .map(|i| {
+                    self.log_prior(self.belief.particle(i)) + self.log_history(self.belief.particle(i), &mut scratch)
+                })
                 .collect();
             let mut sweep = 0;
             loop {
@@ -209,7 +228,7 @@ impl Interpreter<'_, '_> {
                     if !prior.is_finite() {
                         continue;
                     }
-                    let target = prior + self.log_history(&proposal);
+                    let target = prior + self.log_history(&proposal, &mut scratch);
                     if u.ln() < target - log_target[i] {
                         self.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
                         log_target[i] = target;
