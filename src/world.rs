@@ -185,6 +185,9 @@ impl World {
     }
 
     fn release(&self, radius: f64, s: &Segment) -> Option<f64> {
+        if let [b] = self.boxes.as_slice() {
+            return self.release_one(b, radius, s);
+        }
         // The supporting box: the highest top whose footprint contains the start, at or below the probe.
         let support = self
             .boxes
@@ -207,6 +210,30 @@ impl World {
         }
         let exit = exit_closed_form(b, &s.start, &horizontal)?;
         (exit < s.max_length).then_some(exit.max(0.0))
+    }
+
+    /// `release` in a world of one box, with as few unpredictable branches as the hot loop allows:
+    /// whether the box supports the probe is a coin toss across particles.
+    #[inline]
+    fn release_one(&self, b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
+        let local = b.local_point([s.start.x, s.start.y, b.centre[2]]);
+        let supported =
+            (b.top <= s.start.z + radius) & (local[0].abs() <= b.half[0]) & (local[1].abs() <= b.half[1]);
+        let d = b.local_vector([s.direction.x, s.direction.y, 0.0]);
+        let mut exit = f64::INFINITY;
+        for a in 0..2 {
+            let side = if d[a] > 0.0 { b.half[a] } else { -b.half[a] };
+            let t = (side - local[a]) / d[a];
+            exit = if d[a].abs() > 1e-15 { exit.min(t) } else { exit };
+        }
+        if supported {
+            let moving = s.direction.x * s.direction.x + s.direction.y * s.direction.y > EPSILON * EPSILON;
+            return (moving && exit < s.max_length).then_some(exit.max(0.0));
+        }
+        match self.floor {
+            Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+            _ => Some(0.0),
+        }
     }
 
     /// `release` with parry's ray cast for the exit (the reference of the closed form).

@@ -40,6 +40,9 @@ pub struct BenchArgs {
     /// `text` prints a table; `json` one document
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// Time the kernels only, not a whole run (`run_s` is then null)
+    #[arg(long)]
+    pub no_run: bool,
 }
 
 #[derive(serde::Serialize)]
@@ -55,7 +58,7 @@ struct Timings {
     /// fused per candidate.
     step_s: f64,
     update_s: f64,
-    run_s: f64,
+    run_s: Option<f64>,
     primitive_actions: usize,
     peak_rss_bytes: Option<u64>,
 }
@@ -154,11 +157,13 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
                         t.step_s * 1e3
                     );
                     println!("  update   {:>10.3} ms", t.update_s * 1e3);
-                    println!(
-                        "  run      {:>10.3} ms  ({} primitive actions)",
-                        t.run_s * 1e3,
-                        t.primitive_actions
-                    );
+                    if let Some(run) = t.run_s {
+                        println!(
+                            "  run      {:>10.3} ms  ({} primitive actions)",
+                            run * 1e3,
+                            t.primitive_actions
+                        );
+                    }
                     if let Some(rss) = t.peak_rss_bytes {
                         println!("  peak RSS {:>10.1} MiB", rss as f64 / (1024.0 * 1024.0));
                     }
@@ -255,20 +260,22 @@ fn measure(
     // The run holds its own predictions: free these first, so the peak is the run's.
     drop(predictions);
     let mut actions = 0;
-    let run_s = time(args.repeat, || {
-        let mut backend = Simulator::new(tree, &mean, derive_seed(0, STREAM_NOISE));
-        let options = RunOptions {
-            seed: 0,
-            particles,
-            file: String::new(),
-            file_hash: String::new(),
-            source: String::new(),
-            truth: Some(mean.clone()),
-            ..Default::default()
-        };
-        if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), options).run() {
-            actions = report.primitive_actions;
-        }
+    let run_s = (!args.no_run).then(|| {
+        time(args.repeat, || {
+            let mut backend = Simulator::new(tree, &mean, derive_seed(0, STREAM_NOISE));
+            let options = RunOptions {
+                seed: 0,
+                particles,
+                file: String::new(),
+                file_hash: String::new(),
+                source: String::new(),
+                truth: Some(mean.clone()),
+                ..Default::default()
+            };
+            if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), options).run() {
+                actions = report.primitive_actions;
+            }
+        })
     });
     Ok(Timings {
         file: args.file.display().to_string(),

@@ -839,28 +839,51 @@ pub fn score_candidates(
     let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
     let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
-    candidates
-        .par_iter()
-        .zip(executed)
-        .map(|(c, done)| {
-            if *done {
-                return None;
+    let open: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
+    // Candidates go in blocks, and each block's predictions are made particle block by particle
+    // block, so that a block of worlds is read from cache once per candidate of the block instead
+    // of from memory. The block sizes change the order of work only, never a value.
+    let block = (open.len() / (4 * rayon::current_num_threads())).clamp(1, CANDIDATE_BLOCK);
+    let scored: Vec<Vec<(usize, f64, f64)>> = open
+        .par_chunks(block)
+        .map(|chunk| {
+            let segments: Vec<Segment> = chunk.iter().map(|&a| candidates[a].segment()).collect();
+            let mut predictions = vec![vec![0.0; worlds.len()]; chunk.len()];
+            for (p, ws) in worlds.chunks(PARTICLE_BLOCK).enumerate() {
+                let offset = p * PARTICLE_BLOCK;
+                for (column, segment) in predictions.iter_mut().zip(&segments) {
+                    for (slot, w) in column[offset..offset + ws.len()].iter_mut().zip(ws) {
+                        *slot = w.observe(radius, segment).unwrap_or(f64::INFINITY);
+                    }
+                }
             }
-            let segment = c.segment();
-            let predictions: Vec<f64> = worlds
+            chunk
                 .iter()
-                .map(|w| w.observe(radius, &segment).unwrap_or(f64::INFINITY))
-                .collect();
-            let sensor = Sensor {
-                sigma: tree.probe.noise,
-                miss: tree.probe.miss,
-                max_length: c.max_length,
-            };
-            let gain = prepared.gain(&predictions, &sensor);
-            Some((gain, expected_cost(model, probe, c, &predictions, &belief.weights)))
+                .zip(&predictions)
+                .map(|(&a, column)| {
+                    let c = &candidates[a];
+                    let sensor = Sensor {
+                        sigma: tree.probe.noise,
+                        miss: tree.probe.miss,
+                        max_length: c.max_length,
+                    };
+                    let gain = prepared.gain(column, &sensor);
+                    (a, gain, expected_cost(model, probe, c, column, &belief.weights))
+                })
+                .collect()
         })
-        .collect()
+        .collect();
+    let mut out = vec![None; candidates.len()];
+    for (a, gain, cost) in scored.into_iter().flatten() {
+        out[a] = Some((gain, cost));
+    }
+    out
 }
+
+/// Candidates per block of a selection step (`score_candidates`).
+const CANDIDATE_BLOCK: usize = 16;
+/// Particles per block of a selection step's predictions.
+const PARTICLE_BLOCK: usize = 512;
 
 /// The information gain over `params` of every unexecuted candidate (`None` for executed ones),
 /// in parallel over candidates; each gain is computed by one thread, so the result is the same on
