@@ -17,35 +17,52 @@ use parry3d_f64::shape::{Ball, Cuboid};
 /// A box of the world, posed (boxes turn about the vertical only).
 #[derive(Clone, Debug)]
 pub struct WorldBox {
-    pub pose: Pose,
-    pub cuboid: Cuboid,
     /// Height of the top face.
     pub top: f64,
-    /// The centre, the half extents and the yaw's cosine and sine, for the closed forms.
+    /// The centre, the half extents, the yaw and its cosine and sine: 80 bytes, read for every
+    /// particle and candidate (parry's pose and cuboid are made from them when needed).
     centre: [f64; 3],
     half: [f64; 3],
+    yaw: f64,
     cos: f64,
     sin: f64,
 }
 
 impl WorldBox {
     pub fn new(centre: [f64; 3], half: [f64; 3], yaw: f64) -> WorldBox {
-        let translation = Vector::new(centre[0], centre[1], centre[2]);
-        let (pose, sin, cos) = if yaw == 0.0 {
-            (Pose::new(translation, Vector::zeros()), 0.0, 1.0)
-        } else {
-            let (sin, cos) = yaw.sin_cos();
-            (Pose::new(translation, Vector::z() * yaw), sin, cos)
-        };
+        let (sin, cos) = if yaw == 0.0 { (0.0, 1.0) } else { yaw.sin_cos() };
         WorldBox {
-            pose,
-            cuboid: Cuboid::new(Vector::new(half[0], half[1], half[2])),
             top: centre[2] + half[2],
             centre,
             half,
+            yaw,
             cos,
             sin,
         }
+    }
+
+    /// The box's pose, for parry.
+    pub fn pose(&self) -> Pose {
+        let translation = Vector::new(self.centre[0], self.centre[1], self.centre[2]);
+        Pose::new(translation, Vector::z() * self.yaw)
+    }
+
+    /// The box as a parry shape, centred on its pose.
+    pub fn cuboid(&self) -> Cuboid {
+        Cuboid::new(Vector::new(self.half[0], self.half[1], self.half[2]))
+    }
+
+    pub fn half_extents(&self) -> [f64; 3] {
+        self.half
+    }
+
+    /// A point given in the box's frame, in the world's.
+    pub fn to_world(&self, p: [f64; 3]) -> [f64; 3] {
+        [
+            self.centre[0] + self.cos * p[0] - self.sin * p[1],
+            self.centre[1] + self.sin * p[0] + self.cos * p[1],
+            self.centre[2] + p[2],
+        ]
     }
 
     /// A point in the box's frame.
@@ -75,6 +92,195 @@ pub struct World {
     pub boxes: Vec<WorldBox>,
     /// The floor's height, if the world has one (the highest if several).
     pub floor: Option<f64>,
+}
+
+/// A world's boxes and floor, borrowed: one particle's world in a `World` or a `WorldSet`.
+#[derive(Clone, Copy, Debug)]
+pub struct WorldRef<'w> {
+    pub boxes: &'w [WorldBox],
+    pub floor: Option<f64>,
+}
+
+impl WorldRef<'_> {
+    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
+    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
+        match segment.guard {
+            Guard::Contact => self.contact(radius, segment),
+            Guard::Release => self.release(radius, segment),
+        }
+    }
+
+    fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for b in self.boxes {
+            let hit = match cast_ball_box_closed_form(b, radius, s) {
+                Cast::Hit(t) => Some(t),
+                Cast::Miss => None,
+                Cast::EdgeOrCorner => cast_ball_box_parry(b, radius, s),
+            };
+            if let Some(t) = hit
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        self.floor_contact(radius, s, best)
+    }
+
+    /// The ball cast against every box with parry alone (the reference of the closed form).
+    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for b in self.boxes {
+            if let Some(t) = cast_ball_box_parry(b, radius, s)
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        self.floor_contact(radius, s, best)
+    }
+
+    fn floor_contact(&self, radius: f64, s: &Segment, mut best: Option<f64>) -> Option<f64> {
+        if let Some(h) = self.floor {
+            let gap = s.start.z - radius - h;
+            let t = if gap <= EPSILON {
+                Some(0.0)
+            } else if s.direction.z < -EPSILON {
+                Some(gap / -s.direction.z)
+            } else {
+                None
+            };
+            if let Some(t) = t
+                && t <= s.max_length
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        best
+    }
+
+    fn release(&self, radius: f64, s: &Segment) -> Option<f64> {
+        if let [b] = self.boxes {
+            return self.release_one(b, radius, s);
+        }
+        // The supporting box: the highest top whose footprint contains the start, at or below the probe.
+        let support = self
+            .boxes
+            .iter()
+            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
+            .max_by(|a, b| a.top.total_cmp(&b.top));
+        let Some(b) = support else {
+            // Nothing under the probe but (maybe) the floor: on the floor it slides forever.
+            return match self.floor {
+                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+                _ => Some(0.0),
+            };
+        };
+        // Where the probe centre's horizontal path leaves the box's outline: cast from inside the
+        // cuboid (not solid, so the ray reports the exit), at the box's mid-height.
+        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
+        let speed = horizontal.norm();
+        if speed <= EPSILON {
+            return None;
+        }
+        let exit = exit_closed_form(b, &s.start, &horizontal)?;
+        (exit < s.max_length).then_some(exit.max(0.0))
+    }
+
+    /// `release` in a world of one box, with as few unpredictable branches as the hot loop allows:
+    /// whether the box supports the probe is a coin toss across particles.
+    #[inline]
+    fn release_one(&self, b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
+        let local = b.local_point([s.start.x, s.start.y, b.centre[2]]);
+        let supported = (b.top <= s.start.z + radius) & (local[0].abs() <= b.half[0]) & (local[1].abs() <= b.half[1]);
+        let d = b.local_vector([s.direction.x, s.direction.y, 0.0]);
+        let mut exit = f64::INFINITY;
+        for a in 0..2 {
+            let side = if d[a] > 0.0 { b.half[a] } else { -b.half[a] };
+            let t = (side - local[a]) / d[a];
+            exit = if d[a].abs() > 1e-15 { exit.min(t) } else { exit };
+        }
+        if supported {
+            let moving = s.direction.x * s.direction.x + s.direction.y * s.direction.y > EPSILON * EPSILON;
+            return (moving && exit < s.max_length).then_some(exit.max(0.0));
+        }
+        match self.floor {
+            Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+            _ => Some(0.0),
+        }
+    }
+
+    /// `release` with parry's ray cast for the exit (the reference of the closed form).
+    pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let support = self
+            .boxes
+            .iter()
+            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
+            .max_by(|a, b| a.top.total_cmp(&b.top));
+        let Some(b) = support else {
+            return match self.floor {
+                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
+                _ => Some(0.0),
+            };
+        };
+        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
+        if horizontal.norm() <= EPSILON {
+            return None;
+        }
+        let origin = point([s.start.x, s.start.y, b.centre[2]]);
+        let ray = Ray::new(origin, horizontal);
+        // From inside a hollow cuboid parry clamps an exit beyond the limit to the limit itself.
+        let exit = b.cuboid().cast_ray(&b.pose(), &ray, s.max_length, false)?;
+        (exit < s.max_length).then_some(exit.max(0.0))
+    }
+}
+
+/// The worlds of many particles in one contiguous allocation, for the prediction loops (one pass
+/// over memory per candidate, no pointer to chase per particle).
+#[derive(Clone, Debug, Default)]
+pub struct WorldSet {
+    boxes: Vec<WorldBox>,
+    /// Particle `i`'s boxes are `boxes[starts[i]..starts[i + 1]]`.
+    starts: Vec<usize>,
+    floors: Vec<Option<f64>>,
+}
+
+impl WorldSet {
+    /// The worlds of `n` parameter vectors, `params(i)` the `i`-th.
+    pub fn new<'p>(tree: &TaskTree, n: usize, params: impl Fn(usize) -> &'p [f64]) -> WorldSet {
+        let mut set = WorldSet {
+            boxes: Vec::with_capacity(n),
+            starts: Vec::with_capacity(n + 1),
+            floors: Vec::with_capacity(n),
+        };
+        let mut scratch = World::default();
+        set.starts.push(0);
+        for i in 0..n {
+            scratch.rebuild(tree, params(i));
+            set.boxes.extend_from_slice(&scratch.boxes);
+            set.starts.push(set.boxes.len());
+            set.floors.push(scratch.floor);
+        }
+        set
+    }
+
+    pub fn len(&self) -> usize {
+        self.floors.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.floors.is_empty()
+    }
+
+    /// Particle `i`'s world.
+    #[inline]
+    pub fn get(&self, i: usize) -> WorldRef<'_> {
+        WorldRef {
+            boxes: &self.boxes[self.starts[i]..self.starts[i + 1]],
+            floor: self.floors[i],
+        }
+    }
 }
 
 /// A guarded straight motion, after the transfer to its start.
@@ -126,138 +332,27 @@ impl World {
         }
     }
 
-    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
-    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
-        match segment.guard {
-            Guard::Contact => self.contact(radius, segment),
-            Guard::Release => self.release(radius, segment),
+    /// This world as a view (what observations are computed on).
+    pub fn view(&self) -> WorldRef<'_> {
+        WorldRef {
+            boxes: &self.boxes,
+            floor: self.floor,
         }
     }
 
-    fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let mut best: Option<f64> = None;
-        for b in &self.boxes {
-            let hit = match cast_ball_box_closed_form(b, radius, s) {
-                Cast::Hit(t) => Some(t),
-                Cast::Miss => None,
-                Cast::EdgeOrCorner => cast_ball_box_parry(b, radius, s),
-            };
-            if let Some(t) = hit
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        self.floor_contact(radius, s, best)
+    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
+    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
+        self.view().observe(radius, segment)
     }
 
     /// The ball cast against every box with parry alone (the reference of the closed form).
     pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let mut best: Option<f64> = None;
-        for b in &self.boxes {
-            if let Some(t) = cast_ball_box_parry(b, radius, s)
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        self.floor_contact(radius, s, best)
-    }
-
-    fn floor_contact(&self, radius: f64, s: &Segment, mut best: Option<f64>) -> Option<f64> {
-        if let Some(h) = self.floor {
-            let gap = s.start.z - radius - h;
-            let t = if gap <= EPSILON {
-                Some(0.0)
-            } else if s.direction.z < -EPSILON {
-                Some(gap / -s.direction.z)
-            } else {
-                None
-            };
-            if let Some(t) = t
-                && t <= s.max_length
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        best
-    }
-
-    fn release(&self, radius: f64, s: &Segment) -> Option<f64> {
-        if let [b] = self.boxes.as_slice() {
-            return self.release_one(b, radius, s);
-        }
-        // The supporting box: the highest top whose footprint contains the start, at or below the probe.
-        let support = self
-            .boxes
-            .iter()
-            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
-            .max_by(|a, b| a.top.total_cmp(&b.top));
-        let Some(b) = support else {
-            // Nothing under the probe but (maybe) the floor: on the floor it slides forever.
-            return match self.floor {
-                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-                _ => Some(0.0),
-            };
-        };
-        // Where the probe centre's horizontal path leaves the box's outline: cast from inside the
-        // cuboid (not solid, so the ray reports the exit), at the box's mid-height.
-        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
-        let speed = horizontal.norm();
-        if speed <= EPSILON {
-            return None;
-        }
-        let exit = exit_closed_form(b, &s.start, &horizontal)?;
-        (exit < s.max_length).then_some(exit.max(0.0))
-    }
-
-    /// `release` in a world of one box, with as few unpredictable branches as the hot loop allows:
-    /// whether the box supports the probe is a coin toss across particles.
-    #[inline]
-    fn release_one(&self, b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
-        let local = b.local_point([s.start.x, s.start.y, b.centre[2]]);
-        let supported =
-            (b.top <= s.start.z + radius) & (local[0].abs() <= b.half[0]) & (local[1].abs() <= b.half[1]);
-        let d = b.local_vector([s.direction.x, s.direction.y, 0.0]);
-        let mut exit = f64::INFINITY;
-        for a in 0..2 {
-            let side = if d[a] > 0.0 { b.half[a] } else { -b.half[a] };
-            let t = (side - local[a]) / d[a];
-            exit = if d[a].abs() > 1e-15 { exit.min(t) } else { exit };
-        }
-        if supported {
-            let moving = s.direction.x * s.direction.x + s.direction.y * s.direction.y > EPSILON * EPSILON;
-            return (moving && exit < s.max_length).then_some(exit.max(0.0));
-        }
-        match self.floor {
-            Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-            _ => Some(0.0),
-        }
+        self.view().contact_parry(radius, s)
     }
 
     /// `release` with parry's ray cast for the exit (the reference of the closed form).
     pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let support = self
-            .boxes
-            .iter()
-            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
-            .max_by(|a, b| a.top.total_cmp(&b.top));
-        let Some(b) = support else {
-            return match self.floor {
-                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-                _ => Some(0.0),
-            };
-        };
-        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
-        if horizontal.norm() <= EPSILON {
-            return None;
-        }
-        let origin = point([s.start.x, s.start.y, b.pose.translation.z]);
-        let ray = Ray::new(origin, horizontal);
-        // From inside a hollow cuboid parry clamps an exit beyond the limit to the limit itself.
-        let exit = b.cuboid.cast_ray(&b.pose, &ray, s.max_length, false)?;
-        (exit < s.max_length).then_some(exit.max(0.0))
+        self.view().release_parry(radius, s)
     }
 }
 
@@ -286,6 +381,7 @@ enum Cast {
 
 /// Ball against box by parry's shape cast.
 fn cast_ball_box_parry(b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
+    let (pose, cuboid) = (b.pose(), b.cuboid());
     let ball = Ball::new(radius);
     let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
     let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
@@ -293,9 +389,9 @@ fn cast_ball_box_parry(b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
         &ball_pose,
         &s.direction,
         &ball,
-        &b.pose,
+        &pose,
         &Vector::zeros(),
-        &b.cuboid,
+        &cuboid,
         options,
     ) {
         Ok(Some(hit)) => Some(hit.time_of_impact.max(0.0)),

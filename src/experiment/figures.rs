@@ -269,12 +269,12 @@ fn footprints(tree: &TaskTree, params: &[f64]) -> Vec<Vec<(f64, f64)>> {
         .boxes
         .iter()
         .map(|b| {
-            let h = b.cuboid.half_extents;
+            let h = b.half_extents();
             [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
                 .iter()
                 .map(|(sx, sy)| {
-                    let c = b.pose * crate::math::point([sx * h.x, sy * h.y, h.z]);
-                    (c.x, c.y)
+                    let c = b.to_world([sx * h[0], sy * h[1], h[2]]);
+                    (c[0], c[1])
                 })
                 .collect()
         })

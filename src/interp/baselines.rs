@@ -190,17 +190,17 @@ fn extent(tree: &TaskTree, belief: &Belief) -> Option<Extent> {
     for i in 0..belief.len() {
         let world = World::new(tree, belief.particle(i));
         for b in &world.boxes {
-            let h = b.cuboid.half_extents;
+            let h = b.half_extents();
             for (sx, sy) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
-                let corner = b.pose * crate::math::point([sx * h.x, sy * h.y, 0.0]);
-                e.low[0] = e.low[0].min(corner.x);
-                e.low[1] = e.low[1].min(corner.y);
-                e.high[0] = e.high[0].max(corner.x);
-                e.high[1] = e.high[1].max(corner.y);
+                let corner = b.to_world([sx * h[0], sy * h[1], 0.0]);
+                e.low[0] = e.low[0].min(corner[0]);
+                e.low[1] = e.low[1].min(corner[1]);
+                e.high[0] = e.high[0].max(corner[0]);
+                e.high[1] = e.high[1].max(corner[1]);
             }
             e.top[0] = e.top[0].min(b.top);
             e.top[1] = e.top[1].max(b.top);
-            e.bottom = e.bottom.min(world.floor.unwrap_or(b.top - 2.0 * h.z));
+            e.bottom = e.bottom.min(world.floor.unwrap_or(b.top - 2.0 * h[2]));
         }
     }
     e.low[0].is_finite().then_some(e)

@@ -26,7 +26,7 @@ use crate::gain::{Prepared, Sensor, centred_values};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::trajectory::{Candidate, action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
-use crate::world::{Segment, World};
+use crate::world::{Segment, World, WorldSet};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -786,10 +786,7 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], execu
     let segments: Vec<Segment> = candidates.iter().map(Candidate::segment).collect();
     // The worlds once per particle, then one column per candidate: the result is the only large
     // allocation (candidates x particles).
-    let worlds: Vec<World> = (0..belief.len())
-        .into_par_iter()
-        .map(|i| World::new(tree, belief.particle(i)))
-        .collect();
+    let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
     segments
         .par_iter()
         .zip(executed)
@@ -797,9 +794,8 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], execu
             if *done {
                 Vec::new()
             } else {
-                worlds
-                    .iter()
-                    .map(|w| w.observe(radius, s).unwrap_or(f64::INFINITY))
+                (0..worlds.len())
+                    .map(|i| worlds.get(i).observe(radius, s).unwrap_or(f64::INFINITY))
                     .collect()
             }
         })
@@ -832,10 +828,7 @@ pub fn score_candidates(
 ) -> Vec<Option<(f64, f64)>> {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
-    let worlds: Vec<World> = (0..belief.len())
-        .into_par_iter()
-        .map(|i| World::new(tree, belief.particle(i)))
-        .collect();
+    let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
     let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
     let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
@@ -849,11 +842,11 @@ pub fn score_candidates(
         .map(|chunk| {
             let segments: Vec<Segment> = chunk.iter().map(|&a| candidates[a].segment()).collect();
             let mut predictions = vec![vec![0.0; worlds.len()]; chunk.len()];
-            for (p, ws) in worlds.chunks(PARTICLE_BLOCK).enumerate() {
-                let offset = p * PARTICLE_BLOCK;
+            for offset in (0..worlds.len()).step_by(PARTICLE_BLOCK) {
+                let end = (offset + PARTICLE_BLOCK).min(worlds.len());
                 for (column, segment) in predictions.iter_mut().zip(&segments) {
-                    for (slot, w) in column[offset..offset + ws.len()].iter_mut().zip(ws) {
-                        *slot = w.observe(radius, segment).unwrap_or(f64::INFINITY);
+                    for (i, slot) in (offset..end).zip(&mut column[offset..end]) {
+                        *slot = worlds.get(i).observe(radius, segment).unwrap_or(f64::INFINITY);
                     }
                 }
             }
