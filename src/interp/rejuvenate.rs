@@ -8,7 +8,7 @@
 //! regularisation: they spread copies of the same parent apart, but being accepted or rejected
 //! against the whole history they never leave the posterior.
 
-use super::{Interpreter, RunError};
+use super::{Interpreter, RunError, derive_seed};
 use crate::belief::cholesky;
 use crate::log::Event;
 use crate::world::World;
@@ -35,10 +35,27 @@ pub const DEGENERATE_ESS: f64 = 0.02;
 /// within `EXPLAINED_SIGMA` sigma (or predicts its kind, event or none).
 pub const CONSISTENT_MASS: f64 = 0.05;
 
-impl Interpreter<'_, '_> {
+/// The (tempered) posterior the Metropolis moves target, borrowed from the interpreter so that
+/// threads can share it: truncated prior times the likelihood of every observation so far.
+pub(super) struct Posterior<'a> {
+    tree: &'a crate::tree::TaskTree,
+    history: &'a [super::Executed],
+    temper_from: usize,
+    temper_last: f64,
+    prior_mean: &'a [f64],
+    prior_precision: &'a DMatrix<f64>,
+    bounds: &'a [Option<(f64, f64)>],
+}
+
+impl Posterior<'_> {
     /// Log prior density (up to a constant); minus infinity outside the bounds.
     fn log_prior(&self, x: &[f64]) -> f64 {
-        if !self.belief.in_bounds(x) {
+        let inside = self
+            .bounds
+            .iter()
+            .zip(x)
+            .all(|(b, v)| b.is_none_or(|(lo, hi)| *v >= lo && *v <= hi));
+        if !inside {
             return f64::NEG_INFINITY;
         }
         // -1/2 d^T P d without allocating (one call per Metropolis proposal).
@@ -57,7 +74,7 @@ impl Interpreter<'_, '_> {
 
     /// Log-likelihood of every observation so far for one parameter vector (the history from
     /// `temper_from` on raised to `temper_last`).
-    pub(super) fn log_history(&self, x: &[f64], world: &mut World) -> f64 {
+    fn log_history(&self, x: &[f64], world: &mut World) -> f64 {
         world.rebuild(self.tree, x);
         let world = &*world;
         self.history
@@ -70,17 +87,39 @@ impl Interpreter<'_, '_> {
             .sum()
     }
 
+    fn log_target(&self, x: &[f64], world: &mut World) -> f64 {
+        let prior = self.log_prior(x);
+        if prior.is_finite() {
+            prior + self.log_history(x, world)
+        } else {
+            prior
+        }
+    }
+}
+
+impl Interpreter<'_, '_> {
+    fn posterior(&self) -> Posterior<'_> {
+        Posterior {
+            tree: self.tree,
+            history: &self.history,
+            temper_from: self.temper_from,
+            temper_last: self.temper_last,
+            prior_mean: &self.prior_mean,
+            prior_precision: &self.prior_precision,
+            bounds: &self.belief.bounds,
+        }
+    }
+
     /// Per particle, the log-likelihood of the history from `temper_from` on.
     pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
-        let mut world = World::default();
-        (0..self.belief.len())
-            .map(|i| {
-                world.rebuild(self.tree, self.belief.particle(i));
-                let world = &world;
-                self.history[self.temper_from..]
-                    .iter()
-                    .map(|e| e.log_likelihood(&self.tree.probe, world))
-                    .sum()
+        use rayon::prelude::*;
+        let (tree, history) = (self.tree, &self.history[self.temper_from..]);
+        let belief = &self.belief;
+        (0..belief.len())
+            .into_par_iter()
+            .map_init(World::default, |world, i| {
+                world.rebuild(tree, belief.particle(i));
+                history.iter().map(|e| e.log_likelihood(&tree.probe, world)).sum()
             })
             .collect()
     }
@@ -148,16 +187,30 @@ impl Interpreter<'_, '_> {
 
     /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
     pub(super) fn unexplained_step(&self) -> Option<usize> {
+        use rayon::prelude::*;
         let radius = self.tree.probe.radius;
         let sigma = self.tree.probe.noise;
-        let mut mass = vec![0.0; self.history.len()];
-        let mut world = World::default();
-        for i in 0..self.belief.len() {
-            world.rebuild(self.tree, self.belief.particle(i));
-            for (k, e) in self.history.iter().enumerate() {
-                let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
-                if super::explains(&[p], e.observed, sigma) {
-                    mass[k] += self.belief.weights[i];
+        let (tree, history, belief) = (self.tree, &self.history, &self.belief);
+        // Per particle, which observations it explains (in parallel); then the masses, summed in
+        // particle order so that they do not depend on the thread count.
+        let explained: Vec<Vec<bool>> = (0..belief.len())
+            .into_par_iter()
+            .map_init(World::default, |world, i| {
+                world.rebuild(tree, belief.particle(i));
+                history
+                    .iter()
+                    .map(|e| {
+                        let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
+                        super::explains(&[p], e.observed, sigma)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut mass = vec![0.0; history.len()];
+        for (i, flags) in explained.iter().enumerate() {
+            for (k, &f) in flags.iter().enumerate() {
+                if f {
+                    mass[k] += belief.weights[i];
                 }
             }
         }
@@ -206,30 +259,47 @@ impl Interpreter<'_, '_> {
         let mut proposed = 0usize;
         let mut moved = vec![false; n];
         if h > 0.0 && sweeps > 0 {
-            let mut scratch = World::default();
-            let mut log_target: Vec<f64> = (0..n)
-                .map(|i| {
-                    self.log_prior(self.belief.particle(i)) + self.log_history(self.belief.particle(i), &mut scratch)
-                })
-                .collect();
+            use rayon::prelude::*;
+            let mut log_target: Vec<f64> = {
+                let posterior = self.posterior();
+                let particles = &self.belief.particles;
+                (0..n)
+                    .into_par_iter()
+                    .map_init(World::default, |world, i| {
+                        posterior.log_target(&particles[i * d..(i + 1) * d], world)
+                    })
+                    .collect()
+            };
             let mut sweep = 0;
             loop {
                 let scale = self.proposal_scale;
+                // Every particle's proposal comes from its own stream of this sweep's seed, so the
+                // moves can run in parallel and still give the same set on any thread count.
+                let sweep_seed: u64 = self.rng.random();
+                let moves: Vec<Option<(Vec<f64>, f64)>> = {
+                    let posterior = self.posterior();
+                    let particles = &self.belief.particles;
+                    let current = &log_target;
+                    let l = &l;
+                    (0..n)
+                        .into_par_iter()
+                        .map_init(World::default, |world, i| {
+                            let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
+                            let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
+                            let x = &particles[i * d..(i + 1) * d];
+                            let proposal: Vec<f64> = (0..d)
+                                .map(|a| x[a] + scale * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
+                                .collect();
+                            let u: f64 = rng.random();
+                            let target = posterior.log_target(&proposal, world);
+                            (target.is_finite() && u.ln() < target - current[i]).then_some((proposal, target))
+                        })
+                        .collect()
+                };
+                proposed += n;
                 let mut accepted_here = 0usize;
-                for i in 0..n {
-                    let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut self.rng)).collect();
-                    let x = self.belief.particle(i);
-                    let proposal: Vec<f64> = (0..d)
-                        .map(|a| x[a] + scale * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
-                        .collect();
-                    let u: f64 = self.rng.random();
-                    proposed += 1;
-                    let prior = self.log_prior(&proposal);
-                    if !prior.is_finite() {
-                        continue;
-                    }
-                    let target = prior + self.log_history(&proposal, &mut scratch);
-                    if u.ln() < target - log_target[i] {
+                for (i, m) in moves.into_iter().enumerate() {
+                    if let Some((proposal, target)) = m {
                         self.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
                         log_target[i] = target;
                         accepted_here += 1;
@@ -276,4 +346,33 @@ fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
         .collect();
     unmoved.dedup();
     moved.iter().filter(|m| **m).count() + unmoved.len()
+}
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a tiny generator, seeded once per particle and sweep
+/// for that particle's Metropolis proposal (a few draws each, where seeding ChaCha would cost more
+/// than the draws).
+struct SplitMix(u64);
+
+impl rand::TryRng for SplitMix {
+    type Error = std::convert::Infallible;
+
+    fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        Ok(z ^ (z >> 31))
+    }
+
+    fn try_next_u32(&mut self) -> Result<u32, Self::Error> {
+        Ok((self.try_next_u64()? >> 32) as u32)
+    }
+
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Self::Error> {
+        for chunk in dst.chunks_mut(8) {
+            let bytes = self.try_next_u64()?.to_le_bytes();
+            chunk.copy_from_slice(&bytes[..chunk.len()]);
+        }
+        Ok(())
+    }
 }
