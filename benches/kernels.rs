@@ -1,0 +1,127 @@
+//! `cargo bench --bench kernels`: divan benchmarks of the kernels `seqasub bench` times, on
+//! `peg_in_hole.hier`'s `Detect_E` (100 slides from a contact at the prior mean's table top): the
+//! predictions, the information gain and the fused selection step of every candidate, one belief
+//! update with resampling, and single observations. Regressions show up as changed medians.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use seqasub::belief::Belief;
+use seqasub::gain::Sensor;
+use seqasub::interp::{gains, predict, score_candidates};
+use seqasub::trajectory::{Candidate, sample};
+use seqasub::tree::{TaskKind, TaskTree};
+use seqasub::world::World;
+
+fn main() {
+    divan::main();
+}
+
+struct Fixture {
+    tree: TaskTree,
+    belief: Belief,
+    candidates: Vec<Candidate>,
+    params: Vec<usize>,
+    task: usize,
+}
+
+fn fixture(particles: usize) -> Fixture {
+    let text = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("read the hierarchy");
+    let tree = seqasub::compile(&text).expect("compile");
+    let task = tree.task_by_name("Detect_E").expect("Detect_E");
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let belief = Belief::from_prior(&tree, particles, &mut rng);
+    let TaskKind::Lower { sampler, .. } = &tree.tasks[task].kind else {
+        panic!("Detect_E is a lower-level task");
+    };
+    let z = tree.params[tree.param_by_name("z").expect("z")].mean;
+    let candidates = sample(
+        sampler,
+        Some([0.0, 0.0, z + tree.probe.radius]),
+        tree.probe.speed,
+        &mut rng,
+    )
+    .expect("candidates");
+    let params = tree.tasks[task].localizes.clone();
+    Fixture {
+        tree,
+        belief,
+        candidates,
+        params,
+        task,
+    }
+}
+
+const PARTICLES: [usize; 2] = [1000, 10000];
+
+#[divan::bench(args = PARTICLES, sample_count = 20)]
+fn predict_100_candidates(bencher: divan::Bencher, particles: usize) {
+    let f = fixture(particles);
+    let executed = vec![false; f.candidates.len()];
+    bencher.bench(|| predict(&f.tree, &f.belief, &f.candidates, &executed));
+}
+
+#[divan::bench(args = PARTICLES, sample_count = 20)]
+fn gain_100_candidates(bencher: divan::Bencher, particles: usize) {
+    let f = fixture(particles);
+    let executed = vec![false; f.candidates.len()];
+    let predictions = predict(&f.tree, &f.belief, &f.candidates, &executed);
+    bencher.bench(|| {
+        gains(
+            &f.belief,
+            &f.params,
+            &f.candidates,
+            &executed,
+            &predictions,
+            f.tree.probe.noise,
+            f.tree.probe.miss,
+        )
+    });
+}
+
+#[divan::bench(args = PARTICLES, sample_count = 20)]
+fn selection_step_100_candidates(bencher: divan::Bencher, particles: usize) {
+    let f = fixture(particles);
+    let executed = vec![false; f.candidates.len()];
+    let cost = f.tree.tasks[f.task].cost;
+    bencher.bench(|| {
+        score_candidates(
+            &f.tree,
+            &f.belief,
+            &f.params,
+            &f.candidates,
+            &executed,
+            f.tree.probe.home,
+            cost,
+        )
+    });
+}
+
+#[divan::bench(args = PARTICLES, sample_count = 20)]
+fn update_and_resample(bencher: divan::Bencher, particles: usize) {
+    let f = fixture(particles);
+    let c = f.candidates[0];
+    let executed = vec![true; f.candidates.len()];
+    let mut only = executed.clone();
+    only[0] = false;
+    let predictions = predict(&f.tree, &f.belief, &f.candidates, &only);
+    let sensor = Sensor {
+        sigma: f.tree.probe.noise,
+        miss: f.tree.probe.miss,
+        max_length: c.max_length,
+    };
+    let log_likelihood: Vec<f64> = predictions[0].iter().map(|p| sensor.log_likelihood(0.4, *p)).collect();
+    bencher.bench(|| {
+        let mut b = f.belief.clone();
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        b.update(&log_likelihood);
+        b.resample_systematic(&mut rng)
+    });
+}
+
+#[divan::bench(sample_count = 50)]
+fn observe_one_slide(bencher: divan::Bencher) {
+    let f = fixture(1);
+    let world = World::new(&f.tree, f.belief.particle(0));
+    let segment = f.candidates[0].segment();
+    bencher.bench(|| world.observe(f.tree.probe.radius, divan::black_box(&segment)));
+}
