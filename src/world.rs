@@ -164,21 +164,11 @@ impl WorldRef<'_> {
         if let [b] = self.boxes {
             return self.release_one(b, radius, s);
         }
-        // The supporting box: the highest top whose footprint contains the start, at or below the probe.
-        let support = self
-            .boxes
-            .iter()
-            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
-            .max_by(|a, b| a.top.total_cmp(&b.top));
-        let Some(b) = support else {
-            // Nothing under the probe but (maybe) the floor: on the floor it slides forever.
-            return match self.floor {
-                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-                _ => Some(0.0),
-            };
+        let b = match self.support(radius, s) {
+            Ok(b) => b,
+            Err(unsupported) => return unsupported,
         };
-        // Where the probe centre's horizontal path leaves the box's outline: cast from inside the
-        // cuboid (not solid, so the ray reports the exit), at the box's mid-height.
+        // Where the probe centre's horizontal path leaves the box's outline.
         let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
         let speed = horizontal.norm();
         if speed <= EPSILON {
@@ -205,6 +195,21 @@ impl WorldRef<'_> {
             let moving = s.direction.x * s.direction.x + s.direction.y * s.direction.y > EPSILON * EPSILON;
             return (moving && exit < s.max_length).then_some(exit.max(0.0));
         }
+        self.unsupported(radius, s)
+    }
+
+    /// The supporting box of a slide: the highest top whose footprint contains the start, at or
+    /// below the probe; else what the slide observes without one (`unsupported`).
+    fn support(&self, radius: f64, s: &Segment) -> Result<&WorldBox, Option<f64>> {
+        self.boxes
+            .iter()
+            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
+            .max_by(|a, b| a.top.total_cmp(&b.top))
+            .ok_or_else(|| self.unsupported(radius, s))
+    }
+
+    /// A slide over no box: on the floor it slides forever; over nothing it releases at once.
+    fn unsupported(&self, radius: f64, s: &Segment) -> Option<f64> {
         match self.floor {
             Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
             _ => Some(0.0),
@@ -213,16 +218,9 @@ impl WorldRef<'_> {
 
     /// `release` with parry's ray cast for the exit (the reference of the closed form).
     pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let support = self
-            .boxes
-            .iter()
-            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
-            .max_by(|a, b| a.top.total_cmp(&b.top));
-        let Some(b) = support else {
-            return match self.floor {
-                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-                _ => Some(0.0),
-            };
+        let b = match self.support(radius, s) {
+            Ok(b) => b,
+            Err(unsupported) => return unsupported,
         };
         let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
         if horizontal.norm() <= EPSILON {

@@ -1,22 +1,9 @@
 //! Integration tests that drive the `seqasub` binary.
 
+mod common;
+
+use common::{seqasub, stderr, stdout};
 use std::process::{Command, Output};
-
-fn seqasub(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_seqasub"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("run seqasub")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 #[test]
 fn check_accepts_every_shipped_hierarchy() {

@@ -1,20 +1,11 @@
 //! `seqasub experiment`: outputs, determinism across `--jobs`, shards and merge, figures, errors;
 //! and the comparison the paper makes, on a small scale.
 
+mod common;
+
+use common::{seqasub, stderr};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn seqasub(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_seqasub"))
-        .args(args)
-        .env("NO_COLOR", "1")
-        .output()
-        .expect("run seqasub")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 /// A fresh directory under the target directory.
 fn scratch(name: &str) -> PathBuf {
