@@ -151,26 +151,13 @@ fn stats_add(stats: &mut [f64], k: usize, scale: f64, x: &[f64]) {
     }
 }
 
-/// `stats_add` with the parameter count known to the compiler (fully unrolled).
+/// `stats_add` with the parameter count a constant, so that the inlined loops are unrolled.
 #[inline(always)]
 fn stats_add_k<const K: usize>(stats: &mut [f64], scale: f64, x: &[f64]) {
-    let x: &[f64; K] = match x.try_into() {
-        Ok(x) => x,
-        Err(_) => return stats_add_any(stats, K, scale, x),
-    };
-    stats[0] += scale;
-    let (s, q) = stats[1..].split_at_mut(K);
-    let mut t = 0;
-    for a in 0..K {
-        let sx = scale * x[a];
-        s[a] += sx;
-        for b in 0..=a {
-            q[t] += sx * x[b];
-            t += 1;
-        }
-    }
+    stats_add_any(stats, K, scale, x)
 }
 
+#[inline(always)]
 fn stats_add_any(stats: &mut [f64], k: usize, scale: f64, x: &[f64]) {
     stats[0] += scale;
     let (s, q) = stats[1..].split_at_mut(k);
