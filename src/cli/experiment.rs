@@ -70,6 +70,9 @@ pub struct RunExperiment {
     pub no_timing: bool,
 }
 
+/// The most runs one experiment takes (its rows are held in memory until written).
+const MAX_RUNS: usize = 100_000;
+
 fn parse_shard(text: &str) -> Result<[usize; 2], String> {
     let bad = || format!("error: `--shard {text}` must be `i/n` with 1 <= i <= n, e.g. `2/4`");
     let (i, n) = text.split_once('/').ok_or_else(bad)?;
@@ -103,8 +106,19 @@ fn run(args: &RunExperiment) -> ExitCode {
         eprintln!("{message}");
         ExitCode::from(2)
     };
-    if args.runs == 0 {
-        return usage("error: `--runs` must be at least 1".into());
+    if args.runs == 0 || args.runs > MAX_RUNS {
+        return usage(format!(
+            "error: `--runs {}` must be between 1 and {MAX_RUNS}",
+            args.runs
+        ));
+    }
+    if let Some([_, n]) = args.shard.as_deref().and_then(|s| parse_shard(s).ok())
+        && n > args.runs
+    {
+        return usage(format!(
+            "error: `--shard .../{n}` splits {} runs into more shards than runs",
+            args.runs
+        ));
     }
     if args.jobs == Some(0) {
         return usage("error: `--jobs` must be at least 1".into());
