@@ -112,7 +112,11 @@ fn run(args: &RunExperiment) -> ExitCode {
             args.runs
         ));
     }
-    if let Some([_, n]) = args.shard.as_deref().and_then(|s| parse_shard(s).ok())
+    let shard = match args.shard.as_deref().map(parse_shard).transpose() {
+        Ok(s) => s,
+        Err(message) => return usage(message),
+    };
+    if let Some([_, n]) = shard
         && n > args.runs
     {
         return usage(format!(
@@ -139,10 +143,6 @@ fn run(args: &RunExperiment) -> ExitCode {
                 args.tolerance
             ));
         }
-    };
-    let shard = match args.shard.as_deref().map(parse_shard).transpose() {
-        Ok(s) => s,
-        Err(message) => return usage(message),
     };
     let policies = if args.policies.is_empty() {
         let mut chosen = Vec::new();

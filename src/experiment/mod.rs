@@ -240,7 +240,7 @@ impl Observer for Collector<'_> {
             Event::Header { prior, .. } => {
                 self.prior_std = prior.std.clone();
                 let home = self.tree.probe.home;
-                self.belief(0, "prior", 0.0, &prior.clone(), home);
+                self.belief(0, "prior", 0.0, prior, home);
             }
             Event::Action {
                 step,

@@ -598,9 +598,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 self.timed(|me| {
                     let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
                     let index = open[me.policy_rng.random_range(0..open.len())];
-                    let only: Vec<bool> = (0..candidates.len()).map(|i| i != index).collect();
-                    let mut preds = me.predict(candidates, &only);
-                    (index, std::mem::take(&mut preds[index]), Vec::new())
+                    (index, me.predict_one(&candidates[index]), Vec::new())
                 })
             } else {
                 let scores = self.timed(|me| {
@@ -724,11 +722,6 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         Ok(observation)
     }
 
-    /// Predicted observations of the unexecuted candidates for every particle.
-    fn predict(&self, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
-        predict(self.tree, &self.belief, candidates, executed)
-    }
-
     /// Recovery when the belief no longer explains an observation (a mode was lost, or the
     /// observation surprised every particle): draw a fresh set from the prior and anneal it into the
     /// whole history. A run recovers at most once per step; if the fresh set does not explain the
@@ -829,8 +822,7 @@ pub fn score_candidates(
     use rayon::prelude::*;
     let radius = tree.probe.radius;
     let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
-    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
-    let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    let (values, resolution) = gain_inputs(belief, params);
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
     let open: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
     // Candidates go in blocks, and each block's predictions are made particle block by particle
@@ -873,6 +865,14 @@ pub fn score_candidates(
     out
 }
 
+/// What the gain of any candidate over `params` needs from the belief: the parameters centred on
+/// their weighted mean, and their entropy resolutions.
+fn gain_inputs(belief: &Belief, params: &[usize]) -> (Vec<f64>, Vec<f64>) {
+    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
+    let resolution = params.iter().map(|&p| belief.resolution[p]).collect();
+    (values, resolution)
+}
+
 /// Candidates per block of a selection step (`score_candidates`).
 const CANDIDATE_BLOCK: usize = 16;
 /// Particles per block of a selection step's predictions.
@@ -891,8 +891,7 @@ pub fn gains(
     miss: f64,
 ) -> Vec<Option<f64>> {
     use rayon::prelude::*;
-    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
-    let resolution: Vec<f64> = params.iter().map(|&p| belief.resolution[p]).collect();
+    let (values, resolution) = gain_inputs(belief, params);
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
     (0..candidates.len())
         .into_par_iter()
