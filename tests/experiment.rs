@@ -166,6 +166,42 @@ fn shards_merge_into_the_whole_experiment() {
         "{}",
         stderr(&o)
     );
+
+    // A shard of another experiment (here another seed) is refused, naming it and what differs.
+    let other = scratch("exp_other_seed");
+    let o = seqasub(&[
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "--policies",
+        POLICIES,
+        "--runs",
+        "4",
+        "--seed",
+        "8",
+        "--particles",
+        "200",
+        "--no-timing",
+        "--shard",
+        "2/3",
+        "--out",
+        other.to_str().expect("path"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = seqasub(&[
+        "experiment",
+        "merge",
+        parts[0].to_str().expect("path"),
+        other.to_str().expect("path"),
+        parts[2].to_str().expect("path"),
+        "--out",
+        scratch("exp_mixed").to_str().expect("path"),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.contains("exp_other_seed` comes from another experiment") && err.contains("its seed differs"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -241,7 +241,7 @@ fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
     let mut parts = Vec::new();
     for dir in dirs {
         match Results::read(dir) {
-            Ok(r) => parts.push(r),
+            Ok(r) => parts.push((dir.display().to_string(), r)),
             Err(message) => {
                 eprintln!("error: {message}");
                 return ExitCode::from(2);

@@ -735,26 +735,40 @@ fn rows<'a>(dir: &Path, name: &str, text: &'a str, width: usize) -> Result<Vec<(
     Ok(out)
 }
 
-/// Merge shard directories into one experiment: they must come from the same experiment (file,
-/// policies, runs, seed, particles, budget, tolerance, timing) and cover every run exactly once.
-pub fn merge(parts: Vec<Results>) -> Result<Results, String> {
-    let Some(first) = parts.first() else {
+/// Merge shard directories (each named, for messages) into one experiment: they must come from
+/// the same experiment (file, policies, runs, seed, particles, budget, tolerance, timing) and
+/// cover every run exactly once.
+pub fn merge(parts: Vec<(String, Results)>) -> Result<Results, String> {
+    let Some((first_name, first)) = parts.first() else {
         return Err("no directories to merge".into());
     };
     let mut manifest = first.manifest.clone();
     manifest.shard = None;
     let mut covered = vec![0usize; manifest.runs + 1];
-    for (k, part) in parts.iter().enumerate() {
-        let mut m = part.manifest.clone();
-        m.shard = None;
-        if m != manifest {
+    for (name, part) in &parts {
+        let m = &part.manifest;
+        let differ: Vec<&str> = [
+            ("file", m.file_hash != manifest.file_hash || m.source != manifest.source),
+            ("policies", m.policies != manifest.policies),
+            ("runs", m.runs != manifest.runs),
+            ("seed", m.seed != manifest.seed),
+            ("particles", m.particles != manifest.particles),
+            ("budget", m.budget != manifest.budget),
+            ("tolerance", m.tolerance_m != manifest.tolerance_m),
+            ("timing", m.timing != manifest.timing),
+            ("version", m.version != manifest.version),
+        ]
+        .into_iter()
+        .filter_map(|(field, d)| d.then_some(field))
+        .collect();
+        if !differ.is_empty() {
             return Err(format!(
-                "directory {} comes from another experiment than the first (its file, policies, runs, seed, particles, \
-                 budget, tolerance or timing differ)",
-                k + 1
+                "`{name}` comes from another experiment than `{first_name}`: its {} {}",
+                differ.join(", "),
+                if differ.len() == 1 { "differs" } else { "differ" }
             ));
         }
-        for run in part.manifest.run_range() {
+        for run in m.run_range() {
             if run < covered.len() {
                 covered[run] += 1;
             }
@@ -784,7 +798,7 @@ pub fn merge(parts: Vec<Results>) -> Result<Results, String> {
             runs(&missing)
         ));
     }
-    Ok(Results::combine(manifest, parts))
+    Ok(Results::combine(manifest, parts.into_iter().map(|(_, r)| r).collect()))
 }
 
 #[cfg(test)]
