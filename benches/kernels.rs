@@ -5,12 +5,13 @@
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use seqasub::belief::Belief;
-use seqasub::gain::Sensor;
-use seqasub::interp::{gains, predict, score_candidates};
-use seqasub::trajectory::{Candidate, sample};
+use seqasub::Motion;
+use seqasub::kernels::Belief;
+use seqasub::kernels::Sensor;
+use seqasub::kernels::World;
+use seqasub::kernels::sample;
+use seqasub::kernels::{gains, predict, score_candidates};
 use seqasub::tree::{TaskKind, TaskTree};
-use seqasub::world::World;
 
 fn main() {
     divan::main();
@@ -19,7 +20,7 @@ fn main() {
 struct Fixture {
     tree: TaskTree,
     belief: Belief,
-    candidates: Vec<Candidate>,
+    candidates: Vec<Motion>,
     params: Vec<usize>,
     task: usize,
 }
@@ -104,11 +105,7 @@ fn update_and_resample(bencher: divan::Bencher, particles: usize) {
     let mut only = executed.clone();
     only[0] = false;
     let predictions = predict(&f.tree, &f.belief, &f.candidates, &only);
-    let sensor = Sensor {
-        sigma: f.tree.probe.noise,
-        miss: f.tree.probe.miss,
-        max_length: c.max_length,
-    };
+    let sensor = Sensor::new(&f.tree.probe, c.max_length);
     let log_likelihood: Vec<f64> = predictions[0].iter().map(|p| sensor.log_likelihood(0.4, *p)).collect();
     bencher.bench(|| {
         let mut b = f.belief.clone();

@@ -2,7 +2,8 @@
 //! (release build, one thread). A plain harness: it prints medians and needs no extra dependency.
 
 use seqasub::backend::sim::Simulator;
-use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
+use seqasub::{Interpreter, RunConfig, RunMetadata};
 use std::time::Instant;
 
 fn main() {
@@ -22,17 +23,9 @@ fn main() {
         for seed in 0..repeats as u64 {
             let truth: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
             let mut backend = Simulator::new(&tree, &truth, derive_seed(seed, STREAM_NOISE));
-            let options = RunOptions {
-                seed,
-                particles: tree.belief.particles,
-                file: file.into(),
-                file_hash: String::new(),
-                source: String::new(),
-                truth: Some(truth),
-                ..Default::default()
-            };
+            let config = RunConfig::for_tree(&tree).with_seed(seed).with_truth(truth);
             let start = Instant::now();
-            let report = Interpreter::new(&tree, &mut backend, Vec::new(), options)
+            let report = Interpreter::new(&tree, &mut backend, Vec::new(), config, RunMetadata::new(file, ""))
                 .run()
                 .expect("run");
             times.push(start.elapsed().as_secs_f64());

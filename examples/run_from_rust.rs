@@ -5,37 +5,25 @@
 //! cargo run --release --example run_from_rust -- hierarchies/hand_table.hier
 //! ```
 
-use seqasub::backend::sim::Simulator;
-use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed};
 use seqasub::log::{Event, Recorder};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
+use seqasub::{Interpreter, RunConfig, RunMetadata, Simulator};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "hierarchies/hand_table.hier".into());
     let source = std::fs::read_to_string(&path)?;
-    let tree = match seqasub::compile(&source) {
-        Ok(tree) => tree,
-        Err(diagnostics) => {
-            eprint!("{}", seqasub::diagnostics::render(&diagnostics, &path, &source, false));
-            std::process::exit(1);
-        }
-    };
+    // A file with mistakes returns every diagnostic, `file:line:column: error[code]: message`.
+    let tree = seqasub::compile(&source).map_err(|e| e.with_name(&path))?;
     // The true world: every parameter at its prior mean, nudged by a centimetre.
     let truth: Vec<f64> = tree.params.iter().map(|p| p.mean + 0.01).collect();
     let seed = 7;
     let mut backend = Simulator::new(&tree, &truth, derive_seed(seed, STREAM_NOISE));
     let mut events = Recorder::default();
-    let options = RunOptions {
-        seed,
-        particles: tree.belief.particles,
-        file: path.clone(),
-        file_hash: seqasub::log::fingerprint(&source),
-        source: source.clone(),
-        truth: Some(truth),
-        ..Default::default()
-    };
-    let report = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run()?;
+    let config = RunConfig::for_tree(&tree).with_seed(seed).with_truth(truth);
+    let metadata = RunMetadata::new(&path, &source);
+    let report = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).run()?;
     for event in &events.0 {
         if let Event::Action {
             step,

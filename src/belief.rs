@@ -68,7 +68,7 @@ impl Belief {
             log_weights: vec![-(n as f64).ln(); n],
             weights: vec![1.0 / n as f64; n],
             bounds,
-            resolution: tree.params.iter().map(|p| p.std * RESOLUTION_FRACTION).collect(),
+            resolution: resolution(tree),
         };
         let l = cholesky(&cov);
         for _ in 0..n {
@@ -248,4 +248,10 @@ pub fn gaussian_entropy(cov: &DMatrix<f64>, resolution: &[f64]) -> f64 {
         None => (0..k).map(|i| (resolution[i] * resolution[i]).max(1e-300).ln()).sum(),
     };
     0.5 * (k as f64 * (2.0 * std::f64::consts::PI * std::f64::consts::E).ln() + log_det)
+}
+
+/// Every parameter's entropy resolution `r`: `RESOLUTION_FRACTION` of its prior standard
+/// deviation. The one place the formula lives (the experiment's uncertainty reduction uses it too).
+pub fn resolution(tree: &TaskTree) -> Vec<f64> {
+    tree.params.iter().map(|p| p.std * RESOLUTION_FRACTION).collect()
 }

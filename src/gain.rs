@@ -108,6 +108,15 @@ pub struct Sensor {
 }
 
 impl Sensor {
+    /// The probe's sensor for a motion of at most `max_length`.
+    pub fn new(probe: &crate::tree::Probe, max_length: f64) -> Sensor {
+        Sensor {
+            sigma: probe.noise,
+            miss: probe.miss,
+            max_length,
+        }
+    }
+
     /// `p(observed | predicted)`; `f64::INFINITY` stands for "no event" on either side.
     pub fn likelihood(&self, observed: f64, predicted: f64) -> f64 {
         let m = self.miss;

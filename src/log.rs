@@ -1,8 +1,10 @@
 //! Run events and the run log: JSON Lines, one event per line, flushed after each event, so that a
 //! crash leaves a valid prefix. The log is complete enough to replay a run: the header holds the
 //! compiled tree, the seed and the truth; every action holds its trajectory and observation.
+//! The writer (`JsonLines`) and the reader (`Recording`) live here together, so that the format
+//! has one owner.
 
-use crate::backend::{Observation, Trajectory};
+use crate::motion::{Observation, Trajectory};
 use crate::tree::TaskTree;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -11,96 +13,156 @@ use std::io::Write;
 /// Version of the log format; bumped on incompatible changes.
 pub const LOG_VERSION: u32 = 1;
 
+/// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BeliefSummary {
+    /// Each parameter's weighted mean (SI units, in the tree's order).
     pub mean: Vec<f64>,
+    /// Each parameter's weighted standard deviation.
     pub std: Vec<f64>,
     /// Entropy over all parameters (nats).
     pub entropy: f64,
+    /// The effective sample size of the weights.
     pub ess: f64,
 }
 
+/// One candidate action's score at a lower-level choice.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CandidateScore {
+    /// The candidate's index in its task's action set.
     pub index: usize,
+    /// Its expected information gain over the task's parameters (nats).
     pub gain: f64,
+    /// Its expected cost under the task's cost model.
     pub cost: f64,
+    /// Gain over cost (eq. 13).
     pub score: f64,
 }
 
+/// One child's score at a higher-level choice.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ChildScore {
+    /// The child task.
     pub child: String,
+    /// Whether it could be chosen (it has not run, and its anchors have succeeded).
     pub eligible: bool,
+    /// Its expected gain (nats).
     pub gain: f64,
+    /// Its expected cost.
     pub expected_cost: f64,
     /// Gain over cost (greedy) or the negated expected cost-to-go (pomdp); larger is better.
     pub score: f64,
 }
 
+/// One event of a run, as the log writes it: a JSON object tagged by `"event"`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum Event {
+    /// The first event: everything needed to replay the run.
     Header {
+        /// `LOG_VERSION`.
         version: u32,
         /// FNV-1a 64 of the hierarchy file's text.
         file_hash: String,
+        /// The file's name as given.
         file: String,
         /// The hierarchy file's text.
         #[serde(default)]
         source: String,
+        /// The run's seed.
         seed: u64,
+        /// The particle count.
         particles: usize,
+        /// The backend's name (`sim`, `replay`, `process`).
         backend: String,
+        /// The parameters' names, in the tree's order.
         param_names: Vec<String>,
+        /// The true parameters, when known.
         truth: Option<BTreeMap<String, f64>>,
+        /// The belief before any action.
         prior: BeliefSummary,
+        /// The compiled tree.
         tree: Box<TaskTree>,
         /// The policy that chose the actions (`seqasub run --policy`); older logs are hierarchical.
         #[serde(default = "hierarchical")]
         policy: String,
     },
+    /// A task started.
     TaskEntered {
+        /// Its name.
         task: String,
+        /// Its depth below the root (0).
         depth: usize,
+        /// Its candidate actions, for a lower-level task.
         candidates: Option<usize>,
     },
+    /// A higher-level task chose a child.
     Choice {
+        /// The choosing task.
         task: String,
+        /// `greedy` or `pomdp` (or a baseline's name).
         strategy: String,
+        /// Every child's score.
         scores: Vec<ChildScore>,
+        /// The child chosen.
         chosen: String,
     },
+    /// A primitive action was executed and assimilated.
     Action {
+        /// The step, counted from 1.
         step: usize,
+        /// The task it belongs to.
         task: String,
+        /// Its index in the task's action set.
         index: usize,
+        /// What the backend executed.
         trajectory: Trajectory,
+        /// What the backend reported.
         observation: Observation,
+        /// Its cost under the task's model.
         cost: f64,
+        /// The best candidates' scores at the choice.
         top: Vec<CandidateScore>,
+        /// The belief after the update.
         belief: BeliefSummary,
     },
+    /// The particle set was resampled and moved.
     Resampled {
+        /// The step whose observation caused it.
         step: usize,
+        /// The effective sample size before.
         ess_before: f64,
         /// Fraction of Metropolis moves accepted.
         acceptance: f64,
     },
+    /// The belief no longer explained the history and was redrawn.
     Recovery {
+        /// The step.
         step: usize,
+        /// Why, in words.
         reason: String,
+        /// Whether the new set explains every observation.
         explained_after: bool,
     },
+    /// A task ended.
     TaskLeft {
+        /// Its name.
         task: String,
+        /// Whether it reached its threshold.
         succeeded: bool,
+        /// Why it ended, in words.
         reason: String,
+        /// Primitive actions it executed.
         actions: usize,
     },
+    /// The goal motion.
     Goal {
+        /// The goal in the estimated world.
         target: [f64; 3],
+        /// Where the backend reports the probe ended.
         reached: [f64; 3],
+        /// The distance to the goal in the true world, when known.
         error_m: Option<f64>,
     },
 }
@@ -111,6 +173,7 @@ fn hierarchical() -> String {
 
 /// Something that watches a run: the log file, the text narrator, a test.
 pub trait Observer {
+    /// Take one event; an error stops the run (`RunError::Log`).
     fn event(&mut self, event: &Event) -> std::io::Result<()>;
 }
 
@@ -131,6 +194,7 @@ pub struct JsonLines<W: Write> {
 }
 
 impl<W: Write> JsonLines<W> {
+    /// A log written to `out`, one flushed line per event.
     pub fn new(out: W) -> JsonLines<W> {
         JsonLines { out }
     }
@@ -152,4 +216,61 @@ pub fn fingerprint(text: &str) -> String {
         hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
     }
     format!("{hash:016x}")
+}
+
+/// A recorded run, read from a JSON Lines log.
+#[derive(Clone, Debug)]
+pub struct Recording {
+    /// Every event of the log, the header first.
+    pub events: Vec<Event>,
+}
+
+impl Recording {
+    /// Parse a log; a line that is not an event is an error naming the line, except an unfinished
+    /// last line (no line break after it: the writer was killed mid-line), which is left out.
+    pub fn parse(text: &str) -> Result<Recording, String> {
+        let complete = match text.rfind('\n') {
+            Some(i) if i + 1 < text.len() && serde_json::from_str::<Event>(&text[i + 1..]).is_err() => &text[..i + 1],
+            None if !text.is_empty() && serde_json::from_str::<Event>(text).is_err() && !text.ends_with('\n') => "",
+            _ => text,
+        };
+        let mut events = Vec::new();
+        for (i, line) in complete.lines().enumerate() {
+            if line.trim().is_empty() {
+                continue;
+            }
+            let event: Event =
+                serde_json::from_str(line).map_err(|e| format!("line {} of the log is not a run event: {e}", i + 1))?;
+            events.push(event);
+        }
+        match events.first() {
+            Some(Event::Header { .. }) => Ok(Recording { events }),
+            Some(_) => Err("the log does not start with a header event".into()),
+            None => Err("the log is empty".into()),
+        }
+    }
+
+    /// The header event (a recording always starts with one).
+    pub fn header(&self) -> &Event {
+        &self.events[0]
+    }
+
+    pub(crate) fn actions(&self) -> impl Iterator<Item = (usize, &Trajectory, &Observation)> {
+        self.events.iter().filter_map(|e| match e {
+            Event::Action {
+                step,
+                trajectory,
+                observation,
+                ..
+            } => Some((*step, trajectory, observation)),
+            _ => None,
+        })
+    }
+
+    pub(crate) fn goal(&self) -> Option<([f64; 3], [f64; 3])> {
+        self.events.iter().find_map(|e| match e {
+            Event::Goal { target, reached, .. } => Some((*target, *reached)),
+            _ => None,
+        })
+    }
 }

@@ -15,7 +15,3 @@ pub fn point(p: [f64; 3]) -> Point {
 pub fn vector(v: [f64; 3]) -> Vector {
     Vector::new(v[0], v[1], v[2])
 }
-
-pub fn array(p: &Point) -> [f64; 3] {
-    [p.x, p.y, p.z]
-}

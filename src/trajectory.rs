@@ -1,33 +1,9 @@
 //! Action sets: a lower-level task's sampler drawn into candidate guarded motions (Algorithm 1,
 //! step 5), and the cost of a motion under a task's cost model.
 
-use crate::tree::{CostModel, DirectionSpec, Guard, Sampler, StartSpec};
+use crate::motion::Motion;
+use crate::tree::{CostModel, DirectionSpec, Sampler, StartSpec};
 use rand::RngExt;
-use serde::{Deserialize, Serialize};
-
-/// One candidate primitive action: a transfer to `start`, then a guarded straight motion.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Candidate {
-    pub start: [f64; 3],
-    /// Unit direction.
-    pub direction: [f64; 3],
-    pub max_length: f64,
-    pub guard: Guard,
-    /// Speed of the motion (m/s).
-    pub speed: f64,
-}
-
-impl Candidate {
-    /// The guarded motion as geometry.
-    pub fn segment(&self) -> crate::world::Segment {
-        crate::world::Segment {
-            start: crate::math::point(self.start),
-            direction: crate::math::vector(self.direction),
-            max_length: self.max_length,
-            guard: self.guard,
-        }
-    }
-}
 
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
     a + (b - a) * t
@@ -40,7 +16,7 @@ pub fn sample(
     anchor: Option<[f64; 3]>,
     default_speed: f64,
     rng: &mut impl RngExt,
-) -> Result<Vec<Candidate>, String> {
+) -> Result<Vec<Motion>, String> {
     let n = sampler.count;
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
@@ -97,7 +73,7 @@ pub fn sample(
                 cone_direction(*axis, cos_theta, phi)
             }
         };
-        out.push(Candidate {
+        out.push(Motion {
             start,
             direction,
             max_length: sampler.max_length,

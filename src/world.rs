@@ -259,12 +259,9 @@ impl WorldSet {
         set
     }
 
+    /// How many worlds.
     pub fn len(&self) -> usize {
         self.floors.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.floors.is_empty()
     }
 
     /// Particle `i`'s world.

@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use seqasub::belief::Belief;
+use seqasub::kernels::Belief;
 
 fn tree() -> seqasub::TaskTree {
     let text = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("read");

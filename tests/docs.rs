@@ -10,7 +10,7 @@ fn the_examples_in_the_language_reference_compile() {
             panic!(
                 "example {} does not compile:\n{}",
                 i + 1,
-                seqasub::diagnostics::render(&d, "example.hier", code, false)
+                seqasub::diagnostics::render(d.diagnostics(), "example.hier", code, false)
             );
         }
         blocks += 1;
@@ -21,7 +21,7 @@ fn the_examples_in_the_language_reference_compile() {
 #[test]
 fn every_diagnostic_code_is_in_the_reference() {
     let text = std::fs::read_to_string("docs/language.md").expect("docs/language.md");
-    for (code, _) in seqasub::diagnostics::Problem::CODES {
+    for (code, _) in seqasub::diagnostics::codes() {
         assert!(text.contains(&format!("`{code}`")), "{code} is not documented");
     }
 }

@@ -1,9 +1,9 @@
 //! The closed-form ball-versus-box cast agrees with parry's shape cast.
 
 use proptest::prelude::*;
-use seqasub::math::{Vector, point};
+use seqasub::kernels::{Segment, World, WorldBox};
+use seqasub::kernels::{Vector, point};
 use seqasub::tree::Guard;
-use seqasub::world::{Segment, World, WorldBox};
 
 fn world(center: [f64; 3], half: [f64; 3], yaw: f64) -> World {
     World {

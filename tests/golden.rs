@@ -3,7 +3,7 @@
 //! `tests/data/err/*.hier` renders the diagnostics in the `.txt` beside it. Adding a case is adding
 //! a file; `UPDATE_GOLDEN=1 cargo test --release --test golden` rewrites the expected files.
 
-use seqasub::diagnostics::{Problem, render};
+use seqasub::diagnostics::render;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
@@ -50,8 +50,8 @@ fn check_ok(files: Vec<PathBuf>, expected_dir: Option<&str>) {
         let source = std::fs::read_to_string(&file).expect("read case");
         let tree = match seqasub::compile(&source) {
             Ok(tree) => tree,
-            Err(diagnostics) => {
-                failures.push(render(&diagnostics, &relative(&file), &source, false));
+            Err(error) => {
+                failures.push(render(error.diagnostics(), &relative(&file), &source, false));
                 continue;
             }
         };
@@ -97,25 +97,24 @@ fn err_cases_render_their_diagnostics() {
         let source = std::fs::read_to_string(&file).expect("read case");
         match seqasub::compile(&source) {
             Ok(_) => failures.push(format!("{} compiled without diagnostics", file.display())),
-            Err(diagnostics) => {
-                for d in &diagnostics {
+            Err(error) => {
+                for d in error.diagnostics() {
                     codes.insert(d.code());
                     assert!(
-                        d.span.start <= d.span.end && d.span.end <= source.len(),
+                        d.span().start <= d.span().end && d.span().end <= source.len(),
                         "{}: span outside the source",
                         file.display()
                     );
                     assert_ne!(d.code(), "seqasub::internal", "{}: internal error", file.display());
                 }
-                let rendered = render(&diagnostics, &relative(&file), &source, false);
+                let rendered = render(error.diagnostics(), &relative(&file), &source, false);
                 failures.extend(compare(&file.with_extension("txt"), "#", &rendered));
             }
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    let missing: Vec<&str> = Problem::CODES
-        .iter()
-        .map(|(code, _)| *code)
+    let missing: Vec<&str> = seqasub::diagnostics::codes()
+        .map(|(code, _)| code)
         .filter(|code| *code != "seqasub::internal" && !codes.contains(code))
         .collect();
     assert!(missing.is_empty(), "no error case covers {missing:?}");

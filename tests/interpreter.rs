@@ -6,12 +6,13 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::backend::sim::Simulator;
 use seqasub::backend::{Backend, BackendError, GoalReport, Observation, Trajectory};
-use seqasub::belief::Belief;
-use seqasub::gain::{Sensor, centred_values, information_gain, information_gain_exact};
-use seqasub::interp::{Interpreter, RunOptions, RunReport, STREAM_NOISE, derive_seed};
+use seqasub::kernels::Belief;
+use seqasub::kernels::{Segment, World};
+use seqasub::kernels::{Sensor, centred_values, information_gain, information_gain_exact};
 use seqasub::log::{Event, JsonLines, Observer, Recorder};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::tree::{TaskKind, TaskTree};
-use seqasub::world::{Segment, World};
+use seqasub::{Interpreter, RunConfig, RunMetadata, RunReport};
 
 fn load(path: &str) -> TaskTree {
     let text = std::fs::read_to_string(path).expect("read");
@@ -19,22 +20,14 @@ fn load(path: &str) -> TaskTree {
 }
 
 fn truth_from_prior(tree: &TaskTree, seed: u64) -> Vec<f64> {
-    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, seqasub::interp::STREAM_TRUTH));
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, seqasub::seed::STREAM_TRUTH));
     Belief::from_prior(tree, 1, &mut rng).particle(0).to_vec()
 }
 
 fn run_with(tree: &TaskTree, seed: u64, truth: Vec<f64>, observers: Vec<&mut dyn Observer>) -> RunReport {
     let mut backend = Simulator::new(tree, &truth, derive_seed(seed, STREAM_NOISE));
-    let options = RunOptions {
-        seed,
-        particles: tree.belief.particles,
-        file: "test".into(),
-        file_hash: "0".into(),
-        source: String::new(),
-        truth: Some(truth),
-        ..Default::default()
-    };
-    Interpreter::new(tree, &mut backend, observers, options)
+    let config = RunConfig::for_tree(tree).with_seed(seed).with_truth(truth);
+    Interpreter::new(tree, &mut backend, observers, config, RunMetadata::new("test", ""))
         .run()
         .expect("run")
 }
@@ -170,18 +163,16 @@ fn an_unexplained_observation_is_reported_and_recovered_from() {
         lie_at: 1,
     };
     let mut recorder = Recorder::default();
-    let options = RunOptions {
-        seed: 1,
-        particles: 500,
-        file: "t".into(),
-        file_hash: "0".into(),
-        source: String::new(),
-        truth: Some(truth),
-        ..Default::default()
-    };
-    let report = Interpreter::new(&tree, &mut backend, vec![&mut recorder], options)
-        .run()
-        .expect("the run goes on");
+    let config = RunConfig::new(1, 500).expect("a valid config").with_truth(truth);
+    let report = Interpreter::new(
+        &tree,
+        &mut backend,
+        vec![&mut recorder],
+        config,
+        RunMetadata::new("t", ""),
+    )
+    .run()
+    .expect("the run goes on");
     assert!(report.recoveries >= 1);
     assert!(recorder.0.iter().any(|e| matches!(e, Event::Recovery { step: 1, .. })));
     for e in &recorder.0 {
@@ -203,7 +194,7 @@ fn segments(tree: &TaskTree, task: &str, anchor: [f64; 3]) -> Vec<Segment> {
         panic!("lower")
     };
     let mut rng = ChaCha8Rng::seed_from_u64(9);
-    seqasub::trajectory::sample(sampler, Some(anchor), 0.1, &mut rng)
+    seqasub::kernels::sample(sampler, Some(anchor), 0.1, &mut rng)
         .expect("sample")
         .into_iter()
         .map(|c| c.segment())
@@ -224,11 +215,7 @@ fn compare_gains(tree: &TaskTree, task: &str, belief: &Belief, anchor: [f64; 3])
             .iter()
             .map(|w| w.observe(tree.probe.radius, s).unwrap_or(f64::INFINITY))
             .collect();
-        let sensor = Sensor {
-            sigma: tree.probe.noise,
-            miss: tree.probe.miss,
-            max_length: s.max_length,
-        };
+        let sensor = Sensor::new(&tree.probe, s.max_length);
         let fast = information_gain(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);
         let exact = information_gain_exact(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);
         let tolerance = (0.01 * exact.abs()).max(1e-3);

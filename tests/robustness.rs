@@ -31,26 +31,27 @@ fn tokens(source: &str) -> Vec<String> {
 }
 
 fn assert_sound(source: &str) {
-    if let Err(diagnostics) = seqasub::compile(source) {
+    if let Err(error) = seqasub::compile(source) {
+        let diagnostics = error.diagnostics();
         assert!(!diagnostics.is_empty());
-        for d in &diagnostics {
+        for d in error.diagnostics() {
             assert!(
-                d.span.start <= d.span.end && d.span.end <= source.len(),
+                d.span().start <= d.span().end && d.span().end <= source.len(),
                 "span {:?} outside {} bytes",
-                d.span,
+                d.span(),
                 source.len()
             );
             assert!(
-                source.is_char_boundary(d.span.start) && source.is_char_boundary(d.span.end),
+                source.is_char_boundary(d.span().start) && source.is_char_boundary(d.span().end),
                 "span not on a char boundary"
             );
             assert_ne!(d.code(), "seqasub::internal", "internal error on {source:?}");
-            for (span, _) in &d.related {
+            for (span, _) in d.related() {
                 assert!(span.end <= source.len());
             }
         }
         // Rendering must not panic either.
-        let _ = seqasub::diagnostics::render(&diagnostics, "case.hier", source, false);
+        let _ = seqasub::diagnostics::render(error.diagnostics(), "case.hier", source, false);
     }
 }
 
@@ -111,7 +112,8 @@ fn deep_nesting_is_a_diagnostic_not_a_stack_overflow() {
         "(".repeat(100_000),
         ")".repeat(100_000)
     );
-    let diagnostics = seqasub::compile(&source).expect_err("too deep");
+    let error = seqasub::compile(&source).expect_err("too deep");
+    let diagnostics = error.diagnostics();
     assert_eq!(diagnostics[0].code(), "seqasub::too_deep");
 }
 
@@ -123,7 +125,8 @@ fn a_long_chain_of_tasks_is_bounded() {
     for i in 1..5000 {
         source.push_str(&format!("task T{i} {{ children T{} }}\n", i + 1));
     }
-    let diagnostics = seqasub::compile(&source).expect_err("too many tasks");
+    let error = seqasub::compile(&source).expect_err("too many tasks");
+    let diagnostics = error.diagnostics();
     assert!(diagnostics.iter().any(|d| d.code() == "seqasub::over_limit"));
 }
 

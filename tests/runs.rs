@@ -71,7 +71,9 @@ fn shipped_runs_match_their_golden_logs_and_reports() {
             let _ = std::fs::remove_file(&log);
             let seed_text = seed.to_string();
             let log_text = log.to_string_lossy().into_owned();
-            let o = seqasub(&["run", &path, "--seed", &seed_text, "--format", "json", "--log", &log_text]);
+            let o = seqasub(&[
+                "run", &path, "--seed", &seed_text, "--format", "json", "--log", &log_text,
+            ]);
             assert_eq!(o.status.code(), Some(0), "{path} seed {seed}: {}", stderr(&o));
             let written = std::fs::read_to_string(&log).expect("the run wrote its log");
             failures.extend(compare(&dir.join(format!("{stem}.seed{seed}.json")), &stdout(&o)));

@@ -5,12 +5,12 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(source) = std::str::from_utf8(data)
-        && let Err(diagnostics) = seqasub::compile(source)
+        && let Err(error) = seqasub::compile(source)
     {
-        for d in &diagnostics {
-            assert!(d.span.start <= d.span.end && d.span.end <= source.len());
+        for d in error.diagnostics() {
+            assert!(d.span().start <= d.span().end && d.span().end <= source.len());
             assert_ne!(d.code(), "seqasub::internal");
         }
-        let _ = seqasub::diagnostics::render(&diagnostics, "fuzz.hier", source, false);
+        let _ = error.render(false);
     }
 });

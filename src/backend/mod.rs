@@ -1,65 +1,109 @@
 //! Contact backends: what executes a guarded motion and reports what the sensor felt. A backend
 //! sees trajectories and observations only, never the hierarchy.
 
+#[cfg(all(feature = "process", unix))]
 pub mod process;
 pub mod protocol;
 pub mod replay;
 pub mod sim;
 
-use crate::tree::Guard;
-use serde::{Deserialize, Serialize};
+pub use crate::motion::{GoalReport, Motion, Observation, Trajectory};
+pub use sim::Simulator;
 
-/// One primitive action as explicit geometry: a transfer from `from` to `start`, then a straight
-/// guarded motion along `direction` of at most `max_length`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Trajectory {
-    pub from: [f64; 3],
-    pub start: [f64; 3],
-    pub direction: [f64; 3],
-    pub max_length: f64,
-    pub guard: Guard,
-    pub speed: f64,
+/// Why a backend could not execute a motion or report an observation. Each variant's
+/// `Display` is the message `seqasub run` prints after `backend failed at step N: `.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum BackendError {
+    /// The bridge process could not be started.
+    Start {
+        /// The command line that was run.
+        command: String,
+        /// What the operating system said.
+        source: std::io::Error,
+    },
+    /// The bridge exited, or closed its output, while seqasub still needed it.
+    Exited {
+        /// How it ended (`exit status 3`, `killed by a signal`).
+        status: String,
+        /// What seqasub was doing (`step 4 (request id 4)`).
+        during: String,
+        /// Whether it stopped reading requests (rather than stopped replying).
+        stopped_reading: bool,
+    },
+    /// The bridge did not reply in time and was stopped.
+    Timeout {
+        /// The timeout (s).
+        seconds: f64,
+        /// What seqasub was waiting for.
+        during: String,
+    },
+    /// The bridge said something that is not the protocol: not JSON, another message, another
+    /// request id, another protocol version.
+    Protocol(String),
+    /// The bridge replied with an error message of its own.
+    Reported {
+        /// What seqasub was doing.
+        during: String,
+        /// The bridge's message.
+        message: String,
+    },
+    /// The backend cannot execute this motion (a capability it lacks).
+    Infeasible(String),
+    /// An observation that cannot happen (a distance outside the motion, a fired guard without a
+    /// distance, a position that is not finite).
+    ImpossibleObservation(String),
+    /// A replayed or resumed run asked for another motion than the log holds.
+    Diverged(String),
+    /// Reading or writing failed.
+    Io(std::io::Error),
+    /// Anything else a backend has to say.
+    Other(String),
 }
 
-/// What the sensor reported for one guarded motion.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Observation {
-    /// Whether the guard fired before the motion's end.
-    pub fired: bool,
-    /// Distance along the motion at which it fired (m).
-    pub distance: Option<f64>,
-    /// Where the probe (its centre) stopped.
-    pub end: [f64; 3],
-    /// Contact force, if the backend measures one (N).
-    pub force: Option<f64>,
-}
-
-impl Observation {
-    /// The distance as the likelihood uses it: `INFINITY` when the guard did not fire.
-    pub fn value(&self) -> f64 {
-        match (self.fired, self.distance) {
-            (true, Some(d)) => d,
-            _ => f64::INFINITY,
+impl std::fmt::Display for BackendError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BackendError::Start { command, source } => write!(f, "cannot start the bridge `{command}`: {source}"),
+            BackendError::Exited {
+                status,
+                during,
+                stopped_reading: true,
+            } => write!(
+                f,
+                "the bridge exited ({status}) before {during}: it no longer reads its input"
+            ),
+            BackendError::Exited { status, during, .. } => {
+                write!(f, "the bridge exited ({status}) during {during}, before replying")
+            }
+            BackendError::Timeout { seconds, during } => write!(
+                f,
+                "the bridge did not reply within {seconds:.1} s during {during} (see --timeout); it was stopped"
+            ),
+            BackendError::Reported { during, message } => {
+                write!(f, "the bridge reported an error during {during}: {message}")
+            }
+            BackendError::Protocol(message)
+            | BackendError::Infeasible(message)
+            | BackendError::Diverged(message)
+            | BackendError::Other(message) => f.write_str(message),
+            BackendError::ImpossibleObservation(message) => write!(f, "impossible observation: {message}"),
+            BackendError::Io(e) => write!(f, "{e}"),
         }
     }
 }
 
-/// What a backend reports after the goal motion.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GoalReport {
-    pub reached: [f64; 3],
-}
-
-/// A backend failure, with a message for the user.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BackendError(pub String);
-
-impl std::fmt::Display for BackendError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+impl std::error::Error for BackendError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            BackendError::Start { source, .. } | BackendError::Io(source) => Some(source),
+            _ => None,
+        }
     }
 }
 
+/// What executes guarded motions: the simulator, a replayed log, a bridge process, or your own.
+/// A backend sees trajectories and observations only, never the hierarchy.
 pub trait Backend {
     /// A short name for logs (`sim`, `replay`, `process`).
     fn name(&self) -> &str;

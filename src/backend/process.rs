@@ -5,7 +5,7 @@
 //! prints a line that is not JSON or not the protocol, replies to another id, or speaks another
 //! protocol version.
 
-use super::protocol::{GuardName, Motion, PROTOCOL_VERSION, Reply, Request, Transfer};
+use super::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
 use std::io::{BufRead, BufReader, Write};
 use std::os::unix::process::CommandExt;
@@ -18,6 +18,7 @@ enum Line {
     Closed,
 }
 
+/// The external-process backend (see the module's documentation).
 pub struct Process {
     child: Child,
     stdin: Option<ChildStdin>,
@@ -25,6 +26,7 @@ pub struct Process {
     timeout: Duration,
     next_id: u64,
     capabilities: Vec<String>,
+    /// The bridge's name and version, from its handshake.
     pub bridge: String,
 }
 
@@ -48,15 +50,18 @@ impl Process {
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
-            .map_err(|e| BackendError(format!("cannot start the bridge `{command}`: {e}")))?;
+            .map_err(|source| BackendError::Start {
+                command: command.to_string(),
+                source,
+            })?;
         let stdout = child
             .stdout
             .take()
-            .ok_or_else(|| BackendError("the bridge has no stdout".into()))?;
+            .ok_or_else(|| BackendError::Other("the bridge has no stdout".into()))?;
         let stderr = child
             .stderr
             .take()
-            .ok_or_else(|| BackendError("the bridge has no stderr".into()))?;
+            .ok_or_else(|| BackendError::Other("the bridge has no stderr".into()))?;
         let (sender, lines) = channel();
         std::thread::spawn(move || {
             for line in BufReader::new(stdout).lines() {
@@ -101,7 +106,7 @@ impl Process {
             } => {
                 if protocol != PROTOCOL_VERSION {
                     process.kill();
-                    return Err(BackendError(format!(
+                    return Err(BackendError::Protocol(format!(
                         "the bridge speaks protocol version {protocol}; this seqasub speaks version {PROTOCOL_VERSION}"
                     )));
                 }
@@ -136,16 +141,19 @@ impl Process {
     }
 
     fn send(&mut self, request: &Request, at: &str) -> Result<(), BackendError> {
-        let line = serde_json::to_string(request).map_err(|e| BackendError(format!("cannot encode a request: {e}")))?;
+        let line =
+            serde_json::to_string(request).map_err(|e| BackendError::Other(format!("cannot encode a request: {e}")))?;
         let result = match self.stdin.as_mut() {
             Some(stdin) => writeln!(stdin, "{line}").and_then(|_| stdin.flush()),
             None => Err(std::io::Error::other("stdin closed")),
         };
         result.map_err(|_| {
             let status = self.exit_status();
-            BackendError(format!(
-                "the bridge exited ({status}) before {at}: it no longer reads its input"
-            ))
+            BackendError::Exited {
+                status,
+                during: at.to_string(),
+                stopped_reading: true,
+            }
         })
     }
 
@@ -153,43 +161,46 @@ impl Process {
         match self.lines.recv_timeout(self.timeout) {
             Ok(Line::Text(line)) => {
                 let value: serde_json::Value = serde_json::from_str(&line).map_err(|_| {
-                    BackendError(format!(
+                    BackendError::Protocol(format!(
                         "the bridge printed a line that is not JSON during {at}: `{}`",
                         truncate(&line)
                     ))
                 })?;
                 let reply: Reply = serde_json::from_value(value).map_err(|e| {
-                    BackendError(format!(
+                    BackendError::Protocol(format!(
                         "the bridge printed a line that is not a protocol message during {at} ({e}): `{}`",
                         truncate(&line)
                     ))
                 })?;
                 if let Reply::Error { message, .. } = &reply {
-                    return Err(BackendError(format!(
-                        "the bridge reported an error during {at}: {message}"
-                    )));
+                    return Err(BackendError::Reported {
+                        during: at.to_string(),
+                        message: message.clone(),
+                    });
                 }
                 Ok(reply)
             }
             Ok(Line::Closed) | Err(RecvTimeoutError::Disconnected) => {
                 let status = self.exit_status();
-                Err(BackendError(format!(
-                    "the bridge exited ({status}) during {at}, before replying"
-                )))
+                Err(BackendError::Exited {
+                    status,
+                    during: at.to_string(),
+                    stopped_reading: false,
+                })
             }
             Err(RecvTimeoutError::Timeout) => {
                 self.kill();
-                Err(BackendError(format!(
-                    "the bridge did not reply within {:.1} s during {at} (see --timeout); it was stopped",
-                    self.timeout.as_secs_f64()
-                )))
+                Err(BackendError::Timeout {
+                    seconds: self.timeout.as_secs_f64(),
+                    during: at.to_string(),
+                })
             }
         }
     }
 
     fn unexpected(&mut self, at: &str, reply: &Reply) -> BackendError {
         self.kill();
-        BackendError(format!(
+        BackendError::Protocol(format!(
             "the bridge sent `{}` during {at}",
             serde_json::to_string(reply).unwrap_or_default()
         ))
@@ -198,7 +209,7 @@ impl Process {
     fn check_id(&mut self, at: &str, expected: u64, got: u64) -> Result<(), BackendError> {
         if expected != got {
             self.kill();
-            return Err(BackendError(format!(
+            return Err(BackendError::Protocol(format!(
                 "the bridge replied to request id {got} during {at}, but seqasub waits for id {expected}"
             )));
         }
@@ -218,28 +229,14 @@ impl Backend for Process {
             GuardName::Release => "release",
         };
         if !self.capabilities.iter().any(|c| c == needed) {
-            return Err(BackendError(format!(
+            return Err(BackendError::Infeasible(format!(
                 "the bridge does not announce the `{needed}` capability that step {step} needs"
             )));
         }
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("step {step} (request id {id})");
-        let request = Request::Execute {
-            id,
-            step,
-            transfer: Transfer {
-                from: t.from,
-                to: t.start,
-            },
-            motion: Motion {
-                start: t.start,
-                direction: t.direction,
-                max_length: t.max_length,
-                guard,
-                speed: t.speed,
-            },
-        };
+        let request = Request::execute(id, step, t);
         self.send(&request, &at)?;
         match self.receive(&at)? {
             Reply::Observation {
@@ -271,7 +268,7 @@ impl Backend for Process {
             Reply::Reached { id: got, reached } => {
                 self.check_id(&at, id, got)?;
                 if reached.iter().any(|v| !v.is_finite()) {
-                    return Err(BackendError(format!(
+                    return Err(BackendError::Protocol(format!(
                         "the bridge reported an impossible position during {at}"
                     )));
                 }

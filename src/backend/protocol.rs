@@ -10,24 +10,34 @@ pub const PROTOCOL_VERSION: u32 = 1;
 /// The transfer part of a request: a free motion between two points.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Transfer {
+    /// Where the probe is (m).
     pub from: [f64; 3],
+    /// Where the guarded motion starts (m).
     pub to: [f64; 3],
 }
 
 /// The guarded part of a request.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Motion {
+    /// Where it starts (m).
     pub start: [f64; 3],
+    /// Its unit direction.
     pub direction: [f64; 3],
+    /// The longest it may go (m).
     pub max_length: f64,
+    /// What stops it.
     pub guard: GuardName,
+    /// Its speed (m/s).
     pub speed: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
+/// A guard as the protocol spells it (`"contact"`, `"release"`).
 pub enum GuardName {
+    /// Stop at the first contact.
     Contact,
+    /// Stop when the support slid on is lost.
     Release,
 }
 
@@ -40,24 +50,57 @@ impl From<Guard> for GuardName {
     }
 }
 
+impl Request {
+    /// The `execute` request for step `step`: the trajectory's transfer and guarded motion.
+    pub fn execute(id: u64, step: usize, t: &crate::motion::Trajectory) -> Request {
+        Request::Execute {
+            id,
+            step,
+            transfer: Transfer {
+                from: t.from,
+                to: t.start,
+            },
+            motion: Motion {
+                start: t.start,
+                direction: t.direction,
+                max_length: t.max_length,
+                guard: t.guard.into(),
+                speed: t.speed,
+            },
+        }
+    }
+}
+
 /// Messages from seqasub to the bridge.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Request {
+    /// The handshake.
     Hello {
+        /// The protocol version seqasub speaks.
         protocol: u32,
+        /// `seqasub VERSION`.
         client: String,
     },
+    /// Execute one primitive action.
     Execute {
+        /// The request's id; the reply carries it back.
         id: u64,
+        /// The run's step, counted from 1.
         step: usize,
+        /// The free motion to the start.
         transfer: Transfer,
+        /// The guarded motion.
         motion: Motion,
     },
+    /// Move to the goal.
     Goal {
+        /// The request's id.
         id: u64,
+        /// Where to go (m).
         target: [f64; 3],
     },
+    /// The run is over: exit.
     Shutdown,
 }
 
@@ -65,31 +108,48 @@ pub enum Request {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Reply {
+    /// The handshake's answer.
     Hello {
+        /// The protocol version the bridge speaks.
         protocol: u32,
+        /// The bridge's name and version.
         #[serde(default)]
         bridge: String,
+        /// What it can execute (`contact`, `release`).
         #[serde(default)]
         capabilities: Vec<String>,
     },
+    /// What the sensor felt during an `execute`.
     Observation {
+        /// The request's id.
         id: u64,
+        /// Whether the guard fired.
         fired: bool,
+        /// How far along the motion it fired (m).
         #[serde(default)]
         distance: Option<f64>,
+        /// Where the probe's centre stopped (m).
         end: [f64; 3],
+        /// Where the contact was, if the robot knows.
         #[serde(default)]
         contact_point: Option<[f64; 3]>,
+        /// The contact force, if measured (N).
         #[serde(default)]
         force: Option<f64>,
     },
+    /// The answer to `goal`.
     Reached {
+        /// The request's id.
         id: u64,
+        /// Where the probe's centre ended (m).
         reached: [f64; 3],
     },
+    /// The bridge could not do what was asked.
     Error {
+        /// The request's id, if the error is about one.
         #[serde(default)]
         id: Option<u64>,
+        /// What went wrong.
         message: String,
     },
 }

@@ -5,12 +5,12 @@
 //! simulator instance has served: a run resumed from its log meets the same noise.
 
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
-use crate::math::{point, vector};
-use crate::world::{Segment, World};
+use crate::world::World;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
+/// The geometric simulator of a known truth (see the module's documentation).
 pub struct Simulator {
     world: World,
     radius: f64,
@@ -19,6 +19,8 @@ pub struct Simulator {
 }
 
 impl Simulator {
+    /// The world of `truth` (one value per parameter of `tree`), its sensor noise drawn from
+    /// `noise_seed`'s per-step streams.
     pub fn new(tree: &crate::tree::TaskTree, truth: &[f64], noise_seed: u64) -> Simulator {
         Simulator {
             world: World::new(tree, truth),
@@ -35,15 +37,10 @@ impl Backend for Simulator {
     }
 
     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
-        let mut rng = ChaCha8Rng::seed_from_u64(crate::interp::derive_seed(self.noise_seed, step as u64));
-        let segment = Segment {
-            start: point(t.start),
-            direction: vector(t.direction),
-            max_length: t.max_length,
-            guard: t.guard,
-        };
+        let mut rng = ChaCha8Rng::seed_from_u64(crate::seed::derive_seed(self.noise_seed, step as u64));
+        let segment = t.motion().segment();
         let truth = self.world.observe(self.radius, &segment);
-        let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError(format!("sensor noise: {e}")))?;
+        let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError::Other(format!("sensor noise: {e}")))?;
         let (fired, distance, travelled) = match truth {
             Some(d) => {
                 let noisy = (d + normal.sample(&mut rng)).clamp(0.0, t.max_length);
@@ -51,11 +48,7 @@ impl Backend for Simulator {
             }
             None => (false, None, t.max_length),
         };
-        let end = [
-            t.start[0] + t.direction[0] * travelled,
-            t.start[1] + t.direction[1] * travelled,
-            t.start[2] + t.direction[2] * travelled,
-        ];
+        let end = t.point_at(travelled);
         Ok(Observation {
             fired,
             distance,

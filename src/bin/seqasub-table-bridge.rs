@@ -12,9 +12,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use seqasub::backend::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
-use seqasub::math::{point, vector};
+use seqasub::kernels::{Segment, World, WorldBox};
+use seqasub::kernels::{point, vector};
 use seqasub::tree::Guard;
-use seqasub::world::{Segment, World, WorldBox};
 use std::io::{BufRead, Write};
 
 #[derive(Parser)]
@@ -155,7 +155,7 @@ fn main() {
                     guard,
                 };
                 let truth = world.observe(args.radius, &segment);
-                let mut rng = ChaCha8Rng::seed_from_u64(seqasub::interp::derive_seed(args.seed, step as u64));
+                let mut rng = ChaCha8Rng::seed_from_u64(seqasub::seed::derive_seed(args.seed, step as u64));
                 let noise = Normal::new(0.0, args.noise).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
                 let travelled = truth.unwrap_or(motion.max_length);
                 let end = [0, 1, 2].map(|k| motion.start[k] + motion.direction[k] * travelled);

@@ -11,12 +11,14 @@ use super::source;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::backend::sim::Simulator;
-use seqasub::belief::Belief;
-use seqasub::gain::Sensor;
-use seqasub::interp::{Interpreter, RunOptions, STREAM_NOISE, derive_seed, gains, predict, score_candidates};
-use seqasub::trajectory::sample;
+use seqasub::kernels::Belief;
+use seqasub::kernels::Sensor;
+use seqasub::kernels::World;
+use seqasub::kernels::sample;
+use seqasub::kernels::{gains, predict, score_candidates};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::tree::{StartSpec, TaskKind, TaskTree};
-use seqasub::world::World;
+use seqasub::{Interpreter, RunConfig, RunMetadata};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -118,10 +120,10 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
         return ExitCode::from(1);
     };
     if let Some(m) = args.actions {
-        if m == 0 || m as u64 > seqasub::compile::MAX_ACTIONS {
+        if m == 0 || m as u64 > seqasub_lang::MAX_ACTIONS {
             eprintln!(
                 "error: `--actions {m}` must be between 1 and {}",
-                seqasub::compile::MAX_ACTIONS
+                seqasub_lang::MAX_ACTIONS
             );
             return ExitCode::from(2);
         }
@@ -242,11 +244,7 @@ fn measure(
     let c = candidates[0];
     let s = c.segment();
     let observed = mean_world.observe(tree.probe.radius, &s).unwrap_or(f64::INFINITY);
-    let sensor = Sensor {
-        sigma: tree.probe.noise,
-        miss: tree.probe.miss,
-        max_length: c.max_length,
-    };
+    let sensor = Sensor::new(&tree.probe, c.max_length);
     let log_likelihood: Vec<f64> = predictions[0]
         .iter()
         .map(|p| sensor.log_likelihood(observed, *p))
@@ -263,16 +261,11 @@ fn measure(
     let run_s = (!args.no_run).then(|| {
         time(args.repeat, || {
             let mut backend = Simulator::new(tree, &mean, derive_seed(0, STREAM_NOISE));
-            let options = RunOptions {
-                seed: 0,
-                particles,
-                file: String::new(),
-                file_hash: String::new(),
-                source: String::new(),
-                truth: Some(mean.clone()),
-                ..Default::default()
+            let Ok(config) = RunConfig::new(0, particles) else {
+                return;
             };
-            if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), options).run() {
+            let config = config.with_truth(mean.clone());
+            if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), config, RunMetadata::default()).run() {
                 actions = report.primitive_actions;
             }
         })

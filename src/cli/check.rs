@@ -73,7 +73,10 @@ pub fn parse(path: &std::path::Path, emit: Emit) -> ExitCode {
         Ok((_, tree)) => {
             match emit {
                 Emit::Ron => println!("{}", tree.to_ron()),
-                Emit::Json => println!("{}", tree.to_json()),
+                Emit::Json => println!(
+                    "{}",
+                    serde_json::to_string_pretty(&tree).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+                ),
             }
             ExitCode::SUCCESS
         }

@@ -4,6 +4,7 @@
 mod bench;
 mod check;
 mod experiment;
+mod narrator;
 mod replay;
 mod run;
 mod source;
@@ -79,7 +80,7 @@ enum Command {
     #[command(
         after_help = "Examples:\n  seqasub experiment hierarchies/peg_in_hole.hier --policies hierarchical,flat --runs 20 --out results\n  seqasub experiment hierarchies/hand_table.hier --policies hierarchical,pomdp-qmdp,dual-execution --out hand\n  seqasub experiment hierarchies/peg_in_hole.hier --out part1 --shard 1/2   (then: seqasub experiment merge part1 part2 --out results)\n\nExit status: 0 when every run completed, 1 when the file has diagnostics or a run failed, 2 on usage or IO errors."
     )]
-    Experiment(experiment::ExperimentArgs),
+    Experiment(experiment::command::ExperimentArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -97,6 +98,6 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
         Command::Bench(args) => bench::bench(&args),
-        Command::Experiment(args) => experiment::experiment(&args),
+        Command::Experiment(args) => experiment::command::experiment(&args),
     }
 }

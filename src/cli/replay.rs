@@ -6,8 +6,8 @@
 use super::run::{read_recording, recorded};
 use super::source;
 use seqasub::backend::replay::Replay;
-use seqasub::interp::{Interpreter, RunOptions};
 use seqasub::log::{Event, Recorder};
+use seqasub::{Interpreter, RunConfig, RunMetadata};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -98,7 +98,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
                 let name = format!("{file} (recorded in the log)");
                 eprint!(
                     "{}",
-                    seqasub::diagnostics::render(&diagnostics, &name, recorded_source, source::colour())
+                    seqasub::diagnostics::render(diagnostics.diagnostics(), &name, recorded_source, source::colour())
                 );
                 return ExitCode::from(1);
             }
@@ -115,17 +115,22 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
     let mut backend = Replay::new(&recording);
     let steps = backend.len();
     let mut events = Recorder::default();
-    let options = RunOptions {
-        seed: header.seed,
-        particles: header.particles,
+    let mut config = match RunConfig::new(header.seed, header.particles) {
+        Ok(config) => config.with_policy(header.policy),
+        Err(e) => {
+            eprintln!("error: the log's header: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(truth) = header.truth.clone() {
+        config = config.with_truth(truth);
+    }
+    let metadata = RunMetadata {
         file: file.clone(),
         file_hash: header.file_hash.clone(),
         source: recorded_source.clone(),
-        truth: header.truth.clone(),
-        policy: header.policy,
-        ..Default::default()
     };
-    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], options).run();
+    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).run();
     let replayed: Vec<Event> = events.0.iter().map(comparable).collect();
     let original: Vec<Event> = recording.events.iter().map(comparable).collect();
     if let Some(k) = (0..replayed.len().min(original.len())).find(|&k| replayed[k] != original[k]) {

@@ -1,15 +1,18 @@
 //! `seqasub run`: execute a hierarchy against a backend and narrate it.
 
 use super::Format;
+use super::narrator::Narrator;
 use super::source;
 use seqasub::backend::Backend;
+#[cfg(all(feature = "process", unix))]
 use seqasub::backend::process::Process;
-use seqasub::backend::replay::{Recording, Replay, Resume};
+use seqasub::backend::replay::{Replay, Resume};
 use seqasub::backend::sim::Simulator;
 use seqasub::diagnostics::suggest;
-use seqasub::interp::{Interpreter, Policy, RunOptions, RunReport, STREAM_NOISE, derive_seed, draw_truth};
-use seqasub::log::{Event, JsonLines, Observer};
+use seqasub::log::{Event, JsonLines, Observer, Recording};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::tree::TaskTree;
+use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, RunReport, draw_truth};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -117,140 +120,6 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
         }
     }
     Ok((truth, notes))
-}
-
-/// Tells a person what is happening, one line per event.
-struct Narrator {
-    names: Vec<String>,
-    angles: Vec<bool>,
-    quiet: bool,
-}
-
-fn fmt_point(p: &[f64; 3]) -> String {
-    format!("[{:.3}, {:.3}, {:.3}]", p[0], p[1], p[2])
-}
-
-impl Observer for Narrator {
-    fn event(&mut self, event: &Event) -> std::io::Result<()> {
-        if self.quiet {
-            return Ok(());
-        }
-        let stds = |std: &[f64]| {
-            (self.names.iter().zip(&self.angles).zip(std))
-                .map(|((n, angle), s)| {
-                    if *angle {
-                        format!("{n} {:.2} deg", s.to_degrees())
-                    } else {
-                        format!("{n} {:.1} mm", s * 1000.0)
-                    }
-                })
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        match event {
-            Event::Header {
-                file,
-                seed,
-                particles,
-                truth,
-                prior,
-                ..
-            } => {
-                println!("seqasub run {file} (seed {seed}, {particles} particles)");
-                if let Some(truth) = truth {
-                    let t: Vec<String> = truth.iter().map(|(k, v)| format!("{k}={v:.4}")).collect();
-                    println!("  truth: {}", t.join(", "));
-                }
-                println!("  prior std: {}", stds(&prior.std));
-            }
-            Event::TaskEntered {
-                task,
-                depth,
-                candidates,
-            } => {
-                let indent = "  ".repeat(*depth + 1);
-                match candidates {
-                    Some(n) => println!("{indent}> {task} ({n} candidate actions)"),
-                    None => println!("{indent}> {task}"),
-                }
-            }
-            Event::Choice {
-                task,
-                strategy,
-                scores,
-                chosen,
-            } => {
-                let s: Vec<String> = scores
-                    .iter()
-                    .map(|c| {
-                        if c.eligible {
-                            format!("{} gain {:.2} / cost {:.1}", c.child, c.gain, c.expected_cost)
-                        } else {
-                            format!("{} (waiting)", c.child)
-                        }
-                    })
-                    .collect();
-                println!("    {task} [{strategy}]: {} -> {chosen}", s.join("; "));
-            }
-            Event::Action {
-                step,
-                task,
-                index,
-                observation,
-                top,
-                belief,
-                ..
-            } => {
-                let seen = match observation.distance {
-                    Some(d) if observation.fired => format!("fired at {:.1} mm", d * 1000.0),
-                    _ => "no event".to_string(),
-                };
-                let score = top.first().map_or(String::new(), |c| {
-                    format!("gain {:.3} nats, score {:.3}", c.gain, c.score)
-                });
-                println!("      #{step} {task}[{index}] {score}: {seen}, ESS {:.0}", belief.ess);
-                println!("         std: {}", stds(&belief.std));
-            }
-            Event::Resampled {
-                ess_before, acceptance, ..
-            } => {
-                println!(
-                    "         resampled at ESS {ess_before:.0}, then moved ({:.0} % of Metropolis moves accepted)",
-                    acceptance * 100.0
-                )
-            }
-            Event::Recovery {
-                step,
-                reason,
-                explained_after,
-            } => {
-                println!(
-                    "      ! step {step}: {reason}; redrew the particles around the estimate ({})",
-                    if *explained_after {
-                        "they explain every observation"
-                    } else {
-                        "still unexplained"
-                    }
-                );
-            }
-            Event::TaskLeft {
-                task,
-                succeeded,
-                reason,
-                actions,
-            } => {
-                println!(
-                    "    < {task}: {} after {actions} ({reason})",
-                    if *succeeded { "succeeded" } else { "FAILED" }
-                );
-            }
-            Event::Goal { target, error_m, .. } => match error_m {
-                Some(e) => println!("  goal {}: error {:.1} mm", fmt_point(target), e * 1000.0),
-                None => println!("  goal {}", fmt_point(target)),
-            },
-        }
-        Ok(())
-    }
 }
 
 /// Read and parse a run log, with a message naming the file on failure.
@@ -475,31 +344,28 @@ pub fn run(args: &RunArgs) -> ExitCode {
         (Some(_), Some((_, recording))) => Box::new(Resume::new(recording, live)),
         _ => live,
     };
-    let mut narrator = Narrator {
-        names: tree.params.iter().map(|p| p.name.clone()).collect(),
-        angles: tree
-            .params
-            .iter()
-            .map(|p| p.dimension == seqasub::tree::Dimension::Angle)
-            .collect(),
-        quiet: args.quiet || args.format == Format::Json,
-    };
+    let mut narrator = Narrator::new(&tree, args.quiet || args.format == Format::Json);
     let mut log = log;
     let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
     if let Some(log) = log.as_mut() {
         observers.push(log.as_mut());
     }
-    let options = RunOptions {
-        seed,
-        particles,
+    let mut config = match RunConfig::new(seed, particles) {
+        Ok(config) => config.with_policy(policy),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if let Some(truth) = truth {
+        config = config.with_truth(truth);
+    }
+    let metadata = RunMetadata {
         file: args.file.display().to_string(),
         file_hash,
         source: text.clone(),
-        truth,
-        policy,
-        ..Default::default()
     };
-    match Interpreter::new(&tree, backend.as_mut(), observers, options).run() {
+    match Interpreter::new(&tree, backend.as_mut(), observers, config, metadata).run() {
         Ok(report) => {
             match args.format {
                 Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),

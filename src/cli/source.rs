@@ -43,7 +43,7 @@ pub fn load(path: &Path) -> Result<(String, TaskTree), SourceError> {
         Err(diagnostics) => Err(SourceError::Diagnostics {
             name: path.display().to_string(),
             text,
-            diagnostics,
+            diagnostics: diagnostics.into_diagnostics(),
         }),
     }
 }
@@ -75,10 +75,10 @@ pub fn report(error: &SourceError) -> u8 {
 
 /// A `--particles` value within the documented limit, or the message saying why not.
 pub fn check_particles(particles: usize) -> Result<usize, String> {
-    if particles == 0 || particles as u64 > seqasub::compile::MAX_PARTICLES {
+    if particles == 0 || particles as u64 > seqasub_lang::MAX_PARTICLES {
         return Err(format!(
             "error: `--particles {particles}` must be between 1 and {}",
-            seqasub::compile::MAX_PARTICLES
+            seqasub_lang::MAX_PARTICLES
         ));
     }
     Ok(particles)

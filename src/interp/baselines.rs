@@ -29,7 +29,8 @@ use super::{ActionSet, DEFAULT_MIN_GAIN, Interpreter, RunError, TaskReport};
 use crate::belief::Belief;
 use crate::gain::Sensor;
 use crate::log::{CandidateScore, Event};
-use crate::trajectory::{Candidate, distance, sample};
+use crate::motion::Motion;
+use crate::trajectory::{distance, sample};
 use crate::tree::{CostModel, Guard, StartSpec, TaskId, TaskKind, TaskTree, eval_vec};
 use crate::world::World;
 use rand::RngExt;
@@ -46,8 +47,11 @@ pub const QMDP_GOAL_WEIGHT: f64 = 10.0;
 /// Room around the prior's extent of the world where `flat` starts its motions (m).
 pub const FLAT_MARGIN: f64 = 0.1;
 
+/// How a run chooses its actions. Every policy runs in the same interpreter with the same
+/// belief, likelihood, backends and log; they differ in the choice only.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Policy {
     /// SeqASUB as the file says.
     #[default]
@@ -63,6 +67,7 @@ pub enum Policy {
 }
 
 impl Policy {
+    /// Every policy, SeqASUB first.
     pub const ALL: [Policy; 5] = [
         Policy::Hierarchical,
         Policy::Flat,
@@ -71,6 +76,7 @@ impl Policy {
         Policy::Random,
     ];
 
+    /// The name on the command line and in logs (`pomdp-qmdp`).
     pub fn name(self) -> &'static str {
         match self {
             Policy::Hierarchical => "hierarchical",
@@ -207,7 +213,7 @@ fn extent(tree: &TaskTree, belief: &Belief) -> Option<Extent> {
 }
 
 /// The `flat` baseline's motions (module doc).
-fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut impl RngExt) -> Vec<Candidate> {
+fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut impl RngExt) -> Vec<Motion> {
     let Some(e) = extent(tree, belief) else {
         return Vec::new();
     };
@@ -220,7 +226,7 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
     for _ in 0..down {
         let x = uniform(&mut draw, e.low[0], e.high[0]);
         let y = uniform(&mut draw, e.low[1], e.high[1]);
-        out.push(Candidate {
+        out.push(Motion {
             start: [x, y, high],
             direction: [0.0, 0.0, -1.0],
             max_length: (high - e.bottom).max(FLAT_MARGIN),
@@ -240,7 +246,7 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
         ];
         let (dx, dy) = (target[0] - start[0], target[1] - start[1]);
         let norm = (dx * dx + dy * dy).sqrt().max(1e-12);
-        out.push(Candidate {
+        out.push(Motion {
             start,
             direction: [dx / norm, dy / norm, 0.0],
             max_length: 2.0 * reach,
@@ -335,10 +341,10 @@ impl Interpreter<'_, '_> {
 
     pub(super) fn execute_dual(&mut self) -> Result<(), RunError> {
         let tree = self.tree;
-        let task = first_seeking_task(tree).ok_or_else(|| RunError::Invalid("dual-execution: no task".into()))?;
+        let task = first_seeking_task(tree).ok_or_else(|| RunError::Internal("dual-execution: no task".into()))?;
         let t = &tree.tasks[task];
         let TaskKind::Lower { sampler, .. } = &t.kind else {
-            return Err(RunError::Invalid("internal error: not a lower-level task".into()));
+            return Err(RunError::Internal("not a lower-level task".into()));
         };
         self.task_order.push(t.name.clone());
         self.emit(Event::TaskEntered {
@@ -346,7 +352,7 @@ impl Interpreter<'_, '_> {
             depth: 0,
             candidates: Some(sampler.count),
         })?;
-        let candidates = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Invalid)?;
+        let candidates = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Internal)?;
         let order = self.timed(|me| {
             let mean = me.belief.mean();
             let world = World::new(tree, &mean);
@@ -365,7 +371,7 @@ impl Interpreter<'_, '_> {
         });
         let budget = t.budget().unwrap_or(sampler.count).min(sampler.count);
         let mut done = 0;
-        let mut contact: Option<Candidate> = None;
+        let mut contact: Option<Motion> = None;
         for &(cost, index) in &order {
             if done >= budget || self.capped() {
                 break;
@@ -388,8 +394,8 @@ impl Interpreter<'_, '_> {
         let mut held = 0;
         if let Some(c) = contact {
             while held < DUAL_HOLD_STEPS && done < budget && !self.capped() {
-                let start = along(&Candidate { start: self.probe, ..c }, -DUAL_BACKOFF);
-                let touch = Candidate {
+                let start = along(&Motion { start: self.probe, ..c }, -DUAL_BACKOFF);
+                let touch = Motion {
                     start,
                     max_length: 2.0 * DUAL_BACKOFF,
                     ..c
@@ -419,7 +425,7 @@ impl Interpreter<'_, '_> {
     }
 
     /// The predicted observation of one candidate for every particle.
-    pub(super) fn predict_one(&self, c: &Candidate) -> Vec<f64> {
+    pub(super) fn predict_one(&self, c: &Motion) -> Vec<f64> {
         let mut preds = super::predict(self.tree, &self.belief, std::slice::from_ref(c), &[false]);
         preds.pop().unwrap_or_default()
     }
@@ -430,17 +436,17 @@ impl Interpreter<'_, '_> {
         let tree = self.tree;
         let tasks = lower_tasks(tree);
         let (_, budget) = self.totals(&tasks);
-        let mut pool: Vec<(TaskId, Candidate)> = Vec::new();
+        let mut pool: Vec<(TaskId, Motion)> = Vec::new();
         for &t in &tasks {
             if let TaskKind::Lower { sampler, .. } = &tree.tasks[t].kind {
-                let drawn = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Invalid)?;
+                let drawn = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Internal)?;
                 pool.extend(drawn.into_iter().map(|c| (t, c)));
             }
         }
         let goal = tree.tasks[tree.root]
             .goal()
             .cloned()
-            .ok_or_else(|| RunError::Invalid("pomdp-qmdp: the root has no goal".into()))?;
+            .ok_or_else(|| RunError::Internal("pomdp-qmdp: the root has no goal".into()))?;
         self.task_order.push(NAME.to_string());
         self.emit(Event::TaskEntered {
             task: NAME.to_string(),
@@ -483,10 +489,10 @@ impl Interpreter<'_, '_> {
     #[allow(clippy::type_complexity)]
     fn qmdp_choice(
         &mut self,
-        pool: &[(TaskId, Candidate)],
+        pool: &[(TaskId, Motion)],
         executed: &[bool],
         goal: &crate::tree::VecExpr,
-    ) -> (Option<(usize, Candidate, Vec<f64>, f64)>, f64) {
+    ) -> (Option<(usize, Motion, Vec<f64>, f64)>, f64) {
         use rayon::prelude::*;
         let tree = self.tree;
         let n = self.belief.len();
@@ -504,12 +510,12 @@ impl Interpreter<'_, '_> {
             }
             targets.push(goals[j]);
         }
-        let mut actions: Vec<Candidate> = pool.iter().map(|(_, c)| *c).collect();
+        let mut actions: Vec<Motion> = pool.iter().map(|(_, c)| *c).collect();
         let mut mask = executed.to_vec();
         for g in &targets {
             let length = distance(self.probe, *g);
             if length > 1e-3 {
-                actions.push(Candidate {
+                actions.push(Motion {
                     start: self.probe,
                     direction: [
                         (g[0] - self.probe[0]) / length,
@@ -557,7 +563,7 @@ impl Interpreter<'_, '_> {
 }
 
 /// The point `travel` along a candidate's motion.
-fn along(c: &Candidate, travel: f64) -> [f64; 3] {
+fn along(c: &Motion, travel: f64) -> [f64; 3] {
     [
         c.start[0] + c.direction[0] * travel,
         c.start[1] + c.direction[1] * travel,
@@ -606,7 +612,7 @@ fn lookahead(
     preds: &[f64],
     goals: &[[f64; 3]],
     targets: &[[f64; 3]],
-    c: &Candidate,
+    c: &Motion,
     sensor: &Sensor,
 ) -> f64 {
     let mut groups: std::collections::BTreeMap<i64, (f64, f64)> = std::collections::BTreeMap::new();

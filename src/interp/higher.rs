@@ -39,7 +39,7 @@ impl Interpreter<'_, '_> {
             ..
         } = &t.kind
         else {
-            return Err(RunError::Invalid("internal error: not a higher-level task".into()));
+            return Err(RunError::Internal("not a higher-level task".into()));
         };
         let budget = t.budget();
         let has_localisation = t.has_localisation();

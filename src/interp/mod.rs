@@ -24,7 +24,9 @@ use crate::backend::{Backend, BackendError, Observation, Trajectory};
 use crate::belief::Belief;
 use crate::gain::{Prepared, Sensor, centred_values};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
-use crate::trajectory::{Candidate, action_cost, distance, sample};
+use crate::motion::Motion;
+use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
+use crate::trajectory::{action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, World, WorldSet};
 use nalgebra::DMatrix;
@@ -40,22 +42,126 @@ pub const EXPLAINED_SIGMA: f64 = 5.0;
 /// How many candidates each action event lists.
 const TOP_CANDIDATES: usize = 3;
 
-#[derive(Clone, Debug, Default)]
-pub struct RunOptions {
-    pub seed: u64,
-    pub particles: usize,
-    pub file: String,
-    pub file_hash: String,
-    /// The hierarchy file's text, kept in the log's header so that a replay can recompile it.
-    pub source: String,
-    /// The true parameters, when known (simulation): used only for the report's errors.
-    pub truth: Option<Vec<f64>>,
-    /// How actions are chosen: SeqASUB (`Hierarchical`, the default) or a baseline.
-    pub policy: Policy,
+/// How to run a tree, validated: a seed, a particle count in `1..=MAX_PARTICLES`, the policy,
+/// the truth when it is known, and optional caps. Built with [`RunConfig::new`] (or
+/// [`RunConfig::for_tree`], the file's own settings) and the `with_*` methods.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunConfig {
+    seed: u64,
+    particles: usize,
+    truth: Option<Vec<f64>>,
+    policy: Policy,
+    max_actions: Option<usize>,
+    snapshots: bool,
+}
+
+impl RunConfig {
+    /// A run with this seed and this many particles; `Err` when the count is 0 or above
+    /// [`MAX_PARTICLES`](seqasub_lang::MAX_PARTICLES).
+    pub fn new(seed: u64, particles: usize) -> Result<RunConfig, RunError> {
+        if particles == 0 || particles as u64 > seqasub_lang::MAX_PARTICLES {
+            return Err(RunError::Config(format!(
+                "the particle count must lie in 1..={}, found {particles}",
+                seqasub_lang::MAX_PARTICLES
+            )));
+        }
+        Ok(RunConfig {
+            seed,
+            particles,
+            truth: None,
+            policy: Policy::Hierarchical,
+            max_actions: None,
+            snapshots: false,
+        })
+    }
+
+    /// The file's own settings: its `belief { particles, seed }` (seed 0 when it has none).
+    pub fn for_tree(tree: &TaskTree) -> RunConfig {
+        RunConfig {
+            seed: tree.belief.seed.unwrap_or(0),
+            particles: tree.belief.particles.max(1),
+            truth: None,
+            policy: Policy::Hierarchical,
+            max_actions: None,
+            snapshots: false,
+        }
+    }
+
+    /// Another seed.
+    pub fn with_seed(mut self, seed: u64) -> RunConfig {
+        self.seed = seed;
+        self
+    }
+
+    /// The true parameters, when known (a simulation): they enter the report's errors and the log's
+    /// header only. Their count is checked against the tree when the run starts.
+    pub fn with_truth(mut self, truth: Vec<f64>) -> RunConfig {
+        self.truth = Some(truth);
+        self
+    }
+
+    /// How actions are chosen: SeqASUB ([`Policy::Hierarchical`], the default) or a baseline.
+    pub fn with_policy(mut self, policy: Policy) -> RunConfig {
+        self.policy = policy;
+        self
+    }
+
     /// A cap on the run's primitive actions (every policy stops there), besides the file's budgets.
-    pub max_actions: Option<usize>,
-    /// Keep a few hypotheses at the start and after every lower-level task (`RunReport::snapshots`).
-    pub snapshots: bool,
+    pub fn with_max_actions(mut self, max_actions: usize) -> RunConfig {
+        self.max_actions = Some(max_actions);
+        self
+    }
+
+    /// Keep a few hypotheses at the start and after every lower-level task
+    /// ([`RunReport::snapshots`]).
+    pub fn with_snapshots(mut self, snapshots: bool) -> RunConfig {
+        self.snapshots = snapshots;
+        self
+    }
+
+    /// The run's seed.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The particle count.
+    pub fn particles(&self) -> usize {
+        self.particles
+    }
+
+    /// The policy.
+    pub fn policy(&self) -> Policy {
+        self.policy
+    }
+
+    /// The truth, when given.
+    pub fn truth(&self) -> Option<&[f64]> {
+        self.truth.as_deref()
+    }
+}
+
+/// Where a run's tree came from, for the log's header: the file's name, its text (kept so that a
+/// replay can recompile it) and the text's fingerprint.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RunMetadata {
+    /// The file's name as given.
+    pub file: String,
+    /// [`fingerprint`](crate::log::fingerprint) of the text.
+    pub file_hash: String,
+    /// The hierarchy file's text.
+    pub source: String,
+}
+
+impl RunMetadata {
+    /// The metadata of a file's text.
+    pub fn new(file: impl Into<String>, source: impl Into<String>) -> RunMetadata {
+        let source = source.into();
+        RunMetadata {
+            file: file.into(),
+            file_hash: crate::log::fingerprint(&source),
+            source,
+        }
+    }
 }
 
 /// Hypotheses of the belief at one moment of a run, for plots: `SNAPSHOT_PARTICLES` particles
@@ -66,34 +172,47 @@ pub struct Snapshot {
     pub label: String,
     /// Primitive actions executed so far.
     pub step: usize,
+    /// The hypotheses, each a parameter vector.
     pub particles: Vec<Vec<f64>>,
 }
 
 /// How many hypotheses a snapshot keeps.
 pub const SNAPSHOT_PARTICLES: usize = 40;
 
+/// How one task ended.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TaskReport {
+    /// The task's name.
     pub task: String,
+    /// Whether it reached its localisation threshold (or, without one, did its work).
     pub succeeded: bool,
+    /// Why it ended, in words (`std(z) < 5 mm`, `budget of 8 actions spent`).
     pub reason: String,
+    /// Primitive actions it executed (its descendants' included).
     pub actions: usize,
 }
 
+/// A parameter's posterior: the belief's weighted mean and standard deviation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
+    /// The weighted mean (SI units).
     pub mean: f64,
+    /// The weighted standard deviation (SI units).
     pub std: f64,
 }
 
 /// The outcome of a run; its JSON form is `seqasub run --format json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunReport {
+    /// The run's seed.
     pub seed: u64,
+    /// The particle count.
     pub particles: usize,
+    /// The goal, in the estimated world (the posterior mean).
     pub goal: [f64; 3],
     /// Distance from the goal reached to the goal in the true world, when the truth is known.
     pub goal_error_m: Option<f64>,
+    /// Guarded motions executed.
     pub primitive_actions: usize,
     /// The actions' costs under their tasks' cost models.
     pub total_cost: f64,
@@ -103,13 +222,19 @@ pub struct RunReport {
     pub goal_cost: f64,
     /// Length of every transfer and guarded motion, and of the goal motion (m).
     pub path_length_m: f64,
+    /// The tasks in the order they started.
     pub task_order: Vec<String>,
     /// Every task that ran reached its localisation threshold.
     pub succeeded: bool,
+    /// The true parameters, when known.
     pub truth: Option<BTreeMap<String, f64>>,
+    /// Every parameter's posterior at the end.
     pub posterior: BTreeMap<String, Estimate>,
+    /// Every task that ran, in the order they ended.
     pub tasks: Vec<TaskReport>,
+    /// Observations that needed resampling.
     pub resamplings: usize,
+    /// Times the belief was redrawn because it no longer explained the history.
     pub recoveries: usize,
     /// Wall-clock seconds spent choosing actions and subtasks (not in the JSON: it is the one
     /// quantity that differs between identical runs).
@@ -118,43 +243,54 @@ pub struct RunReport {
     /// How many choices were made (actions, subtasks, and the final choices to stop).
     #[serde(skip)]
     pub decisions: usize,
+    /// Hypotheses at the start and after each lower-level task, when asked for
+    /// ([`RunConfig::with_snapshots`]).
     #[serde(skip)]
     pub snapshots: Vec<Snapshot>,
 }
 
+/// Why a run stopped before its end.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum RunError {
-    Backend { step: usize, message: String },
+    /// The backend failed at this step (counted from 1; the goal motion is the step after the last
+    /// action).
+    Backend {
+        /// The step.
+        step: usize,
+        /// What went wrong.
+        error: BackendError,
+    },
+    /// An observer (the log file, a callback) failed to take an event.
     Log(std::io::Error),
-    Invalid(String),
+    /// The configuration does not fit the tree (a truth of the wrong length, ...).
+    Config(String),
+    /// The chosen policy cannot run on this tree, and why.
+    Policy(String),
+    /// A bug in seqasub: please report it.
+    Internal(String),
 }
 
 impl std::fmt::Display for RunError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            RunError::Backend { step, message } => write!(f, "backend failed at step {step}: {message}"),
+            RunError::Backend { step, error } => write!(f, "backend failed at step {step}: {error}"),
             RunError::Log(e) => write!(f, "run log: {e}"),
-            RunError::Invalid(m) => f.write_str(m),
+            RunError::Config(m) | RunError::Policy(m) => f.write_str(m),
+            RunError::Internal(m) => write!(f, "internal error: {m}; this is a bug in seqasub, please report it"),
         }
     }
 }
 
-impl std::error::Error for RunError {}
-
-/// Derive an independent seed for one use of the run's seed (splitmix64).
-pub fn derive_seed(seed: u64, stream: u64) -> u64 {
-    let mut z = seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
+impl std::error::Error for RunError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            RunError::Backend { error, .. } => Some(error),
+            RunError::Log(e) => Some(e),
+            _ => None,
+        }
+    }
 }
-
-/// Streams of the run's seed.
-pub const STREAM_PLANNER: u64 = 1;
-pub const STREAM_TRUTH: u64 = 2;
-pub const STREAM_NOISE: u64 = 3;
-/// The random choices of the `random` policy and the particles of the `pomdp-qmdp` macro actions.
-pub const STREAM_POLICY: u64 = 4;
 
 /// The simulated truth of a run with this seed: one draw from the prior (`seqasub run` without
 /// `--truth`, and every run of `seqasub experiment`).
@@ -172,22 +308,21 @@ impl Executed {
     /// Log-likelihood of this observation in one world.
     fn log_likelihood(&self, probe: &crate::tree::Probe, world: &World) -> f64 {
         let predicted = world.observe(probe.radius, &self.segment).unwrap_or(f64::INFINITY);
-        let sensor = Sensor {
-            sigma: probe.noise,
-            miss: probe.miss,
-            max_length: self.segment.max_length,
-        };
+        let sensor = Sensor::new(probe, self.segment.max_length);
         sensor.log_likelihood(self.observed, predicted)
     }
 }
 
+/// Algorithm 1 over one task tree and one backend (see the module's documentation): built with
+/// [`Interpreter::new`], consumed by [`Interpreter::run`].
 pub struct Interpreter<'a, 'o> {
     tree: &'a TaskTree,
     belief: Belief,
     rng: ChaCha8Rng,
     backend: &'a mut dyn Backend,
     observers: Vec<&'o mut dyn Observer>,
-    options: RunOptions,
+    options: RunConfig,
+    metadata: RunMetadata,
     probe: [f64; 3],
     last_contact: Vec<Option<[f64; 3]>>,
     outcome: Vec<Option<bool>>,
@@ -223,11 +358,14 @@ pub struct Interpreter<'a, 'o> {
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
+    /// An interpreter of `tree` against `backend`, every event going to each of `observers`. The
+    /// initial particles are drawn here, from the planner's stream of `config`'s seed.
     pub fn new(
         tree: &'a TaskTree,
         backend: &'a mut dyn Backend,
         observers: Vec<&'o mut dyn Observer>,
-        options: RunOptions,
+        options: RunConfig,
+        metadata: RunMetadata,
     ) -> Interpreter<'a, 'o> {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_PLANNER));
         let belief = Belief::from_prior(tree, options.particles, &mut rng);
@@ -265,6 +403,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             resamplings: 0,
             recoveries: 0,
             options,
+            metadata,
         }
     }
 
@@ -297,14 +436,24 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.names().into_iter().zip(values.iter().copied()).collect()
     }
 
-    /// Run the whole tree, then reach the goal.
+    /// Run the whole tree, then reach the goal. The log's header is the first event; an error
+    /// leaves every event before it with the observers.
     pub fn run(mut self) -> Result<RunReport, RunError> {
+        if let Some(truth) = &self.options.truth
+            && truth.len() != self.tree.params.len()
+        {
+            return Err(RunError::Config(format!(
+                "the truth has {} values, the tree {} parameters",
+                truth.len(),
+                self.tree.params.len()
+            )));
+        }
         let truth = self.options.truth.as_ref().map(|t| self.named(t));
         let header = Event::Header {
             version: crate::log::LOG_VERSION,
-            file_hash: self.options.file_hash.clone(),
-            source: self.options.source.clone(),
-            file: self.options.file.clone(),
+            file_hash: self.metadata.file_hash.clone(),
+            source: self.metadata.source.clone(),
+            file: self.metadata.file.clone(),
             seed: self.options.seed,
             particles: self.options.particles,
             backend: self.backend.name().to_string(),
@@ -315,7 +464,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             policy: self.options.policy.name().to_string(),
         };
         self.emit(header)?;
-        self.options.policy.check(self.tree).map_err(RunError::Invalid)?;
+        self.options.policy.check(self.tree).map_err(RunError::Policy)?;
         self.snapshot("start");
         let root = self.tree.root;
         match self.options.policy {
@@ -334,9 +483,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let reached = self
             .backend
             .reach(goal)
-            .map_err(|BackendError(message)| RunError::Backend {
+            .map_err(|error| RunError::Backend {
                 step: self.step + 1,
-                message,
+                error,
             })?
             .reached;
         let goal_error = self
@@ -536,7 +685,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let tree = self.tree;
         let t = &tree.tasks[task];
         let TaskKind::Lower { sampler, .. } = &t.kind else {
-            return Err(RunError::Invalid("internal error: not a lower-level task".into()));
+            return Err(RunError::Internal("not a lower-level task".into()));
         };
         let anchor = match sampler.start {
             crate::tree::StartSpec::Anchored { task: a } => self.last_contact[a],
@@ -650,31 +799,18 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         task: Option<TaskId>,
         name: &str,
         index: usize,
-        c: Candidate,
+        c: Motion,
         model: CostModel,
         pred: &[f64],
         top: Vec<CandidateScore>,
     ) -> Result<Observation, RunError> {
-        let trajectory = Trajectory {
-            from: self.probe,
-            start: c.start,
-            direction: c.direction,
-            max_length: c.max_length,
-            guard: c.guard,
-            speed: c.speed,
-        };
+        let trajectory = Trajectory::new(self.probe, &c);
         self.step += 1;
         let observation = self
             .backend
             .execute(self.step, &trajectory)
-            .map_err(|BackendError(message)| RunError::Backend {
-                step: self.step,
-                message,
-            })?;
-        validate(&observation, &trajectory).map_err(|message| RunError::Backend {
-            step: self.step,
-            message,
-        })?;
+            .map_err(|error| RunError::Backend { step: self.step, error })?;
+        validate(&observation, &trajectory).map_err(|error| RunError::Backend { step: self.step, error })?;
         let transfer = distance(self.probe, c.start);
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
@@ -688,11 +824,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         {
             self.last_contact[task] = Some(observation.end);
         }
-        let sensor = Sensor {
-            sigma: self.tree.probe.noise,
-            miss: self.tree.probe.miss,
-            max_length: c.max_length,
-        };
+        let sensor = Sensor::new(&self.tree.probe, c.max_length);
         let observed = observation.value();
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
         self.history.push(Executed {
@@ -754,7 +886,7 @@ struct ActionSet<'s> {
     /// The task whose contact point the actions set (`None` for a baseline's own set).
     task: Option<TaskId>,
     name: &'s str,
-    candidates: &'s [Candidate],
+    candidates: &'s [Motion],
     localizes: &'s [usize],
     cost: CostModel,
     budget: Option<usize>,
@@ -773,10 +905,10 @@ fn min_gain(until: &[Termination]) -> f64 {
 /// (`[candidate][particle]`, `INFINITY` for no event; empty for executed candidates), computed in
 /// parallel over candidates; each value depends on its particle and candidate only, so the result
 /// is the same on any thread count.
-pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], executed: &[bool]) -> Vec<Vec<f64>> {
+pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Motion], executed: &[bool]) -> Vec<Vec<f64>> {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
-    let segments: Vec<Segment> = candidates.iter().map(Candidate::segment).collect();
+    let segments: Vec<Segment> = candidates.iter().map(Motion::segment).collect();
     // The worlds once per particle, then one column per candidate: the result is the only large
     // allocation (candidates x particles).
     let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
@@ -796,7 +928,7 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Candidate], execu
 }
 
 /// Expected cost of a candidate before it runs, from `probe`: its transfer plus the expected travel.
-fn expected_cost(model: CostModel, probe: [f64; 3], c: &Candidate, predictions: &[f64], weights: &[f64]) -> f64 {
+fn expected_cost(model: CostModel, probe: [f64; 3], c: &Motion, predictions: &[f64], weights: &[f64]) -> f64 {
     let transfer = distance(probe, c.start);
     let travel: f64 = predictions
         .iter()
@@ -814,7 +946,7 @@ pub fn score_candidates(
     tree: &TaskTree,
     belief: &Belief,
     params: &[usize],
-    candidates: &[Candidate],
+    candidates: &[Motion],
     executed: &[bool],
     probe: [f64; 3],
     model: CostModel,
@@ -847,11 +979,7 @@ pub fn score_candidates(
                 .zip(&predictions)
                 .map(|(&a, column)| {
                     let c = &candidates[a];
-                    let sensor = Sensor {
-                        sigma: tree.probe.noise,
-                        miss: tree.probe.miss,
-                        max_length: c.max_length,
-                    };
+                    let sensor = Sensor::new(&tree.probe, c.max_length);
                     let gain = prepared.gain(column, &sensor);
                     (a, gain, expected_cost(model, probe, c, column, &belief.weights))
                 })
@@ -884,7 +1012,7 @@ const PARTICLE_BLOCK: usize = 512;
 pub fn gains(
     belief: &Belief,
     params: &[usize],
-    candidates: &[Candidate],
+    candidates: &[Motion],
     executed: &[bool],
     predictions: &[Vec<f64>],
     sigma: f64,
@@ -918,20 +1046,18 @@ fn explains(predictions: &[f64], observed: f64, sigma: f64) -> bool {
 }
 
 /// A backend's observation must be physically possible.
-fn validate(o: &Observation, t: &Trajectory) -> Result<(), String> {
+fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
+    let impossible = |message: String| Err(BackendError::ImpossibleObservation(message));
     if let Some(d) = o.distance
         && (!d.is_finite() || d < 0.0 || d > t.max_length * (1.0 + 1e-9) + 1e-9)
     {
-        return Err(format!(
-            "impossible observation: distance {d} outside [0, {}]",
-            t.max_length
-        ));
+        return impossible(format!("distance {d} outside [0, {}]", t.max_length));
     }
     if o.fired && o.distance.is_none() {
-        return Err("impossible observation: the guard fired but no distance was given".into());
+        return impossible("the guard fired but no distance was given".into());
     }
     if o.end.iter().any(|v| !v.is_finite()) {
-        return Err("impossible observation: the probe's end position is not finite".into());
+        return impossible("the probe's end position is not finite".into());
     }
     Ok(())
 }

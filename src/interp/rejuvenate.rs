@@ -8,9 +8,10 @@
 //! regularisation: they spread copies of the same parent apart, but being accepted or rejected
 //! against the whole history they never leave the posterior.
 
-use super::{Interpreter, RunError, derive_seed};
+use super::{Interpreter, RunError};
 use crate::belief::cholesky;
 use crate::log::Event;
+use crate::seed::{SplitMix, derive_seed};
 use crate::world::World;
 use nalgebra::DMatrix;
 use rand::RngExt;
@@ -346,33 +347,4 @@ fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
         .collect();
     unmoved.dedup();
     moved.iter().filter(|m| **m).count() + unmoved.len()
-}
-
-/// SplitMix64 (Steele, Lea and Flood 2014): a tiny generator, seeded once per particle and sweep
-/// for that particle's Metropolis proposal (a few draws each, where seeding ChaCha would cost more
-/// than the draws).
-struct SplitMix(u64);
-
-impl rand::TryRng for SplitMix {
-    type Error = std::convert::Infallible;
-
-    fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        Ok(z ^ (z >> 31))
-    }
-
-    fn try_next_u32(&mut self) -> Result<u32, Self::Error> {
-        Ok((self.try_next_u64()? >> 32) as u32)
-    }
-
-    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Self::Error> {
-        for chunk in dst.chunks_mut(8) {
-            let bytes = self.try_next_u64()?.to_le_bytes();
-            chunk.copy_from_slice(&bytes[..chunk.len()]);
-        }
-        Ok(())
-    }
 }

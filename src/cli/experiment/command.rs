@@ -1,8 +1,9 @@
 //! `seqasub experiment`: compare policies over many simulated runs (see `docs/experiments.md`).
 
-use super::source;
-use seqasub::experiment::{self, Plan, Results};
-use seqasub::interp::Policy;
+use super::{Plan, Results};
+use crate::cli::experiment;
+use crate::cli::source;
+use seqasub::Policy;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;

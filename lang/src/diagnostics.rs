@@ -1,5 +1,6 @@
 //! Every diagnostic the compiler can report, with all of its wording in one place (`Problem::details`),
-//! and the renderers at the edge: miette's graphical report for people and a JSON record for editors.
+//! its stable code from one exhaustive match (`Problem::code`), and the renderers at the edge:
+//! miette's graphical report for people (feature `fancy`) and a JSON record for editors.
 //!
 //! Messages follow rustc's style: lowercase, no trailing period, code in backticks, the fix in `help`.
 
@@ -9,11 +10,14 @@ use std::fmt;
 /// A byte range in the source text.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 pub struct Span {
+    /// The first byte.
     pub start: usize,
+    /// One past the last byte.
     pub end: usize,
 }
 
 impl Span {
+    /// The bytes `start..end`.
     pub fn new(start: usize, end: usize) -> Span {
         Span { start, end }
     }
@@ -32,7 +36,7 @@ impl From<pest::Span<'_>> for Span {
 
 /// What went wrong, with the data its wording needs. One variant per stable code.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Problem {
+pub(crate) enum Problem {
     Syntax {
         expected: Vec<String>,
         found: String,
@@ -161,6 +165,7 @@ pub enum Problem {
         what: &'static str,
         expected: String,
         found: String,
+        hint: UnitHint,
     },
     TypeMismatch {
         what: &'static str,
@@ -189,120 +194,267 @@ pub enum Problem {
 }
 
 /// The wording of one diagnostic.
-pub struct Details {
-    pub code: &'static str,
-    pub message: String,
-    pub label: String,
-    pub help: Option<String>,
+pub(crate) struct Details {
+    pub(crate) code: &'static str,
+    pub(crate) message: String,
+    pub(crate) label: String,
+    pub(crate) help: Option<String>,
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> Option<String> {
     suggestion.as_ref().map(|s| format!("did you mean `{s}`?"))
 }
 
-impl Problem {
-    /// Every code with its one-line explanation, in the order of `docs/language.md`.
-    pub const CODES: &'static [(&'static str, &'static str)] = &[
-        ("seqasub::syntax", "the text does not follow the grammar"),
-        (
-            "seqasub::too_deep",
-            "brackets or parentheses nest deeper than the compiler accepts",
-        ),
-        (
-            "seqasub::unknown_parameter",
-            "a name that is not a declared world parameter",
-        ),
-        ("seqasub::unknown_task", "a name that is not a declared task"),
-        (
-            "seqasub::unknown_function",
-            "a call of a function the expression language does not have",
-        ),
-        (
-            "seqasub::unknown_unit",
-            "a unit that is not one of m, cm, mm, deg, rad, s, m/s, cm/s, mm/s",
-        ),
-        ("seqasub::unknown_field", "a field that the section does not have"),
-        ("seqasub::duplicate_parameter", "two parameters with the same name"),
-        ("seqasub::duplicate_task", "two tasks with the same name"),
-        ("seqasub::duplicate_shape", "two shapes with the same name"),
-        ("seqasub::duplicate_field", "a field given twice in one section"),
-        (
-            "seqasub::duplicate_section",
-            "a `world`, `probe` or `belief` section given twice",
-        ),
-        ("seqasub::duplicate_clause", "a clause given twice in one task"),
-        (
-            "seqasub::missing_section",
-            "a required section (`world`, `probe`) is absent",
-        ),
-        ("seqasub::missing_field", "a required field or clause is absent"),
-        ("seqasub::hierarchy_cycle", "a task is its own descendant"),
-        ("seqasub::unreachable_task", "a task that the root never reaches"),
-        ("seqasub::no_root", "no task is marked `root`"),
-        ("seqasub::multiple_roots", "more than one task is marked `root`"),
-        ("seqasub::multiple_parents", "a task listed as a child of two tasks"),
-        (
-            "seqasub::task_without_body",
-            "a task with neither `children` nor `actions`",
-        ),
-        ("seqasub::mixed_task", "a task with both `children` and `actions`"),
-        (
-            "seqasub::clause_not_allowed",
-            "a clause that this kind of task cannot have",
-        ),
-        (
-            "seqasub::anchor_not_lower",
-            "an anchor names a task that makes no contact of its own",
-        ),
-        (
-            "seqasub::anchor_not_before",
-            "an anchor names a task that is not guaranteed to run first",
-        ),
-        (
-            "seqasub::threshold_not_localized",
-            "a termination threshold on a parameter the task does not localise",
-        ),
-        (
-            "seqasub::not_positive",
-            "a quantity that must be positive is zero or negative",
-        ),
-        ("seqasub::not_finite", "a number that is infinite or not a number"),
-        ("seqasub::not_integer", "a count that is not a whole number"),
-        ("seqasub::out_of_range", "a value outside its allowed range"),
-        ("seqasub::over_limit", "a count above the documented limit"),
-        (
-            "seqasub::dimension_mismatch",
-            "an operation on quantities of different dimensions",
-        ),
-        (
-            "seqasub::unit_mismatch",
-            "a quantity of the wrong dimension for its place",
-        ),
-        (
-            "seqasub::type_mismatch",
-            "a vector where a number is needed, or the reverse",
-        ),
-        (
-            "seqasub::wrong_arity",
-            "a function called with the wrong number of arguments",
-        ),
-        (
-            "seqasub::not_constant",
-            "an uncertain parameter where a known value is needed",
-        ),
-        (
-            "seqasub::not_positive_definite",
-            "correlations that do not form a valid covariance",
-        ),
-        (
-            "seqasub::invalid_bounds",
-            "truncation bounds that are empty or exclude the mean",
-        ),
-        ("seqasub::internal", "a bug in seqasub; please report it"),
+/// The stable code of a diagnostic. `Code::ALL` lists every code in the order of
+/// `docs/language.md`; the assertion below it makes the compiler refuse a code left out of it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) enum Code {
+    Syntax,
+    TooDeep,
+    TooLong,
+    UnknownParameter,
+    UnknownTask,
+    UnknownFunction,
+    UnknownUnit,
+    UnknownField,
+    DuplicateParameter,
+    DuplicateTask,
+    DuplicateShape,
+    DuplicateField,
+    DuplicateSection,
+    DuplicateClause,
+    MissingSection,
+    MissingField,
+    HierarchyCycle,
+    UnreachableTask,
+    NoRoot,
+    MultipleRoots,
+    MultipleParents,
+    TaskWithoutBody,
+    MixedTask,
+    ClauseNotAllowed,
+    AnchorNotLower,
+    AnchorNotBefore,
+    ThresholdNotLocalized,
+    NotPositive,
+    NotFinite,
+    NotInteger,
+    OutOfRange,
+    OverLimit,
+    DimensionMismatch,
+    UnitMismatch,
+    TypeMismatch,
+    WrongArity,
+    NotConstant,
+    NotPositiveDefinite,
+    InvalidBounds,
+    Internal,
+}
+
+impl Code {
+    /// Every code, in the order of the variants.
+    pub(crate) const ALL: [Code; 40] = [
+        Code::Syntax,
+        Code::TooDeep,
+        Code::TooLong,
+        Code::UnknownParameter,
+        Code::UnknownTask,
+        Code::UnknownFunction,
+        Code::UnknownUnit,
+        Code::UnknownField,
+        Code::DuplicateParameter,
+        Code::DuplicateTask,
+        Code::DuplicateShape,
+        Code::DuplicateField,
+        Code::DuplicateSection,
+        Code::DuplicateClause,
+        Code::MissingSection,
+        Code::MissingField,
+        Code::HierarchyCycle,
+        Code::UnreachableTask,
+        Code::NoRoot,
+        Code::MultipleRoots,
+        Code::MultipleParents,
+        Code::TaskWithoutBody,
+        Code::MixedTask,
+        Code::ClauseNotAllowed,
+        Code::AnchorNotLower,
+        Code::AnchorNotBefore,
+        Code::ThresholdNotLocalized,
+        Code::NotPositive,
+        Code::NotFinite,
+        Code::NotInteger,
+        Code::OutOfRange,
+        Code::OverLimit,
+        Code::DimensionMismatch,
+        Code::UnitMismatch,
+        Code::TypeMismatch,
+        Code::WrongArity,
+        Code::NotConstant,
+        Code::NotPositiveDefinite,
+        Code::InvalidBounds,
+        Code::Internal,
     ];
 
-    pub fn details(&self) -> Details {
-        let d = |code: &'static str, message: String, label: String, help: Option<String>| Details {
+    /// The code as users see it (`seqasub::unknown_task`).
+    pub(crate) const fn as_str(self) -> &'static str {
+        match self {
+            Code::Syntax => "seqasub::syntax",
+            Code::TooDeep => "seqasub::too_deep",
+            Code::TooLong => "seqasub::too_long",
+            Code::UnknownParameter => "seqasub::unknown_parameter",
+            Code::UnknownTask => "seqasub::unknown_task",
+            Code::UnknownFunction => "seqasub::unknown_function",
+            Code::UnknownUnit => "seqasub::unknown_unit",
+            Code::UnknownField => "seqasub::unknown_field",
+            Code::DuplicateParameter => "seqasub::duplicate_parameter",
+            Code::DuplicateTask => "seqasub::duplicate_task",
+            Code::DuplicateShape => "seqasub::duplicate_shape",
+            Code::DuplicateField => "seqasub::duplicate_field",
+            Code::DuplicateSection => "seqasub::duplicate_section",
+            Code::DuplicateClause => "seqasub::duplicate_clause",
+            Code::MissingSection => "seqasub::missing_section",
+            Code::MissingField => "seqasub::missing_field",
+            Code::HierarchyCycle => "seqasub::hierarchy_cycle",
+            Code::UnreachableTask => "seqasub::unreachable_task",
+            Code::NoRoot => "seqasub::no_root",
+            Code::MultipleRoots => "seqasub::multiple_roots",
+            Code::MultipleParents => "seqasub::multiple_parents",
+            Code::TaskWithoutBody => "seqasub::task_without_body",
+            Code::MixedTask => "seqasub::mixed_task",
+            Code::ClauseNotAllowed => "seqasub::clause_not_allowed",
+            Code::AnchorNotLower => "seqasub::anchor_not_lower",
+            Code::AnchorNotBefore => "seqasub::anchor_not_before",
+            Code::ThresholdNotLocalized => "seqasub::threshold_not_localized",
+            Code::NotPositive => "seqasub::not_positive",
+            Code::NotFinite => "seqasub::not_finite",
+            Code::NotInteger => "seqasub::not_integer",
+            Code::OutOfRange => "seqasub::out_of_range",
+            Code::OverLimit => "seqasub::over_limit",
+            Code::DimensionMismatch => "seqasub::dimension_mismatch",
+            Code::UnitMismatch => "seqasub::unit_mismatch",
+            Code::TypeMismatch => "seqasub::type_mismatch",
+            Code::WrongArity => "seqasub::wrong_arity",
+            Code::NotConstant => "seqasub::not_constant",
+            Code::NotPositiveDefinite => "seqasub::not_positive_definite",
+            Code::InvalidBounds => "seqasub::invalid_bounds",
+            Code::Internal => "seqasub::internal",
+        }
+    }
+
+    /// The one-line explanation of the code, as `docs/language.md` gives it.
+    pub(crate) const fn explanation(self) -> &'static str {
+        match self {
+            Code::Syntax => "the text does not follow the grammar",
+            Code::TooDeep => "brackets or parentheses nest deeper than the compiler accepts",
+            Code::TooLong => "an expression with more operators than the compiler accepts",
+            Code::UnknownParameter => "a name that is not a declared world parameter",
+            Code::UnknownTask => "a name that is not a declared task",
+            Code::UnknownFunction => "a call of a function the expression language does not have",
+            Code::UnknownUnit => "a unit that is not one of m, cm, mm, deg, rad, s, m/s, cm/s, mm/s",
+            Code::UnknownField => "a field that the section does not have",
+            Code::DuplicateParameter => "two parameters with the same name",
+            Code::DuplicateTask => "two tasks with the same name",
+            Code::DuplicateShape => "two shapes with the same name",
+            Code::DuplicateField => "a field given twice in one section",
+            Code::DuplicateSection => "a `world`, `probe` or `belief` section given twice",
+            Code::DuplicateClause => "a clause given twice in one task",
+            Code::MissingSection => "a required section (`world`, `probe`) is absent",
+            Code::MissingField => "a required field or clause is absent",
+            Code::HierarchyCycle => "a task is its own descendant",
+            Code::UnreachableTask => "a task that the root never reaches",
+            Code::NoRoot => "no task is marked `root`",
+            Code::MultipleRoots => "more than one task is marked `root`",
+            Code::MultipleParents => "a task listed as a child of two tasks",
+            Code::TaskWithoutBody => "a task with neither `children` nor `actions`",
+            Code::MixedTask => "a task with both `children` and `actions`",
+            Code::ClauseNotAllowed => "a clause that this kind of task cannot have",
+            Code::AnchorNotLower => "an anchor names a task that makes no contact of its own",
+            Code::AnchorNotBefore => "an anchor names a task that is not guaranteed to run first",
+            Code::ThresholdNotLocalized => "a termination threshold on a parameter the task does not localise",
+            Code::NotPositive => "a quantity that must be positive is zero or negative",
+            Code::NotFinite => "a number that is infinite or not a number",
+            Code::NotInteger => "a count that is not a whole number",
+            Code::OutOfRange => "a value outside its allowed range",
+            Code::OverLimit => "a count above the documented limit",
+            Code::DimensionMismatch => "an operation on quantities of different dimensions",
+            Code::UnitMismatch => "a quantity of the wrong dimension for its place",
+            Code::TypeMismatch => "a vector where a number is needed, or the reverse",
+            Code::WrongArity => "a function called with the wrong number of arguments",
+            Code::NotConstant => "an uncertain parameter where a known value is needed",
+            Code::NotPositiveDefinite => "correlations that do not form a valid covariance",
+            Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
+            Code::Internal => "a bug in seqasub; please report it",
+        }
+    }
+}
+
+// `Code::ALL` holds every variant, in order: the last variant's index is its length minus one, and
+// each entry sits at its own index.
+const _: () = {
+    assert!(Code::Internal as usize + 1 == Code::ALL.len());
+    let mut i = 0;
+    while i < Code::ALL.len() {
+        assert!(Code::ALL[i] as usize == i);
+        i += 1;
+    }
+};
+
+/// Every diagnostic code with its one-line explanation, in the order of `docs/language.md`.
+pub fn codes() -> impl Iterator<Item = (&'static str, &'static str)> {
+    Code::ALL.iter().map(|c| (c.as_str(), c.explanation()))
+}
+
+impl Problem {
+    /// The stable code of this problem: one arm per variant, so a new problem needs a code.
+    pub(crate) fn code(&self) -> Code {
+        match self {
+            Problem::Syntax { .. } => Code::Syntax,
+            Problem::TooDeep { .. } => Code::TooDeep,
+            Problem::TooLong { .. } => Code::TooLong,
+            Problem::UnknownParameter { .. } => Code::UnknownParameter,
+            Problem::UnknownTask { .. } => Code::UnknownTask,
+            Problem::UnknownFunction { .. } => Code::UnknownFunction,
+            Problem::UnknownUnit { .. } => Code::UnknownUnit,
+            Problem::UnknownField { .. } => Code::UnknownField,
+            Problem::DuplicateParameter { .. } => Code::DuplicateParameter,
+            Problem::DuplicateTask { .. } => Code::DuplicateTask,
+            Problem::DuplicateShape { .. } => Code::DuplicateShape,
+            Problem::DuplicateField { .. } => Code::DuplicateField,
+            Problem::DuplicateSection { .. } => Code::DuplicateSection,
+            Problem::DuplicateClause { .. } => Code::DuplicateClause,
+            Problem::MissingSection { .. } => Code::MissingSection,
+            Problem::MissingField { .. } => Code::MissingField,
+            Problem::HierarchyCycle { .. } => Code::HierarchyCycle,
+            Problem::UnreachableTask { .. } => Code::UnreachableTask,
+            Problem::NoRoot => Code::NoRoot,
+            Problem::MultipleRoots { .. } => Code::MultipleRoots,
+            Problem::MultipleParents { .. } => Code::MultipleParents,
+            Problem::TaskWithoutBody { .. } => Code::TaskWithoutBody,
+            Problem::MixedTask { .. } => Code::MixedTask,
+            Problem::ClauseNotAllowed { .. } => Code::ClauseNotAllowed,
+            Problem::AnchorNotLower { .. } => Code::AnchorNotLower,
+            Problem::AnchorNotBefore { .. } => Code::AnchorNotBefore,
+            Problem::ThresholdNotLocalized { .. } => Code::ThresholdNotLocalized,
+            Problem::NotPositive { .. } => Code::NotPositive,
+            Problem::NotFinite { .. } => Code::NotFinite,
+            Problem::NotInteger { .. } => Code::NotInteger,
+            Problem::OutOfRange { .. } => Code::OutOfRange,
+            Problem::OverLimit { .. } => Code::OverLimit,
+            Problem::DimensionMismatch { .. } => Code::DimensionMismatch,
+            Problem::UnitMismatch { .. } => Code::UnitMismatch,
+            Problem::TypeMismatch { .. } => Code::TypeMismatch,
+            Problem::WrongArity { .. } => Code::WrongArity,
+            Problem::NotConstant { .. } => Code::NotConstant,
+            Problem::NotPositiveDefinite { .. } => Code::NotPositiveDefinite,
+            Problem::InvalidBounds { .. } => Code::InvalidBounds,
+            Problem::Internal { .. } => Code::Internal,
+        }
+    }
+
+    pub(crate) fn details(&self) -> Details {
+        let code = self.code().as_str();
+        let d = |message: String, label: String, help: Option<String>| Details {
             code,
             message,
             label,
@@ -316,45 +468,38 @@ impl Problem {
                     n => format!("{} or {}", expected[..n - 1].join(", "), expected[n - 1]),
                 };
                 d(
-                    "seqasub::syntax",
                     format!("expected {list}, found {found}"),
                     format!("expected {list} here"),
                     None,
                 )
             }
             Problem::TooDeep { limit } => d(
-                "seqasub::too_deep",
                 format!("brackets nest more than {limit} levels deep"),
                 "this bracket is too deep".into(),
                 Some("split the expression; no hierarchy file needs this depth".into()),
             ),
             Problem::TooLong { limit } => d(
-                "seqasub::too_long",
                 format!("this expression has more than {limit} operators"),
                 "too long".into(),
                 Some("split it; no hierarchy file needs an expression this long".into()),
             ),
             Problem::UnknownParameter { name, suggestion } => d(
-                "seqasub::unknown_parameter",
                 format!("unknown parameter `{name}`"),
                 "not a parameter of the world".into(),
                 did_you_mean(suggestion).or_else(|| Some("declare it in `world { param ... }`".into())),
             ),
             Problem::UnknownTask { name, suggestion } => d(
-                "seqasub::unknown_task",
                 format!("unknown task `{name}`"),
                 "no task has this name".into(),
                 did_you_mean(suggestion).or_else(|| Some(format!("declare it with `task {name} {{ ... }}`"))),
             ),
             Problem::UnknownFunction { name, suggestion } => d(
-                "seqasub::unknown_function",
                 format!("unknown function `{name}`"),
                 "not a function of the expression language".into(),
                 did_you_mean(suggestion)
                     .or_else(|| Some("the functions are `min`, `max`, `abs`, `sqrt`, `sin` and `cos`".into())),
             ),
             Problem::UnknownUnit { unit, suggestion } => d(
-                "seqasub::unknown_unit",
                 format!("unknown unit `{unit}`"),
                 "not a unit seqasub knows".into(),
                 did_you_mean(suggestion).or_else(|| {
@@ -362,7 +507,6 @@ impl Problem {
                 }),
             ),
             Problem::UnknownField { section, field, known } => d(
-                "seqasub::unknown_field",
                 format!("`{section}` has no field `{field}`"),
                 "unknown field".into(),
                 Some(format!(
@@ -371,61 +515,51 @@ impl Problem {
                 )),
             ),
             Problem::DuplicateParameter { name } => d(
-                "seqasub::duplicate_parameter",
                 format!("parameter `{name}` is declared twice"),
                 "declared again here".into(),
                 Some("rename one of them".into()),
             ),
             Problem::DuplicateTask { name } => d(
-                "seqasub::duplicate_task",
                 format!("task `{name}` is declared twice"),
                 "declared again here".into(),
                 Some("rename one of them".into()),
             ),
             Problem::DuplicateShape { name } => d(
-                "seqasub::duplicate_shape",
                 format!("shape `{name}` is declared twice"),
                 "declared again here".into(),
                 Some("rename one of them".into()),
             ),
             Problem::DuplicateField { section, field } => d(
-                "seqasub::duplicate_field",
                 format!("`{field}` is given twice in `{section}`"),
                 "given again here".into(),
                 Some("keep one of them".into()),
             ),
             Problem::DuplicateSection { section } => d(
-                "seqasub::duplicate_section",
                 format!("the file has two `{section}` sections"),
                 "second section".into(),
                 Some(format!("merge them into one `{section} {{ ... }}`")),
             ),
             Problem::DuplicateClause { clause } => d(
-                "seqasub::duplicate_clause",
                 format!("`{clause}` is given twice in one task"),
                 "given again here".into(),
                 Some("keep one of them; join termination terms with `or`".into()),
             ),
             Problem::MissingSection { section, example } => d(
-                "seqasub::missing_section",
                 format!("the file has no `{section}` section"),
                 "the file starts here".into(),
                 Some(format!("add a section such as `{example}`")),
             ),
             Problem::MissingField { owner, field, example } => d(
-                "seqasub::missing_field",
                 format!("{owner} has no `{field}`"),
                 format!("`{field}` is missing here"),
                 Some(format!("add `{example}`")),
             ),
             Problem::HierarchyCycle { path } => d(
-                "seqasub::hierarchy_cycle",
                 format!("the hierarchy has a cycle: {}", path.join(" -> ")),
                 "this child closes the cycle".into(),
                 Some("a task cannot be its own descendant; remove one of these children".into()),
             ),
             Problem::UnreachableTask { name, root } => d(
-                "seqasub::unreachable_task",
                 format!("task `{name}` is never reached from the root `{root}`"),
                 "no task lists this one as a child".into(),
                 Some(format!(
@@ -433,13 +567,11 @@ impl Problem {
                 )),
             ),
             Problem::NoRoot => d(
-                "seqasub::no_root",
                 "no task is marked as the root".into(),
                 "the file starts here".into(),
                 Some("mark the top of the hierarchy with `root task Name { ... }`".into()),
             ),
             Problem::MultipleRoots { name, first } => d(
-                "seqasub::multiple_roots",
                 format!("task `{name}` is a second root (the first is `{first}`)"),
                 "second root".into(),
                 Some("a hierarchy has one root; remove `root` from one of them".into()),
@@ -449,13 +581,11 @@ impl Problem {
                 first_parent,
                 second_parent,
             } => d(
-                "seqasub::multiple_parents",
                 format!("task `{name}` is a child of both `{first_parent}` and `{second_parent}`"),
                 "listed a second time here".into(),
                 Some("a hierarchy is a tree: declare a copy of the task under another name".into()),
             ),
             Problem::TaskWithoutBody { name } => d(
-                "seqasub::task_without_body",
                 format!("task `{name}` has neither children nor actions"),
                 "this task has nothing to do".into(),
                 Some(
@@ -464,79 +594,71 @@ impl Problem {
                 ),
             ),
             Problem::MixedTask { name } => d(
-                "seqasub::mixed_task",
                 format!("task `{name}` has both children and actions"),
                 "a task is either higher-level or lower-level".into(),
                 Some("move the actions into a child task of their own".into()),
             ),
             Problem::ClauseNotAllowed { clause, reason } => d(
-                "seqasub::clause_not_allowed",
                 format!("`{clause}` is not allowed here: {reason}"),
                 "not allowed here".into(),
                 None,
             ),
             Problem::AnchorNotLower { anchor } => d(
-                "seqasub::anchor_not_lower",
                 format!("task `{anchor}` makes no contact of its own to anchor on"),
                 "a higher-level task".into(),
                 Some("anchor on one of its lower-level descendants instead".into()),
             ),
             Problem::AnchorNotBefore { task, anchor, reason } => d(
-                "seqasub::anchor_not_before",
                 format!("`{task}` starts at the contact of `{anchor}`, which is not guaranteed to run first"),
                 reason.clone(),
                 Some("anchor on a task in another branch of the hierarchy, so that its branch runs first".into()),
             ),
             Problem::ThresholdNotLocalized { param, task } => d(
-                "seqasub::threshold_not_localized",
                 format!("task `{task}` has a threshold on `{param}`, which it does not localise"),
                 "not in the task's `localizes`".into(),
                 Some(format!("add `{param}` to `localizes`, or drop it from the threshold")),
             ),
             Problem::NotPositive { what, value } => d(
-                "seqasub::not_positive",
                 format!("{what} must be positive, found {value}"),
                 "not positive".into(),
                 None,
             ),
             Problem::NotFinite { what } => d(
-                "seqasub::not_finite",
                 format!("{what} is not a finite number"),
                 "infinite or not a number".into(),
                 Some("check for a division by zero or a literal too large for a 64-bit float".into()),
             ),
             Problem::NotInteger { what, value } => d(
-                "seqasub::not_integer",
                 format!("{what} must be a whole number, found {value}"),
                 "not a whole number".into(),
                 None,
             ),
             Problem::OutOfRange { what, value, range } => d(
-                "seqasub::out_of_range",
                 format!("{what} must lie in {range}, found {value}"),
                 "out of range".into(),
                 None,
             ),
             Problem::OverLimit { what, value, limit } => d(
-                "seqasub::over_limit",
                 format!("{what} is {value}, over the limit of {limit}"),
                 "too large".into(),
                 Some("the limit keeps a run within memory; see `docs/language.md`, section Limits".into()),
             ),
             Problem::DimensionMismatch { op, left, right } => d(
-                "seqasub::dimension_mismatch",
                 format!("cannot {op} {left} and {right}"),
                 format!("{left} {} {right}", if *op == "compare" { "vs" } else { "with" }),
                 Some("both sides must have the same dimension; check the units".into()),
             ),
-            Problem::UnitMismatch { what, expected, found } => d(
-                "seqasub::unit_mismatch",
+            Problem::UnitMismatch {
+                what,
+                expected,
+                found,
+                hint,
+            } => d(
                 format!("{what} must be {expected}, found {found}"),
                 format!("this is {found}"),
-                Some(unit_help(expected)),
+                Some(unit_help(*hint)),
             ),
             Problem::TypeMismatch { what, expected, found } => d(
-                "seqasub::type_mismatch",
                 format!("{what} must be {expected}, found {found}"),
                 format!("expected {expected}"),
                 None,
@@ -546,19 +668,16 @@ impl Problem {
                 expected,
                 found,
             } => d(
-                "seqasub::wrong_arity",
                 format!("`{function}` takes {expected}, found {found}"),
                 "wrong number of arguments".into(),
                 None,
             ),
             Problem::NotConstant { what, param } => d(
-                "seqasub::not_constant",
                 format!("{what} must be known before the run, but it depends on parameter `{param}`"),
                 "depends on an uncertain parameter".into(),
                 Some("only shapes and the goal may depend on world parameters".into()),
             ),
             Problem::NotPositiveDefinite { params } => d(
-                "seqasub::not_positive_definite",
                 format!(
                     "the correlations between {} do not form a positive-definite covariance",
                     params.join(", ")
@@ -567,13 +686,11 @@ impl Problem {
                 Some("correlations must be consistent with each other; make them smaller in magnitude".into()),
             ),
             Problem::InvalidBounds { param, reason } => d(
-                "seqasub::invalid_bounds",
                 format!("the bounds of `{param}` are invalid: {reason}"),
                 "invalid bounds".into(),
                 Some("write `in [low, high]` with low < mean < high".into()),
             ),
             Problem::Internal { message } => d(
-                "seqasub::internal",
                 format!("internal error: {message}"),
                 "while compiling this".into(),
                 Some("this is a bug in seqasub, not in your file; please report it with the file".into()),
@@ -582,28 +699,44 @@ impl Problem {
     }
 }
 
-fn unit_help(expected: &str) -> String {
-    if expected.contains("length") {
-        "write a length with a unit, e.g. `5 mm`, `2 cm` or `1.2 m`".into()
-    } else if expected.contains("angle") {
-        "write an angle with a unit, e.g. `30 deg` or `0.5 rad`".into()
-    } else if expected.contains("speed") {
-        "write a speed with a unit, e.g. `5 cm/s`".into()
-    } else {
-        "write a plain number without a unit".into()
-    }
+/// What kind of quantity a place expects: it picks the help of a unit mismatch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum UnitHint {
+    Length,
+    Angle,
+    Speed,
+    Duration,
+    Plain,
 }
 
-/// One diagnostic: a problem at a place, with optional secondary places.
+fn unit_help(hint: UnitHint) -> String {
+    match hint {
+        UnitHint::Length => "write a length with a unit, e.g. `5 mm`, `2 cm` or `1.2 m`",
+        UnitHint::Angle => "write an angle with a unit, e.g. `30 deg` or `0.5 rad`",
+        UnitHint::Speed => "write a speed with a unit, e.g. `5 cm/s`",
+        UnitHint::Duration => "write a duration with a unit, e.g. `2 s`",
+        UnitHint::Plain => "write a plain number without a unit",
+    }
+    .into()
+}
+
+/// One diagnostic: a problem at a place in the source, with optional secondary places.
+///
+/// Its wording comes from one place (`Problem::details`); [`Display`](fmt::Display) gives
+/// `error[CODE]: MESSAGE` and, without the source at hand, no position. [`CompileError`]
+/// (which keeps the source) renders positions, and [`render`] (feature `fancy`) draws the source
+/// with the spans underlined.
+///
+/// [`CompileError`]: crate::CompileError
 #[derive(Clone, Debug, PartialEq)]
 pub struct Diagnostic {
-    pub problem: Problem,
-    pub span: Span,
-    pub related: Vec<(Span, String)>,
+    pub(crate) problem: Problem,
+    pub(crate) span: Span,
+    pub(crate) related: Vec<(Span, String)>,
 }
 
 impl Diagnostic {
-    pub fn new(problem: Problem, span: Span) -> Diagnostic {
+    pub(crate) fn new(problem: Problem, span: Span) -> Diagnostic {
         Diagnostic {
             problem,
             span,
@@ -611,15 +744,71 @@ impl Diagnostic {
         }
     }
 
-    pub fn with_related(mut self, span: Span, label: impl Into<String>) -> Diagnostic {
+    pub(crate) fn with_related(mut self, span: Span, label: impl Into<String>) -> Diagnostic {
         self.related.push((span, label.into()));
         self
     }
 
+    /// The stable code, e.g. `seqasub::unknown_task` (see [`codes`]).
     pub fn code(&self) -> &'static str {
-        self.problem.details().code
+        self.problem.code().as_str()
+    }
+
+    /// The message, in rustc's style: lowercase, no trailing period.
+    pub fn message(&self) -> String {
+        self.problem.details().message
+    }
+
+    /// The label of the primary span, readable on its own.
+    pub fn label(&self) -> String {
+        self.problem.details().label
+    }
+
+    /// How to fix it, when there is something to say.
+    pub fn help(&self) -> Option<String> {
+        self.problem.details().help
+    }
+
+    /// The bytes of the source at fault.
+    pub fn span(&self) -> Span {
+        self.span
+    }
+
+    /// Secondary places, each with its label (the first declaration of a duplicate, ...).
+    pub fn related(&self) -> &[(Span, String)] {
+        &self.related
+    }
+
+    /// Whether this reports a bug in seqasub rather than a mistake in the file.
+    pub fn is_internal(&self) -> bool {
+        self.problem.code() == Code::Internal
+    }
+
+    /// The diagnostic as a JSON-ready record for editors, positions computed in `source`.
+    pub fn to_json<'a>(&self, file: &'a str, source: &str) -> JsonDiagnostic<'a> {
+        let details = self.problem.details();
+        let (line, column) = line_column(source, self.span.start);
+        JsonDiagnostic {
+            code: details.code,
+            message: details.message,
+            file,
+            line,
+            column,
+            span: self.span,
+            label: details.label,
+            help: details.help,
+        }
     }
 }
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let details = self.problem.details();
+        write!(f, "error[{}]: {}", details.code, details.message)
+    }
+}
+
+impl std::error::Error for Diagnostic {}
 
 /// 1-based line and column (in characters) of a byte offset.
 pub fn line_column(source: &str, offset: usize) -> (usize, usize) {
@@ -637,90 +826,113 @@ fn floor_char_boundary(source: &str, mut offset: usize) -> usize {
     offset
 }
 
-/// A diagnostic as a JSON record for editors.
-#[derive(Serialize)]
+/// A diagnostic as a JSON record for editors (`seqasub check --format json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct JsonDiagnostic<'a> {
+    /// The stable code.
     pub code: &'static str,
+    /// The message.
     pub message: String,
+    /// The file's name as given.
     pub file: &'a str,
+    /// 1-based line of the span's start.
     pub line: usize,
+    /// 1-based column, in characters, of the span's start.
     pub column: usize,
+    /// The span in bytes.
     pub span: Span,
+    /// The primary label.
     pub label: String,
+    /// How to fix it.
     pub help: Option<String>,
 }
 
-impl Diagnostic {
-    pub fn to_json<'a>(&self, file: &'a str, source: &str) -> JsonDiagnostic<'a> {
-        let details = self.problem.details();
-        let (line, column) = line_column(source, self.span.start);
-        JsonDiagnostic {
-            code: details.code,
-            message: details.message,
-            file,
-            line,
-            column,
-            span: self.span,
-            label: details.label,
-            help: details.help,
-        }
-    }
-}
+#[cfg(feature = "fancy")]
+mod fancy {
+    //! miette's view of a diagnostic: codes, help and labelled spans.
+    use super::{Diagnostic, Span};
+    use std::fmt;
 
-/// A diagnostic bound to its source, in miette's terms.
-struct Report<'a> {
-    details: Details,
-    diagnostic: &'a Diagnostic,
-    source: miette::NamedSource<String>,
-}
-
-impl fmt::Debug for Report<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.details.message)
-    }
-}
-
-impl fmt::Display for Report<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.details.message)
-    }
-}
-
-impl std::error::Error for Report<'_> {}
-
-impl miette::Diagnostic for Report<'_> {
-    fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
-        Some(Box::new(self.details.code))
+    fn clamp(span: Span, len: usize) -> (usize, usize) {
+        let start = span.start.min(len);
+        let end = span.end.clamp(start, len);
+        (start, end - start)
     }
 
-    fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
-        self.details.help.as_ref().map(|h| Box::new(h) as Box<dyn fmt::Display>)
-    }
-
-    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-        Some(&self.source)
-    }
-
-    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
-        let len = self.source.inner().len();
-        let clamp = |span: Span| {
-            let start = span.start.min(len);
-            let end = span.end.clamp(start, len);
-            (start, end - start)
-        };
+    /// The primary label and the related ones, clamped to a source of `len` bytes.
+    pub(super) fn labels(diagnostic: &Diagnostic, len: usize) -> Vec<miette::LabeledSpan> {
         let mut labels = vec![miette::LabeledSpan::new_primary_with_span(
-            Some(self.details.label.clone()),
-            clamp(self.diagnostic.span),
+            Some(diagnostic.label()),
+            clamp(diagnostic.span, len),
         )];
-        for (span, label) in &self.diagnostic.related {
-            labels.push(miette::LabeledSpan::new_with_span(Some(label.clone()), clamp(*span)));
+        for (span, label) in &diagnostic.related {
+            labels.push(miette::LabeledSpan::new_with_span(
+                Some(label.clone()),
+                clamp(*span, len),
+            ));
         }
-        Some(Box::new(labels.into_iter()))
+        labels
+    }
+
+    /// A diagnostic on its own has no source: miette draws it with the source of the report it is
+    /// related to (a [`CompileError`](crate::CompileError)).
+    impl miette::Diagnostic for Diagnostic {
+        fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+            Some(Box::new(self.code()))
+        }
+
+        fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+            self.help().map(|h| Box::new(h) as Box<dyn fmt::Display>)
+        }
+
+        fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+            Some(Box::new(labels(self, usize::MAX).into_iter()))
+        }
+    }
+
+    /// A diagnostic bound to its source, in miette's terms.
+    pub(super) struct Report<'a> {
+        pub(super) message: String,
+        pub(super) diagnostic: &'a Diagnostic,
+        pub(super) source: miette::NamedSource<String>,
+    }
+
+    impl fmt::Debug for Report<'_> {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&self.message)
+        }
+    }
+
+    impl fmt::Display for Report<'_> {
+        fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(&self.message)
+        }
+    }
+
+    impl std::error::Error for Report<'_> {}
+
+    impl miette::Diagnostic for Report<'_> {
+        fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+            Some(Box::new(self.diagnostic.code()))
+        }
+
+        fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+            self.diagnostic.help().map(|h| Box::new(h) as Box<dyn fmt::Display>)
+        }
+
+        fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+            Some(&self.source)
+        }
+
+        fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+            Some(Box::new(labels(self.diagnostic, self.source.inner().len()).into_iter()))
+        }
     }
 }
 
-/// Render diagnostics as a person reads them: plain (no colour, for golden files and pipes) or
-/// in colour for a terminal.
+/// Render diagnostics as a person reads them, with the source drawn and the spans underlined:
+/// plain (no colour, for golden files and pipes) or in colour for a terminal.
+#[cfg(feature = "fancy")]
 pub fn render(diagnostics: &[Diagnostic], file_name: &str, source: &str, colour: bool) -> String {
     let theme = if colour {
         miette::GraphicalTheme::unicode()
@@ -730,13 +942,13 @@ pub fn render(diagnostics: &[Diagnostic], file_name: &str, source: &str, colour:
     let handler = miette::GraphicalReportHandler::new_themed(theme).with_width(100);
     let mut out = String::new();
     for diagnostic in diagnostics {
-        let report = Report {
-            details: diagnostic.problem.details(),
+        let report = fancy::Report {
+            message: diagnostic.message(),
             diagnostic,
             source: miette::NamedSource::new(file_name, source.to_string()),
         };
         if handler.render_report(&mut out, &report).is_err() {
-            out.push_str(&report.details.message);
+            out.push_str(&report.message);
         }
         out.push('\n');
     }

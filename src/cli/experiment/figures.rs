@@ -4,9 +4,9 @@
 
 use super::svg::{Chart, Panel, Series, Shape, colour, panels};
 use super::{Results, stats};
-use crate::interp::Policy;
-use crate::tree::{Dimension, TaskTree, eval_vec};
-use crate::world::World;
+use seqasub::Policy;
+use seqasub::kernels::World;
+use seqasub::tree::{Dimension, TaskTree, eval_vec};
 
 /// The most primitive actions a figure's x axis shows.
 const MAX_STEPS: usize = 60;

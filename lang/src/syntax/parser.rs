@@ -8,7 +8,7 @@ use pest::pratt_parser::{Assoc, Op, PrattParser};
 use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
-#[grammar = "../grammar/seqasub.pest"]
+#[grammar = "../../grammar/seqasub.pest"]
 struct HierParser;
 
 /// The deepest nesting of brackets the parser accepts; deeper input is rejected before parsing so

@@ -2,7 +2,7 @@
 //! expression that does not depend on a world parameter becomes `Expr::Const`.
 
 use super::Compiler;
-use crate::diagnostics::{Problem, Span, suggest};
+use crate::diagnostics::{Problem, Span, UnitHint, suggest};
 use crate::syntax::ast::{self, BinaryOp, ExprKind};
 use crate::tree::{Dimension, Expr};
 use std::fmt;
@@ -55,6 +55,17 @@ impl Dim {
             length: self.length.saturating_sub(other.length),
             angle: self.angle.saturating_sub(other.angle),
             time: self.time.saturating_sub(other.time),
+        }
+    }
+
+    /// Which unit help a place expecting this dimension gets.
+    pub fn hint(self) -> UnitHint {
+        match self {
+            Dim::LENGTH => UnitHint::Length,
+            Dim::ANGLE => UnitHint::Angle,
+            Dim::SPEED => UnitHint::Speed,
+            Dim::TIME => UnitHint::Duration,
+            _ => UnitHint::Plain,
         }
     }
 
@@ -442,6 +453,7 @@ impl Compiler<'_> {
                             Problem::UnitMismatch {
                                 what: "the argument of `sqrt`",
                                 expected: "a plain number or a squared quantity".into(),
+                                hint: UnitHint::Plain,
                                 found: d.to_string(),
                             },
                             a_span,
@@ -456,6 +468,7 @@ impl Compiler<'_> {
                         Problem::UnitMismatch {
                             what: "the argument of a trigonometric function",
                             expected: "an angle".into(),
+                            hint: UnitHint::Angle,
                             found: da.describe(),
                         },
                         a_span,
@@ -480,6 +493,7 @@ impl Compiler<'_> {
                         Problem::UnitMismatch {
                             what,
                             expected: dim.to_string(),
+                            hint: dim.hint(),
                             found: d.describe(),
                         },
                         e.span,
@@ -570,6 +584,7 @@ impl Compiler<'_> {
                             Problem::UnitMismatch {
                                 what,
                                 expected: format!("{dim} in every component"),
+                                hint: dim.hint(),
                                 found: format!("{} in one", d.describe()),
                             },
                             e.span,

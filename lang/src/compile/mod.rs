@@ -4,7 +4,7 @@
 mod expr;
 mod hierarchy;
 
-use crate::diagnostics::{Diagnostic, Problem, Span, suggest};
+use crate::diagnostics::{Diagnostic, Problem, Span, UnitHint, suggest};
 use crate::syntax::ast::{self, Clause, CostDecl, DirectionDecl, GuardDecl, SelectDecl, StartKind, TermKind};
 use crate::tree::*;
 use expr::{Dim, DimOrAny, Value};
@@ -26,13 +26,100 @@ pub const MAX_TASKS: usize = 1000;
 pub const MAX_SEED: u64 = 1 << 53;
 
 /// Compile source text into a task tree, or every diagnostic found.
-pub fn compile(source: &str) -> Result<TaskTree, Vec<Diagnostic>> {
-    let file = crate::syntax::parse(source)?;
-    compile_ast(&file)
+pub fn compile(source: &str) -> Result<TaskTree, CompileError> {
+    let diagnostics = match crate::syntax::parse(source) {
+        Ok(file) => match compile_ast(&file) {
+            Ok(tree) => return Ok(tree),
+            Err(diagnostics) => diagnostics,
+        },
+        Err(diagnostics) => diagnostics,
+    };
+    Err(CompileError {
+        diagnostics,
+        source: source.to_string(),
+        name: DEFAULT_NAME.to_string(),
+    })
+}
+
+/// The name a [`CompileError`] gives its source until told the file's.
+const DEFAULT_NAME: &str = "<source>";
+
+/// A file that did not compile: every diagnostic, sorted by position, with the source they point
+/// into. `Display` prints one `NAME:LINE:COLUMN: error[CODE]: MESSAGE` line per diagnostic (and its
+/// help); with the `fancy` feature it is a `miette::Diagnostic` whose related diagnostics draw the
+/// source, so `?` into a `miette::Result` shows everything.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CompileError {
+    diagnostics: Vec<Diagnostic>,
+    source: String,
+    name: String,
+}
+
+impl CompileError {
+    /// Name the source (a file's path) in the rendered positions.
+    pub fn with_name(mut self, name: impl Into<String>) -> CompileError {
+        self.name = name.into();
+        self
+    }
+
+    /// Every diagnostic, in the order of their positions (never empty).
+    pub fn diagnostics(&self) -> &[Diagnostic] {
+        &self.diagnostics
+    }
+
+    /// The diagnostics, owned.
+    pub fn into_diagnostics(self) -> Vec<Diagnostic> {
+        self.diagnostics
+    }
+
+    /// The source text the spans point into.
+    pub fn source_text(&self) -> &str {
+        &self.source
+    }
+
+    /// The name of the source (`<source>` unless [`with_name`](Self::with_name) was called).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The diagnostics drawn with their source, as `seqasub check` prints them.
+    #[cfg(feature = "fancy")]
+    pub fn render(&self, colour: bool) -> String {
+        crate::diagnostics::render(&self.diagnostics, &self.name, &self.source, colour)
+    }
+}
+
+impl std::fmt::Display for CompileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (i, d) in self.diagnostics.iter().enumerate() {
+            if i > 0 {
+                f.write_str("\n")?;
+            }
+            let (line, column) = crate::diagnostics::line_column(&self.source, d.span().start);
+            write!(f, "{}:{line}:{column}: {d}", self.name)?;
+            if let Some(help) = d.help() {
+                write!(f, "\n  help: {help}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for CompileError {}
+
+#[cfg(feature = "fancy")]
+impl miette::Diagnostic for CompileError {
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        Some(&self.source)
+    }
+
+    fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn miette::Diagnostic> + 'a>> {
+        Some(Box::new(self.diagnostics.iter().map(|d| d as &dyn miette::Diagnostic)))
+    }
 }
 
 /// Compile a parsed file.
-pub fn compile_ast(file: &ast::File) -> Result<TaskTree, Vec<Diagnostic>> {
+pub(crate) fn compile_ast(file: &ast::File) -> Result<TaskTree, Vec<Diagnostic>> {
     let mut compiler = Compiler::default();
     let tree = compiler.file(file);
     let mut diagnostics = compiler.diagnostics;
@@ -251,6 +338,7 @@ impl<'a> Compiler<'a> {
                     Problem::UnitMismatch {
                         what: "a parameter",
                         expected: "a length, an angle or a plain number".into(),
+                        hint: UnitHint::Length,
                         found: other.to_string(),
                     },
                     decl.mean.span,
@@ -360,22 +448,19 @@ impl<'a> Compiler<'a> {
                     .collect()
             })
             .collect();
-        if ok && !given.is_empty() {
-            let matrix = nalgebra::DMatrix::from_fn(n, n, |i, j| correlation[i][j]);
-            if nalgebra::linalg::Cholesky::new(matrix).is_none() {
-                let mut involved: Vec<usize> = given.keys().flat_map(|(a, b)| [*a, *b]).collect();
-                involved.sort();
-                involved.dedup();
-                let span = world.correlations.first().map_or(world.keyword, |c| c.span);
-                let span = world.correlations.iter().fold(span, |s, c| s.to(c.span));
-                self.report(
-                    Problem::NotPositiveDefinite {
-                        params: involved.iter().map(|&i| format!("`{}`", params[i].name)).collect(),
-                    },
-                    span,
-                );
-                return None;
-            }
+        if ok && !given.is_empty() && !positive_definite(&correlation) {
+            let mut involved: Vec<usize> = given.keys().flat_map(|(a, b)| [*a, *b]).collect();
+            involved.sort();
+            involved.dedup();
+            let span = world.correlations.first().map_or(world.keyword, |c| c.span);
+            let span = world.correlations.iter().fold(span, |s, c| s.to(c.span));
+            self.report(
+                Problem::NotPositiveDefinite {
+                    params: involved.iter().map(|&i| format!("`{}`", params[i].name)).collect(),
+                },
+                span,
+            );
+            return None;
         }
         ok.then_some(covariance)
     }
@@ -806,6 +891,7 @@ impl<'a> Compiler<'a> {
                     Problem::UnitMismatch {
                         what,
                         expected: format!("parameters of one dimension ({first})"),
+                        hint: first.hint(),
                         found: d.to_string(),
                     },
                     *span,
@@ -1090,4 +1176,81 @@ impl<'a> Compiler<'a> {
 fn first_decl(decls: &[ast::TaskDecl], first: usize, pending: &[Pending]) -> usize {
     let name = &pending[first].decl.name.name;
     decls.iter().position(|d| &d.name.name == name).unwrap_or(0)
+}
+
+/// Whether a symmetric matrix is positive definite: its Cholesky factorisation (of the lower
+/// triangle) exists with positive, finite pivots. The front end stays free of a linear-algebra
+/// crate; `tests` checks this against nalgebra's factorisation.
+pub(crate) fn positive_definite(matrix: &[Vec<f64>]) -> bool {
+    let n = matrix.len();
+    let mut lower = vec![vec![0.0; n]; n];
+    for j in 0..n {
+        let pivot = matrix[j][j] - (0..j).map(|k| lower[j][k] * lower[j][k]).sum::<f64>();
+        if !(pivot > 0.0 && pivot.is_finite()) {
+            return false;
+        }
+        lower[j][j] = pivot.sqrt();
+        for i in j + 1..n {
+            let dot: f64 = (0..j).map(|k| lower[i][k] * lower[j][k]).sum();
+            lower[i][j] = (matrix[i][j] - dot) / lower[j][j];
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::positive_definite;
+
+    /// A small deterministic generator of test matrices (no `rand` in this crate).
+    fn numbers(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    #[test]
+    fn positive_definiteness_agrees_with_nalgebra_cholesky() {
+        let mut next = numbers(7);
+        let mut both = [0usize; 2];
+        for case in 0..2000 {
+            let n = 1 + case % 6;
+            // Correlation-like matrices: unit diagonal, symmetric off-diagonal entries in (-1, 1),
+            // shrunk so that both outcomes occur.
+            let scale = 0.3 + 0.7 * (case % 5) as f64 / 4.0;
+            let mut m = vec![vec![0.0; n]; n];
+            for i in 0..n {
+                m[i][i] = 1.0;
+                for j in 0..i {
+                    let v = next() * scale;
+                    m[i][j] = v;
+                    m[j][i] = v;
+                }
+            }
+            let reference = nalgebra::linalg::Cholesky::new(nalgebra::DMatrix::from_fn(n, n, |i, j| m[i][j])).is_some();
+            assert_eq!(positive_definite(&m), reference, "case {case}: {m:?}");
+            both[usize::from(reference)] += 1;
+        }
+        assert!(both[0] > 100 && both[1] > 100, "both outcomes tested: {both:?}");
+    }
+
+    #[test]
+    fn a_compile_error_displays_every_diagnostic_with_its_position() {
+        let error = super::compile("world {\n  param z ~ normal(1 m, 1 s)\n}\n")
+            .expect_err("a unit mismatch")
+            .with_name("f.hier");
+        let text = error.to_string();
+        assert!(
+            text.contains("f.hier:2:20: error[seqasub::dimension_mismatch]: cannot compare a length and a duration"),
+            "{text}"
+        );
+        assert!(text.contains("\n  help: "), "{text}");
+        assert_eq!(
+            text.lines().filter(|l| l.starts_with("f.hier:")).count(),
+            error.diagnostics().len()
+        );
+    }
 }

@@ -11,14 +11,16 @@
 //! file is rendered from the rows alone (`Results::write`), so merged and unsharded outputs are
 //! byte-identical.
 
+pub mod command;
 mod figures;
 mod stats;
 mod svg;
 
-use crate::backend::sim::Simulator;
-use crate::interp::{Interpreter, Policy, RunOptions, STREAM_NOISE, derive_seed, draw_truth};
-use crate::log::{Event, Observer};
-use crate::tree::{TaskTree, Termination};
+use seqasub::backend::sim::Simulator;
+use seqasub::log::{Event, Observer};
+use seqasub::seed::{STREAM_NOISE, derive_seed};
+use seqasub::tree::{TaskTree, Termination};
+use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, draw_truth};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -207,7 +209,7 @@ struct Collector<'t> {
 }
 
 impl Collector<'_> {
-    fn belief(&mut self, step: usize, task: &str, cost: f64, summary: &crate::log::BeliefSummary, probe: [f64; 3]) {
+    fn belief(&mut self, step: usize, task: &str, cost: f64, summary: &seqasub::log::BeliefSummary, probe: [f64; 3]) {
         self.steps.push(StepRow {
             policy: self.policy,
             run: self.run,
@@ -283,34 +285,33 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         seed,
         truth: truth.clone(),
         target: target_std(tree),
-        resolution: tree
-            .params
-            .iter()
-            .map(|p| p.std * crate::belief::RESOLUTION_FRACTION)
-            .collect(),
+        resolution: seqasub::kernels::resolution(tree),
         prior_std: Vec::new(),
         steps: Vec::new(),
         params: Vec::new(),
     };
-    let options = RunOptions {
+    let failure = |message: String| RunFailure {
+        policy,
+        run,
         seed,
-        particles: manifest.particles,
+        message,
+    };
+    let mut config = RunConfig::new(seed, manifest.particles)
+        .map_err(|e| failure(e.to_string()))?
+        .with_truth(truth)
+        .with_policy(policy)
+        .with_snapshots(run == 1);
+    if let Some(budget) = manifest.budget {
+        config = config.with_max_actions(budget);
+    }
+    let metadata = RunMetadata {
         file: manifest.file.clone(),
         file_hash: manifest.file_hash.clone(),
         source: manifest.source.clone(),
-        truth: Some(truth),
-        policy,
-        max_actions: manifest.budget,
-        snapshots: run == 1,
     };
-    let report = Interpreter::new(tree, &mut sim, vec![&mut collector], options)
+    let report = Interpreter::new(tree, &mut sim, vec![&mut collector], config, metadata)
         .run()
-        .map_err(|e| RunFailure {
-            policy,
-            run,
-            seed,
-            message: e.to_string(),
-        })?;
+        .map_err(|e| failure(e.to_string()))?;
     let mut hypotheses = Vec::new();
     for (stage, snapshot) in report.snapshots.iter().enumerate() {
         for (particle, values) in snapshot.particles.iter().enumerate() {
@@ -360,7 +361,7 @@ pub fn run(
     let manifest = Manifest {
         version: EXPERIMENT_VERSION,
         file: plan.file.clone(),
-        file_hash: crate::log::fingerprint(&plan.source),
+        file_hash: seqasub::log::fingerprint(&plan.source),
         source: plan.source.clone(),
         policies: plan.policies.clone(),
         runs: plan.runs,
@@ -571,8 +572,8 @@ impl Results {
             .iter()
             .zip(target_std(tree))
             .map(|(p, t)| match p.dimension {
-                crate::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
-                crate::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
+                seqasub::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
+                seqasub::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
                 _ => format!("{} {t}", p.name),
             })
             .collect();

@@ -1,0 +1,34 @@
+//! `seqasub-lang`: the hierarchy language of seqasub, from text to a typed task tree.
+//!
+//! The front end is pure: [`compile`] takes a `&str` and returns a [`TaskTree`] or every
+//! [`Diagnostic`] it found. Nothing here reads files, looks at a clock, draws a random number or
+//! computes geometry; this crate's dependencies (pest, serde, ron, and miette behind the `fancy`
+//! feature) do not let it.
+//!
+//! ```
+//! let source = include_str!("../../hierarchies/hand_table.hier");
+//! let tree = seqasub_lang::compile(source)?;
+//! assert_eq!(tree.params[0].name, "z");
+//!
+//! // A mistake: every diagnostic comes back at once, each with a stable code and a span.
+//! let broken = source.replace("std(z)", "std(h)");
+//! let error = seqasub_lang::compile(&broken).unwrap_err().with_name("hand_table.hier");
+//! let first = &error.diagnostics()[0];
+//! assert_eq!(first.code(), "seqasub::unknown_parameter");
+//! assert_eq!(&broken[first.span().start..first.span().end], "h");
+//! assert!(error.to_string().starts_with("hand_table.hier:"));
+//! # Ok::<(), seqasub_lang::CompileError>(())
+//! ```
+#![warn(missing_docs)]
+
+mod compile;
+pub mod diagnostics;
+mod syntax;
+pub mod tree;
+
+pub use compile::{
+    CompileError, MAX_ACTIONS, MAX_BUDGET, MAX_HORIZON, MAX_PARTICLES, MAX_POMDP_CHILDREN, MAX_SEED, MAX_TASKS, compile,
+};
+pub use diagnostics::{Diagnostic, Span};
+pub use syntax::{MAX_NESTING, MAX_OPERATORS};
+pub use tree::TaskTree;

@@ -1,0 +1,192 @@
+//! The text narrator of `seqasub run`: one line (or two) per event, one function per kind of event.
+
+use seqasub::Observer;
+use seqasub::log::{BeliefSummary, CandidateScore, ChildScore, Event};
+use seqasub::{Observation, TaskTree};
+use std::collections::BTreeMap;
+
+/// Tells a person what is happening, one line per event.
+pub struct Narrator {
+    names: Vec<String>,
+    angles: Vec<bool>,
+    quiet: bool,
+}
+
+fn fmt_point(p: &[f64; 3]) -> String {
+    format!("[{:.3}, {:.3}, {:.3}]", p[0], p[1], p[2])
+}
+
+impl Narrator {
+    /// A narrator of runs of `tree`; `quiet` says nothing.
+    pub fn new(tree: &TaskTree, quiet: bool) -> Narrator {
+        Narrator {
+            names: tree.params.iter().map(|p| p.name.clone()).collect(),
+            angles: tree
+                .params
+                .iter()
+                .map(|p| p.dimension == seqasub::tree::Dimension::Angle)
+                .collect(),
+            quiet,
+        }
+    }
+
+    /// Every parameter's spread in its unit.
+    fn stds(&self, std: &[f64]) -> String {
+        (self.names.iter().zip(&self.angles).zip(std))
+            .map(|((n, angle), s)| {
+                if *angle {
+                    format!("{n} {:.2} deg", s.to_degrees())
+                } else {
+                    format!("{n} {:.1} mm", s * 1000.0)
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    fn header(
+        &self,
+        file: &str,
+        seed: u64,
+        particles: usize,
+        truth: &Option<BTreeMap<String, f64>>,
+        prior: &BeliefSummary,
+    ) {
+        println!("seqasub run {file} (seed {seed}, {particles} particles)");
+        if let Some(truth) = truth {
+            let t: Vec<String> = truth.iter().map(|(k, v)| format!("{k}={v:.4}")).collect();
+            println!("  truth: {}", t.join(", "));
+        }
+        println!("  prior std: {}", self.stds(&prior.std));
+    }
+
+    fn task_entered(&self, task: &str, depth: usize, candidates: Option<usize>) {
+        let indent = "  ".repeat(depth + 1);
+        match candidates {
+            Some(n) => println!("{indent}> {task} ({n} candidate actions)"),
+            None => println!("{indent}> {task}"),
+        }
+    }
+
+    fn choice(&self, task: &str, strategy: &str, scores: &[ChildScore], chosen: &str) {
+        let s: Vec<String> = scores
+            .iter()
+            .map(|c| {
+                if c.eligible {
+                    format!("{} gain {:.2} / cost {:.1}", c.child, c.gain, c.expected_cost)
+                } else {
+                    format!("{} (waiting)", c.child)
+                }
+            })
+            .collect();
+        println!("    {task} [{strategy}]: {} -> {chosen}", s.join("; "));
+    }
+
+    fn action(
+        &self,
+        step: usize,
+        task: &str,
+        index: usize,
+        observation: &Observation,
+        top: &[CandidateScore],
+        belief: &BeliefSummary,
+    ) {
+        let seen = match observation.distance {
+            Some(d) if observation.fired => format!("fired at {:.1} mm", d * 1000.0),
+            _ => "no event".to_string(),
+        };
+        let score = top.first().map_or(String::new(), |c| {
+            format!("gain {:.3} nats, score {:.3}", c.gain, c.score)
+        });
+        println!("      #{step} {task}[{index}] {score}: {seen}, ESS {:.0}", belief.ess);
+        println!("         std: {}", self.stds(&belief.std));
+    }
+
+    fn resampled(&self, ess_before: f64, acceptance: f64) {
+        println!(
+            "         resampled at ESS {ess_before:.0}, then moved ({:.0} % of Metropolis moves accepted)",
+            acceptance * 100.0
+        )
+    }
+
+    fn recovery(&self, step: usize, reason: &str, explained_after: bool) {
+        println!(
+            "      ! step {step}: {reason}; redrew the particles around the estimate ({})",
+            if explained_after {
+                "they explain every observation"
+            } else {
+                "still unexplained"
+            }
+        );
+    }
+
+    fn task_left(&self, task: &str, succeeded: bool, reason: &str, actions: usize) {
+        println!(
+            "    < {task}: {} after {actions} ({reason})",
+            if succeeded { "succeeded" } else { "FAILED" }
+        );
+    }
+
+    fn goal(&self, target: &[f64; 3], error_m: Option<f64>) {
+        match error_m {
+            Some(e) => println!("  goal {}: error {:.1} mm", fmt_point(target), e * 1000.0),
+            None => println!("  goal {}", fmt_point(target)),
+        }
+    }
+}
+
+impl Observer for Narrator {
+    fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        if self.quiet {
+            return Ok(());
+        }
+        match event {
+            Event::Header {
+                file,
+                seed,
+                particles,
+                truth,
+                prior,
+                ..
+            } => self.header(file, *seed, *particles, truth, prior),
+            Event::TaskEntered {
+                task,
+                depth,
+                candidates,
+            } => self.task_entered(task, *depth, *candidates),
+            Event::Choice {
+                task,
+                strategy,
+                scores,
+                chosen,
+            } => self.choice(task, strategy, scores, chosen),
+            Event::Action {
+                step,
+                task,
+                index,
+                observation,
+                top,
+                belief,
+                ..
+            } => self.action(*step, task, *index, observation, top, belief),
+            Event::Resampled {
+                ess_before, acceptance, ..
+            } => self.resampled(*ess_before, *acceptance),
+            Event::Recovery {
+                step,
+                reason,
+                explained_after,
+            } => self.recovery(*step, reason, *explained_after),
+            Event::TaskLeft {
+                task,
+                succeeded,
+                reason,
+                actions,
+            } => self.task_left(task, *succeeded, reason, *actions),
+            Event::Goal { target, error_m, .. } => self.goal(target, *error_m),
+            // An event this narrator does not know yet (the log keeps it): nothing to say.
+            _ => {}
+        }
+        Ok(())
+    }
+}

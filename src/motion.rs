@@ -1,0 +1,129 @@
+//! One family of types for one motion: a [`Motion`] (a guarded straight motion, what a sampler
+//! draws), a [`Trajectory`] (the transfer from where the probe is, then the motion: what a backend
+//! executes and the log records), and what a backend answers ([`Observation`], [`GoalReport`]).
+//! Geometry (`world::Segment`), the protocol's messages and the log all convert from these, here.
+
+use crate::math::{point, vector};
+use crate::tree::Guard;
+use crate::world::Segment;
+use serde::{Deserialize, Serialize};
+
+/// A guarded straight motion: from `start` along the unit `direction` until the guard fires or
+/// `max_length` is travelled. A lower-level task's candidate actions are motions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Motion {
+    /// Where the motion starts (m).
+    pub start: [f64; 3],
+    /// The unit direction.
+    pub direction: [f64; 3],
+    /// The longest the motion may go (m).
+    pub max_length: f64,
+    /// What stops it.
+    pub guard: Guard,
+    /// Its speed (m/s).
+    pub speed: f64,
+}
+
+impl Motion {
+    /// The point `distance` along the motion.
+    pub fn point_at(&self, distance: f64) -> [f64; 3] {
+        point_at(self.start, self.direction, distance)
+    }
+
+    /// The motion as geometry (for seqasub's own benchmarks).
+    #[doc(hidden)]
+    pub fn segment(&self) -> Segment {
+        Segment {
+            start: point(self.start),
+            direction: vector(self.direction),
+            max_length: self.max_length,
+            guard: self.guard,
+        }
+    }
+}
+
+fn point_at(start: [f64; 3], direction: [f64; 3], distance: f64) -> [f64; 3] {
+    [
+        start[0] + direction[0] * distance,
+        start[1] + direction[1] * distance,
+        start[2] + direction[2] * distance,
+    ]
+}
+
+/// One primitive action as explicit geometry: a transfer from `from` to `start`, then a straight
+/// guarded motion along `direction` of at most `max_length`. Its fields are the log's.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Trajectory {
+    /// Where the probe's centre is before the transfer (m).
+    pub from: [f64; 3],
+    /// Where the guarded motion starts (m).
+    pub start: [f64; 3],
+    /// The motion's unit direction.
+    pub direction: [f64; 3],
+    /// The longest the motion may go (m).
+    pub max_length: f64,
+    /// What stops it.
+    pub guard: Guard,
+    /// Its speed (m/s).
+    pub speed: f64,
+}
+
+impl Trajectory {
+    /// The transfer from `from`, then `motion`.
+    pub fn new(from: [f64; 3], motion: &Motion) -> Trajectory {
+        Trajectory {
+            from,
+            start: motion.start,
+            direction: motion.direction,
+            max_length: motion.max_length,
+            guard: motion.guard,
+            speed: motion.speed,
+        }
+    }
+
+    /// The guarded part.
+    pub fn motion(&self) -> Motion {
+        Motion {
+            start: self.start,
+            direction: self.direction,
+            max_length: self.max_length,
+            guard: self.guard,
+            speed: self.speed,
+        }
+    }
+
+    /// The point `distance` along the guarded part.
+    pub fn point_at(&self, distance: f64) -> [f64; 3] {
+        point_at(self.start, self.direction, distance)
+    }
+}
+
+/// What the sensor reported for one guarded motion.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Observation {
+    /// Whether the guard fired before the motion's end.
+    pub fired: bool,
+    /// Distance along the motion at which it fired (m).
+    pub distance: Option<f64>,
+    /// Where the probe (its centre) stopped.
+    pub end: [f64; 3],
+    /// Contact force, if the backend measures one (N).
+    pub force: Option<f64>,
+}
+
+impl Observation {
+    /// The distance as the likelihood uses it: `INFINITY` when the guard did not fire.
+    pub fn value(&self) -> f64 {
+        match (self.fired, self.distance) {
+            (true, Some(d)) => d,
+            _ => f64::INFINITY,
+        }
+    }
+}
+
+/// What a backend reports after the goal motion.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GoalReport {
+    /// Where the probe's centre ended (m).
+    pub reached: [f64; 3],
+}
