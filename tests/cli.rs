@@ -628,3 +628,40 @@ fn results_are_identical_on_any_thread_count() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Regression: `--backend process` without `--cmd` exited 1 (a failed run) instead of 2 (usage).
+#[test]
+fn run_usage_errors_exit_2() {
+    for (args, words) in [
+        (
+            vec!["run", "hierarchies/peg_in_hole.hier", "--backend", "process", "--quiet"],
+            "needs `--cmd",
+        ),
+        (
+            vec![
+                "run",
+                "hierarchies/peg_in_hole.hier",
+                "--backend",
+                "process",
+                "--cmd",
+                "true",
+                "--timeout",
+                "0",
+                "--quiet",
+            ],
+            "must be a positive number of seconds",
+        ),
+        (
+            vec!["run", "hierarchies/peg_in_hole.hier", "--backend", "replay", "--quiet"],
+            "needs `--replay LOG`",
+        ),
+        (
+            vec!["run", "hierarchies/peg_in_hole.hier", "--particles", "0", "--quiet"],
+            "particles",
+        ),
+    ] {
+        let o = seqasub(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(words), "{args:?}: {}", stderr(&o));
+    }
+}

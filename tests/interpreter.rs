@@ -257,3 +257,22 @@ fn fast_information_gain_is_within_one_percent_of_the_exact_reference() {
     belief.update(&log_likelihood);
     compare_gains(&tree, "Detect_E", &belief, contact);
 }
+
+/// Regression: the old `RunOptions::default()` had 0 particles, and a run then "succeeded" with no
+/// action. A `RunConfig` cannot hold 0 particles, and a truth of the wrong length is refused
+/// before the backend moves.
+#[test]
+fn a_run_config_is_validated() {
+    assert!(matches!(RunConfig::new(1, 0), Err(seqasub::RunError::Config(_))));
+    assert!(RunConfig::new(1, seqasub_lang::MAX_PARTICLES as usize + 1).is_err());
+    let tree = load("hierarchies/peg_in_hole.hier");
+    let mut backend = Simulator::new(&tree, &[0.8, 1.2, 0.0, 0.0, 0.7], 1);
+    let mut recorder = Recorder::default();
+    let config = RunConfig::new(1, 100).expect("valid").with_truth(vec![0.7]);
+    let result = Interpreter::new(&tree, &mut backend, vec![&mut recorder], config, RunMetadata::default()).run();
+    match result {
+        Err(seqasub::RunError::Config(message)) => assert!(message.contains("1 values"), "{message}"),
+        other => panic!("expected a configuration error, got {other:?}"),
+    }
+    assert!(recorder.0.is_empty(), "nothing ran");
+}

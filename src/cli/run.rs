@@ -215,169 +215,235 @@ pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, Stri
     })
 }
 
+/// Why `seqasub run` stops early: the message for stderr (empty when it was printed already) and
+/// the exit status (2 usage and IO, 1 the input's problems or a failed run).
+struct Failure {
+    message: String,
+    status: u8,
+}
+
+impl Failure {
+    fn usage(message: impl Into<String>) -> Failure {
+        Failure {
+            message: message.into(),
+            status: 2,
+        }
+    }
+
+    fn fault(message: impl Into<String>) -> Failure {
+        Failure {
+            message: message.into(),
+            status: 1,
+        }
+    }
+}
+
+/// Everything a run needs, read and checked before anything runs.
+struct Plan {
+    text: String,
+    tree: TaskTree,
+    file_hash: String,
+    /// The log replayed or resumed, with what its header says.
+    replay: Option<(Recorded, Recording)>,
+    policy: Policy,
+    seed: u64,
+    particles: usize,
+    truth: Option<Vec<f64>>,
+}
+
 pub fn run(args: &RunArgs) -> ExitCode {
-    let (text, tree) = match source::load(&args.file) {
-        Ok(loaded) => loaded,
-        Err(error) => return ExitCode::from(source::report(&error)),
-    };
+    match plan(args).and_then(|plan| execute(args, plan)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            if !failure.message.is_empty() {
+                eprintln!("{}", failure.message);
+            }
+            ExitCode::from(failure.status)
+        }
+    }
+}
+
+/// Read the file and the log, and settle the policy, seed, particles and truth.
+fn plan(args: &RunArgs) -> Result<Plan, Failure> {
+    let (text, tree) = source::load(&args.file).map_err(|error| Failure {
+        status: source::report(&error),
+        message: String::new(),
+    })?;
     let file_hash = seqasub::log::fingerprint(&text);
     let source_log = match (args.backend, &args.replay, &args.resume) {
         (BackendKind::Replay, Some(path), _) | (_, _, Some(path)) => Some(path),
         _ => None,
     };
     let replay = match source_log {
-        Some(path) => match read_recording(path).and_then(|r| recorded(&r, &tree).map(|h| (h, r))) {
-            Ok(pair) => Some(pair),
-            Err(message) => {
-                eprintln!("{message}");
-                return ExitCode::from(2);
-            }
-        },
+        Some(path) => Some(
+            read_recording(path)
+                .and_then(|r| recorded(&r, &tree).map(|h| (h, r)))
+                .map_err(Failure::usage)?,
+        ),
         None if args.backend == BackendKind::Replay => {
-            eprintln!("error: `--backend replay` needs `--replay LOG`, the run log to replay");
-            return ExitCode::from(2);
+            return Err(Failure::usage(
+                "error: `--backend replay` needs `--replay LOG`, the run log to replay",
+            ));
         }
-        None if args.replay.is_some() => {
-            eprintln!("error: `--replay LOG` needs `--backend replay`");
-            return ExitCode::from(2);
-        }
+        None if args.replay.is_some() => return Err(Failure::usage("error: `--replay LOG` needs `--backend replay`")),
         None => None,
     };
     if let Some((header, _)) = &replay {
         if header.file_hash != file_hash {
-            eprintln!(
+            return Err(Failure::fault(format!(
                 "error: replay diverged before step 1: the log was recorded from a file with hash {}, `{}` has hash {file_hash}",
                 header.file_hash,
                 args.file.display()
-            );
-            return ExitCode::from(1);
+            )));
         }
         if args.truth.is_some() {
-            eprintln!("error: `--truth` cannot be given when replaying or resuming: the truth is the log's");
-            return ExitCode::from(2);
+            return Err(Failure::usage(
+                "error: `--truth` cannot be given when replaying or resuming: the truth is the log's",
+            ));
         }
     }
     let recorded_policy = replay.as_ref().map(|(h, _)| h.policy);
     if let (Some(asked), Some(logged)) = (args.policy, recorded_policy)
         && asked != logged
     {
-        eprintln!("error: `--policy {asked}` differs from the log's policy `{logged}`");
-        return ExitCode::from(2);
+        return Err(Failure::usage(format!(
+            "error: `--policy {asked}` differs from the log's policy `{logged}`"
+        )));
     }
     let policy = args.policy.or(recorded_policy).unwrap_or_default();
-    if let Err(message) = policy.check(&tree) {
-        eprintln!("error: {message}");
-        return ExitCode::from(2);
-    }
+    policy
+        .check(&tree)
+        .map_err(|message| Failure::usage(format!("error: {message}")))?;
     let recorded_seed = replay.as_ref().map(|(h, _)| h.seed);
     let seed = args.seed.or(recorded_seed).or(tree.belief.seed).unwrap_or(0);
     let particles = args
         .particles
         .or(replay.as_ref().map(|(h, _)| h.particles))
         .unwrap_or(tree.belief.particles);
-    if let Err(message) = source::check_particles(particles) {
-        eprintln!("{message}");
-        return ExitCode::from(2);
-    }
+    source::check_particles(particles).map_err(Failure::usage)?;
     let truth = match &replay {
         Some((header, _)) => header.truth.clone(),
         None if args.backend == BackendKind::Process && args.truth.is_none() => None,
-        None => match parse_truth(&tree, args.truth.as_deref(), seed) {
-            Ok((truth, notes)) => {
-                for note in &notes {
-                    eprintln!("{note}");
-                }
-                Some(truth)
+        None => {
+            let (truth, notes) = parse_truth(&tree, args.truth.as_deref(), seed).map_err(Failure::usage)?;
+            for note in &notes {
+                eprintln!("{note}");
             }
-            Err(message) => {
-                eprintln!("{message}");
-                return ExitCode::from(2);
-            }
-        },
-    };
-    let log = match (&args.log, &args.resume) {
-        (Some(path), _) => match std::fs::File::create(path) {
-            Ok(file) => Some(Box::new(JsonLines::new(std::io::BufWriter::new(file))) as Box<dyn Observer>),
-            Err(e) => {
-                eprintln!("error: cannot create the log `{}`: {e}", path.display());
-                return ExitCode::from(2);
-            }
-        },
-        (None, Some(path)) => match (open_for_append(path), &replay) {
-            (Ok(file), Some((_, recording))) => Some(Box::new(Resumed::new(recording, file)) as Box<dyn Observer>),
-            (Err(e), _) => {
-                eprintln!("error: cannot append to the log `{}`: {e}", path.display());
-                return ExitCode::from(2);
-            }
-            _ => None,
-        },
-        (None, None) => None,
-    };
-    let live: Result<Box<dyn Backend>, String> = match (args.backend, &replay) {
-        (BackendKind::Replay, Some((_, recording))) if args.resume.is_none() => Ok(Box::new(Replay::new(recording))),
-        (BackendKind::Replay, _) => Err("error: `--resume` goes on with a live backend: `sim` or `process`".into()),
-        (BackendKind::Process, _) => match &args.cmd {
-            Some(cmd) if args.timeout > 0.0 && args.timeout.is_finite() => {
-                Process::spawn(cmd, std::time::Duration::from_secs_f64(args.timeout))
-                    .map(|p| Box::new(p) as Box<dyn Backend>)
-                    .map_err(|e| format!("error: {e}"))
-            }
-            Some(_) => Err(format!(
-                "error: `--timeout {}` must be a positive number of seconds",
-                args.timeout
-            )),
-            None => Err("error: `--backend process` needs `--cmd \"...\"`, the bridge command".into()),
-        },
-        (BackendKind::Sim, _) => match &truth {
-            Some(t) => Ok(Box::new(Simulator::new(&tree, t, derive_seed(seed, STREAM_NOISE)))),
-            None => Err("error: the simulator needs a truth, and the log has none".into()),
-        },
-    };
-    let live = match live {
-        Ok(b) => b,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(1);
+            Some(truth)
         }
     };
-    let mut backend: Box<dyn Backend> = match (&args.resume, &replay) {
+    Ok(Plan {
+        text,
+        tree,
+        file_hash,
+        replay,
+        policy,
+        seed,
+        particles,
+        truth,
+    })
+}
+
+/// The run log: a new file (`--log`), the resumed log appended to (`--resume`), or none.
+fn open_log(args: &RunArgs, plan: &Plan) -> Result<Option<Box<dyn Observer>>, Failure> {
+    match (&args.log, &args.resume) {
+        (Some(path), _) => match std::fs::File::create(path) {
+            Ok(file) => Ok(Some(Box::new(JsonLines::new(std::io::BufWriter::new(file))))),
+            Err(e) => Err(Failure::usage(format!(
+                "error: cannot create the log `{}`: {e}",
+                path.display()
+            ))),
+        },
+        (None, Some(path)) => match (open_for_append(path), &plan.replay) {
+            (Ok(file), Some((_, recording))) => Ok(Some(Box::new(Resumed::new(recording, file)))),
+            (Err(e), _) => Err(Failure::usage(format!(
+                "error: cannot append to the log `{}`: {e}",
+                path.display()
+            ))),
+            _ => Ok(None),
+        },
+        (None, None) => Ok(None),
+    }
+}
+
+/// The backend that answers the run's new steps: a missing or bad option is a usage error (2), a
+/// bridge that cannot be started a failed run (1).
+fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
+    match (args.backend, &plan.replay) {
+        (BackendKind::Replay, Some((_, recording))) if args.resume.is_none() => Ok(Box::new(Replay::new(recording))),
+        (BackendKind::Replay, _) => Err(Failure::usage(
+            "error: `--resume` goes on with a live backend: `sim` or `process`",
+        )),
+        (BackendKind::Process, _) => match &args.cmd {
+            Some(cmd) => process_backend(cmd, args.timeout),
+            None => Err(Failure::usage(
+                "error: `--backend process` needs `--cmd \"...\"`, the bridge command",
+            )),
+        },
+        (BackendKind::Sim, _) => match &plan.truth {
+            Some(t) => Ok(Box::new(Simulator::new(
+                &plan.tree,
+                t,
+                derive_seed(plan.seed, STREAM_NOISE),
+            ))),
+            None => Err(Failure::usage(
+                "error: the simulator needs a truth, and the log has none",
+            )),
+        },
+    }
+}
+
+#[cfg(all(feature = "process", unix))]
+fn process_backend(cmd: &str, timeout: f64) -> Result<Box<dyn Backend>, Failure> {
+    if !(timeout > 0.0 && timeout.is_finite()) {
+        return Err(Failure::usage(format!(
+            "error: `--timeout {timeout}` must be a positive number of seconds"
+        )));
+    }
+    Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout))
+        .map(|p| Box::new(p) as Box<dyn Backend>)
+        .map_err(|e| Failure::fault(format!("error: {e}")))
+}
+
+#[cfg(not(all(feature = "process", unix)))]
+fn process_backend(_cmd: &str, _timeout: f64) -> Result<Box<dyn Backend>, Failure> {
+    Err(Failure::usage(
+        "error: this seqasub was built without the `process` backend (it needs Unix and the `process` feature)",
+    ))
+}
+
+/// Run the plan against its backend, narrate it, log it, and print the report.
+fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
+    let mut log = open_log(args, &plan)?;
+    let live = live_backend(args, &plan)?;
+    let mut backend: Box<dyn Backend> = match (&args.resume, &plan.replay) {
         (Some(_), Some((_, recording))) => Box::new(Resume::new(recording, live)),
         _ => live,
     };
-    let mut narrator = Narrator::new(&tree, args.quiet || args.format == Format::Json);
-    let mut log = log;
+    let mut narrator = Narrator::new(&plan.tree, args.quiet || args.format == Format::Json);
     let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
     if let Some(log) = log.as_mut() {
         observers.push(log.as_mut());
     }
-    let mut config = match RunConfig::new(seed, particles) {
-        Ok(config) => config.with_policy(policy),
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-    };
-    if let Some(truth) = truth {
+    let mut config = RunConfig::new(plan.seed, plan.particles)
+        .map_err(|e| Failure::usage(format!("error: {e}")))?
+        .with_policy(plan.policy);
+    if let Some(truth) = plan.truth {
         config = config.with_truth(truth);
     }
     let metadata = RunMetadata {
         file: args.file.display().to_string(),
-        file_hash,
-        source: text.clone(),
+        file_hash: plan.file_hash,
+        source: plan.text,
     };
-    match Interpreter::new(&tree, backend.as_mut(), observers, config, metadata).run() {
-        Ok(report) => {
-            match args.format {
-                Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
-                Format::Text => print_summary(&report),
-            }
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::from(1)
-        }
+    let report = Interpreter::new(&plan.tree, backend.as_mut(), observers, config, metadata)
+        .run()
+        .map_err(|e| Failure::fault(format!("error: {e}")))?;
+    match args.format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
+        Format::Text => print_summary(&report),
     }
+    Ok(())
 }
 
 fn print_summary(report: &RunReport) {
