@@ -12,18 +12,54 @@ pub(super) fn check(
     pending: Vec<Pending>,
     index: &HashMap<&str, usize>,
 ) -> Option<(Vec<Task>, TaskId)> {
+    let ok = c.diagnostics.is_empty();
+    let (root, single) = find_root(c, &pending)?;
+    let ok = ok && single;
     let n = pending.len();
-    let mut ok = c.diagnostics.is_empty();
+    let mut h = Hierarchy {
+        c,
+        pending,
+        index,
+        root,
+        ok,
+        children: vec![Vec::new(); n],
+        parent: vec![None; n],
+        edges: vec![Vec::new(); n],
+        in_cycle: vec![false; n],
+        cycles: BTreeSet::new(),
+        reached: vec![false; n],
+        localizes: vec![None; n],
+        requires: Vec::new(),
+        anchors: vec![None; n],
+    };
+    h.check_kinds();
+    h.link_children();
+    h.find_cycles();
+    h.check_reachable();
+    // A root listed as a child closes a cycle or hangs below an unreachable task: both reported.
+    if !h.cycles.is_empty() || h.parent[h.root].is_some() {
+        return None;
+    }
+    h.check_placed_clauses();
+    h.check_thresholds();
+    h.resolve_anchors();
+    h.check_anchor_order();
+    if !h.ok {
+        return None;
+    }
+    h.lower()
+}
 
-    // One root.
-    let roots: Vec<usize> = (0..n).filter(|&i| pending[i].decl.is_root.is_some()).collect();
-    let root = match roots.first() {
-        Some(&r) => r,
-        None => {
-            let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
-            c.report(Problem::NoRoot, span);
-            return None;
-        }
+/// The first root (and whether it is the only one), or `NoRoot`; every further root is reported
+/// against the first.
+fn find_root(c: &mut Compiler, pending: &[Pending]) -> Option<(usize, bool)> {
+    let roots: Vec<usize> = (0..pending.len())
+        .filter(|&i| pending[i].decl.is_root.is_some())
+        .collect();
+    let Some(&root) = roots.first() else {
+        let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
+        c.report(Problem::NoRoot, span);
+        return None;
     };
     for &extra in &roots[1..] {
         let span = pending[extra].decl.is_root.unwrap_or(pending[extra].decl.name.span);
@@ -37,220 +73,227 @@ pub(super) fn check(
             )
             .with_related(pending[root].decl.name.span, "first root"),
         );
-        ok = false;
+    }
+    Some((root, roots.len() == 1))
+}
+
+/// The hierarchy as the passes learn it, one entry per task (in declaration order). Each pass is
+/// a method named for what it checks; each reports into the compiler and clears `ok` on an error.
+struct Hierarchy<'c, 'a, 'p, 'i> {
+    c: &'c mut Compiler<'a>,
+    pending: Vec<Pending<'p>>,
+    index: &'i HashMap<&'i str, usize>,
+    root: usize,
+    /// No error so far (in this pass or before it).
+    ok: bool,
+    /// The children as accepted (a second parent's listing is left out), with their spans.
+    children: Vec<Vec<(usize, Span)>>,
+    parent: Vec<Option<usize>>,
+    /// Every edge as written, for the cycle check (a second parent is reported, but may close a cycle).
+    edges: Vec<Vec<(usize, Span)>>,
+    in_cycle: Vec<bool>,
+    /// Each cycle reported, as its sorted tasks.
+    cycles: BTreeSet<Vec<usize>>,
+    reached: Vec<bool>,
+    /// The parameters each task localises (its own, or its children's union), once computed.
+    localizes: Vec<Option<Vec<ParamId>>>,
+    /// For each task, for each child, the siblings that child waits for (anchors).
+    requires: Vec<Vec<Vec<usize>>>,
+    /// The anchor task of each anchored start.
+    anchors: Vec<Option<usize>>,
+}
+
+impl Hierarchy<'_, '_, '_, '_> {
+    fn name(&self, task: usize) -> String {
+        self.pending[task].decl.name.name.clone()
     }
 
-    // Kinds.
-    for p in &pending {
-        match (&p.children, p.has_actions) {
-            (Some(_), true) => {
-                c.report(
-                    Problem::MixedTask {
-                        name: p.decl.name.name.clone(),
-                    },
-                    p.decl.name.span,
-                );
-                ok = false;
+    fn report(&mut self, problem: Problem, span: Span) {
+        self.c.report(problem, span);
+        self.ok = false;
+    }
+
+    fn unknown_task(&mut self, name: &crate::syntax::ast::Ident) {
+        let suggestion = suggest(&name.name, self.index.keys().copied());
+        self.report(
+            Problem::UnknownTask {
+                name: name.name.clone(),
+                suggestion,
+            },
+            name.span,
+        );
+    }
+
+    /// A task is either higher-level (children) or lower-level (actions), never both or neither.
+    fn check_kinds(&mut self) {
+        for i in 0..self.pending.len() {
+            let name = self.name(i);
+            let span = self.pending[i].decl.name.span;
+            match (&self.pending[i].children, self.pending[i].has_actions) {
+                (Some(_), true) => self.report(Problem::MixedTask { name }, span),
+                (None, false) => self.report(Problem::TaskWithoutBody { name }, span),
+                _ => {}
             }
-            (None, false) => {
-                c.report(
-                    Problem::TaskWithoutBody {
-                        name: p.decl.name.name.clone(),
-                    },
-                    p.decl.name.span,
-                );
-                ok = false;
-            }
-            _ => {}
         }
     }
 
-    // Children and parents.
-    let mut children: Vec<Vec<(usize, Span)>> = vec![Vec::new(); n];
-    let mut parent: Vec<Option<usize>> = vec![None; n];
-    // Every edge as written, for the cycle check (a second parent is reported, but may close a cycle).
-    let mut edges: Vec<Vec<(usize, Span)>> = vec![Vec::new(); n];
-    for (i, p) in pending.iter().enumerate() {
-        let Some(names) = &p.children else { continue };
-        for name in names {
-            let Some(&child) = index.get(name.name.as_str()) else {
-                let suggestion = suggest(&name.name, index.keys().copied());
-                c.report(
-                    Problem::UnknownTask {
-                        name: name.name.clone(),
-                        suggestion,
-                    },
-                    name.span,
-                );
-                ok = false;
+    /// Resolve `children` lists: unknown names, a child listed twice, a child with two parents.
+    fn link_children(&mut self) {
+        for i in 0..self.pending.len() {
+            let Some(names) = self.pending[i].children.clone() else {
                 continue;
             };
-            if children[i].iter().any(|(existing, _)| *existing == child) {
-                c.report(
-                    Problem::DuplicateField {
-                        section: "children",
-                        field: name.name.clone(),
-                    },
-                    name.span,
-                );
-                ok = false;
-                continue;
-            }
-            edges[i].push((child, name.span));
-            match parent[child] {
-                Some(first) if first != i => {
-                    c.report(
-                        Problem::MultipleParents {
-                            name: name.name.clone(),
-                            first_parent: pending[first].decl.name.name.clone(),
-                            second_parent: p.decl.name.name.clone(),
+            for name in &names {
+                let Some(&child) = self.index.get(name.name.as_str()) else {
+                    self.unknown_task(name);
+                    continue;
+                };
+                if self.children[i].iter().any(|(existing, _)| *existing == child) {
+                    self.report(
+                        Problem::DuplicateField {
+                            section: "children",
+                            field: name.name.clone(),
                         },
                         name.span,
                     );
-                    ok = false;
                     continue;
                 }
-                _ => parent[child] = Some(i),
+                self.edges[i].push((child, name.span));
+                match self.parent[child] {
+                    Some(first) if first != i => {
+                        let problem = Problem::MultipleParents {
+                            name: name.name.clone(),
+                            first_parent: self.name(first),
+                            second_parent: self.name(i),
+                        };
+                        self.report(problem, name.span);
+                        continue;
+                    }
+                    _ => self.parent[child] = Some(i),
+                }
+                self.children[i].push((child, name.span));
             }
-            children[i].push((child, name.span));
         }
     }
 
-    // Cycles.
-    let mut in_cycle = vec![false; n];
-    let mut reported: BTreeSet<Vec<usize>> = BTreeSet::new();
-    let mut colour = vec![0u8; n];
-    for start in std::iter::once(root).chain(0..n) {
-        if colour[start] == 0 {
-            let mut path = vec![start];
-            find_cycles(
-                c,
-                &pending,
-                &edges,
-                &mut path,
-                &mut colour,
-                &mut in_cycle,
-                &mut reported,
-            );
+    /// Every cycle of the written edges, each reported once, from the root first.
+    fn find_cycles(&mut self) {
+        let n = self.pending.len();
+        let mut colour = vec![0u8; n];
+        for start in std::iter::once(self.root).chain(0..n) {
+            if colour[start] == 0 {
+                let mut path = vec![start];
+                find_cycles(
+                    self.c,
+                    &self.pending,
+                    &self.edges,
+                    &mut path,
+                    &mut colour,
+                    &mut self.in_cycle,
+                    &mut self.cycles,
+                );
+            }
         }
-    }
-    if !reported.is_empty() {
-        ok = false;
+        if !self.cycles.is_empty() {
+            self.ok = false;
+        }
     }
 
-    // Reachability.
-    let mut reached = vec![false; n];
-    let mut stack = vec![root];
-    while let Some(t) = stack.pop() {
-        if std::mem::replace(&mut reached[t], true) {
-            continue;
+    /// Every task not in a cycle is reached from the root.
+    fn check_reachable(&mut self) {
+        let mut stack = vec![self.root];
+        while let Some(t) = stack.pop() {
+            if std::mem::replace(&mut self.reached[t], true) {
+                continue;
+            }
+            stack.extend(self.children[t].iter().map(|(ch, _)| *ch));
         }
-        stack.extend(children[t].iter().map(|(ch, _)| *ch));
-    }
-    for i in 0..n {
-        if !reached[i] && !in_cycle[i] && pending[i].decl.is_root.is_none() {
-            c.report(
-                Problem::UnreachableTask {
-                    name: pending[i].decl.name.name.clone(),
-                    root: pending[root].decl.name.name.clone(),
-                },
-                pending[i].decl.name.span,
-            );
-            ok = false;
+        for i in 0..self.pending.len() {
+            if !self.reached[i] && !self.in_cycle[i] && self.pending[i].decl.is_root.is_none() {
+                let problem = Problem::UnreachableTask {
+                    name: self.name(i),
+                    root: self.name(self.root),
+                };
+                self.report(problem, self.pending[i].decl.name.span);
+            }
         }
-    }
-    // A root listed as a child closes a cycle or hangs below an unreachable task: both reported.
-    if !reported.is_empty() || parent[root].is_some() {
-        return None;
     }
 
-    // Clauses that depend on the task's place.
-    for (i, p) in pending.iter().enumerate() {
-        let clause_span = |name: &str| {
-            p.decl
-                .clauses
-                .iter()
-                .find(|cl| cl.name() == name)
-                .map(|cl| cl.keyword())
-        };
-        if i != root
-            && let Some(span) = clause_span("goal")
-        {
-            c.report(
-                Problem::ClauseNotAllowed {
-                    clause: "goal",
-                    reason: "only the root task has a goal",
-                },
-                span,
-            );
-            ok = false;
-        }
-        if i == root && clause_span("goal").is_none() {
-            c.report(
-                Problem::MissingField {
-                    owner: format!("the root task `{}`", p.decl.name.name),
-                    field: "goal",
-                    example: "goal reach [x, y, z + 12 cm]",
-                },
+    /// Clauses that depend on the task's place: the root's goal (and only the root's), a
+    /// lower-level task's `localizes` (and no `select`), a POMDP's number of children.
+    fn check_placed_clauses(&mut self) {
+        for i in 0..self.pending.len() {
+            let p = &self.pending[i];
+            let clause_span = |name: &str| {
+                p.decl
+                    .clauses
+                    .iter()
+                    .find(|cl| cl.name() == name)
+                    .map(|cl| cl.keyword())
+            };
+            let (goal, select, localizes) = (clause_span("goal"), clause_span("select"), clause_span("localizes"));
+            let (lower, pomdp, span) = (
+                p.has_actions && p.children.is_none(),
+                matches!(p.select, Some(Selection::Pomdp { .. })),
                 p.decl.name.span,
             );
-            ok = false;
-        }
-        if p.has_actions && p.children.is_none() {
-            if let Some(span) = clause_span("select") {
-                c.report(
-                    Problem::ClauseNotAllowed {
+            let name = self.name(i);
+            if i != self.root
+                && let Some(span) = goal
+            {
+                let problem = Problem::ClauseNotAllowed {
+                    clause: "goal",
+                    reason: "only the root task has a goal",
+                };
+                self.report(problem, span);
+            }
+            if i == self.root && goal.is_none() {
+                let problem = Problem::MissingField {
+                    owner: format!("the root task `{name}`"),
+                    field: "goal",
+                    example: "goal reach [x, y, z + 12 cm]",
+                };
+                self.report(problem, span);
+            }
+            if lower {
+                if let Some(span) = select {
+                    let problem = Problem::ClauseNotAllowed {
                         clause: "select",
                         reason: "a lower-level task chooses its actions greedily (eq. 13)",
-                    },
-                    span,
-                );
-                ok = false;
-            }
-            if clause_span("localizes").is_none() {
-                c.report(
-                    Problem::MissingField {
-                        owner: format!("the lower-level task `{}`", p.decl.name.name),
+                    };
+                    self.report(problem, span);
+                }
+                if localizes.is_none() {
+                    let problem = Problem::MissingField {
+                        owner: format!("the lower-level task `{name}`"),
                         field: "localizes",
                         example: "localizes z",
-                    },
-                    p.decl.name.span,
-                );
-                ok = false;
+                    };
+                    self.report(problem, span);
+                }
             }
-        }
-        if let Some(Selection::Pomdp { .. }) = p.select
-            && children[i].len() > MAX_POMDP_CHILDREN
-        {
-            c.report(
-                Problem::OverLimit {
+            if pomdp && self.children[i].len() > MAX_POMDP_CHILDREN {
+                let problem = Problem::OverLimit {
                     what: "the number of children of a `select pomdp` task",
-                    value: children[i].len() as f64,
+                    value: self.children[i].len() as f64,
                     limit: MAX_POMDP_CHILDREN as u64,
-                },
-                clause_span("select").unwrap_or(p.decl.name.span),
-            );
-            ok = false;
+                };
+                self.report(problem, select.unwrap_or(span));
+            }
         }
     }
 
-    // Localised parameters, bottom-up.
-    let mut localizes: Vec<Option<Vec<ParamId>>> = vec![None; n];
-    fn localised(
-        i: usize,
-        pending: &[Pending],
-        children: &[Vec<(usize, Span)>],
-        memo: &mut Vec<Option<Vec<ParamId>>>,
-    ) -> Vec<ParamId> {
-        if let Some(l) = &memo[i] {
+    /// The parameters task `i` localises: its own `localizes`, else its children's union (sorted).
+    fn localised(&mut self, i: usize) -> Vec<ParamId> {
+        if let Some(l) = &self.localizes[i] {
             return l.clone();
         }
-        let l = match &pending[i].localizes {
+        let l = match &self.pending[i].localizes {
             Some(l) => l.clone(),
             None => {
                 let mut all = Vec::new();
-                for (child, _) in &children[i] {
-                    for p in localised(*child, pending, children, memo) {
+                for k in 0..self.children[i].len() {
+                    for p in self.localised(self.children[i][k].0) {
                         if !all.contains(&p) {
                             all.push(p);
                         }
@@ -260,158 +303,149 @@ pub(super) fn check(
                 all
             }
         };
-        memo[i] = Some(l.clone());
+        self.localizes[i] = Some(l.clone());
         l
     }
-    for i in 0..n {
-        let l = localised(i, &pending, &children, &mut localizes);
-        for (_, params) in &pending[i].until {
-            for (param, span) in params {
-                if !l.contains(param) {
-                    c.report(
-                        Problem::ThresholdNotLocalized {
-                            param: c.param_names[*param].clone(),
-                            task: pending[i].decl.name.name.clone(),
-                        },
-                        *span,
-                    );
-                    ok = false;
-                }
+
+    /// A termination threshold names only parameters its task localises.
+    fn check_thresholds(&mut self) {
+        for i in 0..self.pending.len() {
+            let l = self.localised(i);
+            let outside: Vec<(ParamId, Span)> = self.pending[i]
+                .until
+                .iter()
+                .flat_map(|(_, params)| params.iter().copied())
+                .filter(|(param, _)| !l.contains(param))
+                .collect();
+            for (param, span) in outside {
+                let problem = Problem::ThresholdNotLocalized {
+                    param: self.c.param_names[param].clone(),
+                    task: self.name(i),
+                };
+                self.report(problem, span);
             }
         }
     }
 
-    // Anchors: the anchored task's branch waits for the anchor's branch at their lowest common ancestor.
-    let ancestors = |mut t: usize| {
+    fn ancestors(&self, mut t: usize) -> Vec<usize> {
         let mut chain = vec![t];
-        while let Some(p) = parent[t] {
+        while let Some(p) = self.parent[t] {
             chain.push(p);
             t = p;
         }
         chain
-    };
-    let mut requires: Vec<Vec<Vec<usize>>> = children.iter().map(|ch| vec![Vec::new(); ch.len()]).collect();
-    let mut anchors: Vec<Option<usize>> = vec![None; n];
-    for (t, p) in pending.iter().enumerate() {
-        let Some((_, Some(name))) = &p.sampler else {
-            continue;
-        };
-        let Some(&a) = index.get(name.name.as_str()) else {
-            let suggestion = suggest(&name.name, index.keys().copied());
-            c.report(
-                Problem::UnknownTask {
-                    name: name.name.clone(),
-                    suggestion,
-                },
-                name.span,
-            );
-            ok = false;
-            continue;
-        };
-        if !pending[a].has_actions {
-            c.report(
-                Problem::AnchorNotLower {
-                    anchor: name.name.clone(),
-                },
-                name.span,
-            );
-            ok = false;
-            continue;
-        }
-        if a == t {
-            c.report(
-                Problem::AnchorNotBefore {
-                    task: p.decl.name.name.clone(),
+    }
+
+    /// Anchored starts: the anchor is a known lower-level task other than the task itself, and the
+    /// anchored task's branch waits for the anchor's branch at their lowest common ancestor.
+    fn resolve_anchors(&mut self) {
+        self.requires = self.children.iter().map(|ch| vec![Vec::new(); ch.len()]).collect();
+        for t in 0..self.pending.len() {
+            let Some((_, Some(name))) = self.pending[t].sampler.clone() else {
+                continue;
+            };
+            let Some(&a) = self.index.get(name.name.as_str()) else {
+                self.unknown_task(&name);
+                continue;
+            };
+            if !self.pending[a].has_actions {
+                self.report(
+                    Problem::AnchorNotLower {
+                        anchor: name.name.clone(),
+                    },
+                    name.span,
+                );
+                continue;
+            }
+            if a == t {
+                let problem = Problem::AnchorNotBefore {
+                    task: self.name(t),
                     anchor: name.name.clone(),
                     reason: "a task cannot start at its own contact".into(),
-                },
-                name.span,
-            );
-            ok = false;
-            continue;
+                };
+                self.report(problem, name.span);
+                continue;
+            }
+            if !self.reached[t] || !self.reached[a] {
+                continue;
+            }
+            let chain_t = self.ancestors(t);
+            let chain_a = self.ancestors(a);
+            let Some(lca_pos) = chain_t.iter().position(|x| chain_a.contains(x)) else {
+                continue;
+            };
+            let lca = chain_t[lca_pos];
+            let branch_t = chain_t[lca_pos - 1];
+            let Some(pos_a) = chain_a.iter().position(|x| *x == lca) else {
+                continue;
+            };
+            let branch_a = chain_a[pos_a - 1];
+            let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
+            let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
+            if let (Some(it), Some(ia)) = (index_t, index_a)
+                && !self.requires[lca][it].contains(&ia)
+            {
+                self.requires[lca][it].push(ia);
+            }
+            self.anchors[t] = Some(a);
         }
-        if !reached[t] || !reached[a] {
-            continue;
-        }
-        let chain_t = ancestors(t);
-        let chain_a = ancestors(a);
-        let Some(lca_pos) = chain_t.iter().position(|x| chain_a.contains(x)) else {
-            continue;
-        };
-        let lca = chain_t[lca_pos];
-        let branch_t = chain_t[lca_pos - 1];
-        let Some(pos_a) = chain_a.iter().position(|x| *x == lca) else {
-            continue;
-        };
-        let branch_a = chain_a[pos_a - 1];
-        let index_t = children[lca].iter().position(|(ch, _)| *ch == branch_t);
-        let index_a = children[lca].iter().position(|(ch, _)| *ch == branch_a);
-        if let (Some(it), Some(ia)) = (index_t, index_a)
-            && !requires[lca][it].contains(&ia)
-        {
-            requires[lca][it].push(ia);
-        }
-        anchors[t] = Some(a);
     }
-    for lca in 0..n {
-        if let Some(cycle) = requires_cycle(&requires[lca]) {
-            let names: Vec<String> = cycle
-                .iter()
-                .map(|&k| pending[children[lca][k].0].decl.name.name.clone())
-                .collect();
-            let span = children[lca][cycle[0]].1;
-            c.report(
-                Problem::AnchorNotBefore {
+
+    /// No two branches wait for each other.
+    fn check_anchor_order(&mut self) {
+        for lca in 0..self.pending.len() {
+            if let Some(cycle) = requires_cycle(&self.requires[lca]) {
+                let names: Vec<String> = cycle.iter().map(|&k| self.name(self.children[lca][k].0)).collect();
+                let span = self.children[lca][cycle[0]].1;
+                let problem = Problem::AnchorNotBefore {
                     task: names[0].clone(),
                     anchor: names.get(1).cloned().unwrap_or_default(),
                     reason: format!("the branches {} each wait for the other", names.join(" and ")),
-                },
-                span,
-            );
-            ok = false;
-        }
-        for r in &mut requires[lca] {
-            r.sort();
+                };
+                self.report(problem, span);
+            }
+            for r in &mut self.requires[lca] {
+                r.sort();
+            }
         }
     }
 
-    if !ok {
-        return None;
+    /// The checked hierarchy as the tree's tasks.
+    fn lower(self) -> Option<(Vec<Task>, TaskId)> {
+        let mut tasks = Vec::with_capacity(self.pending.len());
+        for (i, p) in self.pending.into_iter().enumerate() {
+            let until = p.until.into_iter().map(|(t, _)| t).collect();
+            let localizes = self.localizes[i].clone().unwrap_or_default();
+            let kind = if p.has_actions {
+                let (mut sampler, _) = p.sampler?;
+                if let StartSpec::Anchored { task } = &mut sampler.start {
+                    *task = self.anchors[i]?;
+                }
+                TaskKind::Lower { sampler, goal: p.goal }
+            } else {
+                TaskKind::Higher {
+                    children: self.children[i].iter().map(|(ch, _)| *ch).collect(),
+                    select: p.select.unwrap_or(Selection::Greedy),
+                    requires: self.requires[i].clone(),
+                    goal: p.goal,
+                }
+            };
+            let default_cost = if p.has_actions {
+                CostModel::Unit
+            } else {
+                CostModel::SumOfChildren
+            };
+            tasks.push(Task {
+                name: p.decl.name.name.clone(),
+                doc: p.decl.doc.clone(),
+                localizes,
+                until,
+                cost: p.cost.unwrap_or(default_cost),
+                kind,
+            });
+        }
+        Some((tasks, self.root))
     }
-
-    let mut tasks = Vec::with_capacity(n);
-    for (i, p) in pending.into_iter().enumerate() {
-        let until = p.until.into_iter().map(|(t, _)| t).collect();
-        let localizes = localizes[i].clone().unwrap_or_default();
-        let kind = if p.has_actions {
-            let (mut sampler, _) = p.sampler?;
-            if let StartSpec::Anchored { task } = &mut sampler.start {
-                *task = anchors[i]?;
-            }
-            TaskKind::Lower { sampler, goal: p.goal }
-        } else {
-            TaskKind::Higher {
-                children: children[i].iter().map(|(ch, _)| *ch).collect(),
-                select: p.select.unwrap_or(Selection::Greedy),
-                requires: requires[i].clone(),
-                goal: p.goal,
-            }
-        };
-        let default_cost = if p.has_actions {
-            CostModel::Unit
-        } else {
-            CostModel::SumOfChildren
-        };
-        tasks.push(Task {
-            name: p.decl.name.name.clone(),
-            doc: p.decl.doc.clone(),
-            localizes,
-            until,
-            cost: p.cost.unwrap_or(default_cost),
-            kind,
-        });
-    }
-    Some((tasks, root))
 }
 
 /// Depth-first search with colours (0 new, 1 on the path, 2 done): each back edge closes a cycle.
