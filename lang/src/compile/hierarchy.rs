@@ -345,7 +345,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 continue;
             };
             let Some(&a) = self.index.get(name.name.as_str()) else {
-                self.unknown_task(&name);
+                self.unknown_task(name);
                 continue;
             };
             if !self.pending[a].has_actions {
