@@ -272,7 +272,7 @@ impl Interpreter<'_, '_> {
 
     /// Record a baseline's single pseudo-task.
     fn close(&mut self, name: &str, succeeded: bool, reason: String, actions: usize) -> Result<(), RunError> {
-        self.reports.push(TaskReport {
+        self.ledger.reports.push(TaskReport {
             task: name.to_string(),
             succeeded,
             reason: reason.clone(),
@@ -315,8 +315,8 @@ impl Interpreter<'_, '_> {
         } else {
             CostModel::Unit
         };
-        let candidates = flat_candidates(tree, &self.belief, count, &mut self.rng);
-        self.task_order.push(NAME.to_string());
+        let candidates = flat_candidates(tree, &self.assimilation.belief, count, &mut self.rng);
+        self.ledger.task_order.push(NAME.to_string());
         self.emit(Event::TaskEntered {
             task: NAME.to_string(),
             depth: 0,
@@ -346,7 +346,7 @@ impl Interpreter<'_, '_> {
         let TaskKind::Lower { sampler, .. } = &t.kind else {
             return Err(RunError::Internal("not a lower-level task".into()));
         };
-        self.task_order.push(t.name.clone());
+        self.ledger.task_order.push(t.name.clone());
         self.emit(Event::TaskEntered {
             task: t.name.clone(),
             depth: 0,
@@ -354,16 +354,18 @@ impl Interpreter<'_, '_> {
         })?;
         let candidates = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Internal)?;
         let order = self.timed(|me| {
-            let mean = me.belief.mean();
+            let mean = me.assimilation.belief.mean();
             let world = World::new(tree, &mean);
-            let goal = tree.tasks[tree.root].goal().map_or(me.probe, |g| eval_vec(g, &mean));
+            let goal = tree.tasks[tree.root]
+                .goal()
+                .map_or(me.planner.probe, |g| eval_vec(g, &mean));
             let mut scored: Vec<(f64, usize)> = candidates
                 .iter()
                 .enumerate()
                 .map(|(i, c)| {
                     let travel = world.observe(tree.probe.radius, &c.segment()).unwrap_or(c.max_length);
                     let end = along(c, travel);
-                    (distance(me.probe, c.start) + travel + distance(end, goal), i)
+                    (distance(me.planner.probe, c.start) + travel + distance(end, goal), i)
                 })
                 .collect();
             scored.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -394,7 +396,13 @@ impl Interpreter<'_, '_> {
         let mut held = 0;
         if let Some(c) = contact {
             while held < DUAL_HOLD_STEPS && done < budget && !self.capped() {
-                let start = along(&Motion { start: self.probe, ..c }, -DUAL_BACKOFF);
+                let start = along(
+                    &Motion {
+                        start: self.planner.probe,
+                        ..c
+                    },
+                    -DUAL_BACKOFF,
+                );
                 let touch = Motion {
                     start,
                     max_length: 2.0 * DUAL_BACKOFF,
@@ -420,13 +428,13 @@ impl Interpreter<'_, '_> {
         };
         // Success is judged against every task of the file, as for the other baselines.
         let succeeded = self.all_localised(&lower_tasks(tree)).is_some();
-        self.outcome[task] = Some(succeeded);
+        self.planner.outcome[task] = Some(succeeded);
         self.close(&t.name.clone(), succeeded, reason, done)
     }
 
     /// The predicted observation of one candidate for every particle.
     pub(super) fn predict_one(&self, c: &Motion) -> Vec<f64> {
-        let mut preds = super::predict(self.tree, &self.belief, std::slice::from_ref(c), &[false]);
+        let mut preds = super::predict(self.tree, &self.assimilation.belief, std::slice::from_ref(c), &[false]);
         preds.pop().unwrap_or_default()
     }
 
@@ -447,7 +455,7 @@ impl Interpreter<'_, '_> {
             .goal()
             .cloned()
             .ok_or_else(|| RunError::Internal("pomdp-qmdp: the root has no goal".into()))?;
-        self.task_order.push(NAME.to_string());
+        self.ledger.task_order.push(NAME.to_string());
         self.emit(Event::TaskEntered {
             task: NAME.to_string(),
             depth: 0,
@@ -495,17 +503,19 @@ impl Interpreter<'_, '_> {
     ) -> (Option<(usize, Motion, Vec<f64>, f64)>, f64) {
         use rayon::prelude::*;
         let tree = self.tree;
-        let n = self.belief.len();
-        let goals: Vec<[f64; 3]> = (0..n).map(|i| eval_vec(goal, self.belief.particle(i))).collect();
+        let n = self.assimilation.belief.len();
+        let goals: Vec<[f64; 3]> = (0..n)
+            .map(|i| eval_vec(goal, self.assimilation.belief.particle(i)))
+            .collect();
         // Macro actions: particles at evenly spaced quantiles of the weight, from a random offset.
-        let offset: f64 = self.policy_rng.random::<f64>();
+        let offset: f64 = self.planner.policy_rng.random::<f64>();
         let mut targets: Vec<[f64; 3]> = Vec::new();
         let mut cumulative = 0.0;
         let mut j = 0;
         for k in 0..QMDP_MACROS {
             let u = (k as f64 + offset) / QMDP_MACROS as f64;
-            while j + 1 < n && cumulative + self.belief.weights[j] < u {
-                cumulative += self.belief.weights[j];
+            while j + 1 < n && cumulative + self.assimilation.belief.weights[j] < u {
+                cumulative += self.assimilation.belief.weights[j];
                 j += 1;
             }
             targets.push(goals[j]);
@@ -513,14 +523,14 @@ impl Interpreter<'_, '_> {
         let mut actions: Vec<Motion> = pool.iter().map(|(_, c)| *c).collect();
         let mut mask = executed.to_vec();
         for g in &targets {
-            let length = distance(self.probe, *g);
+            let length = distance(self.planner.probe, *g);
             if length > 1e-3 {
                 actions.push(Motion {
-                    start: self.probe,
+                    start: self.planner.probe,
                     direction: [
-                        (g[0] - self.probe[0]) / length,
-                        (g[1] - self.probe[1]) / length,
-                        (g[2] - self.probe[2]) / length,
+                        (g[0] - self.planner.probe[0]) / length,
+                        (g[1] - self.planner.probe[1]) / length,
+                        (g[2] - self.planner.probe[2]) / length,
                     ],
                     max_length: length,
                     guard: Guard::Contact,
@@ -529,12 +539,12 @@ impl Interpreter<'_, '_> {
                 mask.push(false);
             }
         }
-        let weights = self.belief.weights.clone();
+        let weights = self.assimilation.belief.weights.clone();
         let estimate = weighted_goal(&weights, &goals);
-        let stop = qmdp_value(&weights, &goals, &targets, estimate, self.probe, true);
-        let preds = super::predict(tree, &self.belief, &actions, &mask);
+        let stop = qmdp_value(&weights, &goals, &targets, estimate, self.planner.probe, true);
+        let preds = super::predict(tree, &self.assimilation.belief, &actions, &mask);
         let sigma = tree.probe.noise;
-        let probe = self.probe;
+        let probe = self.planner.probe;
         let values: Vec<Option<f64>> = (0..actions.len())
             .into_par_iter()
             .map(|a| {

@@ -52,7 +52,10 @@ impl Interpreter<'_, '_> {
             if budget.is_some_and(|b| runs >= b) {
                 break format!("budget of {runs} subtask{} spent", if runs == 1 { "" } else { "s" });
             }
-            let succeeded: Vec<bool> = children.iter().map(|&c| self.outcome[c] == Some(true)).collect();
+            let succeeded: Vec<bool> = children
+                .iter()
+                .map(|&c| self.planner.outcome[c] == Some(true))
+                .collect();
             let eligible: Vec<bool> = (0..children.len())
                 .map(|k| !ran[k] && requires[k].iter().all(|&r| succeeded[r]))
                 .collect();
@@ -110,11 +113,11 @@ impl Interpreter<'_, '_> {
             };
             if self.options.policy == super::Policy::Random {
                 let open: Vec<usize> = (0..children.len()).filter(|&k| eligible[k]).collect();
-                chosen = open[self.policy_rng.random_range(0..open.len())];
+                chosen = open[self.planner.policy_rng.random_range(0..open.len())];
                 strategy = "random".to_string();
             }
-            self.plan_time += started.elapsed();
-            self.decisions += 1;
+            self.ledger.plan_time += started.elapsed();
+            self.ledger.decisions += 1;
             let child = children[chosen];
             self.emit(Event::Choice {
                 task: t.name.clone(),
@@ -126,7 +129,7 @@ impl Interpreter<'_, '_> {
             runs += 1;
             self.execute(child, depth + 1)?;
         };
-        let all = children.iter().all(|&c| self.outcome[c] == Some(true));
+        let all = children.iter().all(|&c| self.planner.outcome[c] == Some(true));
         let succeeded = if has_localisation {
             self.localised(&t.until).is_some()
         } else {
@@ -142,8 +145,8 @@ impl Interpreter<'_, '_> {
         if k == 0 {
             return 0.0;
         }
-        let cov = self.belief.covariance(params);
-        let resolution: Vec<f64> = params.iter().map(|&p| self.belief.resolution[p]).collect();
+        let cov = self.assimilation.belief.covariance(params);
+        let resolution: Vec<f64> = params.iter().map(|&p| self.assimilation.belief.resolution[p]).collect();
         let before = gaussian_entropy(&cov, &resolution);
         let known: Vec<usize> = (0..k).filter(|&a| c.localizes.contains(&params[a])).collect();
         let other: Vec<usize> = (0..k).filter(|&a| !known.contains(&a)).collect();
@@ -195,7 +198,7 @@ impl Interpreter<'_, '_> {
                 }
             }
         }
-        target.unwrap_or(10.0 * self.belief.resolution[param])
+        target.unwrap_or(10.0 * self.assimilation.belief.resolution[param])
     }
 
     /// `E[c(T)]` of a task as its parent sees it.
@@ -215,9 +218,9 @@ impl Interpreter<'_, '_> {
                         (low[2] + high[2]) / 2.0,
                     ]),
                     StartSpec::Linspace { from, .. } => Some(*from),
-                    StartSpec::Anchored { task } => self.last_contact[*task],
+                    StartSpec::Anchored { task } => self.planner.last_contact[*task],
                 };
-                let length = start.map_or(0.0, |s| distance(self.probe, s)) + sampler.max_length / 2.0;
+                let length = start.map_or(0.0, |s| distance(self.planner.probe, s)) + sampler.max_length / 2.0;
                 if model == CostModel::Time {
                     length / sampler.speed.unwrap_or(self.tree.probe.speed)
                 } else {

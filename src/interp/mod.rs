@@ -317,23 +317,37 @@ impl Executed {
 /// [`Interpreter::new`], consumed by [`Interpreter::run`].
 pub struct Interpreter<'a, 'o> {
     tree: &'a TaskTree,
-    belief: Belief,
-    rng: ChaCha8Rng,
     backend: &'a mut dyn Backend,
     observers: Vec<&'o mut dyn Observer>,
     options: RunConfig,
     metadata: RunMetadata,
+    /// The planner's stream: action sets, resampling and the Metropolis sweeps' seeds, in the
+    /// order the run needs them (one stream, so a run is a function of its seed).
+    rng: ChaCha8Rng,
+    /// Events held back until the current action's event is out.
+    deferred: Option<Vec<Event>>,
+    planner: Planner,
+    assimilation: Assimilation,
+    ledger: Ledger,
+}
+
+/// What the choice of the next action depends on besides the belief: where the probe is, the
+/// anchors' contacts, which tasks have run.
+struct Planner {
     probe: [f64; 3],
+    /// Each task's last contact point, for starts anchored on it.
     last_contact: Vec<Option<[f64; 3]>>,
+    /// Each task's outcome once it has run.
     outcome: Vec<Option<bool>>,
+    /// The `random` policy's choices and the `pomdp-qmdp` macro actions' particles.
+    policy_rng: ChaCha8Rng,
+}
+
+/// The belief and what its updates need: the history of observations, the prior's density, and
+/// the state of the tempering and of the Metropolis proposal.
+struct Assimilation {
+    belief: Belief,
     history: Vec<Executed>,
-    step: usize,
-    total_cost: f64,
-    path_length: f64,
-    task_order: Vec<String>,
-    reports: Vec<TaskReport>,
-    resamplings: usize,
-    recoveries: usize,
     prior_mean: Vec<f64>,
     prior_precision: DMatrix<f64>,
     /// While annealing, the history from `temper_from` on counts with the exponent `temper_last`.
@@ -344,17 +358,24 @@ pub struct Interpreter<'a, 'o> {
     /// The Metropolis proposal's scale (times the weighted covariance's square root), adapted to the
     /// acceptance rate; starts at the file's `jitter`.
     proposal_scale: f64,
-    /// Events held back until the current action's event is out.
-    deferred: Option<Vec<Event>>,
-    /// The `random` policy's choices and the `pomdp-qmdp` macro actions' particles.
-    policy_rng: ChaCha8Rng,
+    /// The covariance the next Metropolis moves propose from, when not the belief's own.
+    proposal_spread: Option<DMatrix<f64>>,
+}
+
+/// The run's accounts, from which its report is made.
+struct Ledger {
+    step: usize,
+    total_cost: f64,
+    path_length: f64,
+    task_order: Vec<String>,
+    reports: Vec<TaskReport>,
+    resamplings: usize,
+    recoveries: usize,
     plan_time: std::time::Duration,
     decisions: usize,
     snapshots: Vec<Snapshot>,
     /// The cost model of the last action executed.
     last_model: Option<CostModel>,
-    /// The covariance the next Metropolis moves propose from, when not the belief's own.
-    proposal_spread: Option<DMatrix<f64>>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -373,35 +394,41 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let prior_cov = DMatrix::from_fn(d, d, |i, j| tree.covariance[i][j]);
         let prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
         Interpreter {
-            prior_mean: tree.params.iter().map(|p| p.mean).collect(),
-            temper_last: 1.0,
-            temper_from: 0,
-            recovered_at: None,
-            proposal_scale: tree.belief.jitter,
-            deferred: None,
-            policy_rng: ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_POLICY)),
-            plan_time: std::time::Duration::ZERO,
-            decisions: 0,
-            snapshots: Vec::new(),
-            last_model: None,
-            proposal_spread: None,
-            prior_precision,
             tree,
-            belief,
-            rng,
             backend,
             observers,
-            probe: tree.probe.home,
-            last_contact: vec![None; tree.tasks.len()],
-            outcome: vec![None; tree.tasks.len()],
-            history: Vec::new(),
-            step: 0,
-            total_cost: 0.0,
-            path_length: 0.0,
-            task_order: Vec::new(),
-            reports: Vec::new(),
-            resamplings: 0,
-            recoveries: 0,
+            deferred: None,
+            rng,
+            planner: Planner {
+                probe: tree.probe.home,
+                last_contact: vec![None; tree.tasks.len()],
+                outcome: vec![None; tree.tasks.len()],
+                policy_rng: ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_POLICY)),
+            },
+            assimilation: Assimilation {
+                belief,
+                history: Vec::new(),
+                prior_mean: tree.params.iter().map(|p| p.mean).collect(),
+                prior_precision,
+                temper_last: 1.0,
+                temper_from: 0,
+                recovered_at: None,
+                proposal_scale: tree.belief.jitter,
+                proposal_spread: None,
+            },
+            ledger: Ledger {
+                step: 0,
+                total_cost: 0.0,
+                path_length: 0.0,
+                task_order: Vec::new(),
+                reports: Vec::new(),
+                resamplings: 0,
+                recoveries: 0,
+                plan_time: std::time::Duration::ZERO,
+                decisions: 0,
+                snapshots: Vec::new(),
+                last_model: None,
+            },
             options,
             metadata,
         }
@@ -419,12 +446,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     fn summary(&self) -> BeliefSummary {
-        let all: Vec<usize> = (0..self.belief.dim).collect();
+        let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
         BeliefSummary {
-            mean: self.belief.mean(),
-            std: self.belief.std(),
-            entropy: self.belief.entropy(&all),
-            ess: self.belief.ess(),
+            mean: self.assimilation.belief.mean(),
+            std: self.assimilation.belief.std(),
+            entropy: self.assimilation.belief.entropy(&all),
+            ess: self.assimilation.belief.ess(),
         }
     }
 
@@ -475,16 +502,16 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             Policy::DualExecution => self.execute_dual()?,
             Policy::PomdpQmdp => self.execute_qmdp()?,
         }
-        let estimate = self.belief.mean();
+        let estimate = self.assimilation.belief.mean();
         let goal = self.tree.tasks[root]
             .goal()
             .map(|g| eval_vec(g, &estimate))
-            .unwrap_or(self.probe);
+            .unwrap_or(self.planner.probe);
         let reached = self
             .backend
             .reach(goal)
             .map_err(|error| RunError::Backend {
-                step: self.step + 1,
+                step: self.ledger.step + 1,
                 error,
             })?
             .reached;
@@ -494,20 +521,20 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             .as_ref()
             .and_then(|t| self.tree.tasks[root].goal().map(|g| distance(reached, eval_vec(g, t))));
         // The goal motion costs what the last action's cost model charges for motion.
-        let goal_cost = match self.last_model {
+        let goal_cost = match self.ledger.last_model {
             Some(model @ (CostModel::PathLength | CostModel::Time)) => {
-                action_cost(model, 0.0, distance(self.probe, reached), self.tree.probe.speed)
+                action_cost(model, 0.0, distance(self.planner.probe, reached), self.tree.probe.speed)
             }
             _ => 0.0,
         };
-        self.path_length += distance(self.probe, reached);
-        self.probe = reached;
+        self.ledger.path_length += distance(self.planner.probe, reached);
+        self.planner.probe = reached;
         self.emit(Event::Goal {
             target: goal,
             reached,
             error_m: goal_error,
         })?;
-        let std = self.belief.std();
+        let std = self.assimilation.belief.std();
         let posterior = self
             .names()
             .into_iter()
@@ -527,20 +554,20 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             particles: self.options.particles,
             goal,
             goal_error_m: goal_error,
-            primitive_actions: self.step,
-            total_cost: self.total_cost,
+            primitive_actions: self.ledger.step,
+            total_cost: self.ledger.total_cost,
             goal_cost,
-            path_length_m: self.path_length,
-            task_order: self.task_order.clone(),
-            succeeded: self.reports.iter().all(|r| r.succeeded),
+            path_length_m: self.ledger.path_length,
+            task_order: self.ledger.task_order.clone(),
+            succeeded: self.ledger.reports.iter().all(|r| r.succeeded),
             truth,
             posterior,
-            tasks: self.reports.clone(),
-            resamplings: self.resamplings,
-            recoveries: self.recoveries,
-            plan_time_s: self.plan_time.as_secs_f64(),
-            decisions: self.decisions,
-            snapshots: std::mem::take(&mut self.snapshots),
+            tasks: self.ledger.reports.clone(),
+            resamplings: self.ledger.resamplings,
+            recoveries: self.ledger.recoveries,
+            plan_time_s: self.ledger.plan_time.as_secs_f64(),
+            decisions: self.ledger.decisions,
+            snapshots: std::mem::take(&mut self.ledger.snapshots),
         })
     }
 
@@ -549,21 +576,21 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         if !self.options.snapshots {
             return;
         }
-        let n = self.belief.len();
+        let n = self.assimilation.belief.len();
         let mut particles = Vec::with_capacity(SNAPSHOT_PARTICLES);
         let mut cumulative = 0.0;
         let mut j = 0;
         for k in 0..SNAPSHOT_PARTICLES {
             let u = (k as f64 + 0.5) / SNAPSHOT_PARTICLES as f64;
-            while j + 1 < n && cumulative + self.belief.weights[j] < u {
-                cumulative += self.belief.weights[j];
+            while j + 1 < n && cumulative + self.assimilation.belief.weights[j] < u {
+                cumulative += self.assimilation.belief.weights[j];
                 j += 1;
             }
-            particles.push(self.belief.particle(j).to_vec());
+            particles.push(self.assimilation.belief.particle(j).to_vec());
         }
-        self.snapshots.push(Snapshot {
+        self.ledger.snapshots.push(Snapshot {
             label: label.to_string(),
-            step: self.step,
+            step: self.ledger.step,
             particles,
         });
     }
@@ -572,19 +599,19 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     fn timed<T>(&mut self, choose: impl FnOnce(&mut Self) -> T) -> T {
         let start = std::time::Instant::now();
         let out = choose(self);
-        self.plan_time += start.elapsed();
-        self.decisions += 1;
+        self.ledger.plan_time += start.elapsed();
+        self.ledger.decisions += 1;
         out
     }
 
     /// Whether the run's cap on primitive actions (`RunOptions::max_actions`) is reached.
     fn capped(&self) -> bool {
-        self.options.max_actions.is_some_and(|m| self.step >= m)
+        self.options.max_actions.is_some_and(|m| self.ledger.step >= m)
     }
 
     fn execute(&mut self, task: TaskId, depth: usize) -> Result<bool, RunError> {
         let t = &self.tree.tasks[task];
-        self.task_order.push(t.name.clone());
+        self.ledger.task_order.push(t.name.clone());
         let candidates = match &t.kind {
             TaskKind::Lower { sampler, .. } => Some(sampler.count),
             TaskKind::Higher { .. } => None,
@@ -598,9 +625,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             TaskKind::Lower { .. } => self.execute_lower(task)?,
             TaskKind::Higher { .. } => self.execute_higher(task, depth)?,
         };
-        self.outcome[task] = Some(succeeded);
+        self.planner.outcome[task] = Some(succeeded);
         let name = self.tree.tasks[task].name.clone();
-        self.reports.push(TaskReport {
+        self.ledger.reports.push(TaskReport {
             task: name.clone(),
             succeeded,
             reason: reason.clone(),
@@ -642,13 +669,13 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         for term in until {
             match term {
                 Termination::Std { params, below } => {
-                    let std = self.belief.std();
+                    let std = self.assimilation.belief.std();
                     if params.iter().all(|&p| std[p] < *below) {
                         return Some(format!("std({}) < {}", names(params), self.quantity(params, *below)));
                     }
                 }
                 Termination::Entropy { params, below } => {
-                    if self.belief.entropy(params) < *below {
+                    if self.assimilation.belief.entropy(params) < *below {
                         return Some(format!("entropy({}) < {}", names(params), below));
                     }
                 }
@@ -657,14 +684,14 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     tolerance,
                     above,
                 } => {
-                    let mean = self.belief.mean();
-                    let mass: f64 = (0..self.belief.len())
+                    let mean = self.assimilation.belief.mean();
+                    let mass: f64 = (0..self.assimilation.belief.len())
                         .filter(|&i| {
                             params
                                 .iter()
-                                .all(|&p| (self.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
+                                .all(|&p| (self.assimilation.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
                         })
-                        .map(|i| self.belief.weights[i])
+                        .map(|i| self.assimilation.belief.weights[i])
                         .sum();
                     if mass > *above {
                         return Some(format!(
@@ -688,7 +715,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             return Err(RunError::Internal("not a lower-level task".into()));
         };
         let anchor = match sampler.start {
-            crate::tree::StartSpec::Anchored { task: a } => self.last_contact[a],
+            crate::tree::StartSpec::Anchored { task: a } => self.planner.last_contact[a],
             _ => None,
         };
         let candidates = match sample(sampler, anchor, tree.probe.speed, &mut self.rng) {
@@ -738,7 +765,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 break format!("budget of {done} action{} spent", if done == 1 { "" } else { "s" });
             }
             if self.capped() {
-                break format!("the run's cap of {} primitive actions reached", self.step);
+                break format!("the run's cap of {} primitive actions reached", self.ledger.step);
             }
             if executed.iter().all(|e| *e) {
                 break "every candidate action executed".to_string();
@@ -746,18 +773,18 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             let (chosen, preds, scores) = if random {
                 self.timed(|me| {
                     let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
-                    let index = open[me.policy_rng.random_range(0..open.len())];
+                    let index = open[me.planner.policy_rng.random_range(0..open.len())];
                     (index, me.predict_one(&candidates[index]), Vec::new())
                 })
             } else {
                 let scores = self.timed(|me| {
                     let scored = score_candidates(
                         me.tree,
-                        &me.belief,
+                        &me.assimilation.belief,
                         set.localizes,
                         candidates,
                         &executed,
-                        me.probe,
+                        me.planner.probe,
                         set.cost,
                     );
                     let mut scores: Vec<CandidateScore> = scored
@@ -804,30 +831,36 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         pred: &[f64],
         top: Vec<CandidateScore>,
     ) -> Result<Observation, RunError> {
-        let trajectory = Trajectory::new(self.probe, &c);
-        self.step += 1;
+        let trajectory = Trajectory::new(self.planner.probe, &c);
+        self.ledger.step += 1;
         let observation = self
             .backend
-            .execute(self.step, &trajectory)
-            .map_err(|error| RunError::Backend { step: self.step, error })?;
-        validate(&observation, &trajectory).map_err(|error| RunError::Backend { step: self.step, error })?;
-        let transfer = distance(self.probe, c.start);
+            .execute(self.ledger.step, &trajectory)
+            .map_err(|error| RunError::Backend {
+                step: self.ledger.step,
+                error,
+            })?;
+        validate(&observation, &trajectory).map_err(|error| RunError::Backend {
+            step: self.ledger.step,
+            error,
+        })?;
+        let transfer = distance(self.planner.probe, c.start);
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
-        self.last_model = Some(model);
-        self.total_cost += cost;
-        self.path_length += transfer + travelled;
-        self.probe = observation.end;
+        self.ledger.last_model = Some(model);
+        self.ledger.total_cost += cost;
+        self.ledger.path_length += transfer + travelled;
+        self.planner.probe = observation.end;
         if let Some(task) = task
             && observation.fired
             && c.guard == crate::tree::Guard::Contact
         {
-            self.last_contact[task] = Some(observation.end);
+            self.planner.last_contact[task] = Some(observation.end);
         }
         let sensor = Sensor::new(&self.tree.probe, c.max_length);
         let observed = observation.value();
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
-        self.history.push(Executed {
+        self.assimilation.history.push(Executed {
             segment: c.segment(),
             observed,
         });
@@ -838,7 +871,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         assimilated?;
         let summary = self.summary();
         let event = Event::Action {
-            step: self.step,
+            step: self.ledger.step,
             task: name.to_string(),
             index,
             trajectory,
@@ -859,22 +892,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     /// whole history. A run recovers at most once per step; if the fresh set does not explain the
     /// history either, the run goes on with it and the event says so.
     fn recover(&mut self, unexplained: usize) -> Result<(), RunError> {
-        if self.recovered_at == Some(self.step) {
+        if self.assimilation.recovered_at == Some(self.ledger.step) {
             return Ok(());
         }
-        self.recovered_at = Some(self.step);
-        self.recoveries += 1;
-        let n = self.belief.len();
-        self.belief = Belief::from_prior(self.tree, n, &mut self.rng);
-        self.proposal_scale = self.tree.belief.jitter;
-        self.temper_from = 0;
-        self.temper_last = 0.0;
+        self.assimilation.recovered_at = Some(self.ledger.step);
+        self.ledger.recoveries += 1;
+        let n = self.assimilation.belief.len();
+        self.assimilation.belief = Belief::from_prior(self.tree, n, &mut self.rng);
+        self.assimilation.proposal_scale = self.tree.belief.jitter;
+        self.assimilation.temper_from = 0;
+        self.assimilation.temper_last = 0.0;
         let log_likelihood = self.tempered_log_likelihood();
         self.anneal(0, log_likelihood)?;
         let still = self.unexplained_step();
         let reason = format!("the belief no longer explains the observation of step {unexplained}");
         self.emit(Event::Recovery {
-            step: self.step,
+            step: self.ledger.step,
             reason,
             explained_after: still.is_none(),
         })

@@ -102,20 +102,20 @@ impl Interpreter<'_, '_> {
     fn posterior(&self) -> Posterior<'_> {
         Posterior {
             tree: self.tree,
-            history: &self.history,
-            temper_from: self.temper_from,
-            temper_last: self.temper_last,
-            prior_mean: &self.prior_mean,
-            prior_precision: &self.prior_precision,
-            bounds: &self.belief.bounds,
+            history: &self.assimilation.history,
+            temper_from: self.assimilation.temper_from,
+            temper_last: self.assimilation.temper_last,
+            prior_mean: &self.assimilation.prior_mean,
+            prior_precision: &self.assimilation.prior_precision,
+            bounds: &self.assimilation.belief.bounds,
         }
     }
 
     /// Per particle, the log-likelihood of the history from `temper_from` on.
     pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
         use rayon::prelude::*;
-        let (tree, history) = (self.tree, &self.history[self.temper_from..]);
-        let belief = &self.belief;
+        let (tree, history) = (self.tree, &self.assimilation.history[self.assimilation.temper_from..]);
+        let belief = &self.assimilation.belief;
         (0..belief.len())
             .into_par_iter()
             .map_init(World::default, |world, i| {
@@ -131,8 +131,8 @@ impl Interpreter<'_, '_> {
     /// reaches one (at most `MAX_TEMPER_STAGES` stages). A sharp observation thus never collapses
     /// the set onto a few particles in one step.
     pub(super) fn anneal(&mut self, from: usize, mut log_likelihood: Vec<f64>) -> Result<(), RunError> {
-        let threshold = self.tree.belief.resample_ess * self.belief.len() as f64;
-        self.temper_from = from;
+        let threshold = self.tree.belief.resample_ess * self.assimilation.belief.len() as f64;
+        self.assimilation.temper_from = from;
         let mut lambda = 0.0;
         let mut stage = 0;
         while lambda < 1.0 {
@@ -153,24 +153,24 @@ impl Interpreter<'_, '_> {
                 lo.max(MIN_TEMPER_STEP * remaining).min(remaining)
             };
             let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
-            let all: Vec<usize> = (0..self.belief.dim).collect();
-            let spread_before = self.belief.covariance(&all);
-            self.belief.update(&scaled);
+            let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
+            let spread_before = self.assimilation.belief.covariance(&all);
+            self.assimilation.belief.update(&scaled);
             // A stage that leaves very few particles with weight (an observation far sharper than
             // the belief) would shrink the proposal to those few: propose from the spread before it.
-            let degenerate = self.belief.ess() < DEGENERATE_ESS * self.belief.len() as f64;
-            self.proposal_spread = degenerate.then_some(spread_before);
+            let degenerate = self.assimilation.belief.ess() < DEGENERATE_ESS * self.assimilation.belief.len() as f64;
+            self.assimilation.proposal_spread = degenerate.then_some(spread_before);
             lambda = if delta >= remaining { 1.0 } else { lambda + delta };
-            self.temper_last = lambda;
-            if lambda < 1.0 || self.belief.ess() < threshold {
+            self.assimilation.temper_last = lambda;
+            if lambda < 1.0 || self.assimilation.belief.ess() < threshold {
                 self.rejuvenate(MOVE_SWEEPS)?;
                 if lambda < 1.0 {
                     log_likelihood = self.tempered_log_likelihood();
                 }
             }
         }
-        self.temper_last = 1.0;
-        self.temper_from = self.history.len();
+        self.assimilation.temper_last = 1.0;
+        self.assimilation.temper_from = self.assimilation.history.len();
         Ok(())
     }
 
@@ -178,7 +178,7 @@ impl Interpreter<'_, '_> {
     /// still explains every observation; if one is explained by less than `CONSISTENT_MASS` of
     /// the weight, the run recovers (`Interpreter::recover`).
     pub(super) fn assimilate(&mut self, log_likelihood: Vec<f64>) -> Result<(), RunError> {
-        let last = self.history.len().saturating_sub(1);
+        let last = self.assimilation.history.len().saturating_sub(1);
         self.anneal(last, log_likelihood)?;
         if let Some(step) = self.unexplained_step() {
             self.recover(step)?;
@@ -191,7 +191,7 @@ impl Interpreter<'_, '_> {
         use rayon::prelude::*;
         let radius = self.tree.probe.radius;
         let sigma = self.tree.probe.noise;
-        let (tree, history, belief) = (self.tree, &self.history, &self.belief);
+        let (tree, history, belief) = (self.tree, &self.assimilation.history, &self.assimilation.belief);
         // Per particle, which observations it explains (in parallel); then the masses, summed in
         // particle order so that they do not depend on the thread count.
         let explained: Vec<Vec<bool>> = (0..belief.len())
@@ -221,7 +221,8 @@ impl Interpreter<'_, '_> {
     /// The effective sample size if the weights were multiplied by `exp(delta * l)`.
     fn ess_after(&self, log_likelihood: &[f64], delta: f64) -> f64 {
         let logs = || {
-            self.belief
+            self.assimilation
+                .belief
                 .log_weights
                 .iter()
                 .zip(log_likelihood)
@@ -242,20 +243,21 @@ impl Interpreter<'_, '_> {
 
     /// Systematic resampling, then Metropolis moves against the full posterior.
     pub(super) fn rejuvenate(&mut self, sweeps: usize) -> Result<(), RunError> {
-        let ess = self.belief.ess();
-        let d = self.belief.dim;
+        let ess = self.assimilation.belief.ess();
+        let d = self.assimilation.belief.dim;
         let all: Vec<usize> = (0..d).collect();
         let h = self.tree.belief.jitter;
         let mut cov = self
+            .assimilation
             .proposal_spread
             .take()
-            .unwrap_or_else(|| self.belief.covariance(&all));
+            .unwrap_or_else(|| self.assimilation.belief.covariance(&all));
         for i in 0..d {
-            cov[(i, i)] += self.belief.resolution[i].powi(2);
+            cov[(i, i)] += self.assimilation.belief.resolution[i].powi(2);
         }
         let l: DMatrix<f64> = cholesky(&cov);
-        let parents = self.belief.resample_systematic(&mut self.rng);
-        let n = self.belief.len();
+        let parents = self.assimilation.belief.resample_systematic(&mut self.rng);
+        let n = self.assimilation.belief.len();
         let mut accepted = 0usize;
         let mut proposed = 0usize;
         let mut moved = vec![false; n];
@@ -263,7 +265,7 @@ impl Interpreter<'_, '_> {
             use rayon::prelude::*;
             let mut log_target: Vec<f64> = {
                 let posterior = self.posterior();
-                let particles = &self.belief.particles;
+                let particles = &self.assimilation.belief.particles;
                 (0..n)
                     .into_par_iter()
                     .map_init(World::default, |world, i| {
@@ -273,13 +275,13 @@ impl Interpreter<'_, '_> {
             };
             let mut sweep = 0;
             loop {
-                let scale = self.proposal_scale;
+                let scale = self.assimilation.proposal_scale;
                 // Every particle's proposal comes from its own stream of this sweep's seed, so the
                 // moves can run in parallel and still give the same set on any thread count.
                 let sweep_seed: u64 = self.rng.random();
                 let moves: Vec<Option<(Vec<f64>, f64)>> = {
                     let posterior = self.posterior();
-                    let particles = &self.belief.particles;
+                    let particles = &self.assimilation.belief.particles;
                     let current = &log_target;
                     let l = &l;
                     (0..n)
@@ -301,7 +303,7 @@ impl Interpreter<'_, '_> {
                 let mut accepted_here = 0usize;
                 for (i, m) in moves.into_iter().enumerate() {
                     if let Some((proposal, target)) = m {
-                        self.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
+                        self.assimilation.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
                         log_target[i] = target;
                         accepted_here += 1;
                         moved[i] = true;
@@ -312,9 +314,9 @@ impl Interpreter<'_, '_> {
                 // Keep the acceptance rate near a quarter: narrower after a poor sweep, wider after an easy one.
                 let rate = accepted_here as f64 / n as f64;
                 if rate < 0.15 {
-                    self.proposal_scale = (self.proposal_scale * 0.6).max(MIN_SCALE * h);
+                    self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 0.6).max(MIN_SCALE * h);
                 } else if rate > 0.4 {
-                    self.proposal_scale = (self.proposal_scale * 1.5).min(h);
+                    self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 1.5).min(h);
                 }
                 let distinct = distinct_particles(&parents, &moved);
                 if sweep >= MAX_SWEEPS || (sweep >= sweeps && distinct * 2 >= n) {
@@ -322,14 +324,14 @@ impl Interpreter<'_, '_> {
                 }
             }
         }
-        self.resamplings += 1;
+        self.ledger.resamplings += 1;
         let acceptance = if proposed > 0 {
             accepted as f64 / proposed as f64
         } else {
             0.0
         };
         self.emit(Event::Resampled {
-            step: self.step,
+            step: self.ledger.step,
             ess_before: ess,
             acceptance,
         })
