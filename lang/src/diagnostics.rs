@@ -724,7 +724,7 @@ fn unit_help(hint: UnitHint) -> String {
 ///
 /// Its wording comes from one place (`Problem::details`); [`Display`](fmt::Display) gives
 /// `error[CODE]: MESSAGE` and, without the source at hand, no position. [`CompileError`]
-/// (which keeps the source) renders positions, and [`render`] (feature `fancy`) draws the source
+/// (which keeps the source) renders positions, and `render` (feature `fancy`) draws the source
 /// with the spans underlined.
 ///
 /// [`CompileError`]: crate::CompileError

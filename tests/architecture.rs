@@ -1,0 +1,103 @@
+//! The architecture's invariants that a crate boundary alone does not state: what each library
+//! crate may depend on, and that the engine's library code does no file IO (only the command line
+//! reads and writes files). See ARCHITECTURE.md.
+
+use std::path::Path;
+use std::process::Command;
+
+/// The crates in the normal-dependency tree of a package, as `cargo tree` prints them.
+fn dependencies(args: &[&str]) -> Vec<String> {
+    let output = Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "--offline",
+            "--edges",
+            "normal",
+            "--prefix",
+            "none",
+            "--format",
+            "{p}",
+        ])
+        .args(args)
+        .output()
+        .expect("run cargo tree");
+    assert!(
+        output.status.success(),
+        "cargo tree {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|line| line.split_whitespace().next().map(str::to_string))
+        .collect()
+}
+
+fn assert_absent(crates: &[String], forbidden: &[&str], what: &str) {
+    let found: Vec<&&str> = forbidden.iter().filter(|f| crates.iter().any(|c| c == **f)).collect();
+    assert!(found.is_empty(), "{what} depends on {found:?}");
+}
+
+#[test]
+fn the_language_crate_cannot_reach_geometry_randomness_or_the_command_line() {
+    let crates = dependencies(&["-p", "seqasub-lang"]);
+    assert!(crates.iter().any(|c| c == "pest"), "the tree was not read: {crates:?}");
+    assert_absent(
+        &crates,
+        &[
+            "parry3d-f64",
+            "rand",
+            "rand_chacha",
+            "rayon",
+            "clap",
+            "nalgebra",
+            "miette",
+            "serde_json",
+        ],
+        "seqasub-lang",
+    );
+}
+
+#[test]
+fn the_engine_without_default_features_has_no_command_line() {
+    let crates = dependencies(&["-p", "seqasub", "--no-default-features"]);
+    assert!(
+        crates.iter().any(|c| c == "parry3d-f64"),
+        "the tree was not read: {crates:?}"
+    );
+    assert_absent(&crates, &["clap", "miette"], "seqasub --no-default-features");
+    // The check can fail: with its default features the same package does have them.
+    let full = dependencies(&["-p", "seqasub"]);
+    assert!(
+        full.iter().any(|c| c == "clap") && full.iter().any(|c| c == "miette"),
+        "{full:?}"
+    );
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("list a source directory") {
+        let path = entry.expect("directory entry").path();
+        if path.is_dir() {
+            rust_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn only_the_command_line_touches_files() {
+    let mut files = Vec::new();
+    rust_files(Path::new("src"), &mut files);
+    rust_files(Path::new("lang/src"), &mut files);
+    let library: Vec<_> = files
+        .into_iter()
+        .filter(|p| !p.starts_with("src/cli") && !p.starts_with("src/bin") && !p.ends_with("src/main.rs"))
+        .collect();
+    assert!(library.len() > 20, "the library's sources were not found");
+    for path in library {
+        let text = std::fs::read_to_string(&path).expect("read a source file");
+        for needle in ["std::fs", "fs::File", "File::open", "File::create", "OpenOptions"] {
+            assert!(!text.contains(needle), "{} uses `{needle}`", path.display());
+        }
+    }
+}
