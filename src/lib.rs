@@ -22,37 +22,39 @@
 //! ```
 //!
 //! A backend of your own implements [`Backend`]: it gets each primitive action as a [`Trajectory`]
-//! (explicit geometry, never the hierarchy) and answers with an [`Observation`]:
+//! (explicit geometry, never the hierarchy) and answers with an [`Observation`]. Here, a table top
+//! at 72 cm that reaches everywhere, against the hand-table hierarchy:
 //!
 //! ```
-//! use seqasub::{Backend, BackendError, GoalReport, Observation, Trajectory};
+//! use seqasub::{Backend, BackendError, GoalReport, Interpreter, Observation, RunConfig, RunMetadata, Trajectory};
 //!
-//! /// A floor at height 0: every downward motion touches it, nothing else does.
-//! struct Floor { radius: f64 }
+//! /// A horizontal surface at `top` under a ball of radius `radius`.
+//! struct Surface { top: f64, radius: f64 }
 //!
-//! impl Backend for Floor {
-//!     fn name(&self) -> &str { "floor" }
-//!     fn execute(&mut self, _step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
-//!         let falling = -t.direction[2];
-//!         let gap = t.start[2] - self.radius;
-//!         let fired = falling > 0.0 && gap / falling <= t.max_length;
-//!         let distance = fired.then(|| (gap / falling).max(0.0));
-//!         let end = t.point_at(distance.unwrap_or(t.max_length));
-//!         Ok(Observation { fired, distance, end, force: None })
+//! impl Backend for Surface {
+//!     fn name(&self) -> &str { "surface" }
+//!     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+//!         if t.direction[2] > -0.999 {
+//!             return Err(BackendError::Infeasible(format!("step {step}: only downward motions")));
+//!         }
+//!         let gap = t.start[2] - (self.top + self.radius);
+//!         let fired = gap <= t.max_length;
+//!         let travelled = if fired { gap.max(0.0) } else { t.max_length };
+//!         Ok(Observation { fired, distance: fired.then_some(travelled), end: t.point_at(travelled), force: None })
 //!     }
 //!     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
 //!         Ok(GoalReport { reached: target })
 //!     }
 //! }
 //!
-//! let mut floor = Floor { radius: 0.01 };
-//! let trajectory = Trajectory {
-//!     from: [0.0, 0.0, 1.0], start: [0.0, 0.0, 0.5], direction: [0.0, 0.0, -1.0],
-//!     max_length: 1.0, guard: seqasub::tree::Guard::Contact, speed: 0.1,
-//! };
-//! let o = floor.execute(1, &trajectory)?;
-//! assert_eq!(o.distance, Some(0.49));
-//! # Ok::<(), BackendError>(())
+//! let source = include_str!("../hierarchies/hand_table.hier");
+//! let tree = seqasub::compile(source)?;
+//! let mut surface = Surface { top: 0.72, radius: tree.probe.radius };
+//! let config = RunConfig::for_tree(&tree).with_truth(vec![0.72]);
+//! let report = Interpreter::new(&tree, &mut surface, Vec::new(), config, RunMetadata::default()).run()?;
+//! assert!((report.posterior["z"].mean - 0.72).abs() < 0.005);
+//! assert!(report.goal_error_m.is_some_and(|e| e < 0.005));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
 //! `examples/custom_backend.rs` runs the peg-in-hole hierarchy against such a backend. The

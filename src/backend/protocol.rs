@@ -50,6 +50,28 @@ impl From<Guard> for GuardName {
     }
 }
 
+impl From<GuardName> for Guard {
+    fn from(g: GuardName) -> Guard {
+        match g {
+            GuardName::Contact => Guard::Contact,
+            GuardName::Release => Guard::Release,
+        }
+    }
+}
+
+/// What a bridge gets in an `execute` request, as the engine's motion.
+impl From<Motion> for crate::motion::Motion {
+    fn from(m: Motion) -> crate::motion::Motion {
+        crate::motion::Motion {
+            start: m.start,
+            direction: m.direction,
+            max_length: m.max_length,
+            guard: m.guard.into(),
+            speed: m.speed,
+        }
+    }
+}
+
 impl Request {
     /// The `execute` request for step `step`: the trajectory's transfer and guarded motion.
     pub fn execute(id: u64, step: usize, t: &crate::motion::Trajectory) -> Request {

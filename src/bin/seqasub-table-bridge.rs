@@ -11,10 +11,8 @@ use clap::Parser;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
-use seqasub::backend::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
-use seqasub::kernels::{Segment, World, WorldBox};
-use seqasub::kernels::{point, vector};
-use seqasub::tree::Guard;
+use seqasub::backend::protocol::{PROTOCOL_VERSION, Reply, Request};
+use seqasub::kernels::{World, WorldBox};
 use std::io::{BufRead, Write};
 
 #[derive(Parser)]
@@ -144,21 +142,12 @@ fn main() {
                 &mut out,
             ),
             Request::Execute { id, step, motion, .. } => {
-                let guard = match motion.guard {
-                    GuardName::Contact => Guard::Contact,
-                    GuardName::Release => Guard::Release,
-                };
-                let segment = Segment {
-                    start: point(motion.start),
-                    direction: vector(motion.direction),
-                    max_length: motion.max_length,
-                    guard,
-                };
-                let truth = world.observe(args.radius, &segment);
+                let motion = seqasub::Motion::from(motion);
+                let truth = world.observe(args.radius, &motion.segment());
                 let mut rng = ChaCha8Rng::seed_from_u64(seqasub::seed::derive_seed(args.seed, step as u64));
                 let noise = Normal::new(0.0, args.noise).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
                 let travelled = truth.unwrap_or(motion.max_length);
-                let end = [0, 1, 2].map(|k| motion.start[k] + motion.direction[k] * travelled);
+                let end = motion.point_at(travelled);
                 let mut distance = truth.map(|d| (d + noise).clamp(0.0, motion.max_length));
                 if args.negative_after.is_some_and(|k| served > k) {
                     distance = Some(-0.1);
