@@ -21,7 +21,10 @@ fn the_examples_in_the_language_reference_compile() {
 #[test]
 fn every_diagnostic_code_is_in_the_reference() {
     let text = std::fs::read_to_string("docs/language.md").expect("docs/language.md");
-    for (code, _) in seqasub::diagnostics::codes() {
-        assert!(text.contains(&format!("`{code}`")), "{code} is not documented");
-    }
+    // The reference's table of codes is the compiler's list, row for row.
+    let rows: Vec<String> = seqasub::diagnostics::codes()
+        .map(|(code, explanation)| format!("| `{code}` | {explanation} |"))
+        .collect();
+    let table: Vec<&str> = text.lines().filter(|l| l.starts_with("| `seqasub::")).collect();
+    assert_eq!(table, rows, "docs/language.md's table of codes differs from the compiler's");
 }
