@@ -13,8 +13,10 @@ pub(super) fn check(
     index: &HashMap<&str, usize>,
 ) -> Option<(Vec<Task>, TaskId)> {
     let ok = c.diagnostics.is_empty();
-    let (root, single) = find_root(c, &pending)?;
-    let ok = ok && single;
+    // Without a root the checks that need one are skipped, the others still run: a file without
+    // `root` shows every other problem too.
+    let (root, single) = find_root(c, &pending);
+    let ok = ok && single && root.is_some();
     let n = pending.len();
     let mut h = Hierarchy {
         c,
@@ -37,7 +39,7 @@ pub(super) fn check(
     h.find_cycles();
     h.check_reachable();
     // A root listed as a child closes a cycle or hangs below an unreachable task: both reported.
-    if !h.cycles.is_empty() || h.parent[h.root].is_some() {
+    if !h.cycles.is_empty() || h.root.is_some_and(|r| h.parent[r].is_some()) {
         return None;
     }
     h.check_placed_clauses();
@@ -50,16 +52,16 @@ pub(super) fn check(
     h.lower()
 }
 
-/// The first root (and whether it is the only one), or `NoRoot`; every further root is reported
-/// against the first.
-fn find_root(c: &mut Compiler, pending: &[Pending]) -> Option<(usize, bool)> {
+/// The first root (and whether it is the only one), or `NoRoot` reported; every further root is
+/// reported against the first.
+fn find_root(c: &mut Compiler, pending: &[Pending]) -> (Option<usize>, bool) {
     let roots: Vec<usize> = (0..pending.len())
         .filter(|&i| pending[i].decl.is_root.is_some())
         .collect();
     let Some(&root) = roots.first() else {
         let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
         c.report(Problem::NoRoot, span);
-        return None;
+        return (None, false);
     };
     for &extra in &roots[1..] {
         let span = pending[extra].decl.is_root.unwrap_or(pending[extra].decl.name.span);
@@ -74,7 +76,7 @@ fn find_root(c: &mut Compiler, pending: &[Pending]) -> Option<(usize, bool)> {
             .with_related(pending[root].decl.name.span, "first root"),
         );
     }
-    Some((root, roots.len() == 1))
+    (Some(root), roots.len() == 1)
 }
 
 /// The hierarchy as the passes learn it, one entry per task (in declaration order). Each pass is
@@ -83,7 +85,8 @@ struct Hierarchy<'c, 'a, 'p, 'i> {
     c: &'c mut Compiler<'a>,
     pending: Vec<Pending<'p>>,
     index: &'i HashMap<&'i str, usize>,
-    root: usize,
+    /// The root, when the file has one.
+    root: Option<usize>,
     /// No error so far (in this pass or before it).
     ok: bool,
     /// The children as accepted (a second parent's listing is left out), with their spans.
@@ -180,7 +183,7 @@ impl Hierarchy<'_, '_, '_, '_> {
     fn find_cycles(&mut self) {
         let n = self.pending.len();
         let mut colour = vec![0u8; n];
-        for start in std::iter::once(self.root).chain(0..n) {
+        for start in self.root.into_iter().chain(0..n) {
             if colour[start] == 0 {
                 let mut path = vec![start];
                 find_cycles(
@@ -201,7 +204,8 @@ impl Hierarchy<'_, '_, '_, '_> {
 
     /// Every task not in a cycle is reached from the root.
     fn check_reachable(&mut self) {
-        let mut stack = vec![self.root];
+        let Some(root) = self.root else { return };
+        let mut stack = vec![root];
         while let Some(t) = stack.pop() {
             if std::mem::replace(&mut self.reached[t], true) {
                 continue;
@@ -212,7 +216,7 @@ impl Hierarchy<'_, '_, '_, '_> {
             if !self.reached[i] && !self.in_cycle[i] && self.pending[i].decl.is_root.is_none() {
                 let problem = Problem::UnreachableTask {
                     name: self.name(i),
-                    root: self.name(self.root),
+                    root: self.name(root),
                 };
                 self.report(problem, self.pending[i].decl.name.span);
             }
@@ -238,7 +242,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 p.decl.name.span,
             );
             let name = self.name(i);
-            if i != self.root
+            if self.root.is_some_and(|r| r != i)
                 && let Some(span) = goal
             {
                 let problem = Problem::ClauseNotAllowed {
@@ -247,7 +251,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 };
                 self.report(problem, span);
             }
-            if i == self.root && goal.is_none() {
+            if self.root == Some(i) && goal.is_none() {
                 let problem = Problem::MissingField {
                     owner: format!("the root task `{name}`"),
                     field: "goal",
@@ -375,10 +379,15 @@ impl Hierarchy<'_, '_, '_, '_> {
                 continue;
             };
             let lca = chain_t[lca_pos];
-            let branch_t = chain_t[lca_pos - 1];
             let Some(pos_a) = chain_a.iter().position(|x| *x == lca) else {
                 continue;
             };
+            // One task contains the other: it has actions and children, a mixed task already
+            // reported (regression: this underflowed the index of the branch below the ancestor).
+            if lca_pos == 0 || pos_a == 0 {
+                continue;
+            }
+            let branch_t = chain_t[lca_pos - 1];
             let branch_a = chain_a[pos_a - 1];
             let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
             let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
@@ -444,7 +453,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 kind,
             });
         }
-        Some((tasks, self.root))
+        Some((tasks, self.root?))
     }
 }
 
