@@ -50,8 +50,10 @@ pub struct ChildScore {
     pub gain: f64,
     /// Its expected cost.
     pub expected_cost: f64,
-    /// Gain over cost (greedy) or the negated expected cost-to-go (pomdp); larger is better.
-    pub score: f64,
+    /// Gain over cost (greedy) or the negated expected cost-to-go (pomdp); larger is better. Absent
+    /// (`null`) when the child cannot be chosen now (a POMDP child whose preconditions have not
+    /// succeeded).
+    pub score: Option<f64>,
 }
 
 /// One event of a run, as the log writes it: a JSON object tagged by `"event"`.

@@ -26,5 +26,8 @@ fn every_diagnostic_code_is_in_the_reference() {
         .map(|(code, explanation)| format!("| `{code}` | {explanation} |"))
         .collect();
     let table: Vec<&str> = text.lines().filter(|l| l.starts_with("| `seqasub::")).collect();
-    assert_eq!(table, rows, "docs/language.md's table of codes differs from the compiler's");
+    assert_eq!(
+        table, rows,
+        "docs/language.md's table of codes differs from the compiler's"
+    );
 }

@@ -78,12 +78,12 @@ impl Interpreter<'_, '_> {
                             eligible: eligible[k],
                             gain,
                             expected_cost: costs[k],
-                            score: gain / costs[k].max(1e-12),
+                            score: Some(gain / costs[k].max(1e-12)),
                         });
                     }
                     let chosen = (0..children.len())
                         .filter(|&k| eligible[k])
-                        .max_by(|&a, &b| scores[a].score.total_cmp(&scores[b].score).then(b.cmp(&a)))
+                        .max_by(|&a, &b| by_score(&scores[a], &scores[b]).then(b.cmp(&a)))
                         .unwrap_or(0);
                     (scores, chosen, "greedy".to_string())
                 }
@@ -101,12 +101,12 @@ impl Interpreter<'_, '_> {
                             eligible: eligible[k],
                             gain: self.task_gain(&t.localizes, c),
                             expected_cost: costs[k],
-                            score: q[k].map_or(f64::NEG_INFINITY, |v| -v),
+                            score: q[k].map(|v| -v),
                         });
                     }
                     let chosen = (0..children.len())
                         .filter(|&k| eligible[k])
-                        .max_by(|&a, &b| scores[a].score.total_cmp(&scores[b].score).then(b.cmp(&a)))
+                        .max_by(|&a, &b| by_score(&scores[a], &scores[b]).then(b.cmp(&a)))
                         .unwrap_or(0);
                     (scores, chosen, format!("pomdp(horizon {horizon})"))
                 }
@@ -307,5 +307,14 @@ mod tests {
         assert!(q[1].is_none(), "E waits for Z");
         let q = q_values(&costs, &eps, &anchored, &[true, false], 1, 2);
         assert!(q[1].is_some() && q[0].is_none());
+    }
+}
+
+/// Orders two children's scores; a child without one (it cannot be chosen now) is below every
+/// child with one.
+fn by_score(a: &ChildScore, b: &ChildScore) -> std::cmp::Ordering {
+    match (a.score, b.score) {
+        (Some(x), Some(y)) => x.total_cmp(&y),
+        (x, y) => x.is_some().cmp(&y.is_some()),
     }
 }
