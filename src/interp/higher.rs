@@ -291,6 +291,15 @@ pub fn q_values(
         .collect()
 }
 
+/// Orders two children's scores; a child without one (it cannot be chosen now) is below every
+/// child with one.
+fn by_score(a: &ChildScore, b: &ChildScore) -> std::cmp::Ordering {
+    match (a.score, b.score) {
+        (Some(x), Some(y)) => x.total_cmp(&y),
+        (x, y) => x.is_some().cmp(&y.is_some()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::q_values;
@@ -307,14 +316,5 @@ mod tests {
         assert!(q[1].is_none(), "E waits for Z");
         let q = q_values(&costs, &eps, &anchored, &[true, false], 1, 2);
         assert!(q[1].is_some() && q[0].is_none());
-    }
-}
-
-/// Orders two children's scores; a child without one (it cannot be chosen now) is below every
-/// child with one.
-fn by_score(a: &ChildScore, b: &ChildScore) -> std::cmp::Ordering {
-    match (a.score, b.score) {
-        (Some(x), Some(y)) => x.total_cmp(&y),
-        (x, y) => x.is_some().cmp(&y.is_some()),
     }
 }
