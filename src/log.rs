@@ -10,8 +10,9 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
 
-/// Version of the log format; bumped on incompatible changes.
-pub const LOG_VERSION: u32 = 1;
+/// Version of the log format; bumped on incompatible changes. Version 2 writes expressions flat
+/// (postfix tokens) in the header's tree; version 1 nested them.
+pub const LOG_VERSION: u32 = 2;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -241,11 +242,17 @@ impl Recording {
             if line.trim().is_empty() {
                 continue;
             }
+            if events.is_empty() {
+                check_version(line)?;
+            }
             let event: Event =
                 serde_json::from_str(line).map_err(|e| format!("line {} of the log is not a run event: {e}", i + 1))?;
             events.push(event);
         }
         match events.first() {
+            Some(Event::Header { version, .. }) if *version != LOG_VERSION => Err(format!(
+                "the log is of format version {version}; this seqasub reads version {LOG_VERSION}"
+            )),
             Some(Event::Header { .. }) => Ok(Recording { events }),
             Some(_) => Err("the log does not start with a header event".into()),
             None => Err("the log is empty".into()),
@@ -274,5 +281,24 @@ impl Recording {
             Event::Goal { target, reached, .. } => Some((*target, *reached)),
             _ => None,
         })
+    }
+}
+
+/// A header of another format version is refused by name, before its events are read with this
+/// version's types.
+fn check_version(first_line: &str) -> Result<(), String> {
+    #[derive(Deserialize)]
+    struct Versioned {
+        event: String,
+        version: Option<u32>,
+    }
+    match serde_json::from_str::<Versioned>(first_line) {
+        Ok(Versioned {
+            event,
+            version: Some(version),
+        }) if event == "header" && version != LOG_VERSION => Err(format!(
+            "the log is of format version {version}; this seqasub reads version {LOG_VERSION}"
+        )),
+        _ => Ok(()),
     }
 }

@@ -55,11 +55,11 @@ fn check_ok(files: Vec<PathBuf>, expected_dir: Option<&str>) {
                 continue;
             }
         };
-        let ron = tree.to_ron();
+        let ron = tree.to_ron().expect("a compiled tree writes as RON");
         let back = seqasub::TaskTree::from_ron(&ron).expect("the RON of a tree parses");
         assert_eq!(back, tree, "{}: RON does not round-trip", file.display());
         assert_eq!(
-            seqasub::compile(&source).ok().map(|t| t.to_ron()),
+            seqasub::compile(&source).ok().and_then(|t| t.to_ron().ok()),
             Some(ron.clone()),
             "not deterministic"
         );

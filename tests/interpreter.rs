@@ -102,7 +102,10 @@ fn the_greedy_root_prefers_detect_z_by_gain_over_cost() {
     assert!(!scores[1].eligible, "Detect_E waits for Detect_Z's contact");
     // Eq. 15 alone already prefers Detect_Z: Detect_E gains more, but costs 50.5 times as much.
     assert!(scores[1].gain > scores[0].gain, "{scores:?}");
-    assert!(scores[0].score.expect("a greedy score") > scores[1].gain / scores[1].expected_cost, "{scores:?}");
+    assert!(
+        scores[0].score.expect("a greedy score") > scores[1].gain / scores[1].expected_cost,
+        "{scores:?}"
+    );
 }
 
 #[test]

@@ -61,8 +61,11 @@ pub struct Param {
     pub bounds: Option<(f64, f64)>,
 }
 
-/// An expression over world parameters, evaluated per particle.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// An expression over world parameters, evaluated per particle. In files (RON, JSON) it is written
+/// flat, as its postfix [`Token`]s (`[Param(0), Const(0.02), Sub]` for `z - 2 cm`), so that no
+/// reader's recursion limit is reached by an expression the language allows; a file's expression
+/// has at most [`MAX_EXPR_TOKENS`] tokens.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Expr {
     /// A number (SI units).
     Const(f64),
@@ -118,6 +121,157 @@ impl Expr {
             Expr::Const(c) => Some(*c),
             _ => None,
         }
+    }
+}
+
+/// The most tokens an expression read from a file may have: far above what the language's
+/// limits let the compiler produce (256 operators), and small enough that evaluating and dropping
+/// the tree it builds stays well within a thread's stack.
+pub const MAX_EXPR_TOKENS: usize = 4096;
+
+/// One step of an expression in postfix order: a value pushed, or an operation on the values
+/// before it. How [`Expr`] is written to files.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Token {
+    /// Push a number.
+    Const(f64),
+    /// Push a parameter's value.
+    Param(ParamId),
+    /// Negate the top value.
+    Neg,
+    /// Add the top two values.
+    Add,
+    /// Subtract the top value from the one below it.
+    Sub,
+    /// Multiply the top two values.
+    Mul,
+    /// Divide the value below the top by the top.
+    Div,
+    /// The smaller of the top two values.
+    Min,
+    /// The larger of the top two values.
+    Max,
+    /// The absolute value of the top value.
+    Abs,
+    /// The square root of the top value.
+    Sqrt,
+    /// The sine of the top value.
+    Sin,
+    /// The cosine of the top value.
+    Cos,
+}
+
+impl Expr {
+    /// The expression in postfix order.
+    pub fn to_postfix(&self) -> Vec<Token> {
+        fn walk(e: &Expr, out: &mut Vec<Token>) {
+            let binary = |a: &Expr, b: &Expr, token: Token, out: &mut Vec<Token>| {
+                walk(a, out);
+                walk(b, out);
+                out.push(token);
+            };
+            match e {
+                Expr::Const(c) => out.push(Token::Const(*c)),
+                Expr::Param(i) => out.push(Token::Param(*i)),
+                Expr::Add(a, b) => binary(a, b, Token::Add, out),
+                Expr::Sub(a, b) => binary(a, b, Token::Sub, out),
+                Expr::Mul(a, b) => binary(a, b, Token::Mul, out),
+                Expr::Div(a, b) => binary(a, b, Token::Div, out),
+                Expr::Min(a, b) => binary(a, b, Token::Min, out),
+                Expr::Max(a, b) => binary(a, b, Token::Max, out),
+                Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => {
+                    walk(a, out);
+                    out.push(match e {
+                        Expr::Neg(_) => Token::Neg,
+                        Expr::Abs(_) => Token::Abs,
+                        Expr::Sqrt(_) => Token::Sqrt,
+                        Expr::Sin(_) => Token::Sin,
+                        _ => Token::Cos,
+                    });
+                }
+            }
+        }
+        let mut out = Vec::new();
+        walk(self, &mut out);
+        out
+    }
+
+    /// The expression of a postfix sequence, or why the sequence is not one (an operation short of
+    /// operands, values left over, too many tokens).
+    pub fn from_postfix(tokens: &[Token]) -> Result<Expr, String> {
+        if tokens.len() > MAX_EXPR_TOKENS {
+            return Err(format!(
+                "an expression of {} tokens, over the limit of {MAX_EXPR_TOKENS}",
+                tokens.len()
+            ));
+        }
+        let mut stack: Vec<Expr> = Vec::new();
+        for (k, token) in tokens.iter().enumerate() {
+            let short = || format!("token {} (`{token:?}`) lacks an operand", k + 1);
+            let unary = |stack: &mut Vec<Expr>, make: fn(Box<Expr>) -> Expr| -> Result<(), String> {
+                let a = stack.pop().ok_or_else(short)?;
+                stack.push(make(Box::new(a)));
+                Ok(())
+            };
+            let binary = |stack: &mut Vec<Expr>, make: fn(Box<Expr>, Box<Expr>) -> Expr| -> Result<(), String> {
+                let b = stack.pop().ok_or_else(short)?;
+                let a = stack.pop().ok_or_else(short)?;
+                stack.push(make(Box::new(a), Box::new(b)));
+                Ok(())
+            };
+            match *token {
+                Token::Const(c) => stack.push(Expr::Const(c)),
+                Token::Param(i) => stack.push(Expr::Param(i)),
+                Token::Neg => unary(&mut stack, Expr::Neg)?,
+                Token::Abs => unary(&mut stack, Expr::Abs)?,
+                Token::Sqrt => unary(&mut stack, Expr::Sqrt)?,
+                Token::Sin => unary(&mut stack, Expr::Sin)?,
+                Token::Cos => unary(&mut stack, Expr::Cos)?,
+                Token::Add => binary(&mut stack, Expr::Add)?,
+                Token::Sub => binary(&mut stack, Expr::Sub)?,
+                Token::Mul => binary(&mut stack, Expr::Mul)?,
+                Token::Div => binary(&mut stack, Expr::Div)?,
+                Token::Min => binary(&mut stack, Expr::Min)?,
+                Token::Max => binary(&mut stack, Expr::Max)?,
+            }
+        }
+        match (stack.pop(), stack.is_empty()) {
+            (Some(e), true) => Ok(e),
+            (None, _) => Err("an empty expression".into()),
+            (Some(_), false) => Err(format!("an expression that leaves {} values", stack.len() + 1)),
+        }
+    }
+}
+
+impl Serialize for Expr {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        self.to_postfix().serialize(serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for Expr {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Expr, D::Error> {
+        struct Tokens;
+        impl<'de> serde::de::Visitor<'de> for Tokens {
+            type Value = Vec<Token>;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(f, "an expression as a list of at most {MAX_EXPR_TOKENS} postfix tokens")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<Token>, A::Error> {
+                let mut tokens = Vec::new();
+                while let Some(token) = seq.next_element()? {
+                    if tokens.len() == MAX_EXPR_TOKENS {
+                        return Err(serde::de::Error::custom(format!(
+                            "an expression of more than {MAX_EXPR_TOKENS} tokens"
+                        )));
+                    }
+                    tokens.push(token);
+                }
+                Ok(tokens)
+            }
+        }
+        let tokens = deserializer.deserialize_seq(Tokens)?;
+        Expr::from_postfix(&tokens).map_err(serde::de::Error::custom)
     }
 }
 
@@ -428,16 +582,49 @@ impl TaskTree {
         self.params.iter().position(|p| p.name == name)
     }
 
-    /// The tree as pretty RON (`seqasub parse --emit ron`).
-    pub fn to_ron(&self) -> String {
+    /// The tree as pretty RON (`seqasub parse --emit ron`). A compiled tree always serialises;
+    /// an error names what could not be written.
+    pub fn to_ron(&self) -> Result<String, ron::Error> {
         let config = ron::ser::PrettyConfig::new()
             .indentor("  ".to_string())
-            .struct_names(false);
-        ron::ser::to_string_pretty(self, config).unwrap_or_else(|e| format!("// RON serialisation failed: {e}"))
+            .struct_names(false)
+            .compact_arrays(true);
+        ron::ser::to_string_pretty(self, config)
     }
 
     /// Read a tree written by [`to_ron`](Self::to_ron).
     pub fn from_ron(text: &str) -> Result<TaskTree, ron::error::SpannedError> {
         ron::from_str(text)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Expr, MAX_EXPR_TOKENS, Token};
+
+    #[test]
+    fn postfix_round_trips_and_malformed_sequences_are_refused() {
+        let e = Expr::Sub(
+            Box::new(Expr::Max(Box::new(Expr::Param(0)), Box::new(Expr::Const(0.5)))),
+            Box::new(Expr::Cos(Box::new(Expr::Neg(Box::new(Expr::Param(1)))))),
+        );
+        let tokens = e.to_postfix();
+        assert_eq!(tokens.len(), 7);
+        assert_eq!(Expr::from_postfix(&tokens), Ok(e.clone()));
+        let ron = ron::to_string(&e).expect("write");
+        assert_eq!(ron::from_str::<Expr>(&ron).expect("read"), e);
+        for bad in [
+            vec![],
+            vec![Token::Add],
+            vec![Token::Const(1.0), Token::Const(2.0)],
+            vec![Token::Param(0), Token::Sub],
+        ] {
+            assert!(Expr::from_postfix(&bad).is_err(), "{bad:?}");
+        }
+        let long = vec![Token::Const(1.0); MAX_EXPR_TOKENS + 1];
+        assert!(Expr::from_postfix(&long).is_err());
+        let text = format!("[{}]", vec!["Const(1.0)"; MAX_EXPR_TOKENS + 1].join(","));
+        let error = ron::from_str::<Expr>(&text).expect_err("too long");
+        assert!(error.to_string().contains("more than 4096 tokens"), "{error}");
     }
 }

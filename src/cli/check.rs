@@ -16,14 +16,15 @@ pub fn summary(tree: &TaskTree) -> String {
             TaskKind::Higher { .. } => None,
         })
         .collect();
+    let count = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
     format!(
-        "{} parameters, {} tasks under `{}` ({} lower-level, {} candidate actions), {} particles",
-        tree.params.len(),
-        tree.tasks.len(),
+        "{}, {} under `{}` ({} lower-level, {}), {}",
+        count(tree.params.len(), "parameter"),
+        count(tree.tasks.len(), "task"),
         tree.tasks[tree.root].name,
         lower.len(),
-        lower.iter().sum::<usize>(),
-        tree.belief.particles
+        count(lower.iter().sum::<usize>(), "candidate action"),
+        count(tree.belief.particles, "particle")
     )
 }
 
@@ -71,14 +72,22 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
 pub fn parse(path: &std::path::Path, emit: Emit) -> ExitCode {
     match source::load(path) {
         Ok((_, tree)) => {
-            match emit {
-                Emit::Ron => println!("{}", tree.to_ron()),
-                Emit::Json => println!(
-                    "{}",
-                    serde_json::to_string_pretty(&tree).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
-                ),
+            let text = match emit {
+                Emit::Ron => tree.to_ron().map_err(|e| e.to_string()),
+                Emit::Json => serde_json::to_string_pretty(&tree).map_err(|e| e.to_string()),
+            };
+            match text {
+                Ok(text) => {
+                    println!("{text}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!(
+                        "internal error: the compiled tree cannot be written: {e}; this is a bug in seqasub, please report it"
+                    );
+                    ExitCode::from(1)
+                }
             }
-            ExitCode::SUCCESS
         }
         Err(error) => ExitCode::from(source::report(&error)),
     }
