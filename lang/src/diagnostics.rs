@@ -862,12 +862,12 @@ mod fancy {
     /// The primary label and the related ones, clamped to a source of `len` bytes.
     pub(super) fn labels(diagnostic: &Diagnostic, len: usize) -> Vec<miette::LabeledSpan> {
         let mut labels = vec![miette::LabeledSpan::new_primary_with_span(
-            Some(diagnostic.label()),
+            Some(super::printable(&diagnostic.label())),
             clamp(diagnostic.span, len),
         )];
         for (span, label) in &diagnostic.related {
             labels.push(miette::LabeledSpan::new_with_span(
-                Some(label.clone()),
+                Some(super::printable(label)),
                 clamp(*span, len),
             ));
         }
@@ -894,7 +894,7 @@ mod fancy {
     pub(super) struct Report<'a> {
         pub(super) message: String,
         pub(super) diagnostic: &'a Diagnostic,
-        pub(super) source: miette::NamedSource<String>,
+        pub(super) source: &'a miette::NamedSource<String>,
     }
 
     impl fmt::Debug for Report<'_> {
@@ -917,11 +917,13 @@ mod fancy {
         }
 
         fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
-            self.diagnostic.help().map(|h| Box::new(h) as Box<dyn fmt::Display>)
+            self.diagnostic
+                .help()
+                .map(|h| Box::new(super::printable(&h)) as Box<dyn fmt::Display>)
         }
 
         fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-            Some(&self.source)
+            Some(self.source)
         }
 
         fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
@@ -930,8 +932,18 @@ mod fancy {
     }
 }
 
+/// Lines longer than this many characters are not drawn by miette (it cannot draw a label past
+/// column 65 535, and a terminal cannot show such a line): a diagnostic near one is rendered as a
+/// cut excerpt instead.
+pub const MAX_DRAWN_LINE: usize = 1000;
+
+/// How many characters of a long line the cut excerpt shows on each side of the span.
+const EXCERPT_CONTEXT: usize = 40;
+
 /// Render diagnostics as a person reads them, with the source drawn and the spans underlined:
-/// plain (no colour, for golden files and pipes) or in colour for a terminal.
+/// plain (no colour, for golden files and pipes) or in colour for a terminal. Control characters
+/// and bidirectional overrides in the source and the messages are shown as `?`, and a diagnostic
+/// near a line longer than [`MAX_DRAWN_LINE`] characters is shown as an excerpt of that line.
 #[cfg(feature = "fancy")]
 pub fn render(diagnostics: &[Diagnostic], file_name: &str, source: &str, colour: bool) -> String {
     let theme = if colour {
@@ -940,17 +952,111 @@ pub fn render(diagnostics: &[Diagnostic], file_name: &str, source: &str, colour:
         miette::GraphicalTheme::unicode_nocolor()
     };
     let handler = miette::GraphicalReportHandler::new_themed(theme).with_width(100);
+    let clean = printable_source(source);
+    let file_name = printable(file_name);
+    let named = miette::NamedSource::new(&file_name, clean.clone());
     let mut out = String::new();
     for diagnostic in diagnostics {
+        if near_long_line(&clean, diagnostic) {
+            out.push_str(&excerpt(diagnostic, &file_name, &clean));
+            out.push('\n');
+            continue;
+        }
         let report = fancy::Report {
-            message: diagnostic.message(),
+            message: printable(&diagnostic.message()),
             diagnostic,
-            source: miette::NamedSource::new(file_name, source.to_string()),
+            source: &named,
         };
         if handler.render_report(&mut out, &report).is_err() {
             out.push_str(&report.message);
         }
         out.push('\n');
+    }
+    out
+}
+
+/// Whether a character would act on a terminal instead of being shown: C0 and C1 controls other
+/// than tab and line feed, delete, and the bidirectional overrides and isolates.
+fn unprintable(c: char) -> bool {
+    (c.is_control() && c != '\n' && c != '\t' && c != '\r')
+        || matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
+}
+
+/// The text with every unprintable character as `?`.
+pub fn printable(text: &str) -> String {
+    text.chars().map(|c| if unprintable(c) { '?' } else { c }).collect()
+}
+
+/// The source with every unprintable character replaced by as many `?` as it has bytes, and a
+/// carriage return not followed by a line feed too: every byte offset, so every span, stays valid.
+fn printable_source(source: &str) -> String {
+    let mut out = String::with_capacity(source.len());
+    let mut chars = source.chars().peekable();
+    while let Some(c) = chars.next() {
+        let lone_return = c == '\r' && chars.peek() != Some(&'\n');
+        if unprintable(c) || lone_return {
+            out.extend(std::iter::repeat_n('?', c.len_utf8()));
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The byte range of the line holding `offset`.
+fn line_at(source: &str, offset: usize) -> (usize, usize) {
+    let offset = floor_char_boundary(source, offset.min(source.len()));
+    let start = source[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = source[offset..].find('\n').map_or(source.len(), |i| offset + i);
+    (start, end)
+}
+
+/// Whether a line that miette would draw for this diagnostic (a labelled line, or the line before
+/// or after it) is longer than [`MAX_DRAWN_LINE`] characters.
+fn near_long_line(source: &str, diagnostic: &Diagnostic) -> bool {
+    let spans = std::iter::once(diagnostic.span).chain(diagnostic.related.iter().map(|(s, _)| *s));
+    let long = |(start, end): (usize, usize)| source[start..end].chars().count() > MAX_DRAWN_LINE;
+    spans.into_iter().any(|span| {
+        let (start, end) = line_at(source, span.start);
+        let (_, last_end) = line_at(source, span.end.max(span.start));
+        let before = start.checked_sub(1).map(|b| line_at(source, b));
+        let after = (last_end < source.len()).then(|| line_at(source, last_end + 1));
+        long((start, end)) || long((start, last_end)) || before.is_some_and(long) || after.is_some_and(long)
+    })
+}
+
+/// A diagnostic with an excerpt of its line, cut around the span, in place of miette's drawing.
+fn excerpt(diagnostic: &Diagnostic, file_name: &str, source: &str) -> String {
+    let span = diagnostic.span;
+    let (line, column) = line_column(source, span.start);
+    let (line_start, line_end) = line_at(source, span.start);
+    let text = &source[line_start..line_end];
+    let chars: Vec<char> = text.chars().collect();
+    let at = column - 1;
+    let span_chars = source[floor_char_boundary(source, span.start.min(line_end))
+        ..floor_char_boundary(source, span.end.clamp(span.start, line_end))]
+        .chars()
+        .count()
+        .clamp(1, 2 * EXCERPT_CONTEXT);
+    let from = at.saturating_sub(EXCERPT_CONTEXT);
+    let to = (at + span_chars + EXCERPT_CONTEXT).min(chars.len());
+    let cut_left = if from > 0 { "…" } else { "" };
+    let cut_right = if to < chars.len() { "…" } else { "" };
+    let shown: String = chars[from..to].iter().collect();
+    let pad = " ".repeat(at - from + cut_left.chars().count());
+    let mut out = format!(
+        "{}\n\n  × {}\n   ╭─[{file_name}:{line}:{column}]\n   │ {cut_left}{shown}{cut_right}\n   │ {pad}{} {}\n   ╰────\n",
+        diagnostic.code(),
+        printable(&diagnostic.message()),
+        "^".repeat(span_chars),
+        printable(&diagnostic.label()),
+    );
+    out.push_str(&format!(
+        "  note: line {line} is {} characters long; it is shown cut around the problem\n",
+        chars.len()
+    ));
+    if let Some(help) = diagnostic.help() {
+        out.push_str(&format!("  help: {}\n", printable(&help)));
     }
     out
 }
