@@ -26,7 +26,7 @@ fn main() {
             let config = RunConfig::for_tree(&tree).with_seed(seed).with_truth(truth);
             let start = Instant::now();
             let report = Interpreter::new(&tree, &mut backend, Vec::new(), config, RunMetadata::new(file, ""))
-                .run()
+                .and_then(Interpreter::run)
                 .expect("run");
             times.push(start.elapsed().as_secs_f64());
             actions += report.primitive_actions;

@@ -112,7 +112,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The truth in the tree's parameter order (w, l, x, y, z), for the report's errors only.
     let truth = vec![table.width, table.length, table.x, table.y, table.top];
     let config = RunConfig::for_tree(&tree).with_seed(4).with_truth(truth.clone());
-    let report = Interpreter::new(&tree, &mut table, Vec::new(), config, RunMetadata::new(path, &source)).run()?;
+    let report = Interpreter::new(&tree, &mut table, Vec::new(), config, RunMetadata::new(path, &source))?.run()?;
     println!(
         "{} after {} primitive actions ({})",
         if report.succeeded { "localised" } else { "NOT localised" },

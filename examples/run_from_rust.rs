@@ -23,7 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut events = Recorder::default();
     let config = RunConfig::for_tree(&tree).with_seed(seed).with_truth(truth);
     let metadata = RunMetadata::new(&path, &source);
-    let report = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).run()?;
+    let report = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata)?.run()?;
     for event in &events.0 {
         if let Event::Action {
             step,

@@ -15,7 +15,7 @@
 //! let config = RunConfig::new(3, 1000)?.with_truth(truth.clone());
 //! let mut sim = Simulator::new(&tree, &truth, 3);
 //! let mut log = seqasub::log::Recorder::default();
-//! let report = Interpreter::new(&tree, &mut sim, vec![&mut log], config, RunMetadata::new("hand_table.hier", source)).run()?;
+//! let report = Interpreter::new(&tree, &mut sim, vec![&mut log], config, RunMetadata::new("hand_table.hier", source))?.run()?;
 //! assert!(report.goal_error_m.is_some_and(|e| e < 0.01));
 //! assert!(matches!(log.0[0], seqasub::Event::Header { .. }));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -51,7 +51,7 @@
 //! let tree = seqasub::compile(source)?;
 //! let mut surface = Surface { top: 0.72, radius: tree.probe.radius };
 //! let config = RunConfig::for_tree(&tree).with_truth(vec![0.72]);
-//! let report = Interpreter::new(&tree, &mut surface, Vec::new(), config, RunMetadata::default()).run()?;
+//! let report = Interpreter::new(&tree, &mut surface, Vec::new(), config, RunMetadata::default())?.run()?;
 //! assert!((report.posterior["z"].mean - 0.72).abs() < 0.005);
 //! assert!(report.goal_error_m.is_some_and(|e| e < 0.005));
 //! # Ok::<(), Box<dyn std::error::Error>>(())

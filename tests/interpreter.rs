@@ -28,7 +28,7 @@ fn run_with(tree: &TaskTree, seed: u64, truth: Vec<f64>, observers: Vec<&mut dyn
     let mut backend = Simulator::new(tree, &truth, derive_seed(seed, STREAM_NOISE));
     let config = RunConfig::for_tree(tree).with_seed(seed).with_truth(truth);
     Interpreter::new(tree, &mut backend, observers, config, RunMetadata::new("test", ""))
-        .run()
+        .and_then(Interpreter::run)
         .expect("run")
 }
 
@@ -174,7 +174,7 @@ fn an_unexplained_observation_is_reported_and_recovered_from() {
         config,
         RunMetadata::new("t", ""),
     )
-    .run()
+    .and_then(Interpreter::run)
     .expect("the run goes on");
     assert!(report.recoveries >= 1);
     assert!(recorder.0.iter().any(|e| matches!(e, Event::Recovery { step: 1, .. })));
@@ -272,7 +272,8 @@ fn a_run_config_is_validated() {
     let mut backend = Simulator::new(&tree, &[0.8, 1.2, 0.0, 0.0, 0.7], 1);
     let mut recorder = Recorder::default();
     let config = RunConfig::new(1, 100).expect("valid").with_truth(vec![0.7]);
-    let result = Interpreter::new(&tree, &mut backend, vec![&mut recorder], config, RunMetadata::default()).run();
+    let result = Interpreter::new(&tree, &mut backend, vec![&mut recorder], config, RunMetadata::default())
+        .and_then(Interpreter::run);
     match result {
         Err(seqasub::RunError::Config(message)) => assert!(message.contains("1 values"), "{message}"),
         other => panic!("expected a configuration error, got {other:?}"),

@@ -27,7 +27,8 @@ mod syntax;
 pub mod tree;
 
 pub use compile::{
-    CompileError, MAX_ACTIONS, MAX_BUDGET, MAX_HORIZON, MAX_PARTICLES, MAX_POMDP_CHILDREN, MAX_SEED, MAX_TASKS, compile,
+    CompileError, MAX_ACTIONS, MAX_BELIEF_BYTES, MAX_BUDGET, MAX_COORDINATE, MAX_DIAGNOSTICS, MAX_HORIZON,
+    MAX_PARAMETERS, MAX_PARTICLES, MAX_POMDP_CHILDREN, MAX_SEED, MAX_SHAPES, MAX_TASKS, compile,
 };
 pub use diagnostics::{Diagnostic, Span};
 pub use syntax::{MAX_NESTING, MAX_OPERATORS};

@@ -572,6 +572,14 @@ pub enum Guard {
 }
 
 impl TaskTree {
+    /// An estimate of the memory (bytes) a run of this tree with `particles` particles needs: the
+    /// particles and their copies while resampling (16 bytes per parameter), every particle's own
+    /// world (80 bytes per shape), and the weights and per-thread predictions (about 300 bytes).
+    pub fn belief_bytes(&self, particles: usize) -> u64 {
+        let per_particle = 16 * self.params.len() as u64 + 80 * self.shapes.len() as u64 + 300;
+        particles as u64 * per_particle
+    }
+
     /// The task with this name.
     pub fn task_by_name(&self, name: &str) -> Option<TaskId> {
         self.tasks.iter().position(|t| t.name == name)

@@ -7,15 +7,51 @@
 
 use super::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::os::unix::process::CommandExt;
 use std::process::{Child, ChildStdin, Command, Stdio};
-use std::sync::mpsc::{Receiver, RecvTimeoutError, channel};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, sync_channel};
 use std::time::Duration;
+
+/// The longest line a bridge may print on its stdout (a protocol message is one short line).
+pub const MAX_LINE_BYTES: usize = 1 << 20;
+/// A bridge's stderr lines are passed through cut to this many bytes.
+const MAX_STDERR_LINE_BYTES: usize = 4096;
+/// How many of the bridge's lines may wait to be read before its reader thread stops reading.
+const PENDING_LINES: usize = 16;
 
 enum Line {
     Text(String),
+    TooLong,
     Closed,
+}
+
+/// What one bounded read of a line gave.
+enum Bounded {
+    Line,
+    TooLong,
+    End,
+}
+
+/// Read one line into `buf` (without its line break), reading at most `limit + 1` bytes of it.
+fn read_bounded(reader: &mut impl BufRead, limit: usize, buf: &mut Vec<u8>) -> std::io::Result<Bounded> {
+    buf.clear();
+    let n = Read::take(&mut *reader, limit as u64 + 1).read_until(b'\n', buf)?;
+    if n == 0 {
+        return Ok(Bounded::End);
+    }
+    if buf.last() == Some(&b'\n') {
+        buf.pop();
+        if buf.last() == Some(&b'\r') {
+            buf.pop();
+        }
+        return Ok(Bounded::Line);
+    }
+    Ok(if buf.len() > limit {
+        Bounded::TooLong
+    } else {
+        Bounded::Line
+    })
 }
 
 /// The external-process backend (see the module's documentation).
@@ -28,6 +64,15 @@ pub struct Process {
     capabilities: Vec<String>,
     /// The bridge's name and version, from its handshake.
     pub bridge: String,
+}
+
+/// A bridge's bytes as text a terminal shows as it is: invalid UTF-8 replaced, control characters
+/// (escape sequences) as `?`.
+fn printable(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes)
+        .chars()
+        .map(|c| if c.is_control() && c != '\t' { '?' } else { c })
+        .collect()
 }
 
 fn truncate(line: &str) -> String {
@@ -62,23 +107,38 @@ impl Process {
             .stderr
             .take()
             .ok_or_else(|| BackendError::Other("the bridge has no stderr".into()))?;
-        let (sender, lines) = channel();
+        // Bounded both ways: a line is at most MAX_LINE_BYTES, and at most PENDING_LINES wait.
+        let (sender, lines) = sync_channel(PENDING_LINES);
         std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines() {
-                match line {
-                    Ok(l) => {
-                        if sender.send(Line::Text(l)).is_err() {
+            let mut reader = BufReader::new(stdout);
+            let mut buf = Vec::new();
+            loop {
+                let line = match read_bounded(&mut reader, MAX_LINE_BYTES, &mut buf) {
+                    Ok(Bounded::Line) => Line::Text(String::from_utf8_lossy(&buf).into_owned()),
+                    Ok(Bounded::TooLong) => Line::TooLong,
+                    Ok(Bounded::End) | Err(_) => Line::Closed,
+                };
+                let last = !matches!(line, Line::Text(_));
+                if sender.send(line).is_err() || last {
+                    return;
+                }
+            }
+        });
+        std::thread::spawn(move || {
+            let mut reader = BufReader::new(stderr);
+            let mut buf = Vec::new();
+            loop {
+                match read_bounded(&mut reader, MAX_STDERR_LINE_BYTES, &mut buf) {
+                    Ok(Bounded::Line) => eprintln!("[bridge] {}", printable(&buf)),
+                    Ok(Bounded::TooLong) => {
+                        buf.truncate(MAX_STDERR_LINE_BYTES);
+                        eprintln!("[bridge] {} ... (line cut)", printable(&buf));
+                        if reader.skip_until(b'\n').is_err() {
                             return;
                         }
                     }
-                    Err(_) => break,
+                    Ok(Bounded::End) | Err(_) => return,
                 }
-            }
-            let _ = sender.send(Line::Closed);
-        });
-        std::thread::spawn(move || {
-            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
-                eprintln!("[bridge] {line}");
             }
         });
         let stdin = child.stdin.take();
@@ -179,6 +239,13 @@ impl Process {
                     });
                 }
                 Ok(reply)
+            }
+            Ok(Line::TooLong) => {
+                self.kill();
+                Err(BackendError::Protocol(format!(
+                    "the bridge printed a line longer than {} MiB during {at}; a protocol message is one short line",
+                    MAX_LINE_BYTES >> 20
+                )))
             }
             Ok(Line::Closed) | Err(RecvTimeoutError::Disconnected) => {
                 let status = self.exit_status();

@@ -23,6 +23,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+/// The most memory the bench's prediction matrix (particles x actions x 8 bytes) may take: 2 GiB.
+const MAX_BENCH_BYTES: u64 = 2 << 30;
+/// The most repetitions of each measurement.
+const MAX_REPEAT: usize = 1000;
+
 #[derive(clap::Args)]
 pub struct BenchArgs {
     /// The `.hier` file
@@ -101,8 +106,11 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
         eprintln!("{message}");
         return ExitCode::from(2);
     }
-    if args.repeat == 0 || args.jobs == Some(0) {
-        eprintln!("error: `--repeat` and `--jobs` must be at least 1");
+    if args.repeat == 0 || args.repeat > MAX_REPEAT || args.jobs.is_some_and(|j| j == 0 || j > super::MAX_JOBS) {
+        eprintln!(
+            "error: `--repeat` must be between 1 and {MAX_REPEAT}, and `--jobs` between 1 and {}",
+            super::MAX_JOBS
+        );
         return ExitCode::from(2);
     }
     let largest = tree
@@ -132,6 +140,23 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
         }
     }
     tree.belief.particles = particles;
+    // Part (a) holds every candidate's predictions for every particle at once.
+    let candidates = match &tree.tasks[largest].kind {
+        TaskKind::Lower { sampler, .. } => sampler.count,
+        TaskKind::Higher { .. } => 0,
+    };
+    let matrix = particles as u64 * candidates as u64 * 8;
+    let belief = tree.belief_bytes(particles);
+    if matrix > MAX_BENCH_BYTES || belief > seqasub_lang::MAX_BELIEF_BYTES {
+        eprintln!(
+            "error: {particles} particles and {candidates} actions need about {} MiB for the predictions and {} MiB for the belief; the bench allows {} MiB and {} MiB",
+            matrix >> 20,
+            belief >> 20,
+            MAX_BENCH_BYTES >> 20,
+            seqasub_lang::MAX_BELIEF_BYTES >> 20
+        );
+        return ExitCode::from(2);
+    }
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
@@ -265,7 +290,9 @@ fn measure(
                 return;
             };
             let config = config.with_truth(mean.clone());
-            if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), config, RunMetadata::default()).run() {
+            if let Ok(report) = Interpreter::new(tree, &mut backend, Vec::new(), config, RunMetadata::default())
+                .and_then(Interpreter::run)
+            {
                 actions = report.primitive_actions;
             }
         })

@@ -45,11 +45,14 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
                             name,
                             text,
                             diagnostics,
+                            omitted,
                         },
                         Format::Json,
                     ) => {
                         let list: Vec<_> = diagnostics.iter().map(|d| d.to_json(name, text)).collect();
-                        records.push(serde_json::json!({ "file": name, "ok": false, "diagnostics": list }));
+                        records.push(
+                            serde_json::json!({ "file": name, "ok": false, "diagnostics": list, "omitted": omitted }),
+                        );
                         1
                     }
                     (SourceError::Io(message), Format::Json) => {

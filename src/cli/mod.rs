@@ -10,6 +10,9 @@ mod run;
 mod source;
 
 use clap::{Parser, Subcommand};
+
+/// The most worker threads `--jobs` may ask for.
+pub const MAX_JOBS: usize = 256;
 use std::process::ExitCode;
 
 #[derive(Parser)]

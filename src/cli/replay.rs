@@ -130,7 +130,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file_hash: header.file_hash.clone(),
         source: recorded_source.clone(),
     };
-    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).run();
+    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).and_then(Interpreter::run);
     let replayed: Vec<Event> = events.0.iter().map(comparable).collect();
     let original: Vec<Event> = recording.events.iter().map(comparable).collect();
     if let Some(k) = (0..replayed.len().min(original.len())).find(|&k| replayed[k] != original[k]) {

@@ -52,7 +52,7 @@ pub struct RunArgs {
     /// The bridge command of `--backend process`, run with `sh -c` (see docs/protocol.md)
     #[arg(long)]
     pub cmd: Option<String>,
-    /// Seconds to wait for each reply of the bridge
+    /// Seconds to wait for each reply of the bridge (more than 0, at most 86400)
     #[arg(long, default_value_t = 30.0)]
     pub timeout: f64,
     /// Continue an interrupted run: replay the steps of this log (verifying them), then go on with
@@ -124,7 +124,7 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
 
 /// Read and parse a run log, with a message naming the file on failure.
 pub fn read_recording(path: &std::path::Path) -> Result<Recording, String> {
-    let text = source::read(path)?;
+    let text = source::read_limited(path, source::MAX_LOG_BYTES, "a run log")?;
     Recording::parse(&text).map_err(|e| format!("error: `{}`: {e}", path.display()))
 }
 
@@ -393,11 +393,14 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
     }
 }
 
+/// The longest `--timeout` (s): a day.
+const MAX_TIMEOUT_S: f64 = 86_400.0;
+
 #[cfg(all(feature = "process", unix))]
 fn process_backend(cmd: &str, timeout: f64) -> Result<Box<dyn Backend>, Failure> {
-    if !(timeout > 0.0 && timeout.is_finite()) {
+    if !(timeout > 0.0 && timeout <= MAX_TIMEOUT_S) {
         return Err(Failure::usage(format!(
-            "error: `--timeout {timeout}` must be a positive number of seconds"
+            "error: `--timeout {timeout}` must be a positive number of seconds, at most {MAX_TIMEOUT_S} (a day)"
         )));
     }
     Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout))
@@ -436,9 +439,11 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
         file_hash: plan.file_hash,
         source: plan.text,
     };
-    let report = Interpreter::new(&plan.tree, backend.as_mut(), observers, config, metadata)
-        .run()
-        .map_err(|e| Failure::fault(format!("error: {e}")))?;
+    // A configuration that does not fit the tree (too many particles for this world) is a usage
+    // error; anything after the run started is a failed run.
+    let interpreter = Interpreter::new(&plan.tree, backend.as_mut(), observers, config, metadata)
+        .map_err(|e| Failure::usage(format!("error: {e}")))?;
+    let report = interpreter.run().map_err(|e| Failure::fault(format!("error: {e}")))?;
     match args.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
         Format::Text => print_summary(&report),

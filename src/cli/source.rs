@@ -15,19 +15,49 @@ pub enum SourceError {
         name: String,
         text: String,
         diagnostics: Vec<Diagnostic>,
+        /// Found beyond the ones kept (`seqasub_lang::MAX_DIAGNOSTICS`).
+        omitted: usize,
     },
 }
 
-/// Read a file as UTF-8 text, with a message naming the file on failure.
+/// The largest hierarchy file seqasub reads (the shipped ones are a few KiB).
+pub const MAX_FILE_BYTES: u64 = 8 << 20;
+/// The largest run log seqasub reads (a run of 100 000 actions writes about 200 MiB).
+pub const MAX_LOG_BYTES: u64 = 256 << 20;
+
+/// Read a hierarchy file as UTF-8 text, with a message naming the file on failure.
 pub fn read(path: &Path) -> Result<String, String> {
+    read_limited(path, MAX_FILE_BYTES, "a hierarchy file")
+}
+
+/// Read a file of at most `limit` bytes as UTF-8 text. The size is checked before reading when the
+/// file has one, and while reading otherwise (a pipe, `/dev/zero`): at most `limit + 1` bytes are
+/// ever read.
+pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, String> {
+    use std::io::Read;
     let name = path.display();
     if path.is_dir() {
-        return Err(format!("error: `{name}` is a directory, not a hierarchy file"));
+        return Err(format!("error: `{name}` is a directory, not {what}"));
     }
-    let bytes = std::fs::read(path).map_err(|e| match e.kind() {
+    let cannot = |e: std::io::Error| match e.kind() {
         std::io::ErrorKind::NotFound => format!("error: cannot read `{name}`: no such file"),
         _ => format!("error: cannot read `{name}`: {e}"),
-    })?;
+    };
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let too_large = || {
+        format!(
+            "error: `{name}` is larger than {} MiB, the most seqasub reads as {what}",
+            limit >> 20
+        )
+    };
+    if file.metadata().map_err(cannot)?.len() > limit {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large());
+    }
     String::from_utf8(bytes).map_err(|e| {
         format!(
             "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
@@ -40,10 +70,11 @@ pub fn load(path: &Path) -> Result<(String, TaskTree), SourceError> {
     let text = read(path).map_err(SourceError::Io)?;
     match seqasub::compile(&text) {
         Ok(tree) => Ok((text, tree)),
-        Err(diagnostics) => Err(SourceError::Diagnostics {
+        Err(error) => Err(SourceError::Diagnostics {
             name: path.display().to_string(),
             text,
-            diagnostics: diagnostics.into_diagnostics(),
+            omitted: error.omitted(),
+            diagnostics: error.into_diagnostics(),
         }),
     }
 }
@@ -64,10 +95,19 @@ pub fn report(error: &SourceError) -> u8 {
             name,
             text,
             diagnostics,
+            omitted,
         } => {
             eprint!("{}", render(diagnostics, name, text, colour()));
-            let n = diagnostics.len();
-            eprintln!("error: `{name}` has {n} problem{}", if n == 1 { "" } else { "s" });
+            let n = diagnostics.len() + omitted;
+            let shown = if *omitted > 0 {
+                format!(" (the first {} are shown)", diagnostics.len())
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "error: `{name}` has {n} problem{}{shown}",
+                if n == 1 { "" } else { "s" }
+            );
             1
         }
     }
@@ -84,10 +124,33 @@ pub fn check_particles(particles: usize) -> Result<usize, String> {
     Ok(particles)
 }
 
+/// The length of the number at the start of `text`: digits and a point, then an exponent (`e`, an
+/// optional sign, digits) only if digits follow it, so that `7e-1` is a number and `7 m` is not an
+/// exponent (regression: `--truth z=7e-1` read the `e` as a unit).
+fn number_length(text: &str) -> usize {
+    let bytes = text.as_bytes();
+    let mut i = usize::from(matches!(bytes.first(), Some(b'+' | b'-')));
+    while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+        i += 1;
+    }
+    if i < bytes.len() && matches!(bytes[i], b'e' | b'E') {
+        let mut j = i + 1;
+        if j < bytes.len() && matches!(bytes[j], b'+' | b'-') {
+            j += 1;
+        }
+        if j < bytes.len() && bytes[j].is_ascii_digit() {
+            while j < bytes.len() && bytes[j].is_ascii_digit() {
+                j += 1;
+            }
+            i = j;
+        }
+    }
+    i
+}
+
 /// A length or angle as the command line takes it: SI, or with `m`, `cm`, `mm`, `deg`, `rad`.
 pub fn parse_quantity(text: &str) -> Option<f64> {
-    let split = text.find(|c: char| c.is_ascii_alphabetic()).unwrap_or(text.len());
-    let (number, unit) = text.split_at(split);
+    let (number, unit) = text.trim().split_at(number_length(text.trim()));
     let value: f64 = number.trim().parse().ok()?;
     let factor = match unit.trim() {
         "" | "m" | "rad" => 1.0,

@@ -380,20 +380,40 @@ struct Ledger {
 
 impl<'a, 'o> Interpreter<'a, 'o> {
     /// An interpreter of `tree` against `backend`, every event going to each of `observers`. The
-    /// initial particles are drawn here, from the planner's stream of `config`'s seed.
+    /// initial particles are drawn here, from the planner's stream of `config`'s seed. `Err` when
+    /// the configuration does not fit the tree: a truth of another length, or a belief whose
+    /// memory (`TaskTree::belief_bytes`) exceeds `MAX_BELIEF_BYTES`.
     pub fn new(
         tree: &'a TaskTree,
         backend: &'a mut dyn Backend,
         observers: Vec<&'o mut dyn Observer>,
         options: RunConfig,
         metadata: RunMetadata,
-    ) -> Interpreter<'a, 'o> {
+    ) -> Result<Interpreter<'a, 'o>, RunError> {
+        if let Some(truth) = &options.truth
+            && truth.len() != tree.params.len()
+        {
+            return Err(RunError::Config(format!(
+                "the truth has {} values, the tree {} parameters",
+                truth.len(),
+                tree.params.len()
+            )));
+        }
+        let bytes = tree.belief_bytes(options.particles);
+        if bytes > seqasub_lang::MAX_BELIEF_BYTES {
+            return Err(RunError::Config(format!(
+                "{} particles of this world need about {} MiB, over the limit of {} MiB",
+                options.particles,
+                bytes >> 20,
+                seqasub_lang::MAX_BELIEF_BYTES >> 20
+            )));
+        }
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_PLANNER));
         let belief = Belief::from_prior(tree, options.particles, &mut rng);
         let d = tree.params.len();
         let prior_cov = DMatrix::from_fn(d, d, |i, j| tree.covariance[i][j]);
         let prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
-        Interpreter {
+        Ok(Interpreter {
             tree,
             backend,
             observers,
@@ -431,7 +451,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             },
             options,
             metadata,
-        }
+        })
     }
 
     fn emit(&mut self, event: Event) -> Result<(), RunError> {
@@ -466,15 +486,6 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     /// Run the whole tree, then reach the goal. The log's header is the first event; an error
     /// leaves every event before it with the observers.
     pub fn run(mut self) -> Result<RunReport, RunError> {
-        if let Some(truth) = &self.options.truth
-            && truth.len() != self.tree.params.len()
-        {
-            return Err(RunError::Config(format!(
-                "the truth has {} values, the tree {} parameters",
-                truth.len(),
-                self.tree.params.len()
-            )));
-        }
         let truth = self.options.truth.as_ref().map(|t| self.named(t));
         let header = Event::Header {
             version: crate::log::LOG_VERSION,
@@ -515,6 +526,15 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 error,
             })?
             .reached;
+        if !within_workspace(&reached) {
+            return Err(RunError::Backend {
+                step: self.ledger.step + 1,
+                error: BackendError::ImpossibleObservation(format!(
+                    "the goal motion reached {reached:?}, not within {} m of the origin on every axis",
+                    seqasub_lang::MAX_COORDINATE
+                )),
+            });
+        }
         let goal_error = self
             .options
             .truth
@@ -1078,6 +1098,13 @@ fn explains(predictions: &[f64], observed: f64, sigma: f64) -> bool {
     })
 }
 
+/// Whether a point is finite and within `MAX_COORDINATE` of the origin on every axis, so that
+/// every distance computed from it is finite.
+fn within_workspace(p: &[f64; 3]) -> bool {
+    p.iter()
+        .all(|v| v.is_finite() && v.abs() <= seqasub_lang::MAX_COORDINATE)
+}
+
 /// A backend's observation must be physically possible.
 fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
     let impossible = |message: String| Err(BackendError::ImpossibleObservation(message));
@@ -1089,8 +1116,20 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
     if o.fired && o.distance.is_none() {
         return impossible("the guard fired but no distance was given".into());
     }
-    if o.end.iter().any(|v| !v.is_finite()) {
-        return impossible("the probe's end position is not finite".into());
+    if !o.fired && o.distance.is_some() {
+        return impossible("a distance was given, but the guard did not fire".into());
+    }
+    if let Some(f) = o.force
+        && !(f.is_finite() && f >= 0.0)
+    {
+        return impossible(format!("contact force {f} N is not a finite, non-negative number"));
+    }
+    if !within_workspace(&o.end) {
+        return impossible(format!(
+            "the probe's end position {:?} is not within {} m of the origin on every axis",
+            o.end,
+            seqasub_lang::MAX_COORDINATE
+        ));
     }
     Ok(())
 }

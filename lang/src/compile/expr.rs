@@ -183,8 +183,33 @@ pub fn first_param(e: &Expr) -> Option<usize> {
 }
 
 impl Compiler<'_> {
-    /// Lower an expression; `None` when a diagnostic was reported.
+    /// Lower an expression; `None` when a diagnostic was reported. A part of it that folds to a
+    /// number that is not finite (an overflow, a division by zero) is reported at that part; the
+    /// whole is checked by the caller, which can name it (`check_folded`, `require_constant`).
     pub(super) fn lower(&mut self, e: &ast::Expr) -> Option<Value> {
+        self.lower_parts(e)
+    }
+
+    /// Lower a part of an expression, reporting it if it folds to a number that is not finite.
+    fn lower_part(&mut self, e: &ast::Expr) -> Option<Value> {
+        let value = self.lower_parts(e)?;
+        let finite = |x: &Expr| !matches!(x, Expr::Const(v) if !v.is_finite());
+        let ok = match &value {
+            Value::Scalar(x, _) => finite(x),
+            Value::Vector(items) => items.iter().all(|(x, _)| finite(x)),
+        };
+        if !ok {
+            return self.fail(
+                Problem::NotFinite {
+                    what: "this expression",
+                },
+                e.span,
+            );
+        }
+        Some(value)
+    }
+
+    fn lower_parts(&mut self, e: &ast::Expr) -> Option<Value> {
         match &e.kind {
             ExprKind::Number { text, unit } => {
                 let value: f64 = match text.parse() {
@@ -231,7 +256,7 @@ impl Compiler<'_> {
                     )
                 }
             },
-            ExprKind::Neg(inner) => match self.lower(inner)? {
+            ExprKind::Neg(inner) => match self.lower_part(inner)? {
                 Value::Scalar(x, d) => Some(Value::Scalar(fold1(x, |v| -v, Expr::Neg), d)),
                 Value::Vector(items) => Some(Value::Vector(
                     items
@@ -241,8 +266,8 @@ impl Compiler<'_> {
                 )),
             },
             ExprKind::Binary(op, left, right) => {
-                let l = self.lower(left);
-                let r = self.lower(right);
+                let l = self.lower_part(left);
+                let r = self.lower_part(right);
                 let (l, r) = (l?, r?);
                 match (l, r) {
                     (Value::Scalar(a, da), Value::Scalar(b, db)) => {
@@ -302,7 +327,7 @@ impl Compiler<'_> {
                 let mut out = Vec::new();
                 let mut ok = true;
                 for item in items {
-                    match self.lower(item) {
+                    match self.lower_part(item) {
                         Some(Value::Scalar(x, d)) => out.push((x, d)),
                         Some(Value::Vector(_)) => {
                             ok = false;
@@ -400,7 +425,7 @@ impl Compiler<'_> {
         }
         let mut lowered = Vec::new();
         for arg in args {
-            match self.lower(arg)? {
+            match self.lower_part(arg)? {
                 Value::Scalar(x, d) => lowered.push((x, d, arg.span)),
                 Value::Vector(_) => {
                     return self.fail(
@@ -499,6 +524,7 @@ impl Compiler<'_> {
                         e.span,
                     );
                 }
+                self.check_folded(&x, what, dim, e.span)?;
                 Some(x)
             }
             Value::Vector(items) => self.fail(
@@ -512,10 +538,45 @@ impl Compiler<'_> {
         }
     }
 
-    /// A scalar known before the run, finite.
+    /// A scalar known before the run, finite, and within the workspace bound when it has a unit.
     pub(super) fn constant(&mut self, e: &ast::Expr, what: &'static str, dim: Dim) -> Option<f64> {
         let x = self.scalar(e, what, dim)?;
-        self.require_constant(&x, what, e.span)
+        let v = self.require_constant(&x, what, e.span)?;
+        if dim != Dim::NONE {
+            return self.bounded(v, what, e.span);
+        }
+        Some(v)
+    }
+
+    /// A value within `MAX_COORDINATE` (SI units): larger ones would overflow the squares and
+    /// distances computed from them.
+    pub(super) fn bounded(&mut self, v: f64, what: &'static str, span: Span) -> Option<f64> {
+        if v.abs() > super::MAX_COORDINATE {
+            return self.fail(
+                Problem::OutOfRange {
+                    what,
+                    value: v,
+                    range: "[-1e6, 1e6] in SI units (m, rad, s), the workspace bound",
+                },
+                span,
+            );
+        }
+        Some(v)
+    }
+
+    /// A lowered quantity that folded to a number must be finite, and within the workspace bound
+    /// when it has a unit (regression: `1e200 m * 1e200` and `home [0, 0, 1e250 m]` leaked
+    /// infinities into the outputs).
+    fn check_folded(&mut self, x: &Expr, what: &'static str, dim: Dim, span: Span) -> Option<()> {
+        if let Expr::Const(v) = x {
+            if !v.is_finite() {
+                return self.fail(Problem::NotFinite { what }, span);
+            }
+            if dim != Dim::NONE {
+                self.bounded(*v, what, span)?;
+            }
+        }
+        Some(())
     }
 
     fn require_constant(&mut self, x: &Expr, what: &'static str, span: Span) -> Option<f64> {
@@ -590,6 +651,7 @@ impl Compiler<'_> {
                             e.span,
                         );
                     }
+                    self.check_folded(&x, what, dim, e.span)?;
                     out.push(x);
                 }
                 let [a, b, c]: [Expr; 3] = out.try_into().ok()?;

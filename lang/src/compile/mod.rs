@@ -22,24 +22,43 @@ pub const MAX_HORIZON: u64 = 16;
 pub const MAX_POMDP_CHILDREN: usize = 12;
 /// The most tasks a file may declare (the hierarchy checks recurse over the tree).
 pub const MAX_TASKS: usize = 1000;
+/// The most world parameters a file may declare (every particle holds one value of each, and the
+/// belief's covariance is their square).
+pub const MAX_PARAMETERS: usize = 64;
+/// The most shapes a world may have (every particle holds its own copy of each).
+pub const MAX_SHAPES: usize = 256;
+/// The most memory the belief of a run may need, by [`TaskTree::belief_bytes`]: 4 GiB.
+pub const MAX_BELIEF_BYTES: u64 = 4 << 30;
+/// The largest magnitude of a quantity with a unit (SI: m, rad, s, m/s) and of a prior's mean and
+/// standard deviation: a workspace bound of a thousand kilometres, far beyond any robot, which
+/// keeps every square, sum and distance the engine computes finite. Backends' positions are held
+/// to it too.
+pub const MAX_COORDINATE: f64 = 1e6;
 /// The largest seed (integers above 2^53 cannot be written exactly as numbers).
 pub const MAX_SEED: u64 = 1 << 53;
 
 /// Compile source text into a task tree, or every diagnostic found.
 pub fn compile(source: &str) -> Result<TaskTree, CompileError> {
-    let diagnostics = match crate::syntax::parse(source) {
+    let mut diagnostics = match crate::syntax::parse(source) {
         Ok(file) => match compile_ast(&file) {
             Ok(tree) => return Ok(tree),
             Err(diagnostics) => diagnostics,
         },
         Err(diagnostics) => diagnostics,
     };
+    let omitted = diagnostics.len().saturating_sub(MAX_DIAGNOSTICS);
+    diagnostics.truncate(MAX_DIAGNOSTICS);
     Err(CompileError {
         diagnostics,
+        omitted,
         source: source.to_string(),
         name: DEFAULT_NAME.to_string(),
     })
 }
+
+/// The most diagnostics a [`CompileError`] keeps, the first by position; the rest are counted
+/// (regression: 100 000 diagnostics took minutes to render).
+pub const MAX_DIAGNOSTICS: usize = 100;
 
 /// The name a [`CompileError`] gives its source until told the file's.
 const DEFAULT_NAME: &str = "<source>";
@@ -51,6 +70,7 @@ const DEFAULT_NAME: &str = "<source>";
 #[derive(Clone, Debug, PartialEq)]
 pub struct CompileError {
     diagnostics: Vec<Diagnostic>,
+    omitted: usize,
     source: String,
     name: String,
 }
@@ -65,6 +85,11 @@ impl CompileError {
     /// Every diagnostic, in the order of their positions (never empty).
     pub fn diagnostics(&self) -> &[Diagnostic] {
         &self.diagnostics
+    }
+
+    /// How many diagnostics were found beyond the [`MAX_DIAGNOSTICS`] kept.
+    pub fn omitted(&self) -> usize {
+        self.omitted
     }
 
     /// The diagnostics, owned.
@@ -100,6 +125,9 @@ impl std::fmt::Display for CompileError {
             if let Some(help) = d.help() {
                 write!(f, "\n  help: {help}")?;
             }
+        }
+        if self.omitted > 0 {
+            write!(f, "\n{}: and {} more", self.name, self.omitted)?;
         }
         Ok(())
     }
@@ -194,6 +222,11 @@ impl<'a> Compiler<'a> {
                 start,
             );
         }
+        if let Some(w) = world
+            && !self.world_within_limits(w)
+        {
+            return None;
+        }
         let (params, covariance, shapes) = match world {
             Some(w) => self.world(w),
             None => (Some(Vec::new()), Some(Vec::new()), Some(Vec::new())),
@@ -213,7 +246,7 @@ impl<'a> Compiler<'a> {
         };
         let belief = self.belief(file.beliefs.first());
         let tasks = self.tasks(&file.tasks);
-        Some(TaskTree {
+        let tree = TaskTree {
             params: params?,
             covariance: covariance?,
             shapes: shapes?,
@@ -221,7 +254,51 @@ impl<'a> Compiler<'a> {
             belief: belief?,
             tasks: tasks.as_ref()?.0.clone(),
             root: tasks?.1,
-        })
+        };
+        let bytes = tree.belief_bytes(tree.belief.particles);
+        if bytes > MAX_BELIEF_BYTES {
+            let span = file.beliefs.first().map_or(start, |b| b.keyword);
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the belief's memory in MiB (particles times parameters and shapes)",
+                    value: (bytes >> 20) as f64,
+                    limit: MAX_BELIEF_BYTES >> 20,
+                },
+                span,
+            );
+        }
+        Some(tree)
+    }
+
+    /// At most `MAX_PARAMETERS` parameters and `MAX_SHAPES` shapes, checked before any is compiled.
+    fn world_within_limits(&mut self, world: &ast::World) -> bool {
+        let over = |count: usize, limit: usize| count > limit;
+        if over(world.params.len(), MAX_PARAMETERS) {
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of parameters",
+                    value: world.params.len() as f64,
+                    limit: MAX_PARAMETERS as u64,
+                },
+                world.params[MAX_PARAMETERS].name.span,
+            );
+            return false;
+        }
+        if over(world.shapes.len(), MAX_SHAPES) {
+            let span = match &world.shapes[MAX_SHAPES] {
+                ast::ShapeDecl::Box { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
+            };
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of shapes",
+                    value: world.shapes.len() as f64,
+                    limit: MAX_SHAPES as u64,
+                },
+                span,
+            );
+            return false;
+        }
+        true
     }
 
     // ------------------------------------------------------------ world
@@ -349,6 +426,9 @@ impl<'a> Compiler<'a> {
         let mean = self.constant(&decl.mean, "a prior's mean", dim);
         let std = self.positive(&decl.std, "a prior's standard deviation", dim);
         let (mean, std) = (mean?, std?);
+        // Whatever the unit, the covariance squares the spread: keep both within the bound.
+        let mean = self.bounded(mean, "a prior's mean", decl.mean.span)?;
+        let std = self.bounded(std, "a prior's standard deviation", decl.std.span)?;
         let bounds = match &decl.bounds {
             None => None,
             Some((low, high, span)) => {

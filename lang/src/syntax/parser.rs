@@ -23,6 +23,9 @@ pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
     if let Some(span) = too_deep(source) {
         return Err(vec![Diagnostic::new(Problem::TooDeep { limit: MAX_NESTING }, span)]);
     }
+    if let Some(span) = operator_flood(source) {
+        return Err(vec![Diagnostic::new(Problem::TooLong { limit: MAX_OPERATORS }, span)]);
+    }
     pest::set_error_detail(true);
     match HierParser::parse(Rule::file, source) {
         Ok(mut pairs) => match pairs.next() {
@@ -64,6 +67,39 @@ fn too_deep(source: &str) -> Option<Span> {
                 }
             }
             ')' | ']' | '}' if !in_comment => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Operator characters allowed between two separators before the file is refused unparsed. A
+/// number counts at most three (`-` of a sign and an exponent, `/` of a unit), so an expression
+/// the parser accepts (at most `MAX_OPERATORS` operators) stays far below this.
+const OPERATOR_RUN: usize = 8 * MAX_OPERATORS;
+
+/// A run of operator characters (`+ - * /`) outside comments and without a bracket, brace or comma
+/// between them longer than `OPERATOR_RUN`: an expression far over the limit, refused before pest
+/// builds its tree (regression: a 50 MB expression took a minute and gigabytes to reject).
+fn operator_flood(source: &str) -> Option<Span> {
+    let mut count = 0usize;
+    let mut run_start = 0usize;
+    let mut in_comment = false;
+    for (offset, c) in source.char_indices() {
+        match c {
+            '\n' => in_comment = false,
+            _ if in_comment => {}
+            '/' if source[offset..].starts_with("//") => in_comment = true,
+            '(' | ')' | '[' | ']' | '{' | '}' | ',' | ';' => {
+                count = 0;
+                run_start = offset + 1;
+            }
+            '+' | '-' | '*' | '/' => {
+                count += 1;
+                if count > OPERATOR_RUN {
+                    return Some(Span::new(run_start, offset + 1));
+                }
+            }
             _ => {}
         }
     }

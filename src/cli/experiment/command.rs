@@ -125,8 +125,11 @@ fn run(args: &RunExperiment) -> ExitCode {
             args.runs
         ));
     }
-    if args.jobs == Some(0) {
-        return usage("error: `--jobs` must be at least 1".into());
+    if args.jobs.is_some_and(|j| j == 0 || j > super::super::MAX_JOBS) {
+        return usage(format!(
+            "error: `--jobs` must be between 1 and {}",
+            super::super::MAX_JOBS
+        ));
     }
     if args.budget == Some(0) {
         return usage("error: `--budget` must be at least 1".into());

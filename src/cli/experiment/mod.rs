@@ -310,7 +310,7 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         source: manifest.source.clone(),
     };
     let report = Interpreter::new(tree, &mut sim, vec![&mut collector], config, metadata)
-        .run()
+        .and_then(Interpreter::run)
         .map_err(|e| failure(e.to_string()))?;
     let mut hypotheses = Vec::new();
     for (stage, snapshot) in report.snapshots.iter().enumerate() {
@@ -614,7 +614,8 @@ impl Results {
     pub fn read(dir: &Path) -> Result<Results, String> {
         let read = |name: &str| {
             let path = dir.join(name);
-            std::fs::read_to_string(&path).map_err(|e| format!("cannot read `{}`: {e}", path.display()))
+            crate::cli::source::read_limited(&path, crate::cli::source::MAX_LOG_BYTES, "an experiment's file")
+                .map_err(|e| e.trim_start_matches("error: ").to_string())
         };
         let manifest: Manifest = serde_json::from_str(&read("manifest.json")?).map_err(|e| {
             format!(

@@ -1,0 +1,263 @@
+//! Hostile inputs that once crashed seqasub, hung it or let it grow without bound, each made into
+//! a test: fake bridges (small `sh` scripts speaking just enough of the protocol), extreme flags.
+//! Every one must end with a clear message and a non-zero exit, in bounded time.
+
+mod common;
+
+use common::{seqasub, stderr};
+use std::time::{Duration, Instant};
+
+/// A bridge that shakes hands, then answers every `execute` with `observation` (its `id` filled in)
+/// and every `goal` with `reached`, both JSON objects without the `type` and `id` fields.
+fn bridge(observation: &str, reached: &str) -> String {
+    format!(
+        r#"read l; printf '{{"type":"hello","protocol":1,"bridge":"fake","capabilities":["contact","release"]}}\n'; while read l; do id=$(printf '%s' "$l" | sed 's/.*"id":\([0-9]*\).*/\1/'); case "$l" in *execute*) printf '{{"type":"observation","id":%s,{observation}}}\n' "$id";; *goal*) printf '{{"type":"reached","id":%s,{reached}}}\n' "$id";; *) exit 0;; esac; done"#
+    )
+}
+
+/// Run `hand_table.hier` against this bridge command; the run must fail (exit 1) within the time
+/// and say `words`.
+fn fails_with(cmd: &str, words: &str, within: Duration) {
+    let start = Instant::now();
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        cmd,
+        "--timeout",
+        "5",
+        "--quiet",
+    ]);
+    let took = start.elapsed();
+    assert_eq!(o.status.code(), Some(1), "{cmd}: {}", stderr(&o));
+    assert!(
+        stderr(&o).contains(words),
+        "{cmd}: expected `{words}` in {}",
+        stderr(&o)
+    );
+    assert!(took < within, "{cmd}: took {took:?}");
+}
+
+const TOUCH: &str = r#""fired":true,"distance":0.5,"end":[0,0,0.7]"#;
+const HOME: &str = r#""reached":[0,0,0.8]"#;
+
+#[test]
+fn the_fake_bridge_itself_completes_a_run() {
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &bridge(TOUCH, HOME),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+/// Regression: a bridge writing without a line break grew seqasub by about 1 GB/s.
+#[test]
+fn a_bridge_line_without_end_is_cut_at_one_mebibyte() {
+    let cmd = r#"read l; yes x | tr -d '\n'"#;
+    fails_with(cmd, "longer than 1 MiB during the handshake", Duration::from_secs(20));
+}
+
+#[test]
+fn a_bridge_flooding_stderr_without_line_breaks_is_cut_and_times_out() {
+    let cmd = r#"read l; yes x | tr -d '\n' >&2"#;
+    fails_with(
+        cmd,
+        "did not reply within 5.0 s during the handshake",
+        Duration::from_secs(30),
+    );
+}
+
+#[test]
+fn impossible_observations_are_refused() {
+    for (observation, words) in [
+        (
+            r#""fired":false,"distance":0.3,"end":[0,0,0.9]"#,
+            "a distance was given, but the guard did not fire",
+        ),
+        (
+            r#""fired":true,"distance":0.5,"end":[0,0,0.7],"force":-1"#,
+            "contact force -1 N is not a finite, non-negative number",
+        ),
+        (
+            r#""fired":true,"distance":0.5,"end":[0,0,1e300]"#,
+            "not within 1000000 m of the origin",
+        ),
+    ] {
+        fails_with(&bridge(observation, HOME), words, Duration::from_secs(20));
+    }
+}
+
+/// Regression: `reached: [1e300, ...]` was accepted, and the report's path length became `null`.
+#[test]
+fn a_goal_reached_outside_the_workspace_is_refused() {
+    fails_with(
+        &bridge(TOUCH, r#""reached":[1e300,0,0]"#),
+        "the goal motion reached",
+        Duration::from_secs(20),
+    );
+}
+
+/// Regression: `--timeout 1e20` panicked converting to a `Duration`.
+#[test]
+fn an_enormous_timeout_is_a_usage_error() {
+    for timeout in ["1e20", "inf", "-1", "NaN", "0"] {
+        let flag = format!("--timeout={timeout}");
+        let o = seqasub(&[
+            "run",
+            "hierarchies/hand_table.hier",
+            "--backend",
+            "process",
+            "--cmd",
+            "true",
+            &flag,
+        ]);
+        assert_eq!(o.status.code(), Some(2), "--timeout {timeout}: {}", stderr(&o));
+        assert!(stderr(&o).contains("at most 86400"), "{}", stderr(&o));
+    }
+}
+
+/// A scratch file for one test.
+fn scratch(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("seqasub-trust-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write scratch file");
+    path.to_string_lossy().into_owned()
+}
+
+const PROBE_AND_ROOT: &str = "probe { ball 1 cm  noise 2 mm  home [0, 0, 1.3 m] }\nroot task R {\n  localizes z\n  actions 3 {\n    start linspace([0, 0, 1.2 m], [0.1 m, 0, 1.2 m])\n    move down until contact within 1.2 m\n  }\n  goal reach [0, 0, z]\n}\n";
+
+/// Regression: `/dev/zero` was read until memory ran out, and a file of any size was read whole.
+#[test]
+fn files_over_the_size_limit_are_refused_before_they_are_read() {
+    for args in [vec!["check", "/dev/zero"], vec!["replay", "/dev/zero"]] {
+        let o = seqasub(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("is larger than"), "{}", stderr(&o));
+    }
+    let big = scratch("big.hier", &" ".repeat((8 << 20) + 1));
+    let o = seqasub(&["check", &big]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("larger than 8 MiB"), "{}", stderr(&o));
+}
+
+/// Regression: 100 000 diagnostics took 268 s to render (each re-rendered the whole source).
+#[test]
+fn diagnostics_are_capped_and_counted() {
+    let children: Vec<String> = (0..100_000).map(|i| format!("K{i}")).collect();
+    let text = format!(
+        "world {{ param z ~ normal(0.65 m, 0.1 m) }}\nprobe {{ ball 1 cm noise 2 mm home [0, 0, 1 m] }}\nroot task R {{ children {}\n goal reach [0, 0, z] }}\n",
+        children.join(", ")
+    );
+    let path = scratch("many.hier", &text);
+    let start = Instant::now();
+    let o = seqasub(&["check", &path]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("has 100000 problems (the first 100 are shown)"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(stderr(&o).matches("seqasub::unknown_task").count(), 100);
+    assert!(start.elapsed() < Duration::from_secs(60), "took {:?}", start.elapsed());
+    let o = seqasub(&["check", "--format", "json", &path]);
+    let records: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("json");
+    assert_eq!(records[0]["omitted"], 99_900);
+    assert_eq!(records[0]["diagnostics"].as_array().map(Vec::len), Some(100));
+}
+
+/// Regression: a 50 MB one-line expression took 58 s and 2.4 GB before the operator limit refused
+/// it; it is now refused before parsing.
+#[test]
+fn an_operator_flood_is_refused_before_parsing() {
+    let text = format!("world {{ param z ~ normal({}1 m, 1 m) }}\n", "1 m + ".repeat(1 << 20));
+    let path = scratch("flood.hier", &text);
+    let start = Instant::now();
+    let o = seqasub(&["check", &path]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("seqasub::too_long"), "{}", stderr(&o));
+    assert!(start.elapsed() < Duration::from_secs(20), "took {:?}", start.elapsed());
+}
+
+/// Regression: 20 000 parameters in a 700 KB file exhausted 4 GB; shapes had no limit either, and
+/// a million particles of a world of many boxes was accepted.
+#[test]
+fn parameters_shapes_and_the_belief_memory_are_limited() {
+    let params: String = (0..65).map(|i| format!("  param p{i} ~ normal(0 m, 1 m)\n")).collect();
+    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{params}}}\n{PROBE_AND_ROOT}");
+    let o = seqasub(&["check", &scratch("params.hier", &text)]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("the number of parameters is 66, over the limit of 64"),
+        "{}",
+        stderr(&o)
+    );
+
+    let boxes: String = (0..257)
+        .map(|i| format!("  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"))
+        .collect();
+    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\n{PROBE_AND_ROOT}");
+    let o = seqasub(&["check", &scratch("shapes.hier", &text)]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("the number of shapes is 257, over the limit of 256"),
+        "{}",
+        stderr(&o)
+    );
+
+    let boxes: String = (0..100)
+        .map(|i| format!("  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"))
+        .collect();
+    let text = format!(
+        "world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\nbelief {{ particles 1000000 }}\n{PROBE_AND_ROOT}"
+    );
+    let path = scratch("memory.hier", &text);
+    let o = seqasub(&["check", &path]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("the belief's memory in MiB"), "{}", stderr(&o));
+    // The same through `--particles`: a usage error before anything is allocated.
+    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\n{PROBE_AND_ROOT}");
+    let path = scratch("memory2.hier", &text);
+    let o = seqasub(&["run", &path, "--particles", "1000000", "--quiet"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("over the limit of 4096 MiB"), "{}", stderr(&o));
+}
+
+/// Regression: `bench --particles 1000000 --actions 10000`, within the documented limits,
+/// allocated 80 GB.
+#[test]
+fn bench_refuses_sizes_beyond_its_memory_budget() {
+    let o = seqasub(&[
+        "bench",
+        "hierarchies/peg_in_hole.hier",
+        "--particles",
+        "1000000",
+        "--actions",
+        "10000",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("the bench allows 2048 MiB"), "{}", stderr(&o));
+}
+
+/// Regression: `--truth z=7e-1` was refused (the `e` read as a unit).
+#[test]
+fn a_truth_in_exponent_notation_is_a_number() {
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--truth",
+        "z=7e-1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("json");
+    assert_eq!(report["truth"]["z"], 0.7);
+}
