@@ -55,6 +55,9 @@ fn check_ok(files: Vec<PathBuf>, expected_dir: Option<&str>) {
                 continue;
             }
         };
+        if let Err(e) = tree.validate() {
+            failures.push(format!("{}: the compiled tree does not validate: {e}", file.display()));
+        }
         let ron = tree.to_ron().expect("a compiled tree writes as RON");
         let back = seqasub::TaskTree::from_ron(&ron).expect("the RON of a tree parses");
         assert_eq!(back, tree, "{}: RON does not round-trip", file.display());

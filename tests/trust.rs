@@ -261,3 +261,84 @@ fn a_truth_in_exponent_notation_is_a_number() {
     let report: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("json");
     assert_eq!(report["truth"]["z"], 0.7);
 }
+
+/// A log of `hand_table.hier`, its header changed by `edit`, written to a scratch file.
+fn tampered_log(name: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
+    let log = scratch(&format!("{name}.original.jsonl"), "");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--seed",
+        "3",
+        "--quiet",
+        "--log",
+        &log,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&log).expect("log");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut header: serde_json::Value = serde_json::from_str(&lines[0]).expect("header");
+    edit(&mut header);
+    lines[0] = header.to_string();
+    scratch(&format!("{name}.jsonl"), &(lines.join("\n") + "\n"))
+}
+
+/// Regression: `replay` trusted the header's tree when the log kept no source (`"root": 99`
+/// panicked in the interpreter, an empty covariance in the belief), never checked the file hash
+/// against the recorded source, and accepted any format version.
+#[test]
+fn tampered_logs_are_refused_without_a_panic() {
+    let without_source = |edit: fn(&mut serde_json::Value)| {
+        move |h: &mut serde_json::Value| {
+            h["source"] = serde_json::json!("");
+            edit(h);
+        }
+    };
+    for (name, log, status, words) in [
+        (
+            "root",
+            tampered_log("root", without_source(|h| h["tree"]["root"] = serde_json::json!(99))),
+            1,
+            "the root is task 99",
+        ),
+        (
+            "covariance",
+            tampered_log(
+                "covariance",
+                without_source(|h| h["tree"]["covariance"] = serde_json::json!([])),
+            ),
+            1,
+            "the covariance is not 1 x 1",
+        ),
+        (
+            "cycle",
+            tampered_log(
+                "cycle",
+                without_source(|h| h["tree"]["tasks"][0]["kind"]["Higher"]["children"] = serde_json::json!([1, 0])),
+            ),
+            1,
+            "not a task below the root",
+        ),
+        (
+            "hash",
+            tampered_log("hash", |h| h["file_hash"] = serde_json::json!("0123456789abcdef")),
+            1,
+            "the log was altered",
+        ),
+        (
+            "version",
+            tampered_log("version", |h| h["version"] = serde_json::json!(99)),
+            2,
+            "format version 99",
+        ),
+    ] {
+        let o = seqasub(&["replay", &log]);
+        assert_eq!(o.status.code(), Some(status), "{name}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains(words),
+            "{name}: expected `{words}` in {}",
+            stderr(&o)
+        );
+        assert!(!stderr(&o).contains("panicked"), "{name}: {}", stderr(&o));
+    }
+}

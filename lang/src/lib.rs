@@ -25,6 +25,7 @@ mod compile;
 pub mod diagnostics;
 mod syntax;
 pub mod tree;
+mod validate;
 
 pub use compile::{
     CompileError, MAX_ACTIONS, MAX_BELIEF_BYTES, MAX_BUDGET, MAX_COORDINATE, MAX_DIAGNOSTICS, MAX_HORIZON,

@@ -72,6 +72,15 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         eprintln!("error: `{}` has no header", args.log.display());
         return ExitCode::from(2);
     };
+    // The hash must be the recorded source's: a log whose hash was edited, or whose source was,
+    // is refused rather than replayed as "identical".
+    if !recorded_source.is_empty() && seqasub::log::fingerprint(recorded_source) != *file_hash {
+        eprintln!(
+            "diverged: the log's file hash {file_hash} is not the hash of the hierarchy it records ({}); the log was altered",
+            seqasub::log::fingerprint(recorded_source)
+        );
+        return ExitCode::from(1);
+    }
     let tree = match &args.file {
         Some(path) => match source::load(path) {
             Ok((text, compiled)) => {
@@ -130,7 +139,15 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file_hash: header.file_hash.clone(),
         source: recorded_source.clone(),
     };
-    let result = Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata).and_then(Interpreter::run);
+    // A tree taken from the log (no source recorded) is validated here before anything runs.
+    let interpreter = match Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata) {
+        Ok(interpreter) => interpreter,
+        Err(e) => {
+            eprintln!("error: the log's header: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let result = interpreter.run();
     let replayed: Vec<Event> = events.0.iter().map(comparable).collect();
     let original: Vec<Event> = recording.events.iter().map(comparable).collect();
     if let Some(k) = (0..replayed.len().min(original.len())).find(|&k| replayed[k] != original[k]) {

@@ -390,6 +390,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         options: RunConfig,
         metadata: RunMetadata,
     ) -> Result<Interpreter<'a, 'o>, RunError> {
+        tree.validate()
+            .map_err(|e| RunError::Config(format!("the task tree is not valid: {e}")))?;
         if let Some(truth) = &options.truth
             && truth.len() != tree.params.len()
         {

@@ -1,0 +1,289 @@
+//! `TaskTree::validate`: what the compiler guarantees of a tree, checked again for a tree that
+//! did not come straight from it (read from a log, built by hand, deserialised by an embedder).
+//! The interpreter calls it before every run, so that a hostile tree is an error, never an index
+//! out of range, an infinite recursion or an impossible covariance.
+
+use crate::compile::{
+    MAX_ACTIONS, MAX_BUDGET, MAX_COORDINATE, MAX_HORIZON, MAX_PARAMETERS, MAX_PARTICLES, MAX_POMDP_CHILDREN,
+    MAX_SHAPES, MAX_TASKS, positive_definite,
+};
+use crate::tree::*;
+
+/// Why a tree is not one the compiler could have produced: the first problem found, in words.
+pub type Invalid = String;
+
+fn check(ok: bool, message: impl FnOnce() -> String) -> Result<(), Invalid> {
+    if ok { Ok(()) } else { Err(message()) }
+}
+
+fn finite(value: f64, what: &str) -> Result<(), Invalid> {
+    check(value.is_finite() && value.abs() <= MAX_COORDINATE, || {
+        format!("{what} is {value}, not a finite number within {MAX_COORDINATE}")
+    })
+}
+
+fn point(p: &[f64; 3], what: &str) -> Result<(), Invalid> {
+    p.iter().try_for_each(|v| finite(*v, what))
+}
+
+fn expr(e: &Expr, params: usize, what: &str) -> Result<(), Invalid> {
+    for token in e.to_postfix() {
+        match token {
+            Token::Const(c) => check(c.is_finite(), || format!("{what} holds the number {c}"))?,
+            Token::Param(i) => check(i < params, || format!("{what} uses parameter {i} of {params}"))?,
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+fn vec_expr(v: &VecExpr, params: usize, what: &str) -> Result<(), Invalid> {
+    v.iter().try_for_each(|e| expr(e, params, what))
+}
+
+fn param_list(list: &[ParamId], params: usize, what: &str) -> Result<(), Invalid> {
+    check(list.iter().all(|&p| p < params), || {
+        format!("{what} names a parameter beyond the {params} of the tree")
+    })
+}
+
+impl TaskTree {
+    /// Check that this tree is one the compiler could have produced: every index in range, the
+    /// hierarchy a tree below `root`, the covariance a positive-definite square of the
+    /// parameters' count, every number finite, every limit of the language kept.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        let n = self.params.len();
+        check(n <= MAX_PARAMETERS, || {
+            format!("{n} parameters, over the limit of {MAX_PARAMETERS}")
+        })?;
+        for p in &self.params {
+            let what = format!("parameter `{}`", p.name);
+            finite(p.mean, &format!("the mean of {what}"))?;
+            finite(p.std, &format!("the standard deviation of {what}"))?;
+            check(p.std > 0.0, || {
+                format!("the standard deviation of {what} is not positive")
+            })?;
+            if let Some((low, high)) = p.bounds {
+                check(low < high && low <= p.mean && p.mean <= high, || {
+                    format!("the bounds of {what} are empty or exclude its mean")
+                })?;
+            }
+        }
+        check(
+            self.covariance.len() == n && self.covariance.iter().all(|row| row.len() == n),
+            || format!("the covariance is not {n} x {n}"),
+        )?;
+        for i in 0..n {
+            for j in 0..n {
+                let v = self.covariance[i][j];
+                check(v.is_finite() && v == self.covariance[j][i], || {
+                    "the covariance is not a finite symmetric matrix".into()
+                })?;
+            }
+        }
+        check(n == 0 || positive_definite(&self.covariance), || {
+            "the covariance is not positive definite".into()
+        })?;
+        self.validate_world(n)?;
+        self.validate_tasks(n)
+    }
+
+    fn validate_world(&self, n: usize) -> Result<(), Invalid> {
+        check(self.shapes.len() <= MAX_SHAPES, || {
+            format!("{} shapes, over the limit of {MAX_SHAPES}", self.shapes.len())
+        })?;
+        for shape in &self.shapes {
+            match shape {
+                Shape::Box {
+                    name,
+                    center,
+                    size,
+                    yaw,
+                    ..
+                } => {
+                    let what = format!("box `{name}`");
+                    vec_expr(center, n, &what)?;
+                    vec_expr(size, n, &what)?;
+                    expr(yaw, n, &what)?;
+                }
+                Shape::Floor { height, .. } => expr(height, n, "the floor")?,
+            }
+        }
+        let probe = &self.probe;
+        for (value, what) in [
+            (probe.radius, "the ball's radius"),
+            (probe.noise, "the sensor noise"),
+            (probe.speed, "the speed"),
+        ] {
+            finite(value, what)?;
+            check(value > 0.0, || format!("{what} is not positive"))?;
+        }
+        check((0.0..1.0).contains(&probe.miss), || {
+            "the misfire probability is not in [0, 1)".into()
+        })?;
+        point(&probe.home, "the probe's home")?;
+        let belief = &self.belief;
+        check(
+            belief.particles >= 1 && belief.particles as u64 <= MAX_PARTICLES,
+            || format!("{} particles, not in 1..={MAX_PARTICLES}", belief.particles),
+        )?;
+        check(belief.resample_ess > 0.0 && belief.resample_ess <= 1.0, || {
+            "the resampling threshold is not in (0, 1]".into()
+        })?;
+        check((0.0..=2.0).contains(&belief.jitter), || {
+            "the jitter is not in [0, 2]".into()
+        })
+    }
+
+    fn validate_tasks(&self, n: usize) -> Result<(), Invalid> {
+        let count = self.tasks.len();
+        check(count >= 1 && count <= MAX_TASKS, || {
+            format!("{count} tasks, not in 1..={MAX_TASKS}")
+        })?;
+        check(self.root < count, || {
+            format!("the root is task {}, of {count}", self.root)
+        })?;
+        // A tree below the root: every task reached once, so running it cannot recurse forever.
+        let mut reached = vec![false; count];
+        let mut stack = vec![self.root];
+        while let Some(t) = stack.pop() {
+            check(!std::mem::replace(&mut reached[t], true), || {
+                format!("task `{}` is reached twice from the root", self.tasks[t].name)
+            })?;
+            if let TaskKind::Higher { children, .. } = &self.tasks[t].kind {
+                for &c in children {
+                    check(c < count && c != self.root, || {
+                        format!(
+                            "task `{}` has a child {c} that is not a task below the root",
+                            self.tasks[t].name
+                        )
+                    })?;
+                    stack.push(c);
+                }
+            }
+        }
+        for task in &self.tasks {
+            let what = format!("task `{}`", task.name);
+            param_list(&task.localizes, n, &what)?;
+            for term in &task.until {
+                match term {
+                    Termination::Std { params, below } | Termination::Entropy { params, below } => {
+                        param_list(params, n, &what)?;
+                        check(below.is_finite(), || {
+                            format!("{what} has a threshold that is not finite")
+                        })?;
+                    }
+                    Termination::Mass {
+                        params,
+                        tolerance,
+                        above,
+                    } => {
+                        param_list(params, n, &what)?;
+                        check(
+                            tolerance.is_finite() && *tolerance > 0.0 && *above > 0.0 && *above < 1.0,
+                            || format!("{what} has an invalid mass threshold"),
+                        )?;
+                    }
+                    Termination::Budget(b) => {
+                        check(*b as u64 <= MAX_BUDGET, || format!("{what}'s budget is over the limit"))?
+                    }
+                    Termination::Gain(g) => check(g.is_finite(), || format!("{what}'s gain threshold is not finite"))?,
+                }
+            }
+            if let CostModel::Constant(c) = task.cost {
+                check(c.is_finite() && c > 0.0, || {
+                    format!("{what}'s constant cost is not positive")
+                })?;
+            }
+            match &task.kind {
+                TaskKind::Higher {
+                    children,
+                    select,
+                    requires,
+                    goal,
+                } => {
+                    check(requires.len() == children.len(), || {
+                        format!(
+                            "{what} has {} preconditions for {} children",
+                            requires.len(),
+                            children.len()
+                        )
+                    })?;
+                    check(requires.iter().flatten().all(|&r| r < children.len()), || {
+                        format!("{what} has a precondition on a child it does not have")
+                    })?;
+                    if let Selection::Pomdp { horizon, .. } = select {
+                        check(
+                            *horizon as u64 <= MAX_HORIZON && children.len() <= MAX_POMDP_CHILDREN,
+                            || format!("{what}'s POMDP is over the limits"),
+                        )?;
+                    }
+                    if let Some(goal) = goal {
+                        vec_expr(goal, n, &what)?;
+                    }
+                }
+                TaskKind::Lower { sampler, goal } => {
+                    check(sampler.count >= 1 && sampler.count as u64 <= MAX_ACTIONS, || {
+                        format!(
+                            "{what} has {} candidate actions, not in 1..={MAX_ACTIONS}",
+                            sampler.count
+                        )
+                    })?;
+                    finite(sampler.max_length, &format!("{what}'s motion length"))?;
+                    check(sampler.max_length > 0.0, || {
+                        format!("{what}'s motion length is not positive")
+                    })?;
+                    if let Some(speed) = sampler.speed {
+                        finite(speed, &format!("{what}'s speed"))?;
+                        check(speed > 0.0, || format!("{what}'s speed is not positive"))?;
+                    }
+                    self.validate_sampler(sampler, &what)?;
+                    if let Some(goal) = goal {
+                        vec_expr(goal, n, &what)?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_sampler(&self, sampler: &Sampler, what: &str) -> Result<(), Invalid> {
+        match &sampler.start {
+            StartSpec::Fixed(p) => point(p, what)?,
+            StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => {
+                point(low, what)?;
+                point(high, what)?;
+            }
+            StartSpec::Linspace { from, to } => {
+                point(from, what)?;
+                point(to, what)?;
+            }
+            StartSpec::Anchored { task } => check(
+                self.tasks
+                    .get(*task)
+                    .is_some_and(|t| matches!(t.kind, TaskKind::Lower { .. })),
+                || format!("{what} starts at the contact of task {task}, not a lower-level task"),
+            )?,
+        }
+        if let StartSpec::Grid { counts, .. } = &sampler.start {
+            check(counts.iter().all(|&c| c >= 1), || format!("{what} has an empty grid"))?;
+        }
+        let unit = |d: &[f64; 3]| {
+            let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            d.iter().all(|v| v.is_finite()) && (norm - 1.0).abs() < 1e-6
+        };
+        match &sampler.direction {
+            DirectionSpec::Fixed(d) => check(unit(d), || format!("{what}'s direction is not a unit vector"))?,
+            DirectionSpec::Cone { axis, half_angle } => check(unit(axis) && half_angle.is_finite(), || {
+                format!("{what}'s cone is not a unit axis and a finite angle")
+            })?,
+            DirectionSpec::Heading(a) => finite(*a, what)?,
+            DirectionSpec::HeadingUniform { low, high } | DirectionSpec::HeadingLinspace { low, high } => {
+                finite(*low, what)?;
+                finite(*high, what)?;
+                check(low < high, || format!("{what}'s headings are an empty range"))?;
+            }
+        }
+        Ok(())
+    }
+}
