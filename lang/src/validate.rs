@@ -137,7 +137,7 @@ impl TaskTree {
 
     fn validate_tasks(&self, n: usize) -> Result<(), Invalid> {
         let count = self.tasks.len();
-        check(count >= 1 && count <= MAX_TASKS, || {
+        check((1..=MAX_TASKS).contains(&count), || {
             format!("{count} tasks, not in 1..={MAX_TASKS}")
         })?;
         check(self.root < count, || {
