@@ -255,7 +255,10 @@ impl Recording {
             )),
             Some(Event::Header { .. }) => Ok(Recording { events }),
             Some(_) => Err("the log does not start with a header event".into()),
-            None => Err("the log is empty".into()),
+            None => Err(
+                "the log is empty (the run wrote nothing before it stopped): there is nothing to replay or resume"
+                    .into(),
+            ),
         }
     }
 

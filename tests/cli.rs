@@ -545,6 +545,16 @@ fn replay_recompiles_the_source_recorded_in_the_log() {
             .expect("source")
             .replace("noise 2 mm", "noise 3 mm"),
     );
+    // With the hash left as it was, the log is refused as altered before anything is compiled.
+    lines[0] = header.to_string();
+    let altered = dir.join("altered.jsonl");
+    std::fs::write(&altered, lines.join("\n") + "\n").expect("write");
+    let o = seqasub(&["replay", &altered.display().to_string()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("the log was altered"), "{}", stderr(&o));
+    // With the hash of the edited source, the source is recompiled and its tree compared.
+    let hash = seqasub::log::fingerprint(header["source"].as_str().expect("source"));
+    header["file_hash"] = serde_json::Value::String(hash);
     lines[0] = header.to_string();
     let edited = dir.join("edited.jsonl");
     std::fs::write(&edited, lines.join("\n") + "\n").expect("write");

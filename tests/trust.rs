@@ -342,3 +342,31 @@ fn tampered_logs_are_refused_without_a_panic() {
         assert!(!stderr(&o).contains("panicked"), "{name}: {}", stderr(&o));
     }
 }
+
+/// Regression: a bridge that failed its handshake left an empty log, which `--resume` refused.
+#[test]
+fn a_failed_handshake_leaves_no_log() {
+    let log = scratch("handshake.jsonl", "");
+    std::fs::remove_file(&log).expect("start without the log");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        "exit 3",
+        "--log",
+        &log,
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(!std::path::Path::new(&log).exists(), "a log was left behind");
+    let empty = scratch("empty.jsonl", "");
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--resume", &empty, "--quiet"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("there is nothing to replay or resume"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -417,8 +417,9 @@ fn process_backend(_cmd: &str, _timeout: f64) -> Result<Box<dyn Backend>, Failur
 
 /// Run the plan against its backend, narrate it, log it, and print the report.
 fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
-    let mut log = open_log(args, &plan)?;
+    // The backend first: a bridge that fails its handshake leaves no (empty) log behind.
     let live = live_backend(args, &plan)?;
+    let mut log = open_log(args, &plan)?;
     let mut backend: Box<dyn Backend> = match (&args.resume, &plan.replay) {
         (Some(_), Some((_, recording))) => Box::new(Resume::new(recording, live)),
         _ => live,

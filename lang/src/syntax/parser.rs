@@ -36,6 +36,9 @@ pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
                         return Err(vec![Diagnostic::new(problem, span(&pair))]);
                     }
                 }
+                if let Some(glued) = glued_words(source, &file) {
+                    return Err(vec![glued]);
+                }
                 Ok(build_file(file))
             }
             None => Err(vec![internal("the parser returned no tree", Span::default())]),
@@ -104,6 +107,82 @@ fn operator_flood(source: &str) -> Option<Span> {
         }
     }
     None
+}
+
+/// Words run together: pest matches a keyword literal as a prefix, so `roottaskR{childrenT}` read
+/// as `root task R { children T }`. Every run of letters, digits and `_` outside comments must be
+/// one token: inside one name, number, unit or field word, a number directly followed by its unit
+/// (`5mm`), or a keyword touching no other token. The first run that is not is reported.
+fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
+    let mut leaves: Vec<(usize, usize, Rule)> = file
+        .clone()
+        .into_inner()
+        .flatten()
+        .filter(|p| {
+            matches!(
+                p.as_rule(),
+                Rule::ident
+                    | Rule::number
+                    | Rule::unit
+                    | Rule::box_key
+                    | Rule::probe_key
+                    | Rule::field_word
+                    | Rule::pomdp_key
+            )
+        })
+        .map(|p| (p.as_span().start(), p.as_span().end(), p.as_rule()))
+        .collect();
+    leaves.sort();
+    let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let bytes = source.as_bytes();
+    let (mut i, mut in_comment, mut next) = (0, false, 0);
+    while i < bytes.len() {
+        if in_comment {
+            in_comment = bytes[i] != b'\n';
+            i += 1;
+            continue;
+        }
+        if bytes[i] == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            in_comment = true;
+            continue;
+        }
+        if !word(bytes[i]) {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < bytes.len() && word(bytes[i]) {
+            i += 1;
+        }
+        // Leaves are sorted and do not overlap, and runs come left to right: skip the leaves that
+        // end before this run once, so that the whole scan is linear.
+        while next < leaves.len() && leaves[next].1 <= start {
+            next += 1;
+        }
+        let inside: Vec<&(usize, usize, Rule)> = leaves[next..].iter().take_while(|(s, _, _)| *s < i).collect();
+        let fine = match inside.as_slice() {
+            [] => is_keyword(&source[start..i]),
+            [(s, e, _)] => *s <= start && *e >= i,
+            [(s, m, Rule::number), (m2, e, Rule::unit)] => *s <= start && m == m2 && *e >= i,
+            _ => false,
+        };
+        if !fine {
+            let problem = Problem::Syntax {
+                expected: vec!["a space between these words".into()],
+                found: format!("`{}`", &source[start..i]),
+            };
+            return Some(Diagnostic::new(problem, Span::new(start, i)));
+        }
+    }
+    None
+}
+
+/// Whether a whole word is one of the grammar's keywords, or `p` (the probability term's word,
+/// the one word literal of the grammar that is not reserved).
+fn is_keyword(text: &str) -> bool {
+    text == "p"
+        || HierParser::parse(Rule::keyword, text)
+            .is_ok_and(|mut pairs| pairs.next().is_some_and(|p| p.as_str() == text))
 }
 
 /// A grammar rule in the words of a user.
