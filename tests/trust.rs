@@ -370,3 +370,28 @@ fn a_failed_handshake_leaves_no_log() {
         stderr(&o)
     );
 }
+
+/// Regression: a run whose steps take long (a million particles, a slow robot) was silent for
+/// minutes. With `SEQASUB_PROGRESS=1` (what a terminal gets by itself) it says it is still working.
+#[test]
+fn a_long_step_shows_signs_of_life() {
+    let cmd = format!(
+        "{} --delay-ms 2500 --table 0,0,0.7,1.6,1.6",
+        env!("CARGO_BIN_EXE_seqasub-table-bridge")
+    );
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_seqasub"))
+        .args([
+            "run",
+            "hierarchies/hand_table.hier",
+            "--backend",
+            "process",
+            "--cmd",
+            &cmd,
+            "--quiet",
+        ])
+        .env("SEQASUB_PROGRESS", "1")
+        .output()
+        .expect("run seqasub");
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("still working on step 1"), "{}", stderr(&o));
+}

@@ -190,3 +190,77 @@ impl Observer for Narrator {
         Ok(())
     }
 }
+
+/// Signs of life on a terminal: when no event has come for `QUIET_SECONDS` (a long selection step
+/// at a million particles, a slow robot), a line on stderr says the run is still going, and again
+/// every few seconds. On when stderr is a terminal, or when `SEQASUB_PROGRESS=1`.
+pub struct Heartbeat {
+    state: std::sync::Arc<HeartbeatState>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+struct HeartbeatState {
+    started: std::time::Instant,
+    /// Milliseconds since `started` of the last event.
+    last_event_ms: std::sync::atomic::AtomicU64,
+    /// Primitive actions executed so far.
+    steps: std::sync::atomic::AtomicUsize,
+    done: std::sync::atomic::AtomicBool,
+}
+
+/// Seconds without an event before the heartbeat speaks.
+const QUIET_SECONDS: u64 = 2;
+
+impl Heartbeat {
+    /// Start watching, if stderr is a terminal or `SEQASUB_PROGRESS=1`; else a heartbeat that
+    /// never speaks.
+    pub fn start() -> Heartbeat {
+        use std::io::IsTerminal;
+        use std::sync::atomic::Ordering;
+        let state = std::sync::Arc::new(HeartbeatState {
+            started: std::time::Instant::now(),
+            last_event_ms: std::sync::atomic::AtomicU64::new(0),
+            steps: std::sync::atomic::AtomicUsize::new(0),
+            done: std::sync::atomic::AtomicBool::new(false),
+        });
+        let wanted = std::io::stderr().is_terminal() || std::env::var_os("SEQASUB_PROGRESS").is_some_and(|v| v == "1");
+        let thread = wanted.then(|| {
+            let state = state.clone();
+            std::thread::spawn(move || {
+                let mut said_at = 0u64;
+                while !state.done.load(Ordering::Relaxed) {
+                    std::thread::sleep(std::time::Duration::from_millis(200));
+                    let now = state.started.elapsed().as_millis() as u64;
+                    let quiet = now.saturating_sub(state.last_event_ms.load(Ordering::Relaxed)) / 1000;
+                    if quiet >= QUIET_SECONDS && now.saturating_sub(said_at) >= 1000 * QUIET_SECONDS {
+                        said_at = now;
+                        let step = state.steps.load(Ordering::Relaxed) + 1;
+                        eprintln!("  ... still working on step {step} ({quiet} s since the last event)");
+                    }
+                }
+            })
+        });
+        Heartbeat { state, thread }
+    }
+}
+
+impl Observer for Heartbeat {
+    fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        use std::sync::atomic::Ordering;
+        let now = self.state.started.elapsed().as_millis() as u64;
+        self.state.last_event_ms.store(now, Ordering::Relaxed);
+        if let Event::Action { step, .. } = event {
+            self.state.steps.store(*step, Ordering::Relaxed);
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Heartbeat {
+    fn drop(&mut self) {
+        self.state.done.store(true, std::sync::atomic::Ordering::Relaxed);
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! `seqasub run`: execute a hierarchy against a backend and narrate it.
 
 use super::Format;
-use super::narrator::Narrator;
+use super::narrator::{Heartbeat, Narrator};
 use super::source;
 use seqasub::backend::Backend;
 #[cfg(all(feature = "process", unix))]
@@ -425,7 +425,8 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
         _ => live,
     };
     let mut narrator = Narrator::new(&plan.tree, args.quiet || args.format == Format::Json);
-    let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator];
+    let mut heartbeat = Heartbeat::start();
+    let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator, &mut heartbeat];
     if let Some(log) = log.as_mut() {
         observers.push(log.as_mut());
     }

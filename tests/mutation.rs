@@ -1,0 +1,122 @@
+//! A stable, time-bounded mutation test: the shipped hierarchies and every test file, mutated by
+//! deleting, duplicating, swapping and inserting tokens, must never panic the compiler, give a
+//! span outside the source or an internal error, and every mutant that compiles must validate,
+//! round-trip and run with a log that reads back (`common::soundness`).
+//!
+//! It runs for `SEQASUB_MUTATION_SECONDS` seconds (3 by default; `.ci/run` gives it 60). Mutant `k`
+//! is a function of `k` alone (SplitMix), so a failure names `k` and the mutated source, and
+//! `SEQASUB_MUTATION_START=k` replays it first.
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+const INSERTS: [&str; 22] = [
+    "{", "}", "(", ")", "[", "]", ",", "-", "0", "1e999", "deg", "root", "task", "children", "at", ".contact", "x",
+    "/", "\u{e9}", "\n", "0 / 0", "1e300 m",
+];
+
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+fn corpus() -> Vec<String> {
+    let mut files = Vec::new();
+    for dir in ["hierarchies", "tests/data/ok", "tests/data/err"] {
+        let mut paths: Vec<_> = std::fs::read_dir(dir)
+            .unwrap_or_else(|e| panic!("list {dir}: {e}"))
+            .map(|e| e.expect("entry").path())
+            .filter(|p| p.extension().is_some_and(|e| e == "hier"))
+            .filter(|p| std::fs::metadata(p).is_ok_and(|m| m.len() < 20_000))
+            .collect();
+        paths.sort();
+        files.extend(paths.iter().map(|p| std::fs::read_to_string(p).expect("read")));
+    }
+    files
+}
+
+/// Runs of word characters, runs of spaces, and single other characters.
+fn tokens(source: &str) -> Vec<String> {
+    let word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
+    let mut out: Vec<String> = Vec::new();
+    for c in source.chars() {
+        match out.last_mut() {
+            Some(last) if word(c) && last.chars().all(word) => last.push(c),
+            Some(last) if c == ' ' && last.chars().all(|l| l == ' ') => last.push(c),
+            _ => out.push(c.to_string()),
+        }
+    }
+    out
+}
+
+fn mutant(files: &[String], k: u64) -> String {
+    let mut rng = SplitMix(k);
+    let mut toks = tokens(&files[rng.below(files.len())]);
+    for _ in 0..1 + rng.below(4) {
+        let n = toks.len();
+        if n == 0 {
+            toks.push(INSERTS[rng.below(INSERTS.len())].to_string());
+            continue;
+        }
+        match rng.below(4) {
+            0 => {
+                toks.remove(rng.below(n));
+            }
+            1 => {
+                let i = rng.below(n);
+                let t = toks[i].clone();
+                toks.insert(i, t);
+            }
+            2 => {
+                let (a, b) = (rng.below(n), rng.below(n));
+                toks.swap(a, b);
+            }
+            _ => {
+                let i = rng.below(n + 1);
+                toks.insert(i, INSERTS[rng.below(INSERTS.len())].to_string());
+            }
+        }
+    }
+    toks.concat()
+}
+
+#[test]
+fn mutants_of_every_file_are_sound_for_a_bounded_time() {
+    let seconds: u64 = std::env::var("SEQASUB_MUTATION_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    let start: u64 = std::env::var("SEQASUB_MUTATION_START")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
+    let files = corpus();
+    assert!(files.len() > 60, "the corpus was not found");
+    let deadline = Instant::now() + Duration::from_secs(seconds);
+    let (mut tried, mut compiled) = (0u64, 0u64);
+    let mut k = start;
+    while Instant::now() < deadline {
+        let source = mutant(&files, k);
+        compiled += u64::from(seqasub::compile(&source).is_ok());
+        if let Err(problem) = common::soundness::check_source(&source) {
+            panic!("mutant {k} (SEQASUB_MUTATION_START={k}): {problem}\n--- source\n{source}");
+        }
+        tried += 1;
+        k += 1;
+    }
+    eprintln!("{tried} mutants in {seconds} s, {compiled} compiled and ran");
+    assert!(tried >= 50, "only {tried} mutants were tried");
+    assert!(compiled >= 1, "no mutant compiled, so none ran");
+}
