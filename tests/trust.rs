@@ -395,3 +395,22 @@ fn a_long_step_shows_signs_of_life() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains("still working on step 1"), "{}", stderr(&o));
 }
+
+/// Regression: `--truth z=1e300` ran, and the report's goal error was `null`.
+#[test]
+fn a_truth_beyond_the_workspace_is_refused() {
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--truth",
+        "z=1e300",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("`1e300` for `z` is beyond the workspace bound"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -88,12 +88,16 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
                 known.join(", ")
             ));
         };
-        let value = source::parse_quantity(value.trim()).ok_or_else(|| {
-            format!(
-                "error: `--truth` value `{}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)",
-                value.trim()
-            )
+        let text = value.trim();
+        let value = source::parse_quantity(text).ok_or_else(|| {
+            format!("error: `--truth` value `{text}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)")
         })?;
+        if value.abs() > seqasub_lang::MAX_COORDINATE {
+            return Err(format!(
+                "error: `--truth` value `{text}` for `{name}` is beyond the workspace bound of {} (SI units)",
+                seqasub_lang::MAX_COORDINATE
+            ));
+        }
         if given.insert(index, value).is_some() {
             return Err(format!("error: `--truth` gives `{name}` twice"));
         }

@@ -393,6 +393,16 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         tree.validate()
             .map_err(|e| RunError::Config(format!("the task tree is not valid: {e}")))?;
         if let Some(truth) = &options.truth
+            && let Some(v) = truth
+                .iter()
+                .find(|v| !(v.is_finite() && v.abs() <= seqasub_lang::MAX_COORDINATE))
+        {
+            return Err(RunError::Config(format!(
+                "the truth holds {v}, not a finite number within the workspace bound of {}",
+                seqasub_lang::MAX_COORDINATE
+            )));
+        }
+        if let Some(truth) = &options.truth
             && truth.len() != tree.params.len()
         {
             return Err(RunError::Config(format!(
