@@ -937,6 +937,7 @@ mod fancy {
 /// cut excerpt instead.
 pub const MAX_DRAWN_LINE: usize = 1000;
 
+#[cfg(feature = "fancy")]
 /// How many characters of a long line the cut excerpt shows on each side of the span.
 const EXCERPT_CONTEXT: usize = 40;
 
@@ -987,6 +988,7 @@ pub fn printable(text: &str) -> String {
     text.chars().map(|c| if unprintable(c) { '?' } else { c }).collect()
 }
 
+#[cfg(feature = "fancy")]
 /// The source with every unprintable character replaced by as many `?` as it has bytes, and a
 /// carriage return not followed by a line feed too: every byte offset, so every span, stays valid.
 fn printable_source(source: &str) -> String {
@@ -1003,6 +1005,7 @@ fn printable_source(source: &str) -> String {
     out
 }
 
+#[cfg(feature = "fancy")]
 /// The byte range of the line holding `offset`.
 fn line_at(source: &str, offset: usize) -> (usize, usize) {
     let offset = floor_char_boundary(source, offset.min(source.len()));
@@ -1011,6 +1014,7 @@ fn line_at(source: &str, offset: usize) -> (usize, usize) {
     (start, end)
 }
 
+#[cfg(feature = "fancy")]
 /// Whether a line that miette would draw for this diagnostic (a labelled line, or the line before
 /// or after it) is longer than [`MAX_DRAWN_LINE`] characters.
 fn near_long_line(source: &str, diagnostic: &Diagnostic) -> bool {
@@ -1025,6 +1029,7 @@ fn near_long_line(source: &str, diagnostic: &Diagnostic) -> bool {
     })
 }
 
+#[cfg(feature = "fancy")]
 /// A diagnostic with an excerpt of its line, cut around the span, in place of miette's drawing.
 fn excerpt(diagnostic: &Diagnostic, file_name: &str, source: &str) -> String {
     let span = diagnostic.span;
