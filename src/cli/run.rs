@@ -379,6 +379,10 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
             "error: `--resume` goes on with a live backend: `sim` or `process`",
         )),
         (BackendKind::Process, _) => match &args.cmd {
+            Some(_) if !(args.timeout > 0.0 && args.timeout <= MAX_TIMEOUT_S) => Err(Failure::usage(format!(
+                "error: `--timeout {}` must be a positive number of seconds, at most {MAX_TIMEOUT_S} (a day)",
+                args.timeout
+            ))),
             Some(cmd) => process_backend(cmd, args.timeout),
             None => Err(Failure::usage(
                 "error: `--backend process` needs `--cmd \"...\"`, the bridge command",
@@ -402,11 +406,6 @@ const MAX_TIMEOUT_S: f64 = 86_400.0;
 
 #[cfg(all(feature = "process", unix))]
 fn process_backend(cmd: &str, timeout: f64) -> Result<Box<dyn Backend>, Failure> {
-    if !(timeout > 0.0 && timeout <= MAX_TIMEOUT_S) {
-        return Err(Failure::usage(format!(
-            "error: `--timeout {timeout}` must be a positive number of seconds, at most {MAX_TIMEOUT_S} (a day)"
-        )));
-    }
     Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout))
         .map(|p| Box::new(p) as Box<dyn Backend>)
         .map_err(|e| Failure::fault(format!("error: {e}")))
