@@ -414,3 +414,24 @@ fn a_truth_beyond_the_workspace_is_refused() {
         stderr(&o)
     );
 }
+
+/// `--jobs` and `--repeat` are bounded: a million threads are not started.
+#[test]
+fn thread_and_repeat_counts_are_bounded() {
+    for args in [
+        vec!["bench", "hierarchies/hand_table.hier", "--jobs", "100000"],
+        vec!["bench", "hierarchies/hand_table.hier", "--repeat", "100000000"],
+        vec![
+            "experiment",
+            "hierarchies/hand_table.hier",
+            "--jobs",
+            "100000",
+            "--out",
+            "/nonexistent/x",
+        ],
+    ] {
+        let o = seqasub(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("between 1 and"), "{args:?}: {}", stderr(&o));
+    }
+}
