@@ -186,45 +186,51 @@ fn an_operator_flood_is_refused_before_parsing() {
     assert!(start.elapsed() < Duration::from_secs(20), "took {:?}", start.elapsed());
 }
 
+/// A file whose world holds `z` and then `world`, with `belief` and the probe and root after it.
+fn file_with(world: &str, belief: &str) -> String {
+    format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{world}}}\n{belief}{PROBE_AND_ROOT}")
+}
+
+/// `n` small boxes, one line each.
+fn boxes(n: usize) -> String {
+    (0..n)
+        .map(|i| format!("  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"))
+        .collect()
+}
+
+/// `check` refuses this file (exit 1) and says `words`.
+fn check_refuses(name: &str, text: &str, words: &str) {
+    let o = seqasub(&["check", &scratch(name, text)]);
+    assert_eq!(o.status.code(), Some(1), "{name}: {}", stderr(&o));
+    assert!(
+        stderr(&o).contains(words),
+        "{name}: expected `{words}` in {}",
+        stderr(&o)
+    );
+}
+
 /// Regression: 20 000 parameters in a 700 KB file exhausted 4 GB; shapes had no limit either, and
 /// a million particles of a world of many boxes was accepted.
 #[test]
 fn parameters_shapes_and_the_belief_memory_are_limited() {
     let params: String = (0..65).map(|i| format!("  param p{i} ~ normal(0 m, 1 m)\n")).collect();
-    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{params}}}\n{PROBE_AND_ROOT}");
-    let o = seqasub(&["check", &scratch("params.hier", &text)]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(
-        stderr(&o).contains("the number of parameters is 66, over the limit of 64"),
-        "{}",
-        stderr(&o)
+    check_refuses(
+        "params.hier",
+        &file_with(&params, ""),
+        "the number of parameters is 66, over the limit of 64",
     );
-
-    let boxes: String = (0..257)
-        .map(|i| format!("  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"))
-        .collect();
-    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\n{PROBE_AND_ROOT}");
-    let o = seqasub(&["check", &scratch("shapes.hier", &text)]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(
-        stderr(&o).contains("the number of shapes is 257, over the limit of 256"),
-        "{}",
-        stderr(&o)
+    check_refuses(
+        "shapes.hier",
+        &file_with(&boxes(257), ""),
+        "the number of shapes is 257, over the limit of 256",
     );
-
-    let boxes: String = (0..100)
-        .map(|i| format!("  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"))
-        .collect();
-    let text = format!(
-        "world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\nbelief {{ particles 1000000 }}\n{PROBE_AND_ROOT}"
+    check_refuses(
+        "memory.hier",
+        &file_with(&boxes(100), "belief { particles 1000000 }\n"),
+        "the belief's memory in MiB",
     );
-    let path = scratch("memory.hier", &text);
-    let o = seqasub(&["check", &path]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("the belief's memory in MiB"), "{}", stderr(&o));
     // The same through `--particles`: a usage error before anything is allocated.
-    let text = format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{boxes}}}\n{PROBE_AND_ROOT}");
-    let path = scratch("memory2.hier", &text);
+    let path = scratch("memory2.hier", &file_with(&boxes(100), ""));
     let o = seqasub(&["run", &path, "--particles", "1000000", "--quiet"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("over the limit of 4096 MiB"), "{}", stderr(&o));
