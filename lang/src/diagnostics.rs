@@ -103,7 +103,10 @@ pub(crate) enum Problem {
         name: String,
         root: String,
     },
-    NoRoot,
+    NoRoot {
+        /// The file's first task, where the diagnostic points (none: the start of the file).
+        first_task: Option<String>,
+    },
     MultipleRoots {
         name: String,
         first: String,
@@ -427,7 +430,7 @@ impl Problem {
             Problem::MissingField { .. } => Code::MissingField,
             Problem::HierarchyCycle { .. } => Code::HierarchyCycle,
             Problem::UnreachableTask { .. } => Code::UnreachableTask,
-            Problem::NoRoot => Code::NoRoot,
+            Problem::NoRoot { .. } => Code::NoRoot,
             Problem::MultipleRoots { .. } => Code::MultipleRoots,
             Problem::MultipleParents { .. } => Code::MultipleParents,
             Problem::TaskWithoutBody { .. } => Code::TaskWithoutBody,
@@ -566,10 +569,18 @@ impl Problem {
                     "list `{name}` under `children` of a task below `{root}`, or delete it"
                 )),
             ),
-            Problem::NoRoot => d(
+            Problem::NoRoot { first_task } => d(
                 "no task is marked as the root".into(),
-                "the file starts here".into(),
-                Some("mark the top of the hierarchy with `root task Name { ... }`".into()),
+                match first_task {
+                    Some(_) => "the first task of the file".into(),
+                    None => "the file starts here".into(),
+                },
+                Some(match first_task {
+                    Some(name) => {
+                        format!("mark the top of the hierarchy with `root`, e.g. `root task {name} {{ ... }}`")
+                    }
+                    None => "mark the top of the hierarchy with `root task Name { ... }`".into(),
+                }),
             ),
             Problem::MultipleRoots { name, first } => d(
                 format!("task `{name}` is a second root (the first is `{first}`)"),

@@ -60,7 +60,8 @@ fn find_root(c: &mut Compiler, pending: &[Pending]) -> (Option<usize>, bool) {
         .collect();
     let Some(&root) = roots.first() else {
         let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
-        c.report(Problem::NoRoot, span);
+        let first_task = pending.first().map(|p| p.decl.name.name.clone());
+        c.report(Problem::NoRoot { first_task }, span);
         return (None, false);
     };
     for &extra in &roots[1..] {
