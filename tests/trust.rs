@@ -144,6 +144,7 @@ fn files_over_the_size_limit_are_refused_before_they_are_read() {
     }
     let big = scratch("big.hier", &" ".repeat((8 << 20) + 1));
     let o = seqasub(&["check", &big]);
+    let _ = std::fs::remove_file(&big);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("larger than 8 MiB"), "{}", stderr(&o));
 }
@@ -171,6 +172,7 @@ fn diagnostics_are_capped_and_counted() {
     let records: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("json");
     assert_eq!(records[0]["omitted"], 99_900);
     assert_eq!(records[0]["diagnostics"].as_array().map(Vec::len), Some(100));
+    let _ = std::fs::remove_file(&path);
 }
 
 /// Regression: a 50 MB one-line expression took 58 s and 2.4 GB before the operator limit refused
@@ -181,6 +183,7 @@ fn an_operator_flood_is_refused_before_parsing() {
     let path = scratch("flood.hier", &text);
     let start = Instant::now();
     let o = seqasub(&["check", &path]);
+    let _ = std::fs::remove_file(&path);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("seqasub::too_long"), "{}", stderr(&o));
     assert!(start.elapsed() < Duration::from_secs(20), "took {:?}", start.elapsed());
