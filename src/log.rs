@@ -255,9 +255,6 @@ impl Recording {
             events.push(event);
         }
         match events.first() {
-            Some(Event::Header { version, .. }) if *version != LOG_VERSION => Err(format!(
-                "the log is of format version {version}; this seqasub reads version {LOG_VERSION}"
-            )),
             Some(Event::Header { .. }) => Ok(Recording { events }),
             Some(_) => Err("the log does not start with a header event".into()),
             None => Err(

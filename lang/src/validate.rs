@@ -118,8 +118,8 @@ impl TaskTree {
             finite(value, what)?;
             check(value > 0.0, || format!("{what} is not positive"))?;
         }
-        check((0.0..1.0).contains(&probe.miss), || {
-            "the misfire probability is not in [0, 1)".into()
+        check((0.0..0.5).contains(&probe.miss), || {
+            "the misfire probability is not in [0, 0.5)".into()
         })?;
         point(&probe.home, "the probe's home")?;
         let belief = &self.belief;

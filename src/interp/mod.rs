@@ -392,24 +392,23 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     ) -> Result<Interpreter<'a, 'o>, RunError> {
         tree.validate()
             .map_err(|e| RunError::Config(format!("the task tree is not valid: {e}")))?;
-        if let Some(truth) = &options.truth
-            && let Some(v) = truth
+        if let Some(truth) = &options.truth {
+            if truth.len() != tree.params.len() {
+                return Err(RunError::Config(format!(
+                    "the truth has {} values, the tree {} parameters",
+                    truth.len(),
+                    tree.params.len()
+                )));
+            }
+            if let Some(v) = truth
                 .iter()
                 .find(|v| !(v.is_finite() && v.abs() <= seqasub_lang::MAX_COORDINATE))
-        {
-            return Err(RunError::Config(format!(
-                "the truth holds {v}, not a finite number within the workspace bound of {}",
-                seqasub_lang::MAX_COORDINATE
-            )));
-        }
-        if let Some(truth) = &options.truth
-            && truth.len() != tree.params.len()
-        {
-            return Err(RunError::Config(format!(
-                "the truth has {} values, the tree {} parameters",
-                truth.len(),
-                tree.params.len()
-            )));
+            {
+                return Err(RunError::Config(format!(
+                    "the truth holds {v}, not a finite number within the workspace bound of {}",
+                    seqasub_lang::MAX_COORDINATE
+                )));
+            }
         }
         let bytes = tree.belief_bytes(options.particles);
         if bytes > seqasub_lang::MAX_BELIEF_BYTES {

@@ -183,16 +183,11 @@ pub fn first_param(e: &Expr) -> Option<usize> {
 }
 
 impl Compiler<'_> {
-    /// Lower an expression; `None` when a diagnostic was reported. A part of it that folds to a
-    /// number that is not finite (an overflow, a division by zero) is reported at that part; the
-    /// whole is checked by the caller, which can name it (`check_folded`, `require_constant`).
-    pub(super) fn lower(&mut self, e: &ast::Expr) -> Option<Value> {
-        self.lower_parts(e)
-    }
-
-    /// Lower a part of an expression, reporting it if it folds to a number that is not finite.
+    /// Lower a part of an expression, reporting it if it folds to a number that is not finite
+    /// (an overflow, a division by zero). The whole expression is checked by the caller of
+    /// `lower`, which can name it (`check_folded`, `require_constant`).
     fn lower_part(&mut self, e: &ast::Expr) -> Option<Value> {
-        let value = self.lower_parts(e)?;
+        let value = self.lower(e)?;
         let finite = |x: &Expr| !matches!(x, Expr::Const(v) if !v.is_finite());
         let ok = match &value {
             Value::Scalar(x, _) => finite(x),
@@ -209,7 +204,8 @@ impl Compiler<'_> {
         Some(value)
     }
 
-    fn lower_parts(&mut self, e: &ast::Expr) -> Option<Value> {
+    /// Lower an expression; `None` when a diagnostic was reported.
+    pub(super) fn lower(&mut self, e: &ast::Expr) -> Option<Value> {
         match &e.kind {
             ExprKind::Number { text, unit } => {
                 let value: f64 = match text.parse() {
@@ -239,23 +235,16 @@ impl Compiler<'_> {
                     },
                 }
             }
-            ExprKind::Name(ident) => match self.param_index.get(ident.name.as_str()) {
-                Some(&index) if self.param_failed.get(index).copied().unwrap_or(false) => None,
-                Some(&index) => Some(Value::Scalar(
+            ExprKind::Name(ident) => {
+                let index = self.param_ref(ident)?;
+                if self.param_failed.get(index).copied().unwrap_or(false) {
+                    return None;
+                }
+                Some(Value::Scalar(
                     Expr::Param(index),
                     DimOrAny::Is(Dim::from_dimension(self.param_dims[index])),
-                )),
-                None => {
-                    let suggestion = suggest(&ident.name, self.param_index.keys().copied());
-                    self.fail(
-                        Problem::UnknownParameter {
-                            name: ident.name.clone(),
-                            suggestion,
-                        },
-                        ident.span,
-                    )
-                }
-            },
+                ))
+            }
             ExprKind::Neg(inner) => match self.lower_part(inner)? {
                 Value::Scalar(x, d) => Some(Value::Scalar(fold1(x, |v| -v, Expr::Neg), d)),
                 Value::Vector(items) => Some(Value::Vector(

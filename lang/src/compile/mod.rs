@@ -426,9 +426,12 @@ impl<'a> Compiler<'a> {
         let mean = self.constant(&decl.mean, "a prior's mean", dim);
         let std = self.positive(&decl.std, "a prior's standard deviation", dim);
         let (mean, std) = (mean?, std?);
-        // Whatever the unit, the covariance squares the spread: keep both within the bound.
-        let mean = self.bounded(mean, "a prior's mean", decl.mean.span)?;
-        let std = self.bounded(std, "a prior's standard deviation", decl.std.span)?;
+        // The covariance squares the spread: a plain-number prior is held to the bound too (with a
+        // unit, `constant` did it already).
+        if dim == Dim::NONE {
+            self.bounded(mean, "a prior's mean", decl.mean.span)?;
+            self.bounded(std, "a prior's standard deviation", decl.std.span)?;
+        }
         let bounds = match &decl.bounds {
             None => None,
             Some((low, high, span)) => {
@@ -545,7 +548,7 @@ impl<'a> Compiler<'a> {
         ok.then_some(covariance)
     }
 
-    fn param_ref(&mut self, ident: &ast::Ident) -> Option<ParamId> {
+    pub(super) fn param_ref(&mut self, ident: &ast::Ident) -> Option<ParamId> {
         match self.param_index.get(ident.name.as_str()) {
             Some(&i) => Some(i),
             None => {
