@@ -670,8 +670,6 @@ fn run_usage_errors_exit_2() {
             "particles",
         ),
     ] {
-        let o = seqasub(&args);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        assert!(stderr(&o).contains(words), "{args:?}: {}", stderr(&o));
+        common::refused(&args, 2, words);
     }
 }

@@ -10,21 +10,7 @@ mod common;
 
 use common::{seqasub, stderr, stdout};
 use seqasub::Policy;
-use std::path::{Path, PathBuf};
-
-fn hierarchy_files() -> Vec<PathBuf> {
-    let mut files = Vec::new();
-    for dir in ["hierarchies", "tests/data/ok"] {
-        let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
-            .unwrap_or_else(|e| panic!("list {dir}: {e}"))
-            .map(|entry| entry.expect("directory entry").path())
-            .filter(|p| p.extension().is_some_and(|e| e == "hier"))
-            .collect();
-        found.sort();
-        files.extend(found);
-    }
-    files
-}
+use std::path::Path;
 
 fn text(path: &Path) -> String {
     path.to_string_lossy().replace('\\', "/")
@@ -48,7 +34,7 @@ fn every_log_replays_and_resumes_from_any_cut() {
     let mut runs = 0;
     let mut pomdp_logs = 0;
     let mut failures = Vec::new();
-    for file in hierarchy_files() {
+    for file in [common::hier_files("hierarchies"), common::hier_files("tests/data/ok")].concat() {
         let source = std::fs::read_to_string(&file).expect("read");
         let tree = seqasub::compile(&source).expect("the ok files compile");
         let stem = file.file_stem().and_then(|s| s.to_str()).expect("name").to_string();

@@ -4,7 +4,7 @@
 //! round-trip and run with a log that reads back (`common::soundness`).
 //!
 //! It runs for `SEQASUB_MUTATION_SECONDS` seconds (3 by default; `.ci/run` gives it 60). Mutant `k`
-//! is a function of `k` alone (SplitMix), so a failure names `k` and the mutated source, and
+//! is a function of `k` alone (`seqasub::seed::derive_seed`), so a failure names `k` and the mutated source, and
 //! `SEQASUB_MUTATION_START=k` replays it first.
 
 mod common;
@@ -16,54 +16,31 @@ const INSERTS: [&str; 22] = [
     "/", "\u{e9}", "\n", "0 / 0", "1e300 m",
 ];
 
-struct SplitMix(u64);
+/// Draws of mutant `k`: the `i`-th is `derive_seed(k, i)`, so a mutant is a function of `k` alone.
+struct Draws {
+    mutant: u64,
+    drawn: u64,
+}
 
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
+impl Draws {
     fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+        self.drawn += 1;
+        (seqasub::seed::derive_seed(self.mutant, self.drawn) % n.max(1) as u64) as usize
     }
 }
 
 fn corpus() -> Vec<String> {
-    let mut files = Vec::new();
-    for dir in ["hierarchies", "tests/data/ok", "tests/data/err"] {
-        let mut paths: Vec<_> = std::fs::read_dir(dir)
-            .unwrap_or_else(|e| panic!("list {dir}: {e}"))
-            .map(|e| e.expect("entry").path())
-            .filter(|p| p.extension().is_some_and(|e| e == "hier"))
-            .filter(|p| std::fs::metadata(p).is_ok_and(|m| m.len() < 20_000))
-            .collect();
-        paths.sort();
-        files.extend(paths.iter().map(|p| std::fs::read_to_string(p).expect("read")));
-    }
-    files
-}
-
-/// Runs of word characters, runs of spaces, and single other characters.
-fn tokens(source: &str) -> Vec<String> {
-    let word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
-    let mut out: Vec<String> = Vec::new();
-    for c in source.chars() {
-        match out.last_mut() {
-            Some(last) if word(c) && last.chars().all(word) => last.push(c),
-            Some(last) if c == ' ' && last.chars().all(|l| l == ' ') => last.push(c),
-            _ => out.push(c.to_string()),
-        }
-    }
-    out
+    ["hierarchies", "tests/data/ok", "tests/data/err"]
+        .iter()
+        .flat_map(|dir| common::hier_files(dir))
+        .filter(|p| std::fs::metadata(p).is_ok_and(|m| m.len() < 20_000))
+        .map(|p| std::fs::read_to_string(p).expect("read"))
+        .collect()
 }
 
 fn mutant(files: &[String], k: u64) -> String {
-    let mut rng = SplitMix(k);
-    let mut toks = tokens(&files[rng.below(files.len())]);
+    let mut rng = Draws { mutant: k, drawn: 0 };
+    let mut toks = common::tokens(&files[rng.below(files.len())]);
     for _ in 0..1 + rng.below(4) {
         let n = toks.len();
         if n == 0 {

@@ -1,33 +1,16 @@
 //! The front end never panics and every diagnostic's span lies inside the source: on arbitrary
 //! strings, and on the shipped files with tokens deleted, duplicated and swapped.
 
+mod common;
+
+use common::tokens;
 use proptest::prelude::*;
 
 fn shipped() -> Vec<String> {
-    let mut files: Vec<_> = std::fs::read_dir("hierarchies")
-        .expect("hierarchies/")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|e| e == "hier"))
-        .collect();
-    files.sort();
-    files
+    common::hier_files("hierarchies")
         .iter()
         .map(|p| std::fs::read_to_string(p).expect("read"))
         .collect()
-}
-
-/// Split into tokens: runs of word characters, runs of spaces, and single other characters.
-fn tokens(source: &str) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for c in source.chars() {
-        let word = c.is_alphanumeric() || c == '_' || c == '.';
-        match out.last_mut() {
-            Some(last) if word && last.chars().all(|l| l.is_alphanumeric() || l == '_' || l == '.') => last.push(c),
-            Some(last) if c == ' ' && last.chars().all(|l| l == ' ') => last.push(c),
-            _ => out.push(c.to_string()),
-        }
-    }
-    out
 }
 
 fn assert_sound(source: &str) {

@@ -8,22 +8,12 @@
 mod common;
 
 use common::{seqasub, stderr, stdout};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 const SEEDS: [u64; 3] = [1, 2, 3];
 
 fn update() -> bool {
     std::env::var_os("UPDATE_GOLDEN").is_some()
-}
-
-fn shipped() -> Vec<PathBuf> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir("hierarchies")
-        .expect("list hierarchies/")
-        .map(|entry| entry.expect("directory entry").path())
-        .filter(|p| p.extension().is_some_and(|e| e == "hier"))
-        .collect();
-    files.sort();
-    files
 }
 
 /// Compare with the golden file or rewrite it; a failure message names the first differing line.
@@ -59,7 +49,7 @@ fn shipped_runs_match_their_golden_logs_and_reports() {
     std::fs::create_dir_all(dir).expect("create tests/data/runs");
     let scratch = std::env::temp_dir().join(format!("seqasub-runs-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("temp dir");
-    let files = shipped();
+    let files = common::hier_files("hierarchies");
     assert!(files.len() >= 4, "the shipped hierarchies are missing");
     let mut failures = Vec::new();
     let mut compared = 0;

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{seqasub, stderr};
+use common::{refused, seqasub, stderr};
 use std::time::{Duration, Instant};
 
 /// A bridge that shakes hands, then answers every `execute` with `observation` (its `id` filled in)
@@ -109,7 +109,7 @@ fn a_goal_reached_outside_the_workspace_is_refused() {
 fn an_enormous_timeout_is_a_usage_error() {
     for timeout in ["1e20", "inf", "-1", "NaN", "0"] {
         let flag = format!("--timeout={timeout}");
-        let o = seqasub(&[
+        let args = [
             "run",
             "hierarchies/hand_table.hier",
             "--backend",
@@ -117,9 +117,8 @@ fn an_enormous_timeout_is_a_usage_error() {
             "--cmd",
             "true",
             &flag,
-        ]);
-        assert_eq!(o.status.code(), Some(2), "--timeout {timeout}: {}", stderr(&o));
-        assert!(stderr(&o).contains("at most 86400"), "{}", stderr(&o));
+        ];
+        refused(&args, 2, "at most 86400");
     }
 }
 
@@ -137,11 +136,8 @@ const PROBE_AND_ROOT: &str = "probe { ball 1 cm  noise 2 mm  home [0, 0, 1.3 m] 
 /// Regression: `/dev/zero` was read until memory ran out, and a file of any size was read whole.
 #[test]
 fn files_over_the_size_limit_are_refused_before_they_are_read() {
-    for args in [vec!["check", "/dev/zero"], vec!["replay", "/dev/zero"]] {
-        let o = seqasub(&args);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        assert!(stderr(&o).contains("is larger than"), "{}", stderr(&o));
-    }
+    refused(&["check", "/dev/zero"], 2, "is larger than");
+    refused(&["replay", "/dev/zero"], 2, "is larger than");
     let big = scratch("big.hier", &" ".repeat((8 << 20) + 1));
     let o = seqasub(&["check", &big]);
     let _ = std::fs::remove_file(&big);
@@ -203,13 +199,7 @@ fn boxes(n: usize) -> String {
 
 /// `check` refuses this file (exit 1) and says `words`.
 fn check_refuses(name: &str, text: &str, words: &str) {
-    let o = seqasub(&["check", &scratch(name, text)]);
-    assert_eq!(o.status.code(), Some(1), "{name}: {}", stderr(&o));
-    assert!(
-        stderr(&o).contains(words),
-        "{name}: expected `{words}` in {}",
-        stderr(&o)
-    );
+    refused(&["check", &scratch(name, text)], 1, words);
 }
 
 /// Regression: 20 000 parameters in a 700 KB file exhausted 4 GB; shapes had no limit either, and
@@ -234,25 +224,26 @@ fn parameters_shapes_and_the_belief_memory_are_limited() {
     );
     // The same through `--particles`: a usage error before anything is allocated.
     let path = scratch("memory2.hier", &file_with(&boxes(100), ""));
-    let o = seqasub(&["run", &path, "--particles", "1000000", "--quiet"]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("over the limit of 4096 MiB"), "{}", stderr(&o));
+    refused(
+        &["run", &path, "--particles", "1000000", "--quiet"],
+        2,
+        "over the limit of 4096 MiB",
+    );
 }
 
 /// Regression: `bench --particles 1000000 --actions 10000`, within the documented limits,
 /// allocated 80 GB.
 #[test]
 fn bench_refuses_sizes_beyond_its_memory_budget() {
-    let o = seqasub(&[
+    let args = [
         "bench",
         "hierarchies/peg_in_hole.hier",
         "--particles",
         "1000000",
         "--actions",
         "10000",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("the bench allows 2048 MiB"), "{}", stderr(&o));
+    ];
+    refused(&args, 2, "the bench allows 2048 MiB");
 }
 
 /// Regression: `--truth z=7e-1` was refused (the `e` read as a unit).
@@ -341,13 +332,7 @@ fn tampered_logs_are_refused_without_a_panic() {
             "format version 99",
         ),
     ] {
-        let o = seqasub(&["replay", &log]);
-        assert_eq!(o.status.code(), Some(status), "{name}: {}", stderr(&o));
-        assert!(
-            stderr(&o).contains(words),
-            "{name}: expected `{words}` in {}",
-            stderr(&o)
-        );
+        let o = refused(&["replay", &log], status, words);
         assert!(!stderr(&o).contains("panicked"), "{name}: {}", stderr(&o));
     }
 }
@@ -371,13 +356,8 @@ fn a_failed_handshake_leaves_no_log() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(!std::path::Path::new(&log).exists(), "a log was left behind");
     let empty = scratch("empty.jsonl", "");
-    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--resume", &empty, "--quiet"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("there is nothing to replay or resume"),
-        "{}",
-        stderr(&o)
-    );
+    let args = ["run", "hierarchies/hand_table.hier", "--resume", &empty, "--quiet"];
+    refused(&args, 2, "there is nothing to replay or resume");
 }
 
 /// Regression: a run whose steps take long (a million particles, a slow robot) was silent for
@@ -408,20 +388,15 @@ fn a_long_step_shows_signs_of_life() {
 /// Regression: `--truth z=1e300` ran, and the report's goal error was `null`.
 #[test]
 fn a_truth_beyond_the_workspace_is_refused() {
-    let o = seqasub(&[
+    let args = [
         "run",
         "hierarchies/hand_table.hier",
         "--truth",
         "z=1e300",
         "--format",
         "json",
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("`1e300` for `z` is beyond the workspace bound"),
-        "{}",
-        stderr(&o)
-    );
+    ];
+    refused(&args, 2, "`1e300` for `z` is beyond the workspace bound");
 }
 
 /// `--jobs` and `--repeat` are bounded: a million threads are not started.
@@ -439,8 +414,6 @@ fn thread_and_repeat_counts_are_bounded() {
             "/nonexistent/x",
         ],
     ] {
-        let o = seqasub(&args);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        assert!(stderr(&o).contains("between 1 and"), "{args:?}: {}", stderr(&o));
+        refused(&args, 2, "between 1 and");
     }
 }

@@ -20,3 +20,41 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 pub mod soundness;
+
+/// The `.hier` files of a directory, sorted.
+pub fn hier_files(dir: &str) -> Vec<std::path::PathBuf> {
+    let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("cannot list {dir}: {e}"))
+        .map(|entry| entry.expect("directory entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "hier"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// A source split into tokens for mutation: runs of word characters (with `.`), runs of spaces,
+/// and single other characters.
+pub fn tokens(source: &str) -> Vec<String> {
+    let word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
+    let mut out: Vec<String> = Vec::new();
+    for c in source.chars() {
+        match out.last_mut() {
+            Some(last) if word(c) && last.chars().all(word) => last.push(c),
+            Some(last) if c == ' ' && last.chars().all(|l| l == ' ') => last.push(c),
+            _ => out.push(c.to_string()),
+        }
+    }
+    out
+}
+
+/// `seqasub ARGS` must exit with `status` and say `words` on stderr; its output, for more checks.
+pub fn refused(args: &[&str], status: i32, words: &str) -> Output {
+    let o = seqasub(args);
+    assert_eq!(o.status.code(), Some(status), "{args:?}: {}", stderr(&o));
+    assert!(
+        stderr(&o).contains(words),
+        "{args:?}: expected `{words}` in {}",
+        stderr(&o)
+    );
+    o
+}
