@@ -75,8 +75,10 @@ impl TaskTree {
         )?;
         for i in 0..n {
             for j in 0..n {
-                let v = self.covariance[i][j];
-                check(v.is_finite() && v == self.covariance[j][i], || {
+                // Symmetric up to rounding: the compiler multiplies the two standard deviations
+                // in either order (found by the mutation test: 0.2 x 4 cm x 44 cm).
+                let (v, w) = (self.covariance[i][j], self.covariance[j][i]);
+                check(v.is_finite() && (v - w).abs() <= 1e-12 * v.abs().max(w.abs()), || {
                     "the covariance is not a finite symmetric matrix".into()
                 })?;
             }
