@@ -635,7 +635,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         out
     }
 
-    /// Whether the run's cap on primitive actions (`RunOptions::max_actions`) is reached.
+    /// Whether the run's cap on primitive actions (`RunConfig::with_max_actions`) is reached.
     fn capped(&self) -> bool {
         self.options.max_actions.is_some_and(|m| self.ledger.step >= m)
     }
