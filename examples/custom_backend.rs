@@ -80,6 +80,7 @@ impl Backend for Table {
                 distance: None,
                 end: t.point_at(t.max_length),
                 force: None,
+                blocked: false,
             });
         }
         let reported = (travel + self.offset).min(t.max_length);
@@ -88,6 +89,8 @@ impl Backend for Table {
             distance: Some(reported),
             end: t.point_at(travel),
             force: None,
+            // Nothing stands on this table to block a slide.
+            blocked: false,
         })
     }
 

@@ -109,13 +109,22 @@ pub struct Observation {
     pub end: [f64; 3],
     /// Contact force, if the backend measures one (N).
     pub force: Option<f64>,
+    /// A slide (`until release`) that ran into something rather than losing its support. Absent
+    /// from logs and replies when false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub blocked: bool,
 }
 
 impl Observation {
-    /// The distance as the likelihood uses it: `INFINITY` when the guard did not fire.
+    /// The outcome as the likelihood uses it (`world::Outcome::value`): the distance, offset when
+    /// the slide was blocked; `INFINITY` when the guard did not fire.
     pub fn value(&self) -> f64 {
         match (self.fired, self.distance) {
-            (true, Some(d)) => d,
+            (true, Some(d)) => crate::world::Outcome {
+                distance: d,
+                blocked: self.blocked,
+            }
+            .value(),
             _ => f64::INFINITY,
         }
     }

@@ -1,409 +1,459 @@
 //! The world of one particle (or of the truth): the tree's shapes evaluated at a parameter vector,
-//! as parry shapes, and the observation a guarded motion would produce in it.
+//! posed in full 6-DoF, and the observation a guarded motion would produce in it. The simulator
+//! and the predictions call the same functions here, so they cannot disagree.
 //!
-//! `until contact`: the probe ball is cast along the segment against every box and the floor; the
-//! observation is the distance travelled at first touch. `until release`: the probe slides on the top
-//! face of the box under its start (the highest whose footprint contains the start), and the
-//! observation is the distance at which its centre leaves that face's outline, in closed form (none if it stays on within the motion; yawed boxes
-//! included). A probe that starts over no box has nothing to slide on and releases at once
-//! (distance 0); one on the floor never releases. Motions blocked by other shapes while sliding are
-//! not modelled.
+//! `until contact`: the probe ball is cast along the segment against every solid and the floor;
+//! the observation is the distance travelled at first touch. Boxes, cylinders and spheres have
+//! closed forms (a touch on an edge or a rim is left to parry); convex hulls use parry's shape cast.
+//!
+//! `until release`: the probe slides on the surface it stands on. That support is the highest
+//! solid surface directly under the ball's centre and not above the ball's top (so a particle
+//! whose table is a few millimetres higher or lower than the probe still slides on it). The ball is
+//! carried at that surface, and the slide ends at the first of:
+//! - **released**: the support ends, i.e. the support solid's upper surface under the centre falls
+//!   more than [`SUPPORT_DROP`] below where the slide started (for a flat top: the centre leaves
+//!   its outline, in closed form for boxes, cylinders and spheres; by bisection on parry's ray
+//!   cast for tilted boxes and cylinders and for hulls);
+//! - **blocked**: the ball, cast along the motion from just above its support, touches any solid
+//!   (another object, or a rising part of the support itself).
+//!
+//! A slide over no solid releases at once (distance 0), except on the floor, where it slides until
+//! it is blocked. Moving from one solid onto a neighbour of the same height is a release.
 
 use crate::math::{EPSILON, Point, Pose, Vector, point};
 use crate::tree::{Guard, Shape, TaskTree, eval_vec};
-use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
-use parry3d_f64::shape::{Ball, Cuboid};
+use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
+use parry3d_f64::query::{Ray, ShapeCastOptions, cast_shapes};
+use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape};
+use std::sync::Arc;
 
-/// A box of the world, posed (boxes turn about the vertical only).
-#[derive(Clone, Debug)]
-pub struct WorldBox {
-    /// Height of the top face.
-    pub top: f64,
-    /// The centre, the half extents, the yaw and its cosine and sine: 80 bytes, read for every
-    /// particle and candidate (parry's pose and cuboid are made from them when needed).
-    centre: [f64; 3],
-    half: [f64; 3],
-    yaw: f64,
-    cos: f64,
-    sin: f64,
+/// How far a slide's support surface may fall below where the slide started before the support
+/// has ended (m). Flat tops never fall; this only matters for tilted or curved surfaces.
+pub const SUPPORT_DROP: f64 = 1e-3;
+
+/// How far above its support a sliding ball is cast to find what blocks it (m).
+const SLIDE_LIFT: f64 = 1e-7;
+
+/// A blocked slide's outcome, as one number: its distance plus this offset. Released outcomes and
+/// contact distances are at most `MAX_COORDINATE` times a few, so the two kinds never mix in the
+/// likelihood or the gain (a particle predicting the other kind is weighed as one predicting an
+/// event far away). Distances keep a resolution of about 1 nm.
+pub const BLOCKED_OFFSET: f64 = 4e6;
+
+/// What a guarded motion observes in one world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// The distance along the motion at which the guard fired (m).
+    pub distance: f64,
+    /// A slide that ran into something (rather than losing its support).
+    pub blocked: bool,
 }
 
-impl WorldBox {
-    pub fn new(centre: [f64; 3], half: [f64; 3], yaw: f64) -> WorldBox {
-        let (sin, cos) = if yaw == 0.0 { (0.0, 1.0) } else { yaw.sin_cos() };
-        WorldBox {
-            top: centre[2] + half[2],
-            centre,
-            half,
-            yaw,
-            cos,
-            sin,
+impl Outcome {
+    /// The event as one number, for the likelihood and the gain (`BLOCKED_OFFSET`).
+    #[inline]
+    pub fn value(self) -> f64 {
+        if self.blocked {
+            self.distance + BLOCKED_OFFSET
+        } else {
+            self.distance
+        }
+    }
+}
+
+/// An outcome as one number (`Outcome::value`, `INFINITY` for none) back to the distance travelled:
+/// `None` for no event.
+#[inline]
+pub fn travelled(value: f64) -> Option<f64> {
+    if !value.is_finite() {
+        None
+    } else if value >= BLOCKED_OFFSET / 2.0 {
+        Some(value - BLOCKED_OFFSET)
+    } else {
+        Some(value)
+    }
+}
+
+/// A solid's frame: where its own origin is, and the rotation from its axes to the world's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    /// The rotation, row-major: `world = rot * local + origin`.
+    rot: [[f64; 3]; 3],
+    origin: [f64; 3],
+    /// Roll and pitch are 0: the solid only yaws, its top faces stay horizontal.
+    upright: bool,
+}
+
+impl Frame {
+    /// The frame at `origin` turned by intrinsic z-y'-x'' angles `[roll, pitch, yaw]`:
+    /// `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+    pub fn new(origin: [f64; 3], [roll, pitch, yaw]: [f64; 3]) -> Frame {
+        let (sy, cy) = if yaw == 0.0 { (0.0, 1.0) } else { yaw.sin_cos() };
+        let (sp, cp) = if pitch == 0.0 { (0.0, 1.0) } else { pitch.sin_cos() };
+        let (sr, cr) = if roll == 0.0 { (0.0, 1.0) } else { roll.sin_cos() };
+        Frame {
+            rot: [
+                [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                [-sp, cp * sr, cp * cr],
+            ],
+            origin,
+            upright: roll == 0.0 && pitch == 0.0,
         }
     }
 
-    /// The box's pose, for parry.
+    /// The rotation matrix (world from local).
+    pub fn rotation(&self) -> [[f64; 3]; 3] {
+        self.rot
+    }
+
+    /// The frame's origin in the world.
+    pub fn origin(&self) -> [f64; 3] {
+        self.origin
+    }
+
+    /// The frame as a parry pose.
     pub fn pose(&self) -> Pose {
-        let translation = Vector::new(self.centre[0], self.centre[1], self.centre[2]);
-        Pose::new(translation, Vector::z() * self.yaw)
+        let r = &self.rot;
+        let m = Matrix3::new(
+            r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+        );
+        let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(m));
+        Pose::from_parts(
+            Translation3::new(self.origin[0], self.origin[1], self.origin[2]),
+            rotation,
+        )
     }
 
-    /// The box as a parry shape, centred on its pose.
-    pub fn cuboid(&self) -> Cuboid {
-        Cuboid::new(Vector::new(self.half[0], self.half[1], self.half[2]))
-    }
-
-    pub fn half_extents(&self) -> [f64; 3] {
-        self.half
-    }
-
-    /// A point given in the box's frame, in the world's.
+    /// A point in the frame, in the world.
+    #[inline]
     pub fn to_world(&self, p: [f64; 3]) -> [f64; 3] {
+        let r = &self.rot;
         [
-            self.centre[0] + self.cos * p[0] - self.sin * p[1],
-            self.centre[1] + self.sin * p[0] + self.cos * p[1],
-            self.centre[2] + p[2],
+            self.origin[0] + r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2],
+            self.origin[1] + r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
+            self.origin[2] + r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2],
         ]
     }
 
-    /// A point in the box's frame.
+    /// A world point in the frame.
     #[inline]
     fn local_point(&self, p: [f64; 3]) -> [f64; 3] {
-        let (x, y) = (p[0] - self.centre[0], p[1] - self.centre[1]);
-        [
-            self.cos * x + self.sin * y,
-            -self.sin * x + self.cos * y,
-            p[2] - self.centre[2],
-        ]
+        self.local_vector([p[0] - self.origin[0], p[1] - self.origin[1], p[2] - self.origin[2]])
     }
 
-    /// A direction in the box's frame.
+    /// A world direction in the frame.
     #[inline]
     fn local_vector(&self, d: [f64; 3]) -> [f64; 3] {
+        let r = &self.rot;
         [
-            self.cos * d[0] + self.sin * d[1],
-            -self.sin * d[0] + self.cos * d[1],
-            d[2],
+            r[0][0] * d[0] + r[1][0] * d[1] + r[2][0] * d[2],
+            r[0][1] * d[0] + r[1][1] * d[1] + r[2][1] * d[2],
+            r[0][2] * d[0] + r[1][2] * d[1] + r[2][2] * d[2],
         ]
     }
 }
 
-#[derive(Clone, Debug, Default)]
-pub struct World {
-    pub boxes: Vec<WorldBox>,
-    /// The floor's height, if the world has one (the highest if several).
-    pub floor: Option<f64>,
+/// One solid of a world, posed.
+#[derive(Clone, Debug)]
+pub enum Solid {
+    /// A box with half extents along its frame's axes, centred on the frame's origin.
+    Box {
+        /// Its frame.
+        frame: Frame,
+        /// Half its extents.
+        half: [f64; 3],
+    },
+    /// A capped cylinder along its frame's z axis, centred on the frame's origin.
+    Cylinder {
+        /// Its frame.
+        frame: Frame,
+        /// The radius.
+        radius: f64,
+        /// Half the height.
+        half_height: f64,
+    },
+    /// A sphere.
+    Sphere {
+        /// The centre.
+        centre: [f64; 3],
+        /// The radius.
+        radius: f64,
+    },
+    /// A convex hull, in its frame (shared by every particle whose hull is the same).
+    Convex {
+        /// Its frame.
+        frame: Frame,
+        /// The hull in the frame.
+        hull: Arc<ConvexPolyhedron>,
+        /// The largest distance of a hull point from the frame's origin.
+        bound: f64,
+    },
 }
 
-/// A world's boxes and floor, borrowed: one particle's world in a `World` or a `WorldSet`.
-#[derive(Clone, Copy, Debug)]
-pub struct WorldRef<'w> {
-    pub boxes: &'w [WorldBox],
-    pub floor: Option<f64>,
-}
-
-impl WorldRef<'_> {
-    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
-    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
-        match segment.guard {
-            Guard::Contact => self.contact(radius, segment),
-            Guard::Release => self.release(radius, segment),
-        }
-    }
-
-    fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let mut best: Option<f64> = None;
-        for b in self.boxes {
-            let hit = match cast_ball_box_closed_form(b, radius, s) {
-                Cast::Hit(t) => Some(t),
-                Cast::Miss => None,
-                Cast::EdgeOrCorner => cast_ball_box_parry(b, radius, s),
-            };
-            if let Some(t) = hit
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        self.floor_contact(radius, s, best)
-    }
-
-    /// The ball cast against every box with parry alone (the reference of the closed form).
-    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let mut best: Option<f64> = None;
-        for b in self.boxes {
-            if let Some(t) = cast_ball_box_parry(b, radius, s)
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        self.floor_contact(radius, s, best)
-    }
-
-    fn floor_contact(&self, radius: f64, s: &Segment, mut best: Option<f64>) -> Option<f64> {
-        if let Some(h) = self.floor {
-            let gap = s.start.z - radius - h;
-            let t = if gap <= EPSILON {
-                Some(0.0)
-            } else if s.direction.z < -EPSILON {
-                Some(gap / -s.direction.z)
-            } else {
-                None
-            };
-            if let Some(t) = t
-                && t <= s.max_length
-                && best.is_none_or(|d| t < d)
-            {
-                best = Some(t);
-            }
-        }
-        best
-    }
-
-    fn release(&self, radius: f64, s: &Segment) -> Option<f64> {
-        if let [b] = self.boxes {
-            return self.release_one(b, radius, s);
-        }
-        let b = match self.support(radius, s) {
-            Ok(b) => b,
-            Err(unsupported) => return unsupported,
-        };
-        // Where the probe centre's horizontal path leaves the box's outline.
-        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
-        let speed = horizontal.norm();
-        if speed <= EPSILON {
-            return None;
-        }
-        let exit = exit_closed_form(b, &s.start, &horizontal)?;
-        (exit < s.max_length).then_some(exit.max(0.0))
-    }
-
-    /// `release` in a world of one box, with as few unpredictable branches as the hot loop allows:
-    /// whether the box supports the probe is a coin toss across particles. (Measured with `cargo
-    /// bench --bench kernels -- predict`: 100 slides for 10 000 particles in 7.5 ms, 8.7 ms
-    /// through the general path.)
-    #[inline]
-    fn release_one(&self, b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
-        let local = b.local_point([s.start.x, s.start.y, b.centre[2]]);
-        let supported = (b.top <= s.start.z + radius) & (local[0].abs() <= b.half[0]) & (local[1].abs() <= b.half[1]);
-        let exit = exit_local(b, &local, &b.local_vector([s.direction.x, s.direction.y, 0.0]));
-        if supported {
-            let moving = s.direction.x * s.direction.x + s.direction.y * s.direction.y > EPSILON * EPSILON;
-            return (moving && exit < s.max_length).then_some(exit.max(0.0));
-        }
-        self.unsupported(radius, s)
-    }
-
-    /// The supporting box of a slide: the highest top whose footprint contains the start, at or
-    /// below the probe; else what the slide observes without one (`unsupported`).
-    fn support(&self, radius: f64, s: &Segment) -> Result<&WorldBox, Option<f64>> {
-        self.boxes
-            .iter()
-            .filter(|b| b.top <= s.start.z + radius && footprint_contains(b, &s.start))
-            .max_by(|a, b| a.top.total_cmp(&b.top))
-            .ok_or_else(|| self.unsupported(radius, s))
-    }
-
-    /// A slide over no box: on the floor it slides forever; over nothing it releases at once.
-    fn unsupported(&self, radius: f64, s: &Segment) -> Option<f64> {
-        match self.floor {
-            Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => None,
-            _ => Some(0.0),
-        }
-    }
-
-    /// `release` with parry's ray cast for the exit (the reference of the closed form).
-    pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        let b = match self.support(radius, s) {
-            Ok(b) => b,
-            Err(unsupported) => return unsupported,
-        };
-        let horizontal = Vector::new(s.direction.x, s.direction.y, 0.0);
-        if horizontal.norm() <= EPSILON {
-            return None;
-        }
-        let origin = point([s.start.x, s.start.y, b.centre[2]]);
-        let ray = Ray::new(origin, horizontal);
-        // From inside a hollow cuboid parry clamps an exit beyond the limit to the limit itself.
-        let exit = b.cuboid().cast_ray(&b.pose(), &ray, s.max_length, false)?;
-        (exit < s.max_length).then_some(exit.max(0.0))
-    }
-}
-
-/// The worlds of many particles in one contiguous allocation, for the prediction loops (one pass
-/// over memory per candidate, no pointer to chase per particle).
-#[derive(Clone, Debug, Default)]
-pub struct WorldSet {
-    boxes: Vec<WorldBox>,
-    /// Particle `i`'s boxes are `boxes[starts[i]..starts[i + 1]]`.
-    starts: Vec<usize>,
-    floors: Vec<Option<f64>>,
-}
-
-impl WorldSet {
-    /// The worlds of `n` parameter vectors, `params(i)` the `i`-th.
-    pub fn new<'p>(tree: &TaskTree, n: usize, params: impl Fn(usize) -> &'p [f64]) -> WorldSet {
-        let mut set = WorldSet {
-            boxes: Vec::with_capacity(n),
-            starts: Vec::with_capacity(n + 1),
-            floors: Vec::with_capacity(n),
-        };
-        let mut scratch = World::default();
-        set.starts.push(0);
-        for i in 0..n {
-            scratch.rebuild(tree, params(i));
-            set.boxes.extend_from_slice(&scratch.boxes);
-            set.starts.push(set.boxes.len());
-            set.floors.push(scratch.floor);
-        }
-        set
-    }
-
-    /// How many worlds.
-    pub fn len(&self) -> usize {
-        self.floors.len()
-    }
-
-    /// Particle `i`'s world.
-    #[inline]
-    pub fn get(&self, i: usize) -> WorldRef<'_> {
-        WorldRef {
-            boxes: &self.boxes[self.starts[i]..self.starts[i + 1]],
-            floor: self.floors[i],
-        }
-    }
-}
-
-/// A guarded straight motion, after the transfer to its start.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Segment {
-    pub start: Point,
-    /// Unit direction.
-    pub direction: Vector,
-    pub max_length: f64,
-    pub guard: Guard,
-}
-
-impl World {
-    /// Build the world for one parameter vector. Shapes whose sizes come out non-positive or not
-    /// finite for this vector are left out (the particle's world has no such box).
-    pub fn new(tree: &TaskTree, params: &[f64]) -> World {
-        let mut world = World::default();
-        world.rebuild(tree, params);
-        world
-    }
-
-    /// `World::new` in place, reusing this world's storage (the Metropolis moves build one world
-    /// per proposal).
-    pub fn rebuild(&mut self, tree: &TaskTree, params: &[f64]) {
-        let world = self;
-        world.boxes.clear();
-        world.floor = None;
-        for shape in &tree.shapes {
-            match shape {
-                Shape::Box { center, size, yaw, .. } => {
-                    let c = eval_vec(center, params);
-                    let s = eval_vec(size, params);
-                    let yaw = yaw.eval(params);
-                    let finite = c.iter().chain(&s).all(|v| v.is_finite()) && yaw.is_finite();
-                    if !finite || s.iter().any(|v| *v <= 0.0) {
-                        continue;
-                    }
-                    world
-                        .boxes
-                        .push(WorldBox::new(c, [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0], yaw));
-                }
-                Shape::Floor { height, .. } => {
-                    let h = height.eval(params);
-                    if h.is_finite() {
-                        world.floor = Some(world.floor.map_or(h, |f: f64| f.max(h)));
-                    }
-                }
-            }
-        }
-    }
-
-    /// This world as a view (what observations are computed on).
-    pub fn view(&self) -> WorldRef<'_> {
-        WorldRef {
-            boxes: &self.boxes,
-            floor: self.floor,
-        }
-    }
-
-    /// The distance along the segment at which the guard fires, or `None` if the segment ends first.
-    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<f64> {
-        self.view().observe(radius, segment)
-    }
-
-    /// The ball cast against every box with parry alone (the reference of the closed form).
-    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        self.view().contact_parry(radius, s)
-    }
-
-    /// `release` with parry's ray cast for the exit (the reference of the closed form).
-    pub fn release_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
-        self.view().release_parry(radius, s)
-    }
-}
-
-/// Where a horizontal motion from a point inside a box's outline leaves it: the first of the
-/// outline's sides its path crosses, in the box's frame (`t` in units of the motion, whose
-/// horizontal part is `horizontal`).
-fn exit_closed_form(b: &WorldBox, start: &Point, horizontal: &Vector) -> Option<f64> {
-    let origin = b.local_point([start.x, start.y, b.centre[2]]);
-    let d = b.local_vector([horizontal.x, horizontal.y, 0.0]);
-    let exit = exit_local(b, &origin, &d);
-    exit.is_finite().then_some(exit)
-}
-
-/// The exit of a horizontal motion, in the box's frame: the first outline side its path crosses
-/// from `origin` along `d` (infinite when `d` has no horizontal part).
-#[inline]
-fn exit_local(b: &WorldBox, origin: &[f64; 3], d: &[f64; 3]) -> f64 {
-    let mut exit = f64::INFINITY;
-    for a in 0..2 {
-        let side = if d[a] > 0.0 { b.half[a] } else { -b.half[a] };
-        let t = (side - origin[a]) / d[a];
-        exit = if d[a].abs() > 1e-15 { exit.min(t) } else { exit };
-    }
-    exit
-}
-
+/// A ball cast's answer from a closed form.
 enum Cast {
     Hit(f64),
     Miss,
-    /// The first touch is on an edge or a corner: the closed form leaves those to parry.
-    EdgeOrCorner,
+    /// The first touch is on an edge, corner or rim: the closed form leaves those to parry.
+    Parry,
 }
 
-/// Ball against box by parry's shape cast.
-fn cast_ball_box_parry(b: &WorldBox, radius: f64, s: &Segment) -> Option<f64> {
-    let (pose, cuboid) = (b.pose(), b.cuboid());
-    let ball = Ball::new(radius);
-    let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
-    let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
-    match cast_shapes(
-        &ball_pose,
-        &s.direction,
-        &ball,
-        &pose,
-        &Vector::zeros(),
-        &cuboid,
-        options,
-    ) {
-        Ok(Some(hit)) => Some(hit.time_of_impact.max(0.0)),
-        _ => None,
+impl Solid {
+    /// A box centred at `centre` with half extents `half`, turned by `[roll, pitch, yaw]`.
+    pub fn cuboid(centre: [f64; 3], half: [f64; 3], angles: [f64; 3]) -> Solid {
+        Solid::Box {
+            frame: Frame::new(centre, angles),
+            half,
+        }
+    }
+
+    /// A bounding sphere: its centre and radius.
+    fn bounding_sphere(&self) -> ([f64; 3], f64) {
+        match self {
+            Solid::Box { frame, half } => (frame.origin, norm(*half)),
+            Solid::Cylinder {
+                frame,
+                radius,
+                half_height,
+            } => (frame.origin, (radius * radius + half_height * half_height).sqrt()),
+            Solid::Sphere { centre, radius } => (*centre, *radius),
+            Solid::Convex { frame, bound, .. } => (frame.origin, *bound),
+        }
+    }
+
+    /// The solid's bounding box in the world: its lowest and highest corners.
+    pub fn aabb(&self) -> ([f64; 3], [f64; 3]) {
+        let aabb = match self {
+            Solid::Sphere { centre, radius } => {
+                return (
+                    [centre[0] - radius, centre[1] - radius, centre[2] - radius],
+                    [centre[0] + radius, centre[1] + radius, centre[2] + radius],
+                );
+            }
+            _ => self.with_parry(|shape| shape.compute_aabb(&self.pose())),
+        };
+        (
+            [aabb.mins.x, aabb.mins.y, aabb.mins.z],
+            [aabb.maxs.x, aabb.maxs.y, aabb.maxs.z],
+        )
+    }
+
+    /// The solid's outline seen from above, as a closed polygon (a circle as 32 points).
+    pub fn outline(&self) -> Vec<[f64; 2]> {
+        let circle = |c: [f64; 3], r: f64, frame: Option<&Frame>| -> Vec<[f64; 2]> {
+            (0..32)
+                .map(|k| {
+                    let a = k as f64 * std::f64::consts::TAU / 32.0;
+                    let p = match frame {
+                        Some(f) => f.to_world([r * a.cos(), r * a.sin(), 0.0]),
+                        None => [c[0] + r * a.cos(), c[1] + r * a.sin(), c[2]],
+                    };
+                    [p[0], p[1]]
+                })
+                .collect()
+        };
+        let points: Vec<[f64; 3]> = match self {
+            Solid::Sphere { centre, radius } => return circle(*centre, *radius, None),
+            Solid::Cylinder { frame, radius, .. } if frame.upright => {
+                return circle(frame.origin, *radius, Some(frame));
+            }
+            Solid::Cylinder {
+                frame,
+                radius,
+                half_height,
+            } => (0..32)
+                .flat_map(|k| {
+                    let a = k as f64 * std::f64::consts::TAU / 32.0;
+                    [-half_height, *half_height].map(|z| frame.to_world([radius * a.cos(), radius * a.sin(), z]))
+                })
+                .collect(),
+            Solid::Box { frame, half } => {
+                let mut v = Vec::with_capacity(8);
+                for sx in [-1.0, 1.0] {
+                    for sy in [-1.0, 1.0] {
+                        for sz in [-1.0, 1.0] {
+                            v.push(frame.to_world([sx * half[0], sy * half[1], sz * half[2]]));
+                        }
+                    }
+                }
+                v
+            }
+            Solid::Convex { frame, hull, .. } => {
+                hull.points().iter().map(|p| frame.to_world([p.x, p.y, p.z])).collect()
+            }
+        };
+        convex_hull_2d(points.iter().map(|p| [p[0], p[1]]).collect())
+    }
+
+    /// The solid's pose for parry.
+    fn pose(&self) -> Pose {
+        match self {
+            Solid::Box { frame, .. } | Solid::Convex { frame, .. } => frame.pose(),
+            // parry's cylinder has its axis along its local y: a quarter turn about x maps it to z.
+            Solid::Cylinder { frame, .. } => {
+                frame.pose() * UnitQuaternion::from_axis_angle(&Vector::x_axis(), std::f64::consts::FRAC_PI_2)
+            }
+            Solid::Sphere { centre, .. } => Pose::translation(centre[0], centre[1], centre[2]),
+        }
+    }
+
+    /// `f` of the solid as a parry shape, in its `pose` (no copy of a hull).
+    fn with_parry<R>(&self, f: impl FnOnce(&dyn ParryShape) -> R) -> R {
+        match self {
+            Solid::Box { half, .. } => f(&Cuboid::new(Vector::new(half[0], half[1], half[2]))),
+            Solid::Cylinder {
+                radius, half_height, ..
+            } => f(&Cylinder::new(*half_height, *radius)),
+            Solid::Sphere { radius, .. } => f(&Ball::new(*radius)),
+            Solid::Convex { hull, .. } => f(&**hull),
+        }
+    }
+
+    /// Where the ball of `radius` moving along `s` first touches this solid, if within the segment.
+    #[inline]
+    pub fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let (c, r) = self.bounding_sphere();
+        if !segment_near_sphere(s, c, r + radius) {
+            return None;
+        }
+        let cast = match self {
+            Solid::Box { frame, half } => cast_box(frame, half, radius, s),
+            Solid::Cylinder {
+                frame,
+                radius: cr,
+                half_height,
+            } => cast_cylinder(frame, *cr, *half_height, radius, s),
+            Solid::Sphere { centre, radius: sr } => cast_sphere(*centre, *sr + radius, s),
+            Solid::Convex { .. } => Cast::Parry,
+        };
+        match cast {
+            Cast::Hit(t) => (t <= s.max_length).then_some(t),
+            Cast::Miss => None,
+            Cast::Parry => self.contact_parry(radius, s),
+        }
+    }
+
+    /// The ball cast against this solid with parry alone (the reference of the closed forms).
+    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let ball = Ball::new(radius);
+        let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
+        let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
+        let pose = self.pose();
+        self.with_parry(|shape| {
+            match cast_shapes(&ball_pose, &s.direction, &ball, &pose, &Vector::zeros(), shape, options) {
+                Ok(Some(hit)) => Some(hit.time_of_impact.max(0.0)),
+                _ => None,
+            }
+        })
+    }
+
+    /// The height of the solid's upper surface on the vertical line through `(x, y)`, if the line
+    /// meets the solid.
+    fn top_at(&self, x: f64, y: f64) -> Option<f64> {
+        match self {
+            Solid::Box { frame, half } if frame.upright => {
+                let l = frame.local_point([x, y, frame.origin[2]]);
+                (l[0].abs() <= half[0] && l[1].abs() <= half[1]).then_some(frame.origin[2] + half[2])
+            }
+            Solid::Cylinder {
+                frame,
+                radius,
+                half_height,
+            } if frame.upright => {
+                let (dx, dy) = (x - frame.origin[0], y - frame.origin[1]);
+                (dx * dx + dy * dy <= radius * radius).then_some(frame.origin[2] + half_height)
+            }
+            Solid::Sphere { centre, radius } => {
+                let (dx, dy) = (x - centre[0], y - centre[1]);
+                let q = radius * radius - dx * dx - dy * dy;
+                (q >= 0.0).then(|| centre[2] + q.sqrt())
+            }
+            _ => {
+                let (_, high) = self.aabb();
+                let origin = point([x, y, high[2] + 1.0]);
+                let ray = Ray::new(origin, -Vector::z());
+                let pose = self.pose();
+                let t = self.with_parry(|shape| shape.cast_ray(&pose, &ray, f64::MAX, true))?;
+                Some(origin.z - t)
+            }
+        }
+    }
+
+    /// How far a path from `(x, y)` along the horizontal part `(dx, dy)` of a motion goes, in the
+    /// motion's distance, before this solid's upper surface under it falls below `level` (the
+    /// path starts where it is at or above), looking no farther than `limit`.
+    fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, limit: f64) -> f64 {
+        match self {
+            Solid::Box { frame, half } if frame.upright => {
+                let o = frame.local_point([x, y, frame.origin[2]]);
+                let d = frame.local_vector([dx, dy, 0.0]);
+                exit_rectangle(half, &o, &d)
+            }
+            Solid::Cylinder { frame, radius, .. } if frame.upright => {
+                exit_disc(x - frame.origin[0], y - frame.origin[1], dx, dy, *radius)
+            }
+            Solid::Sphere { centre, radius } => {
+                let h = (level - centre[2]).max(0.0);
+                let r2 = radius * radius - h * h;
+                if r2 < 0.0 {
+                    return 0.0;
+                }
+                exit_disc(x - centre[0], y - centre[1], dx, dy, r2.sqrt())
+            }
+            _ => {
+                // The upper surface of a convex solid is concave along a line: the part at or
+                // above `level` is one interval, which the path leaves once. Bisection on it.
+                let above = |t: f64| self.top_at(x + t * dx, y + t * dy).is_some_and(|z| z >= level);
+                let (c, r) = self.bounding_sphere();
+                let far = (((x - c[0]).powi(2) + (y - c[1]).powi(2)).sqrt() + r) / (dx * dx + dy * dy).sqrt();
+                let mut hi = far.min(limit);
+                if above(hi) {
+                    return if hi >= limit { f64::INFINITY } else { hi };
+                }
+                let mut lo = 0.0;
+                while hi - lo > 1e-7 {
+                    let mid = 0.5 * (lo + hi);
+                    if above(mid) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                lo
+            }
+        }
     }
 }
 
+impl Solid {
+    /// The highest point of the solid.
+    pub fn top(&self) -> f64 {
+        self.aabb().1[2]
+    }
+}
+
+/// Whether the segment passes within `reach` of `centre` (a cheap rejection before a cast).
+#[inline]
+fn segment_near_sphere(s: &Segment, centre: [f64; 3], reach: f64) -> bool {
+    let o = [s.start.x - centre[0], s.start.y - centre[1], s.start.z - centre[2]];
+    let d = [s.direction.x, s.direction.y, s.direction.z];
+    let t = (-(o[0] * d[0] + o[1] * d[1] + o[2] * d[2])).clamp(0.0, s.max_length);
+    let q = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
+    q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= reach * reach * (1.0 + 1e-9) + 1e-12
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
 /// Ball against box in closed form: the ray of the ball's centre against the box grown by the
-/// radius. Exact when the first touch is on a face (the common case: a probe coming down on a table);
-/// an edge or corner touch is reported as such, for parry to resolve.
-fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
-    let o = b.local_point([s.start.x, s.start.y, s.start.z]);
-    let d = b.local_vector([s.direction.x, s.direction.y, s.direction.z]);
-    let h = b.half;
+/// radius. Exact when the first touch is on a face (the common case: a probe coming down on a
+/// table); an edge or corner touch is left to parry.
+#[inline]
+fn cast_box(frame: &Frame, h: &[f64; 3], radius: f64, s: &Segment) -> Cast {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
     // Already touching: the distance from the centre to the box is at most the radius.
     let outside = [
         (o[0].abs() - h[0]).max(0.0),
@@ -432,17 +482,500 @@ fn cast_ball_box_closed_form(b: &WorldBox, radius: f64, s: &Segment) -> Cast {
     }
     let hit = [o[0] + enter * d[0], o[1] + enter * d[1], o[2] + enter * d[2]];
     let beyond = (0..3).filter(|&a| hit[a].abs() > h[a] + 1e-12).count();
-    if beyond <= 1 {
+    if beyond <= 1 { Cast::Hit(enter) } else { Cast::Parry }
+}
+
+/// Ball against capped cylinder in closed form: the centre's ray against the cylinder grown by the
+/// radius (a taller, wider cylinder). Exact on the side and the caps; a touch on a rim is left to
+/// parry.
+#[inline]
+fn cast_cylinder(frame: &Frame, cr: f64, hh: f64, radius: f64, s: &Segment) -> Cast {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let rho = (o[0] * o[0] + o[1] * o[1]).sqrt();
+    let (radial, axial) = ((rho - cr).max(0.0), (o[2].abs() - hh).max(0.0));
+    if radial * radial + axial * axial <= radius * radius {
+        return Cast::Hit(0.0);
+    }
+    let (gr, gh) = (cr + radius, hh + radius);
+    // Entry into the grown cylinder: the later of the side's and the slab's entries.
+    let (mut enter, mut exit) = (0.0f64, s.max_length);
+    let a = d[0] * d[0] + d[1] * d[1];
+    if a < 1e-30 {
+        if rho > gr {
+            return Cast::Miss;
+        }
+    } else {
+        let b = o[0] * d[0] + o[1] * d[1];
+        let c = o[0] * o[0] + o[1] * o[1] - gr * gr;
+        let disc = b * b - a * c;
+        if disc < 0.0 {
+            return Cast::Miss;
+        }
+        let root = disc.sqrt();
+        enter = enter.max((-b - root) / a);
+        exit = exit.min((-b + root) / a);
+    }
+    if d[2].abs() < 1e-15 {
+        if o[2].abs() > gh {
+            return Cast::Miss;
+        }
+    } else {
+        let t1 = (-gh - o[2]) / d[2];
+        let t2 = (gh - o[2]) / d[2];
+        enter = enter.max(t1.min(t2));
+        exit = exit.min(t1.max(t2));
+    }
+    if enter > exit {
+        return Cast::Miss;
+    }
+    let hit = [o[0] + enter * d[0], o[1] + enter * d[1], o[2] + enter * d[2]];
+    let on_side = hit[2].abs() <= hh + 1e-12;
+    let on_cap = (hit[0] * hit[0] + hit[1] * hit[1]).sqrt() <= cr + 1e-12;
+    if on_side || on_cap {
         Cast::Hit(enter)
     } else {
-        Cast::EdgeOrCorner
+        Cast::Parry
     }
 }
 
-/// Whether the point's horizontal projection lies inside the box's yawed outline.
-fn footprint_contains(b: &WorldBox, p: &Point) -> bool {
-    let local = b.local_point([p.x, p.y, b.centre[2]]);
-    local[0].abs() <= b.half[0] && local[1].abs() <= b.half[1]
+/// Ball against sphere: the centre's ray against the sphere of the summed radii.
+#[inline]
+fn cast_sphere(c: [f64; 3], reach: f64, s: &Segment) -> Cast {
+    let o = [s.start.x - c[0], s.start.y - c[1], s.start.z - c[2]];
+    let d = [s.direction.x, s.direction.y, s.direction.z];
+    let cc = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - reach * reach;
+    if cc <= 0.0 {
+        return Cast::Hit(0.0);
+    }
+    let b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
+    let disc = b * b - cc;
+    if b >= 0.0 || disc < 0.0 {
+        return Cast::Miss;
+    }
+    Cast::Hit(-b - disc.sqrt())
+}
+
+/// Where a horizontal path from `o` along `d` (in the box's frame) leaves its outline.
+#[inline]
+fn exit_rectangle(half: &[f64; 3], o: &[f64; 3], d: &[f64; 3]) -> f64 {
+    let mut exit = f64::INFINITY;
+    for a in 0..2 {
+        let side = if d[a] > 0.0 { half[a] } else { -half[a] };
+        let t = (side - o[a]) / d[a];
+        exit = if d[a].abs() > 1e-15 { exit.min(t) } else { exit };
+    }
+    exit
+}
+
+/// Where a path from `(x, y)` along `(dx, dy)` (relative to a disc's centre) leaves the disc.
+#[inline]
+fn exit_disc(x: f64, y: f64, dx: f64, dy: f64, r: f64) -> f64 {
+    let a = dx * dx + dy * dy;
+    if a < 1e-30 {
+        return f64::INFINITY;
+    }
+    let b = x * dx + y * dy;
+    let c = x * x + y * y - r * r;
+    let disc = b * b - a * c;
+    if disc < 0.0 {
+        return 0.0;
+    }
+    ((-b + disc.sqrt()) / a).max(0.0)
+}
+
+/// The convex hull of 2-D points, counter-clockwise (Andrew's monotone chain).
+fn convex_hull_2d(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    p.dedup();
+    if p.len() < 3 {
+        return p;
+    }
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let points: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
+        for &q in points {
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
+                hull.pop();
+            }
+            hull.push(q);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct World {
+    pub solids: Vec<Solid>,
+    /// The floor's height, if the world has one (the highest if several).
+    pub floor: Option<f64>,
+}
+
+/// A world's solids and floor, borrowed: one particle's world in a `World` or a `WorldSet`.
+#[derive(Clone, Copy, Debug)]
+pub struct WorldRef<'w> {
+    pub solids: &'w [Solid],
+    pub floor: Option<f64>,
+}
+
+impl WorldRef<'_> {
+    /// What the guarded motion observes, or `None` if the segment ends first.
+    #[inline]
+    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
+        match segment.guard {
+            Guard::Contact => self.contact(radius, segment).map(|distance| Outcome {
+                distance,
+                blocked: false,
+            }),
+            Guard::Release => self.slide(radius, segment),
+        }
+    }
+
+    /// The observation as one number (`Outcome::value`; `INFINITY` for none): what the likelihood
+    /// and the gain compare.
+    #[inline]
+    pub fn predict(&self, radius: f64, segment: &Segment) -> f64 {
+        self.observe(radius, segment).map_or(f64::INFINITY, Outcome::value)
+    }
+
+    /// The first touch of the ball moving along `s` on any solid or the floor.
+    pub fn contact(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for solid in self.solids {
+            if let Some(t) = solid.contact(radius, s)
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        self.floor_contact(radius, s, best)
+    }
+
+    /// The ball cast against every solid with parry alone (the reference of the closed forms).
+    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for solid in self.solids {
+            if let Some(t) = solid.contact_parry(radius, s)
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        self.floor_contact(radius, s, best)
+    }
+
+    fn floor_contact(&self, radius: f64, s: &Segment, mut best: Option<f64>) -> Option<f64> {
+        if let Some(h) = self.floor {
+            let gap = s.start.z - radius - h;
+            let t = if gap <= EPSILON {
+                Some(0.0)
+            } else if s.direction.z < -EPSILON {
+                Some(gap / -s.direction.z)
+            } else {
+                None
+            };
+            if let Some(t) = t
+                && t <= s.max_length
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        best
+    }
+
+    /// `until release` (module documentation).
+    fn slide(&self, radius: f64, s: &Segment) -> Option<Outcome> {
+        let (dx, dy) = (s.direction.x, s.direction.y);
+        let speed = (dx * dx + dy * dy).sqrt();
+        let Some((support, level)) = self.support(radius, s) else {
+            return match self.floor {
+                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => self.blocked(radius, s, h),
+                _ => Some(Outcome {
+                    distance: 0.0,
+                    blocked: false,
+                }),
+            };
+        };
+        // One upright box alone: its flat top cannot block a horizontal slide.
+        let alone = self.solids.len() == 1 && s.direction.z == 0.0;
+        let blocked = if alone && matches!(support, Solid::Box { frame, .. } if frame.upright) {
+            None
+        } else {
+            self.blocked(radius, s, level)
+        };
+        let released = if speed <= EPSILON {
+            f64::INFINITY
+        } else {
+            support.support_exit(s.start.x, s.start.y, dx, dy, level - SUPPORT_DROP, s.max_length)
+        };
+        match blocked {
+            Some(b) if b.distance <= released => Some(b),
+            _ => (released < s.max_length).then(|| Outcome {
+                distance: released.max(0.0),
+                blocked: false,
+            }),
+        }
+    }
+
+    /// The support of a slide: the solid with the highest upper surface under the ball's centre
+    /// that is not above the ball's top, and that surface's height.
+    fn support(&self, radius: f64, s: &Segment) -> Option<(&Solid, f64)> {
+        let ceiling = s.start.z + radius;
+        let mut best: Option<(&Solid, f64)> = None;
+        for solid in self.solids {
+            if let Some(top) = solid.top_at(s.start.x, s.start.y)
+                && top <= ceiling
+                && best.is_none_or(|(_, b)| top > b)
+            {
+                best = Some((solid, top));
+            }
+        }
+        best
+    }
+
+    /// What blocks a slide carried at `level` (its support's height): the ball cast along the
+    /// motion from just above it against every solid.
+    fn blocked(&self, radius: f64, s: &Segment, level: f64) -> Option<Outcome> {
+        let lifted = Segment {
+            start: point([s.start.x, s.start.y, level + radius + SLIDE_LIFT]),
+            ..*s
+        };
+        let mut best: Option<f64> = None;
+        for solid in self.solids {
+            if let Some(t) = solid.contact(radius, &lifted)
+                && best.is_none_or(|d| t < d)
+            {
+                best = Some(t);
+            }
+        }
+        best.map(|distance| Outcome {
+            distance,
+            blocked: true,
+        })
+    }
+}
+
+/// The worlds of many particles in one contiguous allocation, for the prediction loops (one pass
+/// over memory per candidate, no pointer to chase per particle).
+#[derive(Clone, Debug, Default)]
+pub struct WorldSet {
+    solids: Vec<Solid>,
+    /// Particle `i`'s solids are `solids[starts[i]..starts[i + 1]]`.
+    starts: Vec<usize>,
+    floors: Vec<Option<f64>>,
+}
+
+impl WorldSet {
+    /// The worlds of `n` parameter vectors, `params(i)` the `i`-th.
+    pub fn new<'p>(tree: &TaskTree, n: usize, params: impl Fn(usize) -> &'p [f64]) -> WorldSet {
+        let mut set = WorldSet {
+            solids: Vec::with_capacity(n),
+            starts: Vec::with_capacity(n + 1),
+            floors: Vec::with_capacity(n),
+        };
+        let hulls = Hulls::new(tree);
+        let mut scratch = World::default();
+        set.starts.push(0);
+        for i in 0..n {
+            scratch.rebuild_with(tree, params(i), &hulls);
+            set.solids.extend_from_slice(&scratch.solids);
+            set.starts.push(set.solids.len());
+            set.floors.push(scratch.floor);
+        }
+        set
+    }
+
+    /// How many worlds.
+    pub fn len(&self) -> usize {
+        self.floors.len()
+    }
+
+    /// Particle `i`'s world.
+    #[inline]
+    pub fn get(&self, i: usize) -> WorldRef<'_> {
+        WorldRef {
+            solids: &self.solids[self.starts[i]..self.starts[i + 1]],
+            floor: self.floors[i],
+        }
+    }
+}
+
+/// The hulls of the tree's convex shapes whose points are known numbers, built once and shared by
+/// every world (`None` for a shape whose points depend on the parameters, or that is not a hull).
+#[derive(Clone, Debug, Default)]
+pub struct Hulls(Vec<Option<(Arc<ConvexPolyhedron>, f64)>>);
+
+impl Hulls {
+    /// The shared hulls of a tree.
+    pub fn new(tree: &TaskTree) -> Hulls {
+        Hulls(
+            tree.shapes
+                .iter()
+                .map(|shape| match shape {
+                    Shape::Convex { points, .. } => {
+                        let known: Option<Vec<[f64; 3]>> = points
+                            .iter()
+                            .map(|p| {
+                                let v = eval_vec(p, &[]);
+                                p.iter().all(|e| matches!(e, crate::tree::Expr::Const(_))).then_some(v)
+                            })
+                            .collect();
+                        known.and_then(|k| hull(&k))
+                    }
+                    _ => None,
+                })
+                .collect(),
+        )
+    }
+}
+
+/// The hull of points and its bound, or `None` if it has no volume.
+fn hull(points: &[[f64; 3]]) -> Option<(Arc<ConvexPolyhedron>, f64)> {
+    if points.iter().flatten().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let pts: Vec<Point> = points.iter().map(|p| point(*p)).collect();
+    let hull = ConvexPolyhedron::from_convex_hull(&pts)?;
+    let bound = points.iter().map(|p| norm(*p)).fold(0.0, f64::max);
+    Some((Arc::new(hull), bound))
+}
+
+/// A guarded straight motion, after the transfer to its start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pub start: Point,
+    /// Unit direction.
+    pub direction: Vector,
+    pub max_length: f64,
+    pub guard: Guard,
+}
+
+impl World {
+    /// Build the world for one parameter vector. Shapes whose sizes come out non-positive or not
+    /// finite for this vector are left out (the particle's world has no such solid).
+    pub fn new(tree: &TaskTree, params: &[f64]) -> World {
+        let mut world = World::default();
+        world.rebuild(tree, params);
+        world
+    }
+
+    /// `World::new` in place, reusing this world's storage (the Metropolis moves build one world
+    /// per proposal).
+    pub fn rebuild(&mut self, tree: &TaskTree, params: &[f64]) {
+        let hulls = if tree.shapes.iter().any(|s| matches!(s, Shape::Convex { .. })) {
+            Hulls::new(tree)
+        } else {
+            Hulls::default()
+        };
+        self.rebuild_with(tree, params, &hulls);
+    }
+
+    fn rebuild_with(&mut self, tree: &TaskTree, params: &[f64], hulls: &Hulls) {
+        let world = self;
+        world.solids.clear();
+        world.floor = None;
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        for (index, shape) in tree.shapes.iter().enumerate() {
+            let solid = match shape {
+                Shape::Floor { height, .. } => {
+                    let h = height.eval(params);
+                    if h.is_finite() {
+                        world.floor = Some(world.floor.map_or(h, |f: f64| f.max(h)));
+                    }
+                    continue;
+                }
+                Shape::Box {
+                    center, size, rotation, ..
+                } => {
+                    let (c, s, a) = (eval_vec(center, params), eval_vec(size, params), rotation.eval(params));
+                    if !(finite(&c) && finite(&s) && finite(&a)) || s.iter().any(|v| *v <= 0.0) {
+                        continue;
+                    }
+                    Solid::cuboid(c, [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0], a)
+                }
+                Shape::Cylinder {
+                    center,
+                    radius,
+                    height,
+                    rotation,
+                    ..
+                } => {
+                    let (c, a) = (eval_vec(center, params), rotation.eval(params));
+                    let (r, h) = (radius.eval(params), height.eval(params));
+                    if !(finite(&c) && finite(&a) && finite(&[r, h])) || r <= 0.0 || h <= 0.0 {
+                        continue;
+                    }
+                    Solid::Cylinder {
+                        frame: Frame::new(c, a),
+                        radius: r,
+                        half_height: h / 2.0,
+                    }
+                }
+                Shape::Sphere { center, radius, .. } => {
+                    let (c, r) = (eval_vec(center, params), radius.eval(params));
+                    if !(finite(&c) && r.is_finite()) || r <= 0.0 {
+                        continue;
+                    }
+                    Solid::Sphere { centre: c, radius: r }
+                }
+                Shape::Convex {
+                    center,
+                    points,
+                    rotation,
+                    ..
+                } => {
+                    let (c, a) = (eval_vec(center, params), rotation.eval(params));
+                    if !(finite(&c) && finite(&a)) {
+                        continue;
+                    }
+                    let shared = hulls.0.get(index).cloned().flatten();
+                    let Some((hull, bound)) = shared.or_else(|| {
+                        let evaluated: Vec<[f64; 3]> = points.iter().map(|p| eval_vec(p, params)).collect();
+                        hull(&evaluated)
+                    }) else {
+                        continue;
+                    };
+                    Solid::Convex {
+                        frame: Frame::new(c, a),
+                        hull,
+                        bound,
+                    }
+                }
+            };
+            world.solids.push(solid);
+        }
+    }
+
+    /// This world as a view (what observations are computed on).
+    pub fn view(&self) -> WorldRef<'_> {
+        WorldRef {
+            solids: &self.solids,
+            floor: self.floor,
+        }
+    }
+
+    /// What the guarded motion observes, or `None` if the segment ends first.
+    pub fn observe(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
+        self.view().observe(radius, segment)
+    }
+
+    /// The observation as one number (`WorldRef::predict`).
+    pub fn predict(&self, radius: f64, segment: &Segment) -> f64 {
+        self.view().predict(radius, segment)
+    }
+
+    /// The ball cast against every solid with parry alone (the reference of the closed forms).
+    pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        self.view().contact_parry(radius, s)
+    }
 }
 
 #[cfg(test)]
@@ -452,9 +985,13 @@ mod tests {
 
     fn table(z: f64, yaw: f64) -> World {
         World {
-            boxes: vec![WorldBox::new([0.0, 0.0, z - 0.02], [0.4, 0.6, 0.02], yaw)],
+            solids: vec![Solid::cuboid([0.0, 0.0, z - 0.02], [0.4, 0.6, 0.02], [0.0, 0.0, yaw])],
             floor: Some(0.0),
         }
+    }
+
+    fn distance(w: &World, s: &Segment) -> Option<f64> {
+        w.observe(0.01, s).map(|e| e.distance)
     }
 
     #[test]
@@ -466,7 +1003,7 @@ mod tests {
             max_length: 1.2,
             guard: Guard::Contact,
         };
-        let d = w.observe(0.01, &s).expect("hits");
+        let d = distance(&w, &s).expect("hits");
         assert!((d - 0.49).abs() < 1e-6, "{d}");
     }
 
@@ -479,33 +1016,25 @@ mod tests {
             max_length: 1.5,
             guard: Guard::Contact,
         };
-        assert!((w.observe(0.01, &s).expect("floor") - 1.19).abs() < 1e-9);
+        assert!((distance(&w, &s).expect("floor") - 1.19).abs() < 1e-9);
         let short = Segment { max_length: 0.5, ..s };
         assert_eq!(w.observe(0.01, &short), None);
     }
 
     #[test]
-    fn closed_form_release_matches_parry() {
-        use rand::{RngExt, SeedableRng};
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-        for _ in 0..2000 {
-            let w = table(rng.random_range(0.3..1.0), rng.random_range(-3.2..3.2));
-            let heading: f64 = rng.random_range(0.0..std::f64::consts::TAU);
-            let s = Segment {
-                start: point([
-                    rng.random_range(-0.7..0.7),
-                    rng.random_range(-0.7..0.7),
-                    w.boxes[0].top + 0.01,
-                ]),
-                direction: Vector::new(heading.cos(), heading.sin(), 0.0),
-                max_length: rng.random_range(0.05..1.5),
-                guard: Guard::Release,
-            };
-            let (fast, slow) = (w.observe(0.01, &s), w.release_parry(0.01, &s));
-            match (fast, slow) {
-                (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{a} vs {b}"),
-                (a, b) => assert_eq!(a, b, "{s:?} {:?}", w.boxes[0]),
+    fn the_frame_is_nalgebras_roll_pitch_yaw() {
+        for (roll, pitch, yaw) in [(0.3, -0.2, 1.1), (0.0, 0.0, -2.0), (1.4, 0.7, 0.0), (-3.0, 1.5, 2.5)] {
+            let f = Frame::new([0.1, 0.2, 0.3], [roll, pitch, yaw]);
+            let reference = Rotation3::from_euler_angles(roll, pitch, yaw);
+            let r = f.rotation();
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((r[i][j] - reference[(i, j)]).abs() < 1e-12);
+                }
             }
+            let p = [0.3, -0.5, 0.9];
+            let back = f.local_point(f.to_world(p));
+            assert!((0..3).all(|k| (back[k] - p[k]).abs() < 1e-12));
         }
     }
 
@@ -517,14 +1046,87 @@ mod tests {
             max_length: 1.5,
             guard: Guard::Release,
         };
-        assert!((table(0.7, 0.0).observe(0.01, &s).expect("edge") - 0.3).abs() < 1e-9);
+        assert!((distance(&table(0.7, 0.0), &s).expect("edge") - 0.3).abs() < 1e-9);
         // Rotated by 90 degrees, the half extent along x is 0.6.
         let yawed = table(0.7, std::f64::consts::FRAC_PI_2);
-        assert!((yawed.observe(0.01, &s).expect("edge") - 0.5).abs() < 1e-9);
+        assert!((distance(&yawed, &s).expect("edge") - 0.5).abs() < 1e-9);
         let off = Segment {
             start: point([2.0, 0.0, 0.71]),
             ..s
         };
-        assert_eq!(table(0.7, 0.0).observe(0.01, &off), Some(0.0));
+        assert_eq!(distance(&table(0.7, 0.0), &off), Some(0.0));
+    }
+
+    #[test]
+    fn a_slide_on_a_lower_box_is_blocked_by_the_upper_one() {
+        // A 20 cm high upper box on a 1 m lower one; the ball (1 cm) slides on the lower top
+        // towards the upper box's side at x = -0.1.
+        let w = World {
+            solids: vec![
+                Solid::cuboid([0.0, 0.0, 0.5], [0.5, 0.5, 0.5], [0.0; 3]),
+                Solid::cuboid([0.0, 0.0, 1.1], [0.1, 0.1, 0.1], [0.0; 3]),
+            ],
+            floor: Some(0.0),
+        };
+        let s = Segment {
+            start: point([-0.4, 0.0, 1.01]),
+            direction: Vector::x(),
+            max_length: 1.0,
+            guard: Guard::Release,
+        };
+        let e = w.observe(0.01, &s).expect("blocked");
+        assert!(e.blocked);
+        assert!((e.distance - 0.29).abs() < 1e-6, "{e:?}");
+        // Away from it, it releases at the lower box's edge.
+        let away = Segment {
+            direction: -Vector::x(),
+            ..s
+        };
+        let e = w.observe(0.01, &away).expect("released");
+        assert!(!e.blocked && (e.distance - 0.1).abs() < 1e-9, "{e:?}");
+        // On the upper box, it releases at the upper box's edge, not the lower one's.
+        let top = Segment {
+            start: point([0.09, 0.0, 1.21]),
+            ..s
+        };
+        let e = w.observe(0.01, &top).expect("released");
+        assert!(!e.blocked && (e.distance - 0.01).abs() < 1e-9, "{e:?}");
+    }
+
+    #[test]
+    fn a_slide_on_a_cylinder_top_releases_at_its_rim() {
+        let w = World {
+            solids: vec![Solid::Cylinder {
+                frame: Frame::new([0.0, 0.0, 0.05], [0.0; 3]),
+                radius: 0.04,
+                half_height: 0.05,
+            }],
+            floor: Some(0.0),
+        };
+        let s = Segment {
+            start: point([0.0, 0.0, 0.11]),
+            direction: Vector::y(),
+            max_length: 1.0,
+            guard: Guard::Release,
+        };
+        let e = w.observe(0.01, &s).expect("released");
+        assert!(!e.blocked && (e.distance - 0.04).abs() < 1e-9, "{e:?}");
+    }
+
+    #[test]
+    fn outcomes_round_trip_through_one_number() {
+        for e in [
+            Outcome {
+                distance: 0.25,
+                blocked: true,
+            },
+            Outcome {
+                distance: 0.0,
+                blocked: false,
+            },
+        ] {
+            assert!((travelled(e.value()).expect("an event") - e.distance).abs() < 1e-9);
+        }
+        assert_eq!(travelled(f64::INFINITY), None);
     }
 }

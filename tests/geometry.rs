@@ -1,55 +1,257 @@
-//! The closed-form ball-versus-box cast agrees with parry's shape cast.
+//! Contact geometry against parry, which seqasub did not write: the closed-form casts of boxes,
+//! cylinders and spheres in any orientation agree with parry's shape casts; no guarded motion ends
+//! inside a solid (by parry's distance query); a slide on a lower solid towards an upper one is
+//! blocked where the ball meets it; the simulator and the particles' predictions agree.
 
+use parry3d_f64::math::Isometry;
+use parry3d_f64::query;
+use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder};
 use proptest::prelude::*;
-use seqasub::kernels::{Segment, World, WorldBox};
-use seqasub::kernels::{Vector, point};
+use seqasub::kernels::{Belief, Frame, Segment, Solid, Vector, World, point, predict};
 use seqasub::tree::Guard;
+use seqasub::{Backend, Motion, Simulator, Trajectory};
+use std::sync::Arc;
 
-fn world(center: [f64; 3], half: [f64; 3], yaw: f64) -> World {
-    World {
-        boxes: vec![WorldBox::new(center, half, yaw)],
-        floor: None,
+fn unit(theta: f64, phi: f64) -> Vector {
+    Vector::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
+}
+
+fn agree(fast: Option<f64>, reference: Option<f64>, length: f64) -> Result<(), TestCaseError> {
+    match (fast, reference) {
+        (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "closed form {} vs parry {}", a, b),
+        (None, None) => {}
+        (a, b) => {
+            // Grazing hits at the very end of the segment may differ by tolerance only.
+            let t = a.or(b).unwrap_or(0.0);
+            prop_assert!((t - length).abs() < 1e-6, "closed form {:?} vs parry {:?}", a, b);
+        }
+    }
+    Ok(())
+}
+
+/// The solid as parry sees it, from its own description (not seqasub's conversion).
+fn parry_distance(solid: &Solid, p: [f64; 3]) -> f64 {
+    let ball = Ball::new(1e-12);
+    let at = Isometry::translation(p[0], p[1], p[2]);
+    let rotation = |frame: &Frame| {
+        let r = frame.rotation();
+        let m = nalgebra::Matrix3::new(
+            r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2],
+        );
+        let o = frame.origin();
+        Isometry::from_parts(
+            nalgebra::Translation3::new(o[0], o[1], o[2]),
+            nalgebra::UnitQuaternion::from_matrix(&m),
+        )
+    };
+    let d = match solid {
+        Solid::Box { frame, half } => query::distance(
+            &at,
+            &ball,
+            &rotation(frame),
+            &Cuboid::new(Vector::new(half[0], half[1], half[2])),
+        ),
+        Solid::Cylinder {
+            frame,
+            radius,
+            half_height,
+        } => {
+            let turn = nalgebra::UnitQuaternion::from_axis_angle(&Vector::x_axis(), std::f64::consts::FRAC_PI_2);
+            query::distance(
+                &at,
+                &ball,
+                &(rotation(frame) * turn),
+                &Cylinder::new(*half_height, *radius),
+            )
+        }
+        Solid::Sphere { centre, radius } => query::distance(
+            &at,
+            &ball,
+            &Isometry::translation(centre[0], centre[1], centre[2]),
+            &Ball::new(*radius),
+        ),
+        Solid::Convex { frame, hull, .. } => query::distance(&at, &ball, &rotation(frame), &**hull),
+    };
+    d.unwrap_or(f64::NAN)
+}
+
+prop_compose! {
+    fn any_solid()(
+        kind in 0..4usize,
+        cx in -0.3f64..0.3, cy in -0.3f64..0.3, cz in 0.1f64..0.8,
+        a in 0.02f64..0.4, b in 0.02f64..0.4, c in 0.02f64..0.3,
+        roll in -3.2f64..3.2, pitch in -1.5f64..1.5, yaw in -3.2f64..3.2,
+    ) -> Solid {
+        let frame = Frame::new([cx, cy, cz], [roll, pitch, yaw]);
+        match kind {
+            0 => Solid::Box { frame, half: [a, b, c] },
+            1 => Solid::Cylinder { frame, radius: a, half_height: c },
+            2 => Solid::Sphere { centre: [cx, cy, cz], radius: a },
+            _ => {
+                let corners: Vec<_> = [(-a, -b, 0.0), (a, -b, 0.0), (0.0, b, 0.0), (0.0, 0.0, 2.0 * c)]
+                    .iter()
+                    .map(|(x, y, z)| point([*x, *y, *z]))
+                    .collect();
+                let hull = ConvexPolyhedron::from_convex_hull(&corners).expect("a tetrahedron");
+                Solid::Convex { frame, hull: Arc::new(hull), bound: (a * a + b * b + 4.0 * c * c).sqrt() }
+            }
+        }
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
 
     #[test]
-    fn closed_form_cast_matches_parry(
-        cx in -0.5f64..0.5, cy in -0.5f64..0.5, cz in 0.0f64..1.0,
-        hx in 0.01f64..0.6, hy in 0.01f64..0.6, hz in 0.01f64..0.3,
-        yaw in -3.2f64..3.2,
-        sx in -1.5f64..1.5, sy in -1.5f64..1.5, sz in 0.0f64..2.0,
+    fn closed_form_casts_match_parry(
+        solid in any_solid(),
+        sx in -1.0f64..1.0, sy in -1.0f64..1.0, sz in 0.0f64..1.5,
         theta in 0.0f64..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU,
         radius in 0.001f64..0.05, length in 0.1f64..3.0,
     ) {
-        let w = world([cx, cy, cz], [hx, hy, hz], yaw);
-        let direction = Vector::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
-        let s = Segment { start: point([sx, sy, sz]), direction, max_length: length, guard: Guard::Contact };
-        let fast = w.observe(radius, &s);
-        let reference = w.contact_parry(radius, &s);
-        match (fast, reference) {
-            (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "closed form {} vs parry {}", a, b),
-            (None, None) => {}
-            (a, b) => {
-                // Grazing hits at the very end of the segment may differ by tolerance only.
-                let t = a.or(b).unwrap_or(0.0);
-                prop_assert!((t - length).abs() < 1e-6, "closed form {:?} vs parry {:?}", a, b);
+        let s = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: length, guard: Guard::Contact };
+        agree(solid.contact(radius, &s), solid.contact_parry(radius, &s), length)?;
+    }
+
+    #[test]
+    fn casts_aimed_at_a_solid_match_parry(
+        solid in any_solid(),
+        theta in 0.0f64..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU,
+        ox in -0.2f64..0.2, oy in -0.2f64..0.2, oz in -0.2f64..0.2,
+        radius in 0.001f64..0.05,
+    ) {
+        // From 1.5 m away, straight at a point near the solid's centre: most of these hit.
+        let (low, high) = solid.aabb();
+        let target = [0, 1, 2].map(|k| 0.5 * (low[k] + high[k]));
+        let d = unit(theta, phi);
+        let start = point([target[0] + ox - 1.5 * d.x, target[1] + oy - 1.5 * d.y, target[2] + oz - 1.5 * d.z]);
+        let s = Segment { start, direction: d, max_length: 3.0, guard: Guard::Contact };
+        agree(solid.contact(radius, &s), solid.contact_parry(radius, &s), 3.0)?;
+    }
+
+    #[test]
+    fn no_motion_ends_inside_a_solid(
+        first in any_solid(), second in any_solid(),
+        sx in -0.6f64..0.6, sy in -0.6f64..0.6, sz in 1.2f64..1.6,
+        theta in 2.0f64..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU,
+        heading in 0.0f64..std::f64::consts::TAU,
+    ) {
+        let radius = 0.01;
+        let world = World { solids: vec![first, second], floor: Some(0.0) };
+        let touch = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: 3.0, guard: Guard::Contact };
+        let Some(hit) = world.observe(radius, &touch) else { return Ok(()) };
+        let end = [0, 1, 2].map(|k| touch.start[k] + touch.direction[k] * hit.distance);
+        for solid in &world.solids {
+            prop_assert!(parry_distance(solid, end) >= radius - 1e-6, "a touch ends inside {:?}", solid);
+        }
+        // A slide from there along the surface it stands on ends outside every solid too.
+        let slide = Segment { start: point(end), direction: Vector::new(heading.cos(), heading.sin(), 0.0), max_length: 1.0, guard: Guard::Release };
+        if let Some(outcome) = world.observe(radius, &slide) {
+            let stop = [0, 1, 2].map(|k| slide.start[k] + slide.direction[k] * outcome.distance);
+            for solid in &world.solids {
+                let gap = parry_distance(solid, stop);
+                prop_assert!(gap >= radius - 2e-3, "a slide ends {} inside {:?} ({:?})", radius - gap, solid, outcome);
             }
         }
     }
 
     #[test]
-    fn downward_casts_onto_a_yawed_table_match_parry(
-        yaw in -3.2f64..3.2, sx in -0.8f64..0.8, sy in -0.8f64..0.8, z in 0.3f64..1.0,
+    fn a_slide_on_a_lower_box_towards_an_upper_one_is_blocked_where_they_meet(
+        lower in 0.2f64..1.0, upper in 0.02f64..0.3, half in 0.05f64..0.2,
+        offset in -0.1f64..0.1, yaw in -3.2f64..3.2, start in 0.05f64..0.3, radius in 0.003f64..0.02,
     ) {
-        let w = world([0.0, 0.0, z - 0.02], [0.4, 0.6, 0.02], yaw);
-        let s = Segment { start: point([sx, sy, 1.2]), direction: -Vector::z(), max_length: 1.2, guard: Guard::Contact };
-        let (a, b) = (w.observe(0.01, &s), w.contact_parry(0.01, &s));
-        prop_assert_eq!(a.is_some(), b.is_some());
-        if let (Some(a), Some(b)) = (a, b) {
-            prop_assert!((a - b).abs() < 1e-6);
+        // A 1 m square lower box with an upper box on it, both yawed alike; the ball slides on
+        // the lower top along the boxes' own x axis towards the upper box's -x side.
+        // The ball starts on the lower top, `start` before the upper box.
+        let start = start.min(0.5 + offset - half - radius - 0.01);
+        prop_assume!(start > 0.01);
+        let frame = Frame::new([0.0, 0.0, 0.0], [0.0, 0.0, yaw]);
+        let world = World {
+            solids: vec![
+                Solid::cuboid([0.0, 0.0, lower / 2.0], [0.5, 0.5, lower / 2.0], [0.0, 0.0, yaw]),
+                Solid::cuboid(frame.to_world([offset, 0.0, lower + upper / 2.0]), [half, half, upper / 2.0], [0.0, 0.0, yaw]),
+            ],
+            floor: Some(0.0),
+        };
+        let from = frame.to_world([offset - half - radius - start, 0.0, lower + radius]);
+        let axis = frame.to_world([1.0, 0.0, 0.0]);
+        let s = Segment { start: point(from), direction: Vector::new(axis[0], axis[1], 0.0), max_length: 1.0, guard: Guard::Release };
+        let outcome = world.observe(radius, &s).expect("the slide stops");
+        prop_assert!(outcome.blocked, "{:?}", outcome);
+        prop_assert!((outcome.distance - start).abs() < 1e-6, "{:?} vs {}", outcome, start);
+    }
+}
+
+/// The simulator (the truth's world) and the predictions (every particle's world, built in one
+/// allocation with shared hulls) give the same outcome for the same parameters, on a world of
+/// every kind of solid.
+#[test]
+fn the_simulator_and_the_predictions_agree() {
+    let source = r#"
+        world {
+            param x ~ normal(0 m, 2 cm)
+            param h ~ normal(0.75 m, 2 cm)
+            param a ~ normal(0 deg, 20 deg)
+            floor at 0 m
+            box table { center [x, 0, h - 2 cm] size [60 cm, 40 cm, 4 cm] yaw a }
+            box block { center [x + 10 cm, 0, h + 5 cm] size [10 cm, 10 cm, 10 cm] yaw a roll 5 deg }
+            cylinder mug { center [x - 10 cm, 5 cm, h + 5 cm] radius 4 cm height 10 cm }
+            sphere globe { center [x - 15 cm, -10 cm, h + 3 cm] radius 3 cm }
+            convex wedge { points [[0, 0, 0], [6 cm, 0, 0], [0, 6 cm, 0], [0, 0, 6 cm]] center [x, -12 cm, h] yaw a pitch 10 deg }
+        }
+        probe { ball 1 cm noise 0.000000001 mm miss 0.01 home [0, 0, 1.3 m] }
+        belief { particles 64 seed 3 }
+        root task R { children T goal reach [0, 0, 1 m] }
+        task T { localizes x until budget 1
+            actions 1 { start at [0, 0, 1.2 m] move down until contact within 1 m } }
+    "#;
+    let tree = seqasub::compile(source).unwrap_or_else(|e| panic!("{}", e.render(false)));
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(5);
+    let belief = Belief::from_prior(&tree, 64, &mut rng);
+    let mut motions = Vec::new();
+    for i in 0..40 {
+        let u = i as f64 / 40.0;
+        let start = [-0.3 + 0.6 * u, 0.15 - 0.3 * ((7.0 * u) % 1.0), 1.2];
+        motions.push(Motion {
+            start,
+            direction: [0.0, 0.0, -1.0],
+            max_length: 1.2,
+            guard: Guard::Contact,
+            speed: 0.05,
+        });
+        let heading = 6.0 * u;
+        for z in [0.76, 0.81, 0.86] {
+            motions.push(Motion {
+                start: [start[0], start[1] * 0.5, z],
+                direction: [heading.cos(), heading.sin(), 0.0],
+                max_length: 0.4,
+                guard: Guard::Release,
+                speed: 0.05,
+            });
         }
     }
+    let executed = vec![false; motions.len()];
+    let predictions = predict(&tree, &belief, &motions, &executed);
+    let (mut events, mut blocked) = (0, 0);
+    for i in 0..belief.len() {
+        let mut sim = Simulator::new(&tree, belief.particle(i), 1);
+        for (m, motion) in motions.iter().enumerate() {
+            let observed = sim
+                .execute(m, &Trajectory::new(motion.start, motion))
+                .expect("the simulator answers");
+            let value = observed.value();
+            let predicted = predictions[m][i];
+            if value.is_finite() || predicted.is_finite() {
+                assert!(
+                    (value - predicted).abs() < 1e-6,
+                    "particle {i}, motion {m}: simulator {value} vs prediction {predicted}"
+                );
+                events += 1;
+                blocked += usize::from(observed.blocked);
+            }
+        }
+    }
+    // The test means something: most motions fire, and some slides are blocked.
+    assert!(events > belief.len() * motions.len() / 2, "{events}");
+    assert!(blocked > 100, "{blocked}");
 }

@@ -214,10 +214,7 @@ fn compare_gains(tree: &TaskTree, task: &str, belief: &Belief, anchor: [f64; 3])
         .collect();
     let mut largest: f64 = 0.0;
     for (a, s) in segments(tree, task, anchor).iter().enumerate().step_by(7) {
-        let predicted: Vec<f64> = worlds
-            .iter()
-            .map(|w| w.observe(tree.probe.radius, s).unwrap_or(f64::INFINITY))
-            .collect();
+        let predicted: Vec<f64> = worlds.iter().map(|w| w.predict(tree.probe.radius, s)).collect();
         let sensor = Sensor::new(&tree.probe, s.max_length);
         let fast = information_gain(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);
         let exact = information_gain_exact(&belief.weights, &values, params.len(), &resolution, &predicted, &sensor);

@@ -191,6 +191,10 @@ pub(crate) enum Problem {
         param: String,
         reason: String,
     },
+    DegenerateShape {
+        name: String,
+        reason: &'static str,
+    },
     Internal {
         message: String,
     },
@@ -251,12 +255,13 @@ pub(crate) enum Code {
     NotConstant,
     NotPositiveDefinite,
     InvalidBounds,
+    DegenerateShape,
     Internal,
 }
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 40] = [
+    pub(crate) const ALL: [Code; 41] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -296,6 +301,7 @@ impl Code {
         Code::NotConstant,
         Code::NotPositiveDefinite,
         Code::InvalidBounds,
+        Code::DegenerateShape,
         Code::Internal,
     ];
 
@@ -341,6 +347,7 @@ impl Code {
             Code::NotConstant => "seqasub::not_constant",
             Code::NotPositiveDefinite => "seqasub::not_positive_definite",
             Code::InvalidBounds => "seqasub::invalid_bounds",
+            Code::DegenerateShape => "seqasub::degenerate_shape",
             Code::Internal => "seqasub::internal",
         }
     }
@@ -387,6 +394,7 @@ impl Code {
             Code::NotConstant => "an uncertain parameter where a known value is needed",
             Code::NotPositiveDefinite => "correlations that do not form a valid covariance",
             Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
+            Code::DegenerateShape => "a convex hull with no volume (fewer than four points, or all in one plane)",
             Code::Internal => "a bug in seqasub; please report it",
         }
     }
@@ -451,6 +459,7 @@ impl Problem {
             Problem::NotConstant { .. } => Code::NotConstant,
             Problem::NotPositiveDefinite { .. } => Code::NotPositiveDefinite,
             Problem::InvalidBounds { .. } => Code::InvalidBounds,
+            Problem::DegenerateShape { .. } => Code::DegenerateShape,
             Problem::Internal { .. } => Code::Internal,
         }
     }
@@ -700,6 +709,11 @@ impl Problem {
                 format!("the bounds of `{param}` are invalid: {reason}"),
                 "invalid bounds".into(),
                 Some("write `in [low, high]` with low < mean < high".into()),
+            ),
+            Problem::DegenerateShape { name, reason } => d(
+                format!("the convex hull `{name}` has no volume: {reason}"),
+                "no volume".into(),
+                Some("give at least four points that are not all in one plane".into()),
             ),
             Problem::Internal { message } => d(
                 format!("internal error: {message}"),

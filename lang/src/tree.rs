@@ -283,10 +283,45 @@ pub fn eval_vec(v: &VecExpr, params: &[f64]) -> [f64; 3] {
     [v[0].eval(params), v[1].eval(params), v[2].eval(params)]
 }
 
-/// A shape of the world, its geometry given by expressions over the parameters.
+/// The orientation of a solid about its centre: intrinsic z-y'-x'' angles (rad), the rotation
+/// `R = Rz(yaw) Ry(pitch) Rx(roll)` taking the solid's own frame to the world's.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Orientation {
+    /// The rotation about the solid's x axis, applied first (rad).
+    pub roll: Expr,
+    /// The rotation about its y axis (rad).
+    pub pitch: Expr,
+    /// The rotation about the vertical, applied last (rad).
+    pub yaw: Expr,
+}
+
+impl Orientation {
+    /// No rotation.
+    pub fn upright() -> Orientation {
+        Orientation {
+            roll: Expr::Const(0.0),
+            pitch: Expr::Const(0.0),
+            yaw: Expr::Const(0.0),
+        }
+    }
+
+    /// Whether the solid may tilt: `roll` or `pitch` is not the constant 0 (a solid that only
+    /// yaws keeps its top faces horizontal).
+    pub fn tilts(&self) -> bool {
+        !matches!((&self.roll, &self.pitch), (Expr::Const(r), Expr::Const(p)) if *r == 0.0 && *p == 0.0)
+    }
+
+    /// The three angles for one assignment of the parameters.
+    pub fn eval(&self, params: &[f64]) -> [f64; 3] {
+        [self.roll.eval(params), self.pitch.eval(params), self.yaw.eval(params)]
+    }
+}
+
+/// A shape of the world, its geometry given by expressions over the parameters. A solid's `center`
+/// is the origin of its own frame, which `rotation` turns about it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Shape {
-    /// A box with its centre, full extents and yaw (rotation about +z, radians).
+    /// A box with its centre and full extents along its own axes.
     Box {
         /// The name the file gives it.
         name: String,
@@ -296,8 +331,47 @@ pub enum Shape {
         center: VecExpr,
         /// The full extents along its own axes (m).
         size: VecExpr,
-        /// The rotation about +z (rad).
-        yaw: Expr,
+        /// Its orientation.
+        rotation: Orientation,
+    },
+    /// A capped cylinder whose axis is its own z axis, centred on `center`.
+    Cylinder {
+        /// The name the file gives it.
+        name: String,
+        /// Its `///` documentation comment.
+        doc: Option<String>,
+        /// The centre of its axis (m).
+        center: VecExpr,
+        /// The radius (m).
+        radius: Expr,
+        /// The full height along its axis (m).
+        height: Expr,
+        /// Its orientation.
+        rotation: Orientation,
+    },
+    /// A sphere.
+    Sphere {
+        /// The name the file gives it.
+        name: String,
+        /// Its `///` documentation comment.
+        doc: Option<String>,
+        /// The centre (m).
+        center: VecExpr,
+        /// The radius (m).
+        radius: Expr,
+    },
+    /// The convex hull of points given in the solid's own frame.
+    Convex {
+        /// The name the file gives it.
+        name: String,
+        /// Its `///` documentation comment.
+        doc: Option<String>,
+        /// Where the frame's origin is in the world (m).
+        center: VecExpr,
+        /// The points, in the solid's frame (m); at least four, not all in one plane.
+        points: Vec<VecExpr>,
+        /// Its orientation.
+        rotation: Orientation,
     },
     /// The ground plane `z = height`, infinite and below everything.
     Floor {
@@ -306,6 +380,24 @@ pub enum Shape {
         /// The plane's height (m).
         height: Expr,
     },
+}
+
+impl Shape {
+    /// The name the file gives the shape (`None` for the floor).
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            Shape::Box { name, .. }
+            | Shape::Cylinder { name, .. }
+            | Shape::Sphere { name, .. }
+            | Shape::Convex { name, .. } => Some(name),
+            Shape::Floor { .. } => None,
+        }
+    }
+
+    /// Whether the shape is a solid object (not the floor).
+    pub fn is_solid(&self) -> bool {
+        !matches!(self, Shape::Floor { .. })
+    }
 }
 
 /// The probe: a ball on the robot, its sensor and where it starts.
@@ -576,7 +668,19 @@ impl TaskTree {
     /// particles and their copies while resampling (16 bytes per parameter), every particle's own
     /// world (80 bytes per shape), and the weights and per-thread predictions (about 300 bytes).
     pub fn belief_bytes(&self, particles: usize) -> u64 {
-        let per_particle = 16 * self.params.len() as u64 + 80 * self.shapes.len() as u64 + 300;
+        // A posed solid is at most 192 bytes in a particle's world; a convex hull whose points
+        // depend on the parameters is built per particle (about 200 bytes a point).
+        let hulls: u64 = self
+            .shapes
+            .iter()
+            .map(|s| match s {
+                Shape::Convex { points, .. } if points.iter().flatten().any(|e| !matches!(e, Expr::Const(_))) => {
+                    200 * points.len() as u64
+                }
+                _ => 0,
+            })
+            .sum();
+        let per_particle = 16 * self.params.len() as u64 + 192 * self.shapes.len() as u64 + hulls + 300;
         particles as u64 * per_particle
     }
 

@@ -4,8 +4,8 @@
 //! out of range, an infinite recursion or an impossible covariance.
 
 use crate::compile::{
-    MAX_ACTIONS, MAX_BUDGET, MAX_COORDINATE, MAX_HORIZON, MAX_PARAMETERS, MAX_PARTICLES, MAX_POMDP_CHILDREN,
-    MAX_SHAPES, MAX_TASKS, positive_definite,
+    MAX_ACTIONS, MAX_BUDGET, MAX_COORDINATE, MAX_HORIZON, MAX_HULL_POINTS, MAX_PARAMETERS, MAX_PARTICLES,
+    MAX_POMDP_CHILDREN, MAX_SHAPES, MAX_TASKS, positive_definite,
 };
 use crate::tree::*;
 
@@ -100,13 +100,51 @@ impl TaskTree {
                     name,
                     center,
                     size,
-                    yaw,
+                    rotation,
                     ..
                 } => {
                     let what = format!("box `{name}`");
                     vec_expr(center, n, &what)?;
                     vec_expr(size, n, &what)?;
-                    expr(yaw, n, &what)?;
+                    orientation(rotation, n, &what)?;
+                }
+                Shape::Cylinder {
+                    name,
+                    center,
+                    radius,
+                    height,
+                    rotation,
+                    ..
+                } => {
+                    let what = format!("cylinder `{name}`");
+                    vec_expr(center, n, &what)?;
+                    expr(radius, n, &what)?;
+                    expr(height, n, &what)?;
+                    orientation(rotation, n, &what)?;
+                }
+                Shape::Sphere {
+                    name, center, radius, ..
+                } => {
+                    let what = format!("sphere `{name}`");
+                    vec_expr(center, n, &what)?;
+                    expr(radius, n, &what)?;
+                }
+                Shape::Convex {
+                    name,
+                    center,
+                    points,
+                    rotation,
+                    ..
+                } => {
+                    let what = format!("convex hull `{name}`");
+                    vec_expr(center, n, &what)?;
+                    check((4..=MAX_HULL_POINTS).contains(&points.len()), || {
+                        format!("{what} has {} points, outside 4..={MAX_HULL_POINTS}", points.len())
+                    })?;
+                    for p in points {
+                        vec_expr(p, n, &what)?;
+                    }
+                    orientation(rotation, n, &what)?;
                 }
                 Shape::Floor { height, .. } => expr(height, n, "the floor")?,
             }
@@ -288,4 +326,10 @@ impl TaskTree {
         }
         Ok(())
     }
+}
+
+fn orientation(o: &Orientation, n: usize, what: &str) -> Result<(), Invalid> {
+    expr(&o.roll, n, what)?;
+    expr(&o.pitch, n, what)?;
+    expr(&o.yaw, n, what)
 }

@@ -312,6 +312,7 @@ impl Backend for Process {
                 distance,
                 end,
                 force,
+                blocked,
                 ..
             } => {
                 self.check_id(&at, id, got)?;
@@ -320,6 +321,7 @@ impl Backend for Process {
                     distance,
                     end,
                     force,
+                    blocked,
                 })
             }
             other => Err(self.unexpected(&at, &other)),

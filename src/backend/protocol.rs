@@ -158,6 +158,9 @@ pub enum Reply {
         /// The contact force, if measured (N).
         #[serde(default)]
         force: Option<f64>,
+        /// For `release`: the slide ran into something rather than losing its support.
+        #[serde(default)]
+        blocked: bool,
     },
     /// The answer to `goal`.
     Reached {

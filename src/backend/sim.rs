@@ -41,12 +41,12 @@ impl Backend for Simulator {
         let segment = t.motion().segment();
         let truth = self.world.observe(self.radius, &segment);
         let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError::Other(format!("sensor noise: {e}")))?;
-        let (fired, distance, travelled) = match truth {
-            Some(d) => {
-                let noisy = (d + normal.sample(&mut rng)).clamp(0.0, t.max_length);
-                (true, Some(noisy), d)
+        let (fired, distance, travelled, blocked) = match truth {
+            Some(e) => {
+                let noisy = (e.distance + normal.sample(&mut rng)).clamp(0.0, t.max_length);
+                (true, Some(noisy), e.distance, e.blocked)
             }
-            None => (false, None, t.max_length),
+            None => (false, None, t.max_length, false),
         };
         let end = t.point_at(travelled);
         Ok(Observation {
@@ -54,6 +54,7 @@ impl Backend for Simulator {
             distance,
             end,
             force: None,
+            blocked,
         })
     }
 

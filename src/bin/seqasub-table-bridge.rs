@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use seqasub::backend::protocol::{PROTOCOL_VERSION, Reply, Request};
-use seqasub::kernels::{World, WorldBox};
+use seqasub::kernels::{Solid, World};
 use std::io::{BufRead, Write};
 
 #[derive(Parser)]
@@ -71,9 +71,9 @@ fn world(args: &Args) -> Result<World, String> {
     }
     let yaw = v.get(5).copied().unwrap_or(0.0).to_radians();
     let half = [v[3] / 2.0, v[4] / 2.0, args.thickness / 2.0];
-    let table = WorldBox::new([v[0], v[1], v[2] - args.thickness / 2.0], half, yaw);
+    let table = Solid::cuboid([v[0], v[1], v[2] - args.thickness / 2.0], half, [0.0, 0.0, yaw]);
     Ok(World {
-        boxes: vec![table],
+        solids: vec![table],
         floor: Some(0.0),
     })
 }
@@ -146,9 +146,9 @@ fn main() {
                 let truth = world.observe(args.radius, &motion.segment());
                 let mut rng = ChaCha8Rng::seed_from_u64(seqasub::seed::derive_seed(args.seed, step as u64));
                 let noise = Normal::new(0.0, args.noise).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
-                let travelled = truth.unwrap_or(motion.max_length);
+                let travelled = truth.map_or(motion.max_length, |e| e.distance);
                 let end = motion.point_at(travelled);
-                let mut distance = truth.map(|d| (d + noise).clamp(0.0, motion.max_length));
+                let mut distance = truth.map(|e| (e.distance + noise).clamp(0.0, motion.max_length));
                 if args.negative_after.is_some_and(|k| served > k) {
                     distance = Some(-0.1);
                 }
@@ -165,6 +165,7 @@ fn main() {
                         end,
                         contact_point: None,
                         force: None,
+                        blocked: truth.is_some_and(|e| e.blocked),
                     },
                     &mut out,
                 );

@@ -229,7 +229,9 @@ fn measure(
                 let first = sample(anchor_sampler, None, tree.probe.speed, &mut rng)?;
                 first.first().map(|c| {
                     let s = c.segment();
-                    let d = mean_world.observe(tree.probe.radius, &s).unwrap_or(c.max_length);
+                    let d = mean_world
+                        .observe(tree.probe.radius, &s)
+                        .map_or(c.max_length, |e| e.distance);
                     [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
                 })
             }
@@ -268,7 +270,7 @@ fn measure(
     });
     let c = candidates[0];
     let s = c.segment();
-    let observed = mean_world.observe(tree.probe.radius, &s).unwrap_or(f64::INFINITY);
+    let observed = mean_world.predict(tree.probe.radius, &s);
     let sensor = Sensor::new(&tree.probe, c.max_length);
     let log_likelihood: Vec<f64> = predictions[0]
         .iter()

@@ -109,10 +109,10 @@ impl Policy {
         match self {
             Policy::Hierarchical | Policy::Random => Ok(()),
             Policy::Flat => {
-                if tree.shapes.iter().any(|s| matches!(s, crate::tree::Shape::Box { .. })) {
+                if tree.shapes.iter().any(|s| s.is_solid()) {
                     Ok(())
                 } else {
-                    cannot("it samples its motions around the world's boxes, and the world has none".into())
+                    cannot("it samples its motions around the world's solids, and the world has none".into())
                 }
             }
             Policy::DualExecution => {
@@ -195,18 +195,15 @@ fn extent(tree: &TaskTree, belief: &Belief) -> Option<Extent> {
     };
     for i in 0..belief.len() {
         let world = World::new(tree, belief.particle(i));
-        for b in &world.boxes {
-            let h = b.half_extents();
-            for (sx, sy) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)] {
-                let corner = b.to_world([sx * h[0], sy * h[1], 0.0]);
-                e.low[0] = e.low[0].min(corner[0]);
-                e.low[1] = e.low[1].min(corner[1]);
-                e.high[0] = e.high[0].max(corner[0]);
-                e.high[1] = e.high[1].max(corner[1]);
-            }
-            e.top[0] = e.top[0].min(b.top);
-            e.top[1] = e.top[1].max(b.top);
-            e.bottom = e.bottom.min(world.floor.unwrap_or(b.top - 2.0 * h[2]));
+        for solid in &world.solids {
+            let (low, high) = solid.aabb();
+            e.low[0] = e.low[0].min(low[0]);
+            e.low[1] = e.low[1].min(low[1]);
+            e.high[0] = e.high[0].max(high[0]);
+            e.high[1] = e.high[1].max(high[1]);
+            e.top[0] = e.top[0].min(high[2]);
+            e.top[1] = e.top[1].max(high[2]);
+            e.bottom = e.bottom.min(world.floor.unwrap_or(low[2]));
         }
     }
     e.low[0].is_finite().then_some(e)
@@ -363,7 +360,9 @@ impl Interpreter<'_, '_> {
                 .iter()
                 .enumerate()
                 .map(|(i, c)| {
-                    let travel = world.observe(tree.probe.radius, &c.segment()).unwrap_or(c.max_length);
+                    let travel = world
+                        .observe(tree.probe.radius, &c.segment())
+                        .map_or(c.max_length, |e| e.distance);
                     let end = along(c, travel);
                     (distance(me.planner.probe, c.start) + travel + distance(end, goal), i)
                 })

@@ -28,7 +28,7 @@ use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
-use crate::world::{Segment, World, WorldSet};
+use crate::world::{Segment, World, WorldSet, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -307,7 +307,7 @@ struct Executed {
 impl Executed {
     /// Log-likelihood of this observation in one world.
     fn log_likelihood(&self, probe: &crate::tree::Probe, world: &World) -> f64 {
-        let predicted = world.observe(probe.radius, &self.segment).unwrap_or(f64::INFINITY);
+        let predicted = world.predict(probe.radius, &self.segment);
         let sensor = Sensor::new(probe, self.segment.max_length);
         sensor.log_likelihood(self.observed, predicted)
     }
@@ -983,9 +983,7 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Motion], executed
             if *done {
                 Vec::new()
             } else {
-                (0..worlds.len())
-                    .map(|i| worlds.get(i).observe(radius, s).unwrap_or(f64::INFINITY))
-                    .collect()
+                (0..worlds.len()).map(|i| worlds.get(i).predict(radius, s)).collect()
             }
         })
         .collect()
@@ -997,7 +995,7 @@ fn expected_cost(model: CostModel, probe: [f64; 3], c: &Motion, predictions: &[f
     let travel: f64 = predictions
         .iter()
         .zip(weights)
-        .map(|(p, w)| w * if p.is_finite() { *p } else { c.max_length })
+        .map(|(p, w)| w * travelled(*p).unwrap_or(c.max_length))
         .sum();
     action_cost(model, transfer, travel, c.speed)
 }
@@ -1034,7 +1032,7 @@ pub fn score_candidates(
                 let end = (offset + PARTICLE_BLOCK).min(worlds.len());
                 for (column, segment) in predictions.iter_mut().zip(&segments) {
                     for (i, slot) in (offset..end).zip(&mut column[offset..end]) {
-                        *slot = worlds.get(i).observe(radius, segment).unwrap_or(f64::INFINITY);
+                        *slot = worlds.get(i).predict(radius, segment);
                     }
                 }
             }

@@ -201,7 +201,7 @@ impl Interpreter<'_, '_> {
                 history
                     .iter()
                     .map(|e| {
-                        let p = world.observe(radius, &e.segment).unwrap_or(f64::INFINITY);
+                        let p = world.predict(radius, &e.segment);
                         super::explains(&[p], e.observed, sigma)
                     })
                     .collect()

@@ -162,7 +162,7 @@ fn fold2(a: Expr, b: Expr, f: fn(f64, f64) -> f64, make: fn(Box<Expr>, Box<Expr>
 /// The first name an expression refers to, as written.
 pub fn first_name(e: &ast::Expr) -> Option<&ast::Ident> {
     match &e.kind {
-        ExprKind::Number { .. } => None,
+        ExprKind::Number { .. } | ExprKind::Text(_) => None,
         ExprKind::Name(ident) => Some(ident),
         ExprKind::Neg(a) => first_name(a),
         ExprKind::Binary(_, a, b) => first_name(a).or_else(|| first_name(b)),
@@ -207,6 +207,14 @@ impl Compiler<'_> {
     /// Lower an expression; `None` when a diagnostic was reported.
     pub(super) fn lower(&mut self, e: &ast::Expr) -> Option<Value> {
         match &e.kind {
+            ExprKind::Text(_) => self.fail(
+                Problem::TypeMismatch {
+                    what: "this field",
+                    expected: "a number or a vector".into(),
+                    found: "a quoted text".into(),
+                },
+                e.span,
+            ),
             ExprKind::Number { text, unit } => {
                 let value: f64 = match text.parse() {
                     Ok(v) => v,

@@ -27,6 +27,8 @@ pub const MAX_TASKS: usize = 1000;
 pub const MAX_PARAMETERS: usize = 64;
 /// The most shapes a world may have (every particle holds its own copy of each).
 pub const MAX_SHAPES: usize = 256;
+/// The most points a convex hull may list.
+pub const MAX_HULL_POINTS: usize = 1000;
 /// The most memory the belief of a run may need, by [`TaskTree::belief_bytes`]: 4 GiB.
 pub const MAX_BELIEF_BYTES: u64 = 4 << 30;
 /// The largest magnitude of a quantity with a unit (SI: m, rad, s, m/s) and of a prior's mean and
@@ -189,7 +191,10 @@ struct Pending<'a> {
 
 const PROBE_FIELDS: &[&str] = &["ball", "noise", "miss", "home", "speed"];
 const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
-const BOX_FIELDS: &[&str] = &["center", "size", "yaw"];
+const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
+const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
+const SPHERE_FIELDS: &[&str] = &["center", "radius"];
+const CONVEX_FIELDS: &[&str] = &["points", "center", "roll", "pitch", "yaw"];
 
 impl<'a> Compiler<'a> {
     fn report(&mut self, problem: Problem, span: Span) {
@@ -286,7 +291,7 @@ impl<'a> Compiler<'a> {
         }
         if over(world.shapes.len(), MAX_SHAPES) {
             let span = match &world.shapes[MAX_SHAPES] {
-                ast::ShapeDecl::Box { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
+                ast::ShapeDecl::Solid { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
             };
             self.report(
                 Problem::OverLimit {
@@ -579,7 +584,8 @@ impl<'a> Compiler<'a> {
                         None => ok = false,
                     }
                 }
-                ast::ShapeDecl::Box {
+                ast::ShapeDecl::Solid {
+                    kind,
                     doc,
                     name,
                     fields,
@@ -600,61 +606,220 @@ impl<'a> Compiler<'a> {
                         continue;
                     }
                     names.insert(name.name.as_str(), name.span);
-                    let fields = self.fields("box", fields, BOX_FIELDS);
-                    let center = fields
-                        .get("center")
-                        .and_then(|e| self.vec3(e, "a box's centre", Dim::LENGTH));
-                    let size = fields
-                        .get("size")
-                        .and_then(|e| self.vec3(e, "a box's size", Dim::LENGTH));
-                    let yaw = match fields.get("yaw") {
-                        Some(e) => self.scalar(e, "a box's yaw", Dim::ANGLE),
-                        None => Some(Expr::Const(0.0)),
-                    };
-                    if let Some(size) = &size {
-                        for component in size {
-                            if let Expr::Const(v) = component
-                                && *v <= 0.0
-                            {
-                                self.report(
-                                    Problem::NotPositive {
-                                        what: "a box's size",
-                                        value: *v,
-                                    },
-                                    fields.get("size").map_or(*span, |e| e.span),
-                                );
-                                ok = false;
-                                break;
-                            }
-                        }
-                    }
-                    for (field, example) in [("center", "center [0, 0, 0.7 m]"), ("size", "size [1 m, 1 m, 4 cm]")] {
-                        if !fields.contains_key(field) {
-                            self.report(
-                                Problem::MissingField {
-                                    owner: format!("box `{}`", name.name),
-                                    field,
-                                    example,
-                                },
-                                name.span,
-                            );
-                            ok = false;
-                        }
-                    }
-                    match (center, size, yaw) {
-                        (Some(center), Some(size), Some(yaw)) => shapes.push(Shape::Box {
-                            name: name.name.clone(),
-                            doc: doc.clone(),
-                            center,
-                            size,
-                            yaw,
-                        }),
-                        _ => ok = false,
+                    match self.solid(*kind, doc, name, fields, *span) {
+                        Some(shape) => shapes.push(shape),
+                        None => ok = false,
                     }
                 }
             }
         }
         ok.then_some(shapes)
+    }
+
+    /// One solid: its fields checked for its kind, its required fields present, its sizes positive
+    /// where they are known, its hull not flat.
+    fn solid(
+        &mut self,
+        kind: ast::SolidKind,
+        doc: &Option<String>,
+        name: &ast::Ident,
+        fields: &'a [ast::Field],
+        span: Span,
+    ) -> Option<Shape> {
+        use ast::SolidKind as K;
+        let (known, required): (&'static [&'static str], &[(&'static str, &'static str)]) = match kind {
+            K::Box => (
+                BOX_FIELDS,
+                &[("center", "center [0, 0, 0.7 m]"), ("size", "size [1 m, 1 m, 4 cm]")],
+            ),
+            K::Cylinder => (
+                CYLINDER_FIELDS,
+                &[
+                    ("center", "center [0, 0, 0.75 m]"),
+                    ("radius", "radius 4 cm"),
+                    ("height", "height 10 cm"),
+                ],
+            ),
+            K::Sphere => (
+                SPHERE_FIELDS,
+                &[("center", "center [0, 0, 0.75 m]"), ("radius", "radius 4 cm")],
+            ),
+            K::Convex => (
+                CONVEX_FIELDS,
+                &[("points", "points [[0, 0, 0], [1 cm, 0, 0], [0, 1 cm, 0], [0, 0, 1 cm]]")],
+            ),
+            K::Mesh => {
+                return self.fail(
+                    Problem::ClauseNotAllowed {
+                        clause: "mesh",
+                        reason: "meshes are not supported yet; describe the object with boxes, cylinders or convex hulls",
+                    },
+                    span,
+                );
+            }
+        };
+        let word = kind.word();
+        let fields = self.fields(word, fields, known);
+        let mut ok = true;
+        for (field, example) in required {
+            if !fields.contains_key(field) {
+                self.report(
+                    Problem::MissingField {
+                        owner: format!("{word} `{}`", name.name),
+                        field,
+                        example,
+                    },
+                    name.span,
+                );
+                ok = false;
+            }
+        }
+        let center = match fields.get("center") {
+            Some(e) => self.vec3(e, "a solid's centre", Dim::LENGTH),
+            None => Some([Expr::Const(0.0), Expr::Const(0.0), Expr::Const(0.0)]),
+        };
+        let angle = |this: &mut Self, field: &str, what: &'static str| match fields.get(field) {
+            Some(e) => this.scalar(e, what, Dim::ANGLE),
+            None => Some(Expr::Const(0.0)),
+        };
+        let roll = angle(self, "roll", "a solid's roll");
+        let pitch = angle(self, "pitch", "a solid's pitch");
+        let yaw = angle(self, "yaw", "a solid's yaw");
+        let rotation = match (roll, pitch, yaw) {
+            (Some(roll), Some(pitch), Some(yaw)) => Some(Orientation { roll, pitch, yaw }),
+            _ => None,
+        };
+        let length = |this: &mut Self, field: &str, what: &'static str| {
+            let e = fields.get(field)?;
+            let value = this.scalar(e, what, Dim::LENGTH)?;
+            if let Expr::Const(v) = value
+                && v <= 0.0
+            {
+                return this.fail(Problem::NotPositive { what, value: v }, e.span);
+            }
+            Some(value)
+        };
+        let name_text = name.name.clone();
+        let shape = match kind {
+            K::Box => {
+                let size = fields.get("size").and_then(|e| {
+                    let size = self.vec3(e, "a box's size", Dim::LENGTH)?;
+                    for component in &size {
+                        if let Expr::Const(v) = component
+                            && *v <= 0.0
+                        {
+                            return self.fail(
+                                Problem::NotPositive {
+                                    what: "a box's size",
+                                    value: *v,
+                                },
+                                e.span,
+                            );
+                        }
+                    }
+                    Some(size)
+                });
+                Shape::Box {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    size: size?,
+                    rotation: rotation?,
+                }
+            }
+            K::Cylinder => {
+                let radius = length(self, "radius", "a cylinder's radius");
+                let height = length(self, "height", "a cylinder's height");
+                Shape::Cylinder {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                    height: height?,
+                    rotation: rotation?,
+                }
+            }
+            K::Sphere => {
+                let radius = length(self, "radius", "a sphere's radius");
+                Shape::Sphere {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                }
+            }
+            K::Convex | K::Mesh => {
+                let points = fields.get("points").and_then(|e| self.hull_points(e, name));
+                Shape::Convex {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    points: points?,
+                    rotation: rotation?,
+                }
+            }
+        };
+        ok.then_some(shape)
+    }
+
+    /// A convex hull's `points [[x, y, z], ...]`: at least four, at most `MAX_HULL_POINTS`, and,
+    /// when they are known numbers, not all in one plane.
+    fn hull_points(&mut self, e: &'a ast::Expr, name: &ast::Ident) -> Option<Vec<VecExpr>> {
+        let ast::ExprKind::Vector(items) = &e.kind else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a convex hull's points",
+                    expected: "a list of points `[[x, y, z], ...]`".into(),
+                    found: "one value".into(),
+                },
+                e.span,
+            );
+        };
+        if items.len() > MAX_HULL_POINTS {
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the number of a convex hull's points",
+                    value: items.len() as f64,
+                    limit: MAX_HULL_POINTS as u64,
+                },
+                e.span,
+            );
+        }
+        let mut points = Vec::with_capacity(items.len());
+        let mut ok = true;
+        for item in items {
+            match self.vec3(item, "a convex hull's point", Dim::LENGTH) {
+                Some(p) => points.push(p),
+                None => ok = false,
+            }
+        }
+        if !ok {
+            return None;
+        }
+        let known: Option<Vec<[f64; 3]>> = points
+            .iter()
+            .map(|p| match p {
+                [Expr::Const(x), Expr::Const(y), Expr::Const(z)] => Some([*x, *y, *z]),
+                _ => None,
+            })
+            .collect();
+        let reason = if points.len() < 4 {
+            Some("it has fewer than four points")
+        } else if known.is_some_and(|k| !has_volume(&k)) {
+            Some("its points all lie in one plane")
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            return self.fail(
+                Problem::DegenerateShape {
+                    name: name.name.clone(),
+                    reason,
+                },
+                e.span,
+            );
+        }
+        Some(points)
     }
 
     /// Check a section's fields for unknown and duplicate keys; return the first of each.
@@ -1279,6 +1444,53 @@ pub(crate) fn positive_definite(matrix: &[Vec<f64>]) -> bool {
         }
     }
     true
+}
+
+/// Whether points span a volume: some four of them are not in one plane (relative to the points'
+/// extent, so that the answer does not depend on the unit).
+fn has_volume(points: &[[f64; 3]]) -> bool {
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let Some(&o) = points.first() else { return false };
+    let extent = points
+        .iter()
+        .map(|p| dot(sub(*p, o), sub(*p, o)).sqrt())
+        .fold(0.0, f64::max);
+    if extent <= 0.0 {
+        return false;
+    }
+    // The point farthest from the first, then the one farthest from their line, then the one
+    // farthest from their plane.
+    let far = |score: &dyn Fn([f64; 3]) -> f64| {
+        points
+            .iter()
+            .copied()
+            .max_by(|a, b| score(*a).total_cmp(&score(*b)))
+            .unwrap_or(o)
+    };
+    let a = far(&|p| dot(sub(p, o), sub(p, o)));
+    let line = sub(a, o);
+    let b = far(&|p| {
+        let c = cross(line, sub(p, o));
+        dot(c, c)
+    });
+    let normal = cross(line, sub(b, o));
+    let area = dot(normal, normal).sqrt();
+    if area <= 1e-12 * extent * extent {
+        return false;
+    }
+    let height = points
+        .iter()
+        .map(|p| (dot(normal, sub(*p, o)) / area).abs())
+        .fold(0.0, f64::max);
+    height > 1e-9 * extent
 }
 
 #[cfg(test)]

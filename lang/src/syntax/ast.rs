@@ -50,6 +50,8 @@ pub enum ExprKind {
     Binary(BinaryOp, Box<Expr>, Box<Expr>),
     Call(Ident, Vec<Expr>),
     Vector(Vec<Expr>),
+    /// A quoted text (a solid's `file`), without its quotes.
+    Text(String),
 }
 
 /// A `key value` field of a section (probe, belief, box, pomdp options).
@@ -100,9 +102,33 @@ pub struct CorrelationDecl {
     pub span: Span,
 }
 
+/// The kinds of solid the language knows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolidKind {
+    Box,
+    Cylinder,
+    Sphere,
+    Convex,
+    Mesh,
+}
+
+impl SolidKind {
+    /// The kind as written.
+    pub fn word(self) -> &'static str {
+        match self {
+            SolidKind::Box => "box",
+            SolidKind::Cylinder => "cylinder",
+            SolidKind::Sphere => "sphere",
+            SolidKind::Convex => "convex",
+            SolidKind::Mesh => "mesh",
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub enum ShapeDecl {
-    Box {
+    Solid {
+        kind: SolidKind,
         doc: Option<String>,
         name: Ident,
         fields: Vec<Field>,

@@ -124,7 +124,9 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                 Rule::ident
                     | Rule::number
                     | Rule::unit
-                    | Rule::box_key
+                    | Rule::shape_key
+                    | Rule::solid_kind
+                    | Rule::text
                     | Rule::probe_key
                     | Rule::field_word
                     | Rule::pomdp_key
@@ -191,7 +193,11 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::EOI => "end of file",
         Rule::item | Rule::file => "`world`, `probe`, `belief` or `task`",
         Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
-        Rule::box_field | Rule::box_key => "a box field (`center`, `size`, `yaw`)",
+        Rule::solid_shape | Rule::solid_kind => "a shape (`box`, `cylinder`, `sphere`, `convex`, `mesh`, `floor`)",
+        Rule::shape_field | Rule::shape_key => {
+            "a shape field (`center`, `size`, `radius`, `roll`, `pitch`, `yaw`, ...)"
+        }
+        Rule::text => "a quoted file path",
         Rule::probe_field | Rule::probe_key => "a probe field (`ball`, `noise`, `miss`, `home`, `speed`)",
         Rule::belief_field | Rule::belief_key | Rule::resample_key => {
             "a belief field (`particles`, `resample when ess <`, `jitter`, `seed`)"
@@ -391,11 +397,19 @@ fn build_world(pair: Pair<Rule>) -> World {
                 let body = next(&mut inner);
                 let body_span = span(&body);
                 match body.as_rule() {
-                    Rule::box_shape => {
+                    Rule::solid_shape => {
                         let mut inner = body.into_inner();
+                        let kind = match next(&mut inner).as_str() {
+                            "cylinder" => SolidKind::Cylinder,
+                            "sphere" => SolidKind::Sphere,
+                            "convex" => SolidKind::Convex,
+                            "mesh" => SolidKind::Mesh,
+                            _ => SolidKind::Box,
+                        };
                         let name = ident(next(&mut inner));
                         let fields = inner.map(build_field).collect();
-                        world.shapes.push(ShapeDecl::Box {
+                        world.shapes.push(ShapeDecl::Solid {
+                            kind,
                             doc,
                             name,
                             fields,
@@ -425,10 +439,17 @@ fn build_field(pair: Pair<Rule>) -> Field {
         name: key.as_str().split_whitespace().collect::<Vec<_>>().join(" "),
         span: span(&key),
     };
-    Field {
-        key,
-        value: build_expr(next(&mut inner)),
-    }
+    let value = next(&mut inner);
+    let value = if value.as_rule() == Rule::text {
+        let quoted = value.as_str();
+        Expr {
+            kind: ExprKind::Text(quoted[1..quoted.len() - 1].to_string()),
+            span: span(&value),
+        }
+    } else {
+        build_expr(value)
+    };
+    Field { key, value }
 }
 
 fn build_section(pair: Pair<Rule>) -> Section {

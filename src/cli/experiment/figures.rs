@@ -263,21 +263,12 @@ fn truths(r: &Results, tree: &TaskTree) -> String {
     .render(760.0, 460.0)
 }
 
-/// Footprints of a world's boxes (top faces, corner order).
+/// Outlines of a world's solids seen from above (closed polygons).
 fn footprints(tree: &TaskTree, params: &[f64]) -> Vec<Vec<(f64, f64)>> {
     World::new(tree, params)
-        .boxes
+        .solids
         .iter()
-        .map(|b| {
-            let h = b.half_extents();
-            [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
-                .iter()
-                .map(|(sx, sy)| {
-                    let c = b.to_world([sx * h[0], sy * h[1], h[2]]);
-                    (c[0], c[1])
-                })
-                .collect()
-        })
+        .map(|s| s.outline().iter().map(|p| (p[0], p[1])).collect())
         .collect()
 }
 
