@@ -7,13 +7,15 @@
 //! closed forms (a touch on an edge or a rim is left to parry); convex hulls use parry's shape cast.
 //!
 //! `until release`: the probe slides on the surface it stands on. That support is the highest
-//! solid surface directly under the ball's centre and not above the ball's top (so a particle
-//! whose table is a few millimetres higher or lower than the probe still slides on it). The ball is
-//! carried at that surface, and the slide ends at the first of:
+//! solid surface under the ball and not above the ball's top (so a particle whose table is a few
+//! millimetres higher or lower than the probe still slides on it). "Under the ball" is under its
+//! centre, or, for the flat top of an upright box or cylinder and for a sphere, within the ball's
+//! radius of the outline: a ball that touched an edge rests on it. The ball is carried at that
+//! surface, and the slide ends at the first of:
 //! - **released**: the support ends, i.e. the support solid's upper surface under the centre falls
 //!   more than [`SUPPORT_DROP`] below where the slide started (for a flat top: the centre leaves
-//!   its outline, in closed form for boxes, cylinders and spheres; by bisection on parry's ray
-//!   cast for tilted boxes and cylinders and for hulls);
+//!   its outline, at once if it starts outside moving away; in closed form for boxes, cylinders
+//!   and spheres, by bisection on parry's ray cast for tilted boxes and cylinders and for hulls);
 //! - **blocked**: the ball, cast along the motion from just above its support, touches any solid
 //!   (another object, or a rising part of the support itself).
 //!
@@ -349,12 +351,13 @@ impl Solid {
     }
 
     /// The height of the solid's upper surface on the vertical line through `(x, y)`, if the line
-    /// meets the solid.
-    fn top_at(&self, x: f64, y: f64) -> Option<f64> {
+    /// meets the solid. A flat top (of an upright box or cylinder) or a sphere counts within
+    /// `reach` of its outline too: a ball of that radius whose centre is there rests on its edge.
+    fn top_at(&self, x: f64, y: f64, reach: f64) -> Option<f64> {
         match self {
             Solid::Box { frame, half } if frame.upright => {
                 let l = frame.local_point([x, y, frame.origin[2]]);
-                (l[0].abs() <= half[0] && l[1].abs() <= half[1]).then_some(frame.origin[2] + half[2])
+                (l[0].abs() <= half[0] + reach && l[1].abs() <= half[1] + reach).then_some(frame.origin[2] + half[2])
             }
             Solid::Cylinder {
                 frame,
@@ -362,12 +365,14 @@ impl Solid {
                 half_height,
             } if frame.upright => {
                 let (dx, dy) = (x - frame.origin[0], y - frame.origin[1]);
-                (dx * dx + dy * dy <= radius * radius).then_some(frame.origin[2] + half_height)
+                let r = radius + reach;
+                (dx * dx + dy * dy <= r * r).then_some(frame.origin[2] + half_height)
             }
             Solid::Sphere { centre, radius } => {
                 let (dx, dy) = (x - centre[0], y - centre[1]);
+                let r = radius + reach;
                 let q = radius * radius - dx * dx - dy * dy;
-                (q >= 0.0).then(|| centre[2] + q.sqrt())
+                (dx * dx + dy * dy <= r * r).then(|| centre[2] + q.max(0.0).sqrt())
             }
             _ => {
                 let (_, high) = self.aabb();
@@ -404,7 +409,7 @@ impl Solid {
             _ => {
                 // The upper surface of a convex solid is concave along a line: the part at or
                 // above `level` is one interval, which the path leaves once. Bisection on it.
-                let above = |t: f64| self.top_at(x + t * dx, y + t * dy).is_some_and(|z| z >= level);
+                let above = |t: f64| self.top_at(x + t * dx, y + t * dy, 0.0).is_some_and(|z| z >= level);
                 let (c, r) = self.bounding_sphere();
                 let far = (((x - c[0]).powi(2) + (y - c[1]).powi(2)).sqrt() + r) / (dx * dx + dy * dy).sqrt();
                 let mut hi = far.min(limit);
@@ -725,13 +730,14 @@ impl WorldRef<'_> {
         }
     }
 
-    /// The support of a slide: the solid with the highest upper surface under the ball's centre
-    /// that is not above the ball's top, and that surface's height.
+    /// The support of a slide: the solid with the highest upper surface under the ball (its
+    /// centre, or within its radius of a flat top's outline: resting on the edge) that is not
+    /// above the ball's top, and that surface's height.
     fn support(&self, radius: f64, s: &Segment) -> Option<(&Solid, f64)> {
         let ceiling = s.start.z + radius;
         let mut best: Option<(&Solid, f64)> = None;
         for solid in self.solids {
-            if let Some(top) = solid.top_at(s.start.x, s.start.y)
+            if let Some(top) = solid.top_at(s.start.x, s.start.y, radius)
                 && top <= ceiling
                 && best.is_none_or(|(_, b)| top > b)
             {
