@@ -92,6 +92,7 @@ fn selection_step_100_candidates(bencher: divan::Bencher, particles: usize) {
             &f.candidates,
             &executed,
             f.tree.probe.home,
+            None,
             cost,
         )
     });

@@ -92,5 +92,7 @@ pub mod kernels {
     pub use crate::interp::{gains, predict, score_candidates};
     pub use crate::math::{Point, Vector, point, vector};
     pub use crate::trajectory::sample;
-    pub use crate::world::{Frame, Outcome, Segment, Solid, World, travelled};
+    pub use crate::world::{
+        Frame, Outcome, Segment, Solid, TransferPlan, TransferPlanner, World, WorldSet, transfer_path, travelled,
+    };
 }

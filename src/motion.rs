@@ -50,8 +50,9 @@ fn point_at(start: [f64; 3], direction: [f64; 3], distance: f64) -> [f64; 3] {
     ]
 }
 
-/// One primitive action as explicit geometry: a transfer from `from` to `start`, then a straight
-/// guarded motion along `direction` of at most `max_length`. Its fields are the log's.
+/// One primitive action as explicit geometry: a transfer from `from` to `start` (straight, or
+/// lifted to the height `lift` over what the belief holds, `world::transfer_path`), then a
+/// straight guarded motion along `direction` of at most `max_length`. Its fields are the log's.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Trajectory {
     /// Where the probe's centre is before the transfer (m).
@@ -66,11 +67,22 @@ pub struct Trajectory {
     pub guard: Guard,
     /// Its speed (m/s).
     pub speed: f64,
+    /// The height the transfer is lifted to (m); absent from logs when it is straight.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lift: Option<f64>,
+    /// Where the transfer first backs out to, along the last motion (m); absent when it does not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub retreat: Option<[f64; 3]>,
 }
 
 impl Trajectory {
-    /// The transfer from `from`, then `motion`.
+    /// The straight transfer from `from`, then `motion`.
     pub fn new(from: [f64; 3], motion: &Motion) -> Trajectory {
+        Trajectory::planned(from, motion, crate::world::TransferPlan::default())
+    }
+
+    /// The transfer from `from` flown as `plan` says, then `motion`.
+    pub fn planned(from: [f64; 3], motion: &Motion, plan: crate::world::TransferPlan) -> Trajectory {
         Trajectory {
             from,
             start: motion.start,
@@ -78,7 +90,27 @@ impl Trajectory {
             max_length: motion.max_length,
             guard: motion.guard,
             speed: motion.speed,
+            lift: plan.lift,
+            retreat: plan.retreat,
         }
+    }
+
+    /// How the transfer is flown.
+    pub fn transfer_plan(&self) -> crate::world::TransferPlan {
+        crate::world::TransferPlan {
+            lift: self.lift,
+            retreat: self.retreat,
+        }
+    }
+
+    /// The transfer's waypoints, `from` first and `start` last.
+    pub fn transfer_path(&self) -> Vec<[f64; 3]> {
+        crate::world::transfer_path(self.from, self.start, self.transfer_plan())
+    }
+
+    /// The length of the transfer (m).
+    pub fn transfer_length(&self) -> f64 {
+        crate::world::transfer_length(self.from, self.start, self.transfer_plan())
     }
 
     /// The guarded part.

@@ -7,7 +7,9 @@ use parry3d_f64::math::Isometry;
 use parry3d_f64::query;
 use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder};
 use proptest::prelude::*;
-use seqasub::kernels::{Belief, Frame, Segment, Solid, Vector, World, point, predict};
+use seqasub::kernels::{
+    Belief, Frame, Segment, Solid, TransferPlanner, Vector, World, WorldSet, point, predict, transfer_path,
+};
 use seqasub::tree::Guard;
 use seqasub::{Backend, Motion, Simulator, Trajectory};
 use std::sync::Arc;
@@ -16,14 +18,32 @@ fn unit(theta: f64, phi: f64) -> Vector {
     Vector::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
 }
 
-fn agree(fast: Option<f64>, reference: Option<f64>, length: f64) -> Result<(), TestCaseError> {
+/// The closed form and parry agree on a cast: the same distance, or, at a grazing touch (where
+/// parry's distance tolerance moves its answer along the segment), two distances at both of which
+/// the ball touches the solid to 1e-6 m by parry's distance query.
+fn agree(solid: &Solid, s: &Segment, radius: f64) -> Result<(), TestCaseError> {
+    let (fast, reference) = (solid.contact(radius, s), solid.contact_parry(radius, s));
+    let touching = |t: f64| {
+        let p = [0, 1, 2].map(|k| s.start[k] + s.direction[k] * t);
+        (parry_distance(solid, p) - radius).abs() < 1e-6
+    };
     match (fast, reference) {
-        (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "closed form {} vs parry {}", a, b),
+        (Some(a), Some(b)) => prop_assert!(
+            (a - b).abs() < 1e-6 || (touching(a) && touching(b)),
+            "closed form {} vs parry {}",
+            a,
+            b
+        ),
         (None, None) => {}
         (a, b) => {
             // Grazing hits at the very end of the segment may differ by tolerance only.
             let t = a.or(b).unwrap_or(0.0);
-            prop_assert!((t - length).abs() < 1e-6, "closed form {:?} vs parry {:?}", a, b);
+            prop_assert!(
+                (t - s.max_length).abs() < 1e-6 || touching(t),
+                "closed form {:?} vs parry {:?}",
+                a,
+                b
+            );
         }
     }
     Ok(())
@@ -110,7 +130,7 @@ proptest! {
         radius in 0.001f64..0.05, length in 0.1f64..3.0,
     ) {
         let s = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: length, guard: Guard::Contact };
-        agree(solid.contact(radius, &s), solid.contact_parry(radius, &s), length)?;
+        agree(&solid, &s, radius)?;
     }
 
     #[test]
@@ -126,7 +146,7 @@ proptest! {
         let d = unit(theta, phi);
         let start = point([target[0] + ox - 1.5 * d.x, target[1] + oy - 1.5 * d.y, target[2] + oz - 1.5 * d.z]);
         let s = Segment { start, direction: d, max_length: 3.0, guard: Guard::Contact };
-        agree(solid.contact(radius, &s), solid.contact_parry(radius, &s), 3.0)?;
+        agree(&solid, &s, radius)?;
     }
 
     #[test]
@@ -254,4 +274,53 @@ fn the_simulator_and_the_predictions_agree() {
     // The test means something: most motions fire, and some slides are blocked.
     assert!(events > belief.len() * motions.len() / 2, "{events}");
     assert!(blocked > 100, "{blocked}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// A wall that every particle agrees stands between two points (its position and height
+    /// uncertain, but always in the way): the planned transfer never crosses it in any
+    /// particle's world, and in the simulator's world of any particle it is flown without a
+    /// collision; the straight segment would have collided.
+    #[test]
+    fn a_transfer_never_crosses_an_object_every_particle_agrees_on(
+        seed in 0u64..1000, fx in -0.6f64..-0.3, tx in 0.3f64..0.6, y in -0.2f64..0.2, z in 0.75f64..0.9,
+    ) {
+        let source = r#"
+            world {
+                param wx ~ normal(0 m, 3 cm) in [-10 cm, 10 cm]
+                param wh ~ normal(30 cm, 2 cm) in [20 cm, 40 cm]
+                floor at 0 m
+                box table { center [0, 0, 0.68 m] size [1.6 m, 1 m, 4 cm] }
+                box wall { center [wx, 0, 0.7 m + wh / 2] size [4 cm, 1 m, wh] }
+            }
+            probe { ball 1 cm noise 1 mm home [0, 0, 1.5 m] }
+            belief { particles 200 }
+            root task R { children T goal reach [0, 0, 1.2 m] }
+            task T { localizes wx until budget 1
+                actions 1 { start at [0.4 m, 0, 0.8 m] move down until contact within 1 m } }
+        "#;
+        let tree = seqasub::compile(source).map_err(|e| TestCaseError::fail(e.render(false)))?;
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(seed);
+        let belief = Belief::from_prior(&tree, 200, &mut rng);
+        let planner = TransferPlanner::new(&tree, &belief.weights, |i| belief.particle(i));
+        let (from, to) = ([fx, y, z], [tx, -y, z]);
+        let plan = planner.plan(from, to, None);
+        prop_assert!(plan.lift.is_some(), "{:?}", plan);
+        let path = transfer_path(from, to, plan);
+        let worlds = WorldSet::new(&tree, belief.len(), |i| belief.particle(i));
+        let tolerance = 0.003;
+        for i in 0..worlds.len() {
+            let w = worlds.get(i);
+            prop_assert!(w.transfer_collision(0.01, tolerance, &path).is_none(), "particle {} collides on {:?}", i, path);
+            prop_assert!(w.transfer_collision(0.01, tolerance, &[from, to]).is_some(), "the straight transfer was clear for {}", i);
+        }
+        let motion = Motion { start: to, direction: [0.0, 0.0, -1.0], max_length: 1.0, guard: Guard::Contact, speed: 0.1 };
+        let mut sim = Simulator::new(&tree, belief.particle(0), 1);
+        prop_assert!(sim.execute(1, &Trajectory::planned(from, &motion, plan)).is_ok());
+        // The straight transfer through the wall is never silent.
+        let error = sim.execute(2, &Trajectory::new(from, &motion)).expect_err("it runs into the wall");
+        prop_assert!(error.to_string().contains("the straight transfer to the motion's start ran into an object"), "{}", error);
+    }
 }

@@ -55,6 +55,15 @@ pub enum BackendError {
     ImpossibleObservation(String),
     /// A replayed or resumed run asked for another motion than the log holds.
     Diverged(String),
+    /// The unguarded transfer to a motion's start ran into the world (the simulator's truth, or
+    /// a robot that reports it).
+    Collision {
+        /// Where the probe's centre was when it touched (m).
+        at: [f64; 3],
+        /// Which leg of the transfer (`the straight transfer`, `the retreat`, `the lift`, `the
+        /// crossing`, `the descent`).
+        leg: &'static str,
+    },
     /// Reading or writing failed.
     Io(std::io::Error),
     /// Anything else a backend has to say.
@@ -88,6 +97,12 @@ impl std::fmt::Display for BackendError {
             | BackendError::Diverged(message)
             | BackendError::Other(message) => f.write_str(message),
             BackendError::ImpossibleObservation(message) => write!(f, "impossible observation: {message}"),
+            BackendError::Collision { at, leg } => write!(
+                f,
+                "{leg} to the motion's start ran into an object at [{:.4}, {:.4}, {:.4}] m (a transfer is \
+                 planned clear of the particles' worlds where a straight or a lifted path is)",
+                at[0], at[1], at[2]
+            ),
             BackendError::Io(e) => write!(f, "{e}"),
         }
     }

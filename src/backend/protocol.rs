@@ -8,12 +8,16 @@ use serde::{Deserialize, Serialize};
 pub const PROTOCOL_VERSION: u32 = 1;
 
 /// The transfer part of a request: a free motion between two points.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Transfer {
     /// Where the probe is (m).
     pub from: [f64; 3],
     /// Where the guarded motion starts (m).
     pub to: [f64; 3],
+    /// The waypoints seqasub planned between them, lifted over every object the belief holds
+    /// (absent: the straight segment is clear in the belief).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub via: Vec<[f64; 3]>,
 }
 
 /// The guarded part of a request.
@@ -81,6 +85,10 @@ impl Request {
             transfer: Transfer {
                 from: t.from,
                 to: t.start,
+                via: {
+                    let path = t.transfer_path();
+                    path[1..path.len() - 1].to_vec()
+                },
             },
             motion: Motion {
                 start: t.start,

@@ -1,6 +1,7 @@
 //! The geometric simulator: the true world built with parry from `--truth`; each motion reports the
 //! guard's distance plus Gaussian noise of the file's sigma (clamped to the segment), and leaves the
-//! probe where it stopped. It does not simulate misfires. The noise of step `k` comes from its own
+//! probe where it stopped. A transfer that runs into the true world (deeper than
+//! `world::transfer_tolerance`) stops the run with `BackendError::Collision`. It does not simulate misfires. The noise of step `k` comes from its own
 //! stream (`noise_seed`, `k`), so a step's observation does not depend on how many steps this
 //! simulator instance has served: a run resumed from its log meets the same noise.
 
@@ -16,6 +17,8 @@ pub struct Simulator {
     radius: f64,
     noise: f64,
     noise_seed: u64,
+    /// How deep a transfer may graze a surface (`world::transfer_tolerance`).
+    tolerance: f64,
 }
 
 impl Simulator {
@@ -27,6 +30,7 @@ impl Simulator {
             radius: tree.probe.radius,
             noise: tree.probe.noise,
             noise_seed,
+            tolerance: crate::world::transfer_tolerance(tree.probe.radius, tree.probe.noise),
         }
     }
 }
@@ -38,6 +42,22 @@ impl Backend for Simulator {
 
     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
         let mut rng = ChaCha8Rng::seed_from_u64(crate::seed::derive_seed(self.noise_seed, step as u64));
+        let path = t.transfer_path();
+        if let Some((leg, at)) = self.world.view().transfer_collision(self.radius, self.tolerance, &path) {
+            let retreat = usize::from(t.retreat.is_some());
+            let leg = if path.len() == 2 {
+                "the straight transfer"
+            } else if leg < retreat {
+                "the retreat"
+            } else if leg == retreat {
+                "the lift"
+            } else if leg == retreat + 1 {
+                "the crossing"
+            } else {
+                "the descent"
+            };
+            return Err(BackendError::Collision { at, leg });
+        }
         let segment = t.motion().segment();
         let truth = self.world.observe(self.radius, &segment);
         let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError::Other(format!("sensor noise: {e}")))?;

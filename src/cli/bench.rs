@@ -265,6 +265,7 @@ fn measure(
             &candidates,
             &executed,
             tree.probe.home,
+            None,
             tree.tasks[largest].cost,
         ));
     });

@@ -28,7 +28,7 @@ use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
-use crate::world::{Segment, World, WorldSet, travelled};
+use crate::world::{Segment, TransferPlanner, World, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -335,6 +335,8 @@ pub struct Interpreter<'a, 'o> {
 /// anchors' contacts, which tasks have run.
 struct Planner {
     probe: [f64; 3],
+    /// Where the last guarded motion started (a transfer may back out to it).
+    last_start: Option<[f64; 3]>,
     /// Each task's last contact point, for starts anchored on it.
     last_contact: Vec<Option<[f64; 3]>>,
     /// Each task's outcome once it has run.
@@ -432,6 +434,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             rng,
             planner: Planner {
                 probe: tree.probe.home,
+                last_start: None,
                 last_contact: vec![None; tree.tasks.len()],
                 outcome: vec![None; tree.tasks.len()],
                 policy_rng: ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_POLICY)),
@@ -560,6 +563,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         };
         self.ledger.path_length += distance(self.planner.probe, reached);
         self.planner.probe = reached;
+        self.planner.last_start = None;
         self.emit(Event::Goal {
             target: goal,
             reached,
@@ -816,6 +820,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                         candidates,
                         &executed,
                         me.planner.probe,
+                        me.planner.last_start,
                         set.cost,
                     );
                     let mut scores: Vec<CandidateScore> = scored
@@ -862,7 +867,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         pred: &[f64],
         top: Vec<CandidateScore>,
     ) -> Result<Observation, RunError> {
-        let trajectory = Trajectory::new(self.planner.probe, &c);
+        let belief = &self.assimilation.belief;
+        let transfers = TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i));
+        let plan = transfers.plan(self.planner.probe, c.start, self.planner.last_start);
+        let trajectory = Trajectory::planned(self.planner.probe, &c, plan);
         self.ledger.step += 1;
         let observation = self
             .backend
@@ -875,13 +883,14 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             step: self.ledger.step,
             error,
         })?;
-        let transfer = distance(self.planner.probe, c.start);
+        let transfer = trajectory.transfer_length();
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
         self.ledger.last_model = Some(model);
         self.ledger.total_cost += cost;
         self.ledger.path_length += transfer + travelled;
         self.planner.probe = observation.end;
+        self.planner.last_start = Some(c.start);
         if let Some(task) = task
             && observation.fired
             && c.guard == crate::tree::Guard::Contact
@@ -989,9 +998,9 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Motion], executed
         .collect()
 }
 
-/// Expected cost of a candidate before it runs, from `probe`: its transfer plus the expected travel.
-fn expected_cost(model: CostModel, probe: [f64; 3], c: &Motion, predictions: &[f64], weights: &[f64]) -> f64 {
-    let transfer = distance(probe, c.start);
+/// Expected cost of a candidate before it runs: its transfer (of length `transfer`) plus the
+/// expected travel.
+fn expected_cost(model: CostModel, transfer: f64, c: &Motion, predictions: &[f64], weights: &[f64]) -> f64 {
     let travel: f64 = predictions
         .iter()
         .zip(weights)
@@ -1000,7 +1009,7 @@ fn expected_cost(model: CostModel, probe: [f64; 3], c: &Motion, predictions: &[f
     action_cost(model, transfer, travel, c.speed)
 }
 
-/// One selection step: the information gain over `params` and the expected cost (from `probe`,
+/// One selection step: the information gain over `params` and the expected cost (from `probe`, where the last motion started at `retreat`,
 /// under `model`) of every unexecuted candidate (`None` for executed ones). Each candidate's
 /// predictions are computed, used and dropped by one thread, so memory stays `O(N)` per thread
 /// and the values are those of `predict` then `gains`, on any thread count.
@@ -1011,6 +1020,7 @@ pub fn score_candidates(
     candidates: &[Motion],
     executed: &[bool],
     probe: [f64; 3],
+    retreat: Option<[f64; 3]>,
     model: CostModel,
 ) -> Vec<Option<(f64, f64)>> {
     use rayon::prelude::*;
@@ -1019,6 +1029,7 @@ pub fn score_candidates(
     let (values, resolution) = gain_inputs(belief, params);
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
     let open: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
+    let transfers = transfer_lengths(tree, belief, candidates, &open, probe, retreat, model);
     // Candidates go in blocks, and each block's predictions are made particle block by particle
     // block, so that a block of worlds is read from cache once per candidate of the block instead
     // of from memory. The block sizes change the order of work only, never a value.
@@ -1043,7 +1054,7 @@ pub fn score_candidates(
                     let c = &candidates[a];
                     let sensor = Sensor::new(&tree.probe, c.max_length);
                     let gain = prepared.gain(column, &sensor);
-                    (a, gain, expected_cost(model, probe, c, column, &belief.weights))
+                    (a, gain, expected_cost(model, transfers[a], c, column, &belief.weights))
                 })
                 .collect()
         })
@@ -1053,6 +1064,40 @@ pub fn score_candidates(
         out[a] = Some((gain, cost));
     }
     out
+}
+
+/// The length of the transfer to each open candidate's start from `probe` as it would be flown
+/// (`TransferPlanner`), planned once per distinct start; only the cost models that count length
+/// need it (0 for the others).
+fn transfer_lengths(
+    tree: &TaskTree,
+    belief: &Belief,
+    candidates: &[Motion],
+    open: &[usize],
+    probe: [f64; 3],
+    retreat: Option<[f64; 3]>,
+    model: CostModel,
+) -> Vec<f64> {
+    let mut lengths = vec![0.0; candidates.len()];
+    if !matches!(model, CostModel::PathLength | CostModel::Time) {
+        return lengths;
+    }
+    let planner = TransferPlanner::new(tree, &belief.weights, |i| belief.particle(i));
+    let mut planned: Vec<([f64; 3], f64)> = Vec::new();
+    for &a in open {
+        let start = candidates[a].start;
+        lengths[a] = match planned.iter().find(|(s, _)| *s == start) {
+            Some((_, length)) => *length,
+            None => {
+                let length = transfer_length(probe, start, planner.plan(probe, start, retreat));
+                if planned.len() < 64 {
+                    planned.push((start, length));
+                }
+                length
+            }
+        };
+    }
+    lengths
 }
 
 /// What the gain of any candidate over `params` needs from the belief: the parameters centred on
