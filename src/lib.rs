@@ -68,6 +68,7 @@ mod belief;
 mod gain;
 mod interp;
 pub mod log;
+pub mod mesh;
 #[allow(missing_docs)]
 mod math;
 mod motion;

@@ -218,8 +218,13 @@ impl<W: Write> Observer for JsonLines<W> {
 
 /// FNV-1a, 64 bits, as 16 hex digits: a stable fingerprint of a file's text.
 pub fn fingerprint(text: &str) -> String {
+    fingerprint_bytes(text.as_bytes())
+}
+
+/// The FNV-1a hash of bytes, as 16 hex digits (a mesh file's hash in a log header).
+pub fn fingerprint_bytes(bytes: &[u8]) -> String {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in text.bytes() {
+    for &byte in bytes {
         hash ^= u64::from(byte);
         hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
     }

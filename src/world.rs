@@ -25,8 +25,8 @@
 use crate::math::{EPSILON, Point, Pose, Vector, point};
 use crate::tree::{Guard, Shape, TaskTree, eval_vec};
 use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
-use parry3d_f64::query::{Ray, ShapeCastOptions, cast_shapes};
-use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape};
+use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
+use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh};
 use std::sync::Arc;
 
 /// How far a slide's support surface may fall below where the slide started before the support
@@ -191,6 +191,47 @@ pub enum Solid {
         /// The largest distance of a hull point from the frame's origin.
         bound: f64,
     },
+    /// A triangle mesh in its frame, scaled (its BVH shared by every particle).
+    Mesh {
+        /// Its frame.
+        frame: Frame,
+        /// The mesh in the file's coordinates.
+        mesh: Arc<ParryMesh>,
+        /// The file's unit in metres.
+        scale: f64,
+    },
+}
+
+/// A mesh as the engine queries it: parry's triangle mesh with its BVH, and the largest distance
+/// of a vertex from the file's origin.
+#[derive(Debug)]
+pub struct ParryMesh {
+    trimesh: TriMesh,
+    bound: f64,
+}
+
+impl ParryMesh {
+    /// The BVH of a loaded mesh, built once per mesh (`None` if parry refuses the triangles).
+    pub fn of(data: &crate::tree::MeshData) -> Option<Arc<ParryMesh>> {
+        let built = data.derived(|d| {
+            let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
+            let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
+            TriMesh::new(vertices, d.triangles.clone())
+                .ok()
+                .map(|trimesh| Arc::new(ParryMesh { trimesh, bound }))
+        })?;
+        (*built).clone()
+    }
+
+    /// The number of triangles.
+    pub fn triangles(&self) -> usize {
+        self.trimesh.indices().len()
+    }
+
+    /// parry's mesh, in the file's coordinates.
+    pub fn trimesh(&self) -> &TriMesh {
+        &self.trimesh
+    }
 }
 
 /// A ball cast's answer from a closed form.
@@ -221,6 +262,7 @@ impl Solid {
             } => (frame.origin, (radius * radius + half_height * half_height).sqrt()),
             Solid::Sphere { centre, radius } => (*centre, *radius),
             Solid::Convex { frame, bound, .. } => (frame.origin, *bound),
+            Solid::Mesh { frame, mesh, scale } => (frame.origin, mesh.bound * scale),
         }
     }
 
@@ -232,6 +274,18 @@ impl Solid {
                     [centre[0] - radius, centre[1] - radius, centre[2] - radius],
                     [centre[0] + radius, centre[1] + radius, centre[2] + radius],
                 );
+            }
+            Solid::Mesh { frame, mesh, scale } => {
+                let local = mesh.trimesh.local_aabb();
+                let (mut low, mut high) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+                for corner in local.vertices() {
+                    let p = frame.to_world([corner.x * scale, corner.y * scale, corner.z * scale]);
+                    for k in 0..3 {
+                        low[k] = low[k].min(p[k]);
+                        high[k] = high[k].max(p[k]);
+                    }
+                }
+                return (low, high);
             }
             _ => self.with_parry(|shape| shape.compute_aabb(&self.pose())),
         };
@@ -284,6 +338,12 @@ impl Solid {
             Solid::Convex { frame, hull, .. } => {
                 hull.points().iter().map(|p| frame.to_world([p.x, p.y, p.z])).collect()
             }
+            Solid::Mesh { frame, mesh, scale } => mesh
+                .trimesh
+                .vertices()
+                .iter()
+                .map(|p| frame.to_world([p.x * scale, p.y * scale, p.z * scale]))
+                .collect(),
         };
         convex_hull_2d(points.iter().map(|p| [p[0], p[1]]).collect())
     }
@@ -291,7 +351,7 @@ impl Solid {
     /// The solid's pose for parry.
     fn pose(&self) -> Pose {
         match self {
-            Solid::Box { frame, .. } | Solid::Convex { frame, .. } => frame.pose(),
+            Solid::Box { frame, .. } | Solid::Convex { frame, .. } | Solid::Mesh { frame, .. } => frame.pose(),
             // parry's cylinder has its axis along its local y: a quarter turn about x maps it to z.
             Solid::Cylinder { frame, .. } => {
                 frame.pose() * UnitQuaternion::from_axis_angle(&Vector::x_axis(), std::f64::consts::FRAC_PI_2)
@@ -309,6 +369,9 @@ impl Solid {
             } => f(&Cylinder::new(*half_height, *radius)),
             Solid::Sphere { radius, .. } => f(&Ball::new(*radius)),
             Solid::Convex { hull, .. } => f(&**hull),
+            // Meshes are queried in their scaled frame (`mesh_cast`, `mesh_top`); this is the
+            // file's geometry, unscaled, for the bounding volumes only.
+            Solid::Mesh { mesh, .. } => f(&mesh.trimesh),
         }
     }
 
@@ -328,6 +391,7 @@ impl Solid {
             } => cast_cylinder(frame, *cr, *half_height, radius, s),
             Solid::Sphere { centre, radius: sr } => cast_sphere(*centre, *sr + radius, s),
             Solid::Convex { .. } => Cast::Parry,
+            Solid::Mesh { frame, mesh, scale } => return mesh_cast(frame, mesh, *scale, radius, s),
         };
         match cast {
             Cast::Hit(t) => (t <= s.max_length).then_some(t),
@@ -338,6 +402,9 @@ impl Solid {
 
     /// The ball cast against this solid with parry alone (the reference of the closed forms).
     pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
+        if let Solid::Mesh { frame, mesh, scale } = self {
+            return mesh_cast(frame, mesh, *scale, radius, s);
+        }
         let ball = Ball::new(radius);
         let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
         let options = ShapeCastOptions::with_max_time_of_impact(s.max_length);
@@ -374,6 +441,15 @@ impl Solid {
                 let q = radius * radius - dx * dx - dy * dy;
                 (dx * dx + dy * dy <= r * r).then(|| centre[2] + q.max(0.0).sqrt())
             }
+            Solid::Mesh { frame, mesh, scale } => {
+                let (_, high) = self.aabb();
+                let origin = [x, y, high[2] + 1.0];
+                let o = frame.local_point(origin);
+                let d = frame.local_vector([0.0, 0.0, -1.0]);
+                let ray = Ray::new(point(o.map(|v| v / scale)), Vector::new(d[0], d[1], d[2]));
+                let t = mesh.trimesh.cast_local_ray(&ray, f64::MAX, false)?;
+                Some(origin[2] - t * scale)
+            }
             _ => {
                 let (_, high) = self.aabb();
                 let origin = point([x, y, high[2] + 1.0]);
@@ -408,15 +484,28 @@ impl Solid {
             }
             _ => {
                 // The upper surface of a convex solid is concave along a line: the part at or
-                // above `level` is one interval, which the path leaves once. Bisection on it.
+                // above `level` is one interval, which the path leaves once. Bisection on it. A
+                // mesh's may not be: it is first walked in steps of at most 2 mm (a gap narrower
+                // than that may be stepped over), then bisected in the step where it ends.
                 let above = |t: f64| self.top_at(x + t * dx, y + t * dy, 0.0).is_some_and(|z| z >= level);
                 let (c, r) = self.bounding_sphere();
-                let far = (((x - c[0]).powi(2) + (y - c[1]).powi(2)).sqrt() + r) / (dx * dx + dy * dy).sqrt();
+                let speed = (dx * dx + dy * dy).sqrt();
+                let far = (((x - c[0]).powi(2) + (y - c[1]).powi(2)).sqrt() + r) / speed;
                 let mut hi = far.min(limit);
-                if above(hi) {
+                let mut lo = 0.0;
+                if matches!(self, Solid::Mesh { .. }) {
+                    let steps = ((hi * speed / 2e-3).ceil() as usize).clamp(1, 4096);
+                    let step = hi / steps as f64;
+                    match (1..=steps).map(|k| k as f64 * step).find(|&t| !above(t)) {
+                        Some(t) => {
+                            lo = t - step;
+                            hi = t;
+                        }
+                        None => return if hi >= limit { f64::INFINITY } else { hi },
+                    }
+                } else if above(hi) {
                     return if hi >= limit { f64::INFINITY } else { hi };
                 }
-                let mut lo = 0.0;
                 while hi - lo > 1e-7 {
                     let mid = 0.5 * (lo + hi);
                     if above(mid) {
@@ -435,6 +524,27 @@ impl Solid {
     /// The highest point of the solid.
     pub fn top(&self) -> f64 {
         self.aabb().1[2]
+    }
+}
+
+/// Ball against mesh: the segment and the ball moved into the mesh's frame and scaled to the
+/// file's units, cast with parry against the shared BVH.
+fn mesh_cast(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: &Segment) -> Option<f64> {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]).map(|v| v / scale);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let ball = Ball::new(radius / scale);
+    let options = ShapeCastOptions::with_max_time_of_impact(s.max_length / scale);
+    match cast_shapes(
+        &Pose::translation(o[0], o[1], o[2]),
+        &Vector::new(d[0], d[1], d[2]),
+        &ball,
+        &Pose::identity(),
+        &Vector::zeros(),
+        &mesh.trimesh,
+        options,
+    ) {
+        Ok(Some(hit)) => Some((hit.time_of_impact * scale).max(0.0)),
+        _ => None,
     }
 }
 
@@ -822,13 +932,24 @@ impl WorldSet {
 /// The hulls of the tree's convex shapes whose points are known numbers, built once and shared by
 /// every world (`None` for a shape whose points depend on the parameters, or that is not a hull).
 #[derive(Clone, Debug, Default)]
-pub struct Hulls(Vec<Option<(Arc<ConvexPolyhedron>, f64)>>);
+pub struct Hulls {
+    hulls: Vec<Option<(Arc<ConvexPolyhedron>, f64)>>,
+    /// Each mesh shape's BVH (`None` for other shapes, or a mesh not loaded).
+    meshes: Vec<Option<Arc<ParryMesh>>>,
+}
 
 impl Hulls {
-    /// The shared hulls of a tree.
+    /// The shared hulls and meshes of a tree.
     pub fn new(tree: &TaskTree) -> Hulls {
-        Hulls(
-            tree.shapes
+        let meshes = tree
+            .shapes
+            .iter()
+            .map(|shape| match shape {
+                Shape::Mesh { file, .. } => file.mesh.as_deref().and_then(ParryMesh::of),
+                _ => None,
+            })
+            .collect();
+        let hulls = tree.shapes
                 .iter()
                 .map(|shape| match shape {
                     Shape::Convex { points, .. } => {
@@ -843,8 +964,8 @@ impl Hulls {
                     }
                     _ => None,
                 })
-                .collect(),
-        )
+                .collect();
+        Hulls { hulls, meshes }
     }
 }
 
@@ -1054,7 +1175,11 @@ impl World {
     /// `World::new` in place, reusing this world's storage (the Metropolis moves build one world
     /// per proposal).
     pub fn rebuild(&mut self, tree: &TaskTree, params: &[f64]) {
-        let hulls = if tree.shapes.iter().any(|s| matches!(s, Shape::Convex { .. })) {
+        let hulls = if tree
+            .shapes
+            .iter()
+            .any(|s| matches!(s, Shape::Convex { .. } | Shape::Mesh { .. }))
+        {
             Hulls::new(tree)
         } else {
             Hulls::default()
@@ -1120,7 +1245,7 @@ impl World {
                     if !(finite(&c) && finite(&a)) {
                         continue;
                     }
-                    let shared = hulls.0.get(index).cloned().flatten();
+                    let shared = hulls.hulls.get(index).cloned().flatten();
                     let Some((hull, bound)) = shared.or_else(|| {
                         let evaluated: Vec<[f64; 3]> = points.iter().map(|p| eval_vec(p, params)).collect();
                         hull(&evaluated)
@@ -1131,6 +1256,25 @@ impl World {
                         frame: Frame::new(c, a),
                         hull,
                         bound,
+                    }
+                }
+                Shape::Mesh {
+                    center,
+                    scale,
+                    rotation,
+                    ..
+                } => {
+                    let (c, a, k) = (eval_vec(center, params), rotation.eval(params), scale.eval(params));
+                    let Some(mesh) = hulls.meshes.get(index).cloned().flatten() else {
+                        continue;
+                    };
+                    if !(finite(&c) && finite(&a) && k.is_finite()) || k <= 0.0 {
+                        continue;
+                    }
+                    Solid::Mesh {
+                        frame: Frame::new(c, a),
+                        mesh,
+                        scale: k,
                     }
                 }
             };

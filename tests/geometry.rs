@@ -91,6 +91,12 @@ fn parry_distance(solid: &Solid, p: [f64; 3]) -> f64 {
             &Ball::new(*radius),
         ),
         Solid::Convex { frame, hull, .. } => query::distance(&at, &ball, &rotation(frame), &**hull),
+        Solid::Mesh { frame, mesh, scale } => {
+            // In the file's units: the point moved into the mesh's frame and unscaled.
+            let local = rotation(frame).inverse_transform_point(&point(p));
+            let at = Isometry::translation(local.x / scale, local.y / scale, local.z / scale);
+            query::distance(&at, &ball, &Isometry::identity(), mesh.trimesh()).map(|d| d * scale)
+        }
     };
     d.unwrap_or(f64::NAN)
 }

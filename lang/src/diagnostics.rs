@@ -195,6 +195,13 @@ pub(crate) enum Problem {
         name: String,
         reason: &'static str,
     },
+    AssetOutside {
+        path: String,
+    },
+    AssetUnusable {
+        path: String,
+        reason: String,
+    },
     Internal {
         message: String,
     },
@@ -256,12 +263,14 @@ pub(crate) enum Code {
     NotPositiveDefinite,
     InvalidBounds,
     DegenerateShape,
+    AssetOutside,
+    AssetUnusable,
     Internal,
 }
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 41] = [
+    pub(crate) const ALL: [Code; 43] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -302,6 +311,8 @@ impl Code {
         Code::NotPositiveDefinite,
         Code::InvalidBounds,
         Code::DegenerateShape,
+        Code::AssetOutside,
+        Code::AssetUnusable,
         Code::Internal,
     ];
 
@@ -348,6 +359,8 @@ impl Code {
             Code::NotPositiveDefinite => "seqasub::not_positive_definite",
             Code::InvalidBounds => "seqasub::invalid_bounds",
             Code::DegenerateShape => "seqasub::degenerate_shape",
+            Code::AssetOutside => "seqasub::asset_outside",
+            Code::AssetUnusable => "seqasub::asset_unusable",
             Code::Internal => "seqasub::internal",
         }
     }
@@ -395,6 +408,8 @@ impl Code {
             Code::NotPositiveDefinite => "correlations that do not form a valid covariance",
             Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
             Code::DegenerateShape => "a convex hull with no volume (fewer than four points, or all in one plane)",
+            Code::AssetOutside => "a mesh file outside the hierarchy file's directory (an absolute path or `..`)",
+            Code::AssetUnusable => "a mesh file that is missing, unreadable, too large, not OBJ or STL, or has no volume",
             Code::Internal => "a bug in seqasub; please report it",
         }
     }
@@ -460,6 +475,8 @@ impl Problem {
             Problem::NotPositiveDefinite { .. } => Code::NotPositiveDefinite,
             Problem::InvalidBounds { .. } => Code::InvalidBounds,
             Problem::DegenerateShape { .. } => Code::DegenerateShape,
+            Problem::AssetOutside { .. } => Code::AssetOutside,
+            Problem::AssetUnusable { .. } => Code::AssetUnusable,
             Problem::Internal { .. } => Code::Internal,
         }
     }
@@ -715,6 +732,16 @@ impl Problem {
                 "no volume".into(),
                 Some("give at least four points that are not all in one plane".into()),
             ),
+            Problem::AssetOutside { path } => d(
+                format!("the mesh file `{path}` is outside the hierarchy's directory"),
+                "not below this file's directory".into(),
+                Some("give a relative path without `..`, e.g. `assets/bracket.obj`, next to the .hier file".into()),
+            ),
+            Problem::AssetUnusable { path, reason } => d(
+                format!("cannot use the mesh file `{path}`: {reason}"),
+                "this file".into(),
+                Some("meshes are OBJ or STL (ASCII or binary) files of at most 16 MiB and 200 000 triangles".into()),
+            ),
             Problem::Internal { message } => d(
                 format!("internal error: {message}"),
                 "while compiling this".into(),
@@ -767,6 +794,18 @@ impl Diagnostic {
             span,
             related: Vec::new(),
         }
+    }
+
+    /// The diagnostic of a mesh file that a loader could not use, on the span of its path
+    /// (`seqasub::asset_unusable`): missing, unreadable, oversized or degenerate, as `reason` says.
+    pub fn asset_unusable(asset: &crate::tree::Asset, reason: impl Into<String>) -> Diagnostic {
+        Diagnostic::new(
+            Problem::AssetUnusable {
+                path: asset.path.clone(),
+                reason: reason.into(),
+            },
+            Span::new(asset.at.0, asset.at.1),
+        )
     }
 
     pub(crate) fn with_related(mut self, span: Span, label: impl Into<String>) -> Diagnostic {

@@ -7,6 +7,8 @@
 //! a new shape, start or termination term is a compile error wherever it is not yet handled.
 
 use serde::{Deserialize, Serialize};
+use std::any::Any;
+use std::sync::{Arc, OnceLock};
 
 /// Index of a world parameter in `TaskTree::params`.
 pub type ParamId = usize;
@@ -373,6 +375,21 @@ pub enum Shape {
         /// Its orientation.
         rotation: Orientation,
     },
+    /// A triangle mesh read from a file (OBJ or STL), in the solid's own frame, scaled.
+    Mesh {
+        /// The name the file gives it.
+        name: String,
+        /// Its `///` documentation comment.
+        doc: Option<String>,
+        /// The mesh file.
+        file: Asset,
+        /// A uniform scale of the file's coordinates (the file's unit in metres: 0.001 for mm).
+        scale: Expr,
+        /// Where the mesh's origin is in the world (m).
+        center: VecExpr,
+        /// Its orientation.
+        rotation: Orientation,
+    },
     /// The ground plane `z = height`, infinite and below everything.
     Floor {
         /// Its `///` documentation comment.
@@ -382,6 +399,66 @@ pub enum Shape {
     },
 }
 
+/// A file a shape refers to, as the `.hier` file writes it. The front end never reads it: a
+/// loader (the command line, or `seqasub::mesh::load_assets`) reads it and attaches the triangles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Asset {
+    /// The path as written, relative to the `.hier` file's directory, with `/` separators.
+    pub path: String,
+    /// Where the quoted path is in the source (byte offsets), for diagnostics about the file.
+    pub at: (usize, usize),
+    /// The triangles, once a loader has read the file (never serialised).
+    #[serde(skip)]
+    pub mesh: Option<Arc<MeshData>>,
+}
+
+/// A loaded triangle mesh: vertices, triangles (indices into them) and the file's hash.
+pub struct MeshData {
+    /// The vertices, in the file's coordinates.
+    pub vertices: Vec<[f64; 3]>,
+    /// The triangles, as indices into `vertices`.
+    pub triangles: Vec<[u32; 3]>,
+    /// A hash of the file's bytes (what a run log records and a replay checks).
+    pub hash: String,
+    /// What the engine derives from the mesh once (its bounding-volume hierarchy).
+    derived: OnceLock<Arc<dyn Any + Send + Sync>>,
+}
+
+impl MeshData {
+    /// A mesh of these vertices and triangles, from a file with this hash.
+    pub fn new(vertices: Vec<[f64; 3]>, triangles: Vec<[u32; 3]>, hash: String) -> MeshData {
+        MeshData {
+            vertices,
+            triangles,
+            hash,
+            derived: OnceLock::new(),
+        }
+    }
+
+    /// What `make` derives from this mesh, made once and shared by every later caller (the
+    /// engine keeps its BVH here; `None` if a value of another type was stored first).
+    pub fn derived<T: Any + Send + Sync>(&self, make: impl FnOnce(&MeshData) -> T) -> Option<Arc<T>> {
+        let value = self.derived.get_or_init(|| Arc::new(make(self)));
+        Arc::clone(value).downcast::<T>().ok()
+    }
+}
+
+impl PartialEq for MeshData {
+    fn eq(&self, other: &MeshData) -> bool {
+        self.hash == other.hash && self.vertices == other.vertices && self.triangles == other.triangles
+    }
+}
+
+impl std::fmt::Debug for MeshData {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MeshData")
+            .field("vertices", &self.vertices.len())
+            .field("triangles", &self.triangles.len())
+            .field("hash", &self.hash)
+            .finish()
+    }
+}
+
 impl Shape {
     /// The name the file gives the shape (`None` for the floor).
     pub fn name(&self) -> Option<&str> {
@@ -389,7 +466,8 @@ impl Shape {
             Shape::Box { name, .. }
             | Shape::Cylinder { name, .. }
             | Shape::Sphere { name, .. }
-            | Shape::Convex { name, .. } => Some(name),
+            | Shape::Convex { name, .. }
+            | Shape::Mesh { name, .. } => Some(name),
             Shape::Floor { .. } => None,
         }
     }
@@ -684,6 +762,22 @@ impl TaskTree {
         particles as u64 * per_particle
     }
 
+    /// The files the shapes refer to (meshes), in the order of the shapes.
+    pub fn assets(&self) -> impl Iterator<Item = &Asset> {
+        self.shapes.iter().filter_map(|s| match s {
+            Shape::Mesh { file, .. } => Some(file),
+            _ => None,
+        })
+    }
+
+    /// The files the shapes refer to, for a loader to attach their meshes.
+    pub fn assets_mut(&mut self) -> impl Iterator<Item = &mut Asset> {
+        self.shapes.iter_mut().filter_map(|s| match s {
+            Shape::Mesh { file, .. } => Some(file),
+            _ => None,
+        })
+    }
+
     /// The task with this name.
     pub fn task_by_name(&self, name: &str) -> Option<TaskId> {
         self.tasks.iter().position(|t| t.name == name)
@@ -708,6 +802,53 @@ impl TaskTree {
     pub fn from_ron(text: &str) -> Result<TaskTree, ron::error::SpannedError> {
         ron::from_str(text)
     }
+}
+
+/// Whether points span a volume: some four of them are not in one plane (relative to the points'
+/// extent, so that the answer does not depend on the unit).
+pub fn spans_volume(points: &[[f64; 3]]) -> bool {
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let Some(&o) = points.first() else { return false };
+    let extent = points
+        .iter()
+        .map(|p| dot(sub(*p, o), sub(*p, o)).sqrt())
+        .fold(0.0, f64::max);
+    if extent <= 0.0 {
+        return false;
+    }
+    // The point farthest from the first, then the one farthest from their line, then the one
+    // farthest from their plane.
+    let far = |score: &dyn Fn([f64; 3]) -> f64| {
+        points
+            .iter()
+            .copied()
+            .max_by(|a, b| score(*a).total_cmp(&score(*b)))
+            .unwrap_or(o)
+    };
+    let a = far(&|p| dot(sub(p, o), sub(p, o)));
+    let line = sub(a, o);
+    let b = far(&|p| {
+        let c = cross(line, sub(p, o));
+        dot(c, c)
+    });
+    let normal = cross(line, sub(b, o));
+    let area = dot(normal, normal).sqrt();
+    if area <= 1e-12 * extent * extent {
+        return false;
+    }
+    let height = points
+        .iter()
+        .map(|p| (dot(normal, sub(*p, o)) / area).abs())
+        .fold(0.0, f64::max);
+    height > 1e-9 * extent
 }
 
 #[cfg(test)]

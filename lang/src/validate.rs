@@ -146,6 +146,29 @@ impl TaskTree {
                     }
                     orientation(rotation, n, &what)?;
                 }
+                Shape::Mesh {
+                    name,
+                    file,
+                    scale,
+                    center,
+                    rotation,
+                    ..
+                } => {
+                    let what = format!("mesh `{name}`");
+                    vec_expr(center, n, &what)?;
+                    expr(scale, n, &what)?;
+                    orientation(rotation, n, &what)?;
+                    let mesh = file.mesh.as_ref().ok_or_else(|| {
+                        format!("{what}: its file `{}` was not loaded (seqasub::mesh::load_assets)", file.path)
+                    })?;
+                    let count = mesh.vertices.len();
+                    check(mesh.triangles.iter().flatten().all(|&i| (i as usize) < count), || {
+                        format!("{what}: a triangle refers to a vertex it does not have")
+                    })?;
+                    check(mesh.vertices.iter().flatten().all(|v| v.is_finite()), || {
+                        format!("{what}: a vertex is not finite")
+                    })?;
+                }
                 Shape::Floor { height, .. } => expr(height, n, "the floor")?,
             }
         }

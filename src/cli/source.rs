@@ -34,6 +34,18 @@ pub fn read(path: &Path) -> Result<String, String> {
 /// file has one, and while reading otherwise (a pipe, `/dev/zero`): at most `limit + 1` bytes are
 /// ever read.
 pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, String> {
+    let bytes = read_bytes(path, limit, what)?;
+    let name = path.display();
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// Read a file of at most `limit` bytes (`read_limited`, without the text check).
+pub fn read_bytes(path: &Path, limit: u64, what: &str) -> Result<Vec<u8>, String> {
     use std::io::Read;
     let name = path.display();
     if path.is_dir() {
@@ -58,25 +70,40 @@ pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, Strin
     if bytes.len() as u64 > limit {
         return Err(too_large());
     }
-    String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )
-    })
+    Ok(bytes)
 }
 
+/// Read and compile a hierarchy file, then read the mesh files it refers to (below its
+/// directory) and attach them.
 pub fn load(path: &Path) -> Result<(String, TaskTree), SourceError> {
     let text = read(path).map_err(SourceError::Io)?;
-    match seqasub::compile(&text) {
-        Ok(tree) => Ok((text, tree)),
-        Err(error) => Err(SourceError::Diagnostics {
-            name: path.display().to_string(),
-            text,
-            omitted: error.omitted(),
-            diagnostics: error.into_diagnostics(),
-        }),
+    let diagnostics = |text: String, omitted: usize, diagnostics: Vec<Diagnostic>| SourceError::Diagnostics {
+        name: path.display().to_string(),
+        text,
+        omitted,
+        diagnostics,
+    };
+    let mut tree = match seqasub::compile(&text) {
+        Ok(tree) => tree,
+        Err(error) => return Err(diagnostics(text, error.omitted(), error.into_diagnostics())),
+    };
+    if let Err(found) = load_meshes(&mut tree, path) {
+        return Err(diagnostics(text, 0, found));
     }
+    Ok((text, tree))
+}
+
+/// Attach the meshes of `tree`, read relative to the directory of the file at `hier`.
+pub fn load_meshes(tree: &mut TaskTree, hier: &Path) -> Result<(), Vec<Diagnostic>> {
+    let base = hier.parent().unwrap_or(Path::new(""));
+    seqasub::mesh::load_assets(tree, |asset| {
+        let file = base.join(&asset.path);
+        read_bytes(&file, seqasub::mesh::MAX_MESH_BYTES, "a mesh file").map_err(|e| {
+            // The diagnostic names the path as written; say where it was looked for.
+            let e = e.trim_start_matches("error: ");
+            e.to_string()
+        })
+    })
 }
 
 /// Whether stderr wants colour.

@@ -195,6 +195,7 @@ const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
 const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
 const SPHERE_FIELDS: &[&str] = &["center", "radius"];
 const CONVEX_FIELDS: &[&str] = &["points", "center", "roll", "pitch", "yaw"];
+const MESH_FIELDS: &[&str] = &["file", "scale", "center", "roll", "pitch", "yaw"];
 
 impl<'a> Compiler<'a> {
     fn report(&mut self, problem: Problem, span: Span) {
@@ -589,7 +590,7 @@ impl<'a> Compiler<'a> {
                     doc,
                     name,
                     fields,
-                    span,
+                    ..
                 } => {
                     if let Some(first) = names.get(name.name.as_str()) {
                         let first = *first;
@@ -606,7 +607,7 @@ impl<'a> Compiler<'a> {
                         continue;
                     }
                     names.insert(name.name.as_str(), name.span);
-                    match self.solid(*kind, doc, name, fields, *span) {
+                    match self.solid(*kind, doc, name, fields) {
                         Some(shape) => shapes.push(shape),
                         None => ok = false,
                     }
@@ -624,7 +625,6 @@ impl<'a> Compiler<'a> {
         doc: &Option<String>,
         name: &ast::Ident,
         fields: &'a [ast::Field],
-        span: Span,
     ) -> Option<Shape> {
         use ast::SolidKind as K;
         let (known, required): (&'static [&'static str], &[(&'static str, &'static str)]) = match kind {
@@ -648,15 +648,7 @@ impl<'a> Compiler<'a> {
                 CONVEX_FIELDS,
                 &[("points", "points [[0, 0, 0], [1 cm, 0, 0], [0, 1 cm, 0], [0, 0, 1 cm]]")],
             ),
-            K::Mesh => {
-                return self.fail(
-                    Problem::ClauseNotAllowed {
-                        clause: "mesh",
-                        reason: "meshes are not supported yet; describe the object with boxes, cylinders or convex hulls",
-                    },
-                    span,
-                );
-            }
+            K::Mesh => (MESH_FIELDS, &[("file", "file \"assets/bracket.obj\"")]),
         };
         let word = kind.word();
         let fields = self.fields(word, fields, known);
@@ -748,7 +740,31 @@ impl<'a> Compiler<'a> {
                     radius: radius?,
                 }
             }
-            K::Convex | K::Mesh => {
+            K::Mesh => {
+                let file = fields.get("file").and_then(|e| self.asset(e));
+                let scale = match fields.get("scale") {
+                    Some(e) => self.scalar(e, "a mesh's scale", Dim::NONE).and_then(|v| match v {
+                        Expr::Const(c) if c <= 0.0 => self.fail(
+                            Problem::NotPositive {
+                                what: "a mesh's scale",
+                                value: c,
+                            },
+                            e.span,
+                        ),
+                        v => Some(v),
+                    }),
+                    None => Some(Expr::Const(1.0)),
+                };
+                Shape::Mesh {
+                    name: name_text,
+                    doc: doc.clone(),
+                    file: file?,
+                    scale: scale?,
+                    center: center?,
+                    rotation: rotation?,
+                }
+            }
+            K::Convex => {
                 let points = fields.get("points").and_then(|e| self.hull_points(e, name));
                 Shape::Convex {
                     name: name_text,
@@ -760,6 +776,34 @@ impl<'a> Compiler<'a> {
             }
         };
         ok.then_some(shape)
+    }
+
+    /// A mesh's `file "PATH"`: a quoted relative path that stays below the `.hier` file's
+    /// directory. The file is not read here.
+    fn asset(&mut self, e: &'a ast::Expr) -> Option<Asset> {
+        let ast::ExprKind::Text(path) = &e.kind else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a mesh's file",
+                    expected: "a quoted path".into(),
+                    found: "an expression".into(),
+                },
+                e.span,
+            );
+        };
+        let outside = path.is_empty()
+            || path.starts_with('/')
+            || path.starts_with('\\')
+            || path.as_bytes().get(1) == Some(&b':')
+            || path.split(['/', '\\']).any(|part| part == "..");
+        if outside {
+            return self.fail(Problem::AssetOutside { path: path.clone() }, e.span);
+        }
+        Some(Asset {
+            path: path.clone(),
+            at: (e.span.start, e.span.end),
+            mesh: None,
+        })
     }
 
     /// A convex hull's `points [[x, y, z], ...]`: at least four, at most `MAX_HULL_POINTS`, and,
@@ -805,7 +849,7 @@ impl<'a> Compiler<'a> {
             .collect();
         let reason = if points.len() < 4 {
             Some("it has fewer than four points")
-        } else if known.is_some_and(|k| !has_volume(&k)) {
+        } else if known.is_some_and(|k| !spans_volume(&k)) {
             Some("its points all lie in one plane")
         } else {
             None
@@ -1446,52 +1490,6 @@ pub(crate) fn positive_definite(matrix: &[Vec<f64>]) -> bool {
     true
 }
 
-/// Whether points span a volume: some four of them are not in one plane (relative to the points'
-/// extent, so that the answer does not depend on the unit).
-fn has_volume(points: &[[f64; 3]]) -> bool {
-    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let cross = |a: [f64; 3], b: [f64; 3]| {
-        [
-            a[1] * b[2] - a[2] * b[1],
-            a[2] * b[0] - a[0] * b[2],
-            a[0] * b[1] - a[1] * b[0],
-        ]
-    };
-    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let Some(&o) = points.first() else { return false };
-    let extent = points
-        .iter()
-        .map(|p| dot(sub(*p, o), sub(*p, o)).sqrt())
-        .fold(0.0, f64::max);
-    if extent <= 0.0 {
-        return false;
-    }
-    // The point farthest from the first, then the one farthest from their line, then the one
-    // farthest from their plane.
-    let far = |score: &dyn Fn([f64; 3]) -> f64| {
-        points
-            .iter()
-            .copied()
-            .max_by(|a, b| score(*a).total_cmp(&score(*b)))
-            .unwrap_or(o)
-    };
-    let a = far(&|p| dot(sub(p, o), sub(p, o)));
-    let line = sub(a, o);
-    let b = far(&|p| {
-        let c = cross(line, sub(p, o));
-        dot(c, c)
-    });
-    let normal = cross(line, sub(b, o));
-    let area = dot(normal, normal).sqrt();
-    if area <= 1e-12 * extent * extent {
-        return false;
-    }
-    let height = points
-        .iter()
-        .map(|p| (dot(normal, sub(*p, o)) / area).abs())
-        .fold(0.0, f64::max);
-    height > 1e-9 * extent
-}
 
 #[cfg(test)]
 mod tests {
