@@ -68,11 +68,12 @@ mod belief;
 mod gain;
 mod interp;
 pub mod log;
-pub mod mesh;
 #[allow(missing_docs)]
 mod math;
+pub mod mesh;
 mod motion;
 pub mod seed;
+mod sweep;
 mod trajectory;
 #[allow(missing_docs)]
 mod world;

@@ -57,6 +57,27 @@ pub struct ChildScore {
     pub score: Option<f64>,
 }
 
+/// A mesh file a run used: its path as the hierarchy writes it, and the hash of its bytes.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct AssetRecord {
+    /// The path, relative to the hierarchy file's directory.
+    pub path: String,
+    /// `fingerprint_bytes` of the file.
+    pub hash: String,
+}
+
+impl AssetRecord {
+    /// The records of a tree's loaded assets, in the order of its shapes.
+    pub fn of(tree: &TaskTree) -> Vec<AssetRecord> {
+        tree.assets()
+            .map(|a| AssetRecord {
+                path: a.path.clone(),
+                hash: a.mesh.as_ref().map_or_else(String::new, |m| m.hash.clone()),
+            })
+            .collect()
+    }
+}
+
 /// One event of a run, as the log writes it: a JSON object tagged by `"event"`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "event", rename_all = "snake_case")]
@@ -90,6 +111,9 @@ pub enum Event {
         /// The policy that chose the actions (`seqasub run --policy`); older logs are hierarchical.
         #[serde(default = "hierarchical")]
         policy: String,
+        /// The mesh files the tree refers to, with their hashes (absent when there are none).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        assets: Vec<AssetRecord>,
     },
     /// A task started.
     TaskEntered {

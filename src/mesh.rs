@@ -28,7 +28,11 @@ pub fn load_assets(
             Err(reason) => diagnostics.push(Diagnostic::asset_unusable(asset, reason)),
         }
     }
-    if diagnostics.is_empty() { Ok(()) } else { Err(diagnostics) }
+    if diagnostics.is_empty() {
+        Ok(())
+    } else {
+        Err(diagnostics)
+    }
 }
 
 /// Parse a mesh file's bytes, by its extension (`.obj`, `.stl`), into triangles; refuse a file
@@ -178,7 +182,11 @@ mod tests {
             ("a.obj", b"".as_slice(), "no triangles"),
             ("a.ply", TETRAHEDRON.as_bytes(), "neither"),
             ("a.stl", b"\x00\x01garbage".as_slice(), "not a readable STL"),
-            ("a.obj", b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n".as_slice(), "finite"),
+            (
+                "a.obj",
+                b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n".as_slice(),
+                "finite",
+            ),
             ("a.obj", b"v 0 0 0\nf 1 2 3\n".as_slice(), "OBJ"),
         ] {
             let error = parse(path, bytes).expect_err(path);

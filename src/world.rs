@@ -207,6 +207,8 @@ pub enum Solid {
 #[derive(Debug)]
 pub struct ParryMesh {
     trimesh: TriMesh,
+    /// The same triangles for the closed-form ball sweep (`sweep.rs`).
+    sweep: crate::sweep::SweepMesh,
     bound: f64,
 }
 
@@ -216,9 +218,10 @@ impl ParryMesh {
         let built = data.derived(|d| {
             let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
             let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
+            let sweep = crate::sweep::SweepMesh::new(&d.vertices, &d.triangles);
             TriMesh::new(vertices, d.triangles.clone())
                 .ok()
-                .map(|trimesh| Arc::new(ParryMesh { trimesh, bound }))
+                .map(|trimesh| Arc::new(ParryMesh { trimesh, sweep, bound }))
         })?;
         (*built).clone()
     }
@@ -403,7 +406,7 @@ impl Solid {
     /// The ball cast against this solid with parry alone (the reference of the closed forms).
     pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
         if let Solid::Mesh { frame, mesh, scale } = self {
-            return mesh_cast(frame, mesh, *scale, radius, s);
+            return mesh_cast_parry(frame, mesh, *scale, radius, s);
         }
         let ball = Ball::new(radius);
         let ball_pose = Pose::translation(s.start.x, s.start.y, s.start.z);
@@ -528,8 +531,16 @@ impl Solid {
 }
 
 /// Ball against mesh: the segment and the ball moved into the mesh's frame and scaled to the
-/// file's units, cast with parry against the shared BVH.
+/// file's units, swept in closed form through the shared hierarchy (`sweep.rs`).
 fn mesh_cast(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: &Segment) -> Option<f64> {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]).map(|v| v / scale);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let t = mesh.sweep.cast(o, d, radius / scale, s.max_length / scale)?;
+    Some(t * scale)
+}
+
+/// `mesh_cast` by parry's shape cast against its triangle mesh (the reference).
+fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: &Segment) -> Option<f64> {
     let o = frame.local_point([s.start.x, s.start.y, s.start.z]).map(|v| v / scale);
     let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
     let ball = Ball::new(radius / scale);
@@ -949,22 +960,23 @@ impl Hulls {
                 _ => None,
             })
             .collect();
-        let hulls = tree.shapes
-                .iter()
-                .map(|shape| match shape {
-                    Shape::Convex { points, .. } => {
-                        let known: Option<Vec<[f64; 3]>> = points
-                            .iter()
-                            .map(|p| {
-                                let v = eval_vec(p, &[]);
-                                p.iter().all(|e| matches!(e, crate::tree::Expr::Const(_))).then_some(v)
-                            })
-                            .collect();
-                        known.and_then(|k| hull(&k))
-                    }
-                    _ => None,
-                })
-                .collect();
+        let hulls = tree
+            .shapes
+            .iter()
+            .map(|shape| match shape {
+                Shape::Convex { points, .. } => {
+                    let known: Option<Vec<[f64; 3]>> = points
+                        .iter()
+                        .map(|p| {
+                            let v = eval_vec(p, &[]);
+                            p.iter().all(|e| matches!(e, crate::tree::Expr::Const(_))).then_some(v)
+                        })
+                        .collect();
+                    known.and_then(|k| hull(&k))
+                }
+                _ => None,
+            })
+            .collect();
         Hulls { hulls, meshes }
     }
 }

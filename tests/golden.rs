@@ -44,14 +44,29 @@ fn relative(path: &Path) -> String {
     path.to_string_lossy().replace('\\', "/")
 }
 
+/// Attach the tree's meshes, read (as the command line does) below the case's directory.
+fn load_meshes(tree: &mut seqasub::TaskTree, file: &Path) -> Result<(), Vec<seqasub::Diagnostic>> {
+    let base = file.parent().expect("a case's directory").to_path_buf();
+    seqasub::mesh::load_assets(tree, |asset| {
+        std::fs::read(base.join(&asset.path)).map_err(|e| format!("cannot read it ({})", e.kind()))
+    })
+}
+
+/// A case compiled and its meshes loaded, or its diagnostics.
+fn build(source: &str, file: &Path) -> Result<seqasub::TaskTree, Vec<seqasub::Diagnostic>> {
+    let mut tree = seqasub::compile(source).map_err(|e| e.into_diagnostics())?;
+    load_meshes(&mut tree, file)?;
+    Ok(tree)
+}
+
 fn check_ok(files: Vec<PathBuf>, expected_dir: Option<&str>) {
     let mut failures = Vec::new();
     for file in files {
         let source = std::fs::read_to_string(&file).expect("read case");
-        let tree = match seqasub::compile(&source) {
+        let tree = match build(&source, &file) {
             Ok(tree) => tree,
-            Err(error) => {
-                failures.push(render(error.diagnostics(), &relative(&file), &source, false));
+            Err(diagnostics) => {
+                failures.push(render(&diagnostics, &relative(&file), &source, false));
                 continue;
             }
         };
@@ -60,6 +75,9 @@ fn check_ok(files: Vec<PathBuf>, expected_dir: Option<&str>) {
         }
         let ron = tree.to_ron().expect("a compiled tree writes as RON");
         let back = seqasub::TaskTree::from_ron(&ron).expect("the RON of a tree parses");
+        // The RON holds no triangles: the meshes are read again from their files.
+        let mut back = back;
+        load_meshes(&mut back, &file).expect("the meshes load again");
         assert_eq!(back, tree, "{}: RON does not round-trip", file.display());
         assert_eq!(
             seqasub::compile(&source).ok().and_then(|t| t.to_ron().ok()),
@@ -98,10 +116,10 @@ fn err_cases_render_their_diagnostics() {
     assert!(files.len() >= 30, "at least 30 error cases");
     for file in files {
         let source = std::fs::read_to_string(&file).expect("read case");
-        match seqasub::compile(&source) {
+        match build(&source, &file) {
             Ok(_) => failures.push(format!("{} compiled without diagnostics", file.display())),
-            Err(error) => {
-                for d in error.diagnostics() {
+            Err(diagnostics) => {
+                for d in &diagnostics {
                     codes.insert(d.code());
                     assert!(
                         d.span().start <= d.span().end && d.span().end <= source.len(),
@@ -110,7 +128,7 @@ fn err_cases_render_their_diagnostics() {
                     );
                     assert_ne!(d.code(), "seqasub::internal", "{}: internal error", file.display());
                 }
-                let rendered = render(error.diagnostics(), &relative(&file), &source, false);
+                let rendered = render(&diagnostics, &relative(&file), &source, false);
                 failures.extend(compare(&file.with_extension("txt"), "#", &rendered));
             }
         }

@@ -409,7 +409,9 @@ impl Code {
             Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
             Code::DegenerateShape => "a convex hull with no volume (fewer than four points, or all in one plane)",
             Code::AssetOutside => "a mesh file outside the hierarchy file's directory (an absolute path or `..`)",
-            Code::AssetUnusable => "a mesh file that is missing, unreadable, too large, not OBJ or STL, or has no volume",
+            Code::AssetUnusable => {
+                "a mesh file that is missing, unreadable, too large, not OBJ or STL, or has no volume"
+            }
             Code::Internal => "a bug in seqasub; please report it",
         }
     }

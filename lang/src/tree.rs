@@ -401,7 +401,10 @@ pub enum Shape {
 
 /// A file a shape refers to, as the `.hier` file writes it. The front end never reads it: a
 /// loader (the command line, or `seqasub::mesh::load_assets`) reads it and attaches the triangles.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Two assets are equal when the file writes the same path at the same place, loaded or not (a
+/// tree read back from a log has no triangles); a run log holds the files' contents to the hashes
+/// in its header instead.
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Asset {
     /// The path as written, relative to the `.hier` file's directory, with `/` separators.
     pub path: String,
@@ -410,6 +413,12 @@ pub struct Asset {
     /// The triangles, once a loader has read the file (never serialised).
     #[serde(skip)]
     pub mesh: Option<Arc<MeshData>>,
+}
+
+impl PartialEq for Asset {
+    fn eq(&self, other: &Asset) -> bool {
+        self.path == other.path && self.at == other.at
+    }
 }
 
 /// A loaded triangle mesh: vertices, triangles (indices into them) and the file's hash.

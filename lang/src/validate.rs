@@ -159,7 +159,10 @@ impl TaskTree {
                     expr(scale, n, &what)?;
                     orientation(rotation, n, &what)?;
                     let mesh = file.mesh.as_ref().ok_or_else(|| {
-                        format!("{what}: its file `{}` was not loaded (seqasub::mesh::load_assets)", file.path)
+                        format!(
+                            "{what}: its file `{}` was not loaded (seqasub::mesh::load_assets)",
+                            file.path
+                        )
                     })?;
                     let count = mesh.vertices.len();
                     check(mesh.triangles.iter().flatten().all(|&i| (i as usize) < count), || {

@@ -34,8 +34,10 @@ fn comparable(event: &Event) -> Event {
             tree,
             source,
             policy,
+            assets,
             ..
         } => Event::Header {
+            assets,
             policy,
             version,
             file_hash,
@@ -53,6 +55,27 @@ fn comparable(event: &Event) -> Event {
     }
 }
 
+/// The tree's meshes are the files the log recorded: the same paths with the same hashes.
+pub fn same_assets(recorded: &[seqasub::log::AssetRecord], tree: &seqasub::TaskTree) -> Result<(), String> {
+    let now = seqasub::log::AssetRecord::of(tree);
+    for (was, is) in recorded.iter().zip(&now) {
+        if was != is {
+            return Err(format!(
+                "diverged: the log was recorded with the mesh `{}` of hash {}, now `{}` has hash {}",
+                was.path, was.hash, is.path, is.hash
+            ));
+        }
+    }
+    if recorded.len() != now.len() {
+        return Err(format!(
+            "diverged: the log was recorded with {} mesh files, the hierarchy now has {}",
+            recorded.len(),
+            now.len()
+        ));
+    }
+    Ok(())
+}
+
 pub fn replay(args: &ReplayArgs) -> ExitCode {
     let recording = match read_recording(&args.log) {
         Ok(r) => r,
@@ -66,6 +89,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file_hash,
         file,
         source: recorded_source,
+        assets: recorded_assets,
         ..
     } = recording.header()
     else {
@@ -114,6 +138,23 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         },
         None => (**tree).clone(),
     };
+    let mut tree = tree;
+    // Meshes: read below the hierarchy's directory (the file given, or the one the log names),
+    // and hold them to the hashes the log recorded.
+    if args.file.is_none()
+        && let Err(found) = source::load_meshes(&mut tree, std::path::Path::new(file))
+    {
+        let name = format!("{file} (recorded in the log)");
+        eprint!(
+            "{}",
+            seqasub::diagnostics::render(&found, &name, recorded_source, source::colour())
+        );
+        return ExitCode::from(1);
+    }
+    if let Err(message) = same_assets(recorded_assets, &tree) {
+        eprintln!("{message}");
+        return ExitCode::from(1);
+    }
     let header = match recorded(&recording, &tree) {
         Ok(h) => h,
         Err(message) => {

@@ -292,13 +292,16 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
         None if args.replay.is_some() => return Err(Failure::usage("error: `--replay LOG` needs `--backend replay`")),
         None => None,
     };
-    if let Some((header, _)) = &replay {
+    if let Some((header, recording)) = &replay {
         if header.file_hash != file_hash {
             return Err(Failure::fault(format!(
                 "error: replay diverged before step 1: the log was recorded from a file with hash {}, `{}` has hash {file_hash}",
                 header.file_hash,
                 args.file.display()
             )));
+        }
+        if let Event::Header { assets, .. } = recording.header() {
+            super::replay::same_assets(assets, &tree).map_err(|m| Failure::fault(format!("error: replay {m}")))?;
         }
         if args.truth.is_some() {
             return Err(Failure::usage(

@@ -514,6 +514,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             prior: self.summary(),
             tree: Box::new(self.tree.clone()),
             policy: self.options.policy.name().to_string(),
+            assets: crate::log::AssetRecord::of(self.tree),
         };
         self.emit(header)?;
         self.options.policy.check(self.tree).map_err(RunError::Policy)?;

@@ -7,9 +7,19 @@
 use seqasub::log::{Event, JsonLines, Recording};
 use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, Simulator, TaskTree};
 
-/// Check one source; `Err` says what broke (the caller shows the source).
+/// Check one source; `Err` says what broke (the caller shows the source). Its mesh files are
+/// read below `hierarchies/` (the shipped files' directory).
 pub fn check_source(source: &str) -> Result<(), String> {
-    let tree = match seqasub::compile(source) {
+    let compiled = seqasub::compile(source).and_then(|mut tree| {
+        let loaded = seqasub::mesh::load_assets(&mut tree, |asset| {
+            std::fs::read(std::path::Path::new("hierarchies").join(&asset.path)).map_err(|e| e.to_string())
+        });
+        match loaded {
+            Ok(()) => Ok(tree),
+            Err(diagnostics) => Err(seqasub::CompileError::from_diagnostics(diagnostics, source)),
+        }
+    });
+    let tree = match compiled {
         Ok(tree) => tree,
         Err(error) => {
             for d in error.diagnostics() {

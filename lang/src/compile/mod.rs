@@ -78,6 +78,20 @@ pub struct CompileError {
 }
 
 impl CompileError {
+    /// The error of these diagnostics in `source` (a mesh loader's, after the compiler's
+    /// succeeded), sorted by position and kept to `MAX_DIAGNOSTICS`.
+    pub fn from_diagnostics(mut diagnostics: Vec<Diagnostic>, source: &str) -> CompileError {
+        diagnostics.sort_by_key(|d| (d.span().start, d.span().end));
+        let omitted = diagnostics.len().saturating_sub(MAX_DIAGNOSTICS);
+        diagnostics.truncate(MAX_DIAGNOSTICS);
+        CompileError {
+            diagnostics,
+            omitted,
+            source: source.to_string(),
+            name: DEFAULT_NAME.to_string(),
+        }
+    }
+
     /// Name the source (a file's path) in the rendered positions.
     pub fn with_name(mut self, name: impl Into<String>) -> CompileError {
         self.name = name.into();
@@ -1489,7 +1503,6 @@ pub(crate) fn positive_definite(matrix: &[Vec<f64>]) -> bool {
     }
     true
 }
-
 
 #[cfg(test)]
 mod tests {

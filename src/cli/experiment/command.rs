@@ -260,7 +260,19 @@ fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
         }
     };
     let tree = match seqasub::compile(&merged.manifest.source) {
-        Ok(t) => t,
+        Ok(mut t) => {
+            // The figures draw the meshes: read them below the directory of the file the
+            // manifests name.
+            if let Err(found) = source::load_meshes(&mut t, std::path::Path::new(&merged.manifest.file)) {
+                let name = format!("{} (recorded in the manifests)", merged.manifest.file);
+                eprint!(
+                    "{}",
+                    seqasub::diagnostics::render(&found, &name, &merged.manifest.source, source::colour())
+                );
+                return ExitCode::from(1);
+            }
+            t
+        }
         Err(_) => {
             eprintln!(
                 "error: the hierarchy recorded in the manifests (`{}`) no longer compiles with this seqasub",
