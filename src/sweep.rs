@@ -12,6 +12,9 @@ struct Tri {
     c: [f64; 3],
     /// The unit normal (zero for a triangle with no area).
     n: [f64; 3],
+    /// Its bounding box, for a cheap rejection before the sweep.
+    low: [f64; 3],
+    high: [f64; 3],
 }
 
 /// A node of the hierarchy: a box and either two children or a run of triangles.
@@ -68,7 +71,9 @@ impl SweepMesh {
                 let n = cross(sub(b, a), sub(c, a));
                 let len = dot(n, n).sqrt();
                 let n = if len > 0.0 { n.map(|v| v / len) } else { [0.0; 3] };
-                Tri { a, b, c, n }
+                let low = [0, 1, 2].map(|k| a[k].min(b[k]).min(c[k]));
+                let high = [0, 1, 2].map(|k| a[k].max(b[k]).max(c[k]));
+                Tri { a, b, c, n, low, high }
             })
             .collect();
         let mut order: Vec<u32> = (0..tris.len() as u32).collect();
@@ -117,20 +122,57 @@ impl SweepMesh {
         let inv = d.map(|v| if v != 0.0 { 1.0 / v } else { f64::INFINITY });
         let mut best = max;
         let mut found = false;
-        let mut stack = Vec::with_capacity(64);
-        stack.push(0usize);
-        while let Some(index) = stack.pop() {
+        // A fixed stack: the tree is at most 2 log2(n) + 2 deep (median splits), far below 128.
+        let mut stack = [(0usize, 0.0f64); 128];
+        let mut top = 0usize;
+        let push = |stack: &mut [(usize, f64); 128], top: &mut usize, item: (usize, f64)| {
+            if *top < stack.len() {
+                stack[*top] = item;
+                *top += 1;
+            }
+        };
+        match self.nodes.first().and_then(|root| slab(root, o, inv, radius, best)) {
+            Some(enter) => push(&mut stack, &mut top, (0, enter)),
+            None => return None,
+        }
+        while top > 0 {
+            top -= 1;
+            let (index, enter) = stack[top];
             let Some(node) = self.nodes.get(index) else { continue };
-            if !slab(node, o, inv, radius, best) {
+            if enter > best {
                 continue;
             }
             if node.count == 0 {
-                stack.push(node.first as usize);
-                stack.push(node.first as usize + 1);
+                // Nearer child last, so that it is searched first and `best` prunes the other.
+                let (a, b) = (node.first as usize, node.first as usize + 1);
+                let ta = self.nodes.get(a).and_then(|n| slab(n, o, inv, radius, best));
+                let tb = self.nodes.get(b).and_then(|n| slab(n, o, inv, radius, best));
+                match (ta, tb) {
+                    (Some(ta), Some(tb)) if ta <= tb => {
+                        push(&mut stack, &mut top, (b, tb));
+                        push(&mut stack, &mut top, (a, ta));
+                    }
+                    (Some(ta), Some(tb)) => {
+                        push(&mut stack, &mut top, (a, ta));
+                        push(&mut stack, &mut top, (b, tb));
+                    }
+                    (Some(ta), None) => push(&mut stack, &mut top, (a, ta)),
+                    (None, Some(tb)) => push(&mut stack, &mut top, (b, tb)),
+                    (None, None) => {}
+                }
                 continue;
             }
             let (first, count) = (node.first as usize, node.count as usize);
             for tri in self.tris.iter().skip(first).take(count) {
+                let near = Node {
+                    low: tri.low,
+                    high: tri.high,
+                    first: 0,
+                    count: 0,
+                };
+                if slab(&near, o, inv, radius, best).is_none() {
+                    continue;
+                }
                 if let Some(t) = sweep_triangle(tri, o, d, radius)
                     && t <= best
                 {
@@ -157,15 +199,15 @@ fn bounds(tris: &[Tri], order: &[u32]) -> ([f64; 3], [f64; 3]) {
     (low, high)
 }
 
-/// Whether the segment `[0, best]` of the ray meets the node's box grown by `radius`.
+/// Where the segment `[0, best]` of the ray enters the node's box grown by `radius`, if it meets it.
 #[inline]
-fn slab(node: &Node, o: [f64; 3], inv: [f64; 3], radius: f64, best: f64) -> bool {
+fn slab(node: &Node, o: [f64; 3], inv: [f64; 3], radius: f64, best: f64) -> Option<f64> {
     let (mut enter, mut exit) = (0.0f64, best);
     for k in 0..3 {
         let (lo, hi) = (node.low[k] - radius, node.high[k] + radius);
         if inv[k].is_infinite() {
             if o[k] < lo || o[k] > hi {
-                return false;
+                return None;
             }
             continue;
         }
@@ -173,7 +215,7 @@ fn slab(node: &Node, o: [f64; 3], inv: [f64; 3], radius: f64, best: f64) -> bool
         enter = enter.max(t1.min(t2));
         exit = exit.min(t1.max(t2));
     }
-    enter <= exit
+    (enter <= exit).then_some(enter)
 }
 
 /// The closest point of a triangle to `p` (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -228,10 +270,17 @@ fn entry(a: f64, b: f64, c: f64) -> Option<f64> {
 
 /// The ball's centre ray against one triangle grown by `r`.
 fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64) -> Option<f64> {
-    let q = closest_point(t, o);
-    let gap = sub(o, q);
-    if dot(gap, gap) <= r * r {
-        return Some(0.0);
+    let (s0, dn) = (dot(sub(o, t.a), t.n), dot(d, t.n));
+    if t.n != [0.0; 3] && s0.abs() > r && s0 * dn >= 0.0 {
+        // Farther than r from the plane and not moving towards it: never touches.
+        return None;
+    }
+    if s0.abs() <= r || t.n == [0.0; 3] {
+        let q = closest_point(t, o);
+        let gap = sub(o, q);
+        if dot(gap, gap) <= r * r {
+            return Some(0.0);
+        }
     }
     let mut best: Option<f64> = None;
     let mut take = |x: Option<f64>| {
@@ -242,7 +291,6 @@ fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64) -> Option<f64> {
         }
     };
     // The face, offset by r towards the ray's side.
-    let (s0, dn) = (dot(sub(o, t.a), t.n), dot(d, t.n));
     if t.n != [0.0; 3] && s0 * dn < 0.0 {
         let side = s0.signum();
         let time = (side * r - s0) / dn;

@@ -330,3 +330,65 @@ proptest! {
         prop_assert!(error.to_string().contains("the straight transfer to the motion's start ran into an object"), "{}", error);
     }
 }
+
+/// The shipped bracket, posed: its mesh is what the sweep and parry are compared on.
+fn bracket(frame: Frame) -> Solid {
+    let bytes = std::fs::read("hierarchies/assets/bracket.obj").expect("the shipped bracket");
+    let data = seqasub::mesh::parse("bracket.obj", &bytes).expect("the bracket parses");
+    let mesh = seqasub::kernels::ParryMesh::of(&data).expect("parry accepts it");
+    Solid::Mesh {
+        frame,
+        mesh,
+        scale: 0.001,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    /// The closed-form sweep of a ball against the bracket's 414 triangles agrees with parry's
+    /// shape cast against its triangle mesh, in any pose, from any side.
+    #[test]
+    fn the_mesh_sweep_matches_parry(
+        roll in -3.2f64..3.2, pitch in -1.5f64..1.5, yaw in -3.2f64..3.2,
+        theta in 0.0f64..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU,
+        ox in -0.12f64..0.12, oy in -0.07f64..0.07, oz in -0.05f64..0.15,
+        radius in 0.001f64..0.02,
+    ) {
+        let solid = bracket(Frame::new([0.0, 0.0, 0.7], [roll, pitch, yaw]));
+        let d = unit(theta, phi);
+        let start = point([ox - 0.5 * d.x, oy - 0.5 * d.y, 0.7 + oz - 0.5 * d.z]);
+        let s = Segment { start, direction: d, max_length: 1.0, guard: Guard::Contact };
+        agree(&solid, &s, radius)?;
+    }
+
+    /// A box written as a mesh of 12 triangles touches where the closed-form box does.
+    #[test]
+    fn a_box_as_a_mesh_is_the_box(
+        roll in -3.2f64..3.2, pitch in -1.5f64..1.5, yaw in -3.2f64..3.2,
+        sx in -0.6f64..0.6, sy in -0.6f64..0.6, sz in 0.0f64..1.4,
+        theta in 0.0f64..std::f64::consts::PI, phi in 0.0f64..std::f64::consts::TAU,
+        radius in 0.001f64..0.05,
+    ) {
+        let (h, frame) = ([0.2, 0.1, 0.05], Frame::new([0.0, 0.0, 0.7], [roll, pitch, yaw]));
+        let mut obj = String::new();
+        for x in [-h[0], h[0]] { for y in [-h[1], h[1]] { for z in [-h[2], h[2]] { obj.push_str(&format!("v {x} {y} {z}\n")); } } }
+        // Vertices 1..8 by (x, y, z) bits; two triangles per face.
+        for f in ["1 3 4 2", "5 6 8 7", "1 2 6 5", "3 7 8 4", "1 5 7 3", "2 4 8 6"] {
+            let v: Vec<&str> = f.split(' ').collect();
+            obj.push_str(&format!("f {} {} {}\nf {} {} {}\n", v[0], v[1], v[2], v[0], v[2], v[3]));
+        }
+        let data = seqasub::mesh::parse("box.obj", obj.as_bytes()).expect("a box");
+        let mesh = Solid::Mesh { frame, mesh: seqasub::kernels::ParryMesh::of(&data).expect("parry accepts it"), scale: 1.0 };
+        let solid = Solid::Box { frame, half: h };
+        let s = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: 2.0, guard: Guard::Contact };
+        // From outside the box (a mesh is a surface: from inside it touches the walls).
+        prop_assume!(solid.contact(radius, &Segment { max_length: 0.0, ..s }).is_none());
+        let (a, b) = (mesh.contact(radius, &s), solid.contact(radius, &s));
+        match (a, b) {
+            // Edge and corner touches of the box are parry's, to its tolerance.
+            (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "mesh {} vs box {}", a, b),
+            (a, b) => prop_assert_eq!(a, b),
+        }
+    }
+}

@@ -7,12 +7,15 @@ the mesh has a few hundred triangles, like a scanned part. The origin is on the 
 face, 100 mm from either end, midway across: the point the hierarchy's goal reaches.
 
 Run from this directory: python3 bracket.py > bracket.obj
+A finer mesh for benchmarks: python3 bracket.py 5.6 > bracket_fine.obj (cut at 5.6 mm: about 5 000
+triangles).
 """
 
 import math
+import sys
 
 L, W, T, H, U = 200.0, 100.0, 20.0, 140.0, 15.0  # base length, width, thickness; upright height, thickness
-STEP = 20.0
+STEP = float(sys.argv[1]) if len(sys.argv) > 1 else 20.0
 X0, Z0 = -100.0, -T  # the L's corner at the origin's offset
 
 vertices = []
@@ -65,7 +68,7 @@ for y, sign in ((y0, -1), (y1, 1)):
         else:
             rect((ox, y, oz), (0, 0, dz), (dx, 0, 0))
 
-print("# bracket.obj: written by bracket.py; an L-shaped bracket in millimetres")
+print(f"# written by bracket.py (squares of at most {STEP:g} mm); an L-shaped bracket in millimetres")
 print(f"# {len(vertices)} vertices, {len(faces)} triangles")
 for p in vertices:
     print("v {:g} {:g} {:g}".format(*p))

@@ -1,0 +1,131 @@
+//! The shipped object hierarchies localise what they claim to, over seeds 1-20, through the
+//! binary (`seqasub run --format json`): the shelf's six parameters within 5 mm in at least 19
+//! runs; the mug's position within 5 mm and its handle's angle within 3 deg in at least 19; the
+//! bracket's position within 5 mm and every angle within 2 deg, and its goal within 1 cm, in at
+//! least 18. Mesh files that are missing or that changed since a log was written are refused.
+
+mod common;
+
+use common::{seqasub, stderr, stdout};
+
+/// How many of seeds 1-20 put every listed parameter within its tolerance (metres, or degrees
+/// for the names in `angles`), and the largest goal error.
+fn accurate_runs(file: &str, tolerances: &[(&str, f64)], angles: &[&str]) -> (usize, f64) {
+    let mut good = 0;
+    let mut worst_goal = 0.0f64;
+    for seed in 1..=20 {
+        let o = seqasub(&["run", file, "--seed", &seed.to_string(), "--format", "json"]);
+        let report: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{file} seed {seed}: {e}\n{}", stderr(&o)));
+        let mut ok = true;
+        for (name, tolerance) in tolerances {
+            let truth = report["truth"][name].as_f64().expect("a true value");
+            let mean = report["posterior"][name]["mean"].as_f64().expect("an estimate");
+            let error = if angles.contains(name) {
+                (mean - truth).abs().to_degrees()
+            } else {
+                (mean - truth).abs()
+            };
+            ok &= error <= *tolerance;
+        }
+        good += usize::from(ok);
+        worst_goal = worst_goal.max(report["goal_error_m"].as_f64().expect("a goal error"));
+    }
+    (good, worst_goal)
+}
+
+#[test]
+fn the_shelf_finds_both_surfaces() {
+    let within = [
+        ("x", 0.005),
+        ("y", 0.005),
+        ("z", 0.005),
+        ("h", 0.005),
+        ("u", 0.005),
+        ("v", 0.005),
+    ];
+    let (good, _) = accurate_runs("hierarchies/shelf.hier", &within, &[]);
+    assert!(good >= 19, "{good} of 20 runs within 5 mm");
+}
+
+#[test]
+fn the_mug_and_its_handle() {
+    let within = [("x", 0.005), ("y", 0.005), ("phi", 3.0)];
+    let (good, _) = accurate_runs("hierarchies/mug.hier", &within, &["phi"]);
+    assert!(good >= 19, "{good} of 20 runs within 5 mm and 3 deg");
+}
+
+#[test]
+fn the_bracket_in_six_degrees_of_freedom() {
+    let within = [
+        ("x", 0.005),
+        ("y", 0.005),
+        ("z", 0.005),
+        ("roll", 2.0),
+        ("pitch", 2.0),
+        ("psi", 2.0),
+    ];
+    let (good, goal) = accurate_runs("hierarchies/bracket_6dof.hier", &within, &["roll", "pitch", "psi"]);
+    assert!(good >= 18, "{good} of 20 runs within 5 mm and 2 deg");
+    assert!(goal <= 0.01, "a goal {goal} m off");
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("assets")).expect("a scratch directory");
+    dir
+}
+
+#[test]
+fn a_missing_or_changed_mesh_file_is_refused() {
+    let dir = scratch("mesh_files");
+    let hier = dir.join("bracket.hier");
+    let source = std::fs::read_to_string("hierarchies/bracket_6dof.hier").expect("the shipped file");
+    std::fs::write(&hier, &source).expect("write");
+    let hier = hier.to_str().expect("a path");
+    // Missing: a diagnostic on the path, exit 1, for `check` and `run` alike.
+    for command in ["check", "run"] {
+        let o = seqasub(&[command, hier]);
+        assert_eq!(o.status.code(), Some(1), "{command}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(
+            e.contains("seqasub::asset_unusable") && e.contains("no such file"),
+            "{e}"
+        );
+        assert!(
+            e.contains("\"assets/bracket.obj\""),
+            "the diagnostic shows the path: {e}"
+        );
+    }
+    // Present: the run logs the file's hash.
+    let mesh = dir.join("assets/bracket.obj");
+    std::fs::copy("hierarchies/assets/bracket.obj", &mesh).expect("copy the mesh");
+    let log = dir.join("run.jsonl");
+    let log = log.to_str().expect("a path");
+    let o = seqasub(&["run", hier, "--seed", "2", "--log", log]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let header = std::fs::read_to_string(log).expect("the log");
+    assert!(
+        header
+            .lines()
+            .next()
+            .is_some_and(|l| l.contains("\"assets\":[{\"path\":\"assets/bracket.obj\""))
+    );
+    let o = seqasub(&["replay", log, "--file", hier]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Changed: replay and resume refuse it.
+    let mut text = std::fs::read_to_string(&mesh).expect("the mesh");
+    text.push_str("# edited\n");
+    std::fs::write(&mesh, text).expect("edit the mesh");
+    let o = seqasub(&["replay", log, "--file", hier]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("diverged: the log was recorded with the mesh `assets/bracket.obj`"),
+        "{}",
+        stderr(&o)
+    );
+    let o = seqasub(&["run", hier, "--resume", log]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("mesh `assets/bracket.obj`"), "{}", stderr(&o));
+}
