@@ -148,6 +148,11 @@ impl Frame {
     #[inline]
     fn local_vector(&self, d: [f64; 3]) -> [f64; 3] {
         let r = &self.rot;
+        if self.upright {
+            // A turn about the vertical only: (cos, sin) in the first column.
+            let (c, s) = (r[0][0], r[1][0]);
+            return [c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2]];
+        }
         [
             r[0][0] * d[0] + r[1][0] * d[1] + r[2][0] * d[2],
             r[0][1] * d[0] + r[1][1] * d[1] + r[2][1] * d[2],
@@ -818,7 +823,41 @@ impl WorldRef<'_> {
     }
 
     /// `until release` (module documentation).
+    #[inline]
     fn slide(&self, radius: f64, s: &Segment) -> Option<Outcome> {
+        if let [Solid::Box { frame, half }] = self.solids
+            && frame.upright
+            && s.direction.z == 0.0
+        {
+            return self.slide_on_one_box(frame, half, radius, s);
+        }
+        self.slide_general(radius, s)
+    }
+
+    /// `slide` in a world of one upright box, the paper's (the same answer as the general path,
+    /// with as few branches as the hot loop allows: whether the box supports the probe is a coin
+    /// toss across particles).
+    #[inline]
+    fn slide_on_one_box(&self, frame: &Frame, half: &[f64; 3], radius: f64, s: &Segment) -> Option<Outcome> {
+        let l = frame.local_point([s.start.x, s.start.y, frame.origin[2]]);
+        let top = frame.origin[2] + half[2];
+        let supported =
+            (top <= s.start.z + radius) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
+        if !supported {
+            return self.slide_general(radius, s);
+        }
+        let (dx, dy) = (s.direction.x, s.direction.y);
+        if (dx * dx + dy * dy).sqrt() <= EPSILON {
+            return None;
+        }
+        let exit = exit_rectangle(half, &l, &frame.local_vector([dx, dy, 0.0]));
+        (exit < s.max_length).then(|| Outcome {
+            distance: exit.max(0.0),
+            blocked: false,
+        })
+    }
+
+    fn slide_general(&self, radius: f64, s: &Segment) -> Option<Outcome> {
         let (dx, dy) = (s.direction.x, s.direction.y);
         let speed = (dx * dx + dy * dy).sqrt();
         let Some((support, level)) = self.support(radius, s) else {
