@@ -10,9 +10,10 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
 
-/// Version of the log format; bumped on incompatible changes. Version 2 writes expressions flat
-/// (postfix tokens) in the header's tree; version 1 nested them.
-pub const LOG_VERSION: u32 = 2;
+/// Version of the log format; bumped on incompatible changes. Version 3 poses solids with a
+/// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
+/// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
+pub const LOG_VERSION: u32 = 3;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -305,22 +305,26 @@ impl Solid {
 
     /// The solid's outline seen from above, as a closed polygon (a circle as 32 points).
     pub fn outline(&self) -> Vec<[f64; 2]> {
-        let circle = |c: [f64; 3], r: f64, frame: Option<&Frame>| -> Vec<[f64; 2]> {
-            (0..32)
-                .map(|k| {
-                    let a = k as f64 * std::f64::consts::TAU / 32.0;
-                    let p = match frame {
-                        Some(f) => f.to_world([r * a.cos(), r * a.sin(), 0.0]),
-                        None => [c[0] + r * a.cos(), c[1] + r * a.sin(), c[2]],
-                    };
-                    [p[0], p[1]]
-                })
-                .collect()
+        self.outline_on([0, 1])
+    }
+
+    /// The solid's outline projected on two world axes (`[0, 1]`: from above; `[0, 2]`: from the
+    /// side, along y), as a closed polygon: the convex hull of its projected points, so a concave
+    /// mesh is drawn by its hull.
+    pub fn outline_on(&self, axes: [usize; 2]) -> Vec<[f64; 2]> {
+        let ring = |k: usize| {
+            let a = k as f64 * std::f64::consts::TAU / 32.0;
+            (a.cos(), a.sin())
         };
         let points: Vec<[f64; 3]> = match self {
-            Solid::Sphere { centre, radius } => return circle(*centre, *radius, None),
-            Solid::Cylinder { frame, radius, .. } if frame.upright => {
-                return circle(frame.origin, *radius, Some(frame));
+            Solid::Sphere { centre, radius } => {
+                // A circle in the plane of the two axes.
+                return (0..32)
+                    .map(|k| {
+                        let (c, s) = ring(k);
+                        [centre[axes[0]] + radius * c, centre[axes[1]] + radius * s]
+                    })
+                    .collect();
             }
             Solid::Cylinder {
                 frame,
@@ -328,8 +332,8 @@ impl Solid {
                 half_height,
             } => (0..32)
                 .flat_map(|k| {
-                    let a = k as f64 * std::f64::consts::TAU / 32.0;
-                    [-half_height, *half_height].map(|z| frame.to_world([radius * a.cos(), radius * a.sin(), z]))
+                    let (c, s) = ring(k);
+                    [-half_height, *half_height].map(|z| frame.to_world([radius * c, radius * s, z]))
                 })
                 .collect(),
             Solid::Box { frame, half } => {
@@ -353,7 +357,7 @@ impl Solid {
                 .map(|p| frame.to_world([p.x * scale, p.y * scale, p.z * scale]))
                 .collect(),
         };
-        convex_hull_2d(points.iter().map(|p| [p[0], p[1]]).collect())
+        convex_hull_2d(points.iter().map(|p| [p[axes[0]], p[axes[1]]]).collect())
     }
 
     /// The solid's pose for parry.

@@ -15,7 +15,7 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-const FILES: [&str; 10] = [
+const FILES: [&str; 11] = [
     "manifest.json",
     "runs.csv",
     "steps.csv",
@@ -26,6 +26,7 @@ const FILES: [&str; 10] = [
     "typical_runs.svg",
     "truths.svg",
     "topview.svg",
+    "sideview.svg",
 ];
 
 const POLICIES: &str = "hierarchical,flat,pomdp-qmdp,dual-execution,random";
@@ -208,7 +209,13 @@ fn shards_merge_into_the_whole_experiment() {
 fn figures_are_well_formed_svg_with_their_series() {
     let dir = scratch("exp_svg");
     assert_eq!(small(&dir, &[]).status.code(), Some(0));
-    for f in ["uncertainty.svg", "typical_runs.svg", "truths.svg", "topview.svg"] {
+    for f in [
+        "uncertainty.svg",
+        "typical_runs.svg",
+        "truths.svg",
+        "topview.svg",
+        "sideview.svg",
+    ] {
         let text = read(&dir, f);
         let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f}: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg", "{f}");

@@ -263,21 +263,23 @@ fn truths(r: &Results, tree: &TaskTree) -> String {
     .render(760.0, 460.0)
 }
 
-/// Outlines of a world's solids seen from above (closed polygons).
-fn footprints(tree: &TaskTree, params: &[f64]) -> Vec<Vec<(f64, f64)>> {
+/// Outlines of a world's solids projected on two axes (closed polygons).
+fn footprints(tree: &TaskTree, params: &[f64], axes: [usize; 2]) -> Vec<Vec<(f64, f64)>> {
     World::new(tree, params)
         .solids
         .iter()
-        .map(|s| s.outline().iter().map(|p| (p[0], p[1])).collect())
+        .map(|s| s.outline_on(axes).iter().map(|p| (p[0], p[1])).collect())
         .collect()
 }
 
-fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
+/// The world seen from above (`axes` `[0, 1]`) or from the side (`[0, 2]`), a panel per stage of
+/// the first run: the hypotheses, the truth, the probe's path.
+fn view(r: &Results, tree: &TaskTree, axes: [usize; 2]) -> Option<String> {
     let policy = *r.manifest.policies.first()?;
     let hypotheses: Vec<_> = r.hypotheses.iter().filter(|h| h.policy == policy).collect();
     let run = hypotheses.first()?.run;
     let t = track(r, tree, policy, run)?;
-    let truth = footprints(tree, &t.truth);
+    let truth = footprints(tree, &t.truth, axes);
     if truth.is_empty() {
         return None;
     }
@@ -285,7 +287,7 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
         .steps
         .iter()
         .filter(|s| s.policy == policy && s.run == run)
-        .map(|s| (s.step, (s.probe[0], s.probe[1])))
+        .map(|s| (s.step, (s.probe[axes[0]], s.probe[axes[1]])))
         .collect();
     let stages = hypotheses.iter().map(|h| h.stage).max()? + 1;
     let mut list = Vec::new();
@@ -294,7 +296,7 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
         let Some(first) = members.first() else { continue };
         let mut shapes = Vec::new();
         for h in &members {
-            for outline in footprints(tree, &h.values) {
+            for outline in footprints(tree, &h.values, axes) {
                 shapes.push(Shape {
                     points: outline,
                     closed: true,
@@ -324,11 +326,11 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
             // The last panel ends with the goal motion, and marks the true goal.
             if let Some((_, last)) = t.means.last() {
                 let g = eval_vec(goal, last);
-                probe.push((g[0], g[1]));
+                probe.push((g[axes[0]], g[axes[1]]));
             }
             let g = eval_vec(goal, &t.truth);
             shapes.push(Shape {
-                points: vec![(g[0], g[1])],
+                points: vec![(g[axes[0]], g[axes[1]])],
                 closed: false,
                 colour: "#000000".into(),
                 width: 1.0,
@@ -363,10 +365,15 @@ fn topview(r: &Results, tree: &TaskTree) -> Option<String> {
             false,
         ),
     ];
+    let (seen, vertical) = if axes == [0, 1] {
+        ("seen from above", "y (m)")
+    } else {
+        ("seen from the side (looking along +y)", "z (m)")
+    };
     Some(panels(
-        &format!("{policy}, run {run}: the world seen from above"),
+        &format!("{policy}, run {run}: the world {seen}"),
         "x (m)",
-        "y (m)",
+        vertical,
         &list,
         &entries,
     ))
@@ -379,8 +386,11 @@ pub fn all(r: &Results, tree: &TaskTree) -> Vec<(&'static str, String)> {
         ("typical_runs.svg", typical_runs(r, tree)),
         ("truths.svg", truths(r, tree)),
     ];
-    if let Some(s) = topview(r, tree) {
+    if let Some(s) = view(r, tree, [0, 1]) {
         out.push(("topview.svg", s));
+    }
+    if let Some(s) = view(r, tree, [0, 2]) {
+        out.push(("sideview.svg", s));
     }
     out
 }
