@@ -27,9 +27,20 @@ fn agree(solid: &Solid, s: &Segment, radius: f64) -> Result<(), TestCaseError> {
         let p = [0, 1, 2].map(|k| s.start[k] + s.direction[k] * t);
         (parry_distance(solid, p) - radius).abs() < 1e-6
     };
+    // The ball stays out of the solid before `t` (sampled, by parry's distance query).
+    let clear_before = |t: f64| {
+        (0..64).all(|k| {
+            let u = t * k as f64 / 64.0;
+            let p = [0, 1, 2].map(|i| s.start[i] + s.direction[i] * u);
+            parry_distance(solid, p) >= radius - 1e-6
+        })
+    };
     match (fast, reference) {
+        // The same touch; or two grazing touches; or parry's cast is wrong (its ball is inside
+        // the solid there: parry's mesh cast can miss a first touch, seen on the bracket) and the
+        // closed form's is a touch with the ball clear of the solid before it.
         (Some(a), Some(b)) => prop_assert!(
-            (a - b).abs() < 1e-6 || (touching(a) && touching(b)),
+            (a - b).abs() < 1e-6 || (touching(a) && touching(b)) || (touching(a) && !touching(b) && clear_before(a)),
             "closed form {} vs parry {}",
             a,
             b
