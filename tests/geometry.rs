@@ -112,9 +112,20 @@ fn parry_distance(solid: &Solid, p: [f64; 3]) -> f64 {
     d.unwrap_or(f64::NAN)
 }
 
+/// The shipped bracket's mesh, read and built once.
+fn bracket_mesh() -> Arc<seqasub::kernels::ParryMesh> {
+    static MESH: std::sync::OnceLock<Arc<seqasub::kernels::ParryMesh>> = std::sync::OnceLock::new();
+    MESH.get_or_init(|| {
+        let bytes = std::fs::read("hierarchies/assets/bracket.obj").expect("the shipped bracket");
+        let data = seqasub::mesh::parse("bracket.obj", &bytes).expect("the bracket parses");
+        seqasub::kernels::ParryMesh::of(&data).expect("parry accepts it")
+    })
+    .clone()
+}
+
 prop_compose! {
     fn any_solid()(
-        kind in 0..4usize,
+        kind in 0..5usize,
         cx in -0.3f64..0.3, cy in -0.3f64..0.3, cz in 0.1f64..0.8,
         a in 0.02f64..0.4, b in 0.02f64..0.4, c in 0.02f64..0.3,
         roll in -3.2f64..3.2, pitch in -1.5f64..1.5, yaw in -3.2f64..3.2,
@@ -124,6 +135,8 @@ prop_compose! {
             0 => Solid::Box { frame, half: [a, b, c] },
             1 => Solid::Cylinder { frame, radius: a, half_height: c },
             2 => Solid::Sphere { centre: [cx, cy, cz], radius: a },
+            // The bracket (200 x 100 x 140 mm), scaled from 0.6 to 2.5 times.
+            3 => Solid::Mesh { frame, mesh: bracket_mesh(), scale: 0.0005 + 0.005 * a },
             _ => {
                 let corners: Vec<_> = [(-a, -b, 0.0), (a, -b, 0.0), (0.0, b, 0.0), (0.0, 0.0, 2.0 * c)]
                     .iter()
@@ -344,12 +357,9 @@ proptest! {
 
 /// The shipped bracket, posed: its mesh is what the sweep and parry are compared on.
 fn bracket(frame: Frame) -> Solid {
-    let bytes = std::fs::read("hierarchies/assets/bracket.obj").expect("the shipped bracket");
-    let data = seqasub::mesh::parse("bracket.obj", &bytes).expect("the bracket parses");
-    let mesh = seqasub::kernels::ParryMesh::of(&data).expect("parry accepts it");
     Solid::Mesh {
         frame,
-        mesh,
+        mesh: bracket_mesh(),
         scale: 0.001,
     }
 }
