@@ -139,7 +139,10 @@ impl SweepMesh {
             top -= 1;
             let (index, enter) = stack[top];
             let Some(node) = self.nodes.get(index) else { continue };
-            if enter > best {
+            // Once a touch is found, a node the ray enters no earlier cannot hold an earlier one
+            // (to within 1e-12 of the file's unit: neighbours in the plane of the touched
+            // triangle enter at the touch itself).
+            if enter > best || (found && enter >= best - 1e-12) {
                 continue;
             }
             if node.count == 0 {
@@ -173,7 +176,7 @@ impl SweepMesh {
                 if slab(&near, o, inv, radius, best).is_none() {
                     continue;
                 }
-                if let Some(t) = sweep_triangle(tri, o, d, radius)
+                if let Some(t) = sweep_triangle(tri, o, d, radius, if found { best - 1e-12 } else { best })
                     && t <= best
                 {
                     best = t;
@@ -268,12 +271,16 @@ fn entry(a: f64, b: f64, c: f64) -> Option<f64> {
     (t >= 0.0).then_some(t)
 }
 
-/// The ball's centre ray against one triangle grown by `r`.
-fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64) -> Option<f64> {
+/// The ball's centre ray against one triangle grown by `r`, unless it cannot touch before
+/// `before`.
+fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, before: f64) -> Option<f64> {
     let (s0, dn) = (dot(sub(o, t.a), t.n), dot(d, t.n));
-    if t.n != [0.0; 3] && s0.abs() > r && s0 * dn >= 0.0 {
-        // Farther than r from the plane and not moving towards it: never touches.
-        return None;
+    if t.n != [0.0; 3] && s0.abs() > r {
+        // Farther than r from the plane: it touches nothing before the ray comes within r of the
+        // plane, which it never does moving away from it.
+        if s0 * dn >= 0.0 || (s0.abs() - r) / dn.abs() >= before {
+            return None;
+        }
     }
     if s0.abs() <= r || t.n == [0.0; 3] {
         let q = closest_point(t, o);
