@@ -4,7 +4,10 @@
 //!
 //! `until contact`: the probe ball is cast along the segment against every solid and the floor;
 //! the observation is the distance travelled at first touch. Boxes, cylinders and spheres have
-//! closed forms (a touch on an edge or a rim is left to parry); convex hulls use parry's shape cast.
+//! closed forms (a touch on an edge or a rim is left to parry); convex hulls use parry's shape cast;
+//! meshes the closed-form sweep of `sweep.rs` through a hierarchy shared by every particle, with
+//! the segment moved into the mesh's frame and scale (a mesh is a surface: a ball inside a closed
+//! mesh touches nothing until it reaches a wall).
 //!
 //! `until release`: the probe slides on the surface it stands on. That support is the highest
 //! solid surface under the ball and not above the ball's top (so a particle whose table is a few
@@ -15,12 +18,17 @@
 //! - **released**: the support ends, i.e. the support solid's upper surface under the centre falls
 //!   more than [`SUPPORT_DROP`] below where the slide started (for a flat top: the centre leaves
 //!   its outline, at once if it starts outside moving away; in closed form for boxes, cylinders
-//!   and spheres, by bisection on parry's ray cast for tilted boxes and cylinders and for hulls);
+//!   and spheres, by bisection on parry's ray cast for tilted boxes and cylinders and for hulls,
+//!   in steps of at most 2 mm then bisection for meshes);
 //! - **blocked**: the ball, cast along the motion from just above its support, touches any solid
 //!   (another object, or a rising part of the support itself).
 //!
 //! A slide over no solid releases at once (distance 0), except on the floor, where it slides until
 //! it is blocked. Moving from one solid onto a neighbour of the same height is a release.
+//!
+//! Transfers between motions (`TransferPlanner`) fly straight when the path is clear in (nearly)
+//! every particle's world, else over all of them; `WorldRef::transfer_collision` is the check the
+//! planner runs on the particles and the simulator on the truth.
 
 use crate::math::{EPSILON, Point, Pose, Vector, point};
 use crate::tree::{Guard, Shape, TaskTree, eval_vec};
