@@ -89,6 +89,10 @@ fn impossible_observations_are_refused() {
             r#""fired":true,"distance":0.5,"end":[0,0,1e300]"#,
             "not within 1000000 m of the origin",
         ),
+        (
+            r#""fired":true,"distance":0.5,"end":[0,0,0.7],"blocked":true"#,
+            "`blocked` is only for a slide (`until release`) whose guard fired",
+        ),
     ] {
         fails_with(&bridge(observation, HOME), words, Duration::from_secs(20));
     }

@@ -1174,6 +1174,9 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
     if !o.fired && o.distance.is_some() {
         return impossible("a distance was given, but the guard did not fire".into());
     }
+    if o.blocked && !(o.fired && t.guard == crate::tree::Guard::Release) {
+        return impossible("`blocked` is only for a slide (`until release`) whose guard fired".into());
+    }
     if let Some(f) = o.force
         && !(f.is_finite() && f >= 0.0)
     {
