@@ -311,11 +311,6 @@ impl Solid {
         )
     }
 
-    /// The solid's outline seen from above, as a closed polygon (a circle as 32 points).
-    pub fn outline(&self) -> Vec<[f64; 2]> {
-        self.outline_on([0, 1])
-    }
-
     /// The solid's outline projected on two world axes (`[0, 1]`: from above; `[0, 2]`: from the
     /// side, along y), as a closed polygon: the convex hull of its projected points, so a concave
     /// mesh is drawn by its hull.
@@ -389,8 +384,8 @@ impl Solid {
             } => f(&Cylinder::new(*half_height, *radius)),
             Solid::Sphere { radius, .. } => f(&Ball::new(*radius)),
             Solid::Convex { hull, .. } => f(&**hull),
-            // Meshes are queried in their scaled frame (`mesh_cast`, `mesh_top`); this is the
-            // file's geometry, unscaled, for the bounding volumes only.
+            // Not reached: every query of a mesh has its own arm, in its frame and scale
+            // (`mesh_cast`, `top_at`, `aabb`); this is the file's geometry, unscaled.
             Solid::Mesh { mesh, .. } => f(&mesh.trimesh),
         }
     }
@@ -881,13 +876,7 @@ impl WorldRef<'_> {
                 }),
             };
         };
-        // One upright box alone: its flat top cannot block a horizontal slide.
-        let alone = self.solids.len() == 1 && s.direction.z == 0.0;
-        let blocked = if alone && matches!(support, Solid::Box { frame, .. } if frame.upright) {
-            None
-        } else {
-            self.blocked(radius, s, level)
-        };
+        let blocked = self.blocked(radius, s, level);
         let released = if speed <= EPSILON {
             f64::INFINITY
         } else {
@@ -959,7 +948,7 @@ impl WorldSet {
             starts: Vec::with_capacity(n + 1),
             floors: Vec::with_capacity(n),
         };
-        let hulls = Hulls::new(tree);
+        let hulls = Shared::new(tree);
         let mut scratch = World::default();
         set.starts.push(0);
         for i in 0..n {
@@ -991,18 +980,18 @@ impl WorldSet {
     }
 }
 
-/// The hulls of the tree's convex shapes whose points are known numbers, built once and shared by
-/// every world (`None` for a shape whose points depend on the parameters, or that is not a hull).
+/// What every world of a tree shares, built once: the hulls of its convex shapes whose points are
+/// known numbers (`None` for one whose points depend on the parameters) and its meshes' BVHs.
 #[derive(Clone, Debug, Default)]
-pub struct Hulls {
+pub struct Shared {
     hulls: Vec<Option<(Arc<ConvexPolyhedron>, f64)>>,
     /// Each mesh shape's BVH (`None` for other shapes, or a mesh not loaded).
     meshes: Vec<Option<Arc<ParryMesh>>>,
 }
 
-impl Hulls {
+impl Shared {
     /// The shared hulls and meshes of a tree.
-    pub fn new(tree: &TaskTree) -> Hulls {
+    pub fn new(tree: &TaskTree) -> Shared {
         let meshes = tree
             .shapes
             .iter()
@@ -1028,7 +1017,7 @@ impl Hulls {
                 _ => None,
             })
             .collect();
-        Hulls { hulls, meshes }
+        Shared { hulls, meshes }
     }
 }
 
@@ -1243,14 +1232,16 @@ impl World {
             .iter()
             .any(|s| matches!(s, Shape::Convex { .. } | Shape::Mesh { .. }))
         {
-            Hulls::new(tree)
+            Shared::new(tree)
         } else {
-            Hulls::default()
+            Shared::default()
         };
         self.rebuild_with(tree, params, &hulls);
     }
 
-    fn rebuild_with(&mut self, tree: &TaskTree, params: &[f64], hulls: &Hulls) {
+    /// `rebuild` with the tree's shared geometry built once by the caller (`Shared::new`), for
+    /// loops that rebuild a world per particle or per proposal.
+    pub fn rebuild_with(&mut self, tree: &TaskTree, params: &[f64], hulls: &Shared) {
         let world = self;
         world.solids.clear();
         world.floor = None;

@@ -32,7 +32,7 @@ use crate::log::{CandidateScore, Event};
 use crate::motion::Motion;
 use crate::trajectory::{distance, sample};
 use crate::tree::{CostModel, Guard, StartSpec, TaskId, TaskKind, TaskTree, eval_vec};
-use crate::world::World;
+use crate::world::{Shared, World};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
@@ -193,8 +193,9 @@ fn extent(tree: &TaskTree, belief: &Belief) -> Option<Extent> {
         top: [f64::INFINITY, f64::NEG_INFINITY],
         bottom: f64::INFINITY,
     };
+    let (shared, mut world) = (Shared::new(tree), World::default());
     for i in 0..belief.len() {
-        let world = World::new(tree, belief.particle(i));
+        world.rebuild_with(tree, belief.particle(i), &shared);
         for solid in &world.solids {
             let (low, high) = solid.aabb();
             e.low[0] = e.low[0].min(low[0]);

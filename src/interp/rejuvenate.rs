@@ -12,7 +12,7 @@ use super::{Interpreter, RunError};
 use crate::belief::cholesky;
 use crate::log::Event;
 use crate::seed::{SplitMix, derive_seed};
-use crate::world::World;
+use crate::world::{Shared, World};
 use nalgebra::DMatrix;
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -40,6 +40,8 @@ pub const CONSISTENT_MASS: f64 = 0.05;
 /// threads can share it: truncated prior times the likelihood of every observation so far.
 pub(super) struct Posterior<'a> {
     tree: &'a crate::tree::TaskTree,
+    /// The tree's hulls and mesh BVHs, built once for every proposal's world.
+    shared: Shared,
     history: &'a [super::Executed],
     temper_from: usize,
     temper_last: f64,
@@ -76,7 +78,7 @@ impl Posterior<'_> {
     /// Log-likelihood of every observation so far for one parameter vector (the history from
     /// `temper_from` on raised to `temper_last`).
     fn log_history(&self, x: &[f64], world: &mut World) -> f64 {
-        world.rebuild(self.tree, x);
+        world.rebuild_with(self.tree, x, &self.shared);
         let world = &*world;
         self.history
             .iter()
@@ -102,6 +104,7 @@ impl Interpreter<'_, '_> {
     fn posterior(&self) -> Posterior<'_> {
         Posterior {
             tree: self.tree,
+            shared: Shared::new(self.tree),
             history: &self.assimilation.history,
             temper_from: self.assimilation.temper_from,
             temper_last: self.assimilation.temper_last,
@@ -116,10 +119,11 @@ impl Interpreter<'_, '_> {
         use rayon::prelude::*;
         let (tree, history) = (self.tree, &self.assimilation.history[self.assimilation.temper_from..]);
         let belief = &self.assimilation.belief;
+        let shared = Shared::new(tree);
         (0..belief.len())
             .into_par_iter()
             .map_init(World::default, |world, i| {
-                world.rebuild(tree, belief.particle(i));
+                world.rebuild_with(tree, belief.particle(i), &shared);
                 history.iter().map(|e| e.log_likelihood(&tree.probe, world)).sum()
             })
             .collect()
@@ -194,10 +198,11 @@ impl Interpreter<'_, '_> {
         let (tree, history, belief) = (self.tree, &self.assimilation.history, &self.assimilation.belief);
         // Per particle, which observations it explains (in parallel); then the masses, summed in
         // particle order so that they do not depend on the thread count.
+        let shared = Shared::new(tree);
         let explained: Vec<Vec<bool>> = (0..belief.len())
             .into_par_iter()
             .map_init(World::default, |world, i| {
-                world.rebuild(tree, belief.particle(i));
+                world.rebuild_with(tree, belief.particle(i), &shared);
                 history
                     .iter()
                     .map(|e| {
