@@ -2,7 +2,13 @@
 //! against each triangle grown by the radius (its face offset both ways, three edge cylinders and
 //! three vertex spheres), with the triangles in a bounding-volume hierarchy built once per mesh.
 //! parry's shape cast (GJK on each triangle) answers the same question and is the reference in
-//! `tests/geometry.rs`; this is about ten times faster on the bracket.
+//! `tests/geometry.rs`; every triangle swept alone is the reference of the hierarchy (the tests
+//! below).
+//!
+//! The traversal is front to back: of a node's two children the one the ray enters first, and on a
+//! tie (the boxes of coplanar faces, entered together) the one centred nearer the ray. Faces are
+//! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
+//! touch, behind which most of them then lie.
 
 /// A triangle, with what the sweep needs precomputed.
 #[derive(Clone, Copy, Debug)]
@@ -10,22 +16,34 @@ struct Tri {
     a: [f64; 3],
     b: [f64; 3],
     c: [f64; 3],
-    /// The unit normal (zero for a triangle with no area).
+    /// The unit normal (zero for a triangle with no area, which is then `flat`).
     n: [f64; 3],
+    flat: bool,
     /// Its bounding box, for a cheap rejection before the sweep.
     low: [f64; 3],
     high: [f64; 3],
+    /// The edges from `a` and their products, for the test of a point in the face.
+    ab: [f64; 3],
+    ac: [f64; 3],
+    gram: [f64; 3],
+    det: f64,
 }
 
-/// A node of the hierarchy: a box and either two children or a run of triangles.
+/// A child of an inner node: another inner node (`count == 0`, the node `first`) or a leaf, the
+/// triangles `first..first + count`.
 #[derive(Clone, Copy, Debug)]
-struct Node {
-    low: [f64; 3],
-    high: [f64; 3],
-    /// Leaves: `first..first + count` in `order`; inner nodes: `count == 0`, children `first` and
-    /// `first + 1`.
+struct Child {
     first: u32,
     count: u32,
+}
+
+/// An inner node of the hierarchy: its two children and their boxes, axis by axis side by side, so
+/// that one visit reads one node and tests both boxes together.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    /// `bounds[k][0]` the children's low sides on axis `k`, `bounds[k][1]` their high sides.
+    bounds: [[[f64; 2]; 2]; 3],
+    child: [Child; 2],
 }
 
 /// The triangles of a mesh in a bounding-volume hierarchy.
@@ -33,9 +51,22 @@ struct Node {
 pub struct SweepMesh {
     tris: Vec<Tri>,
     nodes: Vec<Node>,
+    /// The whole mesh's box, and the root (a leaf for a mesh of at most `LEAF` triangles).
+    low: [f64; 3],
+    high: [f64; 3],
+    root: Child,
 }
 
+/// The most triangles in a leaf.
 const LEAF: usize = 4;
+
+/// The traversal's stack on the thread's stack: one entry per level at most, and median splits
+/// keep the tree at most log2(n / LEAF) + 2 deep (18 for `mesh::MAX_TRIANGLES`); deeper entries
+/// would go to the heap.
+const STACK: usize = 32;
+
+/// The triangles whose edges and vertices wait for the faces; more are swept at once.
+const WAIT: usize = 16;
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -57,6 +88,21 @@ fn add_scaled(a: [f64; 3], d: [f64; 3], t: f64) -> [f64; 3] {
     [a[0] + d[0] * t, a[1] + d[1] * t, a[2] + d[2] * t]
 }
 
+/// The smaller of two numbers that are never NaN (a plain compare, cheaper than `f64::min`).
+#[inline(always)]
+fn lesser(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+
+/// The larger of two numbers that are never NaN.
+#[inline(always)]
+fn greater(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// Where a child goes: its parent node and which of its two children it is.
+type Slot = (usize, usize);
+
 impl SweepMesh {
     /// The hierarchy of these triangles (indices into `vertices`, checked by the caller).
     pub fn new(vertices: &[[f64; 3]], triangles: &[[u32; 3]]) -> SweepMesh {
@@ -73,115 +119,185 @@ impl SweepMesh {
                 let n = if len > 0.0 { n.map(|v| v / len) } else { [0.0; 3] };
                 let low = [0, 1, 2].map(|k| a[k].min(b[k]).min(c[k]));
                 let high = [0, 1, 2].map(|k| a[k].max(b[k]).max(c[k]));
-                Tri { a, b, c, n, low, high }
+                let (ab, ac) = (sub(b, a), sub(c, a));
+                let gram = [dot(ab, ab), dot(ab, ac), dot(ac, ac)];
+                Tri {
+                    a,
+                    b,
+                    c,
+                    n,
+                    flat: n == [0.0; 3],
+                    low,
+                    high,
+                    ab,
+                    ac,
+                    gram,
+                    det: gram[0] * gram[2] - gram[1] * gram[1],
+                }
             })
             .collect();
         let mut order: Vec<u32> = (0..tris.len() as u32).collect();
-        let mut nodes = vec![Node {
-            low: [0.0; 3],
-            high: [0.0; 3],
-            first: 0,
-            count: 0,
-        }];
-        // Build top-down with an explicit stack: (node index, range of `order`).
-        let mut stack = vec![(0usize, 0usize, order.len())];
-        while let Some((node, start, end)) = stack.pop() {
-            let (low, high) = bounds(&tris, &order[start..end]);
-            nodes[node].low = low;
-            nodes[node].high = high;
-            if end - start <= LEAF {
-                nodes[node].first = start as u32;
-                nodes[node].count = (end - start) as u32;
-                continue;
-            }
-            let axis = (0..3)
-                .max_by(|&i, &j| (high[i] - low[i]).total_cmp(&(high[j] - low[j])))
-                .unwrap_or(0);
-            let centre = |i: &u32| {
-                let t = &tris[*i as usize];
-                t.a[axis] + t.b[axis] + t.c[axis]
+        let (low, high) = bounds(&tris, &order);
+        let mut nodes: Vec<Node> = Vec::new();
+        let mut root = Child { first: 0, count: 0 };
+        // Top-down with an explicit stack: (range of `order`, the parent's slot for it).
+        let mut stack: Vec<(usize, usize, Option<Slot>)> = vec![(0, order.len(), None)];
+        while let Some((start, end, slot)) = stack.pop() {
+            let (lo, hi) = bounds(&tris, &order[start..end]);
+            let child = if end - start <= LEAF {
+                Child {
+                    first: start as u32,
+                    count: (end - start) as u32,
+                }
+            } else {
+                let axis = (0..3)
+                    .max_by(|&i, &j| (hi[i] - lo[i]).total_cmp(&(hi[j] - lo[j])))
+                    .unwrap_or(0);
+                let centre = |i: &u32| {
+                    let t = &tris[*i as usize];
+                    t.a[axis] + t.b[axis] + t.c[axis]
+                };
+                order[start..end].sort_by(|x, y| centre(x).total_cmp(&centre(y)));
+                let mid = start + (end - start) / 2;
+                let index = nodes.len();
+                nodes.push(Node {
+                    bounds: [[[0.0; 2]; 2]; 3],
+                    child: [Child { first: 0, count: 0 }; 2],
+                });
+                stack.push((mid, end, Some((index, 1))));
+                stack.push((start, mid, Some((index, 0))));
+                Child {
+                    first: index as u32,
+                    count: 0,
+                }
             };
-            order[start..end].sort_by(|x, y| centre(x).total_cmp(&centre(y)));
-            let mid = start + (end - start) / 2;
-            let left = nodes.len();
-            nodes.push(nodes[node]);
-            nodes.push(nodes[node]);
-            nodes[node].first = left as u32;
-            nodes[node].count = 0;
-            stack.push((left, start, mid));
-            stack.push((left + 1, mid, end));
+            match slot {
+                Some((parent, side)) => {
+                    let node = &mut nodes[parent];
+                    for k in 0..3 {
+                        node.bounds[k][0][side] = lo[k];
+                        node.bounds[k][1][side] = hi[k];
+                    }
+                    node.child[side] = child;
+                }
+                None => root = child,
+            }
         }
         // Leaves index `order`; store the triangles in that order so a leaf is a slice.
         let tris = order.iter().map(|&i| tris[i as usize]).collect();
-        SweepMesh { tris, nodes }
+        SweepMesh {
+            tris,
+            nodes,
+            low,
+            high,
+            root,
+        }
     }
 
     /// The first distance along the unit `d` from `o`, at most `max`, at which a ball of `radius`
     /// touches a triangle (0 if it touches one at the start).
     pub fn cast(&self, o: [f64; 3], d: [f64; 3], radius: f64, max: f64) -> Option<f64> {
-        let inv = d.map(|v| if v != 0.0 { 1.0 / v } else { f64::INFINITY });
+        self.cast_with::<STACK>(o, d, radius, max)
+    }
+
+    /// `cast` with `S` entries of stack before the heap (a parameter so that the tests reach the
+    /// heap).
+    fn cast_with<const S: usize>(&self, o: [f64; 3], d: [f64; 3], radius: f64, max: f64) -> Option<f64> {
+        let ray = Ray::new(o, d, radius);
         let mut best = max;
         let mut found = false;
-        // A fixed stack: the tree is at most 2 log2(n) + 2 deep (median splits), far below 128.
-        let mut stack = [(0usize, 0.0f64); 128];
+        let mut stack = [(Child { first: 0, count: 0 }, 0.0f64); S];
         let mut top = 0usize;
-        let push = |stack: &mut [(usize, f64); 128], top: &mut usize, item: (usize, f64)| {
-            if *top < stack.len() {
-                stack[*top] = item;
-                *top += 1;
-            }
-        };
-        match self.nodes.first().and_then(|root| slab(root, o, inv, radius, best)) {
-            Some(enter) => push(&mut stack, &mut top, (0, enter)),
-            None => return None,
-        }
-        while top > 0 {
-            top -= 1;
-            let (index, enter) = stack[top];
-            let Some(node) = self.nodes.get(index) else { continue };
-            // Once a touch is found, a node the ray enters no earlier cannot hold an earlier one
+        let mut spill = Vec::new();
+        let mut wait = [(0usize, 0.0f64); WAIT];
+        let mut waiting = 0usize;
+        let mut next = ray.enter(self.low, self.high, best).map(|enter| (self.root, enter));
+        loop {
+            let (child, enter) = match next.take() {
+                Some(item) => item,
+                None if !spill.is_empty() => match spill.pop() {
+                    Some(item) => item,
+                    None => break,
+                },
+                None if top > 0 => {
+                    top -= 1;
+                    stack[top]
+                }
+                None => break,
+            };
+            // Once a touch is found, a box the ray enters no earlier cannot hold an earlier one
             // (to within 1e-12 of the file's unit: neighbours in the plane of the touched
             // triangle enter at the touch itself).
             if enter > best || (found && enter >= best - 1e-12) {
                 continue;
             }
-            if node.count == 0 {
-                // Nearer child last, so that it is searched first and `best` prunes the other.
-                let (a, b) = (node.first as usize, node.first as usize + 1);
-                let ta = self.nodes.get(a).and_then(|n| slab(n, o, inv, radius, best));
-                let tb = self.nodes.get(b).and_then(|n| slab(n, o, inv, radius, best));
-                match (ta, tb) {
-                    (Some(ta), Some(tb)) if ta <= tb => {
-                        push(&mut stack, &mut top, (b, tb));
-                        push(&mut stack, &mut top, (a, ta));
+            if child.count == 0 {
+                let Some(node) = self.nodes.get(child.first as usize) else {
+                    continue;
+                };
+                let [ta, tb] = ray.enter_both(node, best);
+                // The nearer child next, the other on the stack, so that `best` prunes it.
+                // On a tie (coplanar faces, whose boxes the ray enters together) the child whose
+                // box is centred nearer the ray, which more likely holds the touch.
+                let (near, far) = if ta < tb || (ta == tb && ray.nearer_first(node)) {
+                    ((node.child[0], ta), (node.child[1], tb))
+                } else {
+                    ((node.child[1], tb), (node.child[0], ta))
+                };
+                if far.1.is_finite() {
+                    if top < S {
+                        stack[top] = far;
+                        top += 1;
+                    } else {
+                        spill.push(far);
                     }
-                    (Some(ta), Some(tb)) => {
-                        push(&mut stack, &mut top, (a, ta));
-                        push(&mut stack, &mut top, (b, tb));
-                    }
-                    (Some(ta), None) => push(&mut stack, &mut top, (a, ta)),
-                    (None, Some(tb)) => push(&mut stack, &mut top, (b, tb)),
-                    (None, None) => {}
+                }
+                if near.1.is_finite() {
+                    next = Some(near);
                 }
                 continue;
             }
-            let (first, count) = (node.first as usize, node.count as usize);
-            for tri in self.tris.iter().skip(first).take(count) {
-                let near = Node {
-                    low: tri.low,
-                    high: tri.high,
-                    first: 0,
-                    count: 0,
-                };
-                if slab(&near, o, inv, radius, best).is_none() {
+            let (first, count) = (child.first as usize, child.count as usize);
+            for (index, tri) in self.tris.iter().enumerate().skip(first).take(count) {
+                let Some(enter) = ray.enter(tri.low, tri.high, best) else {
                     continue;
+                };
+                let before = if found { best - 1e-12 } else { best };
+                match sweep_face(tri, o, d, radius, enter, before) {
+                    Face::Miss => {}
+                    Face::Hit(t) => {
+                        if t <= best {
+                            best = t;
+                            found = true;
+                        }
+                    }
+                    // The edges and vertices later, once the faces have lowered `best`: most
+                    // are then behind it.
+                    Face::Boundary(lower) if waiting < WAIT => {
+                        wait[waiting] = (index, lower);
+                        waiting += 1;
+                    }
+                    Face::Boundary(_) => {
+                        if let Some(t) = sweep_boundary(tri, o, d, radius)
+                            && t <= best
+                        {
+                            best = t;
+                            found = true;
+                        }
+                    }
                 }
-                if let Some(t) = sweep_triangle(tri, o, d, radius, if found { best - 1e-12 } else { best })
-                    && t <= best
-                {
-                    best = t;
-                    found = true;
-                }
+            }
+        }
+        for &(index, lower) in &wait[..waiting] {
+            if lower > best || (found && lower >= best - 1e-12) {
+                continue;
+            }
+            if let Some(tri) = self.tris.get(index)
+                && let Some(t) = sweep_boundary(tri, o, d, radius)
+                && t <= best
+            {
+                best = t;
+                found = true;
             }
         }
         found.then_some(best)
@@ -202,23 +318,109 @@ fn bounds(tris: &[Tri], order: &[u32]) -> ([f64; 3], [f64; 3]) {
     (low, high)
 }
 
-/// Where the segment `[0, best]` of the ray enters the node's box grown by `radius`, if it meets it.
-#[inline]
-fn slab(node: &Node, o: [f64; 3], inv: [f64; 3], radius: f64, best: f64) -> Option<f64> {
-    let (mut enter, mut exit) = (0.0f64, best);
-    for k in 0..3 {
-        let (lo, hi) = (node.low[k] - radius, node.high[k] + radius);
-        if inv[k].is_infinite() {
-            if o[k] < lo || o[k] > hi {
-                return None;
-            }
-            continue;
+/// A ray and the ball's radius, with what the box tests need precomputed: for each axis the side of
+/// a box the ray enters by (`near`, 0 for the low side, 1 for the high), and where those sides are
+/// for the ball's centre (the ray's origin moved by the radius, so that the boxes need not grow).
+struct Ray {
+    o: [f64; 3],
+    d: [f64; 3],
+    inv: [f64; 3],
+    near: [usize; 3],
+    /// The origin, less the radius towards the entry side and more towards the exit side.
+    enter_from: [f64; 3],
+    exit_from: [f64; 3],
+    /// The axes the ray does not move along (or so little that `1 / d` overflows), by the same
+    /// shifted origins: the ray is in the slab when `enter_from >= low` and `exit_from <= high`.
+    parallel: [bool; 3],
+    any_parallel: bool,
+}
+
+impl Ray {
+    fn new(o: [f64; 3], d: [f64; 3], radius: f64) -> Ray {
+        let inv = d.map(|v| 1.0 / v);
+        let parallel = inv.map(|v| !v.is_finite());
+        let inv = [0, 1, 2].map(|k| if parallel[k] { 0.0 } else { inv[k] });
+        let near = [0, 1, 2].map(|k| usize::from(inv[k] < 0.0));
+        // Entering by the low side the ball's centre meets `low - r`: the same as the origin
+        // `o + r` meeting `low`.
+        let enter_from = [0, 1, 2].map(|k| if near[k] == 0 { o[k] + radius } else { o[k] - radius });
+        let exit_from = [0, 1, 2].map(|k| if near[k] == 0 { o[k] - radius } else { o[k] + radius });
+        Ray {
+            o,
+            d,
+            inv,
+            near,
+            enter_from,
+            exit_from,
+            parallel,
+            any_parallel: parallel.contains(&true),
         }
-        let (t1, t2) = ((lo - o[k]) * inv[k], (hi - o[k]) * inv[k]);
-        enter = enter.max(t1.min(t2));
-        exit = exit.min(t1.max(t2));
     }
-    (enter <= exit).then_some(enter)
+
+    /// Where the segment `[0, best]` enters the box grown by the radius, if it meets it.
+    #[inline(always)]
+    fn enter(&self, low: [f64; 3], high: [f64; 3], best: f64) -> Option<f64> {
+        let (mut enter, mut exit) = (0.0f64, best);
+        for k in 0..3 {
+            if self.any_parallel && self.parallel[k] {
+                if self.enter_from[k] < low[k] || self.exit_from[k] > high[k] {
+                    return None;
+                }
+                continue;
+            }
+            let (n, f) = if self.near[k] == 0 {
+                (low[k], high[k])
+            } else {
+                (high[k], low[k])
+            };
+            enter = greater(enter, (n - self.enter_from[k]) * self.inv[k]);
+            exit = lesser(exit, (f - self.exit_from[k]) * self.inv[k]);
+        }
+        (enter <= exit).then_some(enter)
+    }
+
+    /// Whether the node's first child's box is centred no farther from the ray's line than its
+    /// second's.
+    #[inline]
+    fn nearer_first(&self, node: &Node) -> bool {
+        let far = |side: usize| {
+            let b = &node.bounds;
+            let v = [
+                0.5 * (b[0][0][side] + b[0][1][side]) - self.o[0],
+                0.5 * (b[1][0][side] + b[1][1][side]) - self.o[1],
+                0.5 * (b[2][0][side] + b[2][1][side]) - self.o[2],
+            ];
+            let along = dot(v, self.d);
+            dot(v, v) - along * along
+        };
+        far(0) <= far(1)
+    }
+
+    /// `enter` for both children of a node, infinity for a child it misses.
+    #[inline(always)]
+    fn enter_both(&self, node: &Node, best: f64) -> [f64; 2] {
+        let (mut enter, mut exit) = ([0.0f64; 2], [best; 2]);
+        for k in 0..3 {
+            let sides = &node.bounds[k];
+            if self.any_parallel && self.parallel[k] {
+                for side in 0..2 {
+                    if self.enter_from[k] < sides[0][side] || self.exit_from[k] > sides[1][side] {
+                        exit[side] = f64::NEG_INFINITY;
+                    }
+                }
+                continue;
+            }
+            let (n, f) = (&sides[self.near[k] & 1], &sides[(self.near[k] & 1) ^ 1]);
+            for side in 0..2 {
+                enter[side] = greater(enter[side], (n[side] - self.enter_from[k]) * self.inv[k]);
+                exit[side] = lesser(exit[side], (f[side] - self.exit_from[k]) * self.inv[k]);
+            }
+        }
+        [
+            if enter[0] <= exit[0] { enter[0] } else { f64::INFINITY },
+            if enter[1] <= exit[1] { enter[1] } else { f64::INFINITY },
+        ]
+    }
 }
 
 /// The closest point of a triangle to `p` (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -271,24 +473,59 @@ fn entry(a: f64, b: f64, c: f64) -> Option<f64> {
     (t >= 0.0).then_some(t)
 }
 
-/// The ball's centre ray against one triangle grown by `r`, unless it cannot touch before
-/// `before`.
-fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, before: f64) -> Option<f64> {
+/// What the cheap part of a triangle's sweep found.
+enum Face {
+    /// No touch before the bound.
+    Miss,
+    /// A touch at the start or on the face, the triangle's first.
+    Hit(f64),
+    /// Perhaps a touch of an edge or a vertex, not before this distance.
+    Boundary(f64),
+}
+
+/// The ball's centre ray against one triangle grown by `r`: its offset face, and what bounds a touch
+/// of its edges and vertices (which the ray's entry into the triangle's grown box, `enter`, also
+/// bounds), unless it cannot touch before `before`.
+fn sweep_face(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, enter: f64, before: f64) -> Face {
     let (s0, dn) = (dot(sub(o, t.a), t.n), dot(d, t.n));
-    if t.n != [0.0; 3] && s0.abs() > r {
+    let flat = t.flat;
+    let mut lower = enter;
+    if !flat && s0.abs() > r {
         // Farther than r from the plane: it touches nothing before the ray comes within r of the
         // plane, which it never does moving away from it.
-        if s0 * dn >= 0.0 || (s0.abs() - r) / dn.abs() >= before {
-            return None;
+        if s0 * dn >= 0.0 {
+            return Face::Miss;
         }
+        lower = greater(lower, (s0.abs() - r) / dn.abs());
     }
-    if s0.abs() <= r || t.n == [0.0; 3] {
+    if lower >= before {
+        return Face::Miss;
+    }
+    if s0.abs() <= r || flat {
         let q = closest_point(t, o);
         let gap = sub(o, q);
         if dot(gap, gap) <= r * r {
-            return Some(0.0);
+            return Face::Hit(0.0);
         }
     }
+    // The face, offset by r towards the ray's side.
+    if !flat && s0 * dn < 0.0 {
+        let side = s0.signum();
+        let time = (side * r - s0) / dn;
+        if time >= 0.0 {
+            let on_plane = add_scaled(add_scaled(o, d, time), t.n, -side * r);
+            if inside(t, on_plane) {
+                // The face region's touch is the first: an edge or vertex touch before it would be
+                // of the grown triangle's boundary, which lies behind the face's offset plane.
+                return Face::Hit(time);
+            }
+        }
+    }
+    Face::Boundary(lower)
+}
+
+/// The ball's centre ray against a triangle's edges and vertices grown by `r`.
+fn sweep_boundary(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64) -> Option<f64> {
     let mut best: Option<f64> = None;
     let mut take = |x: Option<f64>| {
         if let Some(x) = x
@@ -297,19 +534,6 @@ fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, before: f64) -> Opt
             best = Some(x);
         }
     };
-    // The face, offset by r towards the ray's side.
-    if t.n != [0.0; 3] && s0 * dn < 0.0 {
-        let side = s0.signum();
-        let time = (side * r - s0) / dn;
-        if time >= 0.0 {
-            let on_plane = add_scaled(add_scaled(o, d, time), t.n, -side * r);
-            if inside(t, on_plane) {
-                // The face region's touch is the first: an edge or vertex touch before it would be
-                // of the grown triangle's boundary, which lies behind the face's offset plane.
-                return Some(time);
-            }
-        }
-    }
     // Edges: infinite cylinders of radius r, the touch within the edge's length.
     for (p0, p1) in [(t.a, t.b), (t.b, t.c), (t.c, t.a)] {
         let e = sub(p1, p0);
@@ -339,9 +563,9 @@ fn sweep_triangle(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, before: f64) -> Opt
 
 /// Whether a point of the triangle's plane lies in the triangle (barycentric, with a little slack).
 fn inside(t: &Tri, p: [f64; 3]) -> bool {
-    let (v0, v1, v2) = (sub(t.b, t.a), sub(t.c, t.a), sub(p, t.a));
-    let (d00, d01, d11, d20, d21) = (dot(v0, v0), dot(v0, v1), dot(v1, v1), dot(v2, v0), dot(v2, v1));
-    let denom = d00 * d11 - d01 * d01;
+    let v2 = sub(p, t.a);
+    let ([d00, d01, d11], d20, d21) = (t.gram, dot(v2, t.ab), dot(v2, t.ac));
+    let denom = t.det;
     if denom <= 0.0 {
         return false;
     }
@@ -349,4 +573,108 @@ fn inside(t: &Tri, p: [f64; 3]) -> bool {
     let w = (d00 * d21 - d01 * d20) / denom;
     let slack = 1e-12;
     v >= -slack && w >= -slack && v + w <= 1.0 + slack
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seed::SplitMix;
+
+    fn uniform(rng: &mut SplitMix, low: f64, high: f64) -> f64 {
+        let bits = match rand::TryRng::try_next_u64(rng) {
+            Ok(bits) => bits,
+            Err(never) => match never {},
+        };
+        low + (high - low) * (bits >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Every triangle swept on its own, no hierarchy and no pruning.
+    fn brute_force(mesh: &SweepMesh, o: [f64; 3], d: [f64; 3], r: f64, max: f64) -> Option<f64> {
+        let ray = Ray::new(o, d, r);
+        mesh.tris
+            .iter()
+            .filter_map(|t| {
+                let enter = ray.enter(t.low, t.high, max)?;
+                match sweep_face(t, o, d, r, enter, f64::INFINITY) {
+                    Face::Miss => None,
+                    Face::Hit(x) => Some(x),
+                    Face::Boundary(_) => sweep_boundary(t, o, d, r),
+                }
+            })
+            .filter(|&x| x <= max)
+            .min_by(f64::total_cmp)
+    }
+
+    /// A grid of coplanar squares (two triangles each) at two heights, and random triangles: the
+    /// ties of the first and the clutter of the second.
+    fn scene(rng: &mut SplitMix) -> SweepMesh {
+        let (mut vertices, mut triangles) = (Vec::new(), Vec::new());
+        for (z, n) in [(0.0, 12u32), (3.0, 5)] {
+            let base = vertices.len() as u32;
+            for i in 0..=n {
+                for j in 0..=n {
+                    vertices.push([f64::from(i), f64::from(j), z]);
+                }
+            }
+            for i in 0..n {
+                for j in 0..n {
+                    let v = base + i * (n + 1) + j;
+                    triangles.push([v, v + n + 1, v + n + 2]);
+                    triangles.push([v, v + n + 2, v + 1]);
+                }
+            }
+        }
+        for _ in 0..60 {
+            let base = vertices.len() as u32;
+            let c = [
+                uniform(rng, 0.0, 12.0),
+                uniform(rng, 0.0, 12.0),
+                uniform(rng, -2.0, 6.0),
+            ];
+            for _ in 0..3 {
+                vertices.push([0, 1, 2].map(|k| c[k] + uniform(rng, -1.5, 1.5)));
+            }
+            triangles.push([base, base + 1, base + 2]);
+        }
+        SweepMesh::new(&vertices, &triangles)
+    }
+
+    /// The hierarchy finds the first touch of every triangle swept alone, on any ray (along the
+    /// axes too, where the box tests take their other branch), with its stack on the thread's stack
+    /// or spilled to the heap.
+    #[test]
+    fn the_hierarchy_finds_what_every_triangle_alone_finds() {
+        let mut rng = SplitMix(7);
+        let mesh = scene(&mut rng);
+        let axes = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0], [0.0, 0.0, 1.0]];
+        let mut touches = 0;
+        for case in 0..4000 {
+            let o = [
+                uniform(&mut rng, -2.0, 14.0),
+                uniform(&mut rng, -2.0, 14.0),
+                uniform(&mut rng, -3.0, 8.0),
+            ];
+            let d = if case % 4 == 0 {
+                // Exactly on a grid line or a square's edge now and then.
+                axes[case / 4 % axes.len()]
+            } else {
+                let v = [0, 1, 2].map(|_| uniform(&mut rng, -1.0, 1.0));
+                let len = dot(v, v).sqrt();
+                v.map(|x| x / len)
+            };
+            let o = if case % 8 == 0 { o.map(f64::round) } else { o };
+            let (r, max) = (uniform(&mut rng, 0.05, 1.5), uniform(&mut rng, 1.0, 20.0));
+            let expected = brute_force(&mesh, o, d, r, max);
+            for found in [mesh.cast(o, d, r, max), mesh.cast_with::<1>(o, d, r, max)] {
+                match (found, expected) {
+                    (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "case {case}: {a} vs {b}"),
+                    (None, None) => {}
+                    (a, b) => panic!("case {case}: {a:?} vs {b:?} from {o:?} along {d:?}, r {r}"),
+                }
+            }
+            touches += usize::from(expected.is_some());
+        }
+        // The rays are not all misses.
+        assert!(touches > 1000, "{touches} touches");
+    }
 }
