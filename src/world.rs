@@ -3,8 +3,9 @@
 //! and the predictions call the same functions here, so they cannot disagree.
 //!
 //! `until contact`: the probe ball is cast along the segment against every solid and the floor;
-//! the observation is the distance travelled at first touch. Boxes, cylinders and spheres have
-//! closed forms (a touch on an edge or a rim is left to parry); convex hulls use parry's shape cast;
+//! the observation is the distance travelled at first touch. Boxes (faces, edges and corners),
+//! cylinders and spheres have closed forms (a touch on a cylinder's rim is left to parry); convex
+//! hulls use parry's shape cast;
 //! meshes the closed-form sweep of `sweep.rs` through a hierarchy shared by every particle, with
 //! the segment moved into the mesh's frame and scale (a mesh is a surface: a ball inside a closed
 //! mesh touches nothing until it reaches a wall).
@@ -254,7 +255,7 @@ impl ParryMesh {
 enum Cast {
     Hit(f64),
     Miss,
-    /// The first touch is on an edge, corner or rim: the closed form leaves those to parry.
+    /// The first touch is on a cylinder's rim: the closed form leaves it to parry.
     Parry,
 }
 
@@ -586,8 +587,8 @@ fn norm(v: [f64; 3]) -> f64 {
 }
 
 /// Ball against box in closed form: the ray of the ball's centre against the box grown by the
-/// radius. Exact when the first touch is on a face (the common case: a probe coming down on a
-/// table); an edge or corner touch is left to parry.
+/// radius (a rounded box: its faces pushed out by the radius, a cylinder round each edge and a
+/// sphere round each corner).
 #[inline]
 fn cast_box(frame: &Frame, h: &[f64; 3], radius: f64, s: &Segment) -> Cast {
     let o = frame.local_point([s.start.x, s.start.y, s.start.z]);
@@ -620,7 +621,59 @@ fn cast_box(frame: &Frame, h: &[f64; 3], radius: f64, s: &Segment) -> Cast {
     }
     let hit = [o[0] + enter * d[0], o[1] + enter * d[1], o[2] + enter * d[2]];
     let beyond = (0..3).filter(|&a| hit[a].abs() > h[a] + 1e-12).count();
-    if beyond <= 1 { Cast::Hit(enter) } else { Cast::Parry }
+    if beyond <= 1 {
+        return Cast::Hit(enter);
+    }
+    // The grown box's corner region: inside it the rounded box's surface is its edge cylinders and
+    // corner spheres, so the first touch is the first of those.
+    match rounded_edges_and_corners(h, radius, o, d) {
+        Some(t) => Cast::Hit(t),
+        None => Cast::Miss,
+    }
+}
+
+/// The first entry of the ray `o + t d` (`d` a unit vector, `o` outside) into the cylinders of
+/// radius `r` round the box's twelve edges (within the edges' length) and the spheres round its
+/// eight corners.
+fn rounded_edges_and_corners(h: &[f64; 3], r: f64, o: [f64; 3], d: [f64; 3]) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    let mut take = |t: f64| {
+        if t >= 0.0 && best.is_none_or(|b| t < b) {
+            best = Some(t);
+        }
+    };
+    for along in 0..3 {
+        let (a, b) = ((along + 1) % 3, (along + 2) % 3);
+        let aa = d[a] * d[a] + d[b] * d[b];
+        if aa < 1e-30 {
+            // Parallel to these edges: it meets their ends' spheres first.
+            continue;
+        }
+        for (sa, sb) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+            let (pa, pb) = (o[a] - sa * h[a], o[b] - sb * h[b]);
+            let bb = pa * d[a] + pb * d[b];
+            let cc = pa * pa + pb * pb - r * r;
+            let disc = bb * bb - aa * cc;
+            if disc < 0.0 {
+                continue;
+            }
+            let t = (-bb - disc.sqrt()) / aa;
+            if (o[along] + t * d[along]).abs() <= h[along] {
+                take(t);
+            }
+        }
+    }
+    for corner in 0..8 {
+        let c = [0, 1, 2].map(|k| if corner >> k & 1 == 1 { h[k] } else { -h[k] });
+        let m = [o[0] - c[0], o[1] - c[1], o[2] - c[2]];
+        let bb = m[0] * d[0] + m[1] * d[1] + m[2] * d[2];
+        let cc = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] - r * r;
+        let disc = bb * bb - cc;
+        if disc >= 0.0 {
+            take(-bb - disc.sqrt());
+        }
+    }
+    best
 }
 
 /// Ball against capped cylinder in closed form: the centre's ray against the cylinder grown by the
@@ -1114,8 +1167,10 @@ impl WorldRef<'_> {
 
 /// Plans transfers against the belief: straight when the segment is clear in (nearly) every
 /// particle's world, otherwise lifted above every particle's world.
-pub struct TransferPlanner {
-    worlds: WorldSet,
+pub struct TransferPlanner<'w> {
+    worlds: Worlds<'w>,
+    /// The sampled particles, as indices into `worlds`, and their weights.
+    picked: Vec<usize>,
     weights: Vec<f64>,
     radius: f64,
     tolerance: f64,
@@ -1123,16 +1178,43 @@ pub struct TransferPlanner {
     ceiling: f64,
 }
 
-impl TransferPlanner {
+/// The worlds a planner samples: its own, or those a caller has built already.
+enum Worlds<'w> {
+    Owned(WorldSet),
+    Borrowed(&'w WorldSet),
+}
+
+impl Worlds<'_> {
+    fn get(&self, i: usize) -> WorldRef<'_> {
+        match self {
+            Worlds::Owned(set) => set.get(i),
+            Worlds::Borrowed(set) => set.get(i),
+        }
+    }
+}
+
+impl<'w> TransferPlanner<'w> {
     /// The planner for the particles `params(i)` of weights `weights` (at most
     /// `TRANSFER_SAMPLE` of them, by a stride through the belief).
-    pub fn new<'p>(tree: &TaskTree, weights: &[f64], params: impl Fn(usize) -> &'p [f64]) -> TransferPlanner {
-        let n = weights.len();
-        let stride = n.div_ceil(TRANSFER_SAMPLE).max(1);
-        let picked: Vec<usize> = (0..n).step_by(stride).collect();
+    pub fn new<'p>(tree: &TaskTree, weights: &[f64], params: impl Fn(usize) -> &'p [f64]) -> TransferPlanner<'w> {
+        let picked = sample_stride(weights.len());
         let worlds = WorldSet::new(tree, picked.len(), |k| params(picked[k]));
+        let weights = picked.iter().map(|&i| weights[i]).collect();
+        TransferPlanner::with(tree, Worlds::Owned(worlds), (0..picked.len()).collect(), weights)
+    }
+
+    /// The planner over worlds already built for every particle (`worlds.get(i)` the world of the
+    /// particle of weight `weights[i]`): the same particles and plans as `new`, without building
+    /// their worlds again.
+    pub fn over(tree: &TaskTree, worlds: &'w WorldSet, weights: &[f64]) -> TransferPlanner<'w> {
+        let picked = sample_stride(weights.len().min(worlds.len()));
+        let weights = picked.iter().map(|&i| weights[i]).collect();
+        TransferPlanner::with(tree, Worlds::Borrowed(worlds), picked, weights)
+    }
+
+    fn with(tree: &TaskTree, worlds: Worlds<'w>, picked: Vec<usize>, weights: Vec<f64>) -> TransferPlanner<'w> {
         let mut ceiling = f64::NEG_INFINITY;
-        for k in 0..worlds.len() {
+        for &k in &picked {
             let w = worlds.get(k);
             for solid in w.solids {
                 ceiling = ceiling.max(solid.top());
@@ -1143,7 +1225,8 @@ impl TransferPlanner {
         }
         TransferPlanner {
             worlds,
-            weights: picked.iter().map(|&i| weights[i]).collect(),
+            picked,
+            weights,
             radius: tree.probe.radius,
             // Half the tolerance the truth is held to: a path planned clear of the particles'
             // worlds keeps that margin from each of them.
@@ -1192,17 +1275,25 @@ impl TransferPlanner {
     /// something.
     fn risk(&self, path: &[[f64; 3]]) -> f64 {
         let total: f64 = self.weights.iter().sum();
-        let touched: f64 = (0..self.worlds.len())
-            .filter(|&k| {
+        let touched: f64 = self
+            .picked
+            .iter()
+            .zip(&self.weights)
+            .filter(|&(&k, _)| {
                 self.worlds
                     .get(k)
                     .transfer_collision(self.radius, self.tolerance, path)
                     .is_some()
             })
-            .map(|k| self.weights[k])
+            .map(|(_, w)| w)
             .sum();
         if total > 0.0 { touched / total } else { 0.0 }
     }
+}
+
+/// The particles a transfer planner samples from `n`: at most `TRANSFER_SAMPLE`, by a stride.
+fn sample_stride(n: usize) -> Vec<usize> {
+    (0..n).step_by(n.div_ceil(TRANSFER_SAMPLE).max(1)).collect()
 }
 
 /// A guarded straight motion, after the transfer to its start.

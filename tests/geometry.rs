@@ -407,7 +407,7 @@ proptest! {
         prop_assume!(solid.contact(radius, &Segment { max_length: 0.0, ..s }).is_none());
         let (a, b) = (mesh.contact(radius, &s), solid.contact(radius, &s));
         match (a, b) {
-            // Edge and corner touches of the box are parry's, to its tolerance.
+            // The mesh's edge and corner touches against the box's closed form, to 1e-6.
             (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "mesh {} vs box {}", a, b),
             (a, b) => prop_assert_eq!(a, b),
         }

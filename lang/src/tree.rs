@@ -99,7 +99,19 @@ pub enum Expr {
 
 impl Expr {
     /// The value of the expression for one assignment of the parameters.
+    #[inline]
     pub fn eval(&self, params: &[f64]) -> f64 {
+        // The leaves where the caller is (most of a world's fields are a constant or a
+        // parameter); the walk of a larger expression out of line.
+        match self {
+            Expr::Const(c) => *c,
+            Expr::Param(i) => params.get(*i).copied().unwrap_or(f64::NAN),
+            _ => self.eval_tree(params),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_tree(&self, params: &[f64]) -> f64 {
         match self {
             Expr::Const(c) => *c,
             Expr::Param(i) => params.get(*i).copied().unwrap_or(f64::NAN),
@@ -281,6 +293,7 @@ impl<'de> Deserialize<'de> for Expr {
 pub type VecExpr = [Expr; 3];
 
 /// The value of a vector expression for one assignment of the parameters.
+#[inline]
 pub fn eval_vec(v: &VecExpr, params: &[f64]) -> [f64; 3] {
     [v[0].eval(params), v[1].eval(params), v[2].eval(params)]
 }
@@ -314,6 +327,7 @@ impl Orientation {
     }
 
     /// The three angles for one assignment of the parameters.
+    #[inline]
     pub fn eval(&self, params: &[f64]) -> [f64; 3] {
         [self.roll.eval(params), self.pitch.eval(params), self.yaw.eval(params)]
     }

@@ -386,7 +386,7 @@ impl Interpreter<'_, '_> {
                 cost,
                 score: -cost,
             }];
-            let observation = self.perform(Some(task), &t.name, index, c, t.cost, &preds, top)?;
+            let observation = self.perform(Some(task), &t.name, index, c, t.cost, &preds, top, None)?;
             done += 1;
             if observation.fired {
                 contact = Some(c);
@@ -417,6 +417,7 @@ impl Interpreter<'_, '_> {
                     t.cost,
                     &preds,
                     Vec::new(),
+                    None,
                 )?;
                 held += 1;
                 done += 1;
@@ -484,7 +485,7 @@ impl Interpreter<'_, '_> {
             if index < pool.len() {
                 executed[index] = true;
             }
-            self.perform(task, name, index, c, model, &preds, top)?;
+            self.perform(task, name, index, c, model, &preds, top, None)?;
             done += 1;
         };
         let succeeded = self.all_localised(&tasks).is_some();

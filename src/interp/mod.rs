@@ -806,17 +806,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             if executed.iter().all(|e| *e) {
                 break "every candidate action executed".to_string();
             }
-            let (chosen, preds, scores) = if random {
+            let (chosen, preds, scores, worlds) = if random {
                 self.timed(|me| {
                     let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
                     let index = open[me.planner.policy_rng.random_range(0..open.len())];
-                    (index, me.predict_one(&candidates[index]), Vec::new())
+                    (index, me.predict_one(&candidates[index]), Vec::new(), None)
                 })
             } else {
-                let scores = self.timed(|me| {
-                    let scored = score_candidates(
+                let (scores, worlds) = self.timed(|me| {
+                    let belief = &me.assimilation.belief;
+                    // The particles' worlds once for the step: the scores, the chosen candidate's
+                    // predictions and its transfer's plan.
+                    let worlds = WorldSet::new(me.tree, belief.len(), |i| belief.particle(i));
+                    let scored = score_in(
                         me.tree,
-                        &me.assimilation.belief,
+                        &worlds,
+                        belief,
                         set.localizes,
                         candidates,
                         &executed,
@@ -837,26 +842,32 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                         })
                         .collect();
                     scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
-                    scores
+                    (scores, worlds)
                 });
                 let best = scores[0].clone();
                 if best.gain < set.min_gain {
                     break format!("no action gains more than {} nats", set.min_gain);
                 }
                 // The chosen candidate's predictions again, for its observation's likelihood.
-                let pred = self.predict_one(&candidates[best.index]);
-                (best.index, pred, scores)
+                let segment = candidates[best.index].segment();
+                let radius = self.tree.probe.radius;
+                let pred = (0..worlds.len())
+                    .map(|i| worlds.get(i).predict(radius, &segment))
+                    .collect();
+                (best.index, pred, scores, Some(worlds))
             };
             executed[chosen] = true;
             done += 1;
             let top = scores.into_iter().take(TOP_CANDIDATES).collect();
-            self.perform(set.task, set.name, chosen, candidates[chosen], set.cost, &preds, top)?;
+            let c = candidates[chosen];
+            self.perform(set.task, set.name, chosen, c, set.cost, &preds, top, worlds.as_ref())?;
         };
         Ok((done, reason))
     }
 
     /// Execute one candidate (its predicted observation per particle given), charge its cost
-    /// under `model`, assimilate the observation, and log the action.
+    /// under `model`, assimilate the observation, and log the action; `worlds`, if given, are the
+    /// current particles' (to plan the transfer in without building them again).
     #[allow(clippy::too_many_arguments)]
     fn perform(
         &mut self,
@@ -867,9 +878,13 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         model: CostModel,
         pred: &[f64],
         top: Vec<CandidateScore>,
+        worlds: Option<&WorldSet>,
     ) -> Result<Observation, RunError> {
         let belief = &self.assimilation.belief;
-        let transfers = TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i));
+        let transfers = match worlds {
+            Some(worlds) => TransferPlanner::over(self.tree, worlds, &belief.weights),
+            None => TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i)),
+        };
         let plan = transfers.plan(self.planner.probe, c.start, self.planner.last_start);
         let trajectory = Trajectory::planned(self.planner.probe, &c, plan);
         self.ledger.step += 1;
@@ -1024,13 +1039,31 @@ pub fn score_candidates(
     retreat: Option<[f64; 3]>,
     model: CostModel,
 ) -> Vec<Option<(f64, f64)>> {
+    let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
+    score_in(
+        tree, &worlds, belief, params, candidates, executed, probe, retreat, model,
+    )
+}
+
+/// `score_candidates` in the worlds of the belief's particles, built by the caller.
+#[allow(clippy::too_many_arguments)]
+fn score_in(
+    tree: &TaskTree,
+    worlds: &WorldSet,
+    belief: &Belief,
+    params: &[usize],
+    candidates: &[Motion],
+    executed: &[bool],
+    probe: [f64; 3],
+    retreat: Option<[f64; 3]>,
+    model: CostModel,
+) -> Vec<Option<(f64, f64)>> {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
-    let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
     let (values, resolution) = gain_inputs(belief, params);
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
     let open: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
-    let transfers = transfer_lengths(tree, belief, candidates, &open, probe, retreat, model);
+    let transfers = transfer_lengths(tree, worlds, &belief.weights, candidates, &open, probe, retreat, model);
     // Candidates go in blocks, and each block's predictions are made particle block by particle
     // block, so that a block of worlds is read from cache once per candidate of the block instead
     // of from memory. The block sizes change the order of work only, never a value.
@@ -1070,9 +1103,11 @@ pub fn score_candidates(
 /// The length of the transfer to each open candidate's start from `probe` as it would be flown
 /// (`TransferPlanner`), planned once per distinct start; only the cost models that count length
 /// need it (0 for the others).
+#[allow(clippy::too_many_arguments)]
 fn transfer_lengths(
     tree: &TaskTree,
-    belief: &Belief,
+    worlds: &WorldSet,
+    weights: &[f64],
     candidates: &[Motion],
     open: &[usize],
     probe: [f64; 3],
@@ -1083,7 +1118,7 @@ fn transfer_lengths(
     if !matches!(model, CostModel::PathLength | CostModel::Time) {
         return lengths;
     }
-    let planner = TransferPlanner::new(tree, &belief.weights, |i| belief.particle(i));
+    let planner = TransferPlanner::over(tree, worlds, weights);
     let mut planned: Vec<([f64; 3], f64)> = Vec::new();
     for &a in open {
         let start = candidates[a].start;
