@@ -5,8 +5,9 @@
 //! `tests/geometry.rs`; every triangle swept alone is the reference of the hierarchy (the tests
 //! below).
 //!
-//! The traversal is front to back: of a node's two children the one the ray enters first, and on a
-//! tie (the boxes of coplanar faces, entered together) the one centred nearer the ray. Faces are
+//! The hierarchy is built top-down by binned surface-area splits. The traversal is front to back:
+//! of a node's two children the one the ray enters first, and on a tie (the boxes of coplanar
+//! faces, entered together) the one the ball's centre line crosses, else the one centred nearer it. Faces are
 //! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
 //! touch, behind which most of them then lie.
 
@@ -60,9 +61,8 @@ pub struct SweepMesh {
 /// The most triangles in a leaf.
 const LEAF: usize = 4;
 
-/// The traversal's stack on the thread's stack: one entry per level at most, and median splits
-/// keep the tree at most log2(n / LEAF) + 2 deep (18 for `mesh::MAX_TRIANGLES`); deeper entries
-/// would go to the heap.
+/// The traversal's stack on the thread's stack: one entry per level at most (the tree is at most
+/// `SAH_DEPTH` + log2(n / LEAF) + 1 deep); entries beyond these go to the heap.
 const STACK: usize = 32;
 
 /// The triangles whose edges and vertices wait for the faces; more are swept at once.
@@ -141,8 +141,8 @@ impl SweepMesh {
         let mut nodes: Vec<Node> = Vec::new();
         let mut root = Child { first: 0, count: 0 };
         // Top-down with an explicit stack: (range of `order`, the parent's slot for it).
-        let mut stack: Vec<(usize, usize, Option<Slot>)> = vec![(0, order.len(), None)];
-        while let Some((start, end, slot)) = stack.pop() {
+        let mut stack: Vec<(usize, usize, usize, Option<Slot>)> = vec![(0, order.len(), 0, None)];
+        while let Some((start, end, depth, slot)) = stack.pop() {
             let (lo, hi) = bounds(&tris, &order[start..end]);
             let child = if end - start <= LEAF {
                 Child {
@@ -150,22 +150,14 @@ impl SweepMesh {
                     count: (end - start) as u32,
                 }
             } else {
-                let axis = (0..3)
-                    .max_by(|&i, &j| (hi[i] - lo[i]).total_cmp(&(hi[j] - lo[j])))
-                    .unwrap_or(0);
-                let centre = |i: &u32| {
-                    let t = &tris[*i as usize];
-                    t.a[axis] + t.b[axis] + t.c[axis]
-                };
-                order[start..end].sort_by(|x, y| centre(x).total_cmp(&centre(y)));
-                let mid = start + (end - start) / 2;
+                let mid = start + split(&tris, &mut order[start..end], lo, hi, depth);
                 let index = nodes.len();
                 nodes.push(Node {
                     bounds: [[[0.0; 2]; 2]; 3],
                     child: [Child { first: 0, count: 0 }; 2],
                 });
-                stack.push((mid, end, Some((index, 1))));
-                stack.push((start, mid, Some((index, 0))));
+                stack.push((mid, end, depth + 1, Some((index, 1))));
+                stack.push((start, mid, depth + 1, Some((index, 0))));
                 Child {
                     first: index as u32,
                     count: 0,
@@ -237,8 +229,8 @@ impl SweepMesh {
                 };
                 let [ta, tb] = ray.enter_both(node, best);
                 // The nearer child next, the other on the stack, so that `best` prunes it.
-                // On a tie (coplanar faces, whose boxes the ray enters together) the child whose
-                // box is centred nearer the ray, which more likely holds the touch.
+                // On a tie (coplanar faces, whose boxes the ray enters together) the child more
+                // likely to hold the touch (`nearer_first`).
                 let (near, far) = if ta < tb || (ta == tb && ray.nearer_first(node)) {
                     ((node.child[0], ta), (node.child[1], tb))
                 } else {
@@ -302,6 +294,95 @@ impl SweepMesh {
         }
         found.then_some(best)
     }
+}
+
+/// Bins of the surface-area split.
+const BINS: usize = 16;
+
+/// Below this depth splits follow the surface-area heuristic, deeper ones the median (so that the
+/// tree stays at most this deep plus log2 of the triangles).
+const SAH_DEPTH: usize = 32;
+
+/// Reorders a node's triangles (more than `LEAF`, with bounds `lo`, `hi`) into its two children's
+/// and says how many the first has. The split is along the axis and between the bins of the
+/// triangles' centres that minimise the children's surface areas weighted by their triangle
+/// counts: that keeps the two triangles of one square of a face together, where a median can part
+/// them and leave the children overlapping. Below `SAH_DEPTH`, or with every centre in one place,
+/// the median along the widest axis.
+fn split(tris: &[Tri], order: &mut [u32], lo: [f64; 3], hi: [f64; 3], depth: usize) -> usize {
+    let centre = |i: u32, axis: usize| {
+        let t = &tris[i as usize];
+        t.a[axis] + t.b[axis] + t.c[axis]
+    };
+    let area = |l: [f64; 3], h: [f64; 3]| {
+        let e = [0, 1, 2].map(|k| (h[k] - l[k]).max(0.0));
+        e[0] * e[1] + e[1] * e[2] + e[2] * e[0]
+    };
+    let mut best: Option<(f64, usize, f64, f64, usize)> = None;
+    for axis in 0..3 {
+        if depth >= SAH_DEPTH {
+            break;
+        }
+        let (mut cmin, mut cmax) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &i in order.iter() {
+            cmin = cmin.min(centre(i, axis));
+            cmax = cmax.max(centre(i, axis));
+        }
+        if cmax.partial_cmp(&cmin) != Some(std::cmp::Ordering::Greater) {
+            continue;
+        }
+        let scale = BINS as f64 / (cmax - cmin);
+        let bin = |c: f64| (((c - cmin) * scale) as usize).min(BINS - 1);
+        let mut counts = [0usize; BINS];
+        let mut boxes = [([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]); BINS];
+        for &i in order.iter() {
+            let b = bin(centre(i, axis));
+            counts[b] += 1;
+            let t = &tris[i as usize];
+            for k in 0..3 {
+                boxes[b].0[k] = boxes[b].0[k].min(t.low[k]);
+                boxes[b].1[k] = boxes[b].1[k].max(t.high[k]);
+            }
+        }
+        let merge = |x: ([f64; 3], [f64; 3]), y: ([f64; 3], [f64; 3])| {
+            (
+                [0, 1, 2].map(|k| x.0[k].min(y.0[k])),
+                [0, 1, 2].map(|k| x.1[k].max(y.1[k])),
+            )
+        };
+        let empty = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        let mut right = [(empty, 0usize); BINS];
+        let mut acc = (empty, 0usize);
+        for b in (1..BINS).rev() {
+            acc = (merge(acc.0, boxes[b]), acc.1 + counts[b]);
+            right[b] = acc;
+        }
+        let mut left = (empty, 0usize);
+        for b in 0..BINS - 1 {
+            left = (merge(left.0, boxes[b]), left.1 + counts[b]);
+            let (r, nr) = right[b + 1];
+            if left.1 == 0 || nr == 0 {
+                continue;
+            }
+            let cost = area(left.0.0, left.0.1) * left.1 as f64 + area(r.0, r.1) * nr as f64;
+            if best.is_none_or(|(c, ..)| cost < c) {
+                best = Some((cost, axis, cmin, scale, b));
+            }
+        }
+    }
+    if let Some((_, axis, cmin, scale, b)) = best {
+        let bin = |c: f64| (((c - cmin) * scale) as usize).min(BINS - 1);
+        let (first, second): (Vec<u32>, Vec<u32>) = order.iter().partition(|&&i| bin(centre(i, axis)) <= b);
+        let n = first.len();
+        order[..n].copy_from_slice(&first);
+        order[n..].copy_from_slice(&second);
+        return n;
+    }
+    let axis = (0..3)
+        .max_by(|&i, &j| (hi[i] - lo[i]).total_cmp(&(hi[j] - lo[j])))
+        .unwrap_or(0);
+    order.sort_by(|&x, &y| centre(x, axis).total_cmp(&centre(y, axis)));
+    order.len() / 2
 }
 
 fn bounds(tris: &[Tri], order: &[u32]) -> ([f64; 3], [f64; 3]) {
@@ -379,10 +460,15 @@ impl Ray {
         (enter <= exit).then_some(enter)
     }
 
-    /// Whether the node's first child's box is centred no farther from the ray's line than its
-    /// second's.
+    /// Of two children the ray enters together, whether the first more likely holds the touch:
+    /// the ball's centre line crosses its box and not the other's (the box itself, not grown by
+    /// the radius), or, as a last resort, its box is centred no farther from that line.
     #[inline]
     fn nearer_first(&self, node: &Node) -> bool {
+        let [a, b] = self.enter_both_from(node, self.o, self.o, f64::INFINITY);
+        if a.is_finite() != b.is_finite() {
+            return a.is_finite();
+        }
         let far = |side: usize| {
             let b = &node.bounds;
             let v = [
@@ -399,12 +485,19 @@ impl Ray {
     /// `enter` for both children of a node, infinity for a child it misses.
     #[inline(always)]
     fn enter_both(&self, node: &Node, best: f64) -> [f64; 2] {
+        self.enter_both_from(node, self.enter_from, self.exit_from, best)
+    }
+
+    /// `enter_both` for the ray's origin shifted to `enter_from` and `exit_from` towards the
+    /// sides it enters and leaves by.
+    #[inline(always)]
+    fn enter_both_from(&self, node: &Node, enter_from: [f64; 3], exit_from: [f64; 3], best: f64) -> [f64; 2] {
         let (mut enter, mut exit) = ([0.0f64; 2], [best; 2]);
         for k in 0..3 {
             let sides = &node.bounds[k];
             if self.any_parallel && self.parallel[k] {
                 for side in 0..2 {
-                    if self.enter_from[k] < sides[0][side] || self.exit_from[k] > sides[1][side] {
+                    if enter_from[k] < sides[0][side] || exit_from[k] > sides[1][side] {
                         exit[side] = f64::NEG_INFINITY;
                     }
                 }
@@ -412,8 +505,8 @@ impl Ray {
             }
             let (n, f) = (&sides[self.near[k] & 1], &sides[(self.near[k] & 1) ^ 1]);
             for side in 0..2 {
-                enter[side] = greater(enter[side], (n[side] - self.enter_from[k]) * self.inv[k]);
-                exit[side] = lesser(exit[side], (f[side] - self.exit_from[k]) * self.inv[k]);
+                enter[side] = greater(enter[side], (n[side] - enter_from[k]) * self.inv[k]);
+                exit[side] = lesser(exit[side], (f[side] - exit_from[k]) * self.inv[k]);
             }
         }
         [
