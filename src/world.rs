@@ -577,7 +577,7 @@ fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: 
 fn segment_near_sphere(s: &Segment, centre: [f64; 3], reach: f64) -> bool {
     let o = [s.start.x - centre[0], s.start.y - centre[1], s.start.z - centre[2]];
     let d = [s.direction.x, s.direction.y, s.direction.z];
-    let t = (-(o[0] * d[0] + o[1] * d[1] + o[2] * d[2])).clamp(0.0, s.max_length);
+    let t = (-(o[0] * d[0] + o[1] * d[1] + o[2] * d[2])).min(s.max_length).max(0.0);
     let q = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
     q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= reach * reach * (1.0 + 1e-9) + 1e-12
 }
