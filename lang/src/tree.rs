@@ -311,6 +311,10 @@ pub struct Orientation {
 }
 
 impl Orientation {
+    fn exprs(&self) -> [&Expr; 3] {
+        [&self.roll, &self.pitch, &self.yaw]
+    }
+
     /// No rotation.
     pub fn upright() -> Orientation {
         Orientation {
@@ -411,6 +415,40 @@ pub enum Shape {
         /// The plane's height (m).
         height: Expr,
     },
+}
+
+impl Shape {
+    /// Whether every field of the shape is a constant: it is the same in every particle's world.
+    pub fn is_fixed(&self) -> bool {
+        let fixed = |e: &Expr| e.as_const().is_some();
+        let vec = |v: &VecExpr| v.iter().all(fixed);
+        match self {
+            Shape::Box {
+                center, size, rotation, ..
+            } => vec(center) && vec(size) && rotation.exprs().into_iter().all(fixed),
+            Shape::Cylinder {
+                center,
+                radius,
+                height,
+                rotation,
+                ..
+            } => vec(center) && fixed(radius) && fixed(height) && rotation.exprs().into_iter().all(fixed),
+            Shape::Sphere { center, radius, .. } => vec(center) && fixed(radius),
+            Shape::Convex {
+                center,
+                points,
+                rotation,
+                ..
+            } => vec(center) && points.iter().all(vec) && rotation.exprs().into_iter().all(fixed),
+            Shape::Mesh {
+                scale,
+                center,
+                rotation,
+                ..
+            } => fixed(scale) && vec(center) && rotation.exprs().into_iter().all(fixed),
+            Shape::Floor { height, .. } => fixed(height),
+        }
+    }
 }
 
 /// A file a shape refers to, as the `.hier` file writes it. The front end never reads it: a

@@ -290,6 +290,7 @@ fn view(r: &Results, tree: &TaskTree, axes: [usize; 2]) -> Option<String> {
         .map(|s| (s.step, (s.probe[axes[0]], s.probe[axes[1]])))
         .collect();
     let stages = hypotheses.iter().map(|h| h.stage).max()? + 1;
+    let focus = focus(tree, &t.truth, &hypotheses, &path, axes);
     let mut list = Vec::new();
     for stage in 0..stages {
         let members: Vec<_> = hypotheses.iter().filter(|h| h.stage == stage).collect();
@@ -376,7 +377,58 @@ fn view(r: &Results, tree: &TaskTree, axes: [usize; 2]) -> Option<String> {
         vertical,
         &list,
         &entries,
+        focus,
     ))
+}
+
+/// What a view zooms on: the solids that differ between particles (in the truth and every
+/// hypothesis shown) and the probe's touches, with a margin; `None` (everything) when every solid
+/// is fixed or the region would be most of the view anyway.
+fn focus(
+    tree: &TaskTree,
+    truth: &[f64],
+    hypotheses: &[&super::HypothesisRow],
+    path: &[(usize, (f64, f64))],
+    axes: [usize; 2],
+) -> Option<((f64, f64), (f64, f64))> {
+    let moving: Vec<_> = tree
+        .shapes
+        .iter()
+        .filter(|s| !s.is_fixed() && !matches!(s, seqasub::tree::Shape::Floor { .. }))
+        .cloned()
+        .collect();
+    if moving.len()
+        == tree
+            .shapes
+            .iter()
+            .filter(|s| !matches!(s, seqasub::tree::Shape::Floor { .. }))
+            .count()
+    {
+        return None;
+    }
+    let sub = TaskTree {
+        shapes: moving,
+        ..tree.clone()
+    };
+    let mut points: Vec<(f64, f64)> = footprints(&sub, truth, axes).into_iter().flatten().collect();
+    for h in hypotheses {
+        points.extend(footprints(&sub, &h.values, axes).into_iter().flatten());
+    }
+    if points.is_empty() {
+        return None;
+    }
+    // The touches (every step's end but the run's start).
+    points.extend(path.iter().filter(|(step, _)| *step > 0).map(|(_, p)| *p));
+    let bound = |pick: fn(&(f64, f64)) -> f64| {
+        points
+            .iter()
+            .map(pick)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+    };
+    let (x, y) = (bound(|p| p.0), bound(|p| p.1));
+    // A margin of a quarter of the larger side, at least 2 cm.
+    let pad = (0.25 * (x.1 - x.0).max(y.1 - y.0)).max(0.02);
+    Some(((x.0 - pad, x.1 + pad), (y.0 - pad, y.1 + pad)))
 }
 
 /// Every figure, by file name.

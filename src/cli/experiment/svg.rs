@@ -310,12 +310,15 @@ pub struct Panel {
 }
 
 /// Panels side by side with shared, equal-aspect axes; `legend` entries as (name, colour, dashed).
+/// The axes span every point, or only `focus` (x range, y range) when given, the shapes clipped
+/// to each panel.
 pub fn panels(
     title: &str,
     x_label: &str,
     y_label: &str,
     panels: &[Panel],
     legend_entries: &[(String, String, bool)],
+    focus: Option<((f64, f64), (f64, f64))>,
 ) -> String {
     let xs = panels
         .iter()
@@ -323,7 +326,7 @@ pub fn panels(
     let ys = panels
         .iter()
         .flat_map(|p| p.shapes.iter().flat_map(|s| s.points.iter().map(|q| q.1)));
-    let (mut x, mut y) = (range(xs, 0.05), range(ys, 0.05));
+    let (mut x, mut y) = focus.unwrap_or_else(|| (range(xs, 0.05), range(ys, 0.05)));
     // Equal aspect: widen the narrower range.
     let (w, h) = (x.1 - x.0, y.1 - y.0);
     if w > h {
@@ -359,6 +362,11 @@ pub fn panels(
             f.top - 6.0,
             escape(&p.title)
         );
+        let _ = writeln!(
+            s,
+            r#"<clipPath id="panel{k}"><rect x="{:.1}" y="{:.1}" width="{side:.1}" height="{side:.1}"/></clipPath><g clip-path="url(#panel{k})">"#,
+            f.left, f.top
+        );
         for shape in &p.shapes {
             let mut points = shape.points.clone();
             if shape.closed && !points.is_empty() {
@@ -377,6 +385,7 @@ pub fn panels(
                 }
             }
         }
+        s.push_str("</g>\n");
     }
     if !legend_entries.is_empty() {
         let y0 = height - 16.0;
