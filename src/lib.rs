@@ -95,7 +95,7 @@ pub mod kernels {
     pub use crate::math::{Point, Vector, point, vector};
     pub use crate::trajectory::sample;
     pub use crate::world::{
-        Frame, Outcome, ParryMesh, Segment, Solid, TransferPlan, TransferPlanner, World, WorldSet, transfer_path,
-        travelled,
+        Frame, Outcome, ParryMesh, Segment, Shift, Solid, TransferPlan, TransferPlanner, World, WorldSet,
+        transfer_path, travelled,
     };
 }

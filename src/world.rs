@@ -807,6 +807,30 @@ pub struct World {
     pub solids: Vec<Solid>,
     /// The floor's height, if the world has one (the highest if several).
     pub floor: Option<f64>,
+    /// How its sensor moves the events the geometry gives.
+    pub shift: Shift,
+}
+
+/// How the sensor moves the distance of an event the geometry gives: the probe's release physics
+/// and offsets (`probe { press .. release offset .. contact offset .. }`) in one world.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Shift {
+    /// Added to a release's distance: how far past the edge the pressed ball still touches it
+    /// (`Probe::release_reach`) plus the release offset.
+    pub release: f64,
+    /// Added to a contact's distance (a touch, or a slide blocked by a solid).
+    pub contact: f64,
+}
+
+impl Shift {
+    /// The shifts of the world of `params`.
+    pub fn of(tree: &TaskTree, params: &[f64]) -> Shift {
+        let probe = &tree.probe;
+        Shift {
+            release: probe.release_reach() + probe.release_offset.eval(params),
+            contact: probe.contact_offset.eval(params),
+        }
+    }
 }
 
 /// A world's solids and floor, borrowed: one particle's world in a `World` or a `WorldSet`.
@@ -814,12 +838,38 @@ pub struct World {
 pub struct WorldRef<'w> {
     pub solids: &'w [Solid],
     pub floor: Option<f64>,
+    pub shift: Shift,
 }
 
 impl WorldRef<'_> {
     /// What the guarded motion observes, or `None` if the segment ends first.
     #[inline]
     pub fn observe(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
+        let Shift { release, contact } = self.shift;
+        if release == 0.0 && contact == 0.0 {
+            return self.geometry(radius, segment);
+        }
+        // An event the sensor reports earlier than the geometry may lie past the motion's end:
+        // look that much farther, then keep what the shifted event leaves within the motion.
+        let early = release.min(contact).min(0.0);
+        let longer = Segment {
+            max_length: segment.max_length - early,
+            ..*segment
+        };
+        let outcome = self.geometry(radius, &longer)?;
+        let released = segment.guard == Guard::Release && !outcome.blocked;
+        let distance = (outcome.distance + if released { release } else { contact }).max(0.0);
+        let within = if released {
+            distance < segment.max_length
+        } else {
+            distance <= segment.max_length
+        };
+        within.then_some(Outcome { distance, ..outcome })
+    }
+
+    /// The event of the guarded motion in the geometry alone, before the sensor's shifts.
+    #[inline]
+    pub fn geometry(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
         match segment.guard {
             Guard::Contact => self.contact(radius, segment).map(|distance| Outcome {
                 distance,
@@ -991,6 +1041,7 @@ pub struct WorldSet {
     /// Particle `i`'s solids are `solids[starts[i]..starts[i + 1]]`.
     starts: Vec<usize>,
     floors: Vec<Option<f64>>,
+    shifts: Vec<Shift>,
 }
 
 impl WorldSet {
@@ -1000,6 +1051,7 @@ impl WorldSet {
             solids: Vec::with_capacity(n),
             starts: Vec::with_capacity(n + 1),
             floors: Vec::with_capacity(n),
+            shifts: Vec::with_capacity(n),
         };
         let hulls = Shared::new(tree);
         let mut scratch = World::default();
@@ -1009,6 +1061,7 @@ impl WorldSet {
             set.solids.extend_from_slice(&scratch.solids);
             set.starts.push(set.solids.len());
             set.floors.push(scratch.floor);
+            set.shifts.push(scratch.shift);
         }
         set
     }
@@ -1029,6 +1082,7 @@ impl WorldSet {
         WorldRef {
             solids: &self.solids[self.starts[i]..self.starts[i + 1]],
             floor: self.floors[i],
+            shift: self.shifts[i],
         }
     }
 }
@@ -1336,6 +1390,7 @@ impl World {
         let world = self;
         world.solids.clear();
         world.floor = None;
+        world.shift = Shift::of(tree, params);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
         for (index, shape) in tree.shapes.iter().enumerate() {
             let solid = match shape {
@@ -1432,6 +1487,7 @@ impl World {
         WorldRef {
             solids: &self.solids,
             floor: self.floor,
+            shift: self.shift,
         }
     }
 
@@ -1443,6 +1499,11 @@ impl World {
     /// The observation as one number (`WorldRef::predict`).
     pub fn predict(&self, radius: f64, segment: &Segment) -> f64 {
         self.view().predict(radius, segment)
+    }
+
+    /// The event in the geometry alone (`WorldRef::geometry`).
+    pub fn geometry(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
+        self.view().geometry(radius, segment)
     }
 
     /// The ball cast against every solid with parry alone (the reference of the closed forms).
@@ -1460,6 +1521,7 @@ mod tests {
         World {
             solids: vec![Solid::cuboid([0.0, 0.0, z - 0.02], [0.4, 0.6, 0.02], [0.0, 0.0, yaw])],
             floor: Some(0.0),
+            shift: Shift::default(),
         }
     }
 
@@ -1540,6 +1602,7 @@ mod tests {
                 Solid::cuboid([0.0, 0.0, 1.1], [0.1, 0.1, 0.1], [0.0; 3]),
             ],
             floor: Some(0.0),
+            shift: Default::default(),
         };
         let s = Segment {
             start: point([-0.4, 0.0, 1.01]),
@@ -1575,6 +1638,7 @@ mod tests {
                 half_height: 0.05,
             }],
             floor: Some(0.0),
+            shift: Shift::default(),
         };
         let s = Segment {
             start: point([0.0, 0.0, 0.11]),

@@ -187,7 +187,7 @@ proptest! {
         heading in 0.0f64..std::f64::consts::TAU,
     ) {
         let radius = 0.01;
-        let world = World { solids: vec![first, second], floor: Some(0.0) };
+        let world = World { solids: vec![first, second], floor: Some(0.0), shift: Default::default() };
         let touch = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: 3.0, guard: Guard::Contact };
         let Some(hit) = world.observe(radius, &touch) else { return Ok(()) };
         let end = [0, 1, 2].map(|k| touch.start[k] + touch.direction[k] * hit.distance);
@@ -222,6 +222,7 @@ proptest! {
                 Solid::cuboid(frame.to_world([offset, 0.0, lower + upper / 2.0]), [half, half, upper / 2.0], [0.0, 0.0, yaw]),
             ],
             floor: Some(0.0),
+            shift: Default::default(),
         };
         let from = frame.to_world([offset - half - radius - start, 0.0, lower + radius]);
         let axis = frame.to_world([1.0, 0.0, 0.0]);

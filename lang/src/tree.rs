@@ -129,6 +129,11 @@ impl Expr {
         }
     }
 
+    /// The constant 0.
+    pub fn zero() -> Expr {
+        Expr::Const(0.0)
+    }
+
     /// The constant value, if the expression does not depend on any parameter.
     pub fn as_const(&self) -> Option<f64> {
         match self {
@@ -548,10 +553,30 @@ pub struct Probe {
     pub noise: f64,
     /// Probability that the guard misfires: an event where none should be, or none where one should.
     pub miss: f64,
+    /// How far the ball presses into a surface it slides on (m): it keeps touching an edge until
+    /// its centre is `release_reach` past it (0: the release fires as the centre crosses the edge).
+    #[serde(default)]
+    pub press: f64,
+    /// Added to every release's distance, past the loss of support (m; may depend on the
+    /// parameters, which calibrates it).
+    #[serde(default = "Expr::zero")]
+    pub release_offset: Expr,
+    /// Added to every contact's distance (m; may depend on the parameters).
+    #[serde(default = "Expr::zero")]
+    pub contact_offset: Expr,
     /// Where the probe's centre starts (m).
     pub home: [f64; 3],
     /// Default speed of motions (m/s).
     pub speed: f64,
+}
+
+impl Probe {
+    /// How far past an edge a ball pressed `press` into the surface still touches it:
+    /// sqrt(r^2 - (r - press)^2).
+    pub fn release_reach(&self) -> f64 {
+        let r = self.radius;
+        (r * r - (r - self.press) * (r - self.press)).max(0.0).sqrt()
+    }
 }
 
 /// How the belief is represented and updated.

@@ -188,6 +188,11 @@ impl TaskTree {
             "the misfire probability is not in [0, 0.5)".into()
         })?;
         point(&probe.home, "the probe's home")?;
+        check((0.0..probe.radius).contains(&probe.press), || {
+            format!("the press {} is not in [0, the ball's radius)", probe.press)
+        })?;
+        expr(&probe.release_offset, n, "the release offset")?;
+        expr(&probe.contact_offset, n, "the contact offset")?;
         let belief = &self.belief;
         check(
             belief.particles >= 1 && belief.particles as u64 <= MAX_PARTICLES,

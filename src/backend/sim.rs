@@ -6,6 +6,7 @@
 //! simulator instance has served: a run resumed from its log meets the same noise.
 
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
+use crate::tree::Guard;
 use crate::world::World;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -64,7 +65,14 @@ impl Backend for Simulator {
         let (fired, distance, travelled, blocked) = match truth {
             Some(e) => {
                 let noisy = (e.distance + normal.sample(&mut rng)).clamp(0.0, t.max_length);
-                (true, Some(noisy), e.distance, e.blocked)
+                // A guard that fires late on a touch cannot take the ball into the solid: it
+                // stops where it touched (a late release is real travel past the edge).
+                let released = segment.guard == Guard::Release && !e.blocked;
+                let travelled = match self.world.geometry(self.radius, &segment) {
+                    Some(g) if !released => e.distance.min(g.distance),
+                    _ => e.distance,
+                };
+                (true, Some(noisy), travelled, e.blocked)
             }
             None => (false, None, t.max_length, false),
         };

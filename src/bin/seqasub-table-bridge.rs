@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use seqasub::backend::protocol::{PROTOCOL_VERSION, Reply, Request};
-use seqasub::kernels::{Solid, World};
+use seqasub::kernels::{Shift, Solid, World};
 use std::io::{BufRead, Write};
 
 #[derive(Parser)]
@@ -30,6 +30,10 @@ struct Args {
     /// Standard deviation of the reported distance (m)
     #[arg(long, default_value_t = 0.002)]
     noise: f64,
+    /// How far the ball presses into the table when it slides (m): a release is reported
+    /// sqrt(r^2 - (r - press)^2) past the edge, as a real pressed ball loses contact
+    #[arg(long, default_value_t = 0.0)]
+    press: f64,
     /// Seed of the noise; step k's noise depends on the seed and k only
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -72,9 +76,17 @@ fn world(args: &Args) -> Result<World, String> {
     let yaw = v.get(5).copied().unwrap_or(0.0).to_radians();
     let half = [v[3] / 2.0, v[4] / 2.0, args.thickness / 2.0];
     let table = Solid::cuboid([v[0], v[1], v[2] - args.thickness / 2.0], half, [0.0, 0.0, yaw]);
+    let (r, d) = (args.radius, args.press);
+    if !(0.0..r).contains(&d) {
+        return Err(format!("--press {d}: must be in [0, the radius {r})"));
+    }
     Ok(World {
         solids: vec![table],
         floor: Some(0.0),
+        shift: Shift {
+            release: (r * r - (r - d) * (r - d)).sqrt(),
+            contact: 0.0,
+        },
     })
 }
 

@@ -203,7 +203,16 @@ struct Pending<'a> {
     has_actions: bool,
 }
 
-const PROBE_FIELDS: &[&str] = &["ball", "noise", "miss", "home", "speed"];
+const PROBE_FIELDS: &[&str] = &[
+    "ball",
+    "noise",
+    "miss",
+    "press",
+    "release offset",
+    "contact offset",
+    "home",
+    "speed",
+];
 const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
 const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
 const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
@@ -967,6 +976,26 @@ impl<'a> Compiler<'a> {
             Some(e) => self.positive(e, "the probe's speed", Dim::SPEED),
             None => Some(0.1),
         };
+        let press = match fields.get("press") {
+            Some(e) => match (self.constant(e, "the press", Dim::LENGTH), radius) {
+                (Some(d), Some(r)) if !(0.0..r).contains(&d) => self.fail(
+                    Problem::OutOfRange {
+                        what: "the press",
+                        value: d,
+                        range: "[0, the ball's radius)",
+                    },
+                    e.span,
+                ),
+                (d, _) => d,
+            },
+            None => Some(0.0),
+        };
+        let mut offset = |key: &str, what: &'static str| match fields.get(key) {
+            Some(e) => self.scalar(e, what, Dim::LENGTH),
+            None => Some(Expr::Const(0.0)),
+        };
+        let release_offset = offset("release offset", "the release offset");
+        let contact_offset = offset("contact offset", "the contact offset");
         if missing {
             return None;
         }
@@ -974,6 +1003,9 @@ impl<'a> Compiler<'a> {
             radius: radius?,
             noise: noise?,
             miss: miss?,
+            press: press?,
+            release_offset: release_offset?,
+            contact_offset: contact_offset?,
             home: home?,
             speed: speed?,
         })

@@ -198,7 +198,9 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
             "a shape field (`center`, `size`, `radius`, `roll`, `pitch`, `yaw`, ...)"
         }
         Rule::text => "a quoted file path",
-        Rule::probe_field | Rule::probe_key => "a probe field (`ball`, `noise`, `miss`, `home`, `speed`)",
+        Rule::probe_field | Rule::probe_key | Rule::offset_key => {
+            "a probe field (`ball`, `noise`, `miss`, `press`, `release offset`, `contact offset`, `home`, `speed`)"
+        }
         Rule::belief_field | Rule::belief_key | Rule::resample_key => {
             "a belief field (`particles`, `resample when ess <`, `jitter`, `seed`)"
         }

@@ -1,0 +1,197 @@
+//! The sensor model of `probe { press .. release offset .. contact offset .. }`: a pressed ball
+//! releases sqrt(r^2 - (r - press)^2) past an edge, the offsets move releases and contacts (an
+//! early contact even from past the motion's geometric end), offsets that are parameters are
+//! estimated with the world (hierarchies/calibrate_release.hier over 20 truths through the
+//! binary), and a press too deep or an offset without a length is refused.
+
+mod common;
+
+use common::{seqasub, stderr, stdout};
+use seqasub::kernels::{Segment, World, point, vector};
+use seqasub::tree::Guard;
+
+/// A 40 x 30 cm plate with its top at 0.75 m, a 1 cm ball, and the probe's sensor lines.
+fn plate(sensor: &str) -> seqasub::tree::TaskTree {
+    let source = format!(
+        r#"
+        world {{
+          param b ~ normal(5 mm, 3 mm) in [0 mm, 2 cm]
+          param c ~ normal(0 mm, 3 mm)
+          box plate {{ center [0, 0, 0.74 m]  size [40 cm, 30 cm, 2 cm] }}
+        }}
+        probe {{ ball 1 cm  noise 1 mm  {sensor}  home [0, 0, 1 m] }}
+        root task R {{ children T  goal reach [0, 0, 0.8 m] }}
+        task T {{ localizes b  until budget 1
+          actions 1 {{ start at [0, 0, 0.76 m]  move heading 0 deg until release within 40 cm }} }}
+        "#
+    );
+    seqasub::compile(&source).unwrap_or_else(|e| panic!("{}", e.render(false)))
+}
+
+fn slide_east(max_length: f64) -> Segment {
+    Segment {
+        start: point([0.0, 0.0, 0.76]),
+        direction: vector([1.0, 0.0, 0.0]),
+        max_length,
+        guard: Guard::Release,
+    }
+}
+
+#[test]
+fn a_pressed_ball_releases_past_the_edge_by_its_reach_plus_the_offset() {
+    // The ball's centre crosses the plate's edge after 20 cm.
+    let geometric = World::new(&plate(""), &[0.0, 0.0]).observe(0.01, &slide_east(0.4));
+    let geometric = geometric.expect("a release").distance;
+    assert!((geometric - 0.2).abs() < 1e-9, "{geometric}");
+    // Pressed 2 mm, a 1 cm ball touches the edge until its centre is sqrt(1 - 0.64) cm = 6 mm past.
+    let tree = plate("press 2 mm");
+    assert!((tree.probe.release_reach() - 0.006).abs() < 1e-12);
+    let pressed = World::new(&tree, &[0.0, 0.0])
+        .observe(0.01, &slide_east(0.4))
+        .expect("a release");
+    assert!((pressed.distance - 0.206).abs() < 1e-9, "{}", pressed.distance);
+    // The release offset, a parameter: 4 mm more in the world where b = 4 mm.
+    let tree = plate("press 2 mm  release offset b");
+    let offset = World::new(&tree, &[0.004, 0.0])
+        .observe(0.01, &slide_east(0.4))
+        .expect("a release");
+    assert!((offset.distance - 0.210).abs() < 1e-9, "{}", offset.distance);
+    // A release the shift puts beyond the motion is none.
+    assert!(
+        World::new(&tree, &[0.004, 0.0])
+            .observe(0.01, &slide_east(0.208))
+            .is_none()
+    );
+    // The contact offset does not move a release.
+    let tree = plate("contact offset c");
+    let release = World::new(&tree, &[0.0, 0.003])
+        .observe(0.01, &slide_east(0.4))
+        .expect("a release");
+    assert!((release.distance - 0.2).abs() < 1e-9, "{}", release.distance);
+}
+
+#[test]
+fn a_contact_offset_moves_touches_even_from_past_the_motions_end() {
+    let tree = plate("contact offset c");
+    // Down from 0.9 m: the ball touches the top at 0.76 m, 14 cm down.
+    let down = |max_length| Segment {
+        start: point([0.0, 0.0, 0.9]),
+        direction: vector([0.0, 0.0, -1.0]),
+        max_length,
+        guard: Guard::Contact,
+    };
+    let late = World::new(&tree, &[0.0, 0.002])
+        .observe(0.01, &down(0.3))
+        .expect("a touch");
+    assert!((late.distance - 0.142).abs() < 1e-9, "{}", late.distance);
+    // A guard that fires 3 mm early reports, at 13.7 cm, a touch the geometry puts at 14 cm,
+    // beyond a 13.8 cm motion.
+    let early = World::new(&tree, &[0.0, -0.003]);
+    assert!(early.geometry(0.01, &down(0.138)).is_none());
+    let touch = early.observe(0.01, &down(0.138)).expect("the early touch");
+    assert!((touch.distance - 0.137).abs() < 1e-9, "{}", touch.distance);
+    // And one 3 mm late, at 14.3 cm, lies beyond a 14.2 cm motion: none.
+    assert!(World::new(&tree, &[0.0, 0.003]).observe(0.01, &down(0.142)).is_none());
+}
+
+#[test]
+fn without_press_or_offsets_the_sensor_is_the_geometry() {
+    let tree = plate("");
+    let w = World::new(&tree, &[0.003, 0.002]);
+    assert_eq!(w.observe(0.01, &slide_east(0.4)), w.geometry(0.01, &slide_east(0.4)));
+}
+
+/// The calibration hierarchy estimates its offsets: over 20 truths drawn from its prior, every
+/// estimate within 2 mm, and the errors in units of the posterior's spread neither overconfident
+/// nor wildly underconfident.
+#[test]
+fn calibration_recovers_the_sensor_offsets() {
+    let mut z = Vec::new();
+    for seed in 1..=20 {
+        let o = seqasub(&[
+            "run",
+            "hierarchies/calibrate_release.hier",
+            "--seed",
+            &seed.to_string(),
+            "--format",
+            "json",
+        ]);
+        let report: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{}", stderr(&o)));
+        for name in ["b", "c"] {
+            let truth = report["truth"][name].as_f64().expect("a true value");
+            let mean = report["posterior"][name]["mean"].as_f64().expect("an estimate");
+            let std = report["posterior"][name]["std"].as_f64().expect("a spread");
+            assert!(
+                (mean - truth).abs() < 0.002,
+                "seed {seed}: {name} {mean} against {truth}"
+            );
+            z.push((mean - truth) / std);
+        }
+    }
+    let n = z.len() as f64;
+    let spread = (z.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+    assert!(
+        (0.5..=2.0).contains(&spread),
+        "root mean square z-score {spread} over {z:?}"
+    );
+}
+
+#[test]
+fn a_press_as_deep_as_the_ball_and_an_offset_in_seconds_are_refused() {
+    let o = seqasub(&["check", "tests/data/err/sensor_fields.hier"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = stderr(&o);
+    assert!(text.contains("the press"), "{text}");
+    assert!(text.contains("the release offset"), "{text}");
+}
+
+/// The reference bridge's ball presses 2 mm into the table, so it loses the edge 6 mm after its
+/// centre crosses it. Read with today's release (`peg_in_hole.hier` as shipped), the table comes
+/// out too large in every run; with `press 2 mm` in the file, the bias is gone.
+#[test]
+fn press_removes_the_bias_a_pressed_ball_gives_the_table() {
+    const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
+    let shipped = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("the shipped file");
+    assert!(shipped.contains("  miss 0.01\n"));
+    let pressed = shipped.replace("  miss 0.01\n", "  miss 0.01\n  press 2 mm\n");
+    let path = std::env::temp_dir().join(format!("seqasub-press-{}.hier", std::process::id()));
+    std::fs::write(&path, pressed).expect("write the pressed file");
+    let path = path.to_string_lossy().into_owned();
+    let (w, l) = (0.85, 1.15);
+    let bias = |file: &str| {
+        let mut sum = [0.0; 2];
+        let seeds = 8;
+        for seed in 1..=seeds {
+            let cmd = format!("{BRIDGE} --table 0.01,-0.02,0.72,{w},{l} --press 0.002 --seed {seed}");
+            let o = seqasub(&[
+                "run",
+                file,
+                "--backend",
+                "process",
+                "--cmd",
+                &cmd,
+                "--seed",
+                &seed.to_string(),
+                "--format",
+                "json",
+            ]);
+            let report: serde_json::Value =
+                serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{file} seed {seed}: {e}\n{}", stderr(&o)));
+            sum[0] += report["posterior"]["w"]["mean"].as_f64().expect("w") - w;
+            sum[1] += report["posterior"]["l"]["mean"].as_f64().expect("l") - l;
+        }
+        sum.map(|s| s / f64::from(seeds))
+    };
+    let today = bias("hierarchies/peg_in_hole.hier");
+    let with_press = bias(&path);
+    let _ = std::fs::remove_file(&path);
+    assert!(
+        today.iter().all(|b| *b > 0.006),
+        "the shipped release model: mean bias of w, l {today:?}"
+    );
+    assert!(
+        with_press.iter().all(|b| b.abs() < 0.003),
+        "with press 2 mm: mean bias of w, l {with_press:?}"
+    );
+}
