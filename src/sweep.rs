@@ -303,6 +303,11 @@ const BINS: usize = 16;
 /// tree stays at most this deep plus log2 of the triangles).
 const SAH_DEPTH: usize = 32;
 
+/// The bin of a centre `c` among `BINS` from `cmin`, `scale` bins per unit.
+fn bin_of(c: f64, cmin: f64, scale: f64) -> usize {
+    (((c - cmin) * scale) as usize).min(BINS - 1)
+}
+
 /// Reorders a node's triangles (more than `LEAF`, with bounds `lo`, `hi`) into its two children's
 /// and says how many the first has. The split is along the axis and between the bins of the
 /// triangles' centres that minimise the children's surface areas weighted by their triangle
@@ -332,7 +337,7 @@ fn split(tris: &[Tri], order: &mut [u32], lo: [f64; 3], hi: [f64; 3], depth: usi
             continue;
         }
         let scale = BINS as f64 / (cmax - cmin);
-        let bin = |c: f64| (((c - cmin) * scale) as usize).min(BINS - 1);
+        let bin = |c: f64| bin_of(c, cmin, scale);
         let mut counts = [0usize; BINS];
         let mut boxes = [([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]); BINS];
         for &i in order.iter() {
@@ -371,7 +376,7 @@ fn split(tris: &[Tri], order: &mut [u32], lo: [f64; 3], hi: [f64; 3], depth: usi
         }
     }
     if let Some((_, axis, cmin, scale, b)) = best {
-        let bin = |c: f64| (((c - cmin) * scale) as usize).min(BINS - 1);
+        let bin = |c: f64| bin_of(c, cmin, scale);
         let (first, second): (Vec<u32>, Vec<u32>) = order.iter().partition(|&&i| bin(centre(i, axis)) <= b);
         let n = first.len();
         order[..n].copy_from_slice(&first);

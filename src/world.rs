@@ -1066,6 +1066,11 @@ impl WorldSet {
         set
     }
 
+    /// Every world's observation of the segment as one number (`WorldRef::predict`), in order.
+    pub fn predict(&self, radius: f64, segment: &Segment) -> Vec<f64> {
+        (0..self.len()).map(|i| self.get(i).predict(radius, segment)).collect()
+    }
+
     /// How many worlds.
     pub fn len(&self) -> usize {
         self.floors.len()

@@ -851,9 +851,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 // The chosen candidate's predictions again, for its observation's likelihood.
                 let segment = candidates[best.index].segment();
                 let radius = self.tree.probe.radius;
-                let pred = (0..worlds.len())
-                    .map(|i| worlds.get(i).predict(radius, &segment))
-                    .collect();
+                let pred = worlds.predict(radius, &segment);
                 (best.index, pred, scores, Some(worlds))
             };
             executed[chosen] = true;
@@ -1004,13 +1002,7 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Motion], executed
     segments
         .par_iter()
         .zip(executed)
-        .map(|(s, done)| {
-            if *done {
-                Vec::new()
-            } else {
-                (0..worlds.len()).map(|i| worlds.get(i).predict(radius, s)).collect()
-            }
-        })
+        .map(|(s, done)| if *done { Vec::new() } else { worlds.predict(radius, s) })
         .collect()
 }
 
