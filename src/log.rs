@@ -115,6 +115,10 @@ pub enum Event {
         /// The mesh files the tree refers to, with their hashes (absent when there are none).
         #[serde(default, skip_serializing_if = "Vec::is_empty")]
         assets: Vec<AssetRecord>,
+        /// The priors replaced (`--priors-from`) and parameters fixed (`--set`) on the command
+        /// line, already applied to `tree` (absent when there are none).
+        #[serde(default, skip_serializing_if = "seqasub_lang::Overrides::is_empty")]
+        overrides: seqasub_lang::Overrides,
     },
     /// A task started.
     TaskEntered {

@@ -195,3 +195,160 @@ fn press_removes_the_bias_a_pressed_ball_gives_the_table() {
         "with press 2 mm: mean bias of w, l {with_press:?}"
     );
 }
+
+/// A unique path in the temporary directory for this test process.
+fn temp(name: &str) -> String {
+    std::env::temp_dir()
+        .join(format!("seqasub-sensor-{}-{name}", std::process::id()))
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// `--priors-from` copies a calibration's posterior into the priors of the parameters it names,
+/// `--set` fixes one; the log records both, so that `replay` is identical and a cut log resumes to
+/// the same report.
+#[test]
+fn priors_from_a_calibration_and_set_are_applied_recorded_and_replayed() {
+    let cal = seqasub(&[
+        "run",
+        "hierarchies/calibrate_release.hier",
+        "--truth",
+        "b=6mm,c=-1mm",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(cal.status.code(), Some(0), "{}", stderr(&cal));
+    let cal_path = temp("cal.json");
+    std::fs::write(&cal_path, stdout(&cal)).expect("write the calibration");
+    let calibrated: serde_json::Value = serde_json::from_str(&stdout(&cal)).expect("a report");
+    let log = temp("calibrated.jsonl");
+    let truth = "w=0.85,l=1.1,x=0.02,y=-0.03,z=0.72,b=6mm,c=-1mm";
+    let file = "hierarchies/peg_in_hole_sensor.hier";
+    let o = seqasub(&[
+        "run",
+        file,
+        "--priors-from",
+        &cal_path,
+        "--truth",
+        truth,
+        "--format",
+        "json",
+        "--log",
+        &log,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("note: prior of `b` from"), "{}", stderr(&o));
+    let report = stdout(&o);
+    // The header's tree carries the calibration's priors, its bounds kept.
+    let text = std::fs::read_to_string(&log).expect("the log");
+    let header: serde_json::Value = serde_json::from_str(text.lines().next().expect("a header")).expect("JSON");
+    for name in ["b", "c"] {
+        let mean = calibrated["posterior"][name]["mean"].as_f64().expect("a mean");
+        assert_eq!(header["overrides"]["priors"][name]["mean"].as_f64(), Some(mean));
+        let params = header["tree"]["params"].as_array().expect("params");
+        let p = params.iter().find(|p| p["name"] == name).expect("the parameter");
+        assert_eq!(p["mean"].as_f64(), Some(mean));
+        assert_eq!(p["std"], calibrated["posterior"][name]["std"]);
+        assert!(p["bounds"].is_array(), "bounds kept: {p}");
+    }
+    let replay = seqasub(&["replay", &log]);
+    assert_eq!(replay.status.code(), Some(0), "{}", stderr(&replay));
+    assert!(stdout(&replay).starts_with("identical"), "{}", stdout(&replay));
+    let again = seqasub(&["run", file, "--backend", "replay", "--replay", &log, "--format", "json"]);
+    assert_eq!(stdout(&again), report, "{}", stderr(&again));
+    // Cut after the third line and resume: the same report.
+    let cut: String = text.lines().take(3).map(|l| format!("{l}\n")).collect();
+    std::fs::write(&log, cut).expect("cut the log");
+    let resumed = seqasub(&["run", file, "--resume", &log, "--format", "json"]);
+    assert_eq!(resumed.status.code(), Some(0), "{}", stderr(&resumed));
+    assert_eq!(stdout(&resumed), report);
+    assert_eq!(std::fs::read_to_string(&log).expect("the log"), text);
+    // Giving them again on a replay or resume is refused: the log's are used.
+    common::refused(
+        &["run", file, "--resume", &log, "--set", "c=0"],
+        2,
+        "cannot be given when replaying or resuming",
+    );
+
+    // `--set` removes the parameter: the report no longer estimates it.
+    let o = seqasub(&[
+        "run",
+        file,
+        "--set",
+        "b=6mm",
+        "--set",
+        "c=-1mm",
+        "--truth",
+        "w=0.85,l=1.1,x=0.02,y=-0.03,z=0.72",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let fixed: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("a report");
+    assert!(fixed["posterior"].get("b").is_none() && fixed["posterior"].get("c").is_none());
+    assert!((fixed["posterior"]["w"]["mean"].as_f64().expect("w") - 0.85).abs() < 0.005);
+    for path in [&cal_path, &log] {
+        let _ = std::fs::remove_file(path);
+    }
+}
+
+#[test]
+fn bad_priors_and_set_values_are_refused_with_the_value_at_fault() {
+    let file = "hierarchies/peg_in_hole_sensor.hier";
+    common::refused(
+        &["run", file, "--set", "q=1"],
+        2,
+        "`--set` names `q`, which is not a parameter",
+    );
+    common::refused(&["run", file, "--set", "b"], 2, "`--set` entry `b` is not `name=value`");
+    common::refused(
+        &["run", file, "--set", "b=fast"],
+        2,
+        "`--set` value `fast` for `b` is not a number",
+    );
+    common::refused(&["run", file, "--set", "b=1mm,b=2mm"], 2, "`--set` gives `b` twice");
+    common::refused(
+        &["run", "hierarchies/calibrate_release.hier", "--set", "b=1mm,c=0"],
+        2,
+        "no parameter to measure",
+    );
+    let write = |name: &str, text: &str| {
+        let path = temp(name);
+        std::fs::write(&path, text).expect("write");
+        path
+    };
+    let cases = [
+        ("not-json", "{", "is not JSON"),
+        ("no-posterior", "{\"seed\": 1}", "has no `posterior` object"),
+        (
+            "bad-estimate",
+            "{\"posterior\": {\"b\": {\"mean\": 1}}}",
+            "the posterior of `b` is not",
+        ),
+        (
+            "no-match",
+            "{\"posterior\": {\"q\": {\"mean\": 1, \"std\": 1}}}",
+            "none of its parameters (q)",
+        ),
+        (
+            "zero-std",
+            "{\"posterior\": {\"b\": {\"mean\": 0.005, \"std\": 0}}}",
+            "standard deviation positive",
+        ),
+        (
+            "outside",
+            "{\"posterior\": {\"b\": {\"mean\": 0.5, \"std\": 0.001}}}",
+            "outside the bounds",
+        ),
+    ];
+    for (name, text, words) in cases {
+        let path = write(name, text);
+        common::refused(&["run", file, "--priors-from", &path], 2, words);
+        let _ = std::fs::remove_file(&path);
+    }
+    common::refused(
+        &["run", file, "--priors-from", "/nonexistent/cal.json"],
+        2,
+        "/nonexistent/cal.json",
+    );
+}

@@ -23,6 +23,7 @@
 
 mod compile;
 pub mod diagnostics;
+pub mod edit;
 mod syntax;
 pub mod tree;
 mod validate;
@@ -32,5 +33,6 @@ pub use compile::{
     MAX_PARAMETERS, MAX_PARTICLES, MAX_POMDP_CHILDREN, MAX_SEED, MAX_SHAPES, MAX_TASKS, compile,
 };
 pub use diagnostics::{Diagnostic, Span};
+pub use edit::Overrides;
 pub use syntax::{MAX_NESTING, MAX_OPERATORS};
 pub use tree::TaskTree;

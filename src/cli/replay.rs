@@ -35,8 +35,10 @@ fn comparable(event: &Event) -> Event {
             source,
             policy,
             assets,
+            overrides,
             ..
         } => Event::Header {
+            overrides,
             assets,
             policy,
             version,
@@ -90,6 +92,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file,
         source: recorded_source,
         assets: recorded_assets,
+        overrides,
         ..
     } = recording.header()
     else {
@@ -116,13 +119,24 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
                     );
                     return ExitCode::from(1);
                 }
-                compiled
+                match overrides.apply(&compiled) {
+                    Ok(tree) => tree,
+                    Err(message) => {
+                        eprintln!("error: the log's `overrides`: {message}");
+                        return ExitCode::from(1);
+                    }
+                }
             }
             Err(error) => return ExitCode::from(source::report(&error)),
         },
-        // Recompile the source recorded in the header; it must give the recorded tree.
-        None if !recorded_source.is_empty() => match seqasub::compile(recorded_source) {
-            Ok(compiled) if compiled == **tree => compiled,
+        // Recompile the source recorded in the header, with the header's overrides; it must give
+        // the recorded tree.
+        None if !recorded_source.is_empty() => match seqasub::compile(recorded_source).map(|c| overrides.apply(&c)) {
+            Ok(Ok(compiled)) if compiled == **tree => compiled,
+            Ok(Err(message)) => {
+                eprintln!("error: the log's `overrides`: {message}");
+                return ExitCode::from(1);
+            }
             Ok(_) => {
                 eprintln!("diverged: the hierarchy recorded in the log compiles to another tree with this seqasub");
                 return ExitCode::from(1);
@@ -179,6 +193,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         file: file.clone(),
         file_hash: header.file_hash.clone(),
         source: recorded_source.clone(),
+        overrides: overrides.clone(),
     };
     // A tree taken from the log (no source recorded) is validated here before anything runs.
     let interpreter = match Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata) {

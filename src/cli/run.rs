@@ -59,6 +59,15 @@ pub struct RunArgs {
     /// the backend, appending to the same log
     #[arg(long, conflicts_with_all = ["log", "replay"])]
     pub resume: Option<PathBuf>,
+    /// Take priors from a calibration run's JSON report (`seqasub run CAL.hier --format json`):
+    /// each parameter of FILE named in its `posterior` gets the prior normal(mean, std), its
+    /// bounds kept (docs/calibration.md)
+    #[arg(long, value_name = "CALIBRATION.json")]
+    pub priors_from: Option<PathBuf>,
+    /// Fix a parameter to a known value, e.g. `--set c=0` or `--set b=4mm,c=0` (repeatable): the
+    /// belief no longer estimates it, and the simulator's world has it
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -79,25 +88,8 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
             return Err(format!("error: `--truth` entry `{item}` is not `name=value`"));
         };
         let name = name.trim();
-        let Some(index) = tree.param_by_name(name) else {
-            let known: Vec<&str> = tree.params.iter().map(|p| p.name.as_str()).collect();
-            let hint =
-                suggest(name, known.iter().copied()).map_or(String::new(), |s| format!(" (did you mean `{s}`?)"));
-            return Err(format!(
-                "error: `--truth` names `{name}`, which is not a parameter{hint}; the parameters are {}",
-                known.join(", ")
-            ));
-        };
-        let text = value.trim();
-        let value = source::parse_quantity(text).ok_or_else(|| {
-            format!("error: `--truth` value `{text}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)")
-        })?;
-        if value.abs() > seqasub_lang::MAX_COORDINATE {
-            return Err(format!(
-                "error: `--truth` value `{text}` for `{name}` is beyond the workspace bound of {} (SI units)",
-                seqasub_lang::MAX_COORDINATE
-            ));
-        }
+        let index = param_named(tree, name, "--truth")?;
+        let value = quantity(value, name, "--truth")?;
         if given.insert(index, value).is_some() {
             return Err(format!("error: `--truth` gives `{name}` twice"));
         }
@@ -124,6 +116,118 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
         }
     }
     Ok((truth, notes))
+}
+
+/// The parameter `name` names, or an error for `flag` listing the parameters.
+fn param_named(tree: &TaskTree, name: &str, flag: &str) -> Result<usize, String> {
+    tree.param_by_name(name).ok_or_else(|| {
+        let known: Vec<&str> = tree.params.iter().map(|p| p.name.as_str()).collect();
+        let hint = suggest(name, known.iter().copied()).map_or(String::new(), |s| format!(" (did you mean `{s}`?)"));
+        format!(
+            "error: `{flag}` names `{name}`, which is not a parameter{hint}; the parameters are {}",
+            if known.is_empty() {
+                "none".to_string()
+            } else {
+                known.join(", ")
+            }
+        )
+    })
+}
+
+/// A value given on the command line for `name`: SI, or with a unit, within the workspace bound.
+fn quantity(text: &str, name: &str, flag: &str) -> Result<f64, String> {
+    let text = text.trim();
+    let value = source::parse_quantity(text).ok_or_else(|| {
+        format!("error: `{flag}` value `{text}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)")
+    })?;
+    if value.abs() > seqasub_lang::MAX_COORDINATE {
+        return Err(format!(
+            "error: `{flag}` value `{text}` for `{name}` is beyond the workspace bound of {} (SI units)",
+            seqasub_lang::MAX_COORDINATE
+        ));
+    }
+    Ok(value)
+}
+
+/// The overrides `--priors-from` and `--set` ask for, checked against the tree, with a note per
+/// replaced prior for stderr.
+pub fn parse_overrides(
+    tree: &TaskTree,
+    priors_from: Option<&std::path::Path>,
+    set: &[String],
+) -> Result<(seqasub_lang::Overrides, Vec<String>), String> {
+    let mut overrides = seqasub_lang::Overrides::default();
+    let mut notes = Vec::new();
+    for item in set
+        .iter()
+        .flat_map(|s| s.split(','))
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+    {
+        let Some((name, value)) = item.split_once('=') else {
+            return Err(format!("error: `--set` entry `{item}` is not `name=value`"));
+        };
+        let name = name.trim();
+        param_named(tree, name, "--set")?;
+        let value = quantity(value, name, "--set")?;
+        if overrides.set.insert(name.to_string(), value).is_some() {
+            return Err(format!("error: `--set` gives `{name}` twice"));
+        }
+    }
+    if let Some(path) = priors_from {
+        let shown = path.display();
+        let text = source::read_limited(path, source::MAX_LOG_BYTES, "a calibration report")?;
+        let report: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+            format!("error: `--priors-from {shown}` is not JSON ({e}); it takes the report of `seqasub run CAL.hier --format json`")
+        })?;
+        let Some(posterior) = report.get("posterior").and_then(|p| p.as_object()) else {
+            return Err(format!(
+                "error: `--priors-from {shown}` has no `posterior` object; it takes the report of `seqasub run CAL.hier --format json`"
+            ));
+        };
+        let mut unused = Vec::new();
+        for (name, estimate) in posterior {
+            let number = |field: &str| estimate.get(field).and_then(serde_json::Value::as_f64);
+            let (Some(mean), Some(std)) = (number("mean"), number("std")) else {
+                return Err(format!(
+                    "error: `--priors-from {shown}`: the posterior of `{name}` is not `{{\"mean\": .., \"std\": ..}}`"
+                ));
+            };
+            let Some(id) = tree.param_by_name(name) else {
+                unused.push(name.as_str());
+                continue;
+            };
+            if overrides.set.contains_key(name) {
+                notes.push(format!(
+                    "note: `{name}` is fixed by `--set`; its prior from `{shown}` is not used"
+                ));
+                continue;
+            }
+            let p = &tree.params[id];
+            notes.push(format!(
+                "note: prior of `{name}` from `{shown}`: normal({mean:.6}, {std:.6}) (the file's: normal({:.6}, {:.6}))",
+                p.mean, p.std
+            ));
+            overrides
+                .priors
+                .insert(name.clone(), seqasub_lang::edit::Normal { mean, std });
+        }
+        if overrides.priors.is_empty() && posterior.keys().all(|n| !overrides.set.contains_key(n)) {
+            let known: Vec<&str> = tree.params.iter().map(|p| p.name.as_str()).collect();
+            return Err(format!(
+                "error: `--priors-from {shown}`: none of its parameters ({}) is a parameter of this file ({})",
+                unused.join(", "),
+                known.join(", ")
+            ));
+        }
+        if !unused.is_empty() {
+            notes.push(format!(
+                "note: `{shown}` also estimates {}, not parameters of this file; ignored",
+                unused.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+            ));
+        }
+    }
+    Ok((overrides, notes))
 }
 
 /// Read and parse a run log, with a message naming the file on failure.
@@ -253,6 +357,7 @@ struct Plan {
     seed: u64,
     particles: usize,
     truth: Option<Vec<f64>>,
+    overrides: seqasub_lang::Overrides,
 }
 
 pub fn run(args: &RunArgs) -> ExitCode {
@@ -278,18 +383,53 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
         (BackendKind::Replay, Some(path), _) | (_, _, Some(path)) => Some(path),
         _ => None,
     };
-    let replay = match source_log {
-        Some(path) => Some(
-            read_recording(path)
-                .and_then(|r| recorded(&r, &tree).map(|h| (h, r)))
-                .map_err(Failure::usage)?,
-        ),
+    let recording = match source_log {
+        Some(path) => Some(read_recording(path).map_err(Failure::usage)?),
         None if args.backend == BackendKind::Replay => {
             return Err(Failure::usage(
                 "error: `--backend replay` needs `--replay LOG`, the run log to replay",
             ));
         }
         None if args.replay.is_some() => return Err(Failure::usage("error: `--replay LOG` needs `--backend replay`")),
+        None => None,
+    };
+    // The priors replaced and parameters fixed: the command line's, or the log's when it is
+    // replayed or resumed; the tree is changed before anything reads its parameters.
+    let overrides = match &recording {
+        Some(recording) => {
+            if args.priors_from.is_some() || !args.set.is_empty() {
+                return Err(Failure::usage(
+                    "error: `--priors-from` and `--set` cannot be given when replaying or resuming: the log's header records them",
+                ));
+            }
+            match recording.header() {
+                Event::Header { overrides, .. } => overrides.clone(),
+                _ => seqasub_lang::Overrides::default(),
+            }
+        }
+        None => {
+            let (overrides, notes) =
+                parse_overrides(&tree, args.priors_from.as_deref(), &args.set).map_err(Failure::usage)?;
+            for note in &notes {
+                eprintln!("{note}");
+            }
+            overrides
+        }
+    };
+    let tree = if overrides.is_empty() {
+        tree
+    } else {
+        let context = match &args.priors_from {
+            Some(path) if recording.is_none() => format!("`--priors-from {}` / `--set`", path.display()),
+            _ if recording.is_none() => "`--set`".to_string(),
+            _ => "the log's `overrides`".to_string(),
+        };
+        overrides
+            .apply(&tree)
+            .map_err(|m| Failure::usage(format!("error: {context}: {m}")))?
+    };
+    let replay = match recording {
+        Some(r) => Some(recorded(&r, &tree).map(|h| (h, r)).map_err(Failure::usage)?),
         None => None,
     };
     if let Some((header, recording)) = &replay {
@@ -348,6 +488,7 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
         seed,
         particles,
         truth,
+        overrides,
     })
 }
 
@@ -446,6 +587,7 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
         file: args.file.display().to_string(),
         file_hash: plan.file_hash,
         source: plan.text,
+        overrides: plan.overrides,
     };
     // A configuration that does not fit the tree (too many particles for this world) is a usage
     // error; anything after the run started is a failed run.

@@ -150,6 +150,9 @@ pub struct RunMetadata {
     pub file_hash: String,
     /// The hierarchy file's text.
     pub source: String,
+    /// The priors replaced and parameters fixed on the command line, already applied to the tree
+    /// (recorded so that a replay rebuilds the same tree from `source`).
+    pub overrides: seqasub_lang::Overrides,
 }
 
 impl RunMetadata {
@@ -160,6 +163,7 @@ impl RunMetadata {
             file: file.into(),
             file_hash: crate::log::fingerprint(&source),
             source,
+            overrides: seqasub_lang::Overrides::default(),
         }
     }
 }
@@ -515,6 +519,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             tree: Box::new(self.tree.clone()),
             policy: self.options.policy.name().to_string(),
             assets: crate::log::AssetRecord::of(self.tree),
+            overrides: self.metadata.overrides.clone(),
         };
         self.emit(header)?;
         self.options.policy.check(self.tree).map_err(RunError::Policy)?;

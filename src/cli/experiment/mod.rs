@@ -308,6 +308,7 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         file: manifest.file.clone(),
         file_hash: manifest.file_hash.clone(),
         source: manifest.source.clone(),
+        overrides: Default::default(),
     };
     let report = Interpreter::new(tree, &mut sim, vec![&mut collector], config, metadata)
         .and_then(Interpreter::run)
