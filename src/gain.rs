@@ -117,6 +117,16 @@ impl Sensor {
         }
     }
 
+    /// The sensor of one motion: its task's noise and miss probability where it gives them
+    /// (`sensor { .. }`), else the probe's.
+    pub fn of(probe: &crate::tree::Probe, motion: &crate::motion::Motion) -> Sensor {
+        Sensor {
+            sigma: motion.noise.unwrap_or(probe.noise),
+            miss: motion.miss.unwrap_or(probe.miss),
+            max_length: motion.max_length,
+        }
+    }
+
     /// `p(observed | predicted)`; `f64::INFINITY` stands for "no event" on either side.
     pub fn likelihood(&self, observed: f64, predicted: f64) -> f64 {
         let m = self.miss;

@@ -22,6 +22,12 @@ pub struct Motion {
     pub guard: Guard,
     /// Its speed (m/s).
     pub speed: f64,
+    /// Its sensor noise (m) when its task gives its own (`sensor { noise .. }`), else the probe's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<f64>,
+    /// Its miss probability when its task gives its own, else the probe's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub miss: Option<f64>,
 }
 
 impl Motion {
@@ -73,6 +79,13 @@ pub struct Trajectory {
     /// Where the transfer first backs out to, along the last motion (m); absent when it does not.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub retreat: Option<[f64; 3]>,
+    /// The motion's sensor noise (m) when its task gives its own; absent when it is the probe's.
+    /// The simulator draws its noise with it; it is not sent to a bridge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<f64>,
+    /// The motion's miss probability when its task gives its own; absent when it is the probe's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub miss: Option<f64>,
 }
 
 impl Trajectory {
@@ -92,6 +105,8 @@ impl Trajectory {
             speed: motion.speed,
             lift: plan.lift,
             retreat: plan.retreat,
+            noise: motion.noise,
+            miss: motion.miss,
         }
     }
 
@@ -121,6 +136,8 @@ impl Trajectory {
             max_length: self.max_length,
             guard: self.guard,
             speed: self.speed,
+            noise: self.noise,
+            miss: self.miss,
         }
     }
 

@@ -79,6 +79,8 @@ pub fn sample(
             max_length: sampler.max_length,
             guard: sampler.guard,
             speed: sampler.speed.unwrap_or(default_speed),
+            noise: sampler.noise,
+            miss: sampler.miss,
         });
     }
     Ok(out)

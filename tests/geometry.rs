@@ -269,6 +269,8 @@ fn the_simulator_and_the_predictions_agree() {
             max_length: 1.2,
             guard: Guard::Contact,
             speed: 0.05,
+            noise: None,
+            miss: None,
         });
         let heading = 6.0 * u;
         for z in [0.76, 0.81, 0.86] {
@@ -278,6 +280,8 @@ fn the_simulator_and_the_predictions_agree() {
                 max_length: 0.4,
                 guard: Guard::Release,
                 speed: 0.05,
+                noise: None,
+                miss: None,
             });
         }
     }
@@ -347,7 +351,7 @@ proptest! {
             prop_assert!(w.transfer_collision(0.01, tolerance, &path).is_none(), "particle {} collides on {:?}", i, path);
             prop_assert!(w.transfer_collision(0.01, tolerance, &[from, to]).is_some(), "the straight transfer was clear for {}", i);
         }
-        let motion = Motion { start: to, direction: [0.0, 0.0, -1.0], max_length: 1.0, guard: Guard::Contact, speed: 0.1 };
+        let motion = Motion { start: to, direction: [0.0, 0.0, -1.0], max_length: 1.0, guard: Guard::Contact, speed: 0.1, noise: None, miss: None };
         let mut sim = Simulator::new(&tree, belief.particle(0), 1);
         prop_assert!(sim.execute(1, &Trajectory::planned(from, &motion, plan)).is_ok());
         // The straight transfer through the wall is never silent.

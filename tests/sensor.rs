@@ -352,3 +352,95 @@ fn bad_priors_and_set_values_are_refused_with_the_value_at_fault() {
         "/nonexistent/cal.json",
     );
 }
+
+/// `sensor { noise .. }` in a task: its motions carry the noise (in the log too), the simulator
+/// draws with it, and the likelihood and gain use it. One touch of hand_table's table with a
+/// 2 cm sensor leaves the height about 2 cm uncertain (prior 10 cm: 1/sqrt(1/10^2 + 1/2^2) = 1.96
+/// cm); with the probe's 2 mm, about 2 mm.
+#[test]
+fn a_tasks_sensor_overrides_the_probes_noise_in_the_likelihood_and_the_simulator() {
+    use seqasub::{Backend, Simulator, Trajectory};
+    let shipped = std::fs::read_to_string("hierarchies/hand_table.hier").expect("the shipped file");
+    let one_touch = shipped.replace("until std(z) < 3 mm or budget 10", "until budget 1");
+    assert_ne!(one_touch, shipped);
+    let noisy = one_touch.replace("  localizes z\n", "  localizes z\n  sensor { noise 2 cm }\n");
+    assert_ne!(noisy, one_touch);
+    let tree = seqasub::compile(&noisy).unwrap_or_else(|e| panic!("{}", e.render(false)));
+    let task = &tree.tasks[tree.task_by_name("Detect_Z").expect("the task")];
+    let seqasub::tree::TaskKind::Lower { sampler, .. } = &task.kind else {
+        panic!("a lower-level task")
+    };
+    assert_eq!((sampler.noise, sampler.miss), (Some(0.02), None));
+
+    // The simulator: the spread of 400 observations of one motion is the task's noise.
+    let truth = [0.7];
+    let mut sim = Simulator::new(&tree, &truth, 5);
+    let motion = seqasub::Motion {
+        start: [0.0, 0.0, 1.2],
+        direction: [0.0, 0.0, -1.0],
+        max_length: 1.2,
+        guard: Guard::Contact,
+        speed: 0.1,
+        noise: Some(0.02),
+        miss: None,
+    };
+    let trajectory = Trajectory::new([0.0, 0.0, 1.2], &motion);
+    let values: Vec<f64> = (1..=400)
+        .map(|step| {
+            sim.execute(step, &trajectory)
+                .expect("a touch")
+                .distance
+                .expect("a distance")
+        })
+        .collect();
+    let mean = values.iter().sum::<f64>() / 400.0;
+    let spread = (values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / 399.0).sqrt();
+    assert!((0.0175..0.0225).contains(&spread), "the simulator's spread {spread}");
+    assert!((mean - 0.49).abs() < 0.004, "the mean distance {mean}");
+
+    // The belief: one touch, through the binary, over ten seeds.
+    let run = |text: &str, seed: u64| {
+        let path = temp(&format!("noise-{seed}-{}.hier", text.len()));
+        std::fs::write(&path, text).expect("write the file");
+        let log = format!("{path}.jsonl");
+        let o = seqasub(&[
+            "run",
+            &path,
+            "--truth",
+            "z=0.7",
+            "--seed",
+            &seed.to_string(),
+            "--format",
+            "json",
+            "--log",
+            &log,
+        ]);
+        let report: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{}", stderr(&o)));
+        // The trajectories of the log's actions.
+        let logged: Vec<serde_json::Value> = std::fs::read_to_string(&log)
+            .expect("the log")
+            .lines()
+            .filter_map(|l| serde_json::from_str::<serde_json::Value>(l).ok())
+            .filter_map(|e| e.get("trajectory").cloned())
+            .collect();
+        assert!(!logged.is_empty(), "seed {seed}: no action logged");
+        let _ = std::fs::remove_file(&path);
+        let _ = std::fs::remove_file(&log);
+        (report["posterior"]["z"]["std"].as_f64().expect("a spread"), logged)
+    };
+    for seed in 1..=10 {
+        let (wide, log) = run(&noisy, seed);
+        assert!(
+            (0.016..0.024).contains(&wide),
+            "seed {seed}: std {wide} with a 2 cm sensor"
+        );
+        assert!(
+            log.iter().all(|t| t["noise"] == 0.02),
+            "the log's trajectory carries the noise: {log:?}"
+        );
+        let (narrow, log) = run(&one_touch, seed);
+        assert!(narrow < 0.003, "seed {seed}: std {narrow} with the probe's 2 mm");
+        assert!(log.iter().all(|t| t.get("noise").is_none()), "{log:?}");
+    }
+}

@@ -751,6 +751,12 @@ pub struct Sampler {
     pub max_length: f64,
     /// The motions' speed (m/s), else the probe's.
     pub speed: Option<f64>,
+    /// The sensor noise of this task's motions (m), else the probe's (`sensor { noise .. }`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<f64>,
+    /// The miss probability of this task's motions, else the probe's (`sensor { miss .. }`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub miss: Option<f64>,
 }
 
 /// Where a sampler's motions start (m).

@@ -304,6 +304,15 @@ impl TaskTree {
                     check(sampler.max_length > 0.0, || {
                         format!("{what}'s motion length is not positive")
                     })?;
+                    if let Some(noise) = sampler.noise {
+                        finite(noise, &format!("{what}'s sensor noise"))?;
+                        check(noise > 0.0, || format!("{what}'s sensor noise is not positive"))?;
+                    }
+                    if let Some(miss) = sampler.miss {
+                        check((0.0..0.5).contains(&miss), || {
+                            format!("{what}'s miss probability {miss} is not in [0, 0.5)")
+                        })?;
+                    }
                     if let Some(speed) = sampler.speed {
                         finite(speed, &format!("{what}'s speed"))?;
                         check(speed > 0.0, || format!("{what}'s speed is not positive"))?;

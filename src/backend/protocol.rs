@@ -72,6 +72,8 @@ impl From<Motion> for crate::motion::Motion {
             max_length: m.max_length,
             guard: m.guard.into(),
             speed: m.speed,
+            noise: None,
+            miss: None,
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The geometric simulator: the true world built with parry from `--truth`; each motion reports the
-//! guard's distance plus Gaussian noise of the file's sigma (clamped to the segment), and leaves the
+//! guard's distance plus Gaussian noise of the motion's sigma (its task's `sensor { noise .. }`, else
+//! the probe's; clamped to the segment), and leaves the
 //! probe where it stopped. A transfer that runs into the true world (deeper than
 //! `world::transfer_tolerance`) stops the run with `BackendError::Collision`. It does not simulate misfires. The noise of step `k` comes from its own
 //! stream (`noise_seed`, `k`), so a step's observation does not depend on how many steps this
@@ -61,7 +62,9 @@ impl Backend for Simulator {
         }
         let segment = t.motion().segment();
         let truth = self.world.observe(self.radius, &segment);
-        let normal = Normal::new(0.0, self.noise).map_err(|e| BackendError::Other(format!("sensor noise: {e}")))?;
+        // The motion's own noise when its task gives one (`sensor { noise .. }`).
+        let normal = Normal::new(0.0, t.noise.unwrap_or(self.noise))
+            .map_err(|e| BackendError::Other(format!("sensor noise: {e}")))?;
         let (fired, distance, travelled, blocked) = match truth {
             Some(e) => {
                 let noisy = (e.distance + normal.sample(&mut rng)).clamp(0.0, t.max_length);

@@ -230,6 +230,8 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
             max_length: (high - e.bottom).max(FLAT_MARGIN),
             guard: Guard::Contact,
             speed,
+            noise: None,
+            miss: None,
         });
     }
     let centre = [(e.low[0] + e.high[0]) / 2.0, (e.low[1] + e.high[1]) / 2.0];
@@ -250,6 +252,8 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
             max_length: 2.0 * reach,
             guard: Guard::Contact,
             speed,
+            noise: None,
+            miss: None,
         });
     }
     out
@@ -536,6 +540,8 @@ impl Interpreter<'_, '_> {
                     max_length: length,
                     guard: Guard::Contact,
                     speed: tree.probe.speed,
+                    noise: None,
+                    miss: None,
                 });
                 mask.push(false);
             }
@@ -544,18 +550,13 @@ impl Interpreter<'_, '_> {
         let estimate = weighted_goal(&weights, &goals);
         let stop = qmdp_value(&weights, &goals, &targets, estimate, self.planner.probe, true);
         let preds = super::predict(tree, &self.assimilation.belief, &actions, &mask);
-        let sigma = tree.probe.noise;
         let probe = self.planner.probe;
         let values: Vec<Option<f64>> = (0..actions.len())
             .into_par_iter()
             .map(|a| {
                 (!mask[a]).then(|| {
                     let c = &actions[a];
-                    let sensor = Sensor {
-                        sigma,
-                        miss: tree.probe.miss,
-                        max_length: c.max_length,
-                    };
+                    let sensor = Sensor::of(&tree.probe, c);
                     distance(probe, c.start) + lookahead(&weights, &preds[a], &goals, &targets, c, &sensor)
                 })
             })

@@ -306,14 +306,15 @@ pub fn draw_truth(tree: &TaskTree, seed: u64) -> Vec<f64> {
 struct Executed {
     segment: Segment,
     observed: f64,
+    /// The motion's sensor (its task's noise and miss probability, else the probe's).
+    sensor: Sensor,
 }
 
 impl Executed {
     /// Log-likelihood of this observation in one world.
     fn log_likelihood(&self, probe: &crate::tree::Probe, world: &World) -> f64 {
         let predicted = world.predict(probe.radius, &self.segment);
-        let sensor = Sensor::new(probe, self.segment.max_length);
-        sensor.log_likelihood(self.observed, predicted)
+        self.sensor.log_likelihood(self.observed, predicted)
     }
 }
 
@@ -916,12 +917,13 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         {
             self.planner.last_contact[task] = Some(observation.end);
         }
-        let sensor = Sensor::new(&self.tree.probe, c.max_length);
+        let sensor = Sensor::of(&self.tree.probe, &c);
         let observed = observation.value();
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
         self.assimilation.history.push(Executed {
             segment: c.segment(),
             observed,
+            sensor,
         });
         // Events of the assimilation (resamplings, a recovery) follow the action's own event.
         self.deferred = Some(Vec::new());
@@ -1083,7 +1085,7 @@ fn score_in(
                 .zip(&predictions)
                 .map(|(&a, column)| {
                     let c = &candidates[a];
-                    let sensor = Sensor::new(&tree.probe, c.max_length);
+                    let sensor = Sensor::of(&tree.probe, c);
                     let gain = prepared.gain(column, &sensor);
                     (a, gain, expected_cost(model, transfers[a], c, column, &belief.weights))
                 })

@@ -194,7 +194,6 @@ impl Interpreter<'_, '_> {
     pub(super) fn unexplained_step(&self) -> Option<usize> {
         use rayon::prelude::*;
         let radius = self.tree.probe.radius;
-        let sigma = self.tree.probe.noise;
         let (tree, history, belief) = (self.tree, &self.assimilation.history, &self.assimilation.belief);
         // Per particle, which observations it explains (in parallel); then the masses, summed in
         // particle order so that they do not depend on the thread count.
@@ -207,7 +206,7 @@ impl Interpreter<'_, '_> {
                     .iter()
                     .map(|e| {
                         let p = world.predict(radius, &e.segment);
-                        super::explains(&[p], e.observed, sigma)
+                        super::explains(&[p], e.observed, e.sensor.sigma)
                     })
                     .collect()
             })

@@ -237,12 +237,20 @@ impl Hierarchy<'_, '_, '_, '_> {
                     .map(|cl| cl.keyword())
             };
             let (goal, select, localizes) = (clause_span("goal"), clause_span("select"), clause_span("localizes"));
+            let sensor = clause_span("sensor");
             let (lower, pomdp, span) = (
                 p.has_actions && p.children.is_none(),
                 matches!(p.select, Some(Selection::Pomdp { .. })),
                 p.decl.name.span,
             );
             let name = self.name(i);
+            if !lower && let Some(span) = sensor {
+                let problem = Problem::ClauseNotAllowed {
+                    clause: "sensor",
+                    reason: "a sensor belongs to a lower-level task's motions (give it to each child that needs it)",
+                };
+                self.report(problem, span);
+            }
             if self.root.is_some_and(|r| r != i)
                 && let Some(span) = goal
             {
@@ -431,6 +439,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 if let StartSpec::Anchored { task } = &mut sampler.start {
                     *task = self.anchors[i]?;
                 }
+                (sampler.noise, sampler.miss) = p.sensor;
                 TaskKind::Lower { sampler, goal: p.goal }
             } else {
                 TaskKind::Higher {

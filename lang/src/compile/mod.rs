@@ -201,6 +201,8 @@ struct Pending<'a> {
     goal: Option<VecExpr>,
     sampler: Option<(Sampler, Option<&'a ast::Ident>)>,
     has_actions: bool,
+    /// The task's own sensor noise and miss probability (`sensor { .. }`), each else the probe's.
+    sensor: (Option<f64>, Option<f64>),
 }
 
 const PROBE_FIELDS: &[&str] = &[
@@ -213,6 +215,7 @@ const PROBE_FIELDS: &[&str] = &[
     "home",
     "speed",
 ];
+const SENSOR_FIELDS: &[&str] = &["noise", "miss"];
 const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
 const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
 const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
@@ -959,14 +962,7 @@ impl<'a> Compiler<'a> {
             .get("noise")
             .and_then(|e| self.positive(e, "the sensor noise", Dim::LENGTH));
         let miss = match fields.get("miss") {
-            Some(e) => self.in_range(
-                e,
-                "the miss probability",
-                Dim::NONE,
-                (0.0, 0.5, "[0, 0.5)"),
-                true,
-                false,
-            ),
+            Some(e) => self.miss(e),
             None => Some(0.01),
         };
         let home = fields
@@ -1009,6 +1005,28 @@ impl<'a> Compiler<'a> {
             home: home?,
             speed: speed?,
         })
+    }
+
+    /// A miss probability, in [0, 0.5).
+    fn miss(&mut self, e: &'a ast::Expr) -> Option<f64> {
+        self.in_range(
+            e,
+            "the miss probability",
+            Dim::NONE,
+            (0.0, 0.5, "[0, 0.5)"),
+            true,
+            false,
+        )
+    }
+
+    /// A task's `sensor { noise .. miss .. }`: each given one checked as the probe's is.
+    fn task_sensor(&mut self, fields: &'a [ast::Field]) -> (Option<f64>, Option<f64>) {
+        let fields = self.fields("sensor", fields, SENSOR_FIELDS);
+        let noise = fields
+            .get("noise")
+            .and_then(|e| self.positive(e, "the sensor noise", Dim::LENGTH));
+        let miss = fields.get("miss").and_then(|e| self.miss(e));
+        (noise, miss)
     }
 
     fn belief(&mut self, section: Option<&'a ast::Section>) -> Option<BeliefSettings> {
@@ -1123,6 +1141,7 @@ impl<'a> Compiler<'a> {
             goal: None,
             sampler: None,
             has_actions: false,
+            sensor: (None, None),
         };
         let mut seen: HashMap<&'static str, Span> = HashMap::new();
         for clause in &decl.clauses {
@@ -1167,6 +1186,7 @@ impl<'a> Compiler<'a> {
                     p.has_actions = true;
                     p.sampler = self.sampler(&decl.name.name, *keyword, count, start, motion);
                 }
+                Clause::Sensor { fields, .. } => p.sensor = self.task_sensor(fields),
             }
         }
         p
@@ -1447,6 +1467,8 @@ impl<'a> Compiler<'a> {
                 guard,
                 max_length: max_length?,
                 speed: speed?,
+                noise: None,
+                miss: None,
             },
             anchor,
         ))

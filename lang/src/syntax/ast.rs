@@ -183,6 +183,10 @@ pub enum Clause {
         keyword: Span,
         terms: Vec<TermDecl>,
     },
+    Sensor {
+        keyword: Span,
+        fields: Vec<Field>,
+    },
 }
 
 impl Clause {
@@ -194,7 +198,8 @@ impl Clause {
             | Clause::Localizes { keyword, .. }
             | Clause::Actions { keyword, .. }
             | Clause::Cost { keyword, .. }
-            | Clause::Until { keyword, .. } => *keyword,
+            | Clause::Until { keyword, .. }
+            | Clause::Sensor { keyword, .. } => *keyword,
         }
     }
 
@@ -208,6 +213,7 @@ impl Clause {
             Clause::Actions { .. } => "actions",
             Clause::Cost { .. } => "cost",
             Clause::Until { .. } => "until",
+            Clause::Sensor { .. } => "sensor",
         }
     }
 }

@@ -129,6 +129,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::text
                     | Rule::probe_key
                     | Rule::field_word
+                    | Rule::sensor_kw
                     | Rule::pomdp_key
             )
         })
@@ -553,6 +554,13 @@ fn build_clause(pair: Pair<Rule>) -> Clause {
             };
             Clause::Cost { keyword, model }
         }
+        Rule::sensor => Clause::Sensor {
+            keyword,
+            fields: inner
+                .filter(|p| p.as_rule() == Rule::probe_field)
+                .map(build_field)
+                .collect(),
+        },
         _ => Clause::Until {
             keyword,
             terms: inner.map(build_term).collect(),
