@@ -152,6 +152,82 @@ impl Sensor {
     }
 }
 
+impl Sensor {
+    /// How surprising `observed` is under the belief's posterior predictive (the particles'
+    /// `predicted` observations, with their `weights`), as a tail probability in [0, 1]: the
+    /// smaller of two. Its kind (the guard fired, or not): `min(1, 2 P(kind))`. Its distance,
+    /// when it fired: `2 min(F(y), 1 - F(y))`, with `F` the predictive distribution of the
+    /// distance given that the guard fires. Each particle's part is this sensor's: a Gaussian of
+    /// `sigma` about its prediction with probability `1 - miss` (no event with `miss`); a
+    /// particle that predicts no event fires uniformly along the motion with probability `miss`.
+    /// Under a model that is right, `P(tail <= a)` is about `a` (at most `2a`).
+    pub fn tail_probability(&self, observed: f64, predicted: &[f64], weights: &[f64]) -> f64 {
+        let m = self.miss;
+        let (mut below, mut fired, mut total) = (0.0, 0.0, 0.0);
+        for (p, w) in predicted.iter().zip(weights) {
+            total += w;
+            if p.is_finite() {
+                fired += w * (1.0 - m);
+                if observed.is_finite() {
+                    below += w * (1.0 - m) * normal_cdf((observed - p) / self.sigma);
+                }
+            } else {
+                fired += w * m;
+                if observed.is_finite() {
+                    below += w * m * (observed / self.max_length).clamp(0.0, 1.0);
+                }
+            }
+        }
+        if total.is_nan() || total <= 0.0 {
+            return 1.0;
+        }
+        let tail = if observed.is_finite() {
+            let kind = 2.0 * fired / total;
+            let value = if fired > 0.0 {
+                let f = below / fired;
+                2.0 * f.min(1.0 - f)
+            } else {
+                0.0
+            };
+            kind.min(value)
+        } else {
+            2.0 * (total - fired) / total
+        };
+        tail.clamp(0.0, 1.0)
+    }
+}
+
+/// `P(Z <= z)` of a standard normal, accurate in the far tails (through `erfc`).
+pub fn normal_cdf(z: f64) -> f64 {
+    0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
+}
+
+/// Fisher's combination of independent tail probabilities: `X = -2 sum ln p_k` is chi-squared
+/// with `2n` degrees of freedom when every `p_k` is uniform; returns `(X, P(chi2_2n >= X))`. The
+/// upper tail of an even-degree chi-squared is `exp(-X/2) sum_{k<n} (X/2)^k / k!`, summed in log
+/// space. A `p_k` of 0 counts as `f64::MIN_POSITIVE`. No probabilities: `(0, 1)`.
+pub fn fisher_combined(tails: &[f64]) -> (f64, f64) {
+    let n = tails.len();
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let x: f64 = tails.iter().map(|p| -2.0 * p.clamp(f64::MIN_POSITIVE, 1.0).ln()).sum();
+    let half = x / 2.0;
+    // log of (X/2)^k / k! for k = 0..n, then log-sum-exp.
+    let mut terms = Vec::with_capacity(n);
+    let mut log_term = 0.0;
+    for k in 0..n {
+        if k > 0 {
+            log_term += if half > 0.0 { half.ln() } else { f64::NEG_INFINITY } - (k as f64).ln();
+        }
+        terms.push(log_term);
+    }
+    let max = terms.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let sum: f64 = terms.iter().map(|t| (t - max).exp()).sum();
+    let p = (-half + max + sum.ln()).exp();
+    (x, p.clamp(0.0, 1.0))
+}
+
 /// Weighted sufficient statistics of a particle subset, flat: `[sum w, sum w x (k), sum w x x^T
 /// (lower triangle, k (k + 1) / 2)]`. Flat slices, so that thousands of groups need no allocation.
 fn stride(k: usize) -> usize {
@@ -565,4 +641,81 @@ pub fn information_gain_exact(
         expected += weights[j] * stats_entropy(&post, k, resolution);
     }
     prior - expected
+}
+
+#[cfg(test)]
+mod consistency_tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_distr::{Distribution, StandardNormal};
+
+    fn gauss(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
+        StandardNormal.sample(rng)
+    }
+
+    #[test]
+    fn fisher_of_one_probability_is_itself_and_of_two_the_closed_form() {
+        for p in [1.0, 0.5, 0.01, 1e-9] {
+            let (_, combined) = fisher_combined(&[p]);
+            assert!((combined - p).abs() <= 1e-12 * p.max(1e-300) + 1e-15, "{p}: {combined}");
+        }
+        // Two: P(chi2_4 >= x) = exp(-x/2) (1 + x/2), x = -2 ln(p1 p2).
+        let (x, combined) = fisher_combined(&[0.2, 0.03]);
+        let expected = (-x / 2.0).exp() * (1.0 + x / 2.0);
+        assert!((combined - expected).abs() < 1e-12, "{combined} against {expected}");
+        assert_eq!(fisher_combined(&[]), (0.0, 1.0));
+        // Sixty observations all at 0.5 are not implausible; ten at 1e-4 are.
+        assert!(fisher_combined(&[0.5; 60]).1 > 0.5);
+        assert!(fisher_combined(&[1e-4; 10]).1 < 1e-20);
+    }
+
+    /// Observations drawn from the predictive the tail is computed under: its distribution is
+    /// near uniform (a tail below 0.05 about one time in twenty, below 0.01 about one in a
+    /// hundred), and an observation 6 sigma off a tight belief is very surprising.
+    #[test]
+    fn tails_of_a_right_model_are_uniform_and_of_a_wrong_one_small() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let sensor = Sensor {
+            sigma: 0.002,
+            miss: 0.01,
+            max_length: 1.0,
+        };
+        let (mut below_05, mut below_01, n) = (0, 0, 4000);
+        for _ in 0..n {
+            // A belief: 200 particles predicting a contact around 0.4 m (spread 5 mm), a tenth no event.
+            let predicted: Vec<f64> = (0..200)
+                .map(|i| {
+                    if i % 10 == 0 {
+                        f64::INFINITY
+                    } else {
+                        0.4 + 0.005 * gauss(&mut rng)
+                    }
+                })
+                .collect();
+            let weights = vec![1.0 / 200.0; 200];
+            // The truth is one of the particles; the sensor's noise and misses as modelled.
+            let truth = predicted[rng.random_range(0..200)];
+            let observed = match (truth.is_finite(), rng.random::<f64>() < sensor.miss) {
+                (true, false) => truth + sensor.sigma * gauss(&mut rng),
+                (true, true) => f64::INFINITY,
+                (false, false) => f64::INFINITY,
+                (false, true) => rng.random_range(0.0..1.0),
+            };
+            let tail = sensor.tail_probability(observed, &predicted, &weights);
+            assert!((0.0..=1.0).contains(&tail));
+            below_05 += usize::from(tail < 0.05);
+            below_01 += usize::from(tail < 0.01);
+        }
+        let (f05, f01) = (below_05 as f64 / n as f64, below_01 as f64 / n as f64);
+        assert!((0.03..=0.08).contains(&f05), "P(tail < 0.05) = {f05}");
+        assert!(f01 <= 0.02, "P(tail < 0.01) = {f01}");
+        // A tight belief at 0.4 m and an observation 12 mm (6 sigma) off.
+        let predicted = vec![0.4; 100];
+        let weights = vec![0.01; 100];
+        let tail = sensor.tail_probability(0.412, &predicted, &weights);
+        assert!(tail < 1e-8, "{tail}");
+        // No event where every particle predicts one: as surprising as a miss.
+        let tail = sensor.tail_probability(f64::INFINITY, &predicted, &weights);
+        assert!((tail - 0.02).abs() < 1e-12, "{tail}");
+    }
 }

@@ -10,10 +10,11 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
 
-/// Version of the log format; bumped on incompatible changes. Version 3 poses solids with a
+/// Version of the log format; bumped on incompatible changes. Version 4 gives each action the
+/// tail probability of its observation and may record a header's `overrides`; version 3 poses solids with a
 /// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
 /// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
-pub const LOG_VERSION: u32 = 3;
+pub const LOG_VERSION: u32 = 4;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -154,6 +155,9 @@ pub enum Event {
         observation: Observation,
         /// Its cost under the task's model.
         cost: f64,
+        /// The observation's posterior-predictive tail probability under the belief before it
+        /// (how surprising it was: small is surprising; `Sensor::tail_probability`).
+        tail: f64,
         /// The best candidates' scores at the choice.
         top: Vec<CandidateScore>,
         /// The belief after the update.

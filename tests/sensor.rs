@@ -444,3 +444,87 @@ fn a_tasks_sensor_overrides_the_probes_noise_in_the_likelihood_and_the_simulator
         assert!(log.iter().all(|t| t.get("noise").is_none()), "{log:?}");
     }
 }
+
+/// The consistency check, both ways. Against the reference bridge with an ideal sensor, every run
+/// of a table measured by side touches and edge slides is consistent; with a contact sensor
+/// that reports 1 cm late (which no table explains: the touches put both edges nearer the
+/// centre than the slides do), the runs are reported inconsistent, not succeeded, with a warning
+/// naming a step, and the text summary says so. A truth outside the prior's bounds is flagged too.
+#[test]
+fn runs_whose_observations_no_world_explains_are_reported_inconsistent() {
+    const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
+    let file = "tests/data/sensor/sides_and_edges.hier";
+    let report = |offset: f64, seed: u64| {
+        let cmd = format!("{BRIDGE} --table 0.01,-0.02,0.72,0.85,1.15 --contact-offset {offset} --seed {seed}");
+        let o = seqasub(&[
+            "run",
+            file,
+            "--backend",
+            "process",
+            "--cmd",
+            &cmd,
+            "--seed",
+            &seed.to_string(),
+            "--format",
+            "json",
+        ]);
+        let r: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{}", stderr(&o)));
+        r
+    };
+    let mut flagged = 0;
+    for seed in 1..=10 {
+        let ideal = report(0.0, seed);
+        assert_eq!(ideal["consistent"], true, "seed {seed}, an ideal sensor: {ideal}");
+        assert_eq!(ideal["succeeded"], true, "seed {seed}: {ideal}");
+        assert!(ideal["warnings"].as_array().is_some_and(Vec::is_empty), "{ideal}");
+        let biased = report(0.01, seed);
+        assert_eq!(biased["thresholds_met"], true, "seed {seed}: {biased}");
+        if biased["consistent"] == false {
+            flagged += 1;
+            assert_eq!(biased["succeeded"], false);
+            assert!(
+                biased["consistency_p"]
+                    .as_f64()
+                    .is_some_and(|p| p < seqasub::CONSISTENCY_P)
+            );
+            let warnings = biased["warnings"].as_array().expect("warnings");
+            assert!(
+                warnings
+                    .iter()
+                    .any(|w| w.as_str().is_some_and(|w| w.starts_with("step "))),
+                "seed {seed}: no step named in {warnings:?}"
+            );
+        }
+    }
+    assert!(
+        flagged >= 8,
+        "only {flagged} of 10 runs with a 1 cm contact bias were flagged"
+    );
+
+    // The narration.
+    let cmd = format!("{BRIDGE} --table 0.01,-0.02,0.72,0.85,1.15 --contact-offset 0.01 --seed 1");
+    let o = seqasub(&["run", file, "--backend", "process", "--cmd", &cmd, "--seed", "1"]);
+    let text = stdout(&o);
+    assert!(text.contains("INCONSISTENT (thresholds met)"), "{text}");
+    assert!(
+        text.contains("warning: the observations are jointly implausible"),
+        "{text}"
+    );
+    assert!(text.contains("surprising: tail probability"), "{text}");
+
+    // A table wider than the prior's bounds allow: localised, but not consistent.
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--truth",
+        "w=1.9,l=1.2,x=0,y=0,z=0.7",
+        "--seed",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let outside: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("a report");
+    assert_eq!(outside["consistent"], false, "{outside}");
+    assert_eq!(outside["succeeded"], false);
+}

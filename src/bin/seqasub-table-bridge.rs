@@ -34,6 +34,10 @@ struct Args {
     /// sqrt(r^2 - (r - press)^2) past the edge, as a real pressed ball loses contact
     #[arg(long, default_value_t = 0.0)]
     press: f64,
+    /// A bias of the contact sensor (m): every touch is reported this much farther along the
+    /// motion (negative: earlier), the ball still stopping on the surface
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    contact_offset: f64,
     /// Seed of the noise; step k's noise depends on the seed and k only
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -80,12 +84,18 @@ fn world(args: &Args) -> Result<World, String> {
     if !(0.0..r).contains(&d) {
         return Err(format!("--press {d}: must be in [0, the radius {r})"));
     }
+    if args.contact_offset.is_nan() || args.contact_offset.abs() > 0.1 {
+        return Err(format!(
+            "--contact-offset {}: must be within 10 cm",
+            args.contact_offset
+        ));
+    }
     Ok(World {
         solids: vec![table],
         floor: Some(0.0),
         shift: Shift {
             release: (r * r - (r - d) * (r - d)).sqrt(),
-            contact: 0.0,
+            contact: args.contact_offset,
         },
     })
 }
@@ -158,7 +168,16 @@ fn main() {
                 let truth = world.observe(args.radius, &motion.segment());
                 let mut rng = ChaCha8Rng::seed_from_u64(seqasub::seed::derive_seed(args.seed, step as u64));
                 let noise = Normal::new(0.0, args.noise).map(|n| n.sample(&mut rng)).unwrap_or(0.0);
-                let travelled = truth.map_or(motion.max_length, |e| e.distance);
+                // A biased or late guard cannot take the ball into the table: a touch stops where
+                // it touched (a late release is real travel past the edge).
+                let segment = motion.segment();
+                let travelled = match (truth, world.geometry(args.radius, &segment)) {
+                    (Some(e), Some(g)) if segment.guard != seqasub::tree::Guard::Release || e.blocked => {
+                        e.distance.min(g.distance)
+                    }
+                    (Some(e), _) => e.distance,
+                    (None, _) => motion.max_length,
+                };
                 let end = motion.point_at(travelled);
                 let mut distance = truth.map(|e| (e.distance + noise).clamp(0.0, motion.max_length));
                 if args.negative_after.is_some_and(|k| served > k) {

@@ -88,6 +88,7 @@ impl Narrator {
         task: &str,
         index: usize,
         observation: &Observation,
+        tail: f64,
         top: &[CandidateScore],
         belief: &BeliefSummary,
     ) {
@@ -99,6 +100,9 @@ impl Narrator {
             format!("gain {:.3} nats, score {:.3}", c.gain, c.score)
         });
         println!("      #{step} {task}[{index}] {score}: {seen}, ESS {:.0}", belief.ess);
+        if tail < seqasub::SURPRISING_TAIL {
+            println!("         surprising: tail probability {tail:.1e} under the belief before it");
+        }
         println!("         std: {}", self.stds(&belief.std));
     }
 
@@ -165,10 +169,11 @@ impl Observer for Narrator {
                 task,
                 index,
                 observation,
+                tail,
                 top,
                 belief,
                 ..
-            } => self.action(*step, task, *index, observation, top, belief),
+            } => self.action(*step, task, *index, observation, *tail, top, belief),
             Event::Resampled {
                 ess_before, acceptance, ..
             } => self.resampled(*ess_before, *acceptance),

@@ -610,9 +610,13 @@ fn print_summary(report: &RunReport) {
     } else {
         String::new()
     };
+    let verdict = match (report.thresholds_met, report.consistent) {
+        (true, true) => "localised",
+        (true, false) => "INCONSISTENT (thresholds met)",
+        (false, _) => "NOT localised",
+    };
     println!(
-        "{}: {} primitive action{}, cost {:.3}{goal}, path {:.2} m, goal error {error}",
-        if report.succeeded { "localised" } else { "NOT localised" },
+        "{verdict}: {} primitive action{}, cost {:.3}{goal}, path {:.2} m, goal error {error}",
         report.primitive_actions,
         if report.primitive_actions == 1 { "" } else { "s" },
         report.total_cost,
@@ -625,5 +629,8 @@ fn print_summary(report: &RunReport) {
             .and_then(|t| t.get(name))
             .map_or(String::new(), |t| format!(" (truth {t:.4})"));
         println!("  {name} = {:.4} +- {:.4}{truth}", estimate.mean, estimate.std);
+    }
+    for warning in &report.warnings {
+        println!("  warning: {warning}");
     }
 }

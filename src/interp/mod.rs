@@ -228,8 +228,25 @@ pub struct RunReport {
     pub path_length_m: f64,
     /// The tasks in the order they started.
     pub task_order: Vec<String>,
-    /// Every task that ran reached its localisation threshold.
+    /// Every localisation threshold holds at the end (`thresholds_met`) and the run is
+    /// `consistent`.
     pub succeeded: bool,
+    /// Every localisation threshold of the file (each task's `std`, `entropy`, `p` terms) holds
+    /// on the final belief.
+    #[serde(default)]
+    pub thresholds_met: bool,
+    /// The observations are plausible under the model: Fisher's combination of their
+    /// posterior-predictive tail probabilities is at least [`CONSISTENCY_P`], and no recovery was
+    /// needed.
+    #[serde(default)]
+    pub consistent: bool,
+    /// Fisher's combined tail probability of the run's observations.
+    #[serde(default)]
+    pub consistency_p: f64,
+    /// What a user should know: an inconsistency (naming the surprising steps and recoveries), an
+    /// unmet threshold.
+    #[serde(default)]
+    pub warnings: Vec<String>,
     /// The true parameters, when known.
     pub truth: Option<BTreeMap<String, f64>>,
     /// Every parameter's posterior at the end.
@@ -252,6 +269,23 @@ pub struct RunReport {
     #[serde(skip)]
     pub snapshots: Vec<Snapshot>,
 }
+
+/// The consistency check of a run's observations. Each observation's posterior-predictive tail
+/// probability (`Sensor::tail_probability`, under the belief before it) is uniform when the model
+/// is right; Fisher's method combines them (`-2 sum ln p` is chi-squared with `2n` degrees of
+/// freedom). A run is consistent when the combined probability is at least `CONSISTENCY_P` and
+/// the belief never had to be redrawn from the prior.
+struct Consistency {
+    consistent: bool,
+    p_value: f64,
+    warnings: Vec<String>,
+}
+
+/// The combined tail probability below which a run's observations are called jointly
+/// implausible: one run in a thousand of a right model is flagged.
+pub const CONSISTENCY_P: f64 = 1e-3;
+/// An observation this improbable is named in an inconsistent run's warnings.
+pub const SURPRISING_TAIL: f64 = 1e-3;
 
 /// Why a run stopped before its end.
 #[derive(Debug)]
@@ -383,6 +417,10 @@ struct Ledger {
     snapshots: Vec<Snapshot>,
     /// The cost model of the last action executed.
     last_model: Option<CostModel>,
+    /// Each action's step and the posterior-predictive tail probability of its observation.
+    tails: Vec<(usize, f64)>,
+    /// The steps at which the belief was redrawn (`recover`), with why.
+    recovered: Vec<(usize, String)>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -467,6 +505,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 decisions: 0,
                 snapshots: Vec::new(),
                 last_model: None,
+                tails: Vec::new(),
+                recovered: Vec::new(),
             },
             options,
             metadata,
@@ -576,6 +616,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             reached,
             error_m: goal_error,
         })?;
+        let (thresholds_met, unmet) = self.thresholds();
+        let consistency = self.consistency();
+        let mut warnings = consistency.warnings.clone();
+        warnings.extend(unmet);
         let std = self.assimilation.belief.std();
         let posterior = self
             .names()
@@ -601,7 +645,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             goal_cost,
             path_length_m: self.ledger.path_length,
             task_order: self.ledger.task_order.clone(),
-            succeeded: self.ledger.reports.iter().all(|r| r.succeeded),
+            succeeded: thresholds_met && consistency.consistent,
+            thresholds_met,
+            consistent: consistency.consistent,
+            consistency_p: consistency.p_value,
+            warnings,
             truth,
             posterior,
             tasks: self.ledger.reports.clone(),
@@ -611,6 +659,65 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             decisions: self.ledger.decisions,
             snapshots: std::mem::take(&mut self.ledger.snapshots),
         })
+    }
+
+    /// Whether every localisation threshold of the file (each task's `std`, `entropy` or `p`
+    /// terms) holds on the final belief, and a warning for each task whose threshold does not.
+    fn thresholds(&self) -> (bool, Vec<String>) {
+        let mut unmet = Vec::new();
+        for t in &self.tree.tasks {
+            if t.has_localisation() && self.localised(&t.until).is_none() {
+                // The largest standard deviation of the first `std` term says by how much.
+                let std = self.assimilation.belief.std();
+                let by = t.until.iter().find_map(|term| match term {
+                    Termination::Std { params, below } => {
+                        let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
+                        Some(format!(
+                            " (std({}) is {}, the threshold {})",
+                            self.tree.params[worst].name,
+                            self.quantity(&[worst], std[worst]),
+                            self.quantity(&[worst], *below)
+                        ))
+                    }
+                    _ => None,
+                });
+                unmet.push(format!(
+                    "task `{}`: its localisation threshold does not hold at the end{}",
+                    t.name,
+                    by.unwrap_or_default()
+                ));
+            }
+        }
+        (unmet.is_empty(), unmet)
+    }
+
+    /// The run's consistency check (see [`Consistency`]).
+    fn consistency(&self) -> Consistency {
+        let tails: Vec<f64> = self.ledger.tails.iter().map(|(_, t)| *t).collect();
+        let (_, p_value) = crate::gain::fisher_combined(&tails);
+        let jointly = p_value >= CONSISTENCY_P;
+        let mut warnings = Vec::new();
+        if !jointly {
+            warnings.push(format!(
+                "the observations are jointly implausible under the model: Fisher's combined tail probability {p_value:.2e} over {} observations, below {CONSISTENCY_P}",
+                tails.len()
+            ));
+            for (step, tail) in &self.ledger.tails {
+                if *tail < SURPRISING_TAIL {
+                    warnings.push(format!(
+                        "step {step}: its observation had a tail probability of {tail:.2e} under the belief"
+                    ));
+                }
+            }
+        }
+        for (step, reason) in &self.ledger.recovered {
+            warnings.push(format!("step {step}: the belief was redrawn from the prior ({reason})"));
+        }
+        Consistency {
+            consistent: jointly && self.ledger.recovered.is_empty(),
+            p_value,
+            warnings,
+        }
     }
 
     /// Keep a few hypotheses for plots (when asked for).
@@ -919,6 +1026,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         }
         let sensor = Sensor::of(&self.tree.probe, &c);
         let observed = observation.value();
+        // How surprising the observation is under the belief before it (the consistency check).
+        let tail = sensor.tail_probability(observed, pred, &self.assimilation.belief.weights);
+        self.ledger.tails.push((self.ledger.step, tail));
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
         self.assimilation.history.push(Executed {
             segment: c.segment(),
@@ -938,6 +1048,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             trajectory,
             observation,
             cost,
+            tail,
             top,
             belief: summary,
         };
@@ -967,6 +1078,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.anneal(0, log_likelihood)?;
         let still = self.unexplained_step();
         let reason = format!("the belief no longer explains the observation of step {unexplained}");
+        self.ledger.recovered.push((self.ledger.step, reason.clone()));
         self.emit(Event::Recovery {
             step: self.ledger.step,
             reason,
