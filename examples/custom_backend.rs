@@ -81,6 +81,7 @@ impl Backend for Table {
                 end: t.point_at(t.max_length),
                 force: None,
                 blocked: false,
+                ..Observation::default()
             });
         }
         let reported = (travel + self.offset).min(t.max_length);
@@ -91,6 +92,7 @@ impl Backend for Table {
             force: None,
             // Nothing stands on this table to block a slide.
             blocked: false,
+            ..Observation::default()
         })
     }
 

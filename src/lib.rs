@@ -40,7 +40,7 @@
 //!         let gap = t.start[2] - (self.top + self.radius);
 //!         let fired = gap <= t.max_length;
 //!         let travelled = if fired { gap.max(0.0) } else { t.max_length };
-//!         Ok(Observation { fired, distance: fired.then_some(travelled), end: t.point_at(travelled), force: None, blocked: false })
+//!         Ok(Observation { fired, distance: fired.then_some(travelled), end: t.point_at(travelled), force: None, blocked: false, ..Default::default() })
 //!     }
 //!     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
 //!         Ok(GoalReport { reached: target })

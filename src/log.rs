@@ -198,8 +198,32 @@ pub enum Event {
         target: [f64; 3],
         /// Where the backend reports the probe ended.
         reached: [f64; 3],
-        /// The distance to the goal in the true world, when known.
+        /// The distance from `target` to the goal in the true world, when known.
         error_m: Option<f64>,
+    },
+    /// The backend could not execute a candidate (protocol version 2's `infeasible`): it is
+    /// dropped and the next best is tried. No step is spent.
+    Infeasible {
+        /// The step the candidate would have been.
+        step: usize,
+        /// The task it belongs to.
+        task: String,
+        /// Its index in the task's action set.
+        index: usize,
+        /// What was asked.
+        trajectory: Trajectory,
+        /// The robot's reason.
+        reason: String,
+    },
+    /// The backend says the probe is elsewhere than the last motion left it (a bridge's `at`
+    /// after a resume, or at the start): the next transfer starts there.
+    Relocated {
+        /// The step about to be executed.
+        step: usize,
+        /// Where the interpreter thought the probe was.
+        from: [f64; 3],
+        /// Where the backend says it is.
+        at: [f64; 3],
     },
 }
 
@@ -307,6 +331,40 @@ impl Recording {
         &self.events[0]
     }
 
+    /// Every request of an `execute` the log records, in order: the actions (with their
+    /// observation) and the candidates the backend found infeasible (with its reason).
+    pub(crate) fn attempts(&self) -> impl Iterator<Item = (usize, &Trajectory, Result<&Observation, &str>)> {
+        self.events.iter().filter_map(|e| match e {
+            Event::Action {
+                step,
+                trajectory,
+                observation,
+                ..
+            } => Some((*step, trajectory, Ok(observation))),
+            Event::Infeasible {
+                step,
+                trajectory,
+                reason,
+                ..
+            } => Some((*step, trajectory, Err(reason.as_str()))),
+            _ => None,
+        })
+    }
+
+    /// Where the backend relocated the probe, per step.
+    pub(crate) fn relocations(&self) -> impl Iterator<Item = (usize, [f64; 3])> {
+        self.events.iter().filter_map(|e| match e {
+            Event::Relocated { step, at, .. } => Some((*step, *at)),
+            _ => None,
+        })
+    }
+
+    /// How many requests the run sent its backend: every attempt, and the goal if it was reached.
+    pub fn requests(&self) -> u64 {
+        (self.attempts().count() + usize::from(self.goal().is_some())) as u64
+    }
+
+    #[allow(dead_code)]
     pub(crate) fn actions(&self) -> impl Iterator<Item = (usize, &Trajectory, &Observation)> {
         self.events.iter().filter_map(|e| match e {
             Event::Action {

@@ -147,8 +147,22 @@ impl Trajectory {
     }
 }
 
+/// How a guarded motion ended, as a bridge of protocol version 2 may say it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// A `contact` motion touched a surface.
+    Contact,
+    /// A `release` motion lost the surface it slid on.
+    Released,
+    /// A `release` motion ran into something.
+    Blocked,
+    /// The guard did not fire within the motion's length.
+    None,
+}
+
 /// What the sensor reported for one guarded motion.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Observation {
     /// Whether the guard fired before the motion's end.
     pub fired: bool,
@@ -162,6 +176,16 @@ pub struct Observation {
     /// from logs and replies when false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub blocked: bool,
+    /// How the motion ended, when the bridge says (protocol version 2); it agrees with `fired`
+    /// and `blocked`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outcome: Option<Outcome>,
+    /// Where the contact was, when the bridge knows (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_point: Option<[f64; 3]>,
+    /// The surface's unit normal at the contact, when the bridge knows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub normal: Option<[f64; 3]>,
 }
 
 impl Observation {

@@ -348,7 +348,7 @@ fn every_bridge_fault_is_a_clear_error_with_the_log_intact() {
         ("--negative-after 2", "impossible observation: distance -0.1"),
         (
             "--protocol 99",
-            "the bridge speaks protocol version 99; this seqasub speaks version 1",
+            "the handshake failed: the bridge speaks protocol version 99; this seqasub speaks versions 1 and 2",
         ),
     ];
     for (fault, message) in cases {

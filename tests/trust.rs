@@ -342,8 +342,10 @@ fn tampered_logs_are_refused_without_a_panic() {
 }
 
 /// Regression: a bridge that failed its handshake left an empty log, which `--resume` refused.
+/// Since protocol version 2 the header is written before the handshake: the log holds it alone,
+/// and resumes once the bridge works.
 #[test]
-fn a_failed_handshake_leaves_no_log() {
+fn a_failed_handshake_leaves_a_log_that_resumes() {
     let log = scratch("handshake.jsonl", "");
     std::fs::remove_file(&log).expect("start without the log");
     let o = seqasub(&[
@@ -358,7 +360,24 @@ fn a_failed_handshake_leaves_no_log() {
         "--quiet",
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(!std::path::Path::new(&log).exists(), "a log was left behind");
+    assert!(stderr(&o).contains("the handshake"), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&log).expect("a log was written");
+    assert!(!text.contains("\"event\":\"action\""), "no action before the handshake: {text}");
+    assert!(text.starts_with("{\"event\":\"header\""));
+    let cmd = format!("{} --table 0,0,0.7,1.6,1.6", env!("CARGO_BIN_EXE_seqasub-table-bridge"));
+    let resumed = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--resume",
+        &log,
+        "--quiet",
+    ]);
+    assert_eq!(resumed.status.code(), Some(0), "{}", stderr(&resumed));
+    assert!(common::stdout(&resumed).starts_with("localised"), "{}", common::stdout(&resumed));
     let empty = scratch("empty.jsonl", "");
     let args = ["run", "hierarchies/hand_table.hier", "--resume", &empty, "--quiet"];
     refused(&args, 2, "there is nothing to replay or resume");

@@ -7,7 +7,7 @@ pub mod protocol;
 pub mod replay;
 pub mod sim;
 
-pub use crate::motion::{GoalReport, Motion, Observation, Trajectory};
+pub use crate::motion::{GoalReport, Motion, Observation, Outcome, Trajectory};
 pub use sim::Simulator;
 
 /// Why a backend could not execute a motion or report an observation. Each variant's
@@ -48,7 +48,9 @@ pub enum BackendError {
         /// The bridge's message.
         message: String,
     },
-    /// The backend cannot execute this motion (a capability it lacks).
+    /// The robot cannot do this motion (reach, IK, safety: protocol version 2's `infeasible`).
+    /// For a candidate action the interpreter drops it and tries the next best; for the goal
+    /// motion the run fails.
     Infeasible(String),
     /// An observation that cannot happen (a distance outside the motion, a fired guard without a
     /// distance, a position that is not finite).
@@ -126,4 +128,10 @@ pub trait Backend {
     fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError>;
     /// Move to the goal.
     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError>;
+    /// Where the probe's centre is before step `step`, when the backend knows better than the
+    /// last motion's end (a bridge's `at` at the start or after a resume); asked once per request.
+    /// The default: it does not say.
+    fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
+        Ok(None)
+    }
 }

@@ -5,7 +5,7 @@
 //! prints a line that is not JSON or not the protocol, replies to another id, or speaks another
 //! protocol version.
 
-use super::protocol::{GuardName, PROTOCOL_VERSION, Reply, Request};
+use super::protocol::{GuardName, PROTOCOL_VERSION, PROTOCOL_VERSIONS, ProbeInfo, Reply, Request};
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::os::unix::process::CommandExt;
@@ -54,6 +54,20 @@ fn read_bounded(reader: &mut impl BufRead, limit: usize, buf: &mut Vec<u8>) -> s
     })
 }
 
+/// What seqasub tells a bridge at the handshake, and where its request ids start.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Handshake {
+    /// The probe the hierarchy assumes.
+    pub probe: ProbeInfo,
+    /// The guards the hierarchy's motions use; a bridge that lacks one is refused at once.
+    pub guards: Vec<GuardName>,
+    /// The first request's id: 1, or after a resume one more than the log's requests.
+    pub first_id: u64,
+}
+
+/// How far (m) the radius of the bridge's probe may differ from the hierarchy's.
+pub const RADIUS_TOLERANCE: f64 = 5e-4;
+
 /// The external-process backend (see the module's documentation).
 pub struct Process {
     child: Child,
@@ -61,9 +75,15 @@ pub struct Process {
     lines: Receiver<Line>,
     timeout: Duration,
     next_id: u64,
-    capabilities: Vec<String>,
+    handshake: Handshake,
+    /// The version the bridge chose, once the handshake is done.
+    protocol: Option<u32>,
+    /// Where the bridge said the probe is, until the first request asks.
+    at: Option<[f64; 3]>,
     /// The bridge's name and version, from its handshake.
     pub bridge: String,
+    /// The bridge's own probe, if its handshake said.
+    pub bridge_probe: Option<ProbeInfo>,
 }
 
 /// A bridge's bytes as text a terminal shows as it is: invalid UTF-8 replaced, control characters
@@ -84,8 +104,8 @@ fn truncate(line: &str) -> String {
 }
 
 impl Process {
-    /// Spawn the bridge and shake hands.
-    pub fn spawn(command: &str, timeout: Duration) -> Result<Process, BackendError> {
+    /// Spawn the bridge; the handshake comes before its first request.
+    pub fn spawn(command: &str, timeout: Duration, handshake: Handshake) -> Result<Process, BackendError> {
         // Its own process group, so that stopping the bridge stops whatever `sh -c` started.
         let mut child = Command::new("sh")
             .arg("-c")
@@ -142,40 +162,101 @@ impl Process {
             }
         });
         let stdin = child.stdin.take();
-        let mut process = Process {
+        Ok(Process {
             child,
             stdin,
             lines,
             timeout,
-            next_id: 1,
-            capabilities: Vec::new(),
+            next_id: handshake.first_id.max(1),
+            handshake,
+            protocol: None,
+            at: None,
             bridge: String::new(),
+            bridge_probe: None,
+        })
+    }
+
+    /// Shake hands, once, before the first request: the version (one of `PROTOCOL_VERSIONS`),
+    /// the guards the hierarchy needs among the bridge's capabilities, and its probe's radius
+    /// within `RADIUS_TOLERANCE` of the hierarchy's. Done lazily, so that the run log's header is
+    /// written first and a failed handshake leaves a log to resume.
+    fn connect(&mut self) -> Result<(), BackendError> {
+        if self.protocol.is_some() {
+            return Ok(());
+        }
+        let hello = Request::Hello {
+            protocol: PROTOCOL_VERSION,
+            client: format!("seqasub {}", env!("CARGO_PKG_VERSION")),
+            versions: PROTOCOL_VERSIONS.to_vec(),
+            probe: Some(self.handshake.probe),
+            guards: self.handshake.guards.clone(),
         };
-        process.send(
-            &Request::Hello {
-                protocol: PROTOCOL_VERSION,
-                client: format!("seqasub {}", env!("CARGO_PKG_VERSION")),
-            },
-            "the handshake",
-        )?;
-        match process.receive("the handshake")? {
+        self.send(&hello, "the handshake")?;
+        let (protocol, bridge, capabilities, probe, at) = match self.receive("the handshake")? {
             Reply::Hello {
                 protocol,
                 bridge,
                 capabilities,
-            } => {
-                if protocol != PROTOCOL_VERSION {
-                    process.kill();
-                    return Err(BackendError::Protocol(format!(
-                        "the bridge speaks protocol version {protocol}; this seqasub speaks version {PROTOCOL_VERSION}"
-                    )));
-                }
-                process.capabilities = capabilities;
-                process.bridge = bridge;
-                Ok(process)
-            }
-            other => Err(process.unexpected("the handshake", &other)),
+                probe,
+                at,
+            } => (protocol, bridge, capabilities, probe, at),
+            other => return Err(self.unexpected("the handshake", &other)),
+        };
+        let refuse = |me: &mut Process, message: String| {
+            me.kill();
+            Err(BackendError::Protocol(format!("the handshake failed: {message}")))
+        };
+        if !PROTOCOL_VERSIONS.contains(&protocol) {
+            return refuse(
+                self,
+                format!("the bridge speaks protocol version {protocol}; this seqasub speaks versions 1 and 2"),
+            );
         }
+        for guard in &self.handshake.guards {
+            let name = guard_name(*guard);
+            if !capabilities.iter().any(|c| c == name) {
+                return refuse(
+                    self,
+                    format!(
+                        "the bridge does not announce the `{name}` capability, which the hierarchy's motions need (it announces {})",
+                        if capabilities.is_empty() {
+                            "none".to_string()
+                        } else {
+                            capabilities.join(", ")
+                        }
+                    ),
+                );
+            }
+        }
+        if let Some(p) = probe {
+            let ours = self.handshake.probe.radius;
+            if !p.radius.is_finite() || (p.radius - ours).abs() > RADIUS_TOLERANCE {
+                return refuse(
+                    self,
+                    format!(
+                        "the bridge's probe has a radius of {:.2} mm, the hierarchy's {:.2} mm: more than {} mm apart",
+                        p.radius * 1000.0,
+                        ours * 1000.0,
+                        RADIUS_TOLERANCE * 1000.0
+                    ),
+                );
+            }
+        }
+        if let Some(at) = at
+            && !at
+                .iter()
+                .all(|v| v.is_finite() && v.abs() <= seqasub_lang::MAX_COORDINATE)
+        {
+            return refuse(
+                self,
+                format!("the bridge's handshake says the probe is at {at:?}, not a position within the workspace"),
+            );
+        }
+        self.protocol = Some(protocol);
+        self.bridge = bridge;
+        self.bridge_probe = probe;
+        self.at = at;
+        Ok(())
     }
 
     /// Stop the bridge and everything in its process group.
@@ -284,22 +365,20 @@ impl Process {
     }
 }
 
+fn guard_name(g: GuardName) -> &'static str {
+    match g {
+        GuardName::Contact => "contact",
+        GuardName::Release => "release",
+    }
+}
+
 impl Backend for Process {
     fn name(&self) -> &str {
         "process"
     }
 
     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
-        let guard = GuardName::from(t.guard);
-        let needed = match guard {
-            GuardName::Contact => "contact",
-            GuardName::Release => "release",
-        };
-        if !self.capabilities.iter().any(|c| c == needed) {
-            return Err(BackendError::Infeasible(format!(
-                "the bridge does not announce the `{needed}` capability that step {step} needs"
-            )));
-        }
+        self.connect()?;
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("step {step} (request id {id})");
@@ -311,9 +390,11 @@ impl Backend for Process {
                 fired,
                 distance,
                 end,
+                contact_point,
                 force,
                 blocked,
-                ..
+                outcome,
+                normal,
             } => {
                 self.check_id(&at, id, got)?;
                 Ok(Observation {
@@ -322,18 +403,43 @@ impl Backend for Process {
                     end,
                     force,
                     blocked,
+                    outcome,
+                    contact_point,
+                    normal,
                 })
+            }
+            Reply::Infeasible { id: got, reason } => {
+                self.check_id(&at, id, got)?;
+                Err(BackendError::Infeasible(if reason.trim().is_empty() {
+                    "the bridge gave no reason".to_string()
+                } else {
+                    reason
+                }))
             }
             other => Err(self.unexpected(&at, &other)),
         }
     }
 
+    fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
+        self.connect()?;
+        Ok(self.at.take())
+    }
+
     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        self.connect()?;
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("the goal motion (request id {id})");
         self.send(&Request::Goal { id, target }, &at)?;
         match self.receive(&at)? {
+            Reply::Infeasible { id: got, reason } => {
+                self.check_id(&at, id, got)?;
+                Err(BackendError::Infeasible(if reason.trim().is_empty() {
+                    "the bridge gave no reason".to_string()
+                } else {
+                    reason
+                }))
+            }
             Reply::Reached { id: got, reached } => {
                 self.check_id(&at, id, got)?;
                 if reached.iter().any(|v| !v.is_finite()) {

@@ -1,11 +1,24 @@
 //! The JSON Lines protocol between seqasub and an external bridge process (`docs/protocol.md`).
-//! One JSON object per line, tagged by `"type"`. Version 1.
+//! One JSON object per line, tagged by `"type"`. Version 2; a bridge of version 1 is still
+//! understood.
 
 use crate::tree::Guard;
 use serde::{Deserialize, Serialize};
 
-/// The protocol version this seqasub speaks.
-pub const PROTOCOL_VERSION: u32 = 1;
+/// The newest protocol version this seqasub speaks.
+pub const PROTOCOL_VERSION: u32 = 2;
+/// Every version this seqasub speaks; a bridge answers with one of them.
+pub const PROTOCOL_VERSIONS: [u32; 2] = [1, 2];
+
+/// The probe as the handshake describes it (version 2).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProbeInfo {
+    /// The ball's radius (m).
+    pub radius: f64,
+    /// How far it presses into a surface it slides on (m).
+    #[serde(default)]
+    pub press: f64,
+}
 
 /// The transfer part of a request: a free motion between two points.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -109,10 +122,19 @@ impl Request {
 pub enum Request {
     /// The handshake.
     Hello {
-        /// The protocol version seqasub speaks.
+        /// The newest protocol version seqasub speaks.
         protocol: u32,
         /// `seqasub VERSION`.
         client: String,
+        /// Every version seqasub speaks (version 2).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        versions: Vec<u32>,
+        /// The probe the hierarchy assumes (version 2).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        probe: Option<ProbeInfo>,
+        /// The guards the hierarchy's motions use (version 2).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        guards: Vec<GuardName>,
     },
     /// Execute one primitive action.
     Execute {
@@ -150,6 +172,12 @@ pub enum Reply {
         /// What it can execute (`contact`, `release`).
         #[serde(default)]
         capabilities: Vec<String>,
+        /// The robot's real probe, if the bridge knows it (version 2).
+        #[serde(default)]
+        probe: Option<ProbeInfo>,
+        /// Where the probe's centre is now (m), if the bridge knows (version 2).
+        #[serde(default)]
+        at: Option<[f64; 3]>,
     },
     /// What the sensor felt during an `execute`.
     Observation {
@@ -171,6 +199,20 @@ pub enum Reply {
         /// For `release`: the slide ran into something rather than losing its support.
         #[serde(default)]
         blocked: bool,
+        /// How the motion ended (version 2): `contact`, `released`, `blocked` or `none`.
+        #[serde(default)]
+        outcome: Option<crate::motion::Outcome>,
+        /// The surface's unit normal at the contact, if the robot knows (version 2).
+        #[serde(default)]
+        normal: Option<[f64; 3]>,
+    },
+    /// The robot cannot do the motion of an `execute` or `goal` (reach, IK, safety; version 2).
+    Infeasible {
+        /// The request's id.
+        id: u64,
+        /// Why, in words.
+        #[serde(default)]
+        reason: String,
     },
     /// The answer to `goal`.
     Reached {

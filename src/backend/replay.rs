@@ -8,28 +8,44 @@ use crate::log::Recording;
 /// The replay backend: the observations of a recorded log, served step by step after checking
 /// that the interpreter asks for exactly the recorded trajectory.
 pub struct Replay {
-    steps: Vec<(Trajectory, Observation)>,
+    /// Every recorded request of an `execute`, in order: its step, its trajectory, and the
+    /// observation or the backend's reason it was infeasible.
+    attempts: Vec<(usize, Trajectory, Result<Observation, String>)>,
+    next: usize,
+    relocations: Vec<(usize, [f64; 3])>,
+    next_relocation: usize,
     goal: Option<([f64; 3], [f64; 3])>,
 }
 
 impl Replay {
     /// Serve this recording's actions and goal.
     pub fn new(recording: &Recording) -> Replay {
-        let steps = recording.actions().map(|(_, t, o)| (*t, *o)).collect();
+        let attempts = recording
+            .attempts()
+            .map(|(step, t, o)| (step, *t, o.copied().map_err(str::to_string)))
+            .collect();
         Replay {
-            steps,
+            attempts,
+            next: 0,
+            relocations: recording.relocations().collect(),
+            next_relocation: 0,
             goal: recording.goal(),
         }
     }
 
-    /// Steps recorded.
+    /// Steps recorded (actions executed).
     pub fn len(&self) -> usize {
-        self.steps.len()
+        self.attempts.iter().filter(|(_, _, o)| o.is_ok()).count()
     }
 
     /// Whether no step was recorded.
     pub fn is_empty(&self) -> bool {
-        self.steps.is_empty()
+        self.len() == 0
+    }
+
+    /// Whether a recorded request is still to be served.
+    pub fn has_next(&self) -> bool {
+        self.next < self.attempts.len()
     }
 }
 
@@ -51,21 +67,35 @@ impl Backend for Replay {
     }
 
     fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError> {
-        let Some((recorded, observation)) = self.steps.get(step.wrapping_sub(1)) else {
+        let Some((recorded_step, recorded, outcome)) = self.attempts.get(self.next) else {
             return Err(BackendError::Diverged(format!(
                 "replay diverged at step {step}: the log ends after step {}, but the interpreter asked for {}",
-                self.steps.len(),
+                self.len(),
                 describe(trajectory)
             )));
         };
-        if recorded != trajectory {
+        if *recorded_step != step || recorded != trajectory {
             return Err(BackendError::Diverged(format!(
-                "replay diverged at step {step}: the log holds {}, the interpreter asked for {}",
+                "replay diverged at step {step}: the log holds {} at step {recorded_step}, the interpreter asked for {}",
                 describe(recorded),
                 describe(trajectory)
             )));
         }
-        Ok(*observation)
+        self.next += 1;
+        match outcome {
+            Ok(observation) => Ok(*observation),
+            Err(reason) => Err(BackendError::Infeasible(reason.clone())),
+        }
+    }
+
+    fn position(&mut self, step: usize) -> Result<Option<[f64; 3]>, BackendError> {
+        match self.relocations.get(self.next_relocation) {
+            Some((at_step, at)) if *at_step == step => {
+                self.next_relocation += 1;
+                Ok(Some(*at))
+            }
+            _ => Ok(None),
+        }
     }
 
     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
@@ -76,7 +106,7 @@ impl Backend for Replay {
             ))),
             None => Err(BackendError::Diverged(format!(
                 "replay diverged at the goal: the log ends before the goal motion (after {} steps)",
-                self.steps.len()
+                self.len()
             ))),
         }
     }
@@ -105,10 +135,22 @@ impl Backend for Resume {
     }
 
     fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError> {
-        if step <= self.replay.len() {
+        if self.replay.has_next() {
             self.replay.execute(step, trajectory)
         } else {
             self.live.execute(step, trajectory)
+        }
+    }
+
+    fn position(&mut self, step: usize) -> Result<Option<[f64; 3]>, BackendError> {
+        if self.replay.has_next() {
+            self.replay.position(step)
+        } else {
+            // A relocation the log recorded for this step, else where the live robot says it is.
+            match self.replay.position(step)? {
+                Some(at) => Ok(Some(at)),
+                None => self.live.position(step),
+            }
         }
     }
 

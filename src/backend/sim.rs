@@ -86,6 +86,7 @@ impl Backend for Simulator {
             end,
             force: None,
             blocked,
+            ..Observation::default()
         })
     }
 

@@ -11,7 +11,8 @@ use clap::Parser;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
-use seqasub::backend::protocol::{PROTOCOL_VERSION, Reply, Request};
+use seqasub::backend::Outcome;
+use seqasub::backend::protocol::{PROTOCOL_VERSION, ProbeInfo, Reply, Request};
 use seqasub::kernels::{Shift, Solid, World};
 use std::io::{BufRead, Write};
 
@@ -62,9 +63,55 @@ struct Args {
     /// Fault: report a negative distance after K requests
     #[arg(long)]
     negative_after: Option<u64>,
-    /// The protocol version to announce
+    /// The protocol version to answer with (1 leaves out every field version 2 added)
     #[arg(long, default_value_t = PROTOCOL_VERSION)]
     protocol: u32,
+    /// The capabilities to announce (default: contact,release)
+    #[arg(long, default_value = "contact,release")]
+    capabilities: String,
+    /// The probe radius to announce at the handshake (default: --radius)
+    #[arg(long)]
+    announce_radius: Option<f64>,
+    /// Where the probe is, announced at the handshake, e.g. `0,0,1.3`
+    #[arg(long)]
+    at: Option<String>,
+    /// Answer `infeasible` to these requests (ids, e.g. `1,2`; `all` for every `execute`)
+    #[arg(long)]
+    infeasible: Option<String>,
+    /// Answer `infeasible` to the goal motion
+    #[arg(long)]
+    infeasible_goal: bool,
+    /// Report the goal reached this far above the target (m): a ball resting on a surface
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    reached_offset: f64,
+    /// Fault: give a normal that is not a unit vector after K requests
+    #[arg(long)]
+    bad_normal_after: Option<u64>,
+    /// Fault: report a negative force after K requests
+    #[arg(long)]
+    negative_force_after: Option<u64>,
+    /// Fault: report `fired: false` with a distance after K requests
+    #[arg(long)]
+    unfired_distance_after: Option<u64>,
+    /// Fault: report an `outcome` that contradicts `fired` after K requests
+    #[arg(long)]
+    wrong_outcome_after: Option<u64>,
+    /// Fault: report a contact point outside the workspace after K requests
+    #[arg(long)]
+    far_contact_after: Option<u64>,
+}
+
+/// Three comma-separated numbers.
+fn point(text: &str, flag: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("{flag}: {e}"))?;
+    match v.as_slice() {
+        [x, y, z] => Ok([*x, *y, *z]),
+        _ => Err(format!("{flag} needs x,y,z")),
+    }
 }
 
 fn world(args: &Args) -> Result<World, String> {
@@ -109,6 +156,19 @@ fn main() {
             std::process::exit(2);
         }
     };
+    let at = match args.at.as_deref().map(|t| point(t, "--at")).transpose() {
+        Ok(at) => at,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
+    let infeasible = |id: u64| {
+        args.infeasible.as_deref().is_some_and(|list| {
+            list == "all" || list.split(',').any(|k| k.trim().parse::<u64>().is_ok_and(|k| k == id))
+        })
+    };
+    let v2 = args.protocol >= 2;
     let stdin = std::io::stdin();
     let mut out = std::io::stdout();
     let mut served = 0u64;
@@ -159,7 +219,19 @@ fn main() {
                 &Reply::Hello {
                     protocol: args.protocol,
                     bridge: "seqasub-table-bridge".into(),
-                    capabilities: vec!["contact".into(), "release".into()],
+                    capabilities: args.capabilities.split(',').map(|c| c.trim().to_string()).collect(),
+                    probe: v2.then_some(ProbeInfo {
+                        radius: args.announce_radius.unwrap_or(args.radius),
+                        press: args.press,
+                    }),
+                    at: if v2 { at } else { None },
+                },
+                &mut out,
+            ),
+            Request::Execute { id, .. } if v2 && infeasible(id) => say(
+                &Reply::Infeasible {
+                    id,
+                    reason: format!("request {id} is outside this robot's reach (as asked by --infeasible)"),
                 },
                 &mut out,
             ),
@@ -183,6 +255,32 @@ fn main() {
                 if args.negative_after.is_some_and(|k| served > k) {
                     distance = Some(-0.1);
                 }
+                let after = |k: Option<u64>| k.is_some_and(|k| served > k);
+                let fired = truth.is_some() || distance.is_some();
+                let blocked = truth.is_some_and(|e| e.blocked);
+                let mut outcome = match (fired, motion.guard, blocked) {
+                    (false, _, _) => Outcome::None,
+                    (true, seqasub::tree::Guard::Contact, _) => Outcome::Contact,
+                    (true, seqasub::tree::Guard::Release, false) => Outcome::Released,
+                    (true, seqasub::tree::Guard::Release, true) => Outcome::Blocked,
+                };
+                if after(args.wrong_outcome_after) {
+                    outcome = if fired { Outcome::None } else { Outcome::Contact };
+                }
+                let (mut fired, mut force, mut normal, mut contact_point) = (fired, None, None, None);
+                if after(args.unfired_distance_after) {
+                    fired = false;
+                    distance = Some(0.1);
+                }
+                if after(args.negative_force_after) {
+                    force = Some(-1.0);
+                }
+                if after(args.bad_normal_after) {
+                    normal = Some([0.0, 0.0, 2.0]);
+                }
+                if after(args.far_contact_after) {
+                    contact_point = Some([0.0, 0.0, 1e9]);
+                }
                 let id = if args.wrong_id_after.is_some_and(|k| served > k) {
                     id + 100
                 } else {
@@ -191,17 +289,32 @@ fn main() {
                 say(
                     &Reply::Observation {
                         id,
-                        fired: truth.is_some() || distance.is_some(),
+                        fired,
                         distance,
                         end,
-                        contact_point: None,
-                        force: None,
-                        blocked: truth.is_some_and(|e| e.blocked),
+                        contact_point,
+                        force,
+                        blocked,
+                        outcome: v2.then_some(outcome),
+                        normal,
                     },
                     &mut out,
                 );
             }
-            Request::Goal { id, target } => say(&Reply::Reached { id, reached: target }, &mut out),
+            Request::Goal { id, .. } if v2 && args.infeasible_goal => say(
+                &Reply::Infeasible {
+                    id,
+                    reason: "the goal is outside this robot's reach (as asked by --infeasible-goal)".into(),
+                },
+                &mut out,
+            ),
+            Request::Goal { id, target } => say(
+                &Reply::Reached {
+                    id,
+                    reached: [target[0], target[1], target[2] + args.reached_offset],
+                },
+                &mut out,
+            ),
             Request::Shutdown => return,
         }
     }

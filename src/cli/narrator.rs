@@ -189,6 +189,19 @@ impl Observer for Narrator {
                 actions,
             } => self.task_left(task, *succeeded, reason, *actions),
             Event::Goal { target, error_m, .. } => self.goal(target, *error_m),
+            Event::Infeasible {
+                step,
+                task,
+                index,
+                reason,
+                ..
+            } => println!(
+                "      - {task}[{index}] infeasible for the robot at step {step}: {reason}; trying the next best"
+            ),
+            Event::Relocated { step, at, .. } => println!(
+                "      @ before step {step} the backend says the probe is at [{:.3}, {:.3}, {:.3}]",
+                at[0], at[1], at[2]
+            ),
             // An event this narrator does not know yet (the log keeps it): nothing to say.
             _ => {}
         }

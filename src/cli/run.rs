@@ -527,7 +527,7 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
                 "error: `--timeout {}` must be a positive number of seconds, at most {MAX_TIMEOUT_S} (a day)",
                 args.timeout
             ))),
-            Some(cmd) => process_backend(cmd, args.timeout),
+            Some(cmd) => process_backend(cmd, args.timeout, plan),
             None => Err(Failure::usage(
                 "error: `--backend process` needs `--cmd \"...\"`, the bridge command",
             )),
@@ -549,14 +549,38 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
 const MAX_TIMEOUT_S: f64 = 86_400.0;
 
 #[cfg(all(feature = "process", unix))]
-fn process_backend(cmd: &str, timeout: f64) -> Result<Box<dyn Backend>, Failure> {
-    Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout))
+fn process_backend(cmd: &str, timeout: f64, plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
+    use seqasub::backend::process::Handshake;
+    use seqasub::backend::protocol::{GuardName, ProbeInfo};
+    // The guards the hierarchy's motions use (a flat or POMDP baseline's own motions are contacts).
+    let mut guards = vec![GuardName::Contact];
+    let release = plan.tree.tasks.iter().any(|t| {
+        matches!(&t.kind, seqasub::tree::TaskKind::Lower { sampler, .. } if sampler.guard == seqasub::tree::Guard::Release)
+    });
+    if release
+        && matches!(
+            plan.policy,
+            Policy::Hierarchical | Policy::Random | Policy::PomdpQmdp | Policy::DualExecution
+        )
+    {
+        guards.push(GuardName::Release);
+    }
+    let handshake = Handshake {
+        probe: ProbeInfo {
+            radius: plan.tree.probe.radius,
+            press: plan.tree.probe.press,
+        },
+        guards,
+        // Ids continue across a resume: the log's requests come first.
+        first_id: plan.replay.as_ref().map_or(0, |(_, r)| r.requests()) + 1,
+    };
+    Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout), handshake)
         .map(|p| Box::new(p) as Box<dyn Backend>)
         .map_err(|e| Failure::fault(format!("error: {e}")))
 }
 
 #[cfg(not(all(feature = "process", unix)))]
-fn process_backend(_cmd: &str, _timeout: f64) -> Result<Box<dyn Backend>, Failure> {
+fn process_backend(_cmd: &str, _timeout: f64, _plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
     Err(Failure::usage(
         "error: this seqasub was built without the `process` backend (it needs Unix and the `process` feature)",
     ))

@@ -390,9 +390,10 @@ impl Interpreter<'_, '_> {
                 cost,
                 score: -cost,
             }];
+            // An infeasible candidate counts against the budget here: the order is tried once.
             let observation = self.perform(Some(task), &t.name, index, c, t.cost, &preds, top, None)?;
             done += 1;
-            if observation.fired {
+            if observation.is_some_and(|o| o.fired) {
                 contact = Some(c);
                 break;
             }
@@ -413,7 +414,7 @@ impl Interpreter<'_, '_> {
                     ..c
                 };
                 let preds = self.predict_one(&touch);
-                self.perform(
+                let performed = self.perform(
                     Some(task),
                     &t.name,
                     candidates.len() + held,
@@ -425,6 +426,9 @@ impl Interpreter<'_, '_> {
                 )?;
                 held += 1;
                 done += 1;
+                if performed.is_none() {
+                    break;
+                }
             }
         }
         let reason = match contact {
@@ -489,6 +493,8 @@ impl Interpreter<'_, '_> {
             if index < pool.len() {
                 executed[index] = true;
             }
+            // An infeasible action counts against the budget, so that a macro action the robot
+            // refuses cannot be chosen forever.
             self.perform(task, name, index, c, model, &preds, top, None)?;
             done += 1;
         };

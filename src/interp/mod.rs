@@ -214,8 +214,12 @@ pub struct RunReport {
     pub particles: usize,
     /// The goal, in the estimated world (the posterior mean).
     pub goal: [f64; 3],
-    /// Distance from the goal reached to the goal in the true world, when the truth is known.
+    /// Distance from the goal as commanded (in the estimated world) to the goal in the true
+    /// world, when the truth is known.
     pub goal_error_m: Option<f64>,
+    /// Where the backend reports the probe ended after the goal motion (m).
+    #[serde(default)]
+    pub reached: [f64; 3],
     /// Guarded motions executed.
     pub primitive_actions: usize,
     /// The actions' costs under their tasks' cost models.
@@ -291,14 +295,15 @@ pub const SURPRISING_TAIL: f64 = 1e-3;
 #[derive(Debug)]
 #[non_exhaustive]
 pub enum RunError {
-    /// The backend failed at this step (counted from 1; the goal motion is the step after the last
-    /// action).
+    /// The backend failed at this step (counted from 1).
     Backend {
         /// The step.
         step: usize,
         /// What went wrong.
         error: BackendError,
     },
+    /// The backend failed during the goal motion (an infeasible goal among the reasons).
+    Goal(BackendError),
     /// An observer (the log file, a callback) failed to take an event.
     Log(std::io::Error),
     /// The configuration does not fit the tree (a truth of the wrong length, ...).
@@ -313,6 +318,10 @@ impl std::fmt::Display for RunError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             RunError::Backend { step, error } => write!(f, "backend failed at step {step}: {error}"),
+            RunError::Goal(BackendError::Infeasible(reason)) => {
+                write!(f, "the goal motion is infeasible for the robot: {reason}")
+            }
+            RunError::Goal(error) => write!(f, "backend failed during the goal motion: {error}"),
             RunError::Log(e) => write!(f, "run log: {e}"),
             RunError::Config(m) | RunError::Policy(m) => f.write_str(m),
             RunError::Internal(m) => write!(f, "internal error: {m}; this is a bug in seqasub, please report it"),
@@ -323,7 +332,7 @@ impl std::fmt::Display for RunError {
 impl std::error::Error for RunError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            RunError::Backend { error, .. } => Some(error),
+            RunError::Backend { error, .. } | RunError::Goal(error) => Some(error),
             RunError::Log(e) => Some(e),
             _ => None,
         }
@@ -579,28 +588,21 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             .goal()
             .map(|g| eval_vec(g, &estimate))
             .unwrap_or(self.planner.probe);
-        let reached = self
-            .backend
-            .reach(goal)
-            .map_err(|error| RunError::Backend {
-                step: self.ledger.step + 1,
-                error,
-            })?
-            .reached;
+        let reached = self.backend.reach(goal).map_err(RunError::Goal)?.reached;
         if !within_workspace(&reached) {
-            return Err(RunError::Backend {
-                step: self.ledger.step + 1,
-                error: BackendError::ImpossibleObservation(format!(
-                    "the goal motion reached {reached:?}, not within {} m of the origin on every axis",
-                    seqasub_lang::MAX_COORDINATE
-                )),
-            });
+            return Err(RunError::Goal(BackendError::ImpossibleObservation(format!(
+                "the goal motion reached {reached:?}, not within {} m of the origin on every axis",
+                seqasub_lang::MAX_COORDINATE
+            ))));
         }
+        // The goal's error is the estimate's: the goal as commanded (in the estimated world)
+        // against the goal in the true world. Where the probe ended (`reached`) is reported
+        // beside it: a ball resting on a surface cannot reach a point on it.
         let goal_error = self
             .options
             .truth
             .as_ref()
-            .and_then(|t| self.tree.tasks[root].goal().map(|g| distance(reached, eval_vec(g, t))));
+            .and_then(|t| self.tree.tasks[root].goal().map(|g| distance(goal, eval_vec(g, t))));
         // The goal motion costs what the last action's cost model charges for motion.
         let goal_cost = match self.ledger.last_model {
             Some(model @ (CostModel::PathLength | CostModel::Time)) => {
@@ -640,6 +642,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             particles: self.options.particles,
             goal,
             goal_error_m: goal_error,
+            reached,
             primitive_actions: self.ledger.step,
             total_cost: self.ledger.total_cost,
             goal_cost,
@@ -905,6 +908,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let candidates = set.candidates;
         let mut executed = vec![false; candidates.len()];
         let mut done = 0usize;
+        let mut refused = 0usize;
         let random = self.options.policy == Policy::Random;
         let reason = loop {
             if let Some(reason) = localised(self) {
@@ -968,10 +972,20 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 (best.index, pred, scores, Some(worlds))
             };
             executed[chosen] = true;
-            done += 1;
             let top = scores.into_iter().take(TOP_CANDIDATES).collect();
             let c = candidates[chosen];
-            self.perform(set.task, set.name, chosen, c, set.cost, &preds, top, worlds.as_ref())?;
+            // A candidate the robot cannot do is dropped; the next best is tried, no step spent.
+            match self.perform(set.task, set.name, chosen, c, set.cost, &preds, top, worlds.as_ref())? {
+                Some(_) => done += 1,
+                None => refused += 1,
+            }
+        };
+        let reason = match (refused, done) {
+            (0, _) => reason,
+            (r, 0) if executed.iter().all(|e| *e) => {
+                format!("every candidate action was infeasible for the robot, {r} refused")
+            }
+            (r, _) => format!("{reason} ({r} candidate{} infeasible)", if r == 1 { "" } else { "s" }),
         };
         Ok((done, reason))
     }
@@ -990,7 +1004,26 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         pred: &[f64],
         top: Vec<CandidateScore>,
         worlds: Option<&WorldSet>,
-    ) -> Result<Observation, RunError> {
+    ) -> Result<Option<Observation>, RunError> {
+        let step = self.ledger.step + 1;
+        let failed = |error| RunError::Backend { step, error };
+        // A backend that knows where the probe is (a bridge's `at`) moves the transfer's start.
+        if let Some(at) = self.backend.position(step).map_err(failed)? {
+            if !within_workspace(&at) {
+                return Err(failed(BackendError::ImpossibleObservation(format!(
+                    "the backend says the probe is at {at:?}, not within {} m of the origin on every axis",
+                    seqasub_lang::MAX_COORDINATE
+                ))));
+            }
+            if at != self.planner.probe {
+                self.emit(Event::Relocated {
+                    step,
+                    from: self.planner.probe,
+                    at,
+                })?;
+                self.planner.probe = at;
+            }
+        }
         let belief = &self.assimilation.belief;
         let transfers = match worlds {
             Some(worlds) => TransferPlanner::over(self.tree, worlds, &belief.weights),
@@ -998,18 +1031,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         };
         let plan = transfers.plan(self.planner.probe, c.start, self.planner.last_start);
         let trajectory = Trajectory::planned(self.planner.probe, &c, plan);
-        self.ledger.step += 1;
-        let observation = self
-            .backend
-            .execute(self.ledger.step, &trajectory)
-            .map_err(|error| RunError::Backend {
-                step: self.ledger.step,
-                error,
-            })?;
-        validate(&observation, &trajectory).map_err(|error| RunError::Backend {
-            step: self.ledger.step,
-            error,
-        })?;
+        let observation = match self.backend.execute(step, &trajectory) {
+            Ok(observation) => observation,
+            Err(BackendError::Infeasible(reason)) => {
+                self.emit(Event::Infeasible {
+                    step,
+                    task: name.to_string(),
+                    index,
+                    trajectory,
+                    reason,
+                })?;
+                return Ok(None);
+            }
+            Err(error) => return Err(failed(error)),
+        };
+        self.ledger.step = step;
+        validate(&observation, &trajectory).map_err(failed)?;
         let transfer = trajectory.transfer_length();
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
@@ -1056,7 +1093,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         for e in pending {
             self.emit(e)?;
         }
-        Ok(observation)
+        Ok(Some(observation))
     }
 
     /// Recovery when the belief no longer explains an observation (a mode was lost, or the
@@ -1334,6 +1371,55 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
             o.end,
             seqasub_lang::MAX_COORDINATE
         ));
+    }
+    if let Some(outcome) = o.outcome {
+        use crate::motion::Outcome;
+        use crate::tree::Guard;
+        let expected = match (o.fired, t.guard, o.blocked) {
+            (false, _, _) => Outcome::None,
+            (true, Guard::Contact, _) => Outcome::Contact,
+            (true, Guard::Release, false) => Outcome::Released,
+            (true, Guard::Release, true) => Outcome::Blocked,
+        };
+        if outcome != expected {
+            let name = |o: Outcome| match o {
+                Outcome::Contact => "contact",
+                Outcome::Released => "released",
+                Outcome::Blocked => "blocked",
+                Outcome::None => "none",
+            };
+            return impossible(format!(
+                "the outcome `{}` contradicts the rest of the observation (`fired: {}`{} on a `{}` motion: `{}`)",
+                name(outcome),
+                o.fired,
+                if o.blocked { ", `blocked: true`" } else { "" },
+                match t.guard {
+                    Guard::Contact => "contact",
+                    Guard::Release => "release",
+                },
+                name(expected)
+            ));
+        }
+    }
+    if let Some(p) = o.contact_point {
+        if !o.fired {
+            return impossible("a contact point was given, but the guard did not fire".into());
+        }
+        if !within_workspace(&p) {
+            return impossible(format!(
+                "the contact point {p:?} is not within {} m of the origin on every axis",
+                seqasub_lang::MAX_COORDINATE
+            ));
+        }
+    }
+    if let Some(n) = o.normal {
+        let norm = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        if !(norm.is_finite() && (norm - 1.0).abs() <= 1e-3) {
+            return impossible(format!("the normal {n:?} is not a unit vector (its length is {norm})"));
+        }
+        if !o.fired {
+            return impossible("a normal was given, but the guard did not fire".into());
+        }
     }
     Ok(())
 }
