@@ -362,7 +362,10 @@ fn a_failed_handshake_leaves_a_log_that_resumes() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("the handshake"), "{}", stderr(&o));
     let text = std::fs::read_to_string(&log).expect("a log was written");
-    assert!(!text.contains("\"event\":\"action\""), "no action before the handshake: {text}");
+    assert!(
+        !text.contains("\"event\":\"action\""),
+        "no action before the handshake: {text}"
+    );
     assert!(text.starts_with("{\"event\":\"header\""));
     let cmd = format!("{} --table 0,0,0.7,1.6,1.6", env!("CARGO_BIN_EXE_seqasub-table-bridge"));
     let resumed = seqasub(&[
@@ -377,7 +380,11 @@ fn a_failed_handshake_leaves_a_log_that_resumes() {
         "--quiet",
     ]);
     assert_eq!(resumed.status.code(), Some(0), "{}", stderr(&resumed));
-    assert!(common::stdout(&resumed).starts_with("localised"), "{}", common::stdout(&resumed));
+    assert!(
+        common::stdout(&resumed).starts_with("localised"),
+        "{}",
+        common::stdout(&resumed)
+    );
     let empty = scratch("empty.jsonl", "");
     let args = ["run", "hierarchies/hand_table.hier", "--resume", &empty, "--quiet"];
     refused(&args, 2, "there is nothing to replay or resume");
