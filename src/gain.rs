@@ -160,16 +160,43 @@ impl Sensor {
     /// distance given that the guard fires. Each particle's part is this sensor's: a Gaussian of
     /// `sigma` about its prediction with probability `1 - miss` (no event with `miss`); a
     /// particle that predicts no event fires uniformly along the motion with probability `miss`.
-    /// Under a model that is right, `P(tail <= a)` is about `a` (at most `2a`).
+    /// The particles are a sample of the belief, thin in its tails: each particle's Gaussian is
+    /// widened by a kernel bandwidth `h = 1.06 s n^(-1/5)` (Silverman's rule, `s` the weighted
+    /// spread of the particles' distances, `n` their effective number), so that an observation in
+    /// the belief's tail is not taken for one beyond every particle. Under a model that is right,
+    /// `P(tail <= a)` is about `a` (at most `2a`).
     pub fn tail_probability(&self, observed: f64, predicted: &[f64], weights: &[f64]) -> f64 {
         let m = self.miss;
+        let (mut mass, mut sum, mut square) = (0.0, 0.0, 0.0);
+        for (p, w) in predicted.iter().zip(weights) {
+            if p.is_finite() {
+                mass += w;
+                sum += w * p;
+                square += w * w;
+            }
+        }
+        let sigma = if mass > 0.0 {
+            let mean = sum / mass;
+            let var = predicted
+                .iter()
+                .zip(weights)
+                .filter(|(p, _)| p.is_finite())
+                .map(|(p, w)| w * (p - mean) * (p - mean))
+                .sum::<f64>()
+                / mass;
+            let n = mass * mass / square.max(f64::MIN_POSITIVE);
+            let h = 1.06 * var.max(0.0).sqrt() * n.powf(-0.2);
+            (self.sigma * self.sigma + h * h).sqrt()
+        } else {
+            self.sigma
+        };
         let (mut below, mut fired, mut total) = (0.0, 0.0, 0.0);
         for (p, w) in predicted.iter().zip(weights) {
             total += w;
             if p.is_finite() {
                 fired += w * (1.0 - m);
                 if observed.is_finite() {
-                    below += w * (1.0 - m) * normal_cdf((observed - p) / self.sigma);
+                    below += w * (1.0 - m) * normal_cdf((observed - p) / sigma);
                 }
             } else {
                 fired += w * m;

@@ -479,16 +479,19 @@ impl Solid {
 
     /// How far a path from `(x, y)` along the horizontal part `(dx, dy)` of a motion goes, in the
     /// motion's distance, before this solid's upper surface under it falls below `level` (the
-    /// path starts where it is at or above), looking no farther than `limit`.
-    fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, limit: f64) -> f64 {
+    /// path starts where it is at or above), looking no farther than `limit`. With `reach`, the
+    /// outline of that surface grown by `reach` across it (a pressed ball's release): exact for
+    /// flat tops and spheres; on other solids `reach` is added along the motion, as if the edge
+    /// were crossed square.
+    fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, reach: f64, limit: f64) -> f64 {
         match self {
             Solid::Box { frame, half } if frame.upright => {
                 let o = frame.local_point([x, y, frame.origin[2]]);
                 let d = frame.local_vector([dx, dy, 0.0]);
-                exit_rectangle(half, &o, &d)
+                exit_rounded_rectangle(half, reach, &o, &d)
             }
             Solid::Cylinder { frame, radius, .. } if frame.upright => {
-                exit_disc(x - frame.origin[0], y - frame.origin[1], dx, dy, *radius)
+                exit_disc(x - frame.origin[0], y - frame.origin[1], dx, dy, *radius + reach)
             }
             Solid::Sphere { centre, radius } => {
                 let h = (level - centre[2]).max(0.0);
@@ -496,7 +499,11 @@ impl Solid {
                 if r2 < 0.0 {
                     return 0.0;
                 }
-                exit_disc(x - centre[0], y - centre[1], dx, dy, r2.sqrt())
+                exit_disc(x - centre[0], y - centre[1], dx, dy, r2.sqrt() + reach)
+            }
+            _ if reach > 0.0 => {
+                let speed = (dx * dx + dy * dy).sqrt();
+                self.support_exit(x, y, dx, dy, level, 0.0, limit) + reach / speed.max(EPSILON)
             }
             _ => {
                 // The upper surface of a convex solid is concave along a line: the part at or
@@ -759,6 +766,29 @@ fn exit_rectangle(half: &[f64; 3], o: &[f64; 3], d: &[f64; 3]) -> f64 {
     exit
 }
 
+/// Where a path from `o` along `d` (in a box's frame, from inside) leaves the box's top outline
+/// grown by `reach`: a rectangle with its corners rounded to `reach` (the points within `reach`
+/// of the rectangle). Past the grown rectangle's side, the exit is there; past one of its corner
+/// squares, it is on that corner's arc.
+#[inline]
+fn exit_rounded_rectangle(half: &[f64; 3], reach: f64, o: &[f64; 3], d: &[f64; 3]) -> f64 {
+    if reach <= 0.0 {
+        return exit_rectangle(half, o, d);
+    }
+    let grown = [half[0] + reach, half[1] + reach, half[2]];
+    let t = exit_rectangle(&grown, o, d);
+    if !t.is_finite() {
+        return t;
+    }
+    let p = [o[0] + t * d[0], o[1] + t * d[1]];
+    if p[0].abs() <= half[0] || p[1].abs() <= half[1] {
+        return t;
+    }
+    let corner = [half[0].copysign(p[0]), half[1].copysign(p[1])];
+    let arc = exit_disc(o[0] - corner[0], o[1] - corner[1], d[0], d[1], reach);
+    if arc > 0.0 { arc.min(t) } else { t }
+}
+
 /// Where a path from `(x, y)` along `(dx, dy)` (relative to a disc's centre) leaves the disc.
 #[inline]
 fn exit_disc(x: f64, y: f64, dx: f64, dy: f64, r: f64) -> f64 {
@@ -811,12 +841,15 @@ pub struct World {
     pub shift: Shift,
 }
 
-/// How the sensor moves the distance of an event the geometry gives: the probe's release physics
-/// and offsets (`probe { press .. release offset .. contact offset .. }`) in one world.
+/// How the sensor moves the event the geometry gives: the probe's release physics and offsets
+/// (`probe { press .. release offset .. contact offset .. }`) in one world.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Shift {
-    /// Added to a release's distance: how far past the edge the pressed ball still touches it
-    /// (`Probe::release_reach`) plus the release offset.
+    /// How far past its support's outline a pressed ball still touches it, across the outline
+    /// (`Probe::release_reach`): a slide releases where the centre leaves the outline grown by
+    /// this much, `reach / cos(angle)` along a motion that crosses an edge at an angle.
+    pub reach: f64,
+    /// Added to a release's distance along the motion: the release offset.
     pub release: f64,
     /// Added to a contact's distance (a touch, or a slide blocked by a solid).
     pub contact: f64,
@@ -827,7 +860,8 @@ impl Shift {
     pub fn of(tree: &TaskTree, params: &[f64]) -> Shift {
         let probe = &tree.probe;
         Shift {
-            release: probe.release_reach() + probe.release_offset.eval(params),
+            reach: probe.release_reach(),
+            release: probe.release_offset.eval(params),
             contact: probe.contact_offset.eval(params),
         }
     }
@@ -845,8 +879,12 @@ impl WorldRef<'_> {
     /// What the guarded motion observes, or `None` if the segment ends first.
     #[inline]
     pub fn observe(&self, radius: f64, segment: &Segment) -> Option<Outcome> {
-        let Shift { release, contact } = self.shift;
-        if release == 0.0 && contact == 0.0 {
+        let Shift {
+            reach,
+            release,
+            contact,
+        } = self.shift;
+        if reach == 0.0 && release == 0.0 && contact == 0.0 {
             return self.geometry(radius, segment);
         }
         // An event the sensor reports earlier than the geometry may lie past the motion's end:
@@ -856,7 +894,10 @@ impl WorldRef<'_> {
             max_length: segment.max_length - early,
             ..*segment
         };
-        let outcome = self.geometry(radius, &longer)?;
+        let outcome = match longer.guard {
+            Guard::Contact => self.geometry(radius, &longer)?,
+            Guard::Release => self.slide(radius, reach, &longer)?,
+        };
         let released = segment.guard == Guard::Release && !outcome.blocked;
         let distance = (outcome.distance + if released { release } else { contact }).max(0.0);
         let within = if released {
@@ -875,7 +916,7 @@ impl WorldRef<'_> {
                 distance,
                 blocked: false,
             }),
-            Guard::Release => self.slide(radius, segment),
+            Guard::Release => self.slide(radius, 0.0, segment),
         }
     }
 
@@ -932,42 +973,50 @@ impl WorldRef<'_> {
         best
     }
 
-    /// `until release` (module documentation).
+    /// `until release` (module documentation). `reach`: how far past the support's outline the
+    /// (pressed) ball still touches it.
     #[inline]
-    fn slide(&self, radius: f64, s: &Segment) -> Option<Outcome> {
+    fn slide(&self, radius: f64, reach: f64, s: &Segment) -> Option<Outcome> {
         if let [Solid::Box { frame, half }] = self.solids
             && frame.upright
             && s.direction.z == 0.0
         {
-            return self.slide_on_one_box(frame, half, radius, s);
+            return self.slide_on_one_box(frame, half, radius, reach, s);
         }
-        self.slide_general(radius, s)
+        self.slide_general(radius, reach, s)
     }
 
     /// `slide` in a world of one upright box, the paper's (the same answer as the general path,
     /// with as few branches as the hot loop allows: whether the box supports the probe is a coin
     /// toss across particles).
     #[inline]
-    fn slide_on_one_box(&self, frame: &Frame, half: &[f64; 3], radius: f64, s: &Segment) -> Option<Outcome> {
+    fn slide_on_one_box(
+        &self,
+        frame: &Frame,
+        half: &[f64; 3],
+        radius: f64,
+        reach: f64,
+        s: &Segment,
+    ) -> Option<Outcome> {
         let l = frame.local_point([s.start.x, s.start.y, frame.origin[2]]);
         let top = frame.origin[2] + half[2];
         let supported =
             (top <= s.start.z + radius) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
         if !supported {
-            return self.slide_general(radius, s);
+            return self.slide_general(radius, reach, s);
         }
         let (dx, dy) = (s.direction.x, s.direction.y);
         if (dx * dx + dy * dy).sqrt() <= EPSILON {
             return None;
         }
-        let exit = exit_rectangle(half, &l, &frame.local_vector([dx, dy, 0.0]));
+        let exit = exit_rounded_rectangle(half, reach, &l, &frame.local_vector([dx, dy, 0.0]));
         (exit < s.max_length).then(|| Outcome {
             distance: exit.max(0.0),
             blocked: false,
         })
     }
 
-    fn slide_general(&self, radius: f64, s: &Segment) -> Option<Outcome> {
+    fn slide_general(&self, radius: f64, reach: f64, s: &Segment) -> Option<Outcome> {
         let (dx, dy) = (s.direction.x, s.direction.y);
         let speed = (dx * dx + dy * dy).sqrt();
         let Some((support, level)) = self.support(radius, s) else {
@@ -983,7 +1032,7 @@ impl WorldRef<'_> {
         let released = if speed <= EPSILON {
             f64::INFINITY
         } else {
-            support.support_exit(s.start.x, s.start.y, dx, dy, level - SUPPORT_DROP, s.max_length)
+            support.support_exit(s.start.x, s.start.y, dx, dy, level - SUPPORT_DROP, reach, s.max_length)
         };
         match blocked {
             Some(b) if b.distance <= released => Some(b),
@@ -1521,6 +1570,54 @@ impl World {
 mod tests {
     use super::*;
     use crate::tree::Guard;
+
+    /// The closed form of a pressed ball's release from a box top against bisection on the
+    /// distance to the rectangle (the definition: contact while the centre is within `reach` of
+    /// the top's outline), over paths from inside in every direction, corners included.
+    #[test]
+    fn the_rounded_rectangle_exit_is_where_the_centre_gets_reach_away_from_the_outline() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..20_000 {
+            let half: [f64; 3] = [rng.random_range(0.05..0.8), rng.random_range(0.05..0.8), 0.02];
+            let reach = if rng.random::<f64>() < 0.1 {
+                0.0
+            } else {
+                rng.random_range(0.0..0.02)
+            };
+            let o: [f64; 3] = [
+                rng.random_range(-half[0]..half[0]),
+                rng.random_range(-half[1]..half[1]),
+                0.0,
+            ];
+            // Now and then exactly towards a corner, or along an axis.
+            let heading: f64 = match rng.random_range(0..10) {
+                0 => (half[1] - o[1]).atan2(half[0] - o[0]),
+                1 => std::f64::consts::FRAC_PI_2 * f64::from(rng.random_range(0..4)),
+                _ => rng.random_range(0.0..std::f64::consts::TAU),
+            };
+            let d = [heading.cos(), heading.sin(), 0.0];
+            let within = |t: f64| {
+                let ex = ((o[0] + t * d[0]).abs() - half[0]).max(0.0);
+                let ey = ((o[1] + t * d[1]).abs() - half[1]).max(0.0);
+                (ex * ex + ey * ey).sqrt() <= reach
+            };
+            let (mut lo, mut hi) = (0.0, 4.0);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                if within(mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let exit = exit_rounded_rectangle(&half, reach, &o, &d);
+            assert!(
+                (exit - lo).abs() < 1e-9,
+                "half {half:?} reach {reach} from {o:?} heading {heading}: {exit} against {lo}"
+            );
+        }
+    }
 
     fn table(z: f64, yaw: f64) -> World {
         World {

@@ -528,3 +528,20 @@ fn runs_whose_observations_no_world_explains_are_reported_inconsistent() {
     assert_eq!(outside["consistent"], false, "{outside}");
     assert_eq!(outside["succeeded"], false);
 }
+
+/// Issue 13's calibration table against the reference bridge with a ball pressed 2 mm
+/// (`seqasub-table-bridge --press 0.002`): `tests/common/calibration.rs`; the same experiment
+/// against MuJoCo is in `tests/mujoco.rs`.
+#[test]
+fn calibration_removes_the_bias_of_a_pressed_ball_on_the_reference_bridge() {
+    const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
+    let calibration = temp("reference-cal.json");
+    let (plain, calibrated) = common::calibration::experiment(
+        |table, thickness, seed| {
+            format!("{BRIDGE} --table={table} --thickness {thickness} --press 0.002 --seed {seed}")
+        },
+        &calibration,
+    );
+    common::calibration::check("the reference bridge", &plain, &calibrated);
+    let _ = std::fs::remove_file(&calibration);
+}

@@ -141,7 +141,8 @@ fn world(args: &Args) -> Result<World, String> {
         solids: vec![table],
         floor: Some(0.0),
         shift: Shift {
-            release: (r * r - (r - d) * (r - d)).sqrt(),
+            reach: (r * r - (r - d) * (r - d)).sqrt(),
+            release: 0.0,
             contact: args.contact_offset,
         },
     })

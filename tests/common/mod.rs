@@ -19,6 +19,7 @@ pub fn stdout(o: &Output) -> String {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+pub mod calibration;
 pub mod soundness;
 
 /// The `.hier` files of a directory, sorted.
