@@ -351,7 +351,17 @@ fn every_bridge_fault_is_a_clear_error_with_the_log_intact() {
             "the handshake failed: the bridge speaks protocol version 99; this seqasub speaks versions 1 and 2",
         ),
     ];
-    for (fault, message) in cases {
+    // Each fault from a bridge of protocol version 2 (the reference bridge's default) and of
+    // version 1.
+    let versions = cases
+        .iter()
+        .flat_map(|&(fault, message)| {
+            let v1 = (!fault.starts_with("--protocol")).then(|| (format!("{fault} --protocol 1"), message));
+            std::iter::once((fault.to_string(), message)).chain(v1)
+        })
+        .collect::<Vec<_>>();
+    for (fault, message) in versions {
+        let fault = fault.as_str();
         let log = dir.join("f.jsonl");
         let _ = std::fs::remove_file(&log);
         let cmd = bridge(fault);
@@ -379,6 +389,7 @@ fn every_bridge_fault_is_a_clear_error_with_the_log_intact() {
         if fault != "--protocol 99" {
             let steps = text.lines().filter(|l| l.contains("\"event\":\"action\"")).count();
             let expected_steps = fault
+                .trim_end_matches(" --protocol 1")
                 .rsplit(' ')
                 .next()
                 .and_then(|k| k.parse::<usize>().ok())

@@ -365,6 +365,15 @@ impl Process {
     }
 }
 
+/// A bridge's `infeasible` reply as the error the interpreter acts on.
+fn infeasible(reason: String) -> BackendError {
+    BackendError::Infeasible(if reason.trim().is_empty() {
+        "the bridge gave no reason".to_string()
+    } else {
+        reason
+    })
+}
+
 fn guard_name(g: GuardName) -> &'static str {
     match g {
         GuardName::Contact => "contact",
@@ -410,11 +419,7 @@ impl Backend for Process {
             }
             Reply::Infeasible { id: got, reason } => {
                 self.check_id(&at, id, got)?;
-                Err(BackendError::Infeasible(if reason.trim().is_empty() {
-                    "the bridge gave no reason".to_string()
-                } else {
-                    reason
-                }))
+                Err(infeasible(reason))
             }
             other => Err(self.unexpected(&at, &other)),
         }
@@ -434,11 +439,7 @@ impl Backend for Process {
         match self.receive(&at)? {
             Reply::Infeasible { id: got, reason } => {
                 self.check_id(&at, id, got)?;
-                Err(BackendError::Infeasible(if reason.trim().is_empty() {
-                    "the bridge gave no reason".to_string()
-                } else {
-                    reason
-                }))
+                Err(infeasible(reason))
             }
             Reply::Reached { id: got, reached } => {
                 self.check_id(&at, id, got)?;
