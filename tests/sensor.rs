@@ -307,6 +307,17 @@ fn bad_priors_and_set_values_are_refused_with_the_value_at_fault() {
         "`--set` value `fast` for `b` is not a number",
     );
     common::refused(&["run", file, "--set", "b=1mm,b=2mm"], 2, "`--set` gives `b` twice");
+    // A value's unit must be of the parameter's dimension, on `--truth` too.
+    common::refused(
+        &["run", file, "--set", "b=2deg"],
+        2,
+        "`--set` value `2deg` for `b` is an angle (deg, rad), but `b` is a length (m, cm, mm)",
+    );
+    common::refused(
+        &["run", "hierarchies/bracket_6dof.hier", "--truth", "psi=5cm"],
+        2,
+        "`--truth` value `5cm` for `psi` is a length (m, cm, mm), but `psi` is an angle (deg, rad)",
+    );
     common::refused(
         &["run", "hierarchies/calibrate_release.hier", "--set", "b=1mm,c=0"],
         2,

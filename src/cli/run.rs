@@ -89,7 +89,7 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
         };
         let name = name.trim();
         let index = param_named(tree, name, "--truth")?;
-        let value = quantity(value, name, "--truth")?;
+        let value = quantity(tree, index, value, "--truth")?;
         if given.insert(index, value).is_some() {
             return Err(format!("error: `--truth` gives `{name}` twice"));
         }
@@ -134,12 +134,30 @@ fn param_named(tree: &TaskTree, name: &str, flag: &str) -> Result<usize, String>
     })
 }
 
-/// A value given on the command line for `name`: SI, or with a unit, within the workspace bound.
-fn quantity(text: &str, name: &str, flag: &str) -> Result<f64, String> {
+/// A value given on the command line for parameter `index`: SI, or with a unit of its dimension,
+/// within the workspace bound.
+fn quantity(tree: &TaskTree, index: usize, text: &str, flag: &str) -> Result<f64, String> {
+    use seqasub::tree::Dimension;
+    let name = tree.params[index].name.as_str();
     let text = text.trim();
-    let value = source::parse_quantity(text).ok_or_else(|| {
+    let (value, unit) = source::parse_dimensioned(text).ok_or_else(|| {
         format!("error: `{flag}` value `{text}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)")
     })?;
+    let words = |d: Dimension| match d {
+        Dimension::Length => "a length (m, cm, mm)",
+        Dimension::Angle => "an angle (deg, rad)",
+        Dimension::Dimensionless => "a plain number",
+    };
+    let dimension = tree.params[index].dimension;
+    if let Some(unit) = unit
+        && unit != dimension
+    {
+        return Err(format!(
+            "error: `{flag}` value `{text}` for `{name}` is {}, but `{name}` is {}",
+            words(unit),
+            words(dimension)
+        ));
+    }
     if value.abs() > seqasub_lang::MAX_COORDINATE {
         return Err(format!(
             "error: `{flag}` value `{text}` for `{name}` is beyond the workspace bound of {} (SI units)",
@@ -168,8 +186,8 @@ pub fn parse_overrides(
             return Err(format!("error: `--set` entry `{item}` is not `name=value`"));
         };
         let name = name.trim();
-        param_named(tree, name, "--set")?;
-        let value = quantity(value, name, "--set")?;
+        let index = param_named(tree, name, "--set")?;
+        let value = quantity(tree, index, value, "--set")?;
         if overrides.set.insert(name.to_string(), value).is_some() {
             return Err(format!("error: `--set` gives `{name}` twice"));
         }

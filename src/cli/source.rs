@@ -177,15 +177,23 @@ fn number_length(text: &str) -> usize {
 
 /// A length or angle as the command line takes it: SI, or with `m`, `cm`, `mm`, `deg`, `rad`.
 pub fn parse_quantity(text: &str) -> Option<f64> {
+    parse_dimensioned(text).map(|(v, _)| v)
+}
+
+/// `parse_quantity`, with the dimension its unit says (`None` for a bare number).
+pub fn parse_dimensioned(text: &str) -> Option<(f64, Option<seqasub::tree::Dimension>)> {
+    use seqasub::tree::Dimension;
     let (number, unit) = text.trim().split_at(number_length(text.trim()));
     let value: f64 = number.trim().parse().ok()?;
-    let factor = match unit.trim() {
-        "" | "m" | "rad" => 1.0,
-        "cm" => 0.01,
-        "mm" => 0.001,
-        "deg" => std::f64::consts::PI / 180.0,
+    let (factor, dimension) = match unit.trim() {
+        "" => (1.0, None),
+        "m" => (1.0, Some(Dimension::Length)),
+        "rad" => (1.0, Some(Dimension::Angle)),
+        "cm" => (0.01, Some(Dimension::Length)),
+        "mm" => (0.001, Some(Dimension::Length)),
+        "deg" => (std::f64::consts::PI / 180.0, Some(Dimension::Angle)),
         _ => return None,
     };
     let v = value * factor;
-    v.is_finite().then_some(v)
+    v.is_finite().then_some((v, dimension))
 }
