@@ -188,6 +188,9 @@ proptest! {
     ) {
         let radius = 0.01;
         let world = World { solids: vec![first, second], floor: Some(0.0), shift: Default::default() };
+        // From a start clear of every solid (one already touching one touches at once, where it
+        // is: found by this test, the case is in the regressions file).
+        prop_assume!(world.solids.iter().all(|solid| parry_distance(solid, [sx, sy, sz]) >= radius));
         let touch = Segment { start: point([sx, sy, sz]), direction: unit(theta, phi), max_length: 3.0, guard: Guard::Contact };
         let Some(hit) = world.observe(radius, &touch) else { return Ok(()) };
         let end = [0, 1, 2].map(|k| touch.start[k] + touch.direction[k] * hit.distance);
