@@ -71,6 +71,15 @@ pub(crate) enum Problem {
     DuplicateParameter {
         name: String,
     },
+    /// `let NAME`: the name is already a parameter's or another `let`'s.
+    LetTaken {
+        name: String,
+        by: &'static str,
+    },
+    /// A `let` used before the line that declares it.
+    LetBeforeDeclared {
+        name: String,
+    },
     DuplicateTask {
         name: String,
     },
@@ -232,6 +241,7 @@ pub(crate) enum Code {
     UnknownUnit,
     UnknownField,
     DuplicateParameter,
+    LetName,
     DuplicateTask,
     DuplicateShape,
     DuplicateField,
@@ -270,7 +280,7 @@ pub(crate) enum Code {
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 43] = [
+    pub(crate) const ALL: [Code; 44] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -280,6 +290,7 @@ impl Code {
         Code::UnknownUnit,
         Code::UnknownField,
         Code::DuplicateParameter,
+        Code::LetName,
         Code::DuplicateTask,
         Code::DuplicateShape,
         Code::DuplicateField,
@@ -328,6 +339,7 @@ impl Code {
             Code::UnknownUnit => "seqasub::unknown_unit",
             Code::UnknownField => "seqasub::unknown_field",
             Code::DuplicateParameter => "seqasub::duplicate_parameter",
+            Code::LetName => "seqasub::let_name",
             Code::DuplicateTask => "seqasub::duplicate_task",
             Code::DuplicateShape => "seqasub::duplicate_shape",
             Code::DuplicateField => "seqasub::duplicate_field",
@@ -377,6 +389,7 @@ impl Code {
             Code::UnknownUnit => "a unit that is not one of m, cm, mm, deg, rad, s, m/s, cm/s, mm/s",
             Code::UnknownField => "a field that the section does not have",
             Code::DuplicateParameter => "two parameters with the same name",
+            Code::LetName => "a `let` whose name is taken, or used before it is declared",
             Code::DuplicateTask => "two tasks with the same name",
             Code::DuplicateShape => "two shapes with the same name",
             Code::DuplicateField => "a field given twice in one section",
@@ -446,6 +459,7 @@ impl Problem {
             Problem::UnknownUnit { .. } => Code::UnknownUnit,
             Problem::UnknownField { .. } => Code::UnknownField,
             Problem::DuplicateParameter { .. } => Code::DuplicateParameter,
+            Problem::LetTaken { .. } | Problem::LetBeforeDeclared { .. } => Code::LetName,
             Problem::DuplicateTask { .. } => Code::DuplicateTask,
             Problem::DuplicateShape { .. } => Code::DuplicateShape,
             Problem::DuplicateField { .. } => Code::DuplicateField,
@@ -544,6 +558,16 @@ impl Problem {
                     "the fields of `{section}` are {}",
                     known.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
                 )),
+            ),
+            Problem::LetTaken { name, by } => d(
+                format!("`let {name}`: `{name}` is already {by}"),
+                "taken".into(),
+                Some("give the `let` a name of its own".into()),
+            ),
+            Problem::LetBeforeDeclared { name } => d(
+                format!("`{name}` is used before its `let`"),
+                "not declared yet".into(),
+                Some(format!("move `let {name} = ...` above the `let` that uses it")),
             ),
             Problem::DuplicateParameter { name } => d(
                 format!("parameter `{name}` is declared twice"),

@@ -244,6 +244,17 @@ impl Compiler<'_> {
                 }
             }
             ExprKind::Name(ident) => {
+                if let Some(value) = self.lets.get(ident.name.as_str()) {
+                    return value.clone();
+                }
+                if self.let_names.contains(ident.name.as_str()) && !self.param_index.contains_key(ident.name.as_str()) {
+                    return self.fail(
+                        Problem::LetBeforeDeclared {
+                            name: ident.name.clone(),
+                        },
+                        ident.span,
+                    );
+                }
                 let index = self.param_ref(ident)?;
                 if self.param_failed.get(index).copied().unwrap_or(false) {
                     return None;

@@ -188,6 +188,10 @@ pub(crate) struct Compiler<'a> {
     param_dims: Vec<Dimension>,
     /// Parameters whose declaration had an error: references to them report nothing more.
     param_failed: Vec<bool>,
+    /// Every `let`'s name, declared or not yet.
+    let_names: std::collections::HashSet<&'a str>,
+    /// The `let`s lowered so far (`None`: it had an error, and its uses report nothing more).
+    lets: HashMap<&'a str, Option<expr::Value>>,
 }
 
 /// A task after its own clauses are lowered, before the hierarchy is checked.
@@ -260,9 +264,13 @@ impl<'a> Compiler<'a> {
             return None;
         }
         let (params, covariance, shapes) = match world {
-            Some(w) => self.world(w),
-            None => (Some(Vec::new()), Some(Vec::new()), Some(Vec::new())),
+            Some(w) => self.world(w, &file.lets),
+            None => {
+                self.lets(&file.lets);
+                (Some(Vec::new()), Some(Vec::new()), Some(Vec::new()))
+            }
         };
+        let lets_ok = self.lets.values().all(Option::is_some);
         let probe = match file.probes.first() {
             Some(p) => self.probe(p),
             None => {
@@ -278,6 +286,9 @@ impl<'a> Compiler<'a> {
         };
         let belief = self.belief(file.beliefs.first());
         let tasks = self.tasks(&file.tasks);
+        if !lets_ok {
+            return None;
+        }
         let tree = TaskTree {
             params: params?,
             covariance: covariance?,
@@ -336,7 +347,11 @@ impl<'a> Compiler<'a> {
     // ------------------------------------------------------------ world
 
     #[allow(clippy::type_complexity)]
-    fn world(&mut self, world: &'a ast::World) -> (Option<Vec<Param>>, Option<Vec<Vec<f64>>>, Option<Vec<Shape>>) {
+    fn world(
+        &mut self,
+        world: &'a ast::World,
+        lets: &'a [ast::LetDecl],
+    ) -> (Option<Vec<Param>>, Option<Vec<Vec<f64>>>, Option<Vec<Shape>>) {
         // Register names first, so that shapes may use any parameter.
         for decl in &world.params {
             if self.param_index.contains_key(decl.name.name.as_str()) {
@@ -394,8 +409,48 @@ impl<'a> Compiler<'a> {
             }
         }
         let covariance = self.covariance(world, &params);
+        // The `let`s, after the parameters they may use and before everything that may use them.
+        self.lets(lets);
         let shapes = self.shapes(world);
         (ok.then_some(params), covariance, shapes)
+    }
+
+    /// Lower every `let`, in the file's order: each may use the parameters and the `let`s above
+    /// it. A name already taken, or used before its `let`, is `seqasub::let_name`.
+    fn lets(&mut self, lets: &'a [ast::LetDecl]) {
+        self.let_names = lets.iter().map(|l| l.name.name.as_str()).collect();
+        let mut declared: HashMap<&'a str, Span> = HashMap::new();
+        for decl in lets {
+            let name = decl.name.name.as_str();
+            if self.param_index.contains_key(name) {
+                self.report(
+                    Problem::LetTaken {
+                        name: name.to_string(),
+                        by: "a parameter",
+                    },
+                    decl.name.span,
+                );
+                self.lets.insert(name, None);
+                continue;
+            }
+            if let Some(first) = declared.get(name) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::LetTaken {
+                            name: name.to_string(),
+                            by: "declared by another `let`",
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(first, "first declared here"),
+                );
+                continue;
+            }
+            declared.insert(name, decl.name.span);
+            let value = self.lower(&decl.value);
+            self.lets.insert(name, value);
+        }
     }
 
     fn param(&mut self, decl: &ast::ParamDecl) -> Option<Param> {

@@ -67,6 +67,16 @@ pub struct File {
     pub probes: Vec<Section>,
     pub beliefs: Vec<Section>,
     pub tasks: Vec<TaskDecl>,
+    pub lets: Vec<LetDecl>,
+}
+
+/// `let NAME = EXPR` at the top level.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LetDecl {
+    pub doc: Option<String>,
+    pub name: Ident,
+    pub value: Expr,
+    pub span: Span,
 }
 
 /// A `probe { ... }` or `belief { ... }` section.

@@ -130,6 +130,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::probe_key
                     | Rule::field_word
                     | Rule::sensor_kw
+                    | Rule::let_kw
                     | Rule::pomdp_key
             )
         })
@@ -192,7 +193,8 @@ fn is_keyword(text: &str) -> bool {
 fn rule_words(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         Rule::EOI => "end of file",
-        Rule::item | Rule::file => "`world`, `probe`, `belief` or `task`",
+        Rule::item | Rule::file => "`world`, `probe`, `belief`, `task` or `let`",
+        Rule::let_decl | Rule::let_kw => "a `let` (`let NAME = EXPR`)",
         Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
         Rule::solid_shape | Rule::solid_kind => "a shape (`box`, `cylinder`, `sphere`, `convex`, `mesh`, `floor`)",
         Rule::shape_field | Rule::shape_key => {
@@ -343,6 +345,20 @@ fn build_file(file: Pair<Rule>) -> File {
             Rule::probe => out.probes.push(build_section(item)),
             Rule::belief => out.beliefs.push(build_section(item)),
             Rule::task => out.tasks.push(build_task(item)),
+            Rule::let_decl => {
+                let item_span = span(&item);
+                let mut inner = item.into_inner();
+                let doc = docs(next(&mut inner));
+                let _keyword = next(&mut inner);
+                let name = ident(next(&mut inner));
+                let value = build_expr(next(&mut inner));
+                out.lets.push(LetDecl {
+                    doc,
+                    name,
+                    value,
+                    span: item_span,
+                });
+            }
             _ => {}
         }
     }
