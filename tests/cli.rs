@@ -684,3 +684,35 @@ fn run_usage_errors_exit_2() {
         common::refused(&args, 2, words);
     }
 }
+
+/// `and` needs every part, `or` one, and parentheses group: one touch of hand_table's table makes
+/// `std(z) < 3 mm` hold but not `p(z +- 1 mm) > 0.99` (a 2 mm sensor), so the `and` runs to its
+/// budget while the `or` stops after one action; a group inside an `and` holds when one part does.
+#[test]
+fn compound_terminations_hold_as_written() {
+    let shipped = std::fs::read_to_string("hierarchies/hand_table.hier").expect("the file");
+    let dir = temp_dir("until");
+    let actions = |until: &str| {
+        let text = shipped.replace("until std(z) < 3 mm or budget 10", until);
+        assert_ne!(text, shipped);
+        let path = dir.join("until.hier");
+        std::fs::write(&path, text).expect("write");
+        let path = path.display().to_string();
+        let o = seqasub(&["run", &path, "--truth", "z=0.7", "--format", "json"]);
+        assert_eq!(o.status.code(), Some(0), "{until}: {}", stderr(&o));
+        let v = json(&o);
+        (
+            v["primitive_actions"].as_u64().expect("a count"),
+            v["tasks"][0]["reason"].clone(),
+        )
+    };
+    let (n, reason) = actions("until (std(z) < 3 mm and p(z +- 1 mm) > 0.99) or budget 4");
+    assert_eq!(n, 4, "the `and` waits for both: {reason}");
+    let (n, reason) = actions("until std(z) < 3 mm or p(z +- 1 mm) > 0.99 or budget 4");
+    assert_eq!(n, 1, "{reason}");
+    assert_eq!(reason, "std(z) < 3 mm");
+    let (n, reason) = actions("until std(z) < 3 mm and (p(z +- 1 mm) > 0.99 or entropy(z) < 0) or budget 4");
+    assert_eq!(n, 1, "{reason}");
+    assert_eq!(reason, "std(z) < 3 mm and entropy(z) < 0");
+    let _ = std::fs::remove_dir_all(&dir);
+}

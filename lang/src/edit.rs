@@ -3,7 +3,7 @@
 //! (`--set`). Both are recorded in a run log's header as [`Overrides`], so that a replay or a resume
 //! rebuilds the same tree from the same text.
 
-use crate::tree::{Expr, ParamId, TaskKind, TaskTree, Termination};
+use crate::tree::{Expr, ParamId, TaskKind, TaskTree};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -153,18 +153,14 @@ impl TaskTree {
         };
         for task in &mut self.tasks {
             for term in &mut task.until {
-                let params = match term {
-                    Termination::Std { params, .. }
-                    | Termination::Entropy { params, .. }
-                    | Termination::Mass { params, .. } => params,
-                    Termination::Budget(_) | Termination::Gain(_) => continue,
-                };
-                *params = params.iter().filter_map(|&i| renumber(i)).collect();
-                if params.is_empty() {
-                    return Err(format!(
-                        "fixing `{name}` leaves a termination of task `{}` with no parameter to measure",
-                        task.name
-                    ));
+                for params in term.params_mut() {
+                    *params = params.iter().filter_map(|&i| renumber(i)).collect();
+                    if params.is_empty() {
+                        return Err(format!(
+                            "fixing `{name}` leaves a termination of task `{}` with no parameter to measure",
+                            task.name
+                        ));
+                    }
                 }
             }
             task.localizes = task.localizes.iter().filter_map(|&i| renumber(i)).collect();

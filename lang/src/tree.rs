@@ -707,6 +707,10 @@ pub enum Termination {
     Budget(u32),
     /// The best remaining action gains less than this (nats).
     Gain(f64),
+    /// Every one of these localisation terms holds (`a and b`).
+    All(Vec<Termination>),
+    /// One of these localisation terms holds (`(a or b)` inside an `and`).
+    Any(Vec<Termination>),
 }
 
 impl Termination {
@@ -714,8 +718,35 @@ impl Termination {
     pub fn is_localisation(&self) -> bool {
         matches!(
             self,
-            Termination::Std { .. } | Termination::Entropy { .. } | Termination::Mass { .. }
+            Termination::Std { .. }
+                | Termination::Entropy { .. }
+                | Termination::Mass { .. }
+                | Termination::All(_)
+                | Termination::Any(_)
         )
+    }
+
+    /// The simple terms of this one, itself if it is one, in order (an `and` or a group's).
+    pub fn leaves(&self) -> Vec<&Termination> {
+        match self {
+            Termination::All(terms) | Termination::Any(terms) => terms.iter().flat_map(Termination::leaves).collect(),
+            other => vec![other],
+        }
+    }
+
+    /// The parameter lists of this term and the terms inside it.
+    pub fn params_mut(&mut self) -> Vec<&mut Vec<ParamId>> {
+        match self {
+            Termination::Std { params, .. }
+            | Termination::Entropy { params, .. }
+            | Termination::Mass { params, .. } => {
+                vec![params]
+            }
+            Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
+            Termination::All(terms) | Termination::Any(terms) => {
+                terms.iter_mut().flat_map(Termination::params_mut).collect()
+            }
+        }
     }
 }
 

@@ -236,7 +236,19 @@ impl TaskTree {
         for task in &self.tasks {
             let what = format!("task `{}`", task.name);
             param_list(&task.localizes, n, &what)?;
-            for term in &task.until {
+            let nested = |t: &Termination| matches!(t, Termination::All(_) | Termination::Any(_));
+            for group in task.until.iter().filter(|t| nested(t)) {
+                let (Termination::All(inner) | Termination::Any(inner)) = group else {
+                    continue;
+                };
+                check(!inner.is_empty(), || format!("{what} has an empty `and` or group"))?;
+                for t in inner {
+                    check(t.is_localisation(), || {
+                        format!("{what} has a budget or gain threshold inside an `and` or a group")
+                    })?;
+                }
+            }
+            for term in task.until.iter().flat_map(Termination::leaves) {
                 match term {
                     Termination::Std { params, below } | Termination::Entropy { params, below } => {
                         param_list(params, n, &what)?;
@@ -259,6 +271,7 @@ impl TaskTree {
                         check(*b as u64 <= MAX_BUDGET, || format!("{what}'s budget is over the limit"))?
                     }
                     Termination::Gain(g) => check(g.is_finite(), || format!("{what}'s gain threshold is not finite"))?,
+                    Termination::All(_) | Termination::Any(_) => {}
                 }
             }
             if let CostModel::Constant(c) = task.cost {

@@ -180,7 +180,7 @@ impl Interpreter<'_, '_> {
     fn target_std(&self, task: TaskId, param: usize) -> f64 {
         let t = &self.tree.tasks[task];
         let mut target: Option<f64> = None;
-        for u in &t.until {
+        for u in t.until.iter().flat_map(Termination::leaves) {
             let candidate = match u {
                 Termination::Std { params, below } if params.contains(&param) => Some(*below),
                 Termination::Mass { params, tolerance, .. } if params.contains(&param) => Some(tolerance / 2.0),

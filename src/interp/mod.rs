@@ -672,18 +672,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             if t.has_localisation() && self.localised(&t.until).is_none() {
                 // The largest standard deviation of the first `std` term says by how much.
                 let std = self.assimilation.belief.std();
-                let by = t.until.iter().find_map(|term| match term {
-                    Termination::Std { params, below } => {
-                        let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
-                        Some(format!(
-                            " (std({}) is {}, the threshold {})",
-                            self.tree.params[worst].name,
-                            self.quantity(&[worst], std[worst]),
-                            self.quantity(&[worst], *below)
-                        ))
-                    }
-                    _ => None,
-                });
+                let by = t
+                    .until
+                    .iter()
+                    .flat_map(Termination::leaves)
+                    .find_map(|term| match term {
+                        Termination::Std { params, below } => {
+                            let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
+                            Some(format!(
+                                " (std({}) is {}, the threshold {})",
+                                self.tree.params[worst].name,
+                                self.quantity(&[worst], std[worst]),
+                                self.quantity(&[worst], *below)
+                            ))
+                        }
+                        _ => None,
+                    });
                 unmet.push(format!(
                     "task `{}`: its localisation threshold does not hold at the end{}",
                     t.name,
@@ -812,52 +816,58 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 
     /// The first localisation term that holds, described.
     fn localised(&self, until: &[Termination]) -> Option<String> {
+        until.iter().find_map(|term| self.holds(term))
+    }
+
+    /// Why a localisation term holds on the current belief, or `None` (budget and gain terms
+    /// never hold here; `and` holds when every part does, a group when one does).
+    fn holds(&self, term: &Termination) -> Option<String> {
         let names = |ps: &[usize]| {
             ps.iter()
                 .map(|&p| self.tree.params[p].name.as_str())
                 .collect::<Vec<_>>()
                 .join(", ")
         };
-        for term in until {
-            match term {
-                Termination::Std { params, below } => {
-                    let std = self.assimilation.belief.std();
-                    if params.iter().all(|&p| std[p] < *below) {
-                        return Some(format!("std({}) < {}", names(params), self.quantity(params, *below)));
-                    }
-                }
-                Termination::Entropy { params, below } => {
-                    if self.assimilation.belief.entropy(params) < *below {
-                        return Some(format!("entropy({}) < {}", names(params), below));
-                    }
-                }
-                Termination::Mass {
-                    params,
-                    tolerance,
-                    above,
-                } => {
-                    let mean = self.assimilation.belief.mean();
-                    let mass: f64 = (0..self.assimilation.belief.len())
-                        .filter(|&i| {
-                            params
-                                .iter()
-                                .all(|&p| (self.assimilation.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
-                        })
-                        .map(|i| self.assimilation.belief.weights[i])
-                        .sum();
-                    if mass > *above {
-                        return Some(format!(
-                            "p({} +- {}) > {}",
-                            names(params),
-                            self.quantity(params, *tolerance),
-                            above
-                        ));
-                    }
-                }
-                Termination::Budget(_) | Termination::Gain(_) => {}
+        match term {
+            Termination::Std { params, below } => {
+                let std = self.assimilation.belief.std();
+                params
+                    .iter()
+                    .all(|&p| std[p] < *below)
+                    .then(|| format!("std({}) < {}", names(params), self.quantity(params, *below)))
             }
+            Termination::Entropy { params, below } => (self.assimilation.belief.entropy(params) < *below)
+                .then(|| format!("entropy({}) < {}", names(params), below)),
+            Termination::Mass {
+                params,
+                tolerance,
+                above,
+            } => {
+                let mean = self.assimilation.belief.mean();
+                let mass: f64 = (0..self.assimilation.belief.len())
+                    .filter(|&i| {
+                        params
+                            .iter()
+                            .all(|&p| (self.assimilation.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
+                    })
+                    .map(|i| self.assimilation.belief.weights[i])
+                    .sum();
+                (mass > *above).then(|| {
+                    format!(
+                        "p({} +- {}) > {}",
+                        names(params),
+                        self.quantity(params, *tolerance),
+                        above
+                    )
+                })
+            }
+            Termination::All(terms) => {
+                let reasons: Option<Vec<String>> = terms.iter().map(|t| self.holds(t)).collect();
+                reasons.map(|r| r.join(" and "))
+            }
+            Termination::Any(terms) => terms.iter().find_map(|t| self.holds(t)),
+            Termination::Budget(_) | Termination::Gain(_) => None,
         }
-        None
     }
 
     fn execute_lower(&mut self, task: TaskId) -> Result<(bool, String, usize), RunError> {

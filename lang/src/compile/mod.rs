@@ -1368,6 +1368,39 @@ impl<'a> Compiler<'a> {
                 Termination::Budget(self.count(e, "a budget", MAX_BUDGET)? as u32),
                 Vec::new(),
             )),
+            TermKind::All(terms) | TermKind::Any(terms) => {
+                let (mut out, mut spans, mut ok) = (Vec::new(), Vec::new(), true);
+                for t in terms {
+                    let clause = match t.kind {
+                        TermKind::Budget(_) => Some("budget"),
+                        TermKind::Gain(_) => Some("gain"),
+                        _ => None,
+                    };
+                    if let Some(clause) = clause {
+                        self.report(
+                            Problem::ClauseNotAllowed {
+                                clause,
+                                reason: "a budget or a gain threshold ends a task by itself: give it after `or`, outside `and` and parentheses",
+                            },
+                            t.span,
+                        );
+                        ok = false;
+                        continue;
+                    }
+                    match self.term(t) {
+                        Some((term, params)) => {
+                            out.push(term);
+                            spans.extend(params);
+                        }
+                        None => ok = false,
+                    }
+                }
+                let term = match term.kind {
+                    TermKind::All(_) => Termination::All(out),
+                    _ => Termination::Any(out),
+                };
+                ok.then_some((term, spans))
+            }
             TermKind::Gain(e) => {
                 let v = self.in_range(
                     e,

@@ -308,4 +308,8 @@ pub enum TermKind {
     },
     Budget(Expr),
     Gain(Expr),
+    /// `a and b and ...`.
+    All(Vec<TermDecl>),
+    /// `(a or b ...)` inside an `and`.
+    Any(Vec<TermDecl>),
 }

@@ -216,6 +216,7 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::guard => "`until contact` or `until release`",
         Rule::start => "a start (`at`, `uniform`, `linspace`, `grid`)",
         Rule::term => "a termination term (`std`, `entropy`, `p`, `budget`, `gain`)",
+        Rule::condition | Rule::conjunction => "a termination condition (terms joined by `and`, `or`, in parentheses)",
         Rule::doc | Rule::docs => "a doc comment",
         Rule::keyword => return None,
         _ => return None,
@@ -579,7 +580,7 @@ fn build_clause(pair: Pair<Rule>) -> Clause {
         },
         _ => Clause::Until {
             keyword,
-            terms: inner.map(build_term).collect(),
+            terms: build_condition(next(&mut inner)),
         },
     }
 }
@@ -665,6 +666,50 @@ fn build_motion(pair: Pair<Rule>) -> MotionDecl {
         guard_span,
         max_length,
         speed,
+    }
+}
+
+/// A condition's disjuncts: each conjunction of one term is that term, of several an `All`; a
+/// group of disjuncts met at the top level is flattened into them.
+fn build_condition(pair: Pair<Rule>) -> Vec<TermDecl> {
+    let mut out = Vec::new();
+    for conjunction in pair.into_inner() {
+        let conjunction_span = span(&conjunction);
+        let mut atoms: Vec<TermDecl> = conjunction.into_inner().map(build_condition_atom).collect();
+        if atoms.len() == 1 {
+            match atoms.pop() {
+                Some(TermDecl {
+                    kind: TermKind::Any(inner),
+                    ..
+                }) => out.extend(inner),
+                Some(atom) => out.push(atom),
+                None => {}
+            }
+        } else {
+            out.push(TermDecl {
+                span: conjunction_span,
+                kind: TermKind::All(atoms),
+            });
+        }
+    }
+    out
+}
+
+/// A term, or a parenthesised condition (a group of several disjuncts is an `Any`).
+fn build_condition_atom(pair: Pair<Rule>) -> TermDecl {
+    if pair.as_rule() != Rule::condition {
+        return build_term(pair);
+    }
+    let group_span = span(&pair);
+    let mut disjuncts = build_condition(pair);
+    if disjuncts.len() == 1
+        && let Some(only) = disjuncts.pop()
+    {
+        return only;
+    }
+    TermDecl {
+        span: group_span,
+        kind: TermKind::Any(disjuncts),
     }
 }
 

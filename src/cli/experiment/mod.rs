@@ -151,7 +151,7 @@ pub struct RunFailure {
 pub fn target_std(tree: &TaskTree) -> Vec<f64> {
     let mut target: Vec<f64> = tree.params.iter().map(|p| p.std).collect();
     for t in &tree.tasks {
-        for term in &t.until {
+        for term in t.until.iter().flat_map(Termination::leaves) {
             let (params, spread) = match term {
                 Termination::Std { params, below } => (params, *below),
                 Termination::Mass { params, tolerance, .. } => (params, tolerance / 2.0),
