@@ -1,7 +1,8 @@
 //! The belief over world parameters: a weighted particle set with weights kept in log space.
 //!
 //! - Drawn from the prior (a multivariate normal from the tree's covariance, truncated to the bounds by
-//!   rejection; a particle still outside after `MAX_REJECTIONS` draws is clamped to the bounds).
+//!   rejection; a particle still outside after `MAX_REJECTIONS` draws is clamped to the bounds; a
+//!   parameter with a uniform prior is drawn uniformly over its bounds).
 //! - Normalised with log-sum-exp, so no weight underflows to a NaN.
 //! - Resampled systematically when the effective sample size falls below the file's fraction; the
 //!   interpreter then regularises the set with Metropolis moves (`interp::rejuvenate`).
@@ -31,6 +32,8 @@ pub struct Belief {
     pub bounds: Vec<Option<(f64, f64)>>,
     /// Per-parameter entropy resolution `r`.
     pub resolution: Vec<f64>,
+    /// Which parameters have a uniform prior (drawn uniformly over their bounds).
+    pub uniform: Vec<bool>,
 }
 
 /// The Cholesky factor of a covariance, with a small ridge if it is only semi-definite.
@@ -69,6 +72,7 @@ impl Belief {
             weights: vec![1.0 / n as f64; n],
             bounds,
             resolution: resolution(tree),
+            uniform: tree.params.iter().map(|p| p.uniform).collect(),
         };
         let l = cholesky(&cov);
         for _ in 0..n {
@@ -86,6 +90,14 @@ impl Belief {
             let z: Vec<f64> = (0..dim).map(|_| StandardNormal.sample(rng)).collect();
             for i in 0..dim {
                 x[i] = mean[i] + (0..=i).map(|j| l[(i, j)] * z[j]).sum::<f64>();
+            }
+            // A uniform parameter (uncorrelated, its bounds its support) replaces its normal draw.
+            for i in 0..dim {
+                if self.uniform.get(i).copied().unwrap_or(false)
+                    && let Some((lo, hi)) = self.bounds[i]
+                {
+                    x[i] = rng.random_range(lo..hi);
+                }
             }
             if in_bounds(&self.bounds, &x) {
                 return x;

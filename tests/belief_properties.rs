@@ -78,3 +78,37 @@ fn prior_draws_respect_the_truncation_bounds() {
         assert!(belief.in_bounds(belief.particle(i)));
     }
 }
+
+/// A uniform prior's particles cover its range evenly (each quarter about a quarter of them,
+/// none outside), its mean and spread are the uniform's, and `in [..]` cuts it.
+#[test]
+fn uniform_priors_are_drawn_uniformly_over_their_range() {
+    use rand::SeedableRng;
+    let source = std::fs::read_to_string("tests/data/ok/uniform.hier").expect("the file");
+    let tree = seqasub::compile(&source).expect("it compiles");
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let n = 20_000;
+    let belief = seqasub::kernels::Belief::from_prior(&tree, n, &mut rng);
+    for (name, lo, hi) in [("z", 0.5, 0.9), ("theta", -10f64.to_radians(), 20f64.to_radians())] {
+        let i = tree.param_by_name(name).expect("a parameter");
+        let values: Vec<f64> = (0..n).map(|k| belief.particle(k)[i]).collect();
+        assert!(
+            values.iter().all(|v| (lo..=hi).contains(v)),
+            "{name} outside [{lo}, {hi}]"
+        );
+        let mean = values.iter().sum::<f64>() / n as f64;
+        let var = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n as f64;
+        let width = hi - lo;
+        assert!((mean - 0.5 * (lo + hi)).abs() < 0.01 * width, "{name}: mean {mean}");
+        assert!(
+            (var.sqrt() - width / 12f64.sqrt()).abs() < 0.01 * width,
+            "{name}: std {}",
+            var.sqrt()
+        );
+        for q in 0..4 {
+            let (a, b) = (lo + width * q as f64 / 4.0, lo + width * (q + 1) as f64 / 4.0);
+            let share = values.iter().filter(|v| (a..b).contains(*v)).count() as f64 / n as f64;
+            assert!((share - 0.25).abs() < 0.015, "{name}: quarter {q} holds {share}");
+        }
+    }
+}

@@ -122,6 +122,8 @@ impl TaskTree {
         let p = &mut self.params[id];
         p.mean = mean;
         p.std = std;
+        // A uniform prior becomes the calibration's normal, truncated to the uniform's range.
+        p.uniform = false;
         Ok(())
     }
 

@@ -46,7 +46,7 @@ pub enum Dimension {
     Angle,
 }
 
-/// One uncertain world parameter and its (truncated normal) prior.
+/// One uncertain world parameter and its prior: a truncated normal, or a uniform.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Param {
     /// The name the file gives it.
@@ -61,6 +61,10 @@ pub struct Param {
     pub std: f64,
     /// Truncation bounds `(low, high)`.
     pub bounds: Option<(f64, f64)>,
+    /// A uniform prior over `bounds` (`uniform(LOW, HIGH)`): `mean` and `std` are its own, and it
+    /// is correlated with nothing.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub uniform: bool,
 }
 
 /// An expression over world parameters, evaluated per particle. In files (RON, JSON) it is written

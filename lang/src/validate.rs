@@ -63,6 +63,9 @@ impl TaskTree {
             check(p.std > 0.0, || {
                 format!("the standard deviation of {what} is not positive")
             })?;
+            check(!p.uniform || p.bounds.is_some(), || {
+                format!("{what} is uniform without bounds")
+            })?;
             if let Some((low, high)) = p.bounds {
                 check(low < high && low <= p.mean && p.mean <= high, || {
                     format!("the bounds of {what} are empty or exclude its mean")
@@ -86,6 +89,11 @@ impl TaskTree {
         check(n == 0 || positive_definite(&self.covariance), || {
             "the covariance is not positive definite".into()
         })?;
+        for (i, p) in self.params.iter().enumerate().filter(|(_, p)| p.uniform) {
+            check((0..n).all(|j| j == i || self.covariance[i][j] == 0.0), || {
+                format!("parameter `{}` is uniform and correlated", p.name)
+            })?;
+        }
         self.validate_world(n)?;
         self.validate_tasks(n)
     }

@@ -477,7 +477,15 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let belief = Belief::from_prior(tree, options.particles, &mut rng);
         let d = tree.params.len();
         let prior_cov = DMatrix::from_fn(d, d, |i, j| tree.covariance[i][j]);
-        let prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        let mut prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        // A uniform prior is flat over its bounds (which the Metropolis moves keep): no quadratic
+        // term. It is correlated with nothing, so its row and column stand alone.
+        for i in (0..d).filter(|&i| tree.params[i].uniform) {
+            for j in 0..d {
+                prior_precision[(i, j)] = 0.0;
+                prior_precision[(j, i)] = 0.0;
+            }
+        }
         Ok(Interpreter {
             tree,
             backend,

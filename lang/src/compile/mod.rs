@@ -404,6 +404,7 @@ impl<'a> Compiler<'a> {
                         mean: 0.0,
                         std: 1.0,
                         bounds: None,
+                        uniform: false,
                     });
                 }
             }
@@ -510,6 +511,9 @@ impl<'a> Compiler<'a> {
             }
         };
         let _ = (mean_expr, std_expr);
+        if decl.uniform {
+            return self.uniform_param(decl, dim, dimension);
+        }
         let mean = self.constant(&decl.mean, "a prior's mean", dim);
         let std = self.positive(&decl.std, "a prior's standard deviation", dim);
         let (mean, std) = (mean?, std?);
@@ -553,6 +557,52 @@ impl<'a> Compiler<'a> {
             mean,
             std,
             bounds,
+            uniform: false,
+        })
+    }
+
+    /// `uniform(LOW, HIGH) [in [A, B]]`: uniform over the ends, cut to the bounds if given; its
+    /// mean and standard deviation are the uniform's, `(lo + hi) / 2` and `(hi - lo) / sqrt(12)`.
+    fn uniform_param(&mut self, decl: &ast::ParamDecl, dim: Dim, dimension: Dimension) -> Option<Param> {
+        let low = self.constant(&decl.mean, "a uniform prior's low end", dim);
+        let high = self.constant(&decl.std, "a uniform prior's high end", dim);
+        let (mut low, mut high) = (low?, high?);
+        if dim == Dim::NONE {
+            self.bounded(low, "a uniform prior's low end", decl.mean.span)?;
+            self.bounded(high, "a uniform prior's high end", decl.std.span)?;
+        }
+        if low >= high {
+            return self.fail(
+                Problem::InvalidBounds {
+                    param: decl.name.name.clone(),
+                    reason: format!("the uniform prior's low end {low} is not below its high end {high}"),
+                },
+                decl.mean.span.to(decl.std.span),
+            );
+        }
+        if let Some((a, b, span)) = &decl.bounds {
+            let a = self.constant(a, "a lower bound", dim);
+            let b = self.constant(b, "an upper bound", dim);
+            let (a, b) = (a?, b?);
+            if a.max(low) >= b.min(high) {
+                return self.fail(
+                    Problem::InvalidBounds {
+                        param: decl.name.name.clone(),
+                        reason: format!("[{a}, {b}] leaves nothing of uniform({low}, {high})"),
+                    },
+                    *span,
+                );
+            }
+            (low, high) = (a.max(low), b.min(high));
+        }
+        Some(Param {
+            name: decl.name.name.clone(),
+            doc: decl.doc.clone(),
+            dimension,
+            mean: 0.5 * (low + high),
+            std: (high - low) / 12f64.sqrt(),
+            bounds: Some((low, high)),
+            uniform: true,
         })
     }
 
@@ -579,6 +629,20 @@ impl<'a> Compiler<'a> {
                 ok = false;
                 continue;
             };
+            if let Some(uniform) = [(a, &decl.first), (b, &decl.second)]
+                .into_iter()
+                .find(|(i, _)| params.get(*i).is_some_and(|p| p.uniform))
+            {
+                ok = false;
+                self.report(
+                    Problem::ClauseNotAllowed {
+                        clause: "correlate",
+                        reason: "a correlation couples normal priors, and this parameter's prior is uniform",
+                    },
+                    uniform.1.span,
+                );
+                continue;
+            }
             if a == b {
                 ok = false;
                 self.report(

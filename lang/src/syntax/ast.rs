@@ -98,6 +98,8 @@ pub struct World {
 pub struct ParamDecl {
     pub doc: Option<String>,
     pub name: Ident,
+    /// `uniform(LOW, HIGH)`: `mean` is the low end and `std` the high end.
+    pub uniform: bool,
     pub mean: Expr,
     pub std: Expr,
     pub bounds: Option<(Expr, Expr, Span)>,

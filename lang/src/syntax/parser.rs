@@ -385,7 +385,9 @@ fn build_world(pair: Pair<Rule>) -> World {
                 let mut inner = item.into_inner();
                 let doc = docs(next(&mut inner));
                 let name = ident(next(&mut inner));
-                let mut prior = next(&mut inner).into_inner();
+                let kind = next(&mut next(&mut inner).into_inner());
+                let uniform = kind.as_rule() == Rule::uniform_prior;
+                let mut prior = kind.into_inner();
                 let mean = build_expr(next(&mut prior));
                 let std = build_expr(next(&mut prior));
                 let bounds = inner.next().map(|b| {
@@ -396,6 +398,7 @@ fn build_world(pair: Pair<Rule>) -> World {
                 world.params.push(ParamDecl {
                     doc,
                     name,
+                    uniform,
                     mean,
                     std,
                     bounds,
