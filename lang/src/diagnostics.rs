@@ -751,7 +751,7 @@ impl Problem {
             Problem::InvalidBounds { param, reason } => d(
                 format!("the bounds of `{param}` are invalid: {reason}"),
                 "invalid bounds".into(),
-                Some("write `in [low, high]` with low < mean < high".into()),
+                Some("write `in [low, high]` with low < high and a normal's mean between them; a `uniform(low, high)` needs low < high too".into()),
             ),
             Problem::DegenerateShape { name, reason } => d(
                 format!("the convex hull `{name}` has no volume: {reason}"),
