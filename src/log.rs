@@ -364,19 +364,6 @@ impl Recording {
         (self.attempts().count() + usize::from(self.goal().is_some())) as u64
     }
 
-    #[allow(dead_code)]
-    pub(crate) fn actions(&self) -> impl Iterator<Item = (usize, &Trajectory, &Observation)> {
-        self.events.iter().filter_map(|e| match e {
-            Event::Action {
-                step,
-                trajectory,
-                observation,
-                ..
-            } => Some((*step, trajectory, observation)),
-            _ => None,
-        })
-    }
-
     pub(crate) fn goal(&self) -> Option<([f64; 3], [f64; 3])> {
         self.events.iter().find_map(|e| match e {
             Event::Goal { target, reached, .. } => Some((*target, *reached)),

@@ -197,7 +197,7 @@ impl crate::tree::Shape {
             } => {
                 exprs.extend(center.iter_mut());
                 exprs.extend(size.iter_mut());
-                exprs.extend([&mut rotation.roll, &mut rotation.pitch, &mut rotation.yaw]);
+                exprs.extend(rotation.exprs_mut());
             }
             Shape::Cylinder {
                 center,
@@ -208,7 +208,7 @@ impl crate::tree::Shape {
             } => {
                 exprs.extend(center.iter_mut());
                 exprs.extend([radius, height]);
-                exprs.extend([&mut rotation.roll, &mut rotation.pitch, &mut rotation.yaw]);
+                exprs.extend(rotation.exprs_mut());
             }
             Shape::Sphere { center, radius, .. } => {
                 exprs.extend(center.iter_mut());
@@ -222,7 +222,7 @@ impl crate::tree::Shape {
             } => {
                 exprs.extend(center.iter_mut());
                 exprs.extend(points.iter_mut().flatten());
-                exprs.extend([&mut rotation.roll, &mut rotation.pitch, &mut rotation.yaw]);
+                exprs.extend(rotation.exprs_mut());
             }
             Shape::Mesh {
                 scale,
@@ -232,7 +232,7 @@ impl crate::tree::Shape {
             } => {
                 exprs.push(scale);
                 exprs.extend(center.iter_mut());
-                exprs.extend([&mut rotation.roll, &mut rotation.pitch, &mut rotation.yaw]);
+                exprs.extend(rotation.exprs_mut());
             }
             Shape::Floor { height, .. } => exprs.push(height),
         }

@@ -324,6 +324,11 @@ impl Orientation {
         [&self.roll, &self.pitch, &self.yaw]
     }
 
+    /// The three angles' expressions, to rewrite (`edit.rs`).
+    pub(crate) fn exprs_mut(&mut self) -> [&mut Expr; 3] {
+        [&mut self.roll, &mut self.pitch, &mut self.yaw]
+    }
+
     /// No rotation.
     pub fn upright() -> Orientation {
         Orientation {
