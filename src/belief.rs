@@ -178,6 +178,15 @@ impl Belief {
         m
     }
 
+    /// The weighted mean of a function of the particles.
+    pub fn expectation(&self, f: impl Fn(&[f64]) -> f64) -> f64 {
+        self.weights
+            .iter()
+            .enumerate()
+            .map(|(i, w)| w * f(self.particle(i)))
+            .sum()
+    }
+
     /// Weighted covariance of the listed parameters.
     pub fn covariance(&self, params: &[usize]) -> DMatrix<f64> {
         let mean = self.mean();

@@ -14,7 +14,7 @@ use std::io::Write;
 /// tail probability of its observation and may record a header's `overrides`; version 3 poses solids with a
 /// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
 /// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
-pub const LOG_VERSION: u32 = 4;
+pub const LOG_VERSION: u32 = 5;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -129,6 +129,18 @@ pub enum Event {
         depth: usize,
         /// Its candidate actions, for a lower-level task.
         candidates: Option<usize>,
+    },
+    /// A lower-level task whose samplers read what is known when it starts (`estimate(..)`,
+    /// `T.contact`) drew its candidates: the values read and the motions they gave.
+    Drawn {
+        /// The task.
+        task: String,
+        /// Per sampler, the values of its known quantities (SI units), in the tree's order.
+        known: Vec<Vec<f64>>,
+        /// Each candidate's start (m), in the order of the candidates.
+        starts: Vec<[f64; 3]>,
+        /// Each candidate's unit direction.
+        directions: Vec<[f64; 3]>,
     },
     /// A higher-level task chose a child.
     Choice {

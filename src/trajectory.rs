@@ -2,46 +2,95 @@
 //! step 5), and the cost of a motion under a task's cost model.
 
 use crate::motion::Motion;
-use crate::tree::{CostModel, DirectionSpec, Sampler, StartSpec};
+use crate::tree::{CostModel, DirectionSpec, Expr, Known, Sampler, StartSpec, TaskId, TaskTree, VecExpr, eval_vec};
 use rand::RngExt;
+use seqasub_lang::MAX_COORDINATE;
 
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
     a + (b - a) * t
 }
 
-/// Draw the task's candidate actions. `anchor` is the anchor task's last contact point, required
-/// when the sampler starts there.
+/// The values of a sampler's known quantities (`estimate(..)`, `T.contact`) when its task
+/// starts: `estimate` gives an expression's posterior mean, `contact` where a task last touched.
+/// An error names the task that has not touched anything yet.
+pub fn known_values(
+    tree: &TaskTree,
+    sampler: &Sampler,
+    estimate: impl Fn(&Expr) -> f64,
+    contact: impl Fn(TaskId) -> Option<[f64; 3]>,
+) -> Result<Vec<f64>, String> {
+    sampler
+        .known
+        .iter()
+        .map(|k| match k {
+            Known::Estimate(e) => Ok(estimate(e)),
+            Known::Contact { task, axis } => contact(*task).map(|p| p[*axis % 3]).ok_or_else(|| {
+                let name = tree.tasks.get(*task).map_or("?", |t| t.name.as_str());
+                format!("task `{name}` has no contact point to start from")
+            }),
+        })
+        .collect()
+}
+
+/// A sampler's point for the values of its known quantities; an error when it is not a finite
+/// point within the workspace bound.
+fn point(p: &VecExpr, known: &[f64], what: &str) -> Result<[f64; 3], String> {
+    let v = eval_vec(p, known);
+    if v.iter().any(|c| !c.is_finite() || c.abs() > MAX_COORDINATE) {
+        return Err(format!(
+            "{what} is [{}, {}, {}] m when the task starts, not a point in the workspace",
+            v[0], v[1], v[2]
+        ));
+    }
+    Ok(v)
+}
+
+/// Draw one sampler's candidate actions, `known` the values of its known quantities
+/// ([`known_values`]).
 pub fn sample(
     sampler: &Sampler,
-    anchor: Option<[f64; 3]>,
+    known: &[f64],
     default_speed: f64,
     rng: &mut impl RngExt,
 ) -> Result<Vec<Motion>, String> {
     let n = sampler.count;
     let mut out = Vec::with_capacity(n);
+    let corners = match &sampler.start {
+        StartSpec::Fixed(p) => {
+            let p = point(p, known, "the start")?;
+            (p, p)
+        }
+        StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => (
+            point(low, known, "a corner of the starts")?,
+            point(high, known, "a corner of the starts")?,
+        ),
+        StartSpec::Linspace { from, to } => (
+            point(from, known, "an end of the starts")?,
+            point(to, known, "an end of the starts")?,
+        ),
+    };
+    let target = match &sampler.direction {
+        DirectionSpec::Toward(t) => Some(point(t, known, "the point the motions head toward")?),
+        _ => None,
+    };
+    let (a, b) = corners;
     for i in 0..n {
         let start = match &sampler.start {
-            StartSpec::Fixed(p) => *p,
-            StartSpec::Uniform { low, high } => {
+            StartSpec::Fixed(_) => a,
+            StartSpec::Uniform { .. } => {
+                // Between the two corners (read when the task starts, they may come in either order).
                 let mut p = [0.0; 3];
                 for k in 0..3 {
-                    p[k] = if high[k] > low[k] {
-                        rng.random_range(low[k]..high[k])
-                    } else {
-                        low[k]
-                    };
+                    let (lo, hi) = (a[k].min(b[k]), a[k].max(b[k]));
+                    p[k] = if hi > lo { rng.random_range(lo..hi) } else { lo };
                 }
                 p
             }
-            StartSpec::Linspace { from, to } => {
+            StartSpec::Linspace { .. } => {
                 let t = if n > 1 { i as f64 / (n - 1) as f64 } else { 0.0 };
-                [
-                    lerp(from[0], to[0], t),
-                    lerp(from[1], to[1], t),
-                    lerp(from[2], to[2], t),
-                ]
+                [lerp(a[0], b[0], t), lerp(a[1], b[1], t), lerp(a[2], b[2], t)]
             }
-            StartSpec::Grid { low, high, counts } => {
+            StartSpec::Grid { counts, .. } => {
                 let total = counts.iter().map(|c| *c as usize).product::<usize>().max(1);
                 let mut j = i % total;
                 let mut p = [0.0; 3];
@@ -50,11 +99,10 @@ pub fn sample(
                     let index = j % c;
                     j /= c;
                     let t = if c > 1 { index as f64 / (c - 1) as f64 } else { 0.5 };
-                    p[k] = lerp(low[k], high[k], t);
+                    p[k] = lerp(a[k], b[k], t);
                 }
                 p
             }
-            StartSpec::Anchored { .. } => anchor.ok_or("the anchor task has no contact point to start from")?,
         };
         let direction = match &sampler.direction {
             DirectionSpec::Fixed(v) => *v,
@@ -71,6 +119,19 @@ pub fn sample(
                 let cos_theta = rng.random_range(half_angle.cos()..=1.0);
                 let phi = rng.random_range(0.0..std::f64::consts::TAU);
                 cone_direction(*axis, cos_theta, phi)
+            }
+            DirectionSpec::Toward(_) => {
+                let t = target.unwrap_or(start);
+                let d = [t[0] - start[0], t[1] - start[1], t[2] - start[2]];
+                let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                // Closer than a micrometre: no way to tell which way "toward" is.
+                if norm < 1e-6 {
+                    return Err(format!(
+                        "a motion starts at the point it heads toward, [{}, {}, {}] m",
+                        t[0], t[1], t[2]
+                    ));
+                }
+                [d[0] / norm, d[1] / norm, d[2] / norm]
             }
         };
         out.push(Motion {

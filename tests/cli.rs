@@ -716,3 +716,111 @@ fn compound_terminations_hold_as_written() {
     assert_eq!(reason, "std(z) < 3 mm and entropy(z) < 0");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A task's samplers read what is known when it starts: `estimate(..)` is the posterior mean then
+/// (the belief after the last action before the task), `T.contact` where `T` last touched. The
+/// values and the candidates they give are logged as a `drawn` event, and the candidates are the
+/// union of the samplers', in order.
+#[test]
+fn starts_read_the_estimate_and_the_contact_when_the_task_starts() {
+    let dir = temp_dir("known");
+    let log = dir.join("run.jsonl");
+    let o = seqasub(&[
+        "run",
+        "tests/data/ok/known_at_start.hier",
+        "--seed",
+        "2",
+        "--log",
+        &log.display().to_string(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&log).expect("the log");
+    let events: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("a JSON line"))
+        .collect();
+    let drawn = events
+        .iter()
+        .position(|e| e["event"] == "drawn")
+        .expect("a drawn event");
+    assert_eq!(events[drawn]["task"], "Sides");
+    assert_eq!(
+        events.iter().filter(|e| e["event"] == "drawn").count(),
+        1,
+        "`Top` reads nothing at its start and is not logged"
+    );
+    // The last action before `Sides` started: its belief and its contact.
+    let before = events[..drawn]
+        .iter()
+        .rev()
+        .find(|e| e["event"] == "action")
+        .expect("an action before");
+    assert_eq!(before["task"], "Top");
+    let mean: Vec<f64> = before["belief"]["mean"]
+        .as_array()
+        .expect("mean")
+        .iter()
+        .map(|v| v.as_f64().expect("a number"))
+        .collect();
+    let end: Vec<f64> = before["observation"]["end"]
+        .as_array()
+        .expect("end")
+        .iter()
+        .map(|v| v.as_f64().expect("a number"))
+        .collect();
+    let (z, x, y) = (mean[0], mean[1], mean[2]);
+    let known = &events[drawn]["known"];
+    let values = |i: usize| -> Vec<f64> {
+        known[i]
+            .as_array()
+            .expect("values")
+            .iter()
+            .map(|v| v.as_f64().expect("a number"))
+            .collect()
+    };
+    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(p, q)| (p - q).abs() < 1e-9);
+    // estimate([x - 12 cm, y - 3 cm, 0]) and estimate([x - 12 cm, y + 3 cm, height]): the
+    // constants are not read.
+    assert!(close(&values(0), &[x - 0.12, y - 0.03, x - 0.12, y + 0.03]), "{known}");
+    assert!(
+        close(
+            &values(1),
+            &[
+                x + 0.12,
+                y - 0.03,
+                z + 0.04,
+                x + 0.12,
+                y + 0.03,
+                z + 0.06,
+                x,
+                y,
+                z + 0.05
+            ]
+        ),
+        "{known}"
+    );
+    assert!(close(&values(2), &end), "{known}");
+    let starts = events[drawn]["starts"].as_array().expect("starts");
+    let directions = events[drawn]["directions"].as_array().expect("directions");
+    assert_eq!(starts.len(), 4 + 4 + 2, "the union of the samplers' candidates");
+    let point = |v: &serde_json::Value| -> [f64; 3] { [0, 1, 2].map(|k| v[k].as_f64().expect("a number")) };
+    // The linspace's first and last starts, at the table height of the `let`.
+    assert!(close(&point(&starts[0]), &[x - 0.12, y - 0.03, 0.76]));
+    assert!(close(&point(&starts[3]), &[x - 0.12, y + 0.03, 0.76]));
+    // The uniform box's starts head toward the estimated centre.
+    for i in 4..8 {
+        let (s, d) = (point(&starts[i]), point(&directions[i]));
+        assert!(s[0] >= x + 0.12 - 1e-12 && s[0] <= x + 0.12 + 1e-12 && s[2] >= z + 0.04 && s[2] <= z + 0.06);
+        let to = [x - s[0], y - s[1], z + 0.05 - s[2]];
+        let norm = (to[0] * to[0] + to[1] * to[1] + to[2] * to[2]).sqrt();
+        assert!(close(&d, &[to[0] / norm, to[1] / norm, to[2] / norm]), "{d:?}");
+    }
+    // `Top.contact + [0, 0, 5 mm]`.
+    for i in 8..10 {
+        assert!(close(&point(&starts[i]), &[end[0], end[1], end[2] + 0.005]));
+    }
+    // The run replays: the candidates are drawn again from the same belief.
+    let r = seqasub(&["replay", &log.display().to_string()]);
+    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
+    let _ = std::fs::remove_dir_all(&dir);
+}

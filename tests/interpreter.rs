@@ -193,15 +193,16 @@ fn an_unexplained_observation_is_reported_and_recovered_from() {
 /// The candidate segments of a lower-level task, with anchored starts at `anchor`.
 fn segments(tree: &TaskTree, task: &str, anchor: [f64; 3]) -> Vec<Segment> {
     let id = tree.task_by_name(task).expect("task");
-    let TaskKind::Lower { sampler, .. } = &tree.tasks[id].kind else {
-        panic!("lower")
-    };
+    assert!(matches!(tree.tasks[id].kind, TaskKind::Lower { .. }), "lower");
     let mut rng = ChaCha8Rng::seed_from_u64(9);
-    seqasub::kernels::sample(sampler, Some(anchor), 0.1, &mut rng)
-        .expect("sample")
-        .into_iter()
-        .map(|c| c.segment())
-        .collect()
+    let mean: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
+    let mut out = Vec::new();
+    for sampler in tree.tasks[id].samplers() {
+        let known = seqasub::kernels::known_values(tree, sampler, |e| e.eval(&mean), |_| Some(anchor)).expect("known");
+        let drawn = seqasub::kernels::sample(sampler, &known, 0.1, &mut rng).expect("sample");
+        out.extend(drawn.into_iter().map(|c| c.segment()));
+    }
+    out
 }
 
 fn compare_gains(tree: &TaskTree, task: &str, belief: &Belief, anchor: [f64; 3]) {

@@ -378,9 +378,7 @@ fn a_tasks_sensor_overrides_the_probes_noise_in_the_likelihood_and_the_simulator
     assert_ne!(noisy, one_touch);
     let tree = seqasub::compile(&noisy).unwrap_or_else(|e| panic!("{}", e.render(false)));
     let task = &tree.tasks[tree.task_by_name("Detect_Z").expect("the task")];
-    let seqasub::tree::TaskKind::Lower { sampler, .. } = &task.kind else {
-        panic!("a lower-level task")
-    };
+    let sampler = &task.samplers()[0];
     assert_eq!((sampler.noise, sampler.miss), (Some(0.02), None));
 
     // The simulator: the spread of 400 observations of one motion is the task's noise.

@@ -193,6 +193,17 @@ pub(crate) enum Problem {
         what: &'static str,
         param: String,
     },
+    /// A parameter read outside `estimate(..)` in a sampler's points.
+    NeedsEstimate {
+        name: String,
+        param: String,
+    },
+    /// `estimate(..)` or `T.contact` where nothing is known of a task's start (`inside`: within
+    /// another `estimate(..)`).
+    NotKnownHere {
+        what: String,
+        inside: bool,
+    },
     NotPositiveDefinite {
         params: Vec<String>,
     },
@@ -270,6 +281,7 @@ pub(crate) enum Code {
     TypeMismatch,
     WrongArity,
     NotConstant,
+    NotKnownHere,
     NotPositiveDefinite,
     InvalidBounds,
     DegenerateShape,
@@ -280,7 +292,7 @@ pub(crate) enum Code {
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 44] = [
+    pub(crate) const ALL: [Code; 45] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -319,6 +331,7 @@ impl Code {
         Code::TypeMismatch,
         Code::WrongArity,
         Code::NotConstant,
+        Code::NotKnownHere,
         Code::NotPositiveDefinite,
         Code::InvalidBounds,
         Code::DegenerateShape,
@@ -368,6 +381,7 @@ impl Code {
             Code::TypeMismatch => "seqasub::type_mismatch",
             Code::WrongArity => "seqasub::wrong_arity",
             Code::NotConstant => "seqasub::not_constant",
+            Code::NotKnownHere => "seqasub::not_known_here",
             Code::NotPositiveDefinite => "seqasub::not_positive_definite",
             Code::InvalidBounds => "seqasub::invalid_bounds",
             Code::DegenerateShape => "seqasub::degenerate_shape",
@@ -418,6 +432,7 @@ impl Code {
             Code::TypeMismatch => "a vector where a number is needed, or the reverse",
             Code::WrongArity => "a function called with the wrong number of arguments",
             Code::NotConstant => "an uncertain parameter where a known value is needed",
+            Code::NotKnownHere => "`estimate(..)` or `T.contact` outside a sampler's starts and `toward`",
             Code::NotPositiveDefinite => "correlations that do not form a valid covariance",
             Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
             Code::DegenerateShape => "a convex hull with no volume (fewer than four points, or all in one plane)",
@@ -487,7 +502,8 @@ impl Problem {
             Problem::UnitMismatch { .. } => Code::UnitMismatch,
             Problem::TypeMismatch { .. } => Code::TypeMismatch,
             Problem::WrongArity { .. } => Code::WrongArity,
-            Problem::NotConstant { .. } => Code::NotConstant,
+            Problem::NotConstant { .. } | Problem::NeedsEstimate { .. } => Code::NotConstant,
+            Problem::NotKnownHere { .. } => Code::NotKnownHere,
             Problem::NotPositiveDefinite { .. } => Code::NotPositiveDefinite,
             Problem::InvalidBounds { .. } => Code::InvalidBounds,
             Problem::DegenerateShape { .. } => Code::DegenerateShape,
@@ -739,6 +755,27 @@ impl Problem {
                 format!("{what} must be known before the run, but it depends on parameter `{param}`"),
                 "depends on an uncertain parameter".into(),
                 Some("only shapes and the goal may depend on world parameters".into()),
+            ),
+            Problem::NeedsEstimate { name, param } => d(
+                if name == param {
+                    format!("a sampler's point reads the uncertain parameter `{param}`")
+                } else {
+                    format!("a sampler's point reads `{name}`, which depends on the uncertain parameter `{param}`")
+                },
+                "unknown until the run ends".into(),
+                Some(format!(
+                    "to aim at what is believed when the task starts, write `estimate({name})` (its posterior mean)"
+                )),
+            ),
+            Problem::NotKnownHere { what, inside } if *inside => d(
+                format!("{what} cannot be used inside `estimate(..)`"),
+                "already a known quantity".into(),
+                Some("`estimate(..)` takes an expression of the world parameters; write it beside, not inside".into()),
+            ),
+            Problem::NotKnownHere { what, .. } => d(
+                format!("{what} is known only when a task starts"),
+                "not known here".into(),
+                Some("use it in a sampler's `start` or in `move toward ..`".into()),
             ),
             Problem::NotPositiveDefinite { params } => d(
                 format!(

@@ -167,7 +167,19 @@ impl TaskTree {
             }
             task.localizes = task.localizes.iter().filter_map(|&i| renumber(i)).collect();
             let goal = match &mut task.kind {
-                TaskKind::Higher { goal, .. } | TaskKind::Lower { goal, .. } => goal,
+                TaskKind::Higher { goal, .. } => goal,
+                TaskKind::Lower { goal, samplers } => {
+                    // A sampler's points read its known quantities; only what they estimate
+                    // refers to the parameters.
+                    for sampler in samplers {
+                        for known in &mut sampler.known {
+                            if let crate::tree::Known::Estimate(e) = known {
+                                e.map_params(&substitute);
+                            }
+                        }
+                    }
+                    goal
+                }
             };
             for e in goal.iter_mut().flatten() {
                 e.map_params(&substitute);

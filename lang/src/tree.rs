@@ -635,10 +635,11 @@ pub enum TaskKind {
         /// Where to go when the task is done (the root's goal ends the run).
         goal: Option<VecExpr>,
     },
-    /// A task that executes guarded motions drawn from its sampler.
+    /// A task that executes guarded motions drawn from its samplers.
     Lower {
-        /// How its candidate actions are drawn.
-        sampler: Sampler,
+        /// How its candidate actions are drawn: the union of every sampler's, in order (one
+        /// `actions N { .. }` block each).
+        samplers: Vec<Sampler>,
         /// Where to go when the task is done (the root's goal ends the run).
         goal: Option<VecExpr>,
     },
@@ -662,6 +663,34 @@ impl Task {
     /// Whether any term is a localisation threshold (`std`, `entropy`, `p`).
     pub fn has_localisation(&self) -> bool {
         self.until.iter().any(Termination::is_localisation)
+    }
+
+    /// The samplers of a lower-level task (none for a higher-level one).
+    pub fn samplers(&self) -> &[Sampler] {
+        match &self.kind {
+            TaskKind::Lower { samplers, .. } => samplers,
+            TaskKind::Higher { .. } => &[],
+        }
+    }
+
+    /// How many candidate actions a lower-level task draws when it starts (all its samplers').
+    pub fn candidate_count(&self) -> usize {
+        self.samplers().iter().map(|s| s.count).sum()
+    }
+
+    /// The tasks whose contact points this task's samplers read (`T.contact`), without repeats.
+    pub fn anchors(&self) -> Vec<TaskId> {
+        let mut out = Vec::new();
+        for sampler in self.samplers() {
+            for known in &sampler.known {
+                if let Known::Contact { task, .. } = known
+                    && !out.contains(task)
+                {
+                    out.push(*task);
+                }
+            }
+        }
+        out
     }
 
     /// The task's goal, if it has one.
@@ -781,6 +810,10 @@ pub enum CostModel {
 pub struct Sampler {
     /// How many candidates.
     pub count: usize,
+    /// The quantities read when the task starts (`estimate(..)`, `T.contact`): in the start's
+    /// points and a `toward` target, `Expr::Param(k)` is the k-th of them, not a world parameter.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub known: Vec<Known>,
     /// Where each motion starts.
     pub start: StartSpec,
     /// Which way each motion goes.
@@ -799,39 +832,70 @@ pub struct Sampler {
     pub miss: Option<f64>,
 }
 
-/// Where a sampler's motions start (m).
+/// A quantity a sampler reads when its task starts.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Known {
+    /// The posterior mean of an expression of the world parameters (`estimate(..)`).
+    Estimate(Expr),
+    /// One coordinate (0 = x, 1 = y, 2 = z) of the probe's position at the last contact of a
+    /// lower-level task (`T.contact`).
+    Contact {
+        /// The task that touched.
+        task: TaskId,
+        /// The coordinate.
+        axis: usize,
+    },
+}
+
+/// Where a sampler's motions start (m). The points are expressions of the sampler's
+/// [`Known`] quantities, constants when it reads none.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum StartSpec {
     /// Every motion from one point.
-    Fixed([f64; 3]),
+    Fixed(VecExpr),
     /// Uniformly in a box.
     Uniform {
         /// The box's lowest corner.
-        low: [f64; 3],
+        low: VecExpr,
         /// The box's highest corner.
-        high: [f64; 3],
+        high: VecExpr,
     },
     /// Evenly spaced on a segment, both ends included.
     Linspace {
         /// The first start.
-        from: [f64; 3],
+        from: VecExpr,
         /// The last start.
-        to: [f64; 3],
+        to: VecExpr,
     },
     /// On a grid over a box, `counts` points per axis.
     Grid {
         /// The box's lowest corner.
-        low: [f64; 3],
+        low: VecExpr,
         /// The box's highest corner.
-        high: [f64; 3],
+        high: VecExpr,
         /// Points per axis.
         counts: [u32; 3],
     },
-    /// The probe position at the last contact of another (lower-level) task.
-    Anchored {
-        /// The anchor task.
-        task: TaskId,
-    },
+}
+
+impl StartSpec {
+    /// The points that define the starts.
+    pub fn points(&self) -> Vec<&VecExpr> {
+        match self {
+            StartSpec::Fixed(p) => vec![p],
+            StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => vec![low, high],
+            StartSpec::Linspace { from, to } => vec![from, to],
+        }
+    }
+
+    /// The points that define the starts, to rewrite.
+    pub fn points_mut(&mut self) -> Vec<&mut VecExpr> {
+        match self {
+            StartSpec::Fixed(p) => vec![p],
+            StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => vec![low, high],
+            StartSpec::Linspace { from, to } => vec![from, to],
+        }
+    }
 }
 
 /// Which way a sampler's motions go.
@@ -862,6 +926,9 @@ pub enum DirectionSpec {
         /// The half angle (rad).
         half_angle: f64,
     },
+    /// From each start straight toward a point (an expression of the sampler's [`Known`]
+    /// quantities): `move toward estimate([bx, by, z])`.
+    Toward(VecExpr),
 }
 
 /// What stops a guarded motion.

@@ -4,8 +4,8 @@
 //! out of range, an infinite recursion or an impossible covariance.
 
 use crate::compile::{
-    MAX_ACTIONS, MAX_BUDGET, MAX_COORDINATE, MAX_HORIZON, MAX_HULL_POINTS, MAX_PARAMETERS, MAX_PARTICLES,
-    MAX_POMDP_CHILDREN, MAX_SHAPES, MAX_TASKS, positive_definite,
+    MAX_ACTIONS, MAX_BUDGET, MAX_COORDINATE, MAX_HORIZON, MAX_HULL_POINTS, MAX_KNOWN, MAX_PARAMETERS, MAX_PARTICLES,
+    MAX_POMDP_CHILDREN, MAX_SAMPLERS, MAX_SHAPES, MAX_TASKS, positive_definite,
 };
 use crate::tree::*;
 
@@ -314,31 +314,17 @@ impl TaskTree {
                         vec_expr(goal, n, &what)?;
                     }
                 }
-                TaskKind::Lower { sampler, goal } => {
-                    check(sampler.count >= 1 && sampler.count as u64 <= MAX_ACTIONS, || {
-                        format!(
-                            "{what} has {} candidate actions, not in 1..={MAX_ACTIONS}",
-                            sampler.count
-                        )
+                TaskKind::Lower { samplers, goal } => {
+                    check(!samplers.is_empty() && samplers.len() <= MAX_SAMPLERS, || {
+                        format!("{what} has {} samplers, not in 1..={MAX_SAMPLERS}", samplers.len())
                     })?;
-                    finite(sampler.max_length, &format!("{what}'s motion length"))?;
-                    check(sampler.max_length > 0.0, || {
-                        format!("{what}'s motion length is not positive")
+                    let total: usize = samplers.iter().map(|s| s.count).sum();
+                    check(total as u64 <= MAX_ACTIONS, || {
+                        format!("{what} has {total} candidate actions, over {MAX_ACTIONS}")
                     })?;
-                    if let Some(noise) = sampler.noise {
-                        finite(noise, &format!("{what}'s sensor noise"))?;
-                        check(noise > 0.0, || format!("{what}'s sensor noise is not positive"))?;
+                    for sampler in samplers {
+                        self.validate_sampler(sampler, &what)?;
                     }
-                    if let Some(miss) = sampler.miss {
-                        check((0.0..0.5).contains(&miss), || {
-                            format!("{what}'s miss probability {miss} is not in [0, 0.5)")
-                        })?;
-                    }
-                    if let Some(speed) = sampler.speed {
-                        finite(speed, &format!("{what}'s speed"))?;
-                        check(speed > 0.0, || format!("{what}'s speed is not positive"))?;
-                    }
-                    self.validate_sampler(sampler, &what)?;
                     if let Some(goal) = goal {
                         vec_expr(goal, n, &what)?;
                     }
@@ -349,22 +335,56 @@ impl TaskTree {
     }
 
     fn validate_sampler(&self, sampler: &Sampler, what: &str) -> Result<(), Invalid> {
-        match &sampler.start {
-            StartSpec::Fixed(p) => point(p, what)?,
-            StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => {
-                point(low, what)?;
-                point(high, what)?;
+        check(sampler.count >= 1 && sampler.count as u64 <= MAX_ACTIONS, || {
+            format!(
+                "{what} has {} candidate actions in a sampler, not in 1..={MAX_ACTIONS}",
+                sampler.count
+            )
+        })?;
+        finite(sampler.max_length, &format!("{what}'s motion length"))?;
+        check(sampler.max_length > 0.0, || {
+            format!("{what}'s motion length is not positive")
+        })?;
+        if let Some(noise) = sampler.noise {
+            finite(noise, &format!("{what}'s sensor noise"))?;
+            check(noise > 0.0, || format!("{what}'s sensor noise is not positive"))?;
+        }
+        if let Some(miss) = sampler.miss {
+            check((0.0..0.5).contains(&miss), || {
+                format!("{what}'s miss probability {miss} is not in [0, 0.5)")
+            })?;
+        }
+        if let Some(speed) = sampler.speed {
+            finite(speed, &format!("{what}'s speed"))?;
+            check(speed > 0.0, || format!("{what}'s speed is not positive"))?;
+        }
+        check(sampler.known.len() <= MAX_KNOWN, || {
+            format!(
+                "{what} reads {} quantities at its start, over {MAX_KNOWN}",
+                sampler.known.len()
+            )
+        })?;
+        for known in &sampler.known {
+            match known {
+                Known::Estimate(e) => expr(e, self.params.len(), what)?,
+                Known::Contact { task, axis } => check(
+                    *axis < 3
+                        && self
+                            .tasks
+                            .get(*task)
+                            .is_some_and(|t| matches!(t.kind, TaskKind::Lower { .. })),
+                    || format!("{what} reads the contact of task {task}, not a lower-level task"),
+                )?,
             }
-            StartSpec::Linspace { from, to } => {
-                point(from, what)?;
-                point(to, what)?;
+        }
+        let slots = sampler.known.len();
+        for p in sampler.start.points() {
+            vec_expr(p, slots, what)?;
+            for e in p {
+                if let Some(v) = e.as_const() {
+                    finite(v, what)?;
+                }
             }
-            StartSpec::Anchored { task } => check(
-                self.tasks
-                    .get(*task)
-                    .is_some_and(|t| matches!(t.kind, TaskKind::Lower { .. })),
-                || format!("{what} starts at the contact of task {task}, not a lower-level task"),
-            )?,
         }
         if let StartSpec::Grid { counts, .. } = &sampler.start {
             check(counts.iter().all(|&c| c >= 1), || format!("{what} has an empty grid"))?;
@@ -384,6 +404,7 @@ impl TaskTree {
                 finite(*high, what)?;
                 check(low < high, || format!("{what}'s headings are an empty range"))?;
             }
+            DirectionSpec::Toward(target) => vec_expr(target, slots, what)?,
         }
         Ok(())
     }

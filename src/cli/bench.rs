@@ -14,10 +14,10 @@ use seqasub::backend::sim::Simulator;
 use seqasub::kernels::Belief;
 use seqasub::kernels::Sensor;
 use seqasub::kernels::World;
-use seqasub::kernels::sample;
 use seqasub::kernels::{gains, predict, score_candidates};
+use seqasub::kernels::{known_values, sample};
 use seqasub::seed::{STREAM_NOISE, derive_seed};
-use seqasub::tree::{StartSpec, TaskKind, TaskTree};
+use seqasub::tree::{TaskKind, TaskTree};
 use seqasub::{Interpreter, RunConfig, RunMetadata};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -118,7 +118,7 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
         .iter()
         .enumerate()
         .filter_map(|(i, t)| match &t.kind {
-            TaskKind::Lower { sampler, .. } => Some((sampler.count, i)),
+            TaskKind::Lower { .. } => Some((t.candidate_count(), i)),
             TaskKind::Higher { .. } => None,
         })
         .max_by_key(|(count, i)| (*count, std::cmp::Reverse(*i)))
@@ -135,16 +135,17 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
             );
             return ExitCode::from(2);
         }
-        if let TaskKind::Lower { sampler, .. } = &mut tree.tasks[largest].kind {
-            sampler.count = m;
+        // The first sampler alone, drawn `m` times.
+        if let TaskKind::Lower { samplers, .. } = &mut tree.tasks[largest].kind {
+            samplers.truncate(1);
+            if let Some(first) = samplers.first_mut() {
+                first.count = m;
+            }
         }
     }
     tree.belief.particles = particles;
     // Part (a) holds every candidate's predictions for every particle at once.
-    let candidates = match &tree.tasks[largest].kind {
-        TaskKind::Lower { sampler, .. } => sampler.count,
-        TaskKind::Higher { .. } => 0,
-    };
+    let candidates = tree.tasks[largest].candidate_count();
     let matrix = particles as u64 * candidates as u64 * 8;
     let belief = tree.belief_bytes(particles);
     if matrix > MAX_BENCH_BYTES || belief > seqasub_lang::MAX_BELIEF_BYTES {
@@ -216,30 +217,29 @@ fn measure(
     let belief = Belief::from_prior(tree, particles, &mut rng);
     let mean: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
     let mean_world = World::new(tree, &mean);
-    let TaskKind::Lower { sampler, .. } = &tree.tasks[largest].kind else {
-        return Err("internal error: not a lower-level task".into());
+    // The estimates are the prior's; a contact point read by the task is where its anchor's
+    // first candidate touches the prior-mean world.
+    let estimate = |e: &seqasub::tree::Expr| belief.expectation(|p| e.eval(p));
+    let draw = |task: usize, contact: &dyn Fn(usize) -> Option<[f64; 3]>, rng: &mut ChaCha8Rng| {
+        let mut out = Vec::new();
+        for sampler in tree.tasks[task].samplers() {
+            let known = known_values(tree, sampler, estimate, contact)?;
+            out.extend(sample(sampler, &known, tree.probe.speed, rng)?);
+        }
+        Ok::<_, String>(out)
     };
-    // An anchored sampler starts where its anchor's first action touches the prior-mean world.
-    let anchor = match sampler.start {
-        StartSpec::Anchored { task } => match &tree.tasks[task].kind {
-            TaskKind::Lower {
-                sampler: anchor_sampler,
-                ..
-            } => {
-                let first = sample(anchor_sampler, None, tree.probe.speed, &mut rng)?;
-                first.first().map(|c| {
-                    let s = c.segment();
-                    let d = mean_world
-                        .observe(tree.probe.radius, &s)
-                        .map_or(c.max_length, |e| e.distance);
-                    [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
-                })
-            }
-            TaskKind::Higher { .. } => None,
-        },
-        _ => None,
-    };
-    let candidates = sample(sampler, anchor, tree.probe.speed, &mut rng)?;
+    let mut touched: Vec<Option<[f64; 3]>> = vec![None; tree.tasks.len()];
+    for anchor in tree.tasks[largest].anchors() {
+        let first = draw(anchor, &|_| None, &mut rng)?;
+        touched[anchor] = first.first().map(|c| {
+            let s = c.segment();
+            let d = mean_world
+                .observe(tree.probe.radius, &s)
+                .map_or(c.max_length, |e| e.distance);
+            [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
+        });
+    }
+    let candidates = draw(largest, &|a| touched.get(a).copied().flatten(), &mut rng)?;
     let executed = vec![false; candidates.len()];
     let params = &tree.tasks[largest].localizes;
     let predict_s = time(args.repeat, || {

@@ -12,7 +12,7 @@ pub fn summary(tree: &TaskTree) -> String {
         .tasks
         .iter()
         .filter_map(|t| match &t.kind {
-            TaskKind::Lower { sampler, .. } => Some(sampler.count),
+            TaskKind::Lower { .. } => Some(t.candidate_count()),
             TaskKind::Higher { .. } => None,
         })
         .collect();

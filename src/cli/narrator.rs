@@ -198,6 +198,13 @@ impl Observer for Narrator {
             } => println!(
                 "      - {task}[{index}] infeasible for the robot at step {step}: {reason}; trying the next best"
             ),
+            Event::Drawn { known, starts, .. } => println!(
+                "      drew {} candidates from {} sampler{}, aimed with {} values known at the start",
+                starts.len(),
+                known.len(),
+                if known.len() == 1 { "" } else { "s" },
+                known.iter().map(Vec::len).sum::<usize>()
+            ),
             Event::Relocated { step, at, .. } => println!(
                 "      @ before step {step} the backend says the probe is at [{:.3}, {:.3}, {:.3}]",
                 at[0], at[1], at[2]

@@ -572,9 +572,11 @@ fn process_backend(cmd: &str, timeout: f64, plan: &Plan) -> Result<Box<dyn Backe
     use seqasub::backend::protocol::{GuardName, ProbeInfo};
     // The guards the hierarchy's motions use (a flat or POMDP baseline's own motions are contacts).
     let mut guards = vec![GuardName::Contact];
-    let release = plan.tree.tasks.iter().any(|t| {
-        matches!(&t.kind, seqasub::tree::TaskKind::Lower { sampler, .. } if sampler.guard == seqasub::tree::Guard::Release)
-    });
+    let release = plan
+        .tree
+        .tasks
+        .iter()
+        .any(|t| t.samplers().iter().any(|s| s.guard == seqasub::tree::Guard::Release));
     if release
         && matches!(
             plan.policy,

@@ -30,8 +30,8 @@ use crate::belief::Belief;
 use crate::gain::Sensor;
 use crate::log::{CandidateScore, Event};
 use crate::motion::Motion;
-use crate::trajectory::{distance, sample};
-use crate::tree::{CostModel, Guard, StartSpec, TaskId, TaskKind, TaskTree, eval_vec};
+use crate::trajectory::distance;
+use crate::tree::{CostModel, Guard, TaskId, TaskKind, TaskTree, eval_vec};
 use crate::world::{Shared, World};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -131,9 +131,7 @@ impl Policy {
                     return cannot("the root task has no goal, and its values are costs to the goal".into());
                 }
                 for t in &tree.tasks {
-                    if let TaskKind::Lower { sampler, .. } = &t.kind
-                        && let StartSpec::Anchored { task } = sampler.start
-                    {
+                    if let Some(&task) = t.anchors().first() {
                         return cannot(format!(
                             "task `{}` starts at `{}`'s contact, an action set that only the hierarchy defines \
                              (the QMDP baseline is the paper's hand-table comparison)",
@@ -170,8 +168,8 @@ fn lower_tasks(tree: &TaskTree) -> Vec<TaskId> {
 /// The first lower-level task whose motions seek contact from starts of their own.
 fn first_seeking_task(tree: &TaskTree) -> Option<TaskId> {
     lower_tasks(tree).into_iter().find(|&t| match &tree.tasks[t].kind {
-        TaskKind::Lower { sampler, .. } => {
-            sampler.guard == Guard::Contact && !matches!(sampler.start, StartSpec::Anchored { .. })
+        TaskKind::Lower { samplers, .. } => {
+            samplers.iter().all(|s| s.guard == Guard::Contact) && tree.tasks[t].anchors().is_empty()
         }
         TaskKind::Higher { .. } => false,
     })
@@ -295,9 +293,11 @@ impl Interpreter<'_, '_> {
         let mut count = 0;
         let mut budget = 0;
         for &t in tasks {
-            if let TaskKind::Lower { sampler, .. } = &self.tree.tasks[t].kind {
-                count += sampler.count;
-                budget += self.tree.tasks[t].budget().unwrap_or(sampler.count).min(sampler.count);
+            let task = &self.tree.tasks[t];
+            if matches!(task.kind, TaskKind::Lower { .. }) {
+                let n = task.candidate_count();
+                count += n;
+                budget += task.budget().unwrap_or(n).min(n);
             }
         }
         (count, budget)
@@ -345,16 +345,13 @@ impl Interpreter<'_, '_> {
         let tree = self.tree;
         let task = first_seeking_task(tree).ok_or_else(|| RunError::Internal("dual-execution: no task".into()))?;
         let t = &tree.tasks[task];
-        let TaskKind::Lower { sampler, .. } = &t.kind else {
-            return Err(RunError::Internal("not a lower-level task".into()));
-        };
         self.ledger.task_order.push(t.name.clone());
         self.emit(Event::TaskEntered {
             task: t.name.clone(),
             depth: 0,
-            candidates: Some(sampler.count),
+            candidates: Some(t.candidate_count()),
         })?;
-        let candidates = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Internal)?;
+        let candidates = self.draw(task)?.map_err(RunError::Internal)?;
         let order = self.timed(|me| {
             let mean = me.assimilation.belief.mean();
             let world = World::new(tree, &mean);
@@ -375,7 +372,7 @@ impl Interpreter<'_, '_> {
             scored.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             scored
         });
-        let budget = t.budget().unwrap_or(sampler.count).min(sampler.count);
+        let budget = t.budget().unwrap_or(candidates.len()).min(candidates.len());
         let mut done = 0;
         let mut contact: Option<Motion> = None;
         for &(cost, index) in &order {
@@ -455,10 +452,8 @@ impl Interpreter<'_, '_> {
         let (_, budget) = self.totals(&tasks);
         let mut pool: Vec<(TaskId, Motion)> = Vec::new();
         for &t in &tasks {
-            if let TaskKind::Lower { sampler, .. } = &tree.tasks[t].kind {
-                let drawn = sample(sampler, None, tree.probe.speed, &mut self.rng).map_err(RunError::Internal)?;
-                pool.extend(drawn.into_iter().map(|c| (t, c)));
-            }
+            let drawn = self.draw(t)?.map_err(RunError::Internal)?;
+            pool.extend(drawn.into_iter().map(|c| (t, c)));
         }
         let goal = tree.tasks[tree.root]
             .goal()

@@ -20,8 +20,8 @@
 use super::{Interpreter, RunError};
 use crate::belief::gaussian_entropy;
 use crate::log::{ChildScore, Event};
-use crate::trajectory::distance;
-use crate::tree::{CostModel, Selection, StartSpec, TaskId, TaskKind, Termination};
+use crate::trajectory::{distance, known_values};
+use crate::tree::{CostModel, Selection, StartSpec, TaskId, TaskKind, Termination, eval_vec};
 use nalgebra::DMatrix;
 use rand::RngExt;
 
@@ -207,25 +207,48 @@ impl Interpreter<'_, '_> {
         match (&t.kind, t.cost) {
             (_, CostModel::Unit) => 1.0,
             (_, CostModel::Constant(c)) => c,
-            (TaskKind::Lower { sampler, .. }, CostModel::ExpectedActions) => (sampler.count as f64 + 1.0) / 2.0,
+            (TaskKind::Lower { .. }, CostModel::ExpectedActions) => (t.candidate_count() as f64 + 1.0) / 2.0,
             (TaskKind::Higher { children, .. }, CostModel::ExpectedActions) => (children.len() as f64 + 1.0) / 2.0,
-            (TaskKind::Lower { sampler, .. }, model @ (CostModel::PathLength | CostModel::Time)) => {
-                let start = match &sampler.start {
-                    StartSpec::Fixed(p) => Some(*p),
-                    StartSpec::Uniform { low, high } | StartSpec::Grid { low, high, .. } => Some([
-                        (low[0] + high[0]) / 2.0,
-                        (low[1] + high[1]) / 2.0,
-                        (low[2] + high[2]) / 2.0,
-                    ]),
-                    StartSpec::Linspace { from, .. } => Some(*from),
-                    StartSpec::Anchored { task } => self.planner.last_contact[*task],
-                };
-                let length = start.map_or(0.0, |s| distance(self.planner.probe, s)) + sampler.max_length / 2.0;
-                if model == CostModel::Time {
-                    length / sampler.speed.unwrap_or(self.tree.probe.speed)
-                } else {
-                    length
-                }
+            (TaskKind::Lower { samplers, .. }, model @ (CostModel::PathLength | CostModel::Time)) => {
+                // Each sampler's path from here to the middle of its starts, weighted by its
+                // share of the candidates; a start not known yet counts as no transfer.
+                let belief = &self.assimilation.belief;
+                let total = t.candidate_count().max(1) as f64;
+                samplers
+                    .iter()
+                    .map(|sampler| {
+                        let start = known_values(
+                            self.tree,
+                            sampler,
+                            |e| belief.expectation(|p| e.eval(p)),
+                            |a| self.planner.last_contact.get(a).copied().flatten(),
+                        )
+                        .ok()
+                        .map(|known| {
+                            // A segment of starts is entered at its first end.
+                            let points = match &sampler.start {
+                                StartSpec::Linspace { from, .. } => vec![from],
+                                other => other.points(),
+                            };
+                            let points: Vec<[f64; 3]> = points.iter().map(|p| eval_vec(p, &known)).collect();
+                            let n = points.len() as f64;
+                            let mut mid = [0.0; 3];
+                            for p in &points {
+                                for k in 0..3 {
+                                    mid[k] += p[k] / n;
+                                }
+                            }
+                            mid
+                        });
+                        let length = start.map_or(0.0, |s| distance(self.planner.probe, s)) + sampler.max_length / 2.0;
+                        let cost = if model == CostModel::Time {
+                            length / sampler.speed.unwrap_or(self.tree.probe.speed)
+                        } else {
+                            length
+                        };
+                        cost * sampler.count as f64 / total
+                    })
+                    .sum()
             }
             (TaskKind::Higher { children, .. }, CostModel::SumOfChildren | CostModel::PathLength | CostModel::Time) => {
                 children.iter().map(|&c| self.task_expected_cost(c)).sum()

@@ -26,7 +26,7 @@ use crate::gain::{Prepared, Sensor, centred_values};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
-use crate::trajectory::{action_cost, distance, sample};
+use crate::trajectory::{action_cost, distance, known_values, sample};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, TransferPlanner, World, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
@@ -777,7 +777,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let t = &self.tree.tasks[task];
         self.ledger.task_order.push(t.name.clone());
         let candidates = match &t.kind {
-            TaskKind::Lower { sampler, .. } => Some(sampler.count),
+            TaskKind::Lower { .. } => Some(t.candidate_count()),
             TaskKind::Higher { .. } => None,
         };
         self.emit(Event::TaskEntered {
@@ -807,6 +807,43 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             self.snapshot(&name);
         }
         Ok(succeeded)
+    }
+
+    /// Draw a lower-level task's candidates from all its samplers, in order, with what is known
+    /// now (the belief's estimates, the tasks' last contacts); a task whose samplers read any
+    /// is logged as `drawn`. The inner error says why the task cannot start.
+    pub(super) fn draw(&mut self, task: TaskId) -> Result<Result<Vec<Motion>, String>, RunError> {
+        let tree = self.tree;
+        let t = &tree.tasks[task];
+        let mut candidates = Vec::with_capacity(t.candidate_count());
+        let mut known = Vec::new();
+        for sampler in t.samplers() {
+            let belief = &self.assimilation.belief;
+            let values = known_values(
+                tree,
+                sampler,
+                |e| belief.expectation(|p| e.eval(p)),
+                |a| self.planner.last_contact.get(a).copied().flatten(),
+            );
+            let values = match values {
+                Ok(v) => v,
+                Err(message) => return Ok(Err(message)),
+            };
+            match sample(sampler, &values, tree.probe.speed, &mut self.rng) {
+                Ok(drawn) => candidates.extend(drawn),
+                Err(message) => return Ok(Err(message)),
+            }
+            known.push(values);
+        }
+        if known.iter().any(|k| !k.is_empty()) {
+            self.emit(Event::Drawn {
+                task: t.name.clone(),
+                known,
+                starts: candidates.iter().map(|c| c.start).collect(),
+                directions: candidates.iter().map(|c| c.direction).collect(),
+            })?;
+        }
+        Ok(Ok(candidates))
     }
 
     /// A threshold in the unit of the parameters it is about (mm for lengths, degrees for angles).
@@ -881,14 +918,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     fn execute_lower(&mut self, task: TaskId) -> Result<(bool, String, usize), RunError> {
         let tree = self.tree;
         let t = &tree.tasks[task];
-        let TaskKind::Lower { sampler, .. } = &t.kind else {
-            return Err(RunError::Internal("not a lower-level task".into()));
-        };
-        let anchor = match sampler.start {
-            crate::tree::StartSpec::Anchored { task: a } => self.planner.last_contact[a],
-            _ => None,
-        };
-        let candidates = match sample(sampler, anchor, tree.probe.speed, &mut self.rng) {
+        let candidates = match self.draw(task)? {
             Ok(c) => c,
             Err(message) => return Ok((false, message, 0)),
         };

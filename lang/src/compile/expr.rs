@@ -4,7 +4,7 @@
 use super::Compiler;
 use crate::diagnostics::{Problem, Span, UnitHint, suggest};
 use crate::syntax::ast::{self, BinaryOp, ExprKind};
-use crate::tree::{Dimension, Expr};
+use crate::tree::{Dimension, Expr, Known};
 use std::fmt;
 
 /// A physical dimension as exponents of length, angle and time.
@@ -162,7 +162,7 @@ fn fold2(a: Expr, b: Expr, f: fn(f64, f64) -> f64, make: fn(Box<Expr>, Box<Expr>
 /// The first name an expression refers to, as written.
 pub fn first_name(e: &ast::Expr) -> Option<&ast::Ident> {
     match &e.kind {
-        ExprKind::Number { .. } | ExprKind::Text(_) => None,
+        ExprKind::Number { .. } | ExprKind::Text(_) | ExprKind::Contact(_) => None,
         ExprKind::Name(ident) => Some(ident),
         ExprKind::Neg(a) => first_name(a),
         ExprKind::Binary(_, a, b) => first_name(a).or_else(|| first_name(b)),
@@ -244,8 +244,24 @@ impl Compiler<'_> {
                 }
             }
             ExprKind::Name(ident) => {
+                let outside_estimate = self.plan.as_ref().is_some_and(|p| !p.in_estimate);
                 if let Some(value) = self.lets.get(ident.name.as_str()) {
-                    return value.clone();
+                    let value = value.clone()?;
+                    let depends = match &value {
+                        Value::Scalar(x, _) => first_param(x),
+                        Value::Vector(items) => items.iter().find_map(|(x, _)| first_param(x)),
+                    };
+                    if outside_estimate && let Some(param) = depends {
+                        let param = self.param_names.get(param).cloned().unwrap_or_default();
+                        return self.fail(
+                            Problem::NeedsEstimate {
+                                name: ident.name.clone(),
+                                param,
+                            },
+                            ident.span,
+                        );
+                    }
+                    return Some(value);
                 }
                 if self.let_names.contains(ident.name.as_str()) && !self.param_index.contains_key(ident.name.as_str()) {
                     return self.fail(
@@ -258,6 +274,15 @@ impl Compiler<'_> {
                 let index = self.param_ref(ident)?;
                 if self.param_failed.get(index).copied().unwrap_or(false) {
                     return None;
+                }
+                if outside_estimate {
+                    return self.fail(
+                        Problem::NeedsEstimate {
+                            name: ident.name.clone(),
+                            param: ident.name.clone(),
+                        },
+                        ident.span,
+                    );
                 }
                 Some(Value::Scalar(
                     Expr::Param(index),
@@ -353,8 +378,92 @@ impl Compiler<'_> {
                 }
                 ok.then_some(Value::Vector(out))
             }
+            ExprKind::Call(function, args) if function.name == "estimate" => self.estimate(args, e.span),
             ExprKind::Call(function, args) => self.call(function, args, e.span),
+            ExprKind::Contact(task) => {
+                let Some(plan) = self.plan.as_mut().filter(|p| !p.in_estimate) else {
+                    let inside = self.plan.is_some();
+                    return self.fail(
+                        Problem::NotKnownHere {
+                            what: format!("`{}.contact`", task.name),
+                            inside,
+                        },
+                        e.span,
+                    );
+                };
+                let mut out = Vec::new();
+                for axis in 0..3 {
+                    let slot = plan.known.len();
+                    plan.known.push(Known::Contact { task: usize::MAX, axis });
+                    plan.anchors.push((slot, task.clone()));
+                    out.push((Expr::Param(slot), DimOrAny::Is(Dim::LENGTH)));
+                }
+                self.within_known(e.span)?;
+                Some(Value::Vector(out))
+            }
         }
+    }
+
+    /// `estimate(EXPR)`: the posterior mean of an expression of the parameters when the task
+    /// starts, a slot of the sampler's known quantities per component that is not a constant.
+    fn estimate(&mut self, args: &[ast::Expr], span: Span) -> Option<Value> {
+        match &mut self.plan {
+            Some(plan) if !plan.in_estimate => plan.in_estimate = true,
+            other => {
+                let inside = other.is_some();
+                return self.fail(
+                    Problem::NotKnownHere {
+                        what: "`estimate(..)`".into(),
+                        inside,
+                    },
+                    span,
+                );
+            }
+        }
+        let value = if args.len() == 1 {
+            self.lower_part(&args[0])
+        } else {
+            self.report(
+                Problem::WrongArity {
+                    function: "estimate".into(),
+                    expected: "one argument",
+                    found: args.len(),
+                },
+                span,
+            );
+            None
+        };
+        let plan = self.plan.as_mut()?;
+        plan.in_estimate = false;
+        let mut slot = |x: Expr| match x {
+            Expr::Const(_) => x,
+            x => {
+                plan.known.push(Known::Estimate(x));
+                Expr::Param(plan.known.len() - 1)
+            }
+        };
+        let out = match value? {
+            Value::Scalar(x, d) => Value::Scalar(slot(x), d),
+            Value::Vector(items) => Value::Vector(items.into_iter().map(|(x, d)| (slot(x), d)).collect()),
+        };
+        self.within_known(span)?;
+        Some(out)
+    }
+
+    /// A sampler reads at most `MAX_KNOWN` quantities.
+    fn within_known(&mut self, span: Span) -> Option<()> {
+        let n = self.plan.as_ref().map_or(0, |p| p.known.len());
+        if n > super::MAX_KNOWN {
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the quantities a sampler reads when its task starts",
+                    value: n as f64,
+                    limit: super::MAX_KNOWN as u64,
+                },
+                span,
+            );
+        }
+        Some(())
     }
 
     fn binary(
@@ -410,7 +519,7 @@ impl Compiler<'_> {
     fn call(&mut self, function: &ast::Ident, args: &[ast::Expr], span: Span) -> Option<Value> {
         let name = function.name.as_str();
         if !FUNCTIONS.contains(&name) {
-            let suggestion = suggest(name, FUNCTIONS.iter().copied());
+            let suggestion = suggest(name, FUNCTIONS.iter().copied().chain(["estimate"]));
             return self.fail(
                 Problem::UnknownFunction {
                     name: name.to_string(),

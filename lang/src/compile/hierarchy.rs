@@ -32,7 +32,6 @@ pub(super) fn check(
         reached: vec![false; n],
         localizes: vec![None; n],
         requires: Vec::new(),
-        anchors: vec![None; n],
     };
     h.check_kinds();
     h.link_children();
@@ -103,8 +102,6 @@ struct Hierarchy<'c, 'a, 'p, 'i> {
     localizes: Vec<Option<Vec<ParamId>>>,
     /// For each task, for each child, the siblings that child waits for (anchors).
     requires: Vec<Vec<Vec<usize>>>,
-    /// The anchor task of each anchored start.
-    anchors: Vec<Option<usize>>,
 }
 
 impl Hierarchy<'_, '_, '_, '_> {
@@ -349,64 +346,86 @@ impl Hierarchy<'_, '_, '_, '_> {
         chain
     }
 
-    /// Anchored starts: the anchor is a known lower-level task other than the task itself, and the
-    /// anchored task's branch waits for the anchor's branch at their lowest common ancestor.
+    /// Contact points read by samplers (`T.contact`): the anchor is a known lower-level task
+    /// other than the task itself, and the reading task's branch waits for the anchor's branch
+    /// at their lowest common ancestor. Each sampler's `Known::Contact` slots get the anchor's id.
     fn resolve_anchors(&mut self) {
         self.requires = self.children.iter().map(|ch| vec![Vec::new(); ch.len()]).collect();
         for t in 0..self.pending.len() {
-            let Some((_, Some(name))) = self.pending[t].sampler.clone() else {
-                continue;
-            };
-            let Some(&a) = self.index.get(name.name.as_str()) else {
-                self.unknown_task(name);
-                continue;
-            };
-            if !self.pending[a].has_actions {
-                self.report(
-                    Problem::AnchorNotLower {
-                        anchor: name.name.clone(),
-                    },
-                    name.span,
-                );
-                continue;
+            // One resolution per place a name is written (its three coordinates share it).
+            let mut names: Vec<crate::syntax::ast::Ident> = Vec::new();
+            for (_, anchors) in self.pending[t].samplers.iter().flatten() {
+                for (_, name) in anchors {
+                    if !names.iter().any(|n| n.span == name.span) {
+                        names.push(name.clone());
+                    }
+                }
             }
-            if a == t {
-                let problem = Problem::AnchorNotBefore {
-                    task: self.name(t),
-                    anchor: name.name.clone(),
-                    reason: "a task cannot start at its own contact".into(),
+            for name in names {
+                let Some(a) = self.resolve_anchor(t, &name) else {
+                    continue;
                 };
-                self.report(problem, name.span);
-                continue;
+                for (sampler, anchors) in self.pending[t].samplers.iter_mut().flatten() {
+                    for (slot, written) in anchors.iter() {
+                        if written.span == name.span
+                            && let Some(Known::Contact { task, .. }) = sampler.known.get_mut(*slot)
+                        {
+                            *task = a;
+                        }
+                    }
+                }
             }
-            if !self.reached[t] || !self.reached[a] {
-                continue;
-            }
-            let chain_t = self.ancestors(t);
-            let chain_a = self.ancestors(a);
-            let Some(lca_pos) = chain_t.iter().position(|x| chain_a.contains(x)) else {
-                continue;
-            };
-            let lca = chain_t[lca_pos];
-            let Some(pos_a) = chain_a.iter().position(|x| *x == lca) else {
-                continue;
-            };
-            // One task contains the other: it has actions and children, a mixed task already
-            // reported (regression: this underflowed the index of the branch below the ancestor).
-            if lca_pos == 0 || pos_a == 0 {
-                continue;
-            }
-            let branch_t = chain_t[lca_pos - 1];
-            let branch_a = chain_a[pos_a - 1];
-            let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
-            let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
-            if let (Some(it), Some(ia)) = (index_t, index_a)
-                && !self.requires[lca][it].contains(&ia)
-            {
-                self.requires[lca][it].push(ia);
-            }
-            self.anchors[t] = Some(a);
         }
+    }
+
+    /// The task an anchor name of task `t` refers to, its branch's wait recorded; `None` when it
+    /// was reported (or cannot be placed because of another error).
+    fn resolve_anchor(&mut self, t: usize, name: &crate::syntax::ast::Ident) -> Option<usize> {
+        let Some(&a) = self.index.get(name.name.as_str()) else {
+            self.unknown_task(name);
+            return None;
+        };
+        if !self.pending[a].has_actions {
+            self.report(
+                Problem::AnchorNotLower {
+                    anchor: name.name.clone(),
+                },
+                name.span,
+            );
+            return None;
+        }
+        if a == t {
+            let problem = Problem::AnchorNotBefore {
+                task: self.name(t),
+                anchor: name.name.clone(),
+                reason: "a task cannot start at its own contact".into(),
+            };
+            self.report(problem, name.span);
+            return None;
+        }
+        if !self.reached[t] || !self.reached[a] {
+            return None;
+        }
+        let chain_t = self.ancestors(t);
+        let chain_a = self.ancestors(a);
+        let lca_pos = chain_t.iter().position(|x| chain_a.contains(x))?;
+        let lca = chain_t[lca_pos];
+        let pos_a = chain_a.iter().position(|x| *x == lca)?;
+        // One task contains the other: it has actions and children, a mixed task already
+        // reported (regression: this underflowed the index of the branch below the ancestor).
+        if lca_pos == 0 || pos_a == 0 {
+            return None;
+        }
+        let branch_t = chain_t[lca_pos - 1];
+        let branch_a = chain_a[pos_a - 1];
+        let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
+        let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
+        if let (Some(it), Some(ia)) = (index_t, index_a)
+            && !self.requires[lca][it].contains(&ia)
+        {
+            self.requires[lca][it].push(ia);
+        }
+        Some(a)
     }
 
     /// No two branches wait for each other.
@@ -435,12 +454,21 @@ impl Hierarchy<'_, '_, '_, '_> {
             let until = p.until.into_iter().map(|(t, _)| t).collect();
             let localizes = self.localizes[i].clone().unwrap_or_default();
             let kind = if p.has_actions {
-                let (mut sampler, _) = p.sampler?;
-                if let StartSpec::Anchored { task } = &mut sampler.start {
-                    *task = self.anchors[i]?;
+                let mut samplers = Vec::with_capacity(p.samplers.len());
+                for pending in p.samplers {
+                    let (mut sampler, _) = pending?;
+                    // An anchor that did not resolve was reported.
+                    if sampler
+                        .known
+                        .iter()
+                        .any(|k| matches!(k, Known::Contact { task, .. } if *task == usize::MAX))
+                    {
+                        return None;
+                    }
+                    (sampler.noise, sampler.miss) = p.sensor;
+                    samplers.push(sampler);
                 }
-                (sampler.noise, sampler.miss) = p.sensor;
-                TaskKind::Lower { sampler, goal: p.goal }
+                TaskKind::Lower { samplers, goal: p.goal }
             } else {
                 TaskKind::Higher {
                     children: self.children[i].iter().map(|(ch, _)| *ch).collect(),

@@ -22,6 +22,10 @@ pub const MAX_HORIZON: u64 = 16;
 pub const MAX_POMDP_CHILDREN: usize = 12;
 /// The most tasks a file may declare (the hierarchy checks recurse over the tree).
 pub const MAX_TASKS: usize = 1000;
+/// The most samplers (`actions N { .. }` blocks) one task may have.
+pub const MAX_SAMPLERS: usize = 64;
+/// The most quantities (`estimate(..)` components, `T.contact` coordinates) one sampler may read.
+pub const MAX_KNOWN: usize = 256;
 /// The most world parameters a file may declare (every particle holds one value of each, and the
 /// belief's covariance is their square).
 pub const MAX_PARAMETERS: usize = 64;
@@ -192,7 +196,23 @@ pub(crate) struct Compiler<'a> {
     let_names: std::collections::HashSet<&'a str>,
     /// The `let`s lowered so far (`None`: it had an error, and its uses report nothing more).
     lets: HashMap<&'a str, Option<expr::Value>>,
+    /// While a sampler's starts and `toward` target are lowered: what they read when the task
+    /// starts (`estimate(..)`, `T.contact`).
+    plan: Option<Plan>,
 }
+
+/// The quantities a sampler reads when its task starts, collected while its points are lowered.
+#[derive(Default)]
+struct Plan {
+    known: Vec<Known>,
+    /// The slot of each `T.contact` coordinate and the task it names, resolved with the hierarchy.
+    anchors: Vec<(usize, ast::Ident)>,
+    /// Inside `estimate(..)`, where the world parameters may be read.
+    in_estimate: bool,
+}
+
+/// A sampler after its own clauses are lowered, with the `T.contact` names it reads.
+type PendingSampler = (Sampler, Vec<(usize, ast::Ident)>);
 
 /// A task after its own clauses are lowered, before the hierarchy is checked.
 struct Pending<'a> {
@@ -203,7 +223,8 @@ struct Pending<'a> {
     children: Option<Vec<&'a ast::Ident>>,
     select: Option<Selection>,
     goal: Option<VecExpr>,
-    sampler: Option<(Sampler, Option<&'a ast::Ident>)>,
+    /// One entry per `actions` block, `None` where it had an error.
+    samplers: Vec<Option<PendingSampler>>,
     has_actions: bool,
     /// The task's own sensor noise and miss probability (`sensor { .. }`), each else the probe's.
     sensor: (Option<f64>, Option<f64>),
@@ -1258,13 +1279,15 @@ impl<'a> Compiler<'a> {
             children: None,
             select: None,
             goal: None,
-            sampler: None,
+            samplers: Vec::new(),
             has_actions: false,
             sensor: (None, None),
         };
         let mut seen: HashMap<&'static str, Span> = HashMap::new();
         for clause in &decl.clauses {
-            if let Some(first) = seen.get(clause.name()) {
+            if let Some(first) = seen.get(clause.name())
+                && !matches!(clause, Clause::Actions { .. })
+            {
                 let first = *first;
                 self.diagnostics.push(
                     Diagnostic::new(Problem::DuplicateClause { clause: clause.name() }, clause.keyword())
@@ -1303,10 +1326,33 @@ impl<'a> Compiler<'a> {
                     motion,
                 } => {
                     p.has_actions = true;
-                    p.sampler = self.sampler(&decl.name.name, *keyword, count, start, motion);
+                    if p.samplers.len() == MAX_SAMPLERS {
+                        self.report(
+                            Problem::OverLimit {
+                                what: "the number of samplers of a task",
+                                value: (MAX_SAMPLERS + 1) as f64,
+                                limit: MAX_SAMPLERS as u64,
+                            },
+                            *keyword,
+                        );
+                        continue;
+                    }
+                    let sampler = self.sampler(&decl.name.name, *keyword, count, start, motion);
+                    p.samplers.push(sampler);
                 }
                 Clause::Sensor { fields, .. } => p.sensor = self.task_sensor(fields),
             }
+        }
+        let total: usize = p.samplers.iter().flatten().map(|(s, _)| s.count).sum();
+        if total as u64 > MAX_ACTIONS {
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of candidate actions of a task (all its samplers')",
+                    value: total as f64,
+                    limit: MAX_ACTIONS,
+                },
+                decl.name.span,
+            );
         }
         p
     }
@@ -1486,7 +1532,7 @@ impl<'a> Compiler<'a> {
         count: &'a ast::Expr,
         starts: &'a [ast::StartDecl],
         motions: &'a [ast::MotionDecl],
-    ) -> Option<(Sampler, Option<&'a ast::Ident>)> {
+    ) -> Option<PendingSampler> {
         let count = self
             .count(count, "the number of actions", MAX_ACTIONS)
             .map(|n| n as usize);
@@ -1529,84 +1575,31 @@ impl<'a> Compiler<'a> {
                 keyword,
             );
         };
-        let mut anchor = None;
-        let start_spec = match &start.kind {
-            StartKind::Anchor(name) => {
-                anchor = Some(name);
-                Some(StartSpec::Anchored { task: usize::MAX })
-            }
-            StartKind::Fixed(e) => self.const_vec3(e, "a start point", Dim::LENGTH).map(StartSpec::Fixed),
-            StartKind::Uniform(a, b) => {
-                let low = self.const_vec3(a, "a corner of the start box", Dim::LENGTH);
-                let high = self.const_vec3(b, "a corner of the start box", Dim::LENGTH);
-                let (low, high) = (low?, high?);
-                if (0..3).any(|i| low[i] > high[i]) {
-                    return self.fail(
-                        Problem::OutOfRange {
-                            what: "the upper corner of the start box",
-                            value: high[0],
-                            range: "at or above the lower corner in x, y and z",
-                        },
-                        b.span,
-                    );
-                }
-                Some(StartSpec::Uniform { low, high })
-            }
-            StartKind::Linspace(a, b) => {
-                let from = self.const_vec3(a, "an end of the start segment", Dim::LENGTH);
-                let to = self.const_vec3(b, "an end of the start segment", Dim::LENGTH);
-                Some(StartSpec::Linspace { from: from?, to: to? })
-            }
-            StartKind::Grid(a, b, counts) => {
-                let low = self.const_vec3(a, "a corner of the start grid", Dim::LENGTH);
-                let high = self.const_vec3(b, "a corner of the start grid", Dim::LENGTH);
-                let n = self.const_vec3(counts, "the grid's counts", Dim::NONE);
-                let n = n?;
-                let mut grid = [1u32; 3];
-                for i in 0..3 {
-                    if n[i].fract() != 0.0 {
-                        return self.fail(
-                            Problem::NotInteger {
-                                what: "a grid count",
-                                value: n[i],
-                            },
-                            counts.span,
-                        );
-                    }
-                    if n[i] < 1.0 {
-                        return self.fail(
-                            Problem::NotPositive {
-                                what: "a grid count",
-                                value: n[i],
-                            },
-                            counts.span,
-                        );
-                    }
-                    if n[i] > MAX_ACTIONS as f64 {
-                        return self.fail(
-                            Problem::OverLimit {
-                                what: "a grid count",
-                                value: n[i],
-                                limit: MAX_ACTIONS,
-                            },
-                            counts.span,
-                        );
-                    }
-                    grid[i] = n[i] as u32;
-                }
-                Some(StartSpec::Grid {
-                    low: low?,
-                    high: high?,
-                    counts: grid,
-                })
-            }
+        // Grid counts, lengths and speeds are known before the run; the points and a `toward`
+        // target may read what is known when the task starts.
+        let grid = match &start.kind {
+            StartKind::Grid(_, _, counts) => self.grid_counts(counts),
+            _ => Some([1; 3]),
         };
-        let direction = self.direction(&motion.direction);
         let max_length = self.positive(&motion.max_length, "the maximum length of a motion", Dim::LENGTH);
         let speed = match &motion.speed {
             Some(e) => self.positive(e, "a motion's speed", Dim::SPEED).map(Some),
             None => Some(None),
         };
+        let plain_direction = match &motion.direction {
+            DirectionDecl::Toward(_) => None,
+            other => Some(self.direction(other)),
+        };
+        self.plan = Some(Plan::default());
+        let start_spec = self.start(&start.kind, grid);
+        let direction = match (&motion.direction, plain_direction) {
+            (_, Some(direction)) => direction,
+            (DirectionDecl::Toward(target), None) => self
+                .vec3(target, "the point a motion heads toward", Dim::LENGTH)
+                .map(DirectionSpec::Toward),
+            (_, None) => None,
+        };
+        let plan = self.plan.take().unwrap_or_default();
         let guard = match motion.guard {
             GuardDecl::Contact => Guard::Contact,
             GuardDecl::Release => Guard::Release,
@@ -1614,6 +1607,7 @@ impl<'a> Compiler<'a> {
         Some((
             Sampler {
                 count: count?,
+                known: plan.known,
                 start: start_spec?,
                 direction: direction?,
                 guard,
@@ -1622,13 +1616,92 @@ impl<'a> Compiler<'a> {
                 noise: None,
                 miss: None,
             },
-            anchor,
+            plan.anchors,
         ))
+    }
+
+    /// The start of a sampler, its points lowered with `self.plan` active.
+    fn start(&mut self, kind: &'a StartKind, grid: Option<[u32; 3]>) -> Option<StartSpec> {
+        match kind {
+            StartKind::Fixed(e) => self.vec3(e, "a start point", Dim::LENGTH).map(StartSpec::Fixed),
+            StartKind::Uniform(a, b) => {
+                let low = self.vec3(a, "a corner of the start box", Dim::LENGTH);
+                let high = self.vec3(b, "a corner of the start box", Dim::LENGTH);
+                let (low, high) = (low?, high?);
+                if let Some(axis) =
+                    (0..3).find(|&i| matches!((low[i].as_const(), high[i].as_const()), (Some(l), Some(h)) if l > h))
+                {
+                    return self.fail(
+                        Problem::OutOfRange {
+                            what: "the upper corner of the start box",
+                            value: high[axis].as_const().unwrap_or(f64::NAN),
+                            range: "at or above the lower corner in x, y and z",
+                        },
+                        b.span,
+                    );
+                }
+                Some(StartSpec::Uniform { low, high })
+            }
+            StartKind::Linspace(a, b) => {
+                let from = self.vec3(a, "an end of the start segment", Dim::LENGTH);
+                let to = self.vec3(b, "an end of the start segment", Dim::LENGTH);
+                Some(StartSpec::Linspace { from: from?, to: to? })
+            }
+            StartKind::Grid(a, b, _) => {
+                let low = self.vec3(a, "a corner of the start grid", Dim::LENGTH);
+                let high = self.vec3(b, "a corner of the start grid", Dim::LENGTH);
+                Some(StartSpec::Grid {
+                    low: low?,
+                    high: high?,
+                    counts: grid?,
+                })
+            }
+        }
+    }
+
+    /// The counts per axis of a start grid.
+    fn grid_counts(&mut self, counts: &'a ast::Expr) -> Option<[u32; 3]> {
+        let n = self.const_vec3(counts, "the grid's counts", Dim::NONE)?;
+        let mut grid = [1u32; 3];
+        for i in 0..3 {
+            if n[i].fract() != 0.0 {
+                return self.fail(
+                    Problem::NotInteger {
+                        what: "a grid count",
+                        value: n[i],
+                    },
+                    counts.span,
+                );
+            }
+            if n[i] < 1.0 {
+                return self.fail(
+                    Problem::NotPositive {
+                        what: "a grid count",
+                        value: n[i],
+                    },
+                    counts.span,
+                );
+            }
+            if n[i] > MAX_ACTIONS as f64 {
+                return self.fail(
+                    Problem::OverLimit {
+                        what: "a grid count",
+                        value: n[i],
+                        limit: MAX_ACTIONS,
+                    },
+                    counts.span,
+                );
+            }
+            grid[i] = n[i] as u32;
+        }
+        Some(grid)
     }
 
     fn direction(&mut self, decl: &'a DirectionDecl) -> Option<DirectionSpec> {
         match decl {
             DirectionDecl::Down => Some(DirectionSpec::Fixed([0.0, 0.0, -1.0])),
+            // Lowered by `sampler`, with what the task knows when it starts.
+            DirectionDecl::Toward(_) => None,
             DirectionDecl::Up => Some(DirectionSpec::Fixed([0.0, 0.0, 1.0])),
             DirectionDecl::Vector(e) => {
                 let v = self.const_vec3(e, "a direction", Dim::NONE)?;

@@ -52,6 +52,8 @@ pub enum ExprKind {
     Vector(Vec<Expr>),
     /// A quoted text (a solid's `file`), without its quotes.
     Text(String),
+    /// Where a task last touched: `Detect_Z.contact`.
+    Contact(Ident),
 }
 
 /// A `key value` field of a section (probe, belief, box, pomdp options).
@@ -244,7 +246,6 @@ pub struct StartDecl {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum StartKind {
-    Anchor(Ident),
     Fixed(Expr),
     Uniform(Expr, Expr),
     Linspace(Expr, Expr),
@@ -269,6 +270,7 @@ pub enum DirectionDecl {
     HeadingUniform(Expr, Expr),
     HeadingLinspace(Expr, Expr),
     Cone { axis: Box<DirectionDecl>, half_angle: Expr },
+    Toward(Expr),
     Vector(Expr),
 }
 

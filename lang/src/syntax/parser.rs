@@ -131,6 +131,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::field_word
                     | Rule::sensor_kw
                     | Rule::let_kw
+                    | Rule::toward_kw
                     | Rule::pomdp_key
             )
         })
@@ -212,7 +213,9 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::expr | Rule::operand | Rule::quantity | Rule::number | Rule::call | Rule::vector => "an expression",
         Rule::infix | Rule::add | Rule::sub | Rule::mul | Rule::div => "an operator",
         Rule::unit => "a unit",
-        Rule::direction | Rule::dir_vector => "a direction (`down`, `up`, `heading ...`, `cone(...)` or a vector)",
+        Rule::direction | Rule::dir_vector | Rule::dir_toward | Rule::toward_kw => {
+            "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)"
+        }
         Rule::guard => "`until contact` or `until release`",
         Rule::start => "a start (`at`, `uniform`, `linspace`, `grid`)",
         Rule::term => "a termination term (`std`, `entropy`, `p`, `budget`, `gain`)",
@@ -594,7 +597,6 @@ fn build_start(pair: Pair<Rule>) -> StartDecl {
     let rule = spec.as_rule();
     let mut inner = spec.into_inner();
     let kind = match rule {
-        Rule::start_anchor => StartKind::Anchor(ident(next(&mut inner))),
         Rule::start_fixed => StartKind::Fixed(build_expr(next(&mut inner))),
         Rule::start_uniform => StartKind::Uniform(build_expr(next(&mut inner)), build_expr(next(&mut inner))),
         Rule::start_linspace => StartKind::Linspace(build_expr(next(&mut inner)), build_expr(next(&mut inner))),
@@ -624,6 +626,11 @@ fn build_direction(pair: Pair<Rule>) -> DirectionDecl {
                 next(&mut pair.into_inner())
             };
             DirectionDecl::Vector(build_expr(expr))
+        }
+        Rule::dir_toward => {
+            let mut inner = pair.into_inner();
+            let _keyword = next(&mut inner);
+            DirectionDecl::Toward(build_expr(next(&mut inner)))
         }
         Rule::dir_heading => {
             let angle = next(&mut pair.into_inner());
@@ -794,6 +801,10 @@ fn build_operand(pair: Pair<Rule>) -> Expr {
         },
         Rule::vector => Expr {
             kind: ExprKind::Vector(pair.into_inner().map(build_expr).collect()),
+            span: pair_span,
+        },
+        Rule::contact_ref => Expr {
+            kind: ExprKind::Contact(ident(next(&mut pair.into_inner()))),
             span: pair_span,
         },
         _ => {
