@@ -2,7 +2,8 @@
 //! binary (`seqasub run --format json`): the shelf's six parameters within 5 mm in at least 19
 //! runs; the mug's position within 5 mm and its handle's angle within 3 deg in at least 19; the
 //! bracket's position within 5 mm and every angle within 2 deg, and its goal within 1 cm, in at
-//! least 18. Mesh files that are missing or that changed since a log was written are refused.
+//! least 18; the yawed box's position within 3 mm and its yaw within 1 deg in at least 19, its
+//! touches aimed with `estimate(..)` from four samplers of one task. Mesh files that are missing or that changed since a log was written are refused.
 
 mod common;
 
@@ -53,6 +54,13 @@ fn the_mug_and_its_handle() {
     let within = [("x", 0.005), ("y", 0.005), ("phi", 3.0)];
     let (good, _) = accurate_runs("hierarchies/mug.hier", &within, &["phi"]);
     assert!(good >= 19, "{good} of 20 runs within 5 mm and 3 deg");
+}
+
+#[test]
+fn the_yawed_box_by_its_sides() {
+    let within = [("x", 0.003), ("y", 0.003), ("theta", 1.0)];
+    let (good, _) = accurate_runs("hierarchies/yawed_box.hier", &within, &["theta"]);
+    assert!(good >= 19, "{good} of 20 runs within 3 mm and 1 deg");
 }
 
 #[test]
