@@ -824,3 +824,143 @@ fn starts_read_the_estimate_and_the_contact_when_the_task_starts() {
     assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The diagnostics of `seqasub check --format json` on a file.
+fn diagnostics_of(path: &std::path::Path) -> Vec<serde_json::Value> {
+    let o = seqasub(&["check", "--format", "json", &path.display().to_string()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    let v = json(&o);
+    v[0]["diagnostics"].as_array().expect("diagnostics").clone()
+}
+
+/// Every misspelling a new user made gets the right suggestion, the error names what was really
+/// found, and a file with one syntax error in each of three tasks reports three.
+#[test]
+fn misspellings_get_the_right_suggestion() {
+    let dir = temp_dir("misspelt");
+    let cases: &[(&str, &str, &str, &str, &str)] = &[
+        // file, text, misspelt, what the message names, the help
+        (
+            "hand_table",
+            "  noise 2 mm ",
+            "  nosie 2 mm ",
+            "`nosie`",
+            "did you mean `noise`?",
+        ),
+        (
+            "hand_table",
+            "or budget 10",
+            "or budgt 10",
+            "found `budgt`",
+            "did you mean `budget`?",
+        ),
+        (
+            "hand_table",
+            "size [1.6 m",
+            "size [1.6 m * cosine(0)",
+            "`cosine`",
+            "did you mean `cos`?",
+        ),
+        (
+            "hand_table",
+            "move down until",
+            "move downward until",
+            "found `downward`",
+            "did you mean `down`?",
+        ),
+        (
+            "hand_table",
+            "goal reach",
+            "goal press",
+            "expected `reach`, found `press`",
+            "",
+        ),
+        (
+            "hand_table",
+            "until contact within",
+            "until contacts within",
+            "found `contacts`",
+            "did you mean `contact`?",
+        ),
+        (
+            "hand_table",
+            "select greedy",
+            "select greedi",
+            "found `greedi`",
+            "did you mean `greedy`?",
+        ),
+        (
+            "hand_table",
+            "  children Detect_Z",
+            "  chidren Detect_Z",
+            "found `chidren`",
+            "did you mean `children`?",
+        ),
+        (
+            "hand_table",
+            "box table",
+            "bx table",
+            "found `bx`",
+            "did you mean `box`?",
+        ),
+        (
+            "hand_table",
+            "particles 1000",
+            "particle 1000",
+            "`particle`",
+            "did you mean `particles`?",
+        ),
+        (
+            "hand_table",
+            "cost path_length",
+            "cost path_lenght",
+            "found `path_lenght`",
+            "did you mean `path_length`?",
+        ),
+        (
+            "peg_in_hole",
+            "until release",
+            "until relase",
+            "found `relase`",
+            "did you mean `release`?",
+        ),
+        (
+            "peg_in_hole",
+            "  localizes x, y, w, l\n",
+            "",
+            "has no `localizes`",
+            "add `localizes x, y, w, l`",
+        ),
+        (
+            "bracket_6dof",
+            "until std(roll, pitch) < 0.8 deg",
+            "until std(x, psi) < 3 mm",
+            "over `x` (a length) and `psi` (an angle)",
+            "`std(x) < 3 mm and std(psi) < 1 deg`",
+        ),
+    ];
+    for (file, text, misspelt, message, help) in cases {
+        let shipped = std::fs::read_to_string(format!("hierarchies/{file}.hier")).expect("the file");
+        let bad = shipped.replacen(text, misspelt, 1);
+        assert_ne!(bad, shipped, "{text}");
+        let path = dir.join("bad.hier");
+        std::fs::write(&path, bad).expect("write");
+        let d = diagnostics_of(&path);
+        assert_eq!(d.len(), 1, "{misspelt}: {d:#?}");
+        let got = d[0]["message"].as_str().unwrap_or_default();
+        assert!(got.contains(message), "{misspelt}: {got}");
+        let got_help = d[0]["help"].as_str().unwrap_or_default();
+        assert!(got_help.contains(help), "{misspelt}: {got_help}");
+    }
+    // British spelling is the same word.
+    let shipped = std::fs::read_to_string("hierarchies/hand_table.hier").expect("the file");
+    let path = dir.join("british.hier");
+    std::fs::write(&path, shipped.replace("localizes z", "localises z")).expect("write");
+    let o = seqasub(&["check", &path.display().to_string()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+
+    let d = diagnostics_of(std::path::Path::new("tests/data/err/one_error_per_task.hier"));
+    let lines: Vec<u64> = d.iter().map(|d| d["line"].as_u64().expect("a line")).collect();
+    assert_eq!(lines, [16, 22, 26], "one error in each task: {d:#?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -40,6 +40,8 @@ pub(crate) enum Problem {
     Syntax {
         expected: Vec<String>,
         found: String,
+        /// The expected word closest to what was found, when one is close.
+        suggestion: Option<String>,
     },
     TooDeep {
         limit: usize,
@@ -67,6 +69,8 @@ pub(crate) enum Problem {
         section: &'static str,
         field: String,
         known: &'static [&'static str],
+        /// The known field closest to it, when one is close.
+        suggestion: Option<String>,
     },
     DuplicateParameter {
         name: String,
@@ -103,7 +107,7 @@ pub(crate) enum Problem {
     MissingField {
         owner: String,
         field: &'static str,
-        example: &'static str,
+        example: String,
     },
     HierarchyCycle {
         path: Vec<String>,
@@ -192,6 +196,15 @@ pub(crate) enum Problem {
     NotConstant {
         what: &'static str,
         param: String,
+    },
+    /// One threshold over parameters of different dimensions.
+    MixedDimensions {
+        /// `std`, `entropy` or `p`.
+        term: &'static str,
+        first: (String, String),
+        other: (String, String),
+        /// How to write the two thresholds apart.
+        example: String,
     },
     /// A parameter read outside `estimate(..)` in a sampler's points.
     NeedsEstimate {
@@ -503,6 +516,7 @@ impl Problem {
             Problem::TypeMismatch { .. } => Code::TypeMismatch,
             Problem::WrongArity { .. } => Code::WrongArity,
             Problem::NotConstant { .. } | Problem::NeedsEstimate { .. } => Code::NotConstant,
+            Problem::MixedDimensions { .. } => Code::UnitMismatch,
             Problem::NotKnownHere { .. } => Code::NotKnownHere,
             Problem::NotPositiveDefinite { .. } => Code::NotPositiveDefinite,
             Problem::InvalidBounds { .. } => Code::InvalidBounds,
@@ -522,7 +536,11 @@ impl Problem {
             help,
         };
         match self {
-            Problem::Syntax { expected, found } => {
+            Problem::Syntax {
+                expected,
+                found,
+                suggestion,
+            } => {
                 let list = match expected.len() {
                     0 => "something else".to_string(),
                     1 => expected[0].clone(),
@@ -531,7 +549,7 @@ impl Problem {
                 d(
                     format!("expected {list}, found {found}"),
                     format!("expected {list} here"),
-                    None,
+                    did_you_mean(suggestion),
                 )
             }
             Problem::TooDeep { limit } => d(
@@ -567,13 +585,20 @@ impl Problem {
                     Some("the units are `m`, `cm`, `mm`, `deg`, `rad`, `s`, `m/s`, `cm/s` and `mm/s`".into())
                 }),
             ),
-            Problem::UnknownField { section, field, known } => d(
+            Problem::UnknownField {
+                section,
+                field,
+                known,
+                suggestion,
+            } => d(
                 format!("`{section}` has no field `{field}`"),
                 "unknown field".into(),
-                Some(format!(
-                    "the fields of `{section}` are {}",
-                    known.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
-                )),
+                did_you_mean(suggestion).or_else(|| {
+                    Some(format!(
+                        "the fields of `{section}` are {}",
+                        known.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ")
+                    ))
+                }),
             ),
             Problem::LetTaken { name, by } => d(
                 format!("`let {name}`: `{name}` is already {by}"),
@@ -755,6 +780,19 @@ impl Problem {
                 format!("{what} must be known before the run, but it depends on parameter `{param}`"),
                 "depends on an uncertain parameter".into(),
                 Some("only shapes and the goal may depend on world parameters".into()),
+            ),
+            Problem::MixedDimensions {
+                term,
+                first,
+                other,
+                example,
+            } => d(
+                format!(
+                    "one `{term}` threshold over `{}` ({}) and `{}` ({})",
+                    first.0, first.1, other.0, other.1
+                ),
+                format!("{} here", other.1),
+                Some(format!("give each dimension its own threshold: `{example}`")),
             ),
             Problem::NeedsEstimate { name, param } => d(
                 if name == param {
@@ -1197,24 +1235,49 @@ fn excerpt(diagnostic: &Diagnostic, file_name: &str, source: &str) -> String {
 /// (at least one), so that `Detect_z` suggests `Detect_Z` but `foo` suggests nothing.
 pub fn suggest<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Option<String> {
     let limit = (name.chars().count() / 3).max(1);
+    let name = name.to_lowercase();
+    // A word of three letters or more that begins the other (`downward` for `down`, `cosine` for
+    // `cos`) is close whatever the distance, after every word within it.
+    let prefix = |k: &str| k.len() >= 3 && name.len() >= 3 && (name.starts_with(k) || k.starts_with(name.as_str()));
     known
         .into_iter()
-        .map(|k| (levenshtein(&name.to_lowercase(), &k.to_lowercase()), k))
-        .filter(|(distance, _)| *distance <= limit)
-        .min_by_key(|(distance, k)| (*distance, k.to_string()))
+        .filter(|k| *k != name)
+        .map(|k| {
+            let lower = k.to_lowercase();
+            let distance = levenshtein(&name, &lower);
+            let rank = if distance <= limit {
+                Some(distance)
+            } else if prefix(&lower) {
+                Some(limit + 1)
+            } else {
+                None
+            };
+            (rank, k)
+        })
+        .filter_map(|(rank, k)| rank.map(|r| (r, k)))
+        .min_by_key(|(rank, k)| (*rank, k.to_string()))
         .map(|(_, k)| k.to_string())
 }
 
+/// The edit distance between two words, a swap of two neighbouring letters one edit (`nosie` is
+/// one from `noise`): the optimal string alignment distance.
 fn levenshtein(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
+    // Rows i - 2, i - 1 and i of the distance table.
+    let mut before: Vec<usize> = Vec::new();
     let mut previous: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut current = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous[j] + usize::from(ca != *cb);
-            current.push(substitution.min(previous[j + 1] + 1).min(current[j] + 1));
+    for i in 1..=a.len() {
+        let mut current = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut d = (previous[j - 1] + cost).min(previous[j] + 1).min(current[j - 1] + 1);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d = d.min(before[j - 2] + 1);
+            }
+            current[j] = d;
         }
-        previous = current;
+        before = std::mem::replace(&mut previous, current);
     }
     previous[b.len()]
 }
@@ -1222,6 +1285,19 @@ fn levenshtein(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_distance_counts_a_swap_as_one_edit() {
+        assert_eq!(levenshtein("nosie", "noise"), 1);
+        assert_eq!(levenshtein("budgt", "budget"), 1);
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+        assert_eq!(levenshtein("", "abc"), 3);
+        assert_eq!(levenshtein("abc", ""), 3);
+        assert_eq!(suggest("downward", ["down", "up", "heading"]), Some("down".into()));
+        assert_eq!(suggest("cosine", ["min", "cos", "sin"]), Some("cos".into()));
+        assert_eq!(suggest("nosie", ["ball", "noise", "miss"]), Some("noise".into()));
+        assert_eq!(suggest("xyz", ["ball", "noise"]), None);
+    }
 
     #[test]
     fn suggestions_follow_the_threshold() {

@@ -58,6 +58,9 @@ fn find_root(c: &mut Compiler, pending: &[Pending]) -> (Option<usize>, bool) {
         .filter(|&i| pending[i].decl.is_root.is_some())
         .collect();
     let Some(&root) = roots.first() else {
+        if c.unparsed.any {
+            return (None, false);
+        }
         let span = pending.first().map_or(Span::default(), |p| p.decl.name.span);
         let first_task = pending.first().map(|p| p.decl.name.name.clone());
         c.report(Problem::NoRoot { first_task }, span);
@@ -115,6 +118,11 @@ impl Hierarchy<'_, '_, '_, '_> {
     }
 
     fn unknown_task(&mut self, name: &crate::syntax::ast::Ident) {
+        // A task that did not parse: its error is reported.
+        if self.c.unparsed.tasks.contains(&name.name) {
+            self.ok = false;
+            return;
+        }
         let suggestion = suggest(&name.name, self.index.keys().copied());
         self.report(
             Problem::UnknownTask {
@@ -210,6 +218,11 @@ impl Hierarchy<'_, '_, '_, '_> {
             }
             stack.extend(self.children[t].iter().map(|(ch, _)| *ch));
         }
+        // A task whose parent did not parse looks unreachable: nothing to say until it parses.
+        if self.c.unparsed.any {
+            self.ok = false;
+            return;
+        }
         for i in 0..self.pending.len() {
             if !self.reached[i] && !self.in_cycle[i] && self.pending[i].decl.is_root.is_none() {
                 let problem = Problem::UnreachableTask {
@@ -241,6 +254,24 @@ impl Hierarchy<'_, '_, '_, '_> {
                 p.decl.name.span,
             );
             let name = self.name(i);
+            // The parameters its thresholds measure, else the world's first.
+            let mut measured: Vec<String> = Vec::new();
+            for (_, params) in &p.until {
+                for (id, _) in params {
+                    let name = self.c.param_names.get(*id).cloned().unwrap_or_default();
+                    if !measured.contains(&name) {
+                        measured.push(name);
+                    }
+                }
+            }
+            if measured.is_empty() {
+                measured.extend(self.c.param_names.first().cloned());
+            }
+            let example = if measured.is_empty() {
+                "localizes z".to_string()
+            } else {
+                format!("localizes {}", measured.join(", "))
+            };
             if !lower && let Some(span) = sensor {
                 let problem = Problem::ClauseNotAllowed {
                     clause: "sensor",
@@ -261,7 +292,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                 let problem = Problem::MissingField {
                     owner: format!("the root task `{name}`"),
                     field: "goal",
-                    example: "goal reach [x, y, z + 12 cm]",
+                    example: "goal reach [x, y, z + 12 cm]".into(),
                 };
                 self.report(problem, span);
             }
@@ -277,7 +308,7 @@ impl Hierarchy<'_, '_, '_, '_> {
                     let problem = Problem::MissingField {
                         owner: format!("the lower-level task `{name}`"),
                         field: "localizes",
-                        example: "localizes z",
+                        example,
                     };
                     self.report(problem, span);
                 }
@@ -320,6 +351,12 @@ impl Hierarchy<'_, '_, '_, '_> {
     /// A termination threshold names only parameters its task localises.
     fn check_thresholds(&mut self) {
         for i in 0..self.pending.len() {
+            // A lower-level task without `localizes` is reported missing it, with these
+            // thresholds' parameters as the help.
+            let p = &self.pending[i];
+            if p.has_actions && p.children.is_none() && p.localizes.is_none() {
+                continue;
+            }
             let l = self.localised(i);
             let outside: Vec<(ParamId, Span)> = self.pending[i]
                 .until

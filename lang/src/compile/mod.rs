@@ -46,10 +46,18 @@ pub const MAX_SEED: u64 = 1 << 53;
 /// Compile source text into a task tree, or every diagnostic found.
 pub fn compile(source: &str) -> Result<TaskTree, CompileError> {
     let mut diagnostics = match crate::syntax::parse(source) {
-        Ok(file) => match compile_ast(&file) {
+        Ok((file, syntax)) if syntax.is_empty() => match compile_ast(&file) {
             Ok(tree) => return Ok(tree),
             Err(diagnostics) => diagnostics,
         },
+        // The items that parsed are still checked, the uses of what the others declared silenced.
+        Ok((file, mut syntax)) => {
+            if let Err(more) = compile_ast(&file) {
+                syntax.extend(more.into_iter().filter(|d| d.code() != "seqasub::internal"));
+            }
+            syntax.sort_by_key(|d| (d.span.start, d.span.end));
+            syntax
+        }
         Err(diagnostics) => diagnostics,
     };
     let omitted = diagnostics.len().saturating_sub(MAX_DIAGNOSTICS);
@@ -199,6 +207,8 @@ pub(crate) struct Compiler<'a> {
     /// While a sampler's starts and `toward` target are lowered: what they read when the task
     /// starts (`estimate(..)`, `T.contact`).
     plan: Option<Plan>,
+    /// What the items that did not parse declared: their uses are not reported again.
+    unparsed: ast::Unparsed,
 }
 
 /// The quantities a sampler reads when its task starts, collected while its points are lowered.
@@ -260,6 +270,7 @@ impl<'a> Compiler<'a> {
 
     fn file(&mut self, file: &'a ast::File) -> Option<TaskTree> {
         let start = Span::new(0, 0);
+        self.unparsed = file.unparsed.clone();
         for extra in file.worlds.iter().skip(1) {
             self.report(Problem::DuplicateSection { section: "world" }, extra.keyword);
         }
@@ -270,7 +281,7 @@ impl<'a> Compiler<'a> {
             self.report(Problem::DuplicateSection { section: "belief" }, extra.keyword);
         }
         let world = file.worlds.first();
-        if world.is_none() {
+        if world.is_none() && !file.unparsed.any {
             self.report(
                 Problem::MissingSection {
                     section: "world",
@@ -294,6 +305,7 @@ impl<'a> Compiler<'a> {
         let lets_ok = self.lets.values().all(Option::is_some);
         let probe = match file.probes.first() {
             Some(p) => self.probe(p),
+            None if file.unparsed.any => None,
             None => {
                 self.report(
                     Problem::MissingSection {
@@ -723,6 +735,8 @@ impl<'a> Compiler<'a> {
     pub(super) fn param_ref(&mut self, ident: &ast::Ident) -> Option<ParamId> {
         match self.param_index.get(ident.name.as_str()) {
             Some(&i) => Some(i),
+            // Declared in an item that did not parse: reported there.
+            None if self.unparsed.names.contains(&ident.name) => None,
             None => {
                 let suggestion = suggest(&ident.name, self.param_index.keys().copied());
                 self.fail(
@@ -825,7 +839,7 @@ impl<'a> Compiler<'a> {
                     Problem::MissingField {
                         owner: format!("{word} `{}`", name.name),
                         field,
-                        example,
+                        example: example.to_string(),
                     },
                     name.span,
                 );
@@ -1041,13 +1055,24 @@ impl<'a> Compiler<'a> {
     ) -> HashMap<&'static str, &'a ast::Expr> {
         let mut out: HashMap<&'static str, &'a ast::Expr> = HashMap::new();
         let mut spans: HashMap<&'static str, Span> = HashMap::new();
+        // A misspelt field stands for the field it is close to when that one is not given, so
+        // that it is not reported missing too and its value is still checked.
+        let given: Vec<&str> = fields.iter().map(|f| f.key.name.as_str()).collect();
+        let mut standing_in: Vec<(&'static str, &'a ast::Expr)> = Vec::new();
         for field in fields {
             let Some(key) = known.iter().find(|k| **k == field.key.name) else {
+                let suggestion = suggest(&field.key.name, known.iter().copied());
+                if let Some(close) = known.iter().find(|k| Some(**k) == suggestion.as_deref())
+                    && !given.contains(close)
+                {
+                    standing_in.push((close, &field.value));
+                }
                 self.report(
                     Problem::UnknownField {
                         section,
                         field: field.key.name.clone(),
                         known,
+                        suggestion,
                     },
                     field.key.span,
                 );
@@ -1070,6 +1095,9 @@ impl<'a> Compiler<'a> {
             spans.insert(key, field.key.span);
             out.insert(key, &field.value);
         }
+        for (key, value) in standing_in {
+            out.entry(key).or_insert(value);
+        }
         out
     }
 
@@ -1088,7 +1116,7 @@ impl<'a> Compiler<'a> {
                     Problem::MissingField {
                         owner: "the probe".into(),
                         field,
-                        example,
+                        example: example.to_string(),
                     },
                     section.keyword,
                 );
@@ -1405,17 +1433,48 @@ impl<'a> Compiler<'a> {
     }
 
     /// The one dimension shared by the listed parameters, for a threshold's unit.
-    fn shared_dim(&mut self, params: &[(ParamId, Span)], what: &'static str) -> Option<Dim> {
-        let first = Dim::from_dimension(self.param_dims[params.first()?.0]);
+    fn shared_dim(&mut self, params: &[(ParamId, Span)], term: &'static str) -> Option<Dim> {
+        let (first_id, _) = *params.first()?;
+        let first = Dim::from_dimension(self.param_dims[first_id]);
         for (id, span) in params {
             let d = Dim::from_dimension(self.param_dims[*id]);
             if d != first {
+                let name = |i: usize| self.param_names.get(i).cloned().unwrap_or_default();
+                let group = |dim: Dim| {
+                    params
+                        .iter()
+                        .filter(|(p, _)| Dim::from_dimension(self.param_dims[*p]) == dim)
+                        .map(|(p, _)| name(*p))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
+                let threshold = |dim: Dim| match dim {
+                    Dim::LENGTH => "3 mm",
+                    Dim::ANGLE => "1 deg",
+                    _ => "0.1",
+                };
+                let example = match term {
+                    "p" => format!(
+                        "p({} +- {}) > 0.95 and p({} +- {}) > 0.95",
+                        group(first),
+                        threshold(first),
+                        group(d),
+                        threshold(d)
+                    ),
+                    _ => format!(
+                        "{term}({}) < {} and {term}({}) < {}",
+                        group(first),
+                        threshold(first),
+                        group(d),
+                        threshold(d)
+                    ),
+                };
                 return self.fail(
-                    Problem::UnitMismatch {
-                        what,
-                        expected: format!("parameters of one dimension ({first})"),
-                        hint: first.hint(),
-                        found: d.to_string(),
+                    Problem::MixedDimensions {
+                        term,
+                        first: (name(first_id), first.to_string()),
+                        other: (name(*id), d.to_string()),
+                        example: example.to_string(),
                     },
                     *span,
                 );
@@ -1428,7 +1487,7 @@ impl<'a> Compiler<'a> {
         match &term.kind {
             TermKind::Std { params, below } => {
                 let params = self.params_of(params)?;
-                let dim = self.shared_dim(&params, "the parameters of one `std` threshold")?;
+                let dim = self.shared_dim(&params, "std")?;
                 let below = self.positive(below, "a standard-deviation threshold", dim)?;
                 Some((
                     Termination::Std {
@@ -1455,7 +1514,7 @@ impl<'a> Compiler<'a> {
                 above,
             } => {
                 let params = self.params_of(params)?;
-                let dim = self.shared_dim(&params, "the parameters of one `p(...)` threshold")?;
+                let dim = self.shared_dim(&params, "p")?;
                 let tolerance = self.positive(tolerance, "a tolerance", dim);
                 let above = self.in_range(
                     above,
@@ -1560,7 +1619,7 @@ impl<'a> Compiler<'a> {
                 Problem::MissingField {
                     owner,
                     field: "start",
-                    example: "start at [0, 0, 1.2 m]",
+                    example: "start at [0, 0, 1.2 m]".into(),
                 },
                 keyword,
             );
@@ -1570,7 +1629,7 @@ impl<'a> Compiler<'a> {
                 Problem::MissingField {
                     owner,
                     field: "move",
-                    example: "move down until contact within 1 m",
+                    example: "move down until contact within 1 m".into(),
                 },
                 keyword,
             );
@@ -1704,6 +1763,25 @@ impl<'a> Compiler<'a> {
             DirectionDecl::Toward(_) => None,
             DirectionDecl::Up => Some(DirectionSpec::Fixed([0.0, 0.0, 1.0])),
             DirectionDecl::Vector(e) => {
+                // A word that is neither a direction nor a name in scope: a misspelt direction.
+                if let ast::ExprKind::Name(word) = &e.kind
+                    && !self.param_index.contains_key(word.name.as_str())
+                    && !self.let_names.contains(word.name.as_str())
+                    && !self.unparsed.names.contains(&word.name)
+                {
+                    let suggestion = suggest(&word.name, ["down", "up", "heading", "cone", "toward"]);
+                    return self.fail(
+                        Problem::Syntax {
+                            expected: vec![
+                                "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)"
+                                    .into(),
+                            ],
+                            found: format!("`{}`", word.name),
+                            suggestion,
+                        },
+                        word.span,
+                    );
+                }
                 let v = self.const_vec3(e, "a direction", Dim::NONE)?;
                 let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
                 if norm <= 0.0 {

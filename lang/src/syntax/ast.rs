@@ -70,6 +70,20 @@ pub struct File {
     pub beliefs: Vec<Section>,
     pub tasks: Vec<TaskDecl>,
     pub lets: Vec<LetDecl>,
+    /// What the items that did not parse declared (their syntax errors are reported).
+    pub unparsed: Unparsed,
+}
+
+/// What items that did not parse declared, read from their words, so that the compiler does not
+/// report them missing or their uses unknown.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Unparsed {
+    /// Some item did not parse: a section or the root may be in it, so none is reported missing.
+    pub any: bool,
+    /// The parameters and `let`s such items declared.
+    pub names: Vec<String>,
+    /// The tasks that did not parse.
+    pub tasks: Vec<String>,
 }
 
 /// `let NAME = EXPR` at the top level.

@@ -3,5 +3,6 @@
 
 pub mod ast;
 mod parser;
+mod recover;
 
 pub use parser::{MAX_NESTING, MAX_OPERATORS, parse};

@@ -1,7 +1,7 @@
 //! Parse text into the AST with pest, and turn pest's errors into diagnostics worded for users.
 
 use super::ast::*;
-use crate::diagnostics::{Diagnostic, Problem, Span};
+use crate::diagnostics::{Diagnostic, Problem, Span, suggest};
 use pest::Parser as _;
 use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
@@ -18,8 +18,10 @@ pub const MAX_NESTING: usize = 64;
 /// The most operators one expression may have (the AST of an expression is walked recursively).
 pub const MAX_OPERATORS: usize = 256;
 
-/// Parse a whole file. On a syntax error the one diagnostic pest can give is returned.
-pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
+/// Parse a whole file. `Err` holds a problem that stops everything (nesting or an expression over
+/// the limits); otherwise the file holds every item that parsed, and the diagnostics one syntax
+/// error for each item that did not (`File::unparsed` says what those declared).
+pub fn parse(source: &str) -> Result<(File, Vec<Diagnostic>), Vec<Diagnostic>> {
     if let Some(span) = too_deep(source) {
         return Err(vec![Diagnostic::new(Problem::TooDeep { limit: MAX_NESTING }, span)]);
     }
@@ -27,23 +29,111 @@ pub fn parse(source: &str) -> Result<File, Vec<Diagnostic>> {
         return Err(vec![Diagnostic::new(Problem::TooLong { limit: MAX_OPERATORS }, span)]);
     }
     pest::set_error_detail(true);
-    match HierParser::parse(Rule::file, source) {
+    match parse_part(source, source, 0) {
+        Ok(file) => Ok((file, Vec::new())),
+        Err(Fatal(d)) => Err(vec![*d]),
+        Err(Syntax(whole)) => Ok(parse_items(source, *whole)),
+    }
+}
+
+/// Why a part of a file did not parse.
+enum PartError {
+    /// An expression over the limits: nothing more is parsed.
+    Fatal(Box<Diagnostic>),
+    /// A syntax error.
+    Syntax(Box<Diagnostic>),
+}
+use PartError::{Fatal, Syntax};
+
+/// Parse the file item by item (`recover::items`): each that parses is kept, each that does not
+/// gives its first syntax error. After `MAX_ITEM_ERRORS` errors the rest is only read for what
+/// it declares (the diagnostics are cut at `MAX_DIAGNOSTICS` anyway). Linear in the file: each
+/// byte is parsed at most twice.
+fn parse_items(source: &str, whole: Diagnostic) -> (File, Vec<Diagnostic>) {
+    let mut file = File::default();
+    let mut diagnostics = Vec::new();
+    for (start, end) in super::recover::items(source) {
+        let text = &source[start..end];
+        if diagnostics.len() >= MAX_ITEM_ERRORS {
+            super::recover::note_unparsed(text, &mut file.unparsed);
+            continue;
+        }
+        match parse_part(source, text, start) {
+            Ok(part) => {
+                file.worlds.extend(part.worlds);
+                file.probes.extend(part.probes);
+                file.beliefs.extend(part.beliefs);
+                file.tasks.extend(part.tasks);
+                file.lets.extend(part.lets);
+            }
+            Err(Fatal(d)) | Err(Syntax(d)) => {
+                diagnostics.push(*d);
+                super::recover::note_unparsed(text, &mut file.unparsed);
+            }
+        }
+    }
+    if diagnostics.is_empty() {
+        // Every item parsed alone but not together (text the cut does not see as an item): the
+        // error of the whole file stands, and nothing of it is checked further.
+        file = File::default();
+        file.unparsed.any = true;
+        diagnostics.push(whole);
+    }
+    (file, diagnostics)
+}
+
+/// The most items with a syntax error reported in one file.
+const MAX_ITEM_ERRORS: usize = 100;
+
+/// Parse `text`, which starts at byte `offset` of `source`, into a file of its items (spans in
+/// `source`'s offsets).
+fn parse_part(source: &str, text: &str, offset: usize) -> Result<File, PartError> {
+    match HierParser::parse(Rule::file, text) {
         Ok(mut pairs) => match pairs.next() {
             Some(file) => {
+                let _at = Offset::set(offset);
                 for pair in file.clone().into_inner().flatten() {
                     if pair.as_rule() == Rule::expr && pair.clone().into_inner().count() > 2 * MAX_OPERATORS + 1 {
                         let problem = Problem::TooLong { limit: MAX_OPERATORS };
-                        return Err(vec![Diagnostic::new(problem, span(&pair))]);
+                        return Err(Fatal(Box::new(Diagnostic::new(problem, span(&pair)))));
                     }
                 }
-                if let Some(glued) = glued_words(source, &file) {
-                    return Err(vec![glued]);
+                if let Some(mut glued) = glued_words(text, &file) {
+                    glued.span = Span::new(glued.span.start + offset, glued.span.end + offset);
+                    return Err(Syntax(Box::new(glued)));
                 }
                 Ok(build_file(file))
             }
-            None => Err(vec![internal("the parser returned no tree", Span::default())]),
+            None => Err(Syntax(Box::new(internal(
+                "the parser returned no tree",
+                Span::default(),
+            )))),
         },
-        Err(error) => Err(vec![syntax_diagnostic(source, &error)]),
+        Err(error) => Err(Syntax(Box::new(syntax_diagnostic(source, &error, offset)))),
+    }
+}
+
+thread_local! {
+    /// Where the text being built into the AST starts in its file: added to every span.
+    static OFFSET: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// The offset of the part being built, set for as long as the guard lives.
+struct Offset(usize);
+
+impl Offset {
+    fn set(offset: usize) -> Offset {
+        Offset(OFFSET.with(|o| o.replace(offset)))
+    }
+
+    fn get() -> usize {
+        OFFSET.with(std::cell::Cell::get)
+    }
+}
+
+impl Drop for Offset {
+    fn drop(&mut self) {
+        OFFSET.with(|o| o.set(self.0));
     }
 }
 
@@ -175,6 +265,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
             let problem = Problem::Syntax {
                 expected: vec!["a space between these words".into()],
                 found: format!("`{}`", &source[start..i]),
+                suggestion: None,
             };
             return Some(Diagnostic::new(problem, Span::new(start, i)));
         }
@@ -190,11 +281,24 @@ fn is_keyword(text: &str) -> bool {
             .is_ok_and(|mut pairs| pairs.next().is_some_and(|p| p.as_str() == text))
 }
 
+/// The words quoted in the descriptions of the expected rules ("a start (`at`, `uniform`, ...)").
+fn rule_literals(expected: &[String]) -> Vec<&str> {
+    let mut out = Vec::new();
+    for description in expected.iter().filter(|w| !w.starts_with('`')) {
+        for (k, quoted) in description.split('`').enumerate() {
+            if k % 2 == 1 && !quoted.is_empty() && quoted.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+                out.push(quoted);
+            }
+        }
+    }
+    out
+}
+
 /// A grammar rule in the words of a user.
 fn rule_words(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         Rule::EOI => "end of file",
-        Rule::item | Rule::file => "`world`, `probe`, `belief`, `task` or `let`",
+        Rule::item | Rule::file => "a top-level item (`world`, `probe`, `belief`, `root`, `task` or `let`)",
         Rule::let_decl | Rule::let_kw => "a `let` (`let NAME = EXPR`)",
         Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
         Rule::solid_shape | Rule::solid_kind => "a shape (`box`, `cylinder`, `sphere`, `convex`, `mesh`, `floor`)",
@@ -217,6 +321,11 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
             "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)"
         }
         Rule::guard => "`until contact` or `until release`",
+        Rule::guard_contact => "`contact`",
+        Rule::guard_release => "`release`",
+        Rule::select_greedy => "`greedy`",
+        Rule::dir_down => "`down`",
+        Rule::dir_up => "`up`",
         Rule::start => "a start (`at`, `uniform`, `linspace`, `grid`)",
         Rule::term => "a termination term (`std`, `entropy`, `p`, `budget`, `gain`)",
         Rule::condition | Rule::conjunction => "a termination condition (terms joined by `and`, `or`, in parentheses)",
@@ -226,11 +335,22 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
     })
 }
 
-fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>) -> Diagnostic {
-    let offset = match error.location {
+/// The diagnostic of pest's error in a part of `source` that starts at byte `base`: at the
+/// farthest place the parser tried (after `goal`, where `reach` was expected, not at `goal`), the
+/// whole word found there, and the expected word closest to it.
+fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize) -> Diagnostic {
+    let located = match error.location {
         pest::error::InputLocation::Pos(p) => p,
         pest::error::InputLocation::Span((s, _)) => s,
     };
+    let farthest = error.parse_attempts().map_or(located, |a| a.max_position.max(located));
+    let mut offset = (base + farthest).min(source.len());
+    // The start of the word the position is in.
+    let bytes = source.as_bytes();
+    let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    while offset > base && offset < bytes.len() && word(bytes[offset]) && word(bytes[offset - 1]) {
+        offset -= 1;
+    }
     let mut expected: Vec<String> = Vec::new();
     fn push(expected: &mut Vec<String>, word: String) {
         if !expected.contains(&word) {
@@ -285,8 +405,25 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>) -> Diagnost
     } else {
         end
     };
+    let literals: Vec<&str> = expected
+        .iter()
+        .filter_map(|w| w.strip_prefix('`')?.strip_suffix('`'))
+        .filter(|w| w.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == ' '))
+        .collect();
+    let suggestion = if found.starts_with('`') {
+        suggest(
+            token_at(source, offset),
+            literals.iter().copied().chain(rule_literals(&expected)),
+        )
+    } else {
+        None
+    };
     Diagnostic::new(
-        Problem::Syntax { expected, found },
+        Problem::Syntax {
+            expected,
+            found,
+            suggestion,
+        },
         Span::new(offset, end.min(source.len())),
     )
 }
@@ -318,7 +455,8 @@ fn found_words(source: &str, offset: usize) -> String {
 // ---------------------------------------------------------------- building the AST
 
 fn span(pair: &Pair<Rule>) -> Span {
-    pair.as_span().into()
+    let at = Offset::get();
+    Span::new(pair.as_span().start() + at, pair.as_span().end() + at)
 }
 
 fn ident(pair: Pair<Rule>) -> Ident {
@@ -370,7 +508,7 @@ fn build_file(file: Pair<Rule>) -> File {
 }
 
 fn keyword_span(pair: &Pair<Rule>, keyword: &str) -> Span {
-    let start = pair.as_span().start();
+    let start = pair.as_span().start() + Offset::get();
     Span::new(start, start + keyword.len())
 }
 
