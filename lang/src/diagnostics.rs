@@ -42,6 +42,8 @@ pub(crate) enum Problem {
         found: String,
         /// The expected word closest to what was found, when one is close.
         suggestion: Option<String>,
+        /// What was found is a reserved word where a name was expected.
+        reserved: bool,
     },
     TooDeep {
         limit: usize,
@@ -540,17 +542,22 @@ impl Problem {
                 expected,
                 found,
                 suggestion,
+                reserved,
             } => {
                 let list = match expected.len() {
                     0 => "something else".to_string(),
                     1 => expected[0].clone(),
                     n => format!("{} or {}", expected[..n - 1].join(", "), expected[n - 1]),
                 };
-                d(
-                    format!("expected {list}, found {found}"),
-                    format!("expected {list} here"),
-                    did_you_mean(suggestion),
-                )
+                let help = if *reserved {
+                    let word = found.trim_matches('`');
+                    Some(format!(
+                        "`{word}` is reserved (`move {word}` reads it as a direction): choose another name, such as `{word}_z`"
+                    ))
+                } else {
+                    did_you_mean(suggestion)
+                };
+                d(format!("expected {list}, found {found}"), format!("expected {list} here"), help)
             }
             Problem::TooDeep { limit } => d(
                 format!("brackets nest more than {limit} levels deep"),

@@ -1778,6 +1778,7 @@ impl<'a> Compiler<'a> {
                             ],
                             found: format!("`{}`", word.name),
                             suggestion,
+                            reserved: false,
                         },
                         word.span,
                     );

@@ -266,6 +266,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                 expected: vec!["a space between these words".into()],
                 found: format!("`{}`", &source[start..i]),
                 suggestion: None,
+                reserved: false,
             };
             return Some(Diagnostic::new(problem, Span::new(start, i)));
         }
@@ -348,6 +349,15 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
     // The start of the word the position is in.
     let bytes = source.as_bytes();
     let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    // Just after a reserved word the parser looked past (`param down ~`), that word.
+    for reserved in ["down", "up"] {
+        if offset >= base + reserved.len()
+            && source[..offset].ends_with(reserved)
+            && (offset == bytes.len() || !word(bytes[offset]))
+        {
+            offset -= 1;
+        }
+    }
     while offset > base && offset < bytes.len() && word(bytes[offset]) && word(bytes[offset - 1]) {
         offset -= 1;
     }
@@ -410,7 +420,8 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
         .filter_map(|w| w.strip_prefix('`')?.strip_suffix('`'))
         .filter(|w| w.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == ' '))
         .collect();
-    let suggestion = if found.starts_with('`') {
+    let reserved = ["down", "up"].contains(&token_at(source, offset)) && expected.iter().any(|w| w == "a name");
+    let suggestion = if found.starts_with('`') && !reserved {
         suggest(
             token_at(source, offset),
             literals.iter().copied().chain(rule_literals(&expected)),
@@ -423,6 +434,7 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
             expected,
             found,
             suggestion,
+            reserved,
         },
         Span::new(offset, end.min(source.len())),
     )
