@@ -84,7 +84,7 @@ pub use interp::{
     RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Snapshot, TaskReport, draw_truth,
 };
 pub use log::{Event, Observer};
-pub use seqasub_lang::{CompileError, Diagnostic, Span, TaskTree, compile, diagnostics, tree};
+pub use seqasub_lang::{CompileError, Diagnostic, Span, TaskTree, compile, diagnostics, format, tree};
 
 /// The kernels of a run, for seqasub's own benchmarks, tests and tools: not a stable interface.
 #[doc(hidden)]

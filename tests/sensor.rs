@@ -153,8 +153,8 @@ fn a_press_as_deep_as_the_ball_and_an_offset_in_seconds_are_refused() {
 fn press_removes_the_bias_a_pressed_ball_gives_the_table() {
     const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
     let shipped = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("the shipped file");
-    assert!(shipped.contains("  miss 0.01\n"));
-    let pressed = shipped.replace("  miss 0.01\n", "  miss 0.01\n  press 2 mm\n");
+    assert!(shipped.contains("  miss  0.01\n"));
+    let pressed = shipped.replace("  miss  0.01\n", "  miss  0.01\n  press 2 mm\n");
     let path = std::env::temp_dir().join(format!("seqasub-press-{}.hier", std::process::id()));
     std::fs::write(&path, pressed).expect("write the pressed file");
     let path = path.to_string_lossy().into_owned();

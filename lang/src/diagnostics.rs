@@ -896,6 +896,16 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
+    /// A failure of seqasub itself, at no place of the source.
+    pub(crate) fn internal(message: &str) -> Diagnostic {
+        Diagnostic::new(
+            Problem::Internal {
+                message: message.to_string(),
+            },
+            Span::default(),
+        )
+    }
+
     pub(crate) fn new(problem: Problem, span: Span) -> Diagnostic {
         Diagnostic {
             problem,

@@ -36,3 +36,24 @@ pub use diagnostics::{Diagnostic, Span};
 pub use edit::Overrides;
 pub use syntax::{MAX_NESTING, MAX_OPERATORS};
 pub use tree::TaskTree;
+
+/// A file in the canonical layout of `seqasub fmt` (every comment kept, the same tree when
+/// compiled, formatting its output changes nothing), or the syntax errors that stop it. A file
+/// with only semantic errors is formatted.
+pub fn format(source: &str) -> Result<String, CompileError> {
+    let syntax = match syntax::parse(source) {
+        Ok((_, diagnostics)) => diagnostics,
+        Err(diagnostics) => diagnostics,
+    };
+    if !syntax.is_empty() {
+        return Err(CompileError::from_diagnostics(syntax, source));
+    }
+    syntax::format(source).ok_or_else(|| {
+        CompileError::from_diagnostics(
+            vec![Diagnostic::internal(
+                "the file parses, but its layout could not be read",
+            )],
+            source,
+        )
+    })
+}

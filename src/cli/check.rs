@@ -95,3 +95,69 @@ pub fn parse(path: &std::path::Path, emit: Emit) -> ExitCode {
         Err(error) => ExitCode::from(source::report(&error)),
     }
 }
+
+/// `seqasub fmt`: each file in the canonical layout, written in place (or, with `check`, only
+/// listed when it would change); `-` reads stdin and writes stdout.
+pub fn fmt(files: &[PathBuf], check: bool) -> ExitCode {
+    let mut worst = 0u8;
+    for path in files {
+        let stdin = path.as_os_str() == "-";
+        let name = if stdin {
+            "<stdin>".to_string()
+        } else {
+            path.display().to_string()
+        };
+        let text = if stdin {
+            let mut text = String::new();
+            let limit = source::MAX_FILE_BYTES;
+            match std::io::Read::read_to_string(&mut std::io::Read::take(std::io::stdin(), limit + 1), &mut text) {
+                Ok(n) if n as u64 > limit => {
+                    eprintln!("error: stdin is over {} MiB", limit >> 20);
+                    worst = 2;
+                    continue;
+                }
+                Ok(_) => text,
+                Err(e) => {
+                    eprintln!("error: cannot read stdin: {e}");
+                    worst = 2;
+                    continue;
+                }
+            }
+        } else {
+            match source::read(path) {
+                Ok(text) => text,
+                Err(message) => {
+                    eprintln!("{message}");
+                    worst = 2;
+                    continue;
+                }
+            }
+        };
+        let formatted = match seqasub::format(&text) {
+            Ok(f) => f,
+            Err(error) => {
+                let error = error.with_name(&name);
+                let code = source::report(&SourceError::Diagnostics {
+                    name: name.clone(),
+                    text: text.clone(),
+                    diagnostics: error.diagnostics().to_vec(),
+                    omitted: error.omitted(),
+                });
+                worst = worst.max(code);
+                continue;
+            }
+        };
+        if stdin {
+            print!("{formatted}");
+        } else if formatted != text {
+            if check {
+                println!("{name}");
+                worst = worst.max(1);
+            } else if let Err(e) = std::fs::write(path, &formatted) {
+                eprintln!("error: cannot write `{name}`: {e}");
+                worst = 2;
+            }
+        }
+    }
+    ExitCode::from(worst)
+}

@@ -53,6 +53,18 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Write hierarchy files in the canonical layout, or check that they are
+    #[command(
+        after_help = "Examples:\n  seqasub fmt hierarchies/*.hier\n  seqasub fmt --check my.hier\n  seqasub fmt - < my.hier   (stdin to stdout)\n\nOne layout: items at column 0 a blank line apart, one clause a line, two spaces an indentation level, the values of `probe` and `belief` fields and trailing comments aligned. Every comment is kept, the file compiles to the same tree, and formatting twice changes nothing.\n\nExit status: 0 when every file is formatted (with --check: already was), 1 when a file has syntax errors (with --check: or would change, each listed on stdout), 2 on usage or IO errors."
+    )]
+    Fmt {
+        /// The `.hier` files to format in place (`-`: read stdin, write stdout)
+        #[arg(required = true)]
+        files: Vec<std::path::PathBuf>,
+        /// Change nothing: list the files that would change and exit 1 if any would
+        #[arg(long)]
+        check: bool,
+    },
     /// Compile a hierarchy file and print its task tree
     #[command(
         after_help = "Examples:\n  seqasub parse hierarchies/peg_in_hole.hier\n  seqasub parse hierarchies/hand_table.hier --emit json"
@@ -98,6 +110,7 @@ pub fn main() -> ExitCode {
     match cli.command {
         Command::Check { files, format } => check::check(&files, format),
         Command::Parse { file, emit } => check::parse(&file, emit),
+        Command::Fmt { files, check } => check::fmt(&files, check),
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
         Command::Bench(args) => bench::bench(&args),

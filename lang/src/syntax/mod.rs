@@ -2,7 +2,9 @@
 //! no files, no clocks, no randomness, no geometry.
 
 pub mod ast;
+mod format;
 mod parser;
 mod recover;
 
+pub use format::format;
 pub use parser::{MAX_NESTING, MAX_OPERATORS, parse};

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 #[derive(pest_derive::Parser)]
 #[grammar = "../../grammar/seqasub.pest"]
-struct HierParser;
+pub(super) struct HierParser;
 
 /// The deepest nesting of brackets the parser accepts; deeper input is rejected before parsing so
 /// that a hostile file cannot exhaust the stack.
