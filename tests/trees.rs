@@ -228,3 +228,42 @@ fn the_generator_produces_valid_files_too() {
     assert!(seqasub::compile(&source).is_ok(), "{source}");
     common::soundness::check_source(&source).expect("sound");
 }
+
+/// The written tree names each parameter and task beside its index, reads back to the same tree,
+/// and a name that does not match its index is refused; bare indices are read too, and a
+/// sampler's points (which index its known quantities, not parameters) stay bare.
+#[test]
+fn written_trees_name_their_indices_and_names_are_checked() {
+    let text = std::fs::read_to_string("tests/data/ok/known_at_start.hier").expect("the file");
+    let tree = seqasub::compile(&text).expect("compiles");
+    let ron = tree.to_ron().expect("RON");
+    assert!(ron.contains(r#"localizes: [(1, "x"), (2, "y")]"#), "{ron}");
+    assert!(ron.contains(r#"children: [(1, "Top"), (2, "Sides")]"#), "{ron}");
+    assert!(ron.contains(r#"Param((0, "z"))"#), "{ron}");
+    assert!(ron.contains(r#"task: (1, "Top")"#), "{ron}");
+    assert!(ron.contains(r#"root: (0, "Root")"#), "{ron}");
+    assert!(ron.contains("to: ([Param(2)], [Param(3)], [Const(0.76)])"), "{ron}");
+    assert_eq!(seqasub::TaskTree::from_ron(&ron).expect("reads back"), tree);
+    let json = serde_json::to_string(&tree).expect("JSON");
+    assert!(json.contains(r#""localizes":[[1,"x"],[2,"y"]]"#), "{json}");
+    assert_eq!(
+        serde_json::from_str::<seqasub::TaskTree>(&json).expect("reads back"),
+        tree
+    );
+
+    let renamed = ron.replacen(r#"localizes: [(1, "x")"#, r#"localizes: [(1, "y")"#, 1);
+    let error = seqasub::TaskTree::from_ron(&renamed).expect_err("a wrong name");
+    assert!(
+        error
+            .to_string()
+            .contains("parameter 1 is named `y` here, but the tree's parameter 1 is `x`"),
+        "{error}"
+    );
+    let wrong_task = ron.replacen(r#"(1, "Top")"#, r#"(1, "Sides")"#, 1);
+    assert!(seqasub::TaskTree::from_ron(&wrong_task).is_err());
+    let bare = ron
+        .replace(r#"(0, "z")"#, "0")
+        .replace(r#"(1, "x")"#, "1")
+        .replace(r#"(2, "y")"#, "2");
+    assert_eq!(seqasub::TaskTree::from_ron(&bare).expect("bare indices"), tree);
+}

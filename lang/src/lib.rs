@@ -24,6 +24,7 @@
 mod compile;
 pub mod diagnostics;
 pub mod edit;
+mod names;
 mod syntax;
 pub mod tree;
 mod validate;

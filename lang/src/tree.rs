@@ -16,7 +16,8 @@ pub type ParamId = usize;
 pub type TaskId = usize;
 
 /// A compiled hierarchy file: the uncertain world, the probe, the belief settings and the tasks.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// Written with each parameter and task index beside its name (`crate::names`).
+#[derive(Clone, Debug, PartialEq)]
 pub struct TaskTree {
     /// The world's uncertain parameters, in declaration order (`ParamId` indexes them).
     pub params: Vec<Param>,
@@ -33,6 +34,37 @@ pub struct TaskTree {
     pub tasks: Vec<Task>,
     /// The root task.
     pub root: TaskId,
+}
+
+/// The fields of [`TaskTree`] as serde writes and reads them; `TaskTree`'s own impls put its
+/// names in scope around them.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "TaskTree")]
+struct TreeFields {
+    params: Vec<Param>,
+    covariance: Vec<Vec<f64>>,
+    shapes: Vec<Shape>,
+    probe: Probe,
+    belief: BeliefSettings,
+    tasks: Vec<Task>,
+    #[serde(with = "crate::names::task")]
+    root: TaskId,
+}
+
+impl Serialize for TaskTree {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let _names = crate::names::WriteScope::enter(self);
+        TreeFields::serialize(self, serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for TaskTree {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<TaskTree, D::Error> {
+        let names = crate::names::ReadScope::enter();
+        let tree = TreeFields::deserialize(deserializer)?;
+        names.check(&tree).map_err(serde::de::Error::custom)?;
+        Ok(tree)
+    }
 }
 
 /// The physical dimension of a world parameter.
@@ -159,7 +191,7 @@ pub enum Token {
     /// Push a number.
     Const(f64),
     /// Push a parameter's value.
-    Param(ParamId),
+    Param(#[serde(with = "crate::names::param")] ParamId),
     /// Negate the top value.
     Neg,
     /// Add the top two values.
@@ -611,6 +643,7 @@ pub struct Task {
     pub doc: Option<String>,
     /// The parameters this task localises (for a higher-level task without `localizes`, the union of
     /// its children's).
+    #[serde(with = "crate::names::params")]
     pub localizes: Vec<ParamId>,
     /// The task ends when any of these holds.
     pub until: Vec<Termination>,
@@ -626,6 +659,7 @@ pub enum TaskKind {
     /// A task that chooses among its children.
     Higher {
         /// The child tasks.
+        #[serde(with = "crate::names::tasks")]
         children: Vec<TaskId>,
         /// How a child is chosen.
         select: Selection,
@@ -721,6 +755,7 @@ pub enum Termination {
     /// Every listed parameter's standard deviation is below `below`.
     Std {
         /// The parameters.
+        #[serde(with = "crate::names::params")]
         params: Vec<ParamId>,
         /// The threshold (SI units).
         below: f64,
@@ -728,6 +763,7 @@ pub enum Termination {
     /// The Gaussian entropy of the listed parameters is below `below` (nats).
     Entropy {
         /// The parameters.
+        #[serde(with = "crate::names::params")]
         params: Vec<ParamId>,
         /// The threshold (nats).
         below: f64,
@@ -735,6 +771,7 @@ pub enum Termination {
     /// The posterior mass within `tolerance` of the estimate (in every listed parameter) exceeds `above`.
     Mass {
         /// The parameters.
+        #[serde(with = "crate::names::params")]
         params: Vec<ParamId>,
         /// The half-width around the estimate (SI units).
         tolerance: f64,
@@ -815,8 +852,10 @@ pub struct Sampler {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub known: Vec<Known>,
     /// Where each motion starts.
+    #[serde(serialize_with = "crate::names::bare_value")]
     pub start: StartSpec,
     /// Which way each motion goes.
+    #[serde(serialize_with = "crate::names::bare_value")]
     pub direction: DirectionSpec,
     /// What stops a motion.
     pub guard: Guard,
@@ -841,6 +880,7 @@ pub enum Known {
     /// lower-level task (`T.contact`).
     Contact {
         /// The task that touched.
+        #[serde(with = "crate::names::task")]
         task: TaskId,
         /// The coordinate.
         axis: usize,
