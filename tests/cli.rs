@@ -91,7 +91,7 @@ fn parse_emits_ron_and_json() {
 
 #[test]
 fn every_command_has_help_with_an_example() {
-    for command in ["check", "parse", "run", "replay"] {
+    for command in ["check", "fmt", "parse", "run", "replay"] {
         let o = seqasub(&[command, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{command}");
