@@ -73,6 +73,16 @@ pub fn sample(
         DirectionSpec::Toward(t) => Some(point(t, known, "the point the motions head toward")?),
         _ => None,
     };
+    let heading = match &sampler.direction {
+        DirectionSpec::HeadingKnown(a) => {
+            let a = a.eval(known);
+            if !a.is_finite() {
+                return Err(format!("the heading is {a} rad when the task starts, not an angle"));
+            }
+            Some(a)
+        }
+        _ => None,
+    };
     let (a, b) = corners;
     for i in 0..n {
         let start = match &sampler.start {
@@ -107,6 +117,10 @@ pub fn sample(
         let direction = match &sampler.direction {
             DirectionSpec::Fixed(v) => *v,
             DirectionSpec::Heading(a) => [a.cos(), a.sin(), 0.0],
+            DirectionSpec::HeadingKnown(_) => {
+                let a = heading.unwrap_or(0.0);
+                [a.cos(), a.sin(), 0.0]
+            }
             DirectionSpec::HeadingUniform { low, high } => {
                 let a = rng.random_range(*low..*high);
                 [a.cos(), a.sin(), 0.0]

@@ -964,3 +964,53 @@ fn misspellings_get_the_right_suggestion() {
     assert_eq!(lines, [16, 22, 26], "one error in each task: {d:#?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `heading` reads the estimate when the task starts: touches across a yawed box's face, square to
+/// the yaw as believed then.
+#[test]
+fn a_heading_reads_the_estimate_when_the_task_starts() {
+    let shipped = std::fs::read_to_string("hierarchies/yawed_box.hier").expect("the file");
+    let text = shipped.replacen(
+        "move [1, 0, 0] until contact within 16 cm",
+        "move heading estimate(theta) until contact within 16 cm",
+        1,
+    );
+    assert_ne!(text, shipped);
+    let dir = temp_dir("heading");
+    let (path, log) = (dir.join("heading.hier"), dir.join("run.jsonl"));
+    std::fs::write(&path, text).expect("write");
+    let o = seqasub(&[
+        "run",
+        &path.display().to_string(),
+        "--seed",
+        "4",
+        "--log",
+        &log.display().to_string(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let events: Vec<serde_json::Value> = std::fs::read_to_string(&log)
+        .expect("the log")
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("JSON"))
+        .collect();
+    let header = &events[0];
+    let theta = header["param_names"]
+        .as_array()
+        .expect("names")
+        .iter()
+        .position(|n| n == "theta")
+        .expect("theta");
+    let mean = header["prior"]["mean"][theta].as_f64().expect("the prior mean");
+    let drawn = events.iter().find(|e| e["event"] == "drawn").expect("drawn");
+    // The first sampler's six candidates head along the estimated yaw; the others as written.
+    let last = drawn["known"][0].as_array().expect("values").len() - 1;
+    assert!((drawn["known"][0][last].as_f64().expect("a value") - mean).abs() < 1e-12);
+    for i in 0..6 {
+        let d = &drawn["directions"][i];
+        let (x, y) = (d[0].as_f64().expect("x"), d[1].as_f64().expect("y"));
+        assert!((x - mean.cos()).abs() < 1e-12 && (y - mean.sin()).abs() < 1e-12, "{d}");
+    }
+    assert_eq!(drawn["directions"][6], serde_json::json!([-1.0, 0.0, 0.0]));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -447,7 +447,7 @@ impl Code {
             Code::TypeMismatch => "a vector where a number is needed, or the reverse",
             Code::WrongArity => "a function called with the wrong number of arguments",
             Code::NotConstant => "an uncertain parameter where a known value is needed",
-            Code::NotKnownHere => "`estimate(..)` or `T.contact` outside a sampler's starts and `toward`",
+            Code::NotKnownHere => "`estimate(..)` or `T.contact` outside a sampler's starts, `toward` and `heading`",
             Code::NotPositiveDefinite => "correlations that do not form a valid covariance",
             Code::InvalidBounds => "truncation bounds that are empty or exclude the mean",
             Code::DegenerateShape => "a convex hull with no volume (fewer than four points, or all in one plane)",
@@ -820,7 +820,7 @@ impl Problem {
             Problem::NotKnownHere { what, .. } => d(
                 format!("{what} is known only when a task starts"),
                 "not known here".into(),
-                Some("use it in a sampler's `start` or in `move toward ..`".into()),
+                Some("use it in a sampler's `start`, in `move toward ..` or in `move heading ..`".into()),
             ),
             Problem::NotPositiveDefinite { params } => d(
                 format!(

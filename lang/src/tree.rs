@@ -945,6 +945,9 @@ pub enum DirectionSpec {
     Fixed([f64; 3]),
     /// A fixed horizontal heading (radians from +x towards +y).
     Heading(f64),
+    /// A horizontal heading read when the task starts, an expression of the sampler's [`Known`]
+    /// quantities (radians): `heading estimate(theta) + 90 deg`.
+    HeadingKnown(Expr),
     /// Horizontal headings drawn uniformly in `[low, high)` (radians).
     HeadingUniform {
         /// The smallest heading.

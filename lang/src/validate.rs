@@ -405,6 +405,7 @@ impl TaskTree {
                 check(low < high, || format!("{what}'s headings are an empty range"))?;
             }
             DirectionSpec::Toward(target) => vec_expr(target, slots, what)?,
+            DirectionSpec::HeadingKnown(a) => expr(a, slots, what)?,
         }
         Ok(())
     }

@@ -1646,7 +1646,7 @@ impl<'a> Compiler<'a> {
             None => Some(None),
         };
         let plain_direction = match &motion.direction {
-            DirectionDecl::Toward(_) => None,
+            DirectionDecl::Toward(_) | DirectionDecl::Heading(_) => None,
             other => Some(self.direction(other)),
         };
         self.plan = Some(Plan::default());
@@ -1656,6 +1656,11 @@ impl<'a> Compiler<'a> {
             (DirectionDecl::Toward(target), None) => self
                 .vec3(target, "the point a motion heads toward", Dim::LENGTH)
                 .map(DirectionSpec::Toward),
+            // A heading may read what is known at the start: `heading estimate(theta) + 90 deg`.
+            (DirectionDecl::Heading(e), None) => self.scalar(e, "a heading", Dim::ANGLE).map(|a| match a {
+                Expr::Const(v) => DirectionSpec::Heading(v),
+                a => DirectionSpec::HeadingKnown(a),
+            }),
             (_, None) => None,
         };
         let plan = self.plan.take().unwrap_or_default();
