@@ -35,7 +35,7 @@ pub struct BenchArgs {
     /// Number of particles (default: the file's)
     #[arg(long)]
     pub particles: Option<usize>,
-    /// Number of candidate actions of the largest lower-level task (default: the file's)
+    /// Number of candidate actions of the largest lower-level task, drawn from its first sampler (default: the file's, from all its samplers)
     #[arg(long)]
     pub actions: Option<usize>,
     /// Timed repeats of each kernel, after one warm-up
