@@ -9,8 +9,8 @@ use seqasub::Motion;
 use seqasub::kernels::Belief;
 use seqasub::kernels::Sensor;
 use seqasub::kernels::World;
+use seqasub::kernels::draw;
 use seqasub::kernels::{gains, predict, score_candidates};
-use seqasub::kernels::{known_values, sample};
 use seqasub::tree::{TaskKind, TaskTree};
 
 fn main() {
@@ -31,16 +31,14 @@ fn fixture(particles: usize) -> Fixture {
     let task = tree.task_by_name("Detect_E").expect("Detect_E");
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let belief = Belief::from_prior(&tree, particles, &mut rng);
-    let TaskKind::Lower { samplers, .. } = &tree.tasks[task].kind else {
-        panic!("Detect_E is a lower-level task");
-    };
+    assert!(
+        matches!(tree.tasks[task].kind, TaskKind::Lower { .. }),
+        "Detect_E is a lower-level task"
+    );
     // Detect_E starts where Detect_Z touched: on the prior-mean table top.
     let z = tree.params[tree.param_by_name("z").expect("z")].mean;
     let touched = [0.0, 0.0, z + tree.probe.radius];
-    let sampler = &samplers[0];
-    let known =
-        known_values(&tree, sampler, |e| belief.expectation(|p| e.eval(p)), |_| Some(touched)).expect("known values");
-    let candidates = sample(sampler, &known, tree.probe.speed, &mut rng).expect("candidates");
+    let (candidates, _) = draw(&tree, task, &|e| belief.estimate(e), &|_| Some(touched), &mut rng).expect("candidates");
     let params = tree.tasks[task].localizes.clone();
     Fixture {
         tree,

@@ -10,7 +10,7 @@
 //!   `R = diag(r^2)` and `r` one hundredth of each parameter's prior standard deviation, so that a
 //!   localised parameter cannot drive it to minus infinity.
 
-use crate::tree::TaskTree;
+use crate::tree::{Expr, TaskTree};
 use nalgebra::{DMatrix, DVector};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -178,12 +178,13 @@ impl Belief {
         m
     }
 
-    /// The weighted mean of a function of the particles.
-    pub fn expectation(&self, f: impl Fn(&[f64]) -> f64) -> f64 {
+    /// The posterior mean of an expression of the parameters (`estimate(..)`): its weighted mean
+    /// over the particles.
+    pub fn estimate(&self, e: &Expr) -> f64 {
         self.weights
             .iter()
             .enumerate()
-            .map(|(i, w)| w * f(self.particle(i)))
+            .map(|(i, w)| w * e.eval(self.particle(i)))
             .sum()
     }
 

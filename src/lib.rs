@@ -93,7 +93,7 @@ pub mod kernels {
     pub use crate::gain::{Sensor, centred_values, information_gain, information_gain_exact};
     pub use crate::interp::{gains, predict, score_candidates};
     pub use crate::math::{Point, Vector, point, vector};
-    pub use crate::trajectory::{known_values, sample};
+    pub use crate::trajectory::{draw, known_values, sample};
     pub use crate::world::{
         Frame, Outcome, ParryMesh, Segment, Shift, Solid, TransferPlan, TransferPlanner, World, WorldSet,
         transfer_path, travelled,

@@ -32,6 +32,26 @@ pub fn known_values(
         .collect()
 }
 
+/// A lower-level task's candidates, drawn from all its samplers in order with what is known now
+/// ([`known_values`]), and the values each sampler read. An error says why the task cannot start.
+pub fn draw(
+    tree: &TaskTree,
+    task: TaskId,
+    estimate: &dyn Fn(&Expr) -> f64,
+    contact: &dyn Fn(TaskId) -> Option<[f64; 3]>,
+    rng: &mut impl RngExt,
+) -> Result<(Vec<Motion>, Vec<Vec<f64>>), String> {
+    let t = tree.tasks.get(task).ok_or("no such task")?;
+    let mut candidates = Vec::with_capacity(t.candidate_count());
+    let mut known = Vec::with_capacity(t.samplers().len());
+    for sampler in t.samplers() {
+        let values = known_values(tree, sampler, estimate, contact)?;
+        candidates.extend(sample(sampler, &values, tree.probe.speed, rng)?);
+        known.push(values);
+    }
+    Ok((candidates, known))
+}
+
 /// A sampler's point for the values of its known quantities; an error when it is not a finite
 /// point within the workspace bound.
 fn point(p: &VecExpr, known: &[f64], what: &str) -> Result<[f64; 3], String> {

@@ -147,10 +147,7 @@ fn run_is_deterministic_and_the_log_is_json_lines() {
     let (la, lb) = (std::fs::read(&a).expect("log a"), std::fs::read(&b).expect("log b"));
     assert_eq!(la, lb, "byte-identical logs");
     let text = String::from_utf8(la).expect("utf8");
-    let events: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("a JSON line"))
-        .collect();
+    let events = common::json_lines(&text);
     assert_eq!(events[0]["event"], "header");
     assert_eq!(events[0]["truth"]["z"], 0.72);
     assert!(
@@ -734,11 +731,7 @@ fn starts_read_the_estimate_and_the_contact_when_the_task_starts() {
         &log.display().to_string(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&log).expect("the log");
-    let events: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("a JSON line"))
-        .collect();
+    let events = common::events(&log);
     let drawn = events
         .iter()
         .position(|e| e["event"] == "drawn")
@@ -989,11 +982,7 @@ fn a_heading_reads_the_estimate_when_the_task_starts() {
         "--quiet",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let events: Vec<serde_json::Value> = std::fs::read_to_string(&log)
-        .expect("the log")
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("JSON"))
-        .collect();
+    let events = common::events(&log);
     let header = &events[0];
     let theta = header["param_names"]
         .as_array()

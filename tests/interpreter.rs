@@ -196,13 +196,8 @@ fn segments(tree: &TaskTree, task: &str, anchor: [f64; 3]) -> Vec<Segment> {
     assert!(matches!(tree.tasks[id].kind, TaskKind::Lower { .. }), "lower");
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     let mean: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
-    let mut out = Vec::new();
-    for sampler in tree.tasks[id].samplers() {
-        let known = seqasub::kernels::known_values(tree, sampler, |e| e.eval(&mean), |_| Some(anchor)).expect("known");
-        let drawn = seqasub::kernels::sample(sampler, &known, 0.1, &mut rng).expect("sample");
-        out.extend(drawn.into_iter().map(|c| c.segment()));
-    }
-    out
+    let (drawn, _) = seqasub::kernels::draw(tree, id, &|e| e.eval(&mean), &|_| Some(anchor), &mut rng).expect("sample");
+    drawn.into_iter().map(|c| c.segment()).collect()
 }
 
 fn compare_gains(tree: &TaskTree, task: &str, belief: &Belief, anchor: [f64; 3]) {

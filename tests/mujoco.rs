@@ -86,11 +86,7 @@ fn the_mujoco_bridge_speaks_version_2() {
         "json",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let events: Vec<serde_json::Value> = std::fs::read_to_string(&log)
-        .expect("the log")
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("JSON"))
-        .collect();
+    let events = common::events(&log);
     let refused = events.iter().filter(|e| e["event"] == "infeasible").count();
     assert!(refused > 0, "no motion was infeasible");
     let first = events.iter().find(|e| e["event"] == "action").expect("an action");

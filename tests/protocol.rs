@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{seqasub, stderr, stdout};
+use common::{events, seqasub, stderr, stdout};
 
 const BRIDGE: &str = env!("CARGO_BIN_EXE_seqasub-table-bridge");
 const FILE: &str = "hierarchies/peg_in_hole.hier";
@@ -43,14 +43,6 @@ fn run(extra: &str, log: &str, more: &[&str]) -> std::process::Output {
     ];
     args.extend_from_slice(more);
     seqasub(&args)
-}
-
-fn events(log: &str) -> Vec<serde_json::Value> {
-    std::fs::read_to_string(log)
-        .unwrap_or_default()
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("every logged line is JSON"))
-        .collect()
 }
 
 fn of_kind<'a>(events: &'a [serde_json::Value], kind: &str) -> Vec<&'a serde_json::Value> {

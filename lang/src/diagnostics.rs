@@ -859,6 +859,15 @@ impl Problem {
     }
 }
 
+/// What a motion's direction may be, in the words of a syntax error.
+pub(crate) const DIRECTION: &str = "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)";
+
+/// The words that begin a direction, for a misspelt one's suggestion.
+pub(crate) const DIRECTION_WORDS: [&str; 5] = ["down", "up", "heading", "cone", "toward"];
+
+/// The words that cannot be names (the grammar's `reserved`): `move down` reads them as directions.
+pub(crate) const RESERVED: [&str; 2] = ["down", "up"];
+
 /// What kind of quantity a place expects: it picks the help of a unit mismatch.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum UnitHint {

@@ -136,15 +136,21 @@ fn write_one<S: Serializer>(what: What, index: usize, s: S) -> Result<S::Ok, S::
 }
 
 fn read_one<'de, D: Deserializer<'de>>(what: What, d: D) -> Result<usize, D::Error> {
-    match Written::deserialize(d).map_err(|_| D::Error::custom("an index, or an index and its name"))? {
-        Written::Bare(index) => Ok(index),
+    let written = Written::deserialize(d).map_err(|_| D::Error::custom("an index, or an index and its name"))?;
+    Ok(seen(what, written))
+}
+
+/// The index written, its name (if given) kept for the check of the tree read.
+fn seen(what: What, written: Written) -> usize {
+    match written {
+        Written::Bare(index) => index,
         Written::Named(index, name) => {
             READ.with(|r| {
                 if let Some(seen) = r.borrow_mut().as_mut() {
                     seen.push((what, index, name));
                 }
             });
-            Ok(index)
+            index
         }
     }
 }
@@ -163,29 +169,9 @@ fn write_list<S: Serializer>(what: What, list: &[usize], s: S) -> Result<S::Ok, 
 }
 
 fn read_list<'de, D: Deserializer<'de>>(what: What, d: D) -> Result<Vec<usize>, D::Error> {
-    struct Item(usize);
-    struct Seed(What);
-    impl<'de> serde::de::DeserializeSeed<'de> for Seed {
-        type Value = Item;
-        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Item, D::Error> {
-            read_one(self.0, d).map(Item)
-        }
-    }
-    struct List(What);
-    impl<'de> serde::de::Visitor<'de> for List {
-        type Value = Vec<usize>;
-        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-            f.write_str("a list of indices")
-        }
-        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<usize>, A::Error> {
-            let mut out = Vec::new();
-            while let Some(Item(index)) = seq.next_element_seed(Seed(self.0))? {
-                out.push(index);
-            }
-            Ok(out)
-        }
-    }
-    d.deserialize_seq(List(what))
+    let items = Vec::<Written>::deserialize(d)
+        .map_err(|_| D::Error::custom("a list of indices, each bare or with its name"))?;
+    Ok(items.into_iter().map(|w| seen(what, w)).collect())
 }
 
 /// `#[serde(with = "crate::names::param")]` for one parameter index.

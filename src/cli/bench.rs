@@ -14,8 +14,8 @@ use seqasub::backend::sim::Simulator;
 use seqasub::kernels::Belief;
 use seqasub::kernels::Sensor;
 use seqasub::kernels::World;
+use seqasub::kernels::draw;
 use seqasub::kernels::{gains, predict, score_candidates};
-use seqasub::kernels::{known_values, sample};
 use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::tree::{TaskKind, TaskTree};
 use seqasub::{Interpreter, RunConfig, RunMetadata};
@@ -219,18 +219,10 @@ fn measure(
     let mean_world = World::new(tree, &mean);
     // The estimates are the prior's; a contact point read by the task is where its anchor's
     // first candidate touches the prior-mean world.
-    let estimate = |e: &seqasub::tree::Expr| belief.expectation(|p| e.eval(p));
-    let draw = |task: usize, contact: &dyn Fn(usize) -> Option<[f64; 3]>, rng: &mut ChaCha8Rng| {
-        let mut out = Vec::new();
-        for sampler in tree.tasks[task].samplers() {
-            let known = known_values(tree, sampler, estimate, contact)?;
-            out.extend(sample(sampler, &known, tree.probe.speed, rng)?);
-        }
-        Ok::<_, String>(out)
-    };
+    let estimate = |e: &seqasub::tree::Expr| belief.estimate(e);
     let mut touched: Vec<Option<[f64; 3]>> = vec![None; tree.tasks.len()];
     for anchor in tree.tasks[largest].anchors() {
-        let first = draw(anchor, &|_| None, &mut rng)?;
+        let (first, _) = draw(tree, anchor, &estimate, &|_| None, &mut rng)?;
         touched[anchor] = first.first().map(|c| {
             let s = c.segment();
             let d = mean_world
@@ -239,7 +231,13 @@ fn measure(
             [0, 1, 2].map(|k| c.start[k] + c.direction[k] * d)
         });
     }
-    let candidates = draw(largest, &|a| touched.get(a).copied().flatten(), &mut rng)?;
+    let (candidates, _) = draw(
+        tree,
+        largest,
+        &estimate,
+        &|a| touched.get(a).copied().flatten(),
+        &mut rng,
+    )?;
     let executed = vec![false; candidates.len()];
     let params = &tree.tasks[largest].localizes;
     let predict_s = time(args.repeat, || {

@@ -107,30 +107,17 @@ pub fn fmt(files: &[PathBuf], check: bool) -> ExitCode {
         } else {
             path.display().to_string()
         };
-        let text = if stdin {
-            let mut text = String::new();
-            let limit = source::MAX_FILE_BYTES;
-            match std::io::Read::read_to_string(&mut std::io::Read::take(std::io::stdin(), limit + 1), &mut text) {
-                Ok(n) if n as u64 > limit => {
-                    eprintln!("error: stdin is over {} MiB", limit >> 20);
-                    worst = 2;
-                    continue;
-                }
-                Ok(_) => text,
-                Err(e) => {
-                    eprintln!("error: cannot read stdin: {e}");
-                    worst = 2;
-                    continue;
-                }
-            }
+        let read = if stdin {
+            source::read_stdin()
         } else {
-            match source::read(path) {
-                Ok(text) => text,
-                Err(message) => {
-                    eprintln!("{message}");
-                    worst = 2;
-                    continue;
-                }
+            source::read(path)
+        };
+        let text = match read {
+            Ok(text) => text,
+            Err(message) => {
+                eprintln!("{message}");
+                worst = 2;
+                continue;
             }
         };
         let formatted = match seqasub::format(&text) {

@@ -35,13 +35,31 @@ pub fn read(path: &Path) -> Result<String, String> {
 /// ever read.
 pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, String> {
     let bytes = read_bytes(path, limit, what)?;
-    let name = path.display();
+    text(bytes, &path.display().to_string())
+}
+
+/// UTF-8 text, or the message naming where it is not.
+fn text(bytes: Vec<u8>, name: &str) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|e| {
         format!(
             "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         )
     })
+}
+
+/// Read a hierarchy from stdin: at most `MAX_FILE_BYTES`, UTF-8.
+pub fn read_stdin() -> Result<String, String> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    std::io::stdin()
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("error: cannot read stdin: {e}"))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(format!("error: stdin is over {} MiB", MAX_FILE_BYTES >> 20));
+    }
+    text(bytes, "<stdin>")
 }
 
 /// Read a file of at most `limit` bytes (`read_limited`, without the text check).

@@ -217,29 +217,25 @@ impl Interpreter<'_, '_> {
                 samplers
                     .iter()
                     .map(|sampler| {
-                        let start = known_values(
-                            self.tree,
-                            sampler,
-                            |e| belief.expectation(|p| e.eval(p)),
-                            |a| self.planner.last_contact.get(a).copied().flatten(),
-                        )
-                        .ok()
-                        .map(|known| {
-                            // A segment of starts is entered at its first end.
-                            let points = match &sampler.start {
-                                StartSpec::Linspace { from, .. } => vec![from],
-                                other => other.points(),
-                            };
-                            let points: Vec<[f64; 3]> = points.iter().map(|p| eval_vec(p, &known)).collect();
-                            let n = points.len() as f64;
-                            let mut mid = [0.0; 3];
-                            for p in &points {
-                                for k in 0..3 {
-                                    mid[k] += p[k] / n;
-                                }
-                            }
-                            mid
-                        });
+                        let start =
+                            known_values(self.tree, sampler, |e| belief.estimate(e), |a| self.planner.contact(a))
+                                .ok()
+                                .map(|known| {
+                                    // A segment of starts is entered at its first end.
+                                    let points = match &sampler.start {
+                                        StartSpec::Linspace { from, .. } => vec![from],
+                                        other => other.points(),
+                                    };
+                                    let points: Vec<[f64; 3]> = points.iter().map(|p| eval_vec(p, &known)).collect();
+                                    let n = points.len() as f64;
+                                    let mut mid = [0.0; 3];
+                                    for p in &points {
+                                        for k in 0..3 {
+                                            mid[k] += p[k] / n;
+                                        }
+                                    }
+                                    mid
+                                });
                         let length = start.map_or(0.0, |s| distance(self.planner.probe, s)) + sampler.max_length / 2.0;
                         let cost = if model == CostModel::Time {
                             length / sampler.speed.unwrap_or(self.tree.probe.speed)

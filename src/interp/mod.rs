@@ -26,7 +26,7 @@ use crate::gain::{Prepared, Sensor, centred_values};
 use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
-use crate::trajectory::{action_cost, distance, known_values, sample};
+use crate::trajectory::{action_cost, distance, draw};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, TransferPlanner, World, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
@@ -391,6 +391,13 @@ struct Planner {
     outcome: Vec<Option<bool>>,
     /// The `random` policy's choices and the `pomdp-qmdp` macro actions' particles.
     policy_rng: ChaCha8Rng,
+}
+
+impl Planner {
+    /// Where a task last touched, once it has.
+    fn contact(&self, task: TaskId) -> Option<[f64; 3]> {
+        self.last_contact.get(task).copied().flatten()
+    }
 }
 
 /// The belief and what its updates need: the history of observations, the prior's density, and
@@ -813,31 +820,21 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     /// now (the belief's estimates, the tasks' last contacts); a task whose samplers read any
     /// is logged as `drawn`. The inner error says why the task cannot start.
     pub(super) fn draw(&mut self, task: TaskId) -> Result<Result<Vec<Motion>, String>, RunError> {
-        let tree = self.tree;
-        let t = &tree.tasks[task];
-        let mut candidates = Vec::with_capacity(t.candidate_count());
-        let mut known = Vec::new();
-        for sampler in t.samplers() {
-            let belief = &self.assimilation.belief;
-            let values = known_values(
-                tree,
-                sampler,
-                |e| belief.expectation(|p| e.eval(p)),
-                |a| self.planner.last_contact.get(a).copied().flatten(),
-            );
-            let values = match values {
-                Ok(v) => v,
-                Err(message) => return Ok(Err(message)),
-            };
-            match sample(sampler, &values, tree.probe.speed, &mut self.rng) {
-                Ok(drawn) => candidates.extend(drawn),
-                Err(message) => return Ok(Err(message)),
-            }
-            known.push(values);
-        }
+        let (belief, planner) = (&self.assimilation.belief, &self.planner);
+        let drawn = draw(
+            self.tree,
+            task,
+            &|e| belief.estimate(e),
+            &|a| planner.contact(a),
+            &mut self.rng,
+        );
+        let (candidates, known) = match drawn {
+            Ok(d) => d,
+            Err(message) => return Ok(Err(message)),
+        };
         if known.iter().any(|k| !k.is_empty()) {
             self.emit(Event::Drawn {
-                task: t.name.clone(),
+                task: self.tree.tasks[task].name.clone(),
                 known,
                 starts: candidates.iter().map(|c| c.start).collect(),
                 directions: candidates.iter().map(|c| c.direction).collect(),

@@ -19,6 +19,18 @@ pub fn stdout(o: &Output) -> String {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// The events of a JSON Lines text, each line parsed (a line that is not JSON fails the test).
+pub fn json_lines(text: &str) -> Vec<serde_json::Value> {
+    text.lines()
+        .map(|l| serde_json::from_str(l).expect("every logged line is JSON"))
+        .collect()
+}
+
+/// The events of a run log (none when there is no log to read).
+pub fn events(log: impl AsRef<std::path::Path>) -> Vec<serde_json::Value> {
+    json_lines(&std::fs::read_to_string(log).unwrap_or_default())
+}
 pub mod calibration;
 pub mod soundness;
 

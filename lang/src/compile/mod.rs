@@ -1765,7 +1765,7 @@ impl<'a> Compiler<'a> {
         match decl {
             DirectionDecl::Down => Some(DirectionSpec::Fixed([0.0, 0.0, -1.0])),
             // Lowered by `sampler`, with what the task knows when it starts.
-            DirectionDecl::Toward(_) => None,
+            DirectionDecl::Toward(_) | DirectionDecl::Heading(_) => None,
             DirectionDecl::Up => Some(DirectionSpec::Fixed([0.0, 0.0, 1.0])),
             DirectionDecl::Vector(e) => {
                 // A word that is neither a direction nor a name in scope: a misspelt direction.
@@ -1774,13 +1774,10 @@ impl<'a> Compiler<'a> {
                     && !self.let_names.contains(word.name.as_str())
                     && !self.unparsed.names.contains(&word.name)
                 {
-                    let suggestion = suggest(&word.name, ["down", "up", "heading", "cone", "toward"]);
+                    let suggestion = suggest(&word.name, crate::diagnostics::DIRECTION_WORDS);
                     return self.fail(
                         Problem::Syntax {
-                            expected: vec![
-                                "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)"
-                                    .into(),
-                            ],
+                            expected: vec![crate::diagnostics::DIRECTION.into()],
                             found: format!("`{}`", word.name),
                             suggestion,
                             reserved: false,
@@ -1801,7 +1798,6 @@ impl<'a> Compiler<'a> {
                 }
                 Some(DirectionSpec::Fixed([v[0] / norm, v[1] / norm, v[2] / norm]))
             }
-            DirectionDecl::Heading(e) => Some(DirectionSpec::Heading(self.constant(e, "a heading", Dim::ANGLE)?)),
             DirectionDecl::HeadingUniform(a, b) | DirectionDecl::HeadingLinspace(a, b) => {
                 let low = self.constant(a, "a heading", Dim::ANGLE);
                 let high = self.constant(b, "a heading", Dim::ANGLE);

@@ -422,10 +422,8 @@ pub fn format(source: &str) -> Option<String> {
             let top_item = shape.item.contains(&at) && depth == 0;
             let comment_above =
                 previous.is_some_and(|p| matches!(p.kind, Kind::Comment | Kind::Doc)) && tok.breaks == 1;
-            let blank = !lines.is_empty()
-                && !after_open
-                && !closes_block
-                && (tok.breaks >= 2 || (top_item && !comment_above && !is_comment_run_above(&lines)));
+            let blank =
+                !lines.is_empty() && !after_open && !closes_block && (tok.breaks >= 2 || (top_item && !comment_above));
             if blank && lines.last().is_some_and(|l| !l.code.is_empty() || l.comment.is_some()) {
                 lines.push(Line {
                     indent: 0,
@@ -472,11 +470,6 @@ pub fn format(source: &str) -> Option<String> {
         lines.push(line);
     }
     Some(render(&mut lines))
-}
-
-/// Whether the lines just above end in a comment of their own (a block the item follows).
-fn is_comment_run_above(lines: &[Line]) -> bool {
-    lines.last().is_some_and(|l| l.code.is_empty() && l.comment.is_some())
 }
 
 /// The lines as text: padded keys already in the code, trailing comments of neighbouring lines

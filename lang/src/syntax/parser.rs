@@ -1,7 +1,7 @@
 //! Parse text into the AST with pest, and turn pest's errors into diagnostics worded for users.
 
 use super::ast::*;
-use crate::diagnostics::{Diagnostic, Problem, Span, suggest};
+use crate::diagnostics::{DIRECTION, Diagnostic, Problem, RESERVED, Span, suggest};
 use pest::Parser as _;
 use pest::iterators::{Pair, Pairs};
 use pest::pratt_parser::{Assoc, Op, PrattParser};
@@ -318,9 +318,7 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::expr | Rule::operand | Rule::quantity | Rule::number | Rule::call | Rule::vector => "an expression",
         Rule::infix | Rule::add | Rule::sub | Rule::mul | Rule::div => "an operator",
         Rule::unit => "a unit",
-        Rule::direction | Rule::dir_vector | Rule::dir_toward | Rule::toward_kw => {
-            "a direction (`down`, `up`, `heading ...`, `cone(...)`, `toward POINT` or a vector)"
-        }
+        Rule::direction | Rule::dir_vector | Rule::dir_toward | Rule::toward_kw => DIRECTION,
         Rule::guard => "`until contact` or `until release`",
         Rule::guard_contact => "`contact`",
         Rule::guard_release => "`release`",
@@ -350,7 +348,7 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
     let bytes = source.as_bytes();
     let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
     // Just after a reserved word the parser looked past (`param down ~`), that word.
-    for reserved in ["down", "up"] {
+    for reserved in RESERVED {
         if offset >= base + reserved.len()
             && source[..offset].ends_with(reserved)
             && (offset == bytes.len() || !word(bytes[offset]))
@@ -420,7 +418,7 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
         .filter_map(|w| w.strip_prefix('`')?.strip_suffix('`'))
         .filter(|w| w.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == ' '))
         .collect();
-    let reserved = ["down", "up"].contains(&token_at(source, offset)) && expected.iter().any(|w| w == "a name");
+    let reserved = RESERVED.contains(&token_at(source, offset)) && expected.iter().any(|w| w == "a name");
     let suggestion = if found.starts_with('`') && !reserved {
         suggest(
             token_at(source, offset),
@@ -964,6 +962,26 @@ fn build_operand(pair: Pair<Rule>) -> Expr {
                 kind: ExprKind::Call(function, inner.map(build_expr).collect()),
                 span: pair_span,
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `RESERVED` is the grammar's `reserved` rule: those words are no names, keywords are.
+    #[test]
+    fn the_reserved_words_are_the_grammars() {
+        let is_name =
+            |w: &str| HierParser::parse(Rule::ident, w).is_ok_and(|mut p| p.next().is_some_and(|p| p.as_str() == w));
+        for word in RESERVED {
+            assert!(!is_name(word), "{word}");
+        }
+        for word in [
+            "yaw", "time", "size", "gain", "contact", "until", "world", "downward", "upper",
+        ] {
+            assert!(is_name(word), "{word}");
         }
     }
 }
