@@ -20,7 +20,7 @@ pub const MAX_REJECTIONS: usize = 1000;
 /// The entropy regulariser as a fraction of each parameter's prior standard deviation.
 pub const RESOLUTION_FRACTION: f64 = 0.01;
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Belief {
     pub dim: usize,
     /// Row-major: particle `i` is `particles[i * dim..(i + 1) * dim]`.
@@ -123,26 +123,30 @@ impl Belief {
         &self.particles[i * self.dim..(i + 1) * self.dim]
     }
 
-    /// Add per-particle log-likelihoods and renormalise.
-    pub fn update(&mut self, log_likelihood: &[f64]) {
+    /// Add per-particle log-likelihoods and renormalise. Returns the log of the normaliser,
+    /// `ln sum_i w_i exp(l_i)`: the log marginal likelihood of the update under the set (minus
+    /// infinity when no particle can explain it).
+    pub fn update(&mut self, log_likelihood: &[f64]) -> f64 {
         for (w, l) in self.log_weights.iter_mut().zip(log_likelihood) {
             *w += l;
         }
-        self.normalise();
+        self.normalise()
     }
 
-    /// Log-sum-exp normalisation. Non-finite log-weights (which no likelihood here produces) are
-    /// treated as impossible; if every weight is impossible the set falls back to uniform.
-    pub fn normalise(&mut self) {
+    /// Log-sum-exp normalisation; returns the log-sum-exp it removed. Non-finite log-weights (which
+    /// no likelihood here produces) are treated as impossible; if every weight is impossible the
+    /// set falls back to uniform (and the result is minus infinity).
+    pub fn normalise(&mut self) -> f64 {
         let max = self
             .log_weights
             .iter()
             .copied()
             .filter(|w| w.is_finite())
             .fold(f64::NEG_INFINITY, f64::max);
-        if !max.is_finite() {
+        let lse = if !max.is_finite() {
             let uniform = -(self.len() as f64).ln();
             self.log_weights.iter_mut().for_each(|w| *w = uniform);
+            f64::NEG_INFINITY
         } else {
             let sum: f64 = self
                 .log_weights
@@ -154,8 +158,10 @@ impl Belief {
             for w in &mut self.log_weights {
                 *w = if w.is_finite() { *w - lse } else { f64::NEG_INFINITY };
             }
-        }
+            lse
+        };
         self.weights = self.log_weights.iter().map(|w| w.exp()).collect();
+        lse
     }
 
     /// Effective sample size `1 / sum w^2`, in `[1, N]`.
@@ -226,14 +232,20 @@ impl Belief {
 
     /// Systematic resampling: the indices of the chosen parents, then equal weights.
     pub fn resample_systematic(&mut self, rng: &mut impl RngExt) -> Vec<usize> {
-        let n = self.len();
+        self.resample_systematic_to(self.len(), rng)
+    }
+
+    /// Systematic resampling into `n` particles (the indices of the chosen parents), then equal
+    /// weights.
+    pub fn resample_systematic_to(&mut self, n: usize, rng: &mut impl RngExt) -> Vec<usize> {
+        let parents = self.len();
         let u0: f64 = rng.random::<f64>() / n as f64;
         let mut cumulative = 0.0;
         let mut j = 0;
         let mut chosen = Vec::with_capacity(n);
         for i in 0..n {
             let u = u0 + i as f64 / n as f64;
-            while j + 1 < n && cumulative + self.weights[j] < u {
+            while j + 1 < parents && cumulative + self.weights[j] < u {
                 cumulative += self.weights[j];
                 j += 1;
             }

@@ -17,9 +17,10 @@
 //! groups the outcomes into bins of `BIN` sigma (weight: the bin's total, point: its weighted mean);
 //! and evaluates each bin's posterior from the groups within `WINDOW` sigma (the Gaussian term of
 //! the others is below 2e-8 of its peak, far below the misfire term), with a tabulated kernel. The
-//! cost per action is thus `O(N)` plus (outcome bins) x (groups in a window) x k^2. On the shipped
-//! problems it is within 0.7 % (or 1e-3 nats) of the exact value, with 400 and 1000 particles, at
-//! the prior and after a sharp update (tested within 1 %).
+//! cost per action is thus `O(N)` plus (outcome bins) x (groups in a window) x k^2. At every
+//! selection of whole runs of the shipped problems it is within 0.012 nats of the exact value,
+//! and within 1.5 % for gains of at least 0.5 nats (`tests/gain_accuracy.rs`; measured 0.0089
+//! nats and 1.2 %); a gain of a few hundredths of a nat may be off by most of itself.
 
 use crate::belief::gaussian_entropy;
 use nalgebra::DMatrix;

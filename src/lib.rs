@@ -81,7 +81,7 @@ mod world;
 pub use backend::{Backend, BackendError, GoalReport, Motion, Observation, Simulator, Trajectory};
 pub use interp::{
     CONSISTENCY_P, DEFAULT_MIN_GAIN, EXPLAINED_SIGMA, Estimate, Interpreter, Policy, RunConfig, RunError, RunMetadata,
-    RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Snapshot, TaskReport, draw_truth,
+    RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Selection, Snapshot, TaskReport, draw_truth,
 };
 pub use log::{Event, Observer};
 pub use seqasub_lang::{CompileError, Diagnostic, Span, TaskTree, compile, diagnostics, format, tree};

@@ -10,11 +10,13 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
 
-/// Version of the log format; bumped on incompatible changes. Version 4 gives each action the
+/// Version of the log format; bumped on incompatible changes. Version 6 logs one `assimilated`
+/// event per observation (instead of one `resampled` per tempering stage) and says what a
+/// `recovery` kept; version 5 logs what samplers read (`drawn`); version 4 gives each action the
 /// tail probability of its observation and may record a header's `overrides`; version 3 poses solids with a
 /// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
 /// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
-pub const LOG_VERSION: u32 = 5;
+pub const LOG_VERSION: u32 = 6;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -175,23 +177,72 @@ pub enum Event {
         /// The belief after the update.
         belief: BeliefSummary,
     },
-    /// The particle set was resampled and moved.
-    Resampled {
-        /// The step whose observation caused it.
+    /// An observation was assimilated with at least one resampling (adaptive tempering with
+    /// resample-move, `interp::rejuvenate`).
+    Assimilated {
+        /// The step whose observation it was.
         step: usize,
-        /// The effective sample size before.
-        ess_before: f64,
+        /// Tempering stages.
+        stages: usize,
+        /// The lowest effective sample size after a stage's reweighting.
+        lowest_ess: f64,
+        /// Metropolis sweeps in all.
+        sweeps: usize,
         /// Fraction of Metropolis moves accepted.
         acceptance: f64,
+        /// Distinct particles at the end.
+        distinct: usize,
+        /// The stage cap or the work budget forced the last stage.
+        truncated: bool,
     },
-    /// The belief no longer explained the history and was redrawn.
+    /// The set was re-filtered from the prior: it was surprised by an observation, degenerate, or
+    /// no longer explained the history.
     Recovery {
         /// The step.
         step: usize,
         /// Why, in words.
         reason: String,
-        /// Whether the new set explains every observation.
+        /// Whether the set kept explains every observation.
         explained_after: bool,
+        /// Whether the re-filtered set was kept (its evidence was larger).
+        kept: bool,
+        /// The log evidence of the history under the old set (nats; `null` for none).
+        evidence_before: Option<f64>,
+        /// The log evidence under the re-filtered set.
+        evidence_after: Option<f64>,
+        /// The observation's tail probability under the re-filtered set before it.
+        tail_after: f64,
+        /// Tempering stages of the re-filtering.
+        stages: usize,
+        /// Metropolis sweeps of the re-filtering.
+        sweeps: usize,
+    },
+    /// Before a task stopped on its thresholds, a set re-filtered from the prior into the whole
+    /// history was merged with the belief (`interp::rejuvenate`).
+    SecondOpinion {
+        /// The last step executed.
+        step: usize,
+        /// The task about to stop.
+        task: String,
+        /// The re-filtered set's share of the merge (its evidence against the belief's).
+        share: f64,
+        /// The largest difference of the two sets' means, in their combined standard deviations.
+        mean_gap: f64,
+        /// The log evidence of the history under the belief (nats; `null` for none).
+        evidence_before: Option<f64>,
+        /// The log evidence under the re-filtered set.
+        evidence_after: Option<f64>,
+        /// Every parameter's standard deviation before the merge.
+        std_before: Vec<f64>,
+        /// Every parameter's mean after the merge (the belief the task's end and the next task's
+        /// samplers read).
+        mean: Vec<f64>,
+        /// Every parameter's standard deviation after the merge.
+        std_after: Vec<f64>,
+        /// Tempering stages of the re-filtering.
+        stages: usize,
+        /// Metropolis sweeps of the re-filtering and the merge.
+        sweeps: usize,
     },
     /// A task ended.
     TaskLeft {

@@ -749,7 +749,10 @@ fn starts_read_the_estimate_and_the_contact_when_the_task_starts() {
         .find(|e| e["event"] == "action")
         .expect("an action before");
     assert_eq!(before["task"], "Top");
-    let mean: Vec<f64> = before["belief"]["mean"]
+    // `Top`'s second opinion, when it had one, is the belief `Sides` read.
+    let second = events[..drawn].iter().rev().find(|e| e["event"] == "second_opinion");
+    let mean: Vec<f64> = second
+        .map_or(&before["belief"]["mean"], |e| &e["mean"])
         .as_array()
         .expect("mean")
         .iter()

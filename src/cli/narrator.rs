@@ -106,20 +106,64 @@ impl Narrator {
         println!("         std: {}", self.stds(&belief.std));
     }
 
-    fn resampled(&self, ess_before: f64, acceptance: f64) {
+    fn assimilated(
+        &self,
+        stages: usize,
+        lowest_ess: f64,
+        sweeps: usize,
+        acceptance: f64,
+        distinct: usize,
+        truncated: bool,
+    ) {
         println!(
-            "         resampled at ESS {ess_before:.0}, then moved ({:.0} % of Metropolis moves accepted)",
-            acceptance * 100.0
+            "         assimilated in {stages} stage{} (lowest ESS {lowest_ess:.0}), {sweeps} Metropolis sweep{} ({:.0} % accepted), {distinct} distinct particles{}",
+            if stages == 1 { "" } else { "s" },
+            if sweeps == 1 { "" } else { "s" },
+            acceptance * 100.0,
+            if truncated {
+                "; the stage cap forced the last stage"
+            } else {
+                ""
+            }
         )
     }
 
-    fn recovery(&self, step: usize, reason: &str, explained_after: bool) {
+    fn second_opinion(&self, share: f64, mean_gap: f64, std_before: &[f64], std_after: &[f64], stages: usize) {
         println!(
-            "      ! step {step}: {reason}; redrew the particles around the estimate ({})",
-            if explained_after {
-                "they explain every observation"
+            "      ? second opinion: re-filtered from the prior in {stages} stages; it holds {:.0} % of the merged set, its means {mean_gap:.1} std from the belief's",
+            share * 100.0
+        );
+        if std_before != std_after {
+            println!("         std: {}", self.stds(std_after));
+        }
+    }
+
+    fn recovery(&self, r: Refiltered<'_>) {
+        let evidence = |e: Option<f64>| e.map_or("-inf".to_string(), |e| format!("{e:.1}"));
+        let verdict = if r.kept {
+            format!(
+                "kept the new set (log evidence {} -> {} nats; the observation's tail under it {:.1e})",
+                evidence(r.evidence_before),
+                evidence(r.evidence_after),
+                r.tail_after
+            )
+        } else {
+            format!(
+                "kept the old set (log evidence {} against {} nats)",
+                evidence(r.evidence_before),
+                evidence(r.evidence_after)
+            )
+        };
+        println!(
+            "      ! step {}: {}; re-filtered from the prior in {} stages, {} sweeps: {verdict}{}",
+            r.step,
+            r.reason,
+            r.stages,
+            r.sweeps,
+            if r.explained_after {
+                ""
             } else {
-                "still unexplained"
+                "; some observation is still unexplained"
             }
         );
     }
@@ -174,14 +218,44 @@ impl Observer for Narrator {
                 belief,
                 ..
             } => self.action(*step, task, *index, observation, *tail, top, belief),
-            Event::Resampled {
-                ess_before, acceptance, ..
-            } => self.resampled(*ess_before, *acceptance),
+            Event::Assimilated {
+                stages,
+                lowest_ess,
+                sweeps,
+                acceptance,
+                distinct,
+                truncated,
+                ..
+            } => self.assimilated(*stages, *lowest_ess, *sweeps, *acceptance, *distinct, *truncated),
+            Event::SecondOpinion {
+                share,
+                mean_gap,
+                std_before,
+                std_after,
+                stages,
+                ..
+            } => self.second_opinion(*share, *mean_gap, std_before, std_after, *stages),
             Event::Recovery {
                 step,
                 reason,
                 explained_after,
-            } => self.recovery(*step, reason, *explained_after),
+                kept,
+                evidence_before,
+                evidence_after,
+                tail_after,
+                stages,
+                sweeps,
+            } => self.recovery(Refiltered {
+                step: *step,
+                reason,
+                explained_after: *explained_after,
+                kept: *kept,
+                evidence_before: *evidence_before,
+                evidence_after: *evidence_after,
+                tail_after: *tail_after,
+                stages: *stages,
+                sweeps: *sweeps,
+            }),
             Event::TaskLeft {
                 task,
                 succeeded,
@@ -288,4 +362,17 @@ impl Drop for Heartbeat {
             let _ = thread.join();
         }
     }
+}
+
+/// A `recovery` event's fields, for its line of narration.
+struct Refiltered<'e> {
+    step: usize,
+    reason: &'e str,
+    explained_after: bool,
+    kept: bool,
+    evidence_before: Option<f64>,
+    evidence_after: Option<f64>,
+    tail_after: f64,
+    stages: usize,
+    sweeps: usize,
 }

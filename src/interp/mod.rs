@@ -53,6 +53,7 @@ pub struct RunConfig {
     policy: Policy,
     max_actions: Option<usize>,
     snapshots: bool,
+    selections: bool,
 }
 
 impl RunConfig {
@@ -72,6 +73,7 @@ impl RunConfig {
             policy: Policy::Hierarchical,
             max_actions: None,
             snapshots: false,
+            selections: false,
         })
     }
 
@@ -84,6 +86,7 @@ impl RunConfig {
             policy: Policy::Hierarchical,
             max_actions: None,
             snapshots: false,
+            selections: false,
         }
     }
 
@@ -116,6 +119,14 @@ impl RunConfig {
     /// ([`RunReport::snapshots`]).
     pub fn with_snapshots(mut self, snapshots: bool) -> RunConfig {
         self.snapshots = snapshots;
+        self
+    }
+
+    /// Keep the inputs of every greedy selection step: the whole belief, the candidates and which
+    /// of them had run ([`RunReport::selections`]; for tests that check the gain against the exact
+    /// reference at every step of a run).
+    pub fn with_selections(mut self, selections: bool) -> RunConfig {
+        self.selections = selections;
         self
     }
 
@@ -259,7 +270,7 @@ pub struct RunReport {
     pub tasks: Vec<TaskReport>,
     /// Observations that needed resampling.
     pub resamplings: usize,
-    /// Times the belief was redrawn because it no longer explained the history.
+    /// Times the set was re-filtered from the prior (`recovery` events; kept or not).
     pub recoveries: usize,
     /// Wall-clock seconds spent choosing actions and subtasks (not in the JSON: it is the one
     /// quantity that differs between identical runs).
@@ -272,6 +283,29 @@ pub struct RunReport {
     /// ([`RunConfig::with_snapshots`]).
     #[serde(skip)]
     pub snapshots: Vec<Snapshot>,
+    /// Every greedy selection step's inputs, when asked for ([`RunConfig::with_selections`]).
+    #[serde(skip)]
+    pub selections: Vec<Selection>,
+}
+
+/// The inputs of one greedy selection step: the belief it scored against, the task's parameters,
+/// the candidates and which had run, and the candidate chosen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Selection {
+    /// The task.
+    pub task: String,
+    /// Primitive actions executed before it.
+    pub step: usize,
+    /// The belief the candidates were scored against.
+    pub belief: Belief,
+    /// The parameters the gain is over.
+    pub localizes: Vec<usize>,
+    /// The task's candidate actions.
+    pub candidates: Vec<Motion>,
+    /// Which candidates had run (they were not scored).
+    pub executed: Vec<bool>,
+    /// The candidate chosen.
+    pub chosen: usize,
 }
 
 /// The consistency check of a run's observations. Each observation's posterior-predictive tail
@@ -415,8 +449,14 @@ struct Assimilation {
     /// The Metropolis proposal's scale (times the weighted covariance's square root), adapted to the
     /// acceptance rate; starts at the file's `jitter`.
     proposal_scale: f64,
-    /// The covariance the next Metropolis moves propose from, when not the belief's own.
-    proposal_spread: Option<DMatrix<f64>>,
+    /// The Metropolis moves target the posterior of `history[..horizon]` (all of it, except
+    /// while re-filtering the history before an observation).
+    horizon: usize,
+    /// The log marginal likelihood of the history under the set (nats), summed over the
+    /// tempering stages: it falls when the set loses a mode.
+    log_evidence: f64,
+    /// The history's length at the last second opinion (`Interpreter::second_opinion`).
+    second_opinion_at: Option<usize>,
 }
 
 /// The run's accounts, from which its report is made.
@@ -431,12 +471,14 @@ struct Ledger {
     plan_time: std::time::Duration,
     decisions: usize,
     snapshots: Vec<Snapshot>,
+    selections: Vec<Selection>,
     /// The cost model of the last action executed.
     last_model: Option<CostModel>,
     /// Each action's step and the posterior-predictive tail probability of its observation.
     tails: Vec<(usize, f64)>,
-    /// The steps at which the belief was redrawn (`recover`), with why.
-    recovered: Vec<(usize, String)>,
+    /// The steps at which the re-filtered set was kept (`recover`), with why and whether it
+    /// explains every observation.
+    recovered: Vec<(usize, String, bool)>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -515,7 +557,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 temper_from: 0,
                 recovered_at: None,
                 proposal_scale: tree.belief.jitter,
-                proposal_spread: None,
+                horizon: 0,
+                log_evidence: 0.0,
+                second_opinion_at: None,
             },
             ledger: Ledger {
                 step: 0,
@@ -528,6 +572,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 plan_time: std::time::Duration::ZERO,
                 decisions: 0,
                 snapshots: Vec::new(),
+                selections: Vec::new(),
                 last_model: None,
                 tails: Vec::new(),
                 recovered: Vec::new(),
@@ -676,6 +721,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             plan_time_s: self.ledger.plan_time.as_secs_f64(),
             decisions: self.ledger.decisions,
             snapshots: std::mem::take(&mut self.ledger.snapshots),
+            selections: std::mem::take(&mut self.ledger.selections),
         })
     }
 
@@ -732,11 +778,18 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 }
             }
         }
-        for (step, reason) in &self.ledger.recovered {
-            warnings.push(format!("step {step}: the belief was redrawn from the prior ({reason})"));
+        for (step, reason, explained) in &self.ledger.recovered {
+            warnings.push(format!(
+                "step {step}: the particle set was re-filtered from the prior, because {reason}{}",
+                if *explained {
+                    ""
+                } else {
+                    ", and the new set does not explain every observation either"
+                }
+            ));
         }
         Consistency {
-            consistent: jointly && self.ledger.recovered.is_empty(),
+            consistent: jointly && self.ledger.recovered.iter().all(|(_, _, explained)| *explained),
             p_value,
             warnings,
         }
@@ -956,8 +1009,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let mut refused = 0usize;
         let random = self.options.policy == Policy::Random;
         let reason = loop {
-            if let Some(reason) = localised(self) {
-                break reason;
+            if localised(self).is_some() {
+                // Before trusting a small spread, ask an independent set (it may widen it).
+                self.second_opinion(set.name)?;
+                if let Some(reason) = localised(self) {
+                    break reason;
+                }
             }
             if set.budget.is_some_and(|b| done >= b) {
                 break format!("budget of {done} action{} spent", if done == 1 { "" } else { "s" });
@@ -1007,6 +1064,17 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     (scores, worlds)
                 });
                 let best = scores[0].clone();
+                if self.options.selections {
+                    self.ledger.selections.push(Selection {
+                        task: set.name.to_string(),
+                        step: self.ledger.step,
+                        belief: self.assimilation.belief.clone(),
+                        localizes: set.localizes.to_vec(),
+                        candidates: candidates.to_vec(),
+                        executed: executed.clone(),
+                        chosen: best.index,
+                    });
+                }
                 if best.gain < set.min_gain {
                     break format!("no action gains more than {} nats", set.min_gain);
                 }
@@ -1109,8 +1177,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let sensor = Sensor::of(&self.tree.probe, &c);
         let observed = observation.value();
         // How surprising the observation is under the belief before it (the consistency check).
-        let tail = sensor.tail_probability(observed, pred, &self.assimilation.belief.weights);
-        self.ledger.tails.push((self.ledger.step, tail));
+        let mut tail = sensor.tail_probability(observed, pred, &self.assimilation.belief.weights);
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
         self.assimilation.history.push(Executed {
             segment: c.segment(),
@@ -1119,9 +1186,13 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         });
         // Events of the assimilation (resamplings, a recovery) follow the action's own event.
         self.deferred = Some(Vec::new());
-        let assimilated = self.assimilate(log_likelihood);
+        let assimilated = self.assimilate(log_likelihood, tail);
         let pending = self.deferred.take().unwrap_or_default();
-        assimilated?;
+        if let Some(refiltered) = assimilated? {
+            // The set that surprised was replaced: the observation is scored under the one kept.
+            tail = refiltered;
+        }
+        self.ledger.tails.push((self.ledger.step, tail));
         let summary = self.summary();
         let event = Event::Action {
             step: self.ledger.step,
@@ -1139,33 +1210,6 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             self.emit(e)?;
         }
         Ok(Some(observation))
-    }
-
-    /// Recovery when the belief no longer explains an observation (a mode was lost, or the
-    /// observation surprised every particle): draw a fresh set from the prior and anneal it into the
-    /// whole history. A run recovers at most once per step; if the fresh set does not explain the
-    /// history either, the run goes on with it and the event says so.
-    fn recover(&mut self, unexplained: usize) -> Result<(), RunError> {
-        if self.assimilation.recovered_at == Some(self.ledger.step) {
-            return Ok(());
-        }
-        self.assimilation.recovered_at = Some(self.ledger.step);
-        self.ledger.recoveries += 1;
-        let n = self.assimilation.belief.len();
-        self.assimilation.belief = Belief::from_prior(self.tree, n, &mut self.rng);
-        self.assimilation.proposal_scale = self.tree.belief.jitter;
-        self.assimilation.temper_from = 0;
-        self.assimilation.temper_last = 0.0;
-        let log_likelihood = self.tempered_log_likelihood();
-        self.anneal(0, log_likelihood)?;
-        let still = self.unexplained_step();
-        let reason = format!("the belief no longer explains the observation of step {unexplained}");
-        self.ledger.recovered.push((self.ledger.step, reason.clone()));
-        self.emit(Event::Recovery {
-            step: self.ledger.step,
-            reason,
-            explained_after: still.is_none(),
-        })
     }
 }
 

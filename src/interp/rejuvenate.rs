@@ -1,40 +1,87 @@
-//! Assimilating observations: adaptive tempering with resample-move, and the check that the belief
-//! still explains the history.
+//! Assimilating observations: adaptive tempering with resample-move, and the checks that the
+//! belief still explains the history.
 //!
-//! After systematic resampling every particle takes Metropolis steps whose target is the exact
-//! (tempered) posterior, the truncated prior times the likelihood of every observation so far, and
-//! whose proposal is `N(0, s^2 Sigma)`: `Sigma` the weighted covariance before resampling, `s` adapted
-//! to the acceptance rate (starting at and never above the file's `jitter`). The moves are the
-//! regularisation: they spread copies of the same parent apart, but being accepted or rejected
-//! against the whole history they never leave the posterior.
+//! - **Tempering.** An observation's likelihood is raised to a power in stages: each stage takes
+//!   the largest step that keeps the effective sample size at the file's threshold (`resample when
+//!   ess < F`), found by bisection, however small it has to be. Only the stage cap
+//!   (`MAX_TEMPER_STAGES`) or the work budget (`MAX_ANNEAL_SWEEPS`) can force a larger step, and
+//!   the `assimilated` event then says `truncated`.
+//! - **Resample-move.** After each stage the set is resampled systematically and every particle
+//!   takes Metropolis steps whose target is the exact (tempered) posterior: the truncated prior
+//!   times the likelihood of every observation so far. Each step proposes, at random, either a
+//!   random walk `N(x, s^2 Sigma)` (`s` adapted to the acceptance rate, at most the file's
+//!   `jitter`) or an independent draw from `N(m, k^2 Sigma)` (`k = INDEPENDENT_WIDTH`), with `m` and
+//!   `Sigma` the weighted mean and covariance of the set before resampling: the tempered
+//!   posterior's Gaussian fit. The independent draws restore the spread of parameters the data do
+//!   not inform; the random walk explores what the fit misses. Sweeps go on until every particle
+//!   has moved once on average and at least half the particles are distinct (at least
+//!   `MOVE_SWEEPS`, at most `MAX_SWEEPS`).
+//! - **Evidence.** Every stage's normaliser is accumulated into the log marginal likelihood of the
+//!   history under the set (`log_evidence`), an estimate of `ln p(observations)` that falls when
+//!   the set has lost a mode.
+//! - **Re-filtering** (`Interpreter::recover`). When an observation surprises the set (its
+//!   posterior-predictive tail is below `RECOVERY_TAIL`), leaves fewer than `MIN_DISTINCT` of the
+//!   particles distinct, or some observation of the history is explained by less than
+//!   `CONSISTENT_MASS` of the weight, a fresh set is drawn from the prior and annealed into the
+//!   history before the observation, the observation's tail is measured again under it, and the
+//!   observation is assimilated. The set with the larger evidence is kept.
 
 use super::{Interpreter, RunError};
 use crate::belief::cholesky;
-use crate::log::Event;
 use crate::seed::{SplitMix, derive_seed};
 use crate::world::{Shared, World};
 use nalgebra::DMatrix;
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 
-/// Metropolis sweeps after each resampling.
+/// Metropolis sweeps after each resampling, at least.
 pub const MOVE_SWEEPS: usize = 3;
-/// At most this many sweeps, however few particles moved.
-pub const MAX_SWEEPS: usize = 15;
-/// The narrowest proposal, as a fraction of the file's jitter.
+/// At most this many sweeps after one resampling, however few particles moved.
+pub const MAX_SWEEPS: usize = 30;
+/// The narrowest random-walk proposal, as a fraction of the file's jitter.
 pub const MIN_SCALE: f64 = 0.02;
-/// The most tempering stages one observation is split into.
-pub const MAX_TEMPER_STAGES: usize = 12;
-/// Bisection steps for a tempering stage's power (precision: 2^-16 of what remains).
-pub const BISECTIONS: usize = 16;
-/// The smallest tempering step, as a fraction of what remains.
-pub const MIN_TEMPER_STEP: f64 = 0.05;
-/// A tempering stage whose effective sample size falls below this fraction of the particles
-/// proposes its moves from the covariance before the stage.
-pub const DEGENERATE_ESS: f64 = 0.02;
+/// The most tempering stages one assimilation is split into; the last takes what remains.
+pub const MAX_TEMPER_STAGES: usize = 100;
+/// The work budget of one assimilation, in Metropolis sweeps (each evaluates every particle
+/// against the history once); once spent, the next stage takes what remains. A budget in work
+/// rather than wall-clock time keeps a run a function of its seed.
+pub const MAX_ANNEAL_SWEEPS: usize = 600;
+/// Bisection steps for a tempering stage's power (precision: 2^-40 of what remains).
+pub const BISECTIONS: usize = 40;
+/// The fraction of Metropolis proposals drawn independently from the set's Gaussian fit.
+pub const INDEPENDENT_FRACTION: f64 = 0.5;
+/// The independent proposals' spread, as a multiple of the fit's standard deviations.
+pub const INDEPENDENT_WIDTH: f64 = 1.25;
+/// An observation whose posterior-predictive tail probability under the set is below this is
+/// re-filtered from the prior. Under a right model and a sound set about one observation in a
+/// hundred is; the re-filtering then only replaces the set by an equivalent one.
+pub const RECOVERY_TAIL: f64 = 1e-2;
+/// A set with fewer distinct particles than this fraction after an assimilation is re-filtered.
+pub const MIN_DISTINCT: f64 = 0.1;
 /// An observation is explained by the belief when at least this much of its weight predicts it
 /// within `EXPLAINED_SIGMA` sigma (or predicts its kind, event or none).
 pub const CONSISTENT_MASS: f64 = 0.05;
+
+/// What one assimilation did (the `assimilated` and `recovery` events carry it).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(super) struct Annealed {
+    /// Tempering stages.
+    pub stages: usize,
+    /// Stages followed by a resampling.
+    pub resamplings: usize,
+    /// The lowest effective sample size after a stage's reweighting (the set's size if none).
+    pub lowest_ess: f64,
+    /// Metropolis sweeps in all.
+    pub sweeps: usize,
+    /// Fraction of Metropolis proposals accepted.
+    pub acceptance: f64,
+    /// Distinct particles at the end.
+    pub distinct: usize,
+    /// Whether the stage cap or the work budget forced the last stage.
+    pub truncated: bool,
+    /// The log marginal likelihood the stages added.
+    pub log_evidence: f64,
+}
 
 /// The (tempered) posterior the Metropolis moves target, borrowed from the interpreter so that
 /// threads can share it: truncated prior times the likelihood of every observation so far.
@@ -102,23 +149,25 @@ impl Posterior<'_> {
 
 impl Interpreter<'_, '_> {
     fn posterior(&self) -> Posterior<'_> {
+        let a = &self.assimilation;
         Posterior {
             tree: self.tree,
             shared: Shared::new(self.tree),
-            history: &self.assimilation.history,
-            temper_from: self.assimilation.temper_from,
-            temper_last: self.assimilation.temper_last,
-            prior_mean: &self.assimilation.prior_mean,
-            prior_precision: &self.assimilation.prior_precision,
-            bounds: &self.assimilation.belief.bounds,
+            history: &a.history[..a.horizon],
+            temper_from: a.temper_from,
+            temper_last: a.temper_last,
+            prior_mean: &a.prior_mean,
+            prior_precision: &a.prior_precision,
+            bounds: &a.belief.bounds,
         }
     }
 
-    /// Per particle, the log-likelihood of the history from `temper_from` on.
+    /// Per particle, the log-likelihood of the history from `temper_from` to the horizon.
     pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
         use rayon::prelude::*;
-        let (tree, history) = (self.tree, &self.assimilation.history[self.assimilation.temper_from..]);
-        let belief = &self.assimilation.belief;
+        let a = &self.assimilation;
+        let (tree, history) = (self.tree, &a.history[a.temper_from..a.horizon]);
+        let belief = &a.belief;
         let shared = Shared::new(tree);
         (0..belief.len())
             .into_par_iter()
@@ -129,20 +178,30 @@ impl Interpreter<'_, '_> {
             .collect()
     }
 
-    /// Anneal the belief into the history from `from` on (its log-likelihood per particle given):
-    /// raise that likelihood to the largest power that keeps the effective sample size at the
-    /// file's threshold, resample-move against the tempered posterior, and repeat until the power
-    /// reaches one (at most `MAX_TEMPER_STAGES` stages). A sharp observation thus never collapses
-    /// the set onto a few particles in one step.
-    pub(super) fn anneal(&mut self, from: usize, mut log_likelihood: Vec<f64>) -> Result<(), RunError> {
-        let threshold = self.tree.belief.resample_ess * self.assimilation.belief.len() as f64;
+    /// Anneal the belief into the history from `from` to `to` (its log-likelihood per particle
+    /// given): raise that likelihood to the largest power that keeps the effective sample size at
+    /// the file's threshold, resample-move against the tempered posterior, and repeat until the
+    /// power reaches one. See the module's documentation for what bounds it.
+    fn anneal(&mut self, from: usize, to: usize, mut log_likelihood: Vec<f64>) -> Result<Annealed, RunError> {
+        let n = self.assimilation.belief.len();
+        let threshold = self.tree.belief.resample_ess * n as f64;
         self.assimilation.temper_from = from;
+        self.assimilation.horizon = to;
+        let mut done = Annealed {
+            lowest_ess: n as f64,
+            distinct: n,
+            ..Annealed::default()
+        };
+        let (mut accepted, mut proposed) = (0usize, 0usize);
         let mut lambda = 0.0;
-        let mut stage = 0;
         while lambda < 1.0 {
-            stage += 1;
+            done.stages += 1;
             let remaining = 1.0 - lambda;
-            let delta = if stage >= MAX_TEMPER_STAGES || self.ess_after(&log_likelihood, remaining) >= threshold {
+            let out_of_work = done.stages >= MAX_TEMPER_STAGES || done.sweeps >= MAX_ANNEAL_SWEEPS;
+            let delta = if self.ess_after(&log_likelihood, remaining) >= threshold {
+                remaining
+            } else if out_of_work {
+                done.truncated = true;
                 remaining
             } else {
                 let (mut lo, mut hi) = (0.0, remaining);
@@ -154,40 +213,247 @@ impl Interpreter<'_, '_> {
                         hi = mid
                     }
                 }
-                lo.max(MIN_TEMPER_STEP * remaining).min(remaining)
+                // The step that keeps the threshold, or, when even the smallest tried does not
+                // (weights a few particles dominate at any power), the smallest tried.
+                if lo > 0.0 { lo } else { hi }
             };
             let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
-            let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
-            let spread_before = self.assimilation.belief.covariance(&all);
-            self.assimilation.belief.update(&scaled);
-            // A stage that leaves very few particles with weight (an observation far sharper than
-            // the belief) would shrink the proposal to those few: propose from the spread before it.
-            let degenerate = self.assimilation.belief.ess() < DEGENERATE_ESS * self.assimilation.belief.len() as f64;
-            self.assimilation.proposal_spread = degenerate.then_some(spread_before);
+            done.log_evidence += self.assimilation.belief.update(&scaled);
+            let ess = self.assimilation.belief.ess();
+            done.lowest_ess = done.lowest_ess.min(ess);
             lambda = if delta >= remaining { 1.0 } else { lambda + delta };
             self.assimilation.temper_last = lambda;
-            if lambda < 1.0 || self.assimilation.belief.ess() < threshold {
-                self.rejuvenate(MOVE_SWEEPS)?;
+            if lambda < 1.0 || ess < threshold {
+                let budget = MAX_ANNEAL_SWEEPS.saturating_sub(done.sweeps).max(1);
+                let moved = self.rejuvenate(budget)?;
+                done.resamplings += 1;
+                done.sweeps += moved.sweeps;
+                done.distinct = moved.distinct;
+                accepted += moved.accepted;
+                proposed += moved.proposed;
                 if lambda < 1.0 {
                     log_likelihood = self.tempered_log_likelihood();
                 }
             }
         }
-        self.assimilation.temper_last = 1.0;
-        self.assimilation.temper_from = self.assimilation.history.len();
-        Ok(())
+        done.acceptance = if proposed > 0 {
+            accepted as f64 / proposed as f64
+        } else {
+            0.0
+        };
+        let a = &mut self.assimilation;
+        a.temper_last = 1.0;
+        a.temper_from = to;
+        a.horizon = a.history.len();
+        Ok(done)
     }
 
-    /// Assimilate the last observation (already in the history), then check that the belief
-    /// still explains every observation; if one is explained by less than `CONSISTENT_MASS` of
-    /// the weight, the run recovers (`Interpreter::recover`).
-    pub(super) fn assimilate(&mut self, log_likelihood: Vec<f64>) -> Result<(), RunError> {
+    /// Assimilate the last observation (already in the history), whose posterior-predictive tail
+    /// under the belief before it was `tail`; re-filter from the prior when the set cannot be
+    /// trusted with it (see the module's documentation). Returns the observation's tail under the
+    /// set kept when the re-filtered one was kept.
+    pub(super) fn assimilate(&mut self, log_likelihood: Vec<f64>, tail: f64) -> Result<Option<f64>, RunError> {
         let last = self.assimilation.history.len().saturating_sub(1);
-        self.anneal(last, log_likelihood)?;
-        if let Some(step) = self.unexplained_step() {
-            self.recover(step)?;
+        let done = self.anneal(last, last + 1, log_likelihood)?;
+        self.assimilation.log_evidence += done.log_evidence;
+        let n = self.assimilation.belief.len();
+        let unexplained = self.unexplained_step();
+        let reason = if tail < RECOVERY_TAIL {
+            Some(format!("the observation was surprising (tail probability {tail:.1e})"))
+        } else if (done.distinct as f64) < MIN_DISTINCT * n as f64 {
+            Some(format!(
+                "only {} of {n} particles were distinct after it",
+                done.distinct
+            ))
+        } else {
+            unexplained.map(|k| format!("the belief no longer explained the observation of step {k}"))
+        };
+        self.emit_assimilated(&done)?;
+        match reason {
+            Some(reason) => self.recover(reason),
+            None => Ok(None),
         }
-        Ok(())
+    }
+
+    fn emit_assimilated(&mut self, done: &Annealed) -> Result<(), RunError> {
+        if done.resamplings == 0 {
+            return Ok(());
+        }
+        self.ledger.resamplings += 1;
+        self.emit(crate::log::Event::Assimilated {
+            step: self.ledger.step,
+            stages: done.stages,
+            lowest_ess: done.lowest_ess,
+            sweeps: done.sweeps,
+            acceptance: done.acceptance,
+            distinct: done.distinct,
+            truncated: done.truncated,
+        })
+    }
+
+    /// Swap in a fresh set drawn from the prior and anneal it into `history[..to]` all at once.
+    /// Returns the set it replaced and what the annealing did.
+    fn refilter(&mut self, to: usize) -> Result<(crate::belief::Belief, Annealed), RunError> {
+        let n = self.assimilation.belief.len();
+        let fresh = crate::belief::Belief::from_prior(self.tree, n, &mut self.rng);
+        let old = std::mem::replace(&mut self.assimilation.belief, fresh);
+        self.assimilation.proposal_scale = self.tree.belief.jitter;
+        if to == 0 {
+            return Ok((old, Annealed::default()));
+        }
+        self.assimilation.temper_from = 0;
+        self.assimilation.horizon = to;
+        let log_likelihood = self.tempered_log_likelihood();
+        let done = self.anneal(0, to, log_likelihood)?;
+        Ok((old, done))
+    }
+
+    /// Re-filtering: draw a fresh set from the prior, anneal it into the history before the last
+    /// observation, measure that observation's tail under it, then assimilate the observation.
+    /// The fresh set replaces the old when its log evidence of the history is larger. A run
+    /// re-filters at most once per step. Returns the last observation's tail under the fresh set
+    /// when it was kept.
+    fn recover(&mut self, reason: String) -> Result<Option<f64>, RunError> {
+        if self.assimilation.recovered_at == Some(self.ledger.step) {
+            return Ok(None);
+        }
+        self.assimilation.recovered_at = Some(self.ledger.step);
+        self.ledger.recoveries += 1;
+        let last = self.assimilation.history.len().saturating_sub(1);
+        let old_evidence = self.assimilation.log_evidence;
+        let old_scale = self.assimilation.proposal_scale;
+        let (old_belief, before) = self.refilter(last)?;
+        // The last observation, as the filter would have met it with this set.
+        let tail = self.tail_of_last();
+        self.assimilation.temper_from = last;
+        self.assimilation.horizon = last + 1;
+        let log_likelihood = self.tempered_log_likelihood();
+        let after = self.anneal(last, last + 1, log_likelihood)?;
+        let evidence = before.log_evidence + after.log_evidence;
+        let explained_after = self.unexplained_step().is_none();
+        // Keep the fresh set when it explains the history better; the old one otherwise (both
+        // are estimates of the same posterior when neither lost a mode).
+        let kept = evidence > old_evidence || !evidence.is_finite() && !old_evidence.is_finite();
+        if kept {
+            self.assimilation.log_evidence = evidence;
+            self.ledger
+                .recovered
+                .push((self.ledger.step, reason.clone(), explained_after));
+        } else {
+            self.assimilation.belief = old_belief;
+            self.assimilation.proposal_scale = old_scale;
+        }
+        self.emit(crate::log::Event::Recovery {
+            step: self.ledger.step,
+            reason,
+            explained_after,
+            kept,
+            evidence_before: finite_or_null(old_evidence),
+            evidence_after: finite_or_null(evidence),
+            tail_after: tail,
+            stages: before.stages + after.stages,
+            sweeps: before.sweeps + after.sweeps,
+        })?;
+        Ok(kept.then_some(tail))
+    }
+
+    /// A second opinion before a task stops on its thresholds: a set re-filtered from the prior
+    /// into the whole history, independently of the sequential filter, is merged with the current
+    /// set, each in proportion to its evidence, and the merged set is resampled and moved. Both
+    /// target the same posterior, so the merge changes little when neither lost a mode; when the
+    /// sequential filter lost one that the fresh set holds (or the other way round), the merged
+    /// set holds both and its spread says so. Asked at most once per observation.
+    pub(super) fn second_opinion(&mut self, task: &str) -> Result<(), RunError> {
+        let len = self.assimilation.history.len();
+        if len == 0 || self.assimilation.second_opinion_at == Some(len) {
+            return Ok(());
+        }
+        self.assimilation.second_opinion_at = Some(len);
+        let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
+        let old_evidence = self.assimilation.log_evidence;
+        let (old, done) = self.refilter(len)?;
+        let fresh_evidence = done.log_evidence;
+        let std_before = old.std();
+        let fresh_std = self.assimilation.belief.std();
+        let mean_gap = {
+            let (a, b) = (old.mean(), self.assimilation.belief.mean());
+            all.iter()
+                .map(|&k| (a[k] - b[k]).abs() / (std_before[k].hypot(fresh_std[k])).max(1e-300))
+                .fold(0.0, f64::max)
+        };
+        // Each set's weight in the merge is its evidence; a set that explains nothing gets none.
+        let (lo, lf) = (
+            if old_evidence.is_finite() {
+                old_evidence
+            } else {
+                f64::NEG_INFINITY
+            },
+            if fresh_evidence.is_finite() {
+                fresh_evidence
+            } else {
+                f64::NEG_INFINITY
+            },
+        );
+        let top = lo.max(lf);
+        let share = if !top.is_finite() {
+            0.5
+        } else {
+            let (a, b) = ((lo - top).exp(), (lf - top).exp());
+            b / (a + b)
+        };
+        let n = old.len();
+        let mut merged = old;
+        let fresh = std::mem::replace(&mut self.assimilation.belief, merged.clone());
+        merged.particles.extend_from_slice(&fresh.particles);
+        let (wo, wf) = (
+            (1.0 - share).max(f64::MIN_POSITIVE).ln(),
+            share.max(f64::MIN_POSITIVE).ln(),
+        );
+        let mut log_weights: Vec<f64> = merged.log_weights.iter().map(|w| w + wo).collect();
+        log_weights.extend(fresh.log_weights.iter().map(|w| w + wf));
+        merged.log_weights = log_weights;
+        merged.normalise();
+        merged.resample_systematic_to(n, &mut self.rng);
+        self.assimilation.belief = merged;
+        self.assimilation.log_evidence = if top.is_finite() {
+            top + ((lo - top).exp() + (lf - top).exp()).ln() - std::f64::consts::LN_2
+        } else {
+            f64::NEG_INFINITY
+        };
+        self.assimilation.temper_from = len;
+        self.assimilation.horizon = len;
+        let moved = self.rejuvenate(MAX_SWEEPS)?;
+        let std_after = self.assimilation.belief.std();
+        self.emit(crate::log::Event::SecondOpinion {
+            step: self.ledger.step,
+            task: task.to_string(),
+            share,
+            mean_gap,
+            evidence_before: finite_or_null(old_evidence),
+            evidence_after: finite_or_null(fresh_evidence),
+            std_before,
+            mean: self.assimilation.belief.mean(),
+            std_after,
+            stages: done.stages,
+            sweeps: done.sweeps + moved.sweeps,
+        })
+    }
+
+    /// The posterior-predictive tail of the last observation under the current set.
+    fn tail_of_last(&self) -> f64 {
+        use rayon::prelude::*;
+        let a = &self.assimilation;
+        let Some(e) = a.history.last() else { return 1.0 };
+        let (tree, belief) = (self.tree, &a.belief);
+        let shared = Shared::new(tree);
+        let predicted: Vec<f64> = (0..belief.len())
+            .into_par_iter()
+            .map_init(World::default, |world, i| {
+                world.rebuild_with(tree, belief.particle(i), &shared);
+                world.predict(tree.probe.radius, &e.segment)
+            })
+            .collect();
+        e.sensor.tail_probability(e.observed, &predicted, &belief.weights)
     }
 
     /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
@@ -245,101 +511,140 @@ impl Interpreter<'_, '_> {
         if s2 > 0.0 { s1 * s1 / s2 } else { 1.0 }
     }
 
-    /// Systematic resampling, then Metropolis moves against the full posterior.
-    pub(super) fn rejuvenate(&mut self, sweeps: usize) -> Result<(), RunError> {
-        let ess = self.assimilation.belief.ess();
+    /// Systematic resampling, then Metropolis sweeps against the tempered posterior (see the
+    /// module's documentation), at most `budget` of them.
+    fn rejuvenate(&mut self, budget: usize) -> Result<Moves, RunError> {
         let d = self.assimilation.belief.dim;
         let all: Vec<usize> = (0..d).collect();
         let h = self.tree.belief.jitter;
-        let mut cov = self
-            .assimilation
-            .proposal_spread
-            .take()
-            .unwrap_or_else(|| self.assimilation.belief.covariance(&all));
+        // The Gaussian fit of the weighted set, before resampling.
+        let fit_mean = self.assimilation.belief.mean();
+        let mut cov = self.assimilation.belief.covariance(&all);
         for i in 0..d {
             cov[(i, i)] += self.assimilation.belief.resolution[i].powi(2);
         }
         let l: DMatrix<f64> = cholesky(&cov);
+        let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
         let parents = self.assimilation.belief.resample_systematic(&mut self.rng);
         let n = self.assimilation.belief.len();
-        let mut accepted = 0usize;
-        let mut proposed = 0usize;
+        let mut done = Moves {
+            distinct: distinct_particles(&parents, &vec![false; n]),
+            ..Moves::default()
+        };
+        if h <= 0.0 || budget == 0 {
+            return Ok(done);
+        }
+        use rayon::prelude::*;
+        // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
+        let log_fit = |x: &[f64]| -> f64 {
+            let mut q = 0.0;
+            for a in 0..d {
+                let mut r = 0.0;
+                for b in 0..=a {
+                    r += l_inv[(a, b)] * (x[b] - fit_mean[b]);
+                }
+                q += r * r;
+            }
+            -0.5 * q / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
+        };
+        let mut current: Vec<(f64, f64)> = {
+            let posterior = self.posterior();
+            let particles = &self.assimilation.belief.particles;
+            (0..n)
+                .into_par_iter()
+                .map_init(World::default, |world, i| {
+                    let x = &particles[i * d..(i + 1) * d];
+                    (posterior.log_target(x, world), log_fit(x))
+                })
+                .collect()
+        };
         let mut moved = vec![false; n];
-        if h > 0.0 && sweeps > 0 {
-            use rayon::prelude::*;
-            let mut log_target: Vec<f64> = {
+        loop {
+            let scale = self.assimilation.proposal_scale;
+            // Every particle's proposal comes from its own stream of this sweep's seed, so the
+            // moves can run in parallel and still give the same set on any thread count.
+            let sweep_seed: u64 = self.rng.random();
+            type Move = (bool, Option<(Vec<f64>, f64, f64)>);
+            let moves: Vec<Move> = {
                 let posterior = self.posterior();
                 let particles = &self.assimilation.belief.particles;
+                let (current, l, fit_mean, log_fit) = (&current, &l, &fit_mean, &log_fit);
                 (0..n)
                     .into_par_iter()
                     .map_init(World::default, |world, i| {
-                        posterior.log_target(&particles[i * d..(i + 1) * d], world)
+                        let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
+                        let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
+                        let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
+                        let x = &particles[i * d..(i + 1) * d];
+                        let (centre, width) = if independent {
+                            (fit_mean.as_slice(), INDEPENDENT_WIDTH)
+                        } else {
+                            (x, scale)
+                        };
+                        let proposal: Vec<f64> = (0..d)
+                            .map(|a| centre[a] + width * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
+                            .collect();
+                        let u: f64 = rng.random();
+                        let target = posterior.log_target(&proposal, world);
+                        let fit = log_fit(&proposal);
+                        // The independent draw's Hastings correction: q(x) / q(x').
+                        let correction = if independent { current[i].1 - fit } else { 0.0 };
+                        let accept = target.is_finite() && u.ln() < target - current[i].0 + correction;
+                        (independent, accept.then_some((proposal, target, fit)))
                     })
                     .collect()
             };
-            let mut sweep = 0;
-            loop {
-                let scale = self.assimilation.proposal_scale;
-                // Every particle's proposal comes from its own stream of this sweep's seed, so the
-                // moves can run in parallel and still give the same set on any thread count.
-                let sweep_seed: u64 = self.rng.random();
-                let moves: Vec<Option<(Vec<f64>, f64)>> = {
-                    let posterior = self.posterior();
-                    let particles = &self.assimilation.belief.particles;
-                    let current = &log_target;
-                    let l = &l;
-                    (0..n)
-                        .into_par_iter()
-                        .map_init(World::default, |world, i| {
-                            let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
-                            let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
-                            let x = &particles[i * d..(i + 1) * d];
-                            let proposal: Vec<f64> = (0..d)
-                                .map(|a| x[a] + scale * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
-                                .collect();
-                            let u: f64 = rng.random();
-                            let target = posterior.log_target(&proposal, world);
-                            (target.is_finite() && u.ln() < target - current[i]).then_some((proposal, target))
-                        })
-                        .collect()
-                };
-                proposed += n;
-                let mut accepted_here = 0usize;
-                for (i, m) in moves.into_iter().enumerate() {
-                    if let Some((proposal, target)) = m {
-                        self.assimilation.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
-                        log_target[i] = target;
-                        accepted_here += 1;
-                        moved[i] = true;
+            let mut walk = (0usize, 0usize);
+            let mut accepted_here = 0usize;
+            for (i, (independent, m)) in moves.into_iter().enumerate() {
+                if !independent {
+                    walk.1 += 1;
+                }
+                if let Some((proposal, target, fit)) = m {
+                    self.assimilation.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
+                    current[i] = (target, fit);
+                    accepted_here += 1;
+                    moved[i] = true;
+                    if !independent {
+                        walk.0 += 1;
                     }
                 }
-                accepted += accepted_here;
-                sweep += 1;
-                // Keep the acceptance rate near a quarter: narrower after a poor sweep, wider after an easy one.
-                let rate = accepted_here as f64 / n as f64;
+            }
+            done.proposed += n;
+            done.accepted += accepted_here;
+            done.sweeps += 1;
+            // Keep the random walk's acceptance near a quarter: narrower after a poor sweep, wider
+            // after an easy one.
+            if walk.1 > 0 {
+                let rate = walk.0 as f64 / walk.1 as f64;
                 if rate < 0.15 {
                     self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 0.6).max(MIN_SCALE * h);
                 } else if rate > 0.4 {
                     self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 1.5).min(h);
                 }
-                let distinct = distinct_particles(&parents, &moved);
-                if sweep >= MAX_SWEEPS || (sweep >= sweeps && distinct * 2 >= n) {
-                    break;
-                }
+            }
+            done.distinct = distinct_particles(&parents, &moved);
+            let enough = done.sweeps >= MOVE_SWEEPS && done.distinct * 2 >= n && done.accepted >= n;
+            if enough || done.sweeps >= MAX_SWEEPS || done.sweeps >= budget {
+                break;
             }
         }
-        self.ledger.resamplings += 1;
-        let acceptance = if proposed > 0 {
-            accepted as f64 / proposed as f64
-        } else {
-            0.0
-        };
-        self.emit(Event::Resampled {
-            step: self.ledger.step,
-            ess_before: ess,
-            acceptance,
-        })
+        Ok(done)
     }
+}
+
+/// What one resample-move did.
+#[derive(Clone, Debug, Default)]
+struct Moves {
+    sweeps: usize,
+    accepted: usize,
+    proposed: usize,
+    distinct: usize,
+}
+
+/// A log evidence for the log: `None` for minus infinity (no particle explained the history).
+fn finite_or_null(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
 }
 
 /// How many particles differ after resampling and moves: every moved one, plus one per parent
