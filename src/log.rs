@@ -19,7 +19,7 @@ use std::io::Write;
 pub const LOG_VERSION: u32 = 6;
 
 /// The belief at one moment, as the log records it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Default, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BeliefSummary {
     /// Each parameter's weighted mean (SI units, in the tree's order).
     pub mean: Vec<f64>,

@@ -8,6 +8,7 @@ mod narrator;
 mod replay;
 mod run;
 mod source;
+mod view;
 
 use clap::{Parser, Subcommand};
 
@@ -86,6 +87,11 @@ enum Command {
         after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub replay run.jsonl\n  seqasub replay run.jsonl --file hierarchies/peg_in_hole.hier\n\nExit status: 0 when the replay is identical, 1 when it diverged, 2 on usage or IO errors."
     )]
     Replay(replay::ReplayArgs),
+    /// Write a run log as one self-contained HTML page: the world, a step slider, the belief, the task tree
+    #[command(
+        after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub view run.jsonl            (writes run.html)\n  seqasub view run.jsonl -o page.html\n\nThe log is run again against its own observations to recover the hypotheses of every step; a log that does not replay with this seqasub is shown without them. The page needs no network: open it in any browser, `#step=N` in its address opens step N, the arrow keys move.\n\nExit status: 0 when the page was written, 1 when the log is refused, 2 on usage or IO errors."
+    )]
+    View(view::ViewArgs),
     /// Time the kernels of a run: prediction, information gain, belief update, whole run
     #[command(
         after_help = "Examples:\n  seqasub bench hierarchies/peg_in_hole.hier\n  seqasub bench hierarchies/peg_in_hole.hier --particles 10000 --actions 1000 --jobs 2 --format json"
@@ -113,6 +119,7 @@ pub fn main() -> ExitCode {
         Command::Fmt { files, check } => check::fmt(&files, check),
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
+        Command::View(args) => view::view(&args),
         Command::Bench(args) => bench::bench(&args),
         Command::Experiment(args) => experiment::command::experiment(&args),
     }

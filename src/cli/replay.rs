@@ -78,12 +78,23 @@ pub fn same_assets(recorded: &[seqasub::log::AssetRecord], tree: &seqasub::TaskT
     Ok(())
 }
 
-pub fn replay(args: &ReplayArgs) -> ExitCode {
-    let recording = match read_recording(&args.log) {
+/// A log made ready to run again: its recording, the tree rebuilt (and checked against the
+/// header), and the run's configuration and metadata.
+pub struct Rebuilt {
+    pub recording: seqasub::log::Recording,
+    pub tree: seqasub::TaskTree,
+    pub config: RunConfig,
+    pub metadata: RunMetadata,
+}
+
+/// Read a log and rebuild what ran it (`file` instead of the recorded source when given); every
+/// refusal is printed, with the exit code to end on.
+pub fn rebuild(log: &std::path::Path, file_arg: Option<&std::path::Path>) -> Result<Rebuilt, ExitCode> {
+    let recording = match read_recording(log) {
         Ok(r) => r,
         Err(message) => {
             eprintln!("{message}");
-            return ExitCode::from(2);
+            return Err(ExitCode::from(2));
         }
     };
     let Event::Header {
@@ -96,8 +107,8 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         ..
     } = recording.header()
     else {
-        eprintln!("error: `{}` has no header", args.log.display());
-        return ExitCode::from(2);
+        eprintln!("error: `{}` has no header", log.display());
+        return Err(ExitCode::from(2));
     };
     // The hash must be the recorded source's: a log whose hash was edited, or whose source was,
     // is refused rather than replayed as "identical".
@@ -106,9 +117,9 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
             "diverged: the log's file hash {file_hash} is not the hash of the hierarchy it records ({}); the log was altered",
             seqasub::log::fingerprint(recorded_source)
         );
-        return ExitCode::from(1);
+        return Err(ExitCode::from(1));
     }
-    let tree = match &args.file {
+    let tree = match file_arg {
         Some(path) => match source::load(path) {
             Ok((text, compiled)) => {
                 let hash = seqasub::log::fingerprint(&text);
@@ -117,17 +128,17 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
                         "diverged: the log was recorded from a file with hash {file_hash}, `{}` has hash {hash}",
                         path.display()
                     );
-                    return ExitCode::from(1);
+                    return Err(ExitCode::from(1));
                 }
                 match overrides.apply(&compiled) {
                     Ok(tree) => tree,
                     Err(message) => {
                         eprintln!("error: the log's `overrides`: {message}");
-                        return ExitCode::from(1);
+                        return Err(ExitCode::from(1));
                     }
                 }
             }
-            Err(error) => return ExitCode::from(source::report(&error)),
+            Err(error) => return Err(ExitCode::from(source::report(&error))),
         },
         // Recompile the source recorded in the header, with the header's overrides; it must give
         // the recorded tree.
@@ -135,11 +146,11 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
             Ok(Ok(compiled)) if compiled == **tree => compiled,
             Ok(Err(message)) => {
                 eprintln!("error: the log's `overrides`: {message}");
-                return ExitCode::from(1);
+                return Err(ExitCode::from(1));
             }
             Ok(_) => {
                 eprintln!("diverged: the hierarchy recorded in the log compiles to another tree with this seqasub");
-                return ExitCode::from(1);
+                return Err(ExitCode::from(1));
             }
             Err(diagnostics) => {
                 let name = format!("{file} (recorded in the log)");
@@ -147,7 +158,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
                     "{}",
                     seqasub::diagnostics::render(diagnostics.diagnostics(), &name, recorded_source, source::colour())
                 );
-                return ExitCode::from(1);
+                return Err(ExitCode::from(1));
             }
         },
         None => (**tree).clone(),
@@ -155,7 +166,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
     let mut tree = tree;
     // Meshes: read below the hierarchy's directory (the file given, or the one the log names),
     // and hold them to the hashes the log recorded.
-    if args.file.is_none()
+    if file_arg.is_none()
         && let Err(found) = source::load_meshes(&mut tree, std::path::Path::new(file))
     {
         let name = format!("{file} (recorded in the log)");
@@ -163,27 +174,24 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
             "{}",
             seqasub::diagnostics::render(&found, &name, recorded_source, source::colour())
         );
-        return ExitCode::from(1);
+        return Err(ExitCode::from(1));
     }
     if let Err(message) = same_assets(recorded_assets, &tree) {
         eprintln!("{message}");
-        return ExitCode::from(1);
+        return Err(ExitCode::from(1));
     }
     let header = match recorded(&recording, &tree) {
         Ok(h) => h,
         Err(message) => {
             eprintln!("{message}");
-            return ExitCode::from(2);
+            return Err(ExitCode::from(2));
         }
     };
-    let mut backend = Replay::new(&recording);
-    let steps = backend.len();
-    let mut events = Recorder::default();
     let mut config = match RunConfig::new(header.seed, header.particles) {
         Ok(config) => config.with_policy(header.policy),
         Err(e) => {
             eprintln!("error: the log's header: {e}");
-            return ExitCode::from(2);
+            return Err(ExitCode::from(2));
         }
     };
     if let Some(truth) = header.truth.clone() {
@@ -195,16 +203,41 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         source: recorded_source.clone(),
         overrides: overrides.clone(),
     };
+    Ok(Rebuilt {
+        recording: recording.clone(),
+        tree,
+        config,
+        metadata,
+    })
+}
+
+/// Run a rebuilt log again against its own observations: the events replayed and the report, or
+/// why the run could not be.
+pub fn rerun(rebuilt: &Rebuilt, config: RunConfig) -> (Vec<Event>, Result<seqasub::RunReport, String>) {
+    let mut backend = Replay::new(&rebuilt.recording);
+    let mut events = Recorder::default();
     // A tree taken from the log (no source recorded) is validated here before anything runs.
-    let interpreter = match Interpreter::new(&tree, &mut backend, vec![&mut events], config, metadata) {
-        Ok(interpreter) => interpreter,
-        Err(e) => {
-            eprintln!("error: the log's header: {e}");
-            return ExitCode::from(1);
-        }
+    let result = Interpreter::new(
+        &rebuilt.tree,
+        &mut backend,
+        vec![&mut events],
+        config,
+        rebuilt.metadata.clone(),
+    )
+    .map_err(|e| format!("error: the log's header: {e}"))
+    .and_then(|interpreter| interpreter.run().map_err(|e| format!("diverged: {e}")));
+    (events.0, result)
+}
+
+pub fn replay(args: &ReplayArgs) -> ExitCode {
+    let rebuilt = match rebuild(&args.log, args.file.as_deref()) {
+        Ok(r) => r,
+        Err(code) => return code,
     };
-    let result = interpreter.run();
-    let replayed: Vec<Event> = events.0.iter().map(comparable).collect();
+    let steps = Replay::new(&rebuilt.recording).len();
+    let (events, result) = rerun(&rebuilt, rebuilt.config.clone());
+    let recording = &rebuilt.recording;
+    let replayed: Vec<Event> = events.iter().map(comparable).collect();
     let original: Vec<Event> = recording.events.iter().map(comparable).collect();
     if let Some(k) = (0..replayed.len().min(original.len())).find(|&k| replayed[k] != original[k]) {
         let json = |e: &Event| serde_json::to_string(e).unwrap_or_default();
@@ -217,7 +250,7 @@ pub fn replay(args: &ReplayArgs) -> ExitCode {
         return ExitCode::from(1);
     }
     if let Err(e) = result {
-        eprintln!("diverged: {e}");
+        eprintln!("{e}");
         return ExitCode::from(1);
     }
     if replayed.len() != original.len() {

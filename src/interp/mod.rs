@@ -53,6 +53,7 @@ pub struct RunConfig {
     policy: Policy,
     max_actions: Option<usize>,
     snapshots: bool,
+    step_snapshots: bool,
     selections: bool,
 }
 
@@ -73,6 +74,7 @@ impl RunConfig {
             policy: Policy::Hierarchical,
             max_actions: None,
             snapshots: false,
+            step_snapshots: false,
             selections: false,
         })
     }
@@ -86,6 +88,7 @@ impl RunConfig {
             policy: Policy::Hierarchical,
             max_actions: None,
             snapshots: false,
+            step_snapshots: false,
             selections: false,
         }
     }
@@ -119,6 +122,12 @@ impl RunConfig {
     /// ([`RunReport::snapshots`]).
     pub fn with_snapshots(mut self, snapshots: bool) -> RunConfig {
         self.snapshots = snapshots;
+        self
+    }
+
+    /// Keep a few hypotheses after every primitive action too (labelled `step N`; the viewer's).
+    pub fn with_step_snapshots(mut self, step_snapshots: bool) -> RunConfig {
+        self.step_snapshots = step_snapshots;
         self
     }
 
@@ -797,7 +806,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 
     /// Keep a few hypotheses for plots (when asked for).
     fn snapshot(&mut self, label: &str) {
-        if !self.options.snapshots {
+        if !self.options.snapshots && !self.options.step_snapshots {
             return;
         }
         let n = self.assimilation.belief.len();
@@ -1208,6 +1217,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.emit(event)?;
         for e in pending {
             self.emit(e)?;
+        }
+        if self.options.step_snapshots {
+            self.snapshot(&format!("step {}", self.ledger.step));
         }
         Ok(Some(observation))
     }

@@ -48,7 +48,7 @@ pub struct RunExperiment {
     /// Seed of the experiment; run k's seed is derived from it and k (runs.csv's `seed` column)
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Directory for the CSV files, summary.md and the SVG figures
+    /// Directory for the CSV files, summary.md, the SVG figures and index.html (the summary and the figures on one page)
     #[arg(long, required = true)]
     pub out: Option<PathBuf>,
     /// Threads (runs in parallel); results do not depend on it [default: the machine's cores]

@@ -13,6 +13,7 @@
 
 pub mod command;
 mod figures;
+mod index;
 mod stats;
 mod svg;
 
@@ -442,7 +443,16 @@ impl Results {
             ("hypotheses.csv", self.hypotheses_csv(tree)),
             ("summary.md", self.summary(tree)),
         ];
-        files.extend(figures::all(self, tree));
+        let figures = figures::all(self, tree);
+        files.push((
+            "index.html",
+            index::page(
+                &format!("Experiment: {}", self.manifest.file),
+                &self.summary(tree),
+                &figures,
+            ),
+        ));
+        files.extend(figures);
         let mut written = Vec::new();
         for (name, text) in files {
             let path = dir.join(name);

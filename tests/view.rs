@@ -1,0 +1,260 @@
+//! `seqasub view`: the page of a run, checked in a real browser. Headless Chromium (Debian's
+//! `chromium`; `SEQASUB_CHROMIUM` names another) loads the page of a shipped run: any console
+//! message fails the test (the page logs none unless something broke), the page must report it
+//! rendered the step its address asks for, and screenshots at two steps must not be blank and
+//! must differ. Without a browser the browser tests say so loudly and pass; `.ci/run` installs
+//! Chromium and sets `SEQASUB_REQUIRE_CHROMIUM`, under which a missing browser fails them.
+
+mod common;
+
+use common::{seqasub, stderr, stdout};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("seqasub-view-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// The browser, or `None` (said loudly) when there is none and none is required.
+fn chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("SEQASUB_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        if let Ok(o) = Command::new("sh").args(["-c", &format!("command -v {name}")]).output()
+            && o.status.success()
+        {
+            let path = String::from_utf8_lossy(&o.stdout).trim().to_string();
+            if !path.is_empty() {
+                return Some(PathBuf::from(path));
+            }
+        }
+    }
+    assert!(
+        std::env::var_os("SEQASUB_REQUIRE_CHROMIUM").is_none(),
+        "SEQASUB_REQUIRE_CHROMIUM is set but no Chromium was found"
+    );
+    eprintln!(
+        "*** no Chromium (install Debian's `chromium`, or set SEQASUB_CHROMIUM): the viewer's browser test is SKIPPED ***"
+    );
+    None
+}
+
+/// Run a hierarchy with a log and write its page.
+fn page(dir: &Path, hier: &str, extra: &[&str]) -> PathBuf {
+    let stem = Path::new(hier)
+        .file_stem()
+        .expect("a name")
+        .to_string_lossy()
+        .into_owned();
+    let log = dir.join(format!("{stem}.jsonl"));
+    let mut args = vec![
+        "run",
+        hier,
+        "--seed",
+        "1",
+        "--quiet",
+        "--log",
+        log.to_str().expect("utf-8"),
+    ];
+    args.extend_from_slice(extra);
+    let o = seqasub(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let html = dir.join(format!("{stem}.html"));
+    let o = seqasub(&[
+        "view",
+        log.to_str().expect("utf-8"),
+        "-o",
+        html.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("wrote"), "{}", stdout(&o));
+    html
+}
+
+fn headless(browser: &Path) -> Command {
+    let mut c = Command::new(browser);
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--hide-scrollbars",
+        "--no-first-run",
+        "--enable-logging=stderr",
+        "--v=0",
+        "--window-size=1440,1250",
+    ]);
+    c
+}
+
+/// Load the page at a step: the DOM after its scripts ran, failing on any console message.
+fn load(browser: &Path, html: &Path, step: usize) -> String {
+    let url = format!("file://{}#step={step}", html.display());
+    let o = headless(browser)
+        .arg("--dump-dom")
+        .arg(&url)
+        .output()
+        .expect("run chromium");
+    let err = String::from_utf8_lossy(&o.stderr);
+    let console: Vec<&str> = err.lines().filter(|l| l.contains(":CONSOLE")).collect();
+    assert!(console.is_empty(), "{}: console messages: {console:#?}", html.display());
+    let dom = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(
+        dom.contains(&format!(r#"<div id="status" data-ok="1" data-step="{step}">"#)),
+        "{} did not render step {step}: {}",
+        html.display(),
+        dom.lines()
+            .find(|l| l.contains(r#"id="status""#))
+            .unwrap_or("no status")
+    );
+    dom
+}
+
+/// A screenshot's pixels (RGBA).
+fn screenshot(browser: &Path, html: &Path, step: usize, out: &Path) -> Vec<u8> {
+    let url = format!("file://{}#step={step}", html.display());
+    let o = headless(browser)
+        .arg(format!("--screenshot={}", out.display()))
+        .arg(&url)
+        .output()
+        .expect("run chromium");
+    assert!(out.exists(), "no screenshot: {}", String::from_utf8_lossy(&o.stderr));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out).expect("open")));
+    let mut reader = decoder.read_info().expect("a PNG");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("a frame");
+    buf.truncate(info.buffer_size());
+    let rgba: Vec<u8> = match info.color_type {
+        png::ColorType::Rgba => buf,
+        png::ColorType::Rgb => buf.chunks(3).flat_map(|c| [c[0], c[1], c[2], 255]).collect(),
+        other => panic!("unexpected PNG colour type {other:?}"),
+    };
+    rgba
+}
+
+/// The fraction of pixels that are not (near) white.
+fn inked(rgba: &[u8]) -> f64 {
+    let n = rgba.len() / 4;
+    let ink = rgba
+        .chunks(4)
+        .filter(|p| p[0] < 235 || p[1] < 235 || p[2] < 235)
+        .count();
+    ink as f64 / n as f64
+}
+
+#[test]
+fn the_page_of_a_shipped_run_renders_in_a_real_browser() {
+    let Some(browser) = chromium() else { return };
+    let dir = temp_dir("peg");
+    let html = page(&dir, "hierarchies/peg_in_hole.hier", &[]);
+    for step in [0, 1, 3, 5] {
+        load(&browser, &html, step);
+    }
+    let first = screenshot(&browser, &html, 1, &dir.join("step1.png"));
+    let last = screenshot(&browser, &html, 5, &dir.join("step5.png"));
+    assert!(inked(&first) > 0.05, "step 1 is blank ({:.3} inked)", inked(&first));
+    assert!(inked(&last) > 0.05, "step 5 is blank ({:.3} inked)", inked(&last));
+    assert_eq!(first.len(), last.len(), "the screenshots have one size");
+    let differing = first.chunks(4).zip(last.chunks(4)).filter(|(a, b)| a != b).count();
+    assert!(
+        differing as f64 > 0.005 * (first.len() / 4) as f64,
+        "steps 1 and 5 look the same ({differing} pixels differ)"
+    );
+}
+
+#[test]
+fn pages_of_objects_and_baselines_render_without_errors() {
+    let Some(browser) = chromium() else { return };
+    let dir = temp_dir("others");
+    for (hier, extra, step) in [
+        ("hierarchies/bracket_6dof.hier", &[][..], 6),
+        ("hierarchies/box_on_table.hier", &[][..], 4),
+        ("hierarchies/hand_table.hier", &["--policy", "pomdp-qmdp"][..], 1),
+        ("hierarchies/mug.hier", &["--policy", "flat"][..], 2),
+    ] {
+        let html = page(&dir, hier, extra);
+        load(&browser, &html, step);
+    }
+}
+
+#[test]
+fn a_page_is_self_contained_and_its_data_cannot_close_the_script() {
+    let dir = temp_dir("contained");
+    let html = page(&dir, "hierarchies/hand_table.hier", &[]);
+    let text = std::fs::read_to_string(&html).expect("the page");
+    for remote in ["http://", "https://", "src=\"", "<link"] {
+        // The SVG namespace is the one address the page names; it is never fetched.
+        let outside = text.matches(remote).count()
+            - text.matches("http://www.w3.org/2000/svg").count() * usize::from(remote == "http://");
+        assert_eq!(outside, 0, "the page refers to `{remote}`");
+    }
+    let data = text
+        .split(r#"<script id="data" type="application/json">"#)
+        .nth(1)
+        .expect("the data");
+    let data = &data[..data.find("</script>").expect("its end")];
+    assert!(!data.contains("</"), "the data may not contain `</`");
+    let value: serde_json::Value = serde_json::from_str(&data.replace("<\\/", "</")).expect("JSON");
+    let steps = value["steps"].as_array().expect("steps");
+    assert_eq!(steps.len(), 2, "the prior and hand_table's one action");
+    assert!(!steps[1]["hypotheses"].as_array().expect("hypotheses").is_empty());
+    assert_eq!(value["notice"], serde_json::Value::Null);
+}
+
+#[test]
+fn a_log_that_cannot_be_read_is_refused() {
+    let dir = temp_dir("bad");
+    let missing = dir.join("missing.jsonl");
+    let o = seqasub(&["view", missing.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("missing.jsonl"), "{}", stderr(&o));
+    let garbage = dir.join("garbage.jsonl");
+    std::fs::write(&garbage, "not a log\n").expect("write");
+    let o = seqasub(&["view", garbage.to_str().expect("utf-8")]);
+    assert_ne!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!dir.join("garbage.html").exists(), "no page for a bad log");
+}
+
+#[test]
+fn an_experiments_index_shows_its_summary_and_figures() {
+    let dir = temp_dir("experiment");
+    let out = dir.join("exp");
+    let o = seqasub(&[
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "--runs",
+        "2",
+        "--policies",
+        "hierarchical,flat",
+        "--no-timing",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let index = std::fs::read_to_string(out.join("index.html")).expect("index.html");
+    assert!(
+        index.contains("<h1>Experiment: hierarchies/hand_table.hier</h1>"),
+        "{index}"
+    );
+    assert!(index.contains("<th>policy</th>"), "the summary's table");
+    for figure in ["uncertainty.svg", "typical_runs.svg"] {
+        assert!(index.contains(&format!(">{figure}</a>")), "{figure} is shown");
+    }
+    assert_eq!(index.matches("<svg").count(), index.matches("</svg>").count());
+    let Some(browser) = chromium() else { return };
+    let url = format!("file://{}", out.join("index.html").display());
+    let o = headless(&browser)
+        .arg("--dump-dom")
+        .arg(&url)
+        .output()
+        .expect("run chromium");
+    let err = String::from_utf8_lossy(&o.stderr);
+    let console: Vec<&str> = err.lines().filter(|l| l.contains(":CONSOLE")).collect();
+    assert!(console.is_empty(), "console messages: {console:#?}");
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("<table>"),
+        "the page loaded"
+    );
+}
