@@ -89,18 +89,22 @@ fn headless(browser: &Path) -> Command {
     c
 }
 
-/// Load the page at a step: the DOM after its scripts ran, failing on any console message.
-fn load(browser: &Path, html: &Path, step: usize) -> String {
-    let url = format!("file://{}#step={step}", html.display());
+/// The DOM of a page after its scripts ran, failing on any console message.
+fn dom(browser: &Path, url: &str) -> String {
     let o = headless(browser)
         .arg("--dump-dom")
-        .arg(&url)
+        .arg(url)
         .output()
         .expect("run chromium");
     let err = String::from_utf8_lossy(&o.stderr);
     let console: Vec<&str> = err.lines().filter(|l| l.contains(":CONSOLE")).collect();
-    assert!(console.is_empty(), "{}: console messages: {console:#?}", html.display());
-    let dom = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(console.is_empty(), "{url}: console messages: {console:#?}");
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Load the page at a step: it must say it rendered that step.
+fn load(browser: &Path, html: &Path, step: usize) -> String {
+    let dom = dom(browser, &format!("file://{}#step={step}", html.display()));
     assert!(
         dom.contains(&format!(r#"<div id="status" data-ok="1" data-step="{step}">"#)),
         "{} did not render step {step}: {}",
@@ -233,6 +237,12 @@ fn an_experiments_index_shows_its_summary_and_figures() {
         out.to_str().expect("utf-8"),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // The progress bar is for terminals: nothing of it reaches a pipe.
+    assert!(
+        !stderr(&o).contains(" runs,") && !stderr(&o).contains("[#"),
+        "{}",
+        stderr(&o)
+    );
     let index = std::fs::read_to_string(out.join("index.html")).expect("index.html");
     assert!(
         index.contains("<h1>Experiment: hierarchies/hand_table.hier</h1>"),
@@ -244,17 +254,6 @@ fn an_experiments_index_shows_its_summary_and_figures() {
     }
     assert_eq!(index.matches("<svg").count(), index.matches("</svg>").count());
     let Some(browser) = chromium() else { return };
-    let url = format!("file://{}", out.join("index.html").display());
-    let o = headless(&browser)
-        .arg("--dump-dom")
-        .arg(&url)
-        .output()
-        .expect("run chromium");
-    let err = String::from_utf8_lossy(&o.stderr);
-    let console: Vec<&str> = err.lines().filter(|l| l.contains(":CONSOLE")).collect();
-    assert!(console.is_empty(), "console messages: {console:#?}");
-    assert!(
-        String::from_utf8_lossy(&o.stdout).contains("<table>"),
-        "the page loaded"
-    );
+    let page = dom(&browser, &format!("file://{}", out.join("index.html").display()));
+    assert!(page.contains("<table>"), "the page loaded");
 }

@@ -25,6 +25,7 @@ mod compile;
 pub mod diagnostics;
 pub mod edit;
 mod names;
+pub mod outline;
 mod syntax;
 pub mod tree;
 mod validate;

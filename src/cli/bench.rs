@@ -240,10 +240,23 @@ fn measure(
     )?;
     let executed = vec![false; candidates.len()];
     let params = &tree.tasks[largest].localizes;
+    // Which kernel is being timed, on a terminal only (stderr; nothing on a pipe).
+    let kernels = if args.no_run { 4 } else { 5 };
+    let bar = if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        indicatif::ProgressBar::new(kernels)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    if let Ok(style) = indicatif::ProgressStyle::with_template("  [{bar:20}] {pos}/{len} timing {msg} ({elapsed})") {
+        bar.set_style(style.progress_chars("#> "));
+    }
+    bar.set_message("predict");
     let predict_s = time(args.repeat, || {
         std::hint::black_box(predict(tree, &belief, &candidates, &executed));
     });
     let predictions = predict(tree, &belief, &candidates, &executed);
+    bar.inc(1);
+    bar.set_message("gain");
     let gain_s = time(args.repeat, || {
         std::hint::black_box(gains(
             &belief,
@@ -255,6 +268,8 @@ fn measure(
             tree.probe.miss,
         ));
     });
+    bar.inc(1);
+    bar.set_message("the fused step");
     let step_s = time(args.repeat, || {
         std::hint::black_box(score_candidates(
             tree,
@@ -275,6 +290,8 @@ fn measure(
         .iter()
         .map(|p| sensor.log_likelihood(observed, *p))
         .collect();
+    bar.inc(1);
+    bar.set_message("update");
     let update_s = time(args.repeat, || {
         let mut b = belief.clone();
         let mut r = ChaCha8Rng::seed_from_u64(2);
@@ -283,6 +300,8 @@ fn measure(
     });
     // The run holds its own predictions: free these first, so the peak is the run's.
     drop(predictions);
+    bar.inc(1);
+    bar.set_message("a whole run");
     let mut actions = 0;
     let run_s = (!args.no_run).then(|| {
         time(args.repeat, || {
@@ -298,6 +317,7 @@ fn measure(
             }
         })
     });
+    bar.finish_and_clear();
     Ok(Timings {
         file: args.file.display().to_string(),
         particles,

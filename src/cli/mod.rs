@@ -4,6 +4,7 @@
 mod bench;
 mod check;
 mod experiment;
+mod lsp;
 mod narrator;
 mod replay;
 mod run;
@@ -92,6 +93,11 @@ enum Command {
         after_help = "Examples:\n  seqasub run hierarchies/peg_in_hole.hier --log run.jsonl --quiet\n  seqasub view run.jsonl            (writes run.html)\n  seqasub view run.jsonl -o page.html\n\nThe log is run again against its own observations to recover the hypotheses of every step; a log that does not replay with this seqasub is shown without them. The page needs no network: open it in any browser, `#step=N` in its address opens step N, the arrow keys move.\n\nExit status: 0 when the page was written, 1 when the log is refused, 2 on usage or IO errors."
     )]
     View(view::ViewArgs),
+    /// A language server over stdio, for editors (diagnostics, hover, definition, completion, formatting)
+    #[command(
+        after_help = "Started by an editor, not by hand: it speaks the Language Server Protocol (JSON-RPC) on stdin and stdout. editors/vscode/ is an extension that starts it.\n\nExit status: 0 after the editor's shutdown and exit, 1 on a protocol error."
+    )]
+    Lsp,
     /// Time the kernels of a run: prediction, information gain, belief update, whole run
     #[command(
         after_help = "Examples:\n  seqasub bench hierarchies/peg_in_hole.hier\n  seqasub bench hierarchies/peg_in_hole.hier --particles 10000 --actions 1000 --jobs 2 --format json"
@@ -120,6 +126,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Replay(args) => replay::replay(&args),
         Command::View(args) => view::view(&args),
+        Command::Lsp => lsp::lsp(),
         Command::Bench(args) => bench::bench(&args),
         Command::Experiment(args) => experiment::command::experiment(&args),
     }

@@ -290,9 +290,10 @@ impl Observer for Narrator {
     }
 }
 
-/// Signs of life on a terminal: when no event has come for `QUIET_SECONDS` (a long selection step
-/// at a million particles, a slow robot), a line on stderr says the run is still going, and again
-/// every few seconds. On when stderr is a terminal, or when `SEQASUB_PROGRESS=1`.
+/// Says on a terminal that a run is still working: a spinner on stderr once a step (a selection,
+/// an assimilation, a bridge's motion) has gone a second without an event, cleared at the next
+/// event before anything else is printed. Off a terminal it draws nothing, unless
+/// `SEQASUB_PROGRESS=1` asks for a plain line every two quiet seconds instead.
 pub struct Heartbeat {
     state: std::sync::Arc<HeartbeatState>,
     thread: Option<std::thread::JoinHandle<()>>,
@@ -305,14 +306,17 @@ struct HeartbeatState {
     /// Primitive actions executed so far.
     steps: std::sync::atomic::AtomicUsize,
     done: std::sync::atomic::AtomicBool,
+    /// The spinner, while one is shown.
+    spinner: std::sync::Mutex<Option<indicatif::ProgressBar>>,
 }
 
-/// Seconds without an event before the heartbeat speaks.
+/// Seconds without an event before the spinner appears on a terminal.
+const SPINNER_SECONDS: u64 = 1;
+/// Seconds without an event between the plain lines of `SEQASUB_PROGRESS=1`.
 const QUIET_SECONDS: u64 = 2;
 
 impl Heartbeat {
-    /// Start watching, if stderr is a terminal or `SEQASUB_PROGRESS=1`; else a heartbeat that
-    /// never speaks.
+    /// Start watching (see [`Heartbeat`]).
     pub fn start() -> Heartbeat {
         use std::io::IsTerminal;
         use std::sync::atomic::Ordering;
@@ -321,25 +325,53 @@ impl Heartbeat {
             last_event_ms: std::sync::atomic::AtomicU64::new(0),
             steps: std::sync::atomic::AtomicUsize::new(0),
             done: std::sync::atomic::AtomicBool::new(false),
+            spinner: std::sync::Mutex::new(None),
         });
-        let wanted = std::io::stderr().is_terminal() || std::env::var_os("SEQASUB_PROGRESS").is_some_and(|v| v == "1");
-        let thread = wanted.then(|| {
+        let terminal = std::io::stderr().is_terminal();
+        let plain = !terminal && std::env::var_os("SEQASUB_PROGRESS").is_some_and(|v| v == "1");
+        let thread = (terminal || plain).then(|| {
             let state = state.clone();
             std::thread::spawn(move || {
                 let mut said_at = 0u64;
                 while !state.done.load(Ordering::Relaxed) {
-                    std::thread::sleep(std::time::Duration::from_millis(200));
+                    std::thread::sleep(std::time::Duration::from_millis(100));
                     let now = state.started.elapsed().as_millis() as u64;
-                    let quiet = now.saturating_sub(state.last_event_ms.load(Ordering::Relaxed)) / 1000;
-                    if quiet >= QUIET_SECONDS && now.saturating_sub(said_at) >= 1000 * QUIET_SECONDS {
+                    let quiet_ms = now.saturating_sub(state.last_event_ms.load(Ordering::Relaxed));
+                    let step = state.steps.load(Ordering::Relaxed) + 1;
+                    if terminal && quiet_ms >= 1000 * SPINNER_SECONDS {
+                        let Ok(mut spinner) = state.spinner.lock() else { return };
+                        if spinner.is_none() {
+                            let bar = indicatif::ProgressBar::new_spinner();
+                            if let Ok(style) = indicatif::ProgressStyle::with_template("  {spinner} {msg} {elapsed}") {
+                                bar.set_style(style);
+                            }
+                            bar.set_message(format!("working on step {step}"));
+                            bar.enable_steady_tick(std::time::Duration::from_millis(120));
+                            *spinner = Some(bar);
+                        }
+                    } else if plain
+                        && quiet_ms / 1000 >= QUIET_SECONDS
+                        && now.saturating_sub(said_at) >= 1000 * QUIET_SECONDS
+                    {
                         said_at = now;
-                        let step = state.steps.load(Ordering::Relaxed) + 1;
-                        eprintln!("  ... still working on step {step} ({quiet} s since the last event)");
+                        eprintln!(
+                            "  ... still working on step {step} ({} s since the last event)",
+                            quiet_ms / 1000
+                        );
                     }
                 }
             })
         });
         Heartbeat { state, thread }
+    }
+
+    /// Clear the spinner, if one is shown.
+    fn clear(&self) {
+        if let Ok(mut spinner) = self.state.spinner.lock()
+            && let Some(bar) = spinner.take()
+        {
+            bar.finish_and_clear();
+        }
     }
 }
 
@@ -351,6 +383,7 @@ impl Observer for Heartbeat {
         if let Event::Action { step, .. } = event {
             self.state.steps.store(*step, Ordering::Relaxed);
         }
+        self.clear();
         Ok(())
     }
 }
@@ -361,6 +394,7 @@ impl Drop for Heartbeat {
         if let Some(thread) = self.thread.take() {
             let _ = thread.join();
         }
+        self.clear();
     }
 }
 

@@ -617,7 +617,8 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
     };
     let mut narrator = Narrator::new(&plan.tree, args.quiet || args.format == Format::Json);
     let mut heartbeat = Heartbeat::start();
-    let mut observers: Vec<&mut dyn Observer> = vec![&mut narrator, &mut heartbeat];
+    // The heartbeat first: it clears its spinner before the narrator prints.
+    let mut observers: Vec<&mut dyn Observer> = vec![&mut heartbeat, &mut narrator];
     if let Some(log) = log.as_mut() {
         observers.push(log.as_mut());
     }

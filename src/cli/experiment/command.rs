@@ -4,7 +4,7 @@ use super::{Plan, Results};
 use crate::cli::experiment;
 use crate::cli::source;
 use seqasub::Policy;
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -185,22 +185,21 @@ fn run(args: &RunExperiment) -> ExitCode {
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let terminal = std::io::stderr().is_terminal();
+    // Runs done, their rate and the time left, on a terminal only (indicatif draws nothing on a
+    // pipe).
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(0)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    if let Ok(style) = indicatif::ProgressStyle::with_template("[{bar:30}] {pos}/{len} runs, {per_sec}, {eta} left") {
+        bar.set_style(style.progress_chars("#> "));
+    }
     let progress = |done: usize, total: usize| {
-        if terminal {
-            let width = 30;
-            let filled = done * width / total.max(1);
-            let mut err = std::io::stderr().lock();
-            let _ = write!(
-                err,
-                "\r[{}{}] {done}/{total} runs",
-                "#".repeat(filled),
-                " ".repeat(width - filled)
-            );
-            if done == total {
-                let _ = writeln!(err);
-            }
-            let _ = err.flush();
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+        if done == total {
+            bar.finish_and_clear();
         }
     };
     let (results, failures) = match experiment::run(&tree, &plan, jobs, &progress) {
