@@ -257,3 +257,59 @@ fn an_experiments_index_shows_its_summary_and_figures() {
     let page = dom(&browser, &format!("file://{}", out.join("index.html").display()));
     assert!(page.contains("<table>"), "the page loaded");
 }
+
+#[test]
+fn logs_of_a_bridge_and_of_a_replay_are_viewed_with_their_hypotheses() {
+    let dir = temp_dir("process");
+    let log = dir.join("bridge.jsonl");
+    let bridge = format!(
+        "{} --table=0.01,-0.02,0.72,0.85,1.15",
+        env!("CARGO_BIN_EXE_seqasub-table-bridge")
+    );
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &bridge,
+        "--quiet",
+        "--log",
+        log.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let replayed = dir.join("replayed.jsonl");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "replay",
+        "--replay",
+        log.to_str().expect("utf-8"),
+        "--quiet",
+        "--log",
+        replayed.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for (log, backend) in [(&log, "process"), (&replayed, "replay")] {
+        let html = log.with_extension("html");
+        let o = seqasub(&["view", log.to_str().expect("utf-8")]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let text = std::fs::read_to_string(&html).expect("the page");
+        let data = text
+            .split(r#"<script id="data" type="application/json">"#)
+            .nth(1)
+            .expect("the data");
+        let data = &data[..data.find("</script>").expect("its end")];
+        let value: serde_json::Value = serde_json::from_str(&data.replace("<\\/", "</")).expect("JSON");
+        assert_eq!(value["backend"], backend);
+        assert_eq!(value["notice"], serde_json::Value::Null, "it replays");
+        let steps = value["steps"].as_array().expect("steps");
+        assert!(steps.len() > 3);
+        assert!(
+            steps
+                .iter()
+                .all(|s| !s["hypotheses"].as_array().expect("hypotheses").is_empty())
+        );
+    }
+}
