@@ -1,0 +1,46 @@
+from typing import Any, Callable, Optional, Protocol, Union
+
+class CompileError(Exception):
+    """A file that does not compile. `str()` is the rendered text of `seqasub check`."""
+    diagnostics: list[dict[str, Any]]
+    """Each diagnostic: `code`, `message`, `line`, `column` (1-based), `help` (or None)."""
+
+class Tree:
+    """A compiled hierarchy."""
+    @property
+    def parameters(self) -> list[dict[str, Any]]:
+        """Each parameter: `name`, `prior` (`normal` or `uniform`, `mean`, `std`, `bounds`),
+        `unit` (`m`, `rad` or ``), `doc`."""
+    @property
+    def tasks(self) -> list[dict[str, Any]]:
+        """Each task: `name`, `kind` (`higher` or `lower`), `localizes`, `doc`, `root`."""
+    def to_json(self) -> str:
+        """The compiled tree as `seqasub parse --emit json` prints it."""
+
+class Backend(Protocol):
+    """A contact backend: its dicts are the protocol's messages (docs/protocol.md)."""
+    def execute(self, request: dict[str, Any]) -> dict[str, Any]: ...
+    def reach(self, request: dict[str, Any]) -> dict[str, Any]: ...
+
+def compile(source: str, path: Optional[str] = None) -> Tree:
+    """Compile a hierarchy's text; raises CompileError. `path` names it in messages and is
+    where its mesh files are read from."""
+
+def load(path: str) -> Tree:
+    """Read and compile a hierarchy file and the mesh files it refers to."""
+
+def run(
+    tree: Tree,
+    *,
+    backend: Union[str, Backend] = "sim",
+    seed: int = 0,
+    truth: Optional[dict[str, float]] = None,
+    particles: Optional[int] = None,
+    policy: str = "hierarchical",
+    log: Optional[str] = None,
+    on_event: Optional[Callable[[dict[str, Any]], None]] = None,
+) -> dict[str, Any]:
+    """Run the tree: the dict `seqasub run --format json` prints for the same inputs."""
+
+def replay(log_path: str) -> dict[str, Any]:
+    """Run a log again against its own observations; raises ValueError if it diverges."""

@@ -1,0 +1,490 @@
+//! `seqasub._seqasub`: the Python module (PyO3) over the same engine as the command line.
+//!
+//! Messages cross as JSON text, parsed and written by Python's own `json` module, so a run's
+//! report is exactly the dict `seqasub run --format json` prints, and a Python backend sees exactly
+//! the protocol's `execute` and `goal` messages and answers with its `observation` and `reached`.
+//! The run itself happens with the interpreter detached from Python (the GIL released); Python is
+//! attached again only to call a backend or `on_event`, which also checks for Ctrl-C.
+
+use pyo3::create_exception;
+use pyo3::exceptions::{PyException, PyOSError, PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use seqasub::backend::protocol::{Reply, Request};
+use seqasub::log::{Event, JsonLines, Observer, Recorder, Recording};
+use seqasub::{
+    Backend, BackendError, GoalReport, Interpreter, Observation, Policy, RunConfig, RunMetadata, Simulator, TaskTree,
+    Trajectory, draw_truth,
+};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+create_exception!(
+    _seqasub,
+    CompileError,
+    PyException,
+    "A hierarchy that does not compile: `str()` is the rendered text of `seqasub check`, `.diagnostics` a list of dicts (`code`, `message`, `line`, `column`, `help`)."
+);
+
+/// A compiled hierarchy (`seqasub.compile`, `seqasub.load`).
+#[pyclass(module = "seqasub", frozen)]
+struct Tree {
+    tree: TaskTree,
+    source: String,
+    file: String,
+}
+
+fn loads<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+fn dumps(value: &Bound<'_, PyAny>) -> PyResult<String> {
+    value.py().import("json")?.call_method1("dumps", (value,))?.extract()
+}
+
+fn compile_error(py: Python<'_>, diagnostics: &[seqasub_lang::Diagnostic], name: &str, source: &str) -> PyErr {
+    let text = seqasub_lang::diagnostics::render(diagnostics, name, source, false);
+    let err = CompileError::new_err(text);
+    let records: Vec<serde_json::Value> = diagnostics
+        .iter()
+        .map(|d| serde_json::to_value(d.to_json(name, source)).unwrap_or_default())
+        .collect();
+    let list = serde_json::to_string(&records)
+        .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        .and_then(|t| loads(py, &t).map(Bound::unbind));
+    match list {
+        Ok(list) => match err.value(py).setattr("diagnostics", list) {
+            Ok(()) => err,
+            Err(e) => e,
+        },
+        Err(e) => e,
+    }
+}
+
+fn compile_tree(py: Python<'_>, source: String, path: Option<String>) -> PyResult<Tree> {
+    let name = path.clone().unwrap_or_else(|| "<string>".to_string());
+    let mut tree = seqasub::compile(&source).map_err(|e| compile_error(py, &e.into_diagnostics(), &name, &source))?;
+    if tree.assets_mut().next().is_some() {
+        let base = path
+            .as_deref()
+            .and_then(|p| Path::new(p).parent())
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        seqasub::mesh::load_assets(&mut tree, |asset| {
+            std::fs::read(base.join(&asset.path)).map_err(|e| format!("cannot read `{}`: {e}", asset.path))
+        })
+        .map_err(|d| compile_error(py, &d, &name, &source))?;
+    }
+    Ok(Tree {
+        tree,
+        source,
+        file: name,
+    })
+}
+
+/// Compile a hierarchy's text (`path` names it and is where its meshes are read from).
+#[pyfunction]
+#[pyo3(signature = (source, path = None))]
+fn compile(py: Python<'_>, source: String, path: Option<String>) -> PyResult<Tree> {
+    compile_tree(py, source, path)
+}
+
+/// Read and compile a hierarchy file and its mesh files.
+#[pyfunction]
+fn load(py: Python<'_>, path: PathBuf) -> PyResult<Tree> {
+    let source = std::fs::read_to_string(&path)
+        .map_err(|e| PyOSError::new_err(format!("cannot read `{}`: {e}", path.display())))?;
+    compile_tree(py, source, Some(path.display().to_string()))
+}
+
+#[pymethods]
+impl Tree {
+    /// Each parameter: `name`, `prior` (`kind`, `mean`, `std`, `bounds`), `unit`, `doc`.
+    #[getter]
+    fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let list: Vec<serde_json::Value> = self
+            .tree
+            .params
+            .iter()
+            .map(|p| {
+                serde_json::json!({
+                    "name": p.name,
+                    "prior": {
+                        "kind": if p.uniform { "uniform" } else { "normal" },
+                        "mean": p.mean,
+                        "std": p.std,
+                        "bounds": p.bounds.map(|(lo, hi)| vec![lo, hi]),
+                    },
+                    "unit": match p.dimension {
+                        seqasub::tree::Dimension::Length => "m",
+                        seqasub::tree::Dimension::Angle => "rad",
+                        seqasub::tree::Dimension::Dimensionless => "",
+                    },
+                    "doc": p.doc,
+                })
+            })
+            .collect();
+        loads(py, &serde_json::Value::Array(list).to_string())
+    }
+
+    /// Each task: `name`, `kind` (`higher`, `lower`), `localizes`, `doc`, `root`.
+    #[getter]
+    fn tasks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let t = &self.tree;
+        let list: Vec<serde_json::Value> = t
+            .tasks
+            .iter()
+            .enumerate()
+            .map(|(i, task)| {
+                serde_json::json!({
+                    "name": task.name,
+                    "kind": if matches!(task.kind, seqasub::tree::TaskKind::Higher { .. }) { "higher" } else { "lower" },
+                    "localizes": task.localizes.iter().map(|&p| t.params[p].name.clone()).collect::<Vec<_>>(),
+                    "doc": task.doc,
+                    "root": i == t.root,
+                })
+            })
+            .collect();
+        loads(py, &serde_json::Value::Array(list).to_string())
+    }
+
+    /// The compiled tree as `seqasub parse --emit json` prints it.
+    fn to_json(&self) -> PyResult<String> {
+        serde_json::to_string_pretty(&self.tree).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "<seqasub.Tree {}: {} parameters, {} tasks>",
+            self.file,
+            self.tree.params.len(),
+            self.tree.tasks.len()
+        )
+    }
+}
+
+/// The first Python exception raised by a backend or a callback, kept for the end of the run.
+type Raised = Arc<Mutex<Option<PyErr>>>;
+
+fn keep(raised: &Raised, err: PyErr) {
+    if let Ok(mut slot) = raised.lock()
+        && slot.is_none()
+    {
+        *slot = Some(err);
+    }
+}
+
+/// A Python object with `execute(request) -> dict` and `reach(request) -> dict`.
+struct PyBackend {
+    object: Py<PyAny>,
+    next_id: u64,
+    raised: Raised,
+}
+
+impl PyBackend {
+    /// Send a request, read the reply as the protocol's.
+    fn call(&mut self, method: &str, request: &Request, at: &str) -> Result<Reply, BackendError> {
+        let text = serde_json::to_string(request).map_err(|e| BackendError::Other(e.to_string()))?;
+        let reply = Python::attach(|py| -> PyResult<String> {
+            py.check_signals()?;
+            let request = loads(py, &text)?;
+            let reply = self.object.bind(py).call_method1(method, (request,))?;
+            dumps(&reply)
+        });
+        let reply = match reply {
+            Ok(r) => r,
+            Err(e) => {
+                let message = format!("the Python backend's `{method}` raised during {at}");
+                keep(&self.raised, e);
+                return Err(BackendError::Other(message));
+            }
+        };
+        serde_json::from_str(&reply).map_err(|e| {
+            BackendError::Protocol(format!("the Python backend's reply during {at} is not a message: {e}"))
+        })
+    }
+
+    fn check_id(&self, at: &str, want: u64, got: u64) -> Result<(), BackendError> {
+        if want == got {
+            Ok(())
+        } else {
+            Err(BackendError::Protocol(format!(
+                "the Python backend answered request id {got} during {at}, expected {want}"
+            )))
+        }
+    }
+}
+
+impl Backend for PyBackend {
+    fn name(&self) -> &str {
+        "python"
+    }
+
+    fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
+        let id = self.next_id;
+        self.next_id += 1;
+        let at = format!("step {step} (request id {id})");
+        match self.call("execute", &Request::execute(id, step, t), &at)? {
+            Reply::Observation {
+                id: got,
+                fired,
+                distance,
+                end,
+                contact_point,
+                force,
+                blocked,
+                outcome,
+                normal,
+            } => {
+                self.check_id(&at, id, got)?;
+                Ok(Observation {
+                    fired,
+                    distance,
+                    end,
+                    force,
+                    blocked,
+                    outcome,
+                    contact_point,
+                    normal,
+                })
+            }
+            Reply::Infeasible { id: got, reason } => {
+                self.check_id(&at, id, got)?;
+                Err(BackendError::Infeasible(reason))
+            }
+            Reply::Error { message, .. } => Err(BackendError::Other(format!("the Python backend: {message}"))),
+            other => Err(BackendError::Protocol(format!(
+                "the Python backend answered {other:?} to an execute during {at}"
+            ))),
+        }
+    }
+
+    fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
+        let id = self.next_id;
+        self.next_id += 1;
+        let at = format!("the goal motion (request id {id})");
+        match self.call("reach", &Request::Goal { id, target }, &at)? {
+            Reply::Reached { id: got, reached } => {
+                self.check_id(&at, id, got)?;
+                if reached.iter().any(|v| !v.is_finite()) {
+                    return Err(BackendError::Protocol(format!(
+                        "the Python backend reported an impossible position during {at}"
+                    )));
+                }
+                Ok(GoalReport { reached })
+            }
+            Reply::Infeasible { id: got, reason } => {
+                self.check_id(&at, id, got)?;
+                Err(BackendError::Infeasible(reason))
+            }
+            Reply::Error { message, .. } => Err(BackendError::Other(format!("the Python backend: {message}"))),
+            other => Err(BackendError::Protocol(format!(
+                "the Python backend answered {other:?} to a goal during {at}"
+            ))),
+        }
+    }
+}
+
+/// Hands every event to a Python callable (and checks for Ctrl-C at each).
+struct PyObserver {
+    callback: Option<Py<PyAny>>,
+    raised: Raised,
+}
+
+impl Observer for PyObserver {
+    fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        let text = match &self.callback {
+            Some(_) => serde_json::to_string(event).map_err(std::io::Error::other)?,
+            None => String::new(),
+        };
+        let outcome = Python::attach(|py| -> PyResult<()> {
+            py.check_signals()?;
+            if let Some(callback) = &self.callback {
+                callback.bind(py).call1((loads(py, &text)?,))?;
+            }
+            Ok(())
+        });
+        outcome.map_err(|e| {
+            keep(&self.raised, e);
+            std::io::Error::other("a Python callback raised (or the run was interrupted)")
+        })
+    }
+}
+
+/// Run a tree: the dict `seqasub run --format json` prints for the same inputs.
+#[pyfunction]
+#[pyo3(signature = (tree, *, backend = None, seed = 0, truth = None, particles = None, policy = "hierarchical", log = None, on_event = None))]
+#[allow(clippy::too_many_arguments)]
+fn run<'py>(
+    py: Python<'py>,
+    tree: &Tree,
+    backend: Option<Bound<'py, PyAny>>,
+    seed: u64,
+    truth: Option<HashMap<String, f64>>,
+    particles: Option<usize>,
+    policy: &str,
+    log: Option<PathBuf>,
+    on_event: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let t = &tree.tree;
+    let policy = Policy::parse(policy).map_err(PyValueError::new_err)?;
+    let backend_object = match backend {
+        None => None,
+        Some(b) => match b.extract::<String>() {
+            Ok(name) if name == "sim" => None,
+            Ok(name) => {
+                return Err(PyValueError::new_err(format!(
+                    "backend `{name}`: give \"sim\" or an object with execute() and reach() (seqasub.replay replays a log)"
+                )));
+            }
+            Err(_) => Some(b.unbind()),
+        },
+    };
+    // The truth: the simulator's world (drawn from the prior with the seed where not given), or,
+    // with a Python backend, only what the caller says.
+    let mut values = draw_truth(t, seed);
+    if let Some(given) = &truth {
+        for (name, v) in given {
+            let Some(i) = t.params.iter().position(|p| &p.name == name) else {
+                return Err(PyValueError::new_err(format!(
+                    "truth: the tree has no parameter `{name}`"
+                )));
+            };
+            values[i] = *v;
+        }
+    }
+    let known_truth = backend_object.is_none() || truth.is_some();
+    let mut config = RunConfig::new(seed, particles.unwrap_or(t.belief.particles))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?
+        .with_policy(policy);
+    if known_truth {
+        config = config.with_truth(values.clone());
+    }
+    let metadata = RunMetadata {
+        file: tree.file.clone(),
+        file_hash: seqasub::log::fingerprint(&tree.source),
+        source: tree.source.clone(),
+        overrides: Default::default(),
+    };
+    let mut log_file = match &log {
+        Some(path) => {
+            Some(JsonLines::new(std::fs::File::create(path).map_err(|e| {
+                PyOSError::new_err(format!("cannot create `{}`: {e}", path.display()))
+            })?))
+        }
+        None => None,
+    };
+    let raised: Raised = Arc::new(Mutex::new(None));
+    let mut observer = PyObserver {
+        callback: on_event,
+        raised: raised.clone(),
+    };
+    let result = py.detach(|| {
+        let mut sim;
+        let mut python;
+        let backend: &mut dyn Backend = match backend_object {
+            None => {
+                sim = Simulator::new(
+                    t,
+                    &values,
+                    seqasub::seed::derive_seed(seed, seqasub::seed::STREAM_NOISE),
+                );
+                &mut sim
+            }
+            Some(object) => {
+                python = PyBackend {
+                    object,
+                    next_id: 1,
+                    raised: raised.clone(),
+                };
+                &mut python
+            }
+        };
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut observer];
+        if let Some(l) = log_file.as_mut() {
+            observers.push(l);
+        }
+        Interpreter::new(t, backend, observers, config, metadata)
+            .and_then(Interpreter::run)
+            .map_err(|e| e.to_string())
+    });
+    if let Ok(mut slot) = raised.lock()
+        && let Some(err) = slot.take()
+    {
+        return Err(err);
+    }
+    let report = result.map_err(PyRuntimeError::new_err)?;
+    let text = serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    loads(py, &text)
+}
+
+/// Run a log again against its own observations (as `seqasub replay` does): its report, or
+/// `ValueError` naming the first event that differs.
+#[pyfunction]
+fn replay<'py>(py: Python<'py>, log_path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let text = std::fs::read_to_string(&log_path)
+        .map_err(|e| PyOSError::new_err(format!("cannot read `{}`: {e}", log_path.display())))?;
+    let recording = Recording::parse(&text).map_err(PyValueError::new_err)?;
+    let Event::Header {
+        source,
+        file,
+        seed,
+        particles,
+        truth,
+        policy,
+        overrides,
+        ..
+    } = recording.header()
+    else {
+        return Err(PyValueError::new_err("the log has no header"));
+    };
+    let tree = compile_tree(py, source.clone(), Some(file.clone()))?;
+    let tree_now = overrides.apply(&tree.tree).map_err(PyValueError::new_err)?;
+    let policy = Policy::parse(policy).map_err(PyValueError::new_err)?;
+    let mut config = RunConfig::new(*seed, *particles)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?
+        .with_policy(policy);
+    if let Some(truth) = truth {
+        let values: Option<Vec<f64>> = tree_now.params.iter().map(|p| truth.get(&p.name).copied()).collect();
+        config = config
+            .with_truth(values.ok_or_else(|| PyValueError::new_err("the log's truth does not name every parameter"))?);
+    }
+    let metadata = RunMetadata {
+        file: file.clone(),
+        file_hash: seqasub::log::fingerprint(source),
+        source: source.clone(),
+        overrides: overrides.clone(),
+    };
+    let (events, result) = py.detach(|| {
+        let mut backend = seqasub::backend::replay::Replay::new(&recording);
+        let mut recorder = Recorder::default();
+        let result = Interpreter::new(&tree_now, &mut backend, vec![&mut recorder], config, metadata)
+            .and_then(Interpreter::run)
+            .map_err(|e| e.to_string());
+        (recorder.0, result)
+    });
+    let report = result.map_err(|e| PyValueError::new_err(format!("diverged: {e}")))?;
+    if let Some(k) = (1..events.len().min(recording.events.len())).find(|&k| events[k] != recording.events[k]) {
+        return Err(PyValueError::new_err(format!("diverged at event {} of the log", k + 1)));
+    }
+    if events.len() != recording.events.len() {
+        return Err(PyValueError::new_err(format!(
+            "diverged: the log has {} events, the replay {}",
+            recording.events.len(),
+            events.len()
+        )));
+    }
+    let text = serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    loads(py, &text)
+}
+
+#[pymodule]
+fn _seqasub(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("CompileError", m.py().get_type::<CompileError>())?;
+    m.add_class::<Tree>()?;
+    m.add_function(wrap_pyfunction!(compile, m)?)?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(replay, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,159 @@
+"""The Python package against the command line it shares its engine with."""
+
+import json
+import math
+import os
+import pathlib
+import random
+import subprocess
+
+import pytest
+
+import seqasub
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+PEG = ROOT / "hierarchies" / "peg_in_hole.hier"
+
+
+def cli(*args):
+    """The `seqasub` binary of this checkout (SEQASUB_BIN, else target/release/seqasub)."""
+    binary = os.environ.get("SEQASUB_BIN", str(ROOT / "target" / "release" / "seqasub"))
+    assert os.path.exists(binary), f"no seqasub binary at {binary}: build it (cargo build --release)"
+    return subprocess.run([binary, *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+
+
+def canonical(report):
+    return json.dumps(report, sort_keys=True)
+
+
+def test_compile_errors_carry_the_diagnostics_of_check():
+    source = PEG.read_text().replace("until std(z) < 5 mm", "until std(h) < 5 mm")
+    with pytest.raises(seqasub.CompileError) as error:
+        seqasub.compile(source, "peg.hier")
+    d = error.value.diagnostics
+    assert len(d) == 1
+    assert d[0]["code"] == "seqasub::unknown_parameter"
+    line = source.splitlines()[d[0]["line"] - 1]
+    assert line[d[0]["column"] - 1] == "h"
+    assert "help" in d[0]
+    assert "unknown parameter `h`" in str(error.value)
+    assert "peg.hier:" in str(error.value)
+
+
+def test_a_tree_lists_its_parameters_and_tasks():
+    tree = seqasub.load(str(PEG))
+    w = tree.parameters[0]
+    assert w["name"] == "w" and w["unit"] == "m" and w["doc"] == "Table width along x."
+    assert w["prior"] == {"kind": "normal", "mean": 0.8, "std": 0.1, "bounds": [0.4, 1.5]}
+    names = [t["name"] for t in tree.tasks]
+    assert names == ["Root", "Detect_Z", "Detect_E"]
+    assert tree.tasks[2]["localizes"] == ["x", "y", "w", "l"]
+    assert json.loads(tree.to_json())["params"][0]["name"] == "w"
+
+
+def test_a_sim_run_is_the_command_lines_json():
+    tree = seqasub.load(str(PEG))
+    for seed in (1, 3):
+        ours = seqasub.run(tree, seed=seed)
+        theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", str(seed), "--format", "json"))
+        assert canonical(ours) == canonical(theirs)
+    ours = seqasub.run(tree, seed=2, truth={"x": 0.05}, particles=400, policy="flat")
+    theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", "2", "--truth", "x=0.05",
+                            "--particles", "400", "--policy", "flat", "--format", "json"))
+    assert canonical(ours) == canonical(theirs)
+
+
+class Table:
+    """A table seen through the protocol's messages: a ball of 1 cm touching down on its top and
+    sliding off its edges, with 2 mm of Gaussian noise on every distance."""
+
+    def __init__(self, x, y, z, w, l, seed=0, fail_at=None):
+        self.x, self.y, self.z, self.w, self.l = x, y, z, w, l
+        self.rng = random.Random(seed)
+        self.fail_at = fail_at
+        self.requests = []
+
+    def execute(self, request):
+        self.requests.append(request)
+        assert request["type"] == "execute"
+        if self.fail_at is not None and request["step"] == self.fail_at:
+            raise RuntimeError("the arm's controller stopped")
+        m = request["motion"]
+        start, d, length = m["start"], m["direction"], m["max_length"]
+        if m["guard"] == "contact":
+            inside = abs(start[0] - self.x) <= self.w / 2 and abs(start[1] - self.y) <= self.l / 2
+            distance = start[2] - (self.z + 0.01) if inside else None
+        else:
+            # Leaving the top's outline: the first side the horizontal ray crosses.
+            ts = []
+            for k, (c, half) in enumerate(((self.x, self.w / 2), (self.y, self.l / 2))):
+                if abs(d[k]) > 1e-12:
+                    for side in (c - half, c + half):
+                        t = (side - start[k]) / d[k]
+                        if t > 0:
+                            ts.append(t)
+            distance = min(ts) if ts else None
+        if distance is None or distance > length:
+            end = [start[i] + d[i] * length for i in range(3)]
+            return {"type": "observation", "id": request["id"], "fired": False, "end": end}
+        noisy = min(max(distance + self.rng.gauss(0.0, 0.002), 0.0), length)
+        end = [start[i] + d[i] * distance for i in range(3)]
+        return {"type": "observation", "id": request["id"], "fired": True, "distance": noisy, "end": end}
+
+    def reach(self, request):
+        assert request["type"] == "goal"
+        return {"type": "reached", "id": request["id"], "reached": request["target"]}
+
+
+def test_a_python_backend_localises_the_table():
+    tree = seqasub.load(str(PEG))
+    truth = {"x": 0.03, "y": -0.04, "z": 0.72, "w": 0.85, "l": 1.15}
+    for seed in (1, 2):
+        table = Table(seed=seed, **truth)
+        report = seqasub.run(tree, backend=table, seed=seed)
+        assert table.requests, "the backend was asked"
+        for name, value in truth.items():
+            assert abs(report["posterior"][name]["mean"] - value) < 0.01, (name, report["posterior"])
+        assert report["truth"] is None, "a Python backend's world is not known"
+
+
+def test_an_exception_in_the_backend_ends_the_run_with_it_and_keeps_the_log(tmp_path):
+    tree = seqasub.load(str(PEG))
+    log = tmp_path / "run.jsonl"
+    table = Table(0.0, 0.0, 0.7, 0.8, 1.2, fail_at=2)
+    with pytest.raises(RuntimeError, match="controller stopped") as error:
+        seqasub.run(tree, backend=table, log=str(log))
+    assert any(entry.name == "execute" for entry in error.traceback), "the backend's frame is kept"
+    events = [json.loads(line) for line in log.read_text().splitlines()]
+    assert events[0]["event"] == "header"
+    assert [e["step"] for e in events if e["event"] == "action"] == [1]
+
+
+def test_on_event_sees_every_logged_event_and_an_exception_there_stops_the_run(tmp_path):
+    tree = seqasub.load(str(PEG))
+    log = tmp_path / "run.jsonl"
+    seen = []
+    seqasub.run(tree, seed=1, log=str(log), on_event=seen.append)
+    logged = [json.loads(line) for line in log.read_text().splitlines()]
+    assert seen == logged
+
+    def interrupt(event):
+        if event["event"] == "action":
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        seqasub.run(tree, seed=1, on_event=interrupt)
+
+
+def test_a_log_written_by_the_command_line_replays(tmp_path):
+    log = tmp_path / "cli.jsonl"
+    theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", "4", "--log", str(log), "--format", "json"))
+    assert canonical(seqasub.replay(str(log))) == canonical(theirs)
+    lines = log.read_text().splitlines()
+    action = next(i for i, line in enumerate(lines) if '"event":"action"' in line)
+    lines[action] = lines[action].replace('"fired":true', '"fired":false', 1)
+    tampered = tmp_path / "tampered.jsonl"
+    tampered.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ValueError, match="diverged"):
+        seqasub.replay(str(tampered))
+    assert not math.isnan(theirs["goal_error_m"])
