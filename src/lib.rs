@@ -64,6 +64,12 @@
 pub mod backend;
 #[allow(missing_docs)] // internal: reached only through the hidden `kernels`
 mod belief;
+/// Experiments: many simulated runs of one file under several policies, their CSV rows, summary
+/// and SVG figures (`seqasub experiment`, and `seqasub.experiment` in Python). Public for those
+/// two front ends; not a stable API.
+#[doc(hidden)]
+#[allow(missing_docs)]
+pub mod experiment;
 #[allow(missing_docs)]
 mod gain;
 mod interp;

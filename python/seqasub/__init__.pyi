@@ -44,3 +44,19 @@ def run(
 
 def replay(log_path: str) -> dict[str, Any]:
     """Run a log again against its own observations; raises ValueError if it diverges."""
+
+def experiment(
+    path: str,
+    *,
+    policies: Optional[list[str]] = None,
+    runs: int = 20,
+    seed: int = 1,
+    out: Optional[str] = None,
+    particles: Optional[int] = None,
+    budget: Optional[int] = None,
+    tolerance: float = 0.01,
+    jobs: Optional[int] = None,
+    timing: bool = True,
+) -> dict[str, Any]:
+    """Many simulated runs of a file under several policies (`seqasub experiment`): `summary`
+    (summary.md's text), `runs` (runs.csv's rows), `failures`, and `files` written to `out`."""

@@ -478,6 +478,105 @@ fn replay<'py>(py: Python<'py>, log_path: PathBuf) -> PyResult<Bound<'py, PyAny>
     loads(py, &text)
 }
 
+/// Many simulated runs of one file under several policies (`seqasub experiment`): the summary
+/// (Markdown), every run's row, the failures, and the files written to `out` when given.
+#[pyfunction]
+#[pyo3(signature = (path, *, policies = None, runs = 20, seed = 1, out = None, particles = None, budget = None, tolerance = 0.01, jobs = None, timing = true))]
+#[allow(clippy::too_many_arguments)]
+fn experiment<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    policies: Option<Vec<String>>,
+    runs: usize,
+    seed: u64,
+    out: Option<PathBuf>,
+    particles: Option<usize>,
+    budget: Option<usize>,
+    tolerance: f64,
+    jobs: Option<usize>,
+    timing: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let tree = load(py, path)?;
+    if runs == 0 || runs > 100_000 {
+        return Err(PyValueError::new_err("runs must be between 1 and 100000"));
+    }
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        return Err(PyValueError::new_err("tolerance must be a positive length in metres"));
+    }
+    let policies: Vec<Policy> = match policies {
+        Some(names) => names
+            .iter()
+            .map(|n| Policy::parse(n).map_err(PyValueError::new_err))
+            .collect::<PyResult<_>>()?,
+        // Every policy that can run on the file, as on the command line.
+        None => Policy::ALL
+            .into_iter()
+            .filter(|p| p.check(&tree.tree).is_ok())
+            .collect(),
+    };
+    let plan = seqasub::experiment::Plan {
+        file: tree.file.clone(),
+        source: tree.source.clone(),
+        policies,
+        runs,
+        seed,
+        particles,
+        budget,
+        tolerance_m: tolerance,
+        timing,
+        shard: None,
+    };
+    let jobs = jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let t = &tree.tree;
+    let (results, failures) = py
+        .detach(|| seqasub::experiment::run(t, &plan, jobs, &|_, _| {}))
+        .map_err(PyValueError::new_err)?;
+    let files = match &out {
+        Some(dir) => {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| PyOSError::new_err(format!("cannot create `{}`: {e}", dir.display())))?;
+            let mut written = Vec::new();
+            for (name, text) in results.files(t).map_err(PyRuntimeError::new_err)? {
+                let file = dir.join(name);
+                std::fs::write(&file, text)
+                    .map_err(|e| PyOSError::new_err(format!("cannot write `{}`: {e}", file.display())))?;
+                written.push(name.to_string());
+            }
+            written
+        }
+        None => Vec::new(),
+    };
+    let rows: Vec<serde_json::Value> = results
+        .runs
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "policy": r.policy.name(),
+                "run": r.run,
+                "seed": r.seed,
+                "primitive_actions": r.primitive_actions,
+                "total_cost": r.total_cost,
+                "goal_error_m": r.goal_error_m,
+                "succeeded": r.succeeded,
+                "plan_time_s": r.plan_time_s,
+            })
+        })
+        .collect();
+    let failed: Vec<serde_json::Value> = failures
+        .iter()
+        .map(|f| serde_json::json!({ "policy": f.policy.name(), "run": f.run, "seed": f.seed, "message": f.message }))
+        .collect();
+    let value = serde_json::json!({
+        "summary": results.summary(t),
+        "runs": rows,
+        "failures": failed,
+        "files": files,
+    });
+    loads(py, &value.to_string())
+}
+
 #[pymodule]
 fn _seqasub(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CompileError", m.py().get_type::<CompileError>())?;
@@ -486,5 +585,6 @@ fn _seqasub(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(replay, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment, m)?)?;
     Ok(())
 }

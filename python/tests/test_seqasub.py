@@ -157,3 +157,18 @@ def test_a_log_written_by_the_command_line_replays(tmp_path):
     with pytest.raises(ValueError, match="diverged"):
         seqasub.replay(str(tampered))
     assert not math.isnan(theirs["goal_error_m"])
+
+
+def test_an_experiment_writes_what_the_command_line_writes(tmp_path, monkeypatch):
+    # The manifest records the file's path as given: give both the same.
+    monkeypatch.chdir(ROOT)
+    ours = seqasub.experiment("hierarchies/peg_in_hole.hier", policies=["hierarchical", "flat"], runs=2, seed=5,
+                              out=str(tmp_path / "py"), timing=False)
+    cli("experiment", "hierarchies/peg_in_hole.hier", "--policies", "hierarchical,flat", "--runs", "2",
+        "--seed", "5", "--no-timing", "--out", str(tmp_path / "cli"))
+    assert "summary.md" in ours["files"] and "index.html" in ours["files"]
+    for name in ours["files"]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert ours["summary"] == (tmp_path / "cli" / "summary.md").read_text()
+    assert [(r["policy"], r["run"]) for r in ours["runs"]] == [("hierarchical", 1), ("hierarchical", 2), ("flat", 1), ("flat", 2)]
+    assert ours["failures"] == []

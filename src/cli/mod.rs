@@ -107,7 +107,7 @@ enum Command {
     #[command(
         after_help = "Examples:\n  seqasub experiment hierarchies/peg_in_hole.hier --policies hierarchical,flat --runs 20 --out results\n  seqasub experiment hierarchies/hand_table.hier --policies hierarchical,pomdp-qmdp,dual-execution --out hand\n  seqasub experiment hierarchies/peg_in_hole.hier --out part1 --shard 1/2   (then: seqasub experiment merge part1 part2 --out results)\n\nExit status: 0 when every run completed, 1 when the file has diagnostics or a run failed, 2 on usage or IO errors."
     )]
-    Experiment(experiment::command::ExperimentArgs),
+    Experiment(experiment::ExperimentArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -128,6 +128,6 @@ pub fn main() -> ExitCode {
         Command::View(args) => view::view(&args),
         Command::Lsp => lsp::lsp(),
         Command::Bench(args) => bench::bench(&args),
-        Command::Experiment(args) => experiment::command::experiment(&args),
+        Command::Experiment(args) => experiment::experiment(&args),
     }
 }

@@ -1,9 +1,8 @@
 //! `seqasub experiment`: compare policies over many simulated runs (see `docs/experiments.md`).
 
-use super::{Plan, Results};
-use crate::cli::experiment;
 use crate::cli::source;
 use seqasub::Policy;
+use seqasub::experiment::{self, Plan, Results};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -125,11 +124,8 @@ fn run(args: &RunExperiment) -> ExitCode {
             args.runs
         ));
     }
-    if args.jobs.is_some_and(|j| j == 0 || j > super::super::MAX_JOBS) {
-        return usage(format!(
-            "error: `--jobs` must be between 1 and {}",
-            super::super::MAX_JOBS
-        ));
+    if args.jobs.is_some_and(|j| j == 0 || j > super::MAX_JOBS) {
+        return usage(format!("error: `--jobs` must be between 1 and {}", super::MAX_JOBS));
     }
     if args.budget == Some(0) {
         return usage("error: `--budget` must be at least 1".into());
@@ -227,7 +223,7 @@ fn run(args: &RunExperiment) -> ExitCode {
 
 /// Write the directory and print the summary.
 fn finish(results: &Results, tree: &seqasub::TaskTree, out: &std::path::Path) -> ExitCode {
-    match results.write(tree, out) {
+    match write_files(results, tree, out) {
         Ok(files) => {
             print!("{}", results.summary(tree));
             eprintln!("wrote {} to `{}`", files.join(", "), out.display());
@@ -243,7 +239,9 @@ fn finish(results: &Results, tree: &seqasub::TaskTree, out: &std::path::Path) ->
 fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
     let mut parts = Vec::new();
     for dir in dirs {
-        match Results::read(dir) {
+        match Results::read(dir, |path| {
+            source::read_limited(path, source::MAX_LOG_BYTES, "an experiment's file")
+        }) {
             Ok(r) => parts.push((dir.display().to_string(), r)),
             Err(message) => {
                 eprintln!("error: {message}");
@@ -281,4 +279,16 @@ fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
         }
     };
     finish(&merged, &tree, out)
+}
+
+/// Write an experiment's files into `dir` (created if needed); their names.
+pub fn write_files(results: &Results, tree: &seqasub::TaskTree, dir: &std::path::Path) -> Result<Vec<String>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    for (name, text) in results.files(tree)? {
+        let path = dir.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+        written.push(name.to_string());
+    }
+    Ok(written)
 }

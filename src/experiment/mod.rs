@@ -11,17 +11,16 @@
 //! file is rendered from the rows alone (`Results::write`), so merged and unsharded outputs are
 //! byte-identical.
 
-pub mod command;
 mod figures;
 mod index;
 mod stats;
 mod svg;
 
-use seqasub::backend::sim::Simulator;
-use seqasub::log::{Event, Observer};
-use seqasub::seed::{STREAM_NOISE, derive_seed};
-use seqasub::tree::{TaskTree, Termination};
-use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, draw_truth};
+use crate::backend::sim::Simulator;
+use crate::log::{Event, Observer};
+use crate::seed::{STREAM_NOISE, derive_seed};
+use crate::tree::{TaskTree, Termination};
+use crate::{Interpreter, Policy, RunConfig, RunMetadata, draw_truth};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -210,7 +209,7 @@ struct Collector<'t> {
 }
 
 impl Collector<'_> {
-    fn belief(&mut self, step: usize, task: &str, cost: f64, summary: &seqasub::log::BeliefSummary, probe: [f64; 3]) {
+    fn belief(&mut self, step: usize, task: &str, cost: f64, summary: &crate::log::BeliefSummary, probe: [f64; 3]) {
         self.steps.push(StepRow {
             policy: self.policy,
             run: self.run,
@@ -286,7 +285,7 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         seed,
         truth: truth.clone(),
         target: target_std(tree),
-        resolution: seqasub::kernels::resolution(tree),
+        resolution: crate::kernels::resolution(tree),
         prior_std: Vec::new(),
         steps: Vec::new(),
         params: Vec::new(),
@@ -363,7 +362,7 @@ pub fn run(
     let manifest = Manifest {
         version: EXPERIMENT_VERSION,
         file: plan.file.clone(),
-        file_hash: seqasub::log::fingerprint(&plan.source),
+        file_hash: crate::log::fingerprint(&plan.source),
         source: plan.source.clone(),
         policies: plan.policies.clone(),
         runs: plan.runs,
@@ -429,10 +428,10 @@ impl Results {
         all
     }
 
-    /// Write every file of the experiment directory.
-    pub fn write(&self, tree: &TaskTree, dir: &Path) -> Result<Vec<String>, String> {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
-        let mut files: Vec<(&str, String)> = vec![
+    /// Every file of the experiment directory, by name, in the order they are listed (the
+    /// library writes nothing: the front ends do).
+    pub fn files(&self, tree: &TaskTree) -> Result<Vec<(&'static str, String)>, String> {
+        let mut files: Vec<(&'static str, String)> = vec![
             (
                 "manifest.json",
                 serde_json::to_string_pretty(&self.manifest).map_err(|e| e.to_string())? + "\n",
@@ -453,13 +452,7 @@ impl Results {
             ),
         ));
         files.extend(figures);
-        let mut written = Vec::new();
-        for (name, text) in files {
-            let path = dir.join(name);
-            std::fs::write(&path, text).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
-            written.push(name.to_string());
-        }
-        Ok(written)
+        Ok(files)
     }
 
     pub fn runs_csv(&self) -> String {
@@ -583,8 +576,8 @@ impl Results {
             .iter()
             .zip(target_std(tree))
             .map(|(p, t)| match p.dimension {
-                seqasub::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
-                seqasub::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
+                crate::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
+                crate::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
                 _ => format!("{} {t}", p.name),
             })
             .collect();
@@ -621,12 +614,11 @@ impl Results {
         s
     }
 
-    /// Read an experiment directory back.
-    pub fn read(dir: &Path) -> Result<Results, String> {
+    /// Read an experiment directory back, each of its files through `read_file`.
+    pub fn read(dir: &Path, read_file: impl Fn(&Path) -> Result<String, String>) -> Result<Results, String> {
         let read = |name: &str| {
             let path = dir.join(name);
-            crate::cli::source::read_limited(&path, crate::cli::source::MAX_LOG_BYTES, "an experiment's file")
-                .map_err(|e| e.trim_start_matches("error: ").to_string())
+            read_file(&path).map_err(|e| e.trim_start_matches("error: ").to_string())
         };
         let manifest: Manifest = serde_json::from_str(&read("manifest.json")?).map_err(|e| {
             format!(
