@@ -172,3 +172,29 @@ def test_an_experiment_writes_what_the_command_line_writes(tmp_path, monkeypatch
     assert ours["summary"] == (tmp_path / "cli" / "summary.md").read_text()
     assert [(r["policy"], r["run"]) for r in ours["runs"]] == [("hierarchical", 1), ("hierarchical", 2), ("flat", 1), ("flat", 2)]
     assert ours["failures"] == []
+
+
+def test_ctrl_c_interrupts_a_run_and_keeps_its_log(tmp_path):
+    import signal
+    import sys
+    import time
+
+    log = tmp_path / "run.jsonl"
+    script = (
+        "import seqasub\n"
+        f"tree = seqasub.load({str(PEG)!r})\n"
+        f"seqasub.run(tree, seed=1, particles=200000, log={str(log)!r})\n"
+    )
+    child = subprocess.Popen([sys.executable, "-c", script], stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and (not log.exists() or '"event":"action"' not in log.read_text()):
+        time.sleep(0.05)
+    assert log.exists(), "the run started"
+    child.send_signal(signal.SIGINT)
+    _, err = child.communicate(timeout=120)
+    assert child.returncode != 0
+    assert "KeyboardInterrupt" in err, err
+    events = [json.loads(line) for line in log.read_text().splitlines()]
+    assert events[0]["event"] == "header"
+    assert any(e["event"] == "action" for e in events)
+    assert all(e["event"] != "goal" for e in events), "it stopped before the end"
