@@ -185,7 +185,14 @@ def test_ctrl_c_interrupts_a_run_and_keeps_its_log(tmp_path):
         f"tree = seqasub.load({str(PEG)!r})\n"
         f"seqasub.run(tree, seed=1, particles=200000, log={str(log)!r})\n"
     )
-    child = subprocess.Popen([sys.executable, "-c", script], stderr=subprocess.PIPE, text=True)
+    # A shell's background job starts with SIGINT ignored, and Python then keeps it ignored: give
+    # the child the default disposition, so that it installs its own handler as a terminal's would.
+    child = subprocess.Popen(
+        [sys.executable, "-c", script],
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     deadline = time.time() + 60
     while time.time() < deadline and (not log.exists() or '"event":"action"' not in log.read_text()):
         time.sleep(0.05)
