@@ -224,36 +224,20 @@ impl Backend for PyBackend {
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("step {step} (request id {id})");
-        match self.call("execute", &Request::execute(id, step, t), &at)? {
-            Reply::Observation {
-                id: got,
-                fired,
-                distance,
-                end,
-                contact_point,
-                force,
-                blocked,
-                outcome,
-                normal,
-            } => {
+        match self
+            .call("execute", &Request::execute(id, step, t), &at)?
+            .into_observation()
+        {
+            Ok((got, observation)) => {
                 self.check_id(&at, id, got)?;
-                Ok(Observation {
-                    fired,
-                    distance,
-                    end,
-                    force,
-                    blocked,
-                    outcome,
-                    contact_point,
-                    normal,
-                })
+                Ok(observation)
             }
-            Reply::Infeasible { id: got, reason } => {
+            Err(Reply::Infeasible { id: got, reason }) => {
                 self.check_id(&at, id, got)?;
                 Err(BackendError::Infeasible(reason))
             }
-            Reply::Error { message, .. } => Err(BackendError::Other(format!("the Python backend: {message}"))),
-            other => Err(BackendError::Protocol(format!(
+            Err(Reply::Error { message, .. }) => Err(BackendError::Other(format!("the Python backend: {message}"))),
+            Err(other) => Err(BackendError::Protocol(format!(
                 "the Python backend answered {other:?} to an execute during {at}"
             ))),
         }

@@ -393,35 +393,16 @@ impl Backend for Process {
         let at = format!("step {step} (request id {id})");
         let request = Request::execute(id, step, t);
         self.send(&request, &at)?;
-        match self.receive(&at)? {
-            Reply::Observation {
-                id: got,
-                fired,
-                distance,
-                end,
-                contact_point,
-                force,
-                blocked,
-                outcome,
-                normal,
-            } => {
+        match self.receive(&at)?.into_observation() {
+            Ok((got, observation)) => {
                 self.check_id(&at, id, got)?;
-                Ok(Observation {
-                    fired,
-                    distance,
-                    end,
-                    force,
-                    blocked,
-                    outcome,
-                    contact_point,
-                    normal,
-                })
+                Ok(observation)
             }
-            Reply::Infeasible { id: got, reason } => {
+            Err(Reply::Infeasible { id: got, reason }) => {
                 self.check_id(&at, id, got)?;
                 Err(infeasible(reason))
             }
-            other => Err(self.unexpected(&at, &other)),
+            Err(other) => Err(self.unexpected(&at, &other)),
         }
     }
 

@@ -158,6 +158,40 @@ pub enum Request {
     Shutdown,
 }
 
+impl Reply {
+    /// An `observation` as the request id it answers and the interpreter's [`Observation`];
+    /// any other reply is given back (by value: one reply a step, matched at once).
+    #[allow(clippy::result_large_err)]
+    pub fn into_observation(self) -> Result<(u64, crate::motion::Observation), Reply> {
+        match self {
+            Reply::Observation {
+                id,
+                fired,
+                distance,
+                end,
+                contact_point,
+                force,
+                blocked,
+                outcome,
+                normal,
+            } => Ok((
+                id,
+                crate::motion::Observation {
+                    fired,
+                    distance,
+                    end,
+                    force,
+                    blocked,
+                    outcome,
+                    contact_point,
+                    normal,
+                },
+            )),
+            other => Err(other),
+        }
+    }
+}
+
 /// Messages from the bridge to seqasub.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
