@@ -159,7 +159,7 @@ pub enum Request {
 }
 
 impl Reply {
-    /// An `observation` as the request id it answers and the interpreter's [`Observation`];
+    /// An `observation` as the request id it answers and the interpreter's [`Observation`](crate::motion::Observation);
     /// any other reply is given back (by value: one reply a step, matched at once).
     #[allow(clippy::result_large_err)]
     pub fn into_observation(self) -> Result<(u64, crate::motion::Observation), Reply> {
