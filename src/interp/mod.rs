@@ -28,7 +28,7 @@ use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, draw};
 use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
-use crate::world::{Segment, TransferPlanner, World, WorldSet, transfer_length, travelled};
+use crate::world::{Segment, TransferPlanner, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -394,13 +394,37 @@ struct Executed {
     observed: f64,
     /// The motion's sensor (its task's noise and miss probability, else the probe's).
     sensor: Sensor,
+    /// `Sensor::log_likelihood`'s logarithms for this observation, taken once: of `1 - miss`,
+    /// of the Gaussian's normaliser, and of the likelihood where a world predicts no event.
+    log_hit: f64,
+    log_norm: f64,
+    log_none: f64,
 }
 
 impl Executed {
-    /// Log-likelihood of this observation in one world.
-    fn log_likelihood(&self, probe: &crate::tree::Probe, world: &World) -> f64 {
-        let predicted = world.predict(probe.radius, &self.segment);
-        self.sensor.log_likelihood(self.observed, predicted)
+    fn new(segment: Segment, observed: f64, sensor: Sensor) -> Executed {
+        Executed {
+            segment,
+            observed,
+            sensor,
+            log_hit: (1.0 - sensor.miss).ln(),
+            log_norm: (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln(),
+            log_none: sensor.log_likelihood(observed, f64::INFINITY),
+        }
+    }
+
+    /// Log-likelihood of this observation where a world predicts `predicted`: the same bits as
+    /// `Sensor::log_likelihood`, without its logarithms (the Metropolis moves' innermost call).
+    #[inline]
+    fn log_likelihood_of(&self, predicted: f64) -> f64 {
+        if !predicted.is_finite() {
+            self.log_none
+        } else if self.observed.is_finite() {
+            let z = (self.observed - predicted) / self.sensor.sigma;
+            self.log_hit - 0.5 * z * z - self.log_norm
+        } else {
+            self.sensor.log_likelihood(self.observed, predicted)
+        }
     }
 }
 
@@ -466,6 +490,11 @@ struct Assimilation {
     log_evidence: f64,
     /// The history's length at the last second opinion (`Interpreter::second_opinion`).
     second_opinion_at: Option<usize>,
+    /// Every particle's predicted observation of the first `predicted.len()` steps of the
+    /// history (`[step][particle]`), for the current set: the Metropolis moves, the tempering and
+    /// the consistency checks read a particle's past from here instead of re-observing it, and
+    /// only a moved particle is observed again (`rejuvenate.rs`).
+    predicted: Vec<Vec<f64>>,
 }
 
 /// The run's accounts, from which its report is made.
@@ -569,6 +598,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 horizon: 0,
                 log_evidence: 0.0,
                 second_opinion_at: None,
+                predicted: Vec::new(),
             },
             ledger: Ledger {
                 step: 0,
@@ -1188,11 +1218,15 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         // How surprising the observation is under the belief before it (the consistency check).
         let mut tail = sensor.tail_probability(observed, pred, &self.assimilation.belief.weights);
         let log_likelihood: Vec<f64> = pred.iter().map(|p| sensor.log_likelihood(observed, *p)).collect();
-        self.assimilation.history.push(Executed {
-            segment: c.segment(),
-            observed,
-            sensor,
-        });
+        self.assimilation
+            .history
+            .push(Executed::new(c.segment(), observed, sensor));
+        // `pred` is this motion's prediction for every particle of the set: the new step's
+        // column of the cache, when the cache holds every step before it.
+        let a = &mut self.assimilation;
+        if a.predicted.len() + 1 == a.history.len() && pred.len() == a.belief.len() {
+            a.predicted.push(pred.to_vec());
+        }
         // Events of the assimilation (resamplings, a recovery) follow the action's own event.
         self.deferred = Some(Vec::new());
         let assimilated = self.assimilate(log_likelihood, tail);

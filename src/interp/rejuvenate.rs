@@ -93,7 +93,8 @@ pub(super) struct Posterior<'a> {
     temper_from: usize,
     temper_last: f64,
     prior_mean: &'a [f64],
-    prior_precision: &'a DMatrix<f64>,
+    /// The prior's precision, row-major.
+    prior_precision: Vec<f64>,
     bounds: &'a [Option<(f64, f64)>],
 }
 
@@ -108,39 +109,68 @@ impl Posterior<'_> {
         if !inside {
             return f64::NEG_INFINITY;
         }
-        // -1/2 d^T P d without allocating (one call per Metropolis proposal).
+        // -1/2 d^T P d without allocating (one call per Metropolis proposal), the precision read
+        // row by row from a flat copy.
         let n = x.len();
         let mut quadratic = 0.0;
-        for a in 0..n {
+        for (a, row_of) in self.prior_precision.chunks_exact(n.max(1)).enumerate().take(n) {
             let da = x[a] - self.prior_mean[a];
             let mut row = 0.0;
-            for b in 0..n {
-                row += self.prior_precision[(a, b)] * (x[b] - self.prior_mean[b]);
+            for (b, p) in row_of.iter().enumerate() {
+                row += p * (x[b] - self.prior_mean[b]);
             }
             quadratic += da * row;
         }
         -0.5 * quadratic
     }
 
-    /// Log-likelihood of every observation so far for one parameter vector (the history from
-    /// `temper_from` on raised to `temper_last`).
-    fn log_history(&self, x: &[f64], world: &mut World) -> f64 {
+    /// The exponent of step `k` of the history.
+    fn weight(&self, k: usize) -> f64 {
+        if k >= self.temper_from { self.temper_last } else { 1.0 }
+    }
+
+    /// Log-likelihood of every observation so far for one parameter vector, observed afresh (the
+    /// history from `temper_from` on raised to `temper_last`); each step's prediction is left in
+    /// `predicted`.
+    fn log_history(&self, x: &[f64], world: &mut World, predicted: &mut Vec<f64>) -> f64 {
         world.rebuild_with(self.tree, x, &self.shared);
         let world = &*world;
+        let radius = self.tree.probe.radius;
+        predicted.clear();
         self.history
             .iter()
             .enumerate()
             .map(|(k, e)| {
-                let weight = if k >= self.temper_from { self.temper_last } else { 1.0 };
-                weight * e.log_likelihood(&self.tree.probe, world)
+                let p = world.predict(radius, &e.segment);
+                predicted.push(p);
+                self.weight(k) * e.log_likelihood_of(p)
             })
             .sum()
     }
 
-    fn log_target(&self, x: &[f64], world: &mut World) -> f64 {
+    /// The target's log density at a parameter vector not yet observed (its predictions are left
+    /// in `predicted` when it is within the bounds).
+    fn log_target(&self, x: &[f64], world: &mut World, predicted: &mut Vec<f64>) -> f64 {
         let prior = self.log_prior(x);
         if prior.is_finite() {
-            prior + self.log_history(x, world)
+            prior + self.log_history(x, world, predicted)
+        } else {
+            prior
+        }
+    }
+
+    /// The same for a particle whose predictions of the history are known: the same sum in the
+    /// same order, so the same bits.
+    fn log_target_known(&self, x: &[f64], predicted: impl Fn(usize) -> f64) -> f64 {
+        let prior = self.log_prior(x);
+        if prior.is_finite() {
+            prior
+                + self
+                    .history
+                    .iter()
+                    .enumerate()
+                    .map(|(k, e)| self.weight(k) * e.log_likelihood_of(predicted(k)))
+                    .sum::<f64>()
         } else {
             prior
         }
@@ -157,23 +187,53 @@ impl Interpreter<'_, '_> {
             temper_from: a.temper_from,
             temper_last: a.temper_last,
             prior_mean: &a.prior_mean,
-            prior_precision: &a.prior_precision,
+            prior_precision: {
+                let p = &a.prior_precision;
+                let d = p.nrows();
+                (0..d * d).map(|i| p[(i / d, i % d)]).collect()
+            },
             bounds: &a.belief.bounds,
         }
     }
 
-    /// Per particle, the log-likelihood of the history from `temper_from` to the horizon.
-    pub(super) fn tempered_log_likelihood(&self) -> Vec<f64> {
+    /// Complete the cache of predictions (`Assimilation::predicted`) for the current set up to
+    /// step `upto` of the history: every particle observes the steps the cache lacks.
+    fn fill_predictions(&mut self, upto: usize) {
         use rayon::prelude::*;
-        let a = &self.assimilation;
-        let (tree, history) = (self.tree, &a.history[a.temper_from..a.horizon]);
-        let belief = &a.belief;
+        let a = &mut self.assimilation;
+        let have = a.predicted.len();
+        if have >= upto {
+            return;
+        }
+        let (tree, belief) = (self.tree, &a.belief);
+        let steps = &a.history[have..upto];
+        let radius = tree.probe.radius;
         let shared = Shared::new(tree);
-        (0..belief.len())
+        let rows: Vec<Vec<f64>> = (0..belief.len())
             .into_par_iter()
             .map_init(World::default, |world, i| {
                 world.rebuild_with(tree, belief.particle(i), &shared);
-                history.iter().map(|e| e.log_likelihood(&tree.probe, world)).sum()
+                steps.iter().map(|e| world.predict(radius, &e.segment)).collect()
+            })
+            .collect();
+        for j in 0..upto - have {
+            a.predicted.push(rows.iter().map(|r| r[j]).collect());
+        }
+    }
+
+    /// Per particle, the log-likelihood of the history from `temper_from` to the horizon.
+    pub(super) fn tempered_log_likelihood(&mut self) -> Vec<f64> {
+        self.fill_predictions(self.assimilation.horizon);
+        let a = &self.assimilation;
+        let history = &a.history[a.temper_from..a.horizon];
+        let columns = &a.predicted[a.temper_from..a.horizon];
+        (0..a.belief.len())
+            .map(|i| {
+                history
+                    .iter()
+                    .zip(columns)
+                    .map(|(e, c)| e.log_likelihood_of(c[i]))
+                    .sum()
             })
             .collect()
     }
@@ -292,11 +352,14 @@ impl Interpreter<'_, '_> {
     }
 
     /// Swap in a fresh set drawn from the prior and anneal it into `history[..to]` all at once.
-    /// Returns the set it replaced and what the annealing did.
-    fn refilter(&mut self, to: usize) -> Result<(crate::belief::Belief, Annealed), RunError> {
+    /// Returns the set it replaced, with its predictions, and what the annealing did.
+    fn refilter(&mut self, to: usize) -> Result<(Replaced, Annealed), RunError> {
         let n = self.assimilation.belief.len();
         let fresh = crate::belief::Belief::from_prior(self.tree, n, &mut self.rng);
-        let old = std::mem::replace(&mut self.assimilation.belief, fresh);
+        let old = Replaced {
+            belief: std::mem::replace(&mut self.assimilation.belief, fresh),
+            predicted: std::mem::take(&mut self.assimilation.predicted),
+        };
         self.assimilation.proposal_scale = self.tree.belief.jitter;
         if to == 0 {
             return Ok((old, Annealed::default()));
@@ -340,7 +403,8 @@ impl Interpreter<'_, '_> {
                 .recovered
                 .push((self.ledger.step, reason.clone(), explained_after));
         } else {
-            self.assimilation.belief = old_belief;
+            self.assimilation.belief = old_belief.belief;
+            self.assimilation.predicted = old_belief.predicted;
             self.assimilation.proposal_scale = old_scale;
         }
         self.emit(crate::log::Event::Recovery {
@@ -371,7 +435,15 @@ impl Interpreter<'_, '_> {
         self.assimilation.second_opinion_at = Some(len);
         let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
         let old_evidence = self.assimilation.log_evidence;
-        let (old, done) = self.refilter(len)?;
+        self.fill_predictions(len);
+        let (
+            Replaced {
+                belief: old,
+                predicted: old_predicted,
+            },
+            done,
+        ) = self.refilter(len)?;
+        self.fill_predictions(len);
         let fresh_evidence = done.log_evidence;
         let std_before = old.std();
         let fresh_std = self.assimilation.belief.std();
@@ -413,8 +485,20 @@ impl Interpreter<'_, '_> {
         log_weights.extend(fresh.log_weights.iter().map(|w| w + wf));
         merged.log_weights = log_weights;
         merged.normalise();
-        merged.resample_systematic_to(n, &mut self.rng);
+        let parents = merged.resample_systematic_to(n, &mut self.rng);
         self.assimilation.belief = merged;
+        // The merged set's predictions: the old set's, then the fresh one's, as resampled.
+        let fresh_predicted = std::mem::take(&mut self.assimilation.predicted);
+        self.assimilation.predicted = old_predicted
+            .iter()
+            .zip(&fresh_predicted)
+            .map(|(o, f)| {
+                parents
+                    .iter()
+                    .map(|&p| if p < o.len() { o[p] } else { f[p - o.len()] })
+                    .collect()
+            })
+            .collect();
         self.assimilation.log_evidence = if top.is_finite() {
             top + ((lo - top).exp() + (lf - top).exp()).ln() - std::f64::consts::LN_2
         } else {
@@ -440,51 +524,36 @@ impl Interpreter<'_, '_> {
     }
 
     /// The posterior-predictive tail of the last observation under the current set.
-    fn tail_of_last(&self) -> f64 {
-        use rayon::prelude::*;
+    fn tail_of_last(&mut self) -> f64 {
+        let len = self.assimilation.history.len();
+        self.fill_predictions(len);
         let a = &self.assimilation;
-        let Some(e) = a.history.last() else { return 1.0 };
-        let (tree, belief) = (self.tree, &a.belief);
-        let shared = Shared::new(tree);
-        let predicted: Vec<f64> = (0..belief.len())
-            .into_par_iter()
-            .map_init(World::default, |world, i| {
-                world.rebuild_with(tree, belief.particle(i), &shared);
-                world.predict(tree.probe.radius, &e.segment)
-            })
-            .collect();
-        e.sensor.tail_probability(e.observed, &predicted, &belief.weights)
+        let (Some(e), Some(predicted)) = (a.history.last(), a.predicted.get(len.wrapping_sub(1))) else {
+            return 1.0;
+        };
+        e.sensor.tail_probability(e.observed, predicted, &a.belief.weights)
     }
 
     /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
-    pub(super) fn unexplained_step(&self) -> Option<usize> {
-        use rayon::prelude::*;
-        let radius = self.tree.probe.radius;
-        let (tree, history, belief) = (self.tree, &self.assimilation.history, &self.assimilation.belief);
-        // Per particle, which observations it explains (in parallel); then the masses, summed in
-        // particle order so that they do not depend on the thread count.
-        let shared = Shared::new(tree);
-        let explained: Vec<Vec<bool>> = (0..belief.len())
-            .into_par_iter()
-            .map_init(World::default, |world, i| {
-                world.rebuild_with(tree, belief.particle(i), &shared);
-                history
-                    .iter()
-                    .map(|e| {
-                        let p = world.predict(radius, &e.segment);
-                        super::explains(&[p], e.observed, e.sensor.sigma)
-                    })
-                    .collect()
+    pub(super) fn unexplained_step(&mut self) -> Option<usize> {
+        let len = self.assimilation.history.len();
+        self.fill_predictions(len);
+        let a = &self.assimilation;
+        // Each step's mass, summed in particle order (the same on any thread count).
+        let mass: Vec<f64> = a
+            .history
+            .iter()
+            .zip(&a.predicted)
+            .map(|(e, column)| {
+                let mut mass = 0.0;
+                for (p, w) in column.iter().zip(&a.belief.weights) {
+                    if super::explains(&[*p], e.observed, e.sensor.sigma) {
+                        mass += w;
+                    }
+                }
+                mass
             })
             .collect();
-        let mut mass = vec![0.0; history.len()];
-        for (i, flags) in explained.iter().enumerate() {
-            for (k, &f) in flags.iter().enumerate() {
-                if f {
-                    mass[k] += belief.weights[i];
-                }
-            }
-        }
         mass.iter().position(|m| *m < CONSISTENT_MASS).map(|k| k + 1)
     }
 
@@ -525,7 +594,15 @@ impl Interpreter<'_, '_> {
         }
         let l: DMatrix<f64> = cholesky(&cov);
         let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        // The moves need every particle's predictions of the history to the horizon; steps past it
+        // (while re-filtering) would go stale as particles move.
+        let horizon = self.assimilation.horizon;
+        self.assimilation.predicted.truncate(horizon);
+        self.fill_predictions(horizon);
         let parents = self.assimilation.belief.resample_systematic(&mut self.rng);
+        for column in &mut self.assimilation.predicted {
+            *column = parents.iter().map(|&p| column[p]).collect();
+        }
         let n = self.assimilation.belief.len();
         let mut done = Moves {
             distinct: distinct_particles(&parents, &vec![false; n]),
@@ -550,11 +627,12 @@ impl Interpreter<'_, '_> {
         let mut current: Vec<(f64, f64)> = {
             let posterior = self.posterior();
             let particles = &self.assimilation.belief.particles;
+            let columns = &self.assimilation.predicted;
             (0..n)
                 .into_par_iter()
-                .map_init(World::default, |world, i| {
+                .map(|i| {
                     let x = &particles[i * d..(i + 1) * d];
-                    (posterior.log_target(x, world), log_fit(x))
+                    (posterior.log_target_known(x, |k| columns[k][i]), log_fit(x))
                 })
                 .collect()
         };
@@ -564,34 +642,37 @@ impl Interpreter<'_, '_> {
             // Every particle's proposal comes from its own stream of this sweep's seed, so the
             // moves can run in parallel and still give the same set on any thread count.
             let sweep_seed: u64 = self.rng.random();
-            type Move = (bool, Option<(Vec<f64>, f64, f64)>);
+            type Move = (bool, Option<(Vec<f64>, f64, f64, Vec<f64>)>);
             let moves: Vec<Move> = {
                 let posterior = self.posterior();
                 let particles = &self.assimilation.belief.particles;
                 let (current, l, fit_mean, log_fit) = (&current, &l, &fit_mean, &log_fit);
                 (0..n)
                     .into_par_iter()
-                    .map_init(World::default, |world, i| {
-                        let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
-                        let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
-                        let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
-                        let x = &particles[i * d..(i + 1) * d];
-                        let (centre, width) = if independent {
-                            (fit_mean.as_slice(), INDEPENDENT_WIDTH)
-                        } else {
-                            (x, scale)
-                        };
-                        let proposal: Vec<f64> = (0..d)
-                            .map(|a| centre[a] + width * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
-                            .collect();
-                        let u: f64 = rng.random();
-                        let target = posterior.log_target(&proposal, world);
-                        let fit = log_fit(&proposal);
-                        // The independent draw's Hastings correction: q(x) / q(x').
-                        let correction = if independent { current[i].1 - fit } else { 0.0 };
-                        let accept = target.is_finite() && u.ln() < target - current[i].0 + correction;
-                        (independent, accept.then_some((proposal, target, fit)))
-                    })
+                    .map_init(
+                        || (World::default(), Vec::new()),
+                        |(world, predicted), i| {
+                            let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
+                            let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
+                            let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
+                            let x = &particles[i * d..(i + 1) * d];
+                            let (centre, width) = if independent {
+                                (fit_mean.as_slice(), INDEPENDENT_WIDTH)
+                            } else {
+                                (x, scale)
+                            };
+                            let proposal: Vec<f64> = (0..d)
+                                .map(|a| centre[a] + width * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
+                                .collect();
+                            let u: f64 = rng.random();
+                            let target = posterior.log_target(&proposal, world, predicted);
+                            let fit = log_fit(&proposal);
+                            // The independent draw's Hastings correction: q(x) / q(x').
+                            let correction = if independent { current[i].1 - fit } else { 0.0 };
+                            let accept = target.is_finite() && u.ln() < target - current[i].0 + correction;
+                            (independent, accept.then(|| (proposal, target, fit, predicted.clone())))
+                        },
+                    )
                     .collect()
             };
             let mut walk = (0usize, 0usize);
@@ -600,8 +681,11 @@ impl Interpreter<'_, '_> {
                 if !independent {
                     walk.1 += 1;
                 }
-                if let Some((proposal, target, fit)) = m {
+                if let Some((proposal, target, fit, predicted)) = m {
                     self.assimilation.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
+                    for (column, p) in self.assimilation.predicted.iter_mut().zip(predicted) {
+                        column[i] = p;
+                    }
                     current[i] = (target, fit);
                     accepted_here += 1;
                     moved[i] = true;
@@ -631,6 +715,12 @@ impl Interpreter<'_, '_> {
         }
         Ok(done)
     }
+}
+
+/// A set swapped out by a re-filtering, with its predictions of the history.
+pub(super) struct Replaced {
+    belief: crate::belief::Belief,
+    predicted: Vec<Vec<f64>>,
 }
 
 /// What one resample-move did.
