@@ -131,18 +131,18 @@ impl Posterior<'_> {
 
     /// Log-likelihood of every observation so far for one parameter vector, observed afresh (the
     /// history from `temper_from` on raised to `temper_last`); each step's prediction is left in
-    /// `predicted`.
-    fn log_history(&self, x: &[f64], world: &mut World, predicted: &mut Vec<f64>) -> f64 {
+    /// `predicted` (one slot per step).
+    fn log_history(&self, x: &[f64], world: &mut World, predicted: &mut [f64]) -> f64 {
         world.rebuild_with(self.tree, x, &self.shared);
         let world = &*world;
         let radius = self.tree.probe.radius;
-        predicted.clear();
         self.history
             .iter()
+            .zip(predicted.iter_mut())
             .enumerate()
-            .map(|(k, e)| {
+            .map(|(k, (e, slot))| {
                 let p = world.predict(radius, &e.segment);
-                predicted.push(p);
+                *slot = p;
                 self.weight(k) * e.log_likelihood_of(p)
             })
             .sum()
@@ -150,7 +150,7 @@ impl Posterior<'_> {
 
     /// The target's log density at a parameter vector not yet observed (its predictions are left
     /// in `predicted` when it is within the bounds).
-    fn log_target(&self, x: &[f64], world: &mut World, predicted: &mut Vec<f64>) -> f64 {
+    fn log_target(&self, x: &[f64], world: &mut World, predicted: &mut [f64]) -> f64 {
         let prior = self.log_prior(x);
         if prior.is_finite() {
             prior + self.log_history(x, world, predicted)
@@ -594,6 +594,7 @@ impl Interpreter<'_, '_> {
         }
         let l: DMatrix<f64> = cholesky(&cov);
         let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        let l_flat: Vec<f64> = (0..d * d).map(|i| l[(i / d, i % d)]).collect();
         // The moves need every particle's predictions of the history to the horizon; steps past it
         // (while re-filtering) would go stale as particles move.
         let horizon = self.assimilation.horizon;
@@ -642,54 +643,70 @@ impl Interpreter<'_, '_> {
             // Every particle's proposal comes from its own stream of this sweep's seed, so the
             // moves can run in parallel and still give the same set on any thread count.
             let sweep_seed: u64 = self.rng.random();
-            type Move = (bool, Option<(Vec<f64>, f64, f64, Vec<f64>)>);
-            let moves: Vec<Move> = {
+            // Each particle's proposal, its predictions of the history and its outcome, written
+            // into buffers of the sweep (no allocation per particle).
+            let horizon = self.assimilation.horizon;
+            let (dd, hh) = (d.max(1), horizon.max(1));
+            let mut proposals = vec![0.0; n * dd];
+            let mut predictions = vec![0.0; n * hh];
+            let mut outcomes: Vec<Outcome> = vec![Outcome::default(); n];
+            {
                 let posterior = self.posterior();
                 let particles = &self.assimilation.belief.particles;
-                let (current, l, fit_mean, log_fit) = (&current, &l, &fit_mean, &log_fit);
-                (0..n)
-                    .into_par_iter()
-                    .map_init(
-                        || (World::default(), Vec::new()),
-                        |(world, predicted), i| {
+                let (current, l, fit_mean, log_fit) = (&current, &l_flat, &fit_mean, &log_fit);
+                outcomes
+                    .par_iter_mut()
+                    .zip(proposals.par_chunks_mut(dd))
+                    .zip(predictions.par_chunks_mut(hh))
+                    .enumerate()
+                    .for_each_init(
+                        || (World::default(), Vec::with_capacity(d)),
+                        |(world, z), (i, ((out, proposal), predicted))| {
                             let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
                             let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
-                            let z: Vec<f64> = (0..d).map(|_| StandardNormal.sample(&mut rng)).collect();
+                            z.clear();
+                            z.extend((0..d).map(|_| -> f64 { StandardNormal.sample(&mut rng) }));
                             let x = &particles[i * d..(i + 1) * d];
                             let (centre, width) = if independent {
                                 (fit_mean.as_slice(), INDEPENDENT_WIDTH)
                             } else {
                                 (x, scale)
                             };
-                            let proposal: Vec<f64> = (0..d)
-                                .map(|a| centre[a] + width * (0..=a).map(|b| l[(a, b)] * z[b]).sum::<f64>())
-                                .collect();
+                            let proposal = &mut proposal[..d];
+                            for a in 0..d {
+                                proposal[a] = centre[a] + width * (0..=a).map(|b| l[a * d + b] * z[b]).sum::<f64>();
+                            }
                             let u: f64 = rng.random();
-                            let target = posterior.log_target(&proposal, world, predicted);
-                            let fit = log_fit(&proposal);
+                            let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
+                            let fit = log_fit(proposal);
                             // The independent draw's Hastings correction: q(x) / q(x').
                             let correction = if independent { current[i].1 - fit } else { 0.0 };
-                            let accept = target.is_finite() && u.ln() < target - current[i].0 + correction;
-                            (independent, accept.then(|| (proposal, target, fit, predicted.clone())))
+                            let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
+                            *out = Outcome {
+                                independent,
+                                accepted,
+                                target,
+                                fit,
+                            };
                         },
-                    )
-                    .collect()
-            };
+                    );
+            }
             let mut walk = (0usize, 0usize);
             let mut accepted_here = 0usize;
-            for (i, (independent, m)) in moves.into_iter().enumerate() {
-                if !independent {
+            for (i, out) in outcomes.iter().enumerate() {
+                if !out.independent {
                     walk.1 += 1;
                 }
-                if let Some((proposal, target, fit, predicted)) = m {
-                    self.assimilation.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposal);
-                    for (column, p) in self.assimilation.predicted.iter_mut().zip(predicted) {
-                        column[i] = p;
+                if out.accepted {
+                    self.assimilation.belief.particles[i * d..(i + 1) * d]
+                        .copy_from_slice(&proposals[i * dd..i * dd + d]);
+                    for (k, column) in self.assimilation.predicted.iter_mut().enumerate() {
+                        column[i] = predictions[i * hh + k];
                     }
-                    current[i] = (target, fit);
+                    current[i] = (out.target, out.fit);
                     accepted_here += 1;
                     moved[i] = true;
-                    if !independent {
+                    if !out.independent {
                         walk.0 += 1;
                     }
                 }
@@ -715,6 +732,15 @@ impl Interpreter<'_, '_> {
         }
         Ok(done)
     }
+}
+
+/// What one Metropolis proposal came to.
+#[derive(Clone, Copy, Debug, Default)]
+struct Outcome {
+    independent: bool,
+    accepted: bool,
+    target: f64,
+    fit: f64,
 }
 
 /// A set swapped out by a re-filtering, with its predictions of the history.
