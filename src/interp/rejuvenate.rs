@@ -48,6 +48,9 @@ pub const MAX_TEMPER_STAGES: usize = 100;
 pub const MAX_ANNEAL_SWEEPS: usize = 600;
 /// Bisection steps for a tempering stage's power (precision: 2^-40 of what remains).
 pub const BISECTIONS: usize = 40;
+/// The most evaluations of the effective sample size the secant search that brackets a stage's
+/// power (`largest_step`) takes before the bisection.
+pub const MAX_SECANT_STEPS: usize = 40;
 /// The fraction of Metropolis proposals drawn independently from the set's Gaussian fit.
 pub const INDEPENDENT_FRACTION: f64 = 0.5;
 /// The independent proposals' spread, as a multiple of the fit's standard deviations.
@@ -258,24 +261,24 @@ impl Interpreter<'_, '_> {
             done.stages += 1;
             let remaining = 1.0 - lambda;
             let out_of_work = done.stages >= MAX_TEMPER_STAGES || done.sweeps >= MAX_ANNEAL_SWEEPS;
-            let delta = if self.ess_after(&log_likelihood, remaining) >= threshold {
+            let log_weights = &self.assimilation.belief.log_weights;
+            let ess_remaining = ess_after(log_weights, &log_likelihood, remaining);
+            let delta = if ess_remaining >= threshold {
                 remaining
             } else if out_of_work {
                 done.truncated = true;
                 remaining
             } else {
-                let (mut lo, mut hi) = (0.0, remaining);
-                for _ in 0..BISECTIONS {
-                    let mid = 0.5 * (lo + hi);
-                    if self.ess_after(&log_likelihood, mid) >= threshold {
-                        lo = mid
-                    } else {
-                        hi = mid
-                    }
-                }
-                // The step that keeps the threshold, or, when even the smallest tried does not
-                // (weights a few particles dominate at any power), the smallest tried.
-                if lo > 0.0 { lo } else { hi }
+                let ess_now = self.assimilation.belief.ess();
+                largest_step(
+                    log_weights,
+                    ess_now,
+                    &log_likelihood,
+                    remaining,
+                    threshold,
+                    ess_remaining,
+                )
+                .0
             };
             let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
             done.log_evidence += self.assimilation.belief.update(&scaled);
@@ -557,29 +560,6 @@ impl Interpreter<'_, '_> {
         mass.iter().position(|m| *m < CONSISTENT_MASS).map(|k| k + 1)
     }
 
-    /// The effective sample size if the weights were multiplied by `exp(delta * l)`.
-    fn ess_after(&self, log_likelihood: &[f64], delta: f64) -> f64 {
-        let logs = || {
-            self.assimilation
-                .belief
-                .log_weights
-                .iter()
-                .zip(log_likelihood)
-                .map(move |(w, l)| w + delta * l)
-        };
-        let max = logs().fold(f64::NEG_INFINITY, f64::max);
-        if !max.is_finite() {
-            return 1.0;
-        }
-        let (mut s1, mut s2) = (0.0, 0.0);
-        for l in logs() {
-            let e = (l - max).exp();
-            s1 += e;
-            s2 += e * e;
-        }
-        if s2 > 0.0 { s1 * s1 / s2 } else { 1.0 }
-    }
-
     /// Systematic resampling, then Metropolis sweeps against the tempered posterior (see the
     /// module's documentation), at most `budget` of them.
     fn rejuvenate(&mut self, budget: usize) -> Result<Moves, RunError> {
@@ -734,6 +714,96 @@ impl Interpreter<'_, '_> {
     }
 }
 
+/// The largest power `delta` in `(0, remaining)` whose reweighting `exp(delta * l)` keeps the
+/// effective sample size at `threshold`, when the whole of `remaining` would not
+/// (`ess_remaining`; `ess_now` is the set's before it): `BISECTIONS` bisections of `[0, remaining]`, each keeping the half whose
+/// lower end keeps the threshold. When even the smallest power tried does not (weights a few
+/// particles dominate at any power), the smallest tried.
+///
+/// The bisection's answer, with fewer evaluations: a secant search (the Illinois variant of
+/// regula falsi on `ln ESS - ln threshold`, superlinear on this smooth curve) first brackets
+/// the crossing to within half the bisection's last step, each of its points evaluated
+/// exactly; the bisection then reads its decisions off the bracket, below it the threshold
+/// holds and above it it does not, and evaluates only the points inside it. The effective
+/// sample size falls as the power grows (after a resampling, when the weights are equal, it
+/// provably does), so the decisions are the bisection's own and so is the answer. Returns
+/// the power and how many times the effective sample size was evaluated.
+fn largest_step(
+    log_weights: &[f64],
+    ess_now: f64,
+    log_likelihood: &[f64],
+    remaining: f64,
+    threshold: f64,
+    ess_remaining: f64,
+) -> (f64, usize) {
+    let mut evaluations = 0;
+    // The bracket: `a` keeps the threshold (or is 0), `b` does not.
+    let (mut a, mut b) = (0.0, remaining);
+    if ess_now >= threshold && ess_remaining > 0.0 {
+        let target = threshold.ln();
+        let (mut g_a, mut g_b) = (ess_now.ln() - target, ess_remaining.ln() - target);
+        let mut side = 0i8;
+        let tolerance = remaining * 2f64.powi(-(BISECTIONS as i32) - 1);
+        while b - a > tolerance && evaluations < MAX_SECANT_STEPS {
+            let width = b - a;
+            let mut mid = if g_a > g_b && g_a.is_finite() && g_b.is_finite() {
+                a + width * (g_a / (g_a - g_b))
+            } else {
+                a + 0.5 * width
+            };
+            mid = mid.clamp(a + 1e-3 * width, b - 1e-3 * width);
+            let ess = ess_after(log_weights, log_likelihood, mid);
+            evaluations += 1;
+            let g = ess.ln() - target;
+            if ess >= threshold {
+                a = mid;
+                g_a = g;
+                if side == 1 {
+                    g_b *= 0.5;
+                }
+                side = 1;
+            } else {
+                b = mid;
+                g_b = g;
+                if side == -1 {
+                    g_a *= 0.5;
+                }
+                side = -1;
+            }
+        }
+    }
+    let (mut lo, mut hi) = (0.0, remaining);
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        let keeps = if a > 0.0 && mid <= a {
+            true
+        } else if mid >= b {
+            false
+        } else {
+            evaluations += 1;
+            ess_after(log_weights, log_likelihood, mid) >= threshold
+        };
+        if keeps { lo = mid } else { hi = mid }
+    }
+    (if lo > 0.0 { lo } else { hi }, evaluations)
+}
+
+/// The effective sample size if the weights were multiplied by `exp(delta * l)`.
+fn ess_after(log_weights: &[f64], log_likelihood: &[f64], delta: f64) -> f64 {
+    let logs = || log_weights.iter().zip(log_likelihood).map(move |(w, l)| w + delta * l);
+    let max = logs().fold(f64::NEG_INFINITY, f64::max);
+    if !max.is_finite() {
+        return 1.0;
+    }
+    let (mut s1, mut s2) = (0.0, 0.0);
+    for l in logs() {
+        let e = (l - max).exp();
+        s1 += e;
+        s2 += e * e;
+    }
+    if s2 > 0.0 { s1 * s1 / s2 } else { 1.0 }
+}
+
 /// What one Metropolis proposal came to.
 #[derive(Clone, Copy, Debug, Default)]
 struct Outcome {
@@ -774,4 +844,79 @@ fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
         .collect();
     unmoved.dedup();
     moved.iter().filter(|m| **m).count() + unmoved.len()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// The search of `largest_step` against the plain bisection it replaces: the same power, to
+    /// the bit, on sets with equal and with unequal weights and observations of every strength,
+    /// in far fewer evaluations.
+    #[test]
+    fn the_bracketed_search_finds_the_bisections_power() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let (mut searched, mut cases) = (0usize, 0usize);
+        for case in 0..800 {
+            let n = [50, 300, 1000][case % 3];
+            let equal = case % 2 == 0;
+            let raw: Vec<f64> = (0..n)
+                .map(|_| if equal { 0.0 } else { -2.0 * rng.random::<f64>() })
+                .collect();
+            let top = raw.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let total: f64 = raw.iter().map(|w| (w - top).exp()).sum();
+            let log_weights: Vec<f64> = raw.iter().map(|w| w - top - total.ln()).collect();
+            let weights: Vec<f64> = log_weights.iter().map(|w| w.exp()).collect();
+            let ess_now = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
+            // A Gaussian observation of a spread of predictions: strengths from barely to very
+            // informative.
+            let scale = 10f64.powf(4.0 * rng.random::<f64>() - 1.0);
+            let centre: f64 = StandardNormal.sample(&mut rng);
+            let log_likelihood: Vec<f64> = (0..n)
+                .map(|_| {
+                    let z: f64 = StandardNormal.sample(&mut rng);
+                    -0.5 * scale * (z - centre) * (z - centre)
+                })
+                .collect();
+            let remaining = [1.0, 0.37, 1e-3][case % 3];
+            let threshold = 0.5 * n as f64;
+            let ess_remaining = ess_after(&log_weights, &log_likelihood, remaining);
+            if ess_remaining >= threshold {
+                continue;
+            }
+            let (mut lo, mut hi) = (0.0, remaining);
+            for _ in 0..BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                if ess_after(&log_weights, &log_likelihood, mid) >= threshold {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            let bisected = if lo > 0.0 { lo } else { hi };
+            let (found, evaluations) = largest_step(
+                &log_weights,
+                ess_now,
+                &log_likelihood,
+                remaining,
+                threshold,
+                ess_remaining,
+            );
+            assert_eq!(
+                found.to_bits(),
+                bisected.to_bits(),
+                "case {case}: {found} against {bisected}"
+            );
+            searched += evaluations;
+            cases += 1;
+        }
+        assert!(cases > 250, "{cases} cases needed a search");
+        eprintln!("{cases} searches, {:.1} evaluations each", searched as f64 / cases as f64);
+        let mean = searched as f64 / cases as f64;
+        assert!(
+            mean < 20.0,
+            "{mean} evaluations a search, against the bisection's {BISECTIONS}"
+        );
+    }
 }
