@@ -428,19 +428,45 @@ struct Groups {
     count: usize,
 }
 
+/// A thread's buffers for `groups`, kept between candidates (no allocation per candidate).
+#[derive(Default)]
+struct Scratch {
+    keys: Vec<i64>,
+    cells: Vec<f64>,
+    sums: Vec<f64>,
+    occupied: Vec<bool>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
 fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
+    SCRATCH.with(|scratch| match scratch.try_borrow_mut() {
+        Ok(mut scratch) => groups_in(&mut scratch, weights, values, k, predicted, cell),
+        Err(_) => groups_in(&mut Scratch::default(), weights, values, k, predicted, cell),
+    })
+}
+
+fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
     let width_of = stride(k);
     let key = |p: f64| floor(p / cell);
     let (mut min, mut max) = (i64::MAX, i64::MIN);
     let mut count = 0usize;
-    for &p in predicted {
+    // Each prediction's cell once (`i64::MIN` for no event).
+    let keys = &mut scratch.keys;
+    keys.clear();
+    keys.extend(predicted.iter().map(|&p| {
         if p.is_finite() {
             let c = key(p);
             min = min.min(c);
             max = max.max(c);
             count += 1;
+            c
+        } else {
+            i64::MIN
         }
-    }
+    }));
     let mut out = Groups {
         stats: Vec::new(),
         means: Vec::new(),
@@ -454,12 +480,21 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
     if range <= 2 * count + 256 {
         // Few cells: accumulate every particle into its cell in index order (sequential reads),
         // then keep the occupied cells in order.
-        let mut cells = vec![0.0; range * width_of];
-        let mut sums = vec![0.0; range];
-        let mut occupied = vec![false; range];
-        for (i, &p) in predicted.iter().enumerate() {
-            if p.is_finite() {
-                let c = (key(p) - min) as usize;
+        let Scratch {
+            keys,
+            cells,
+            sums,
+            occupied,
+        } = scratch;
+        cells.clear();
+        cells.resize(range * width_of, 0.0);
+        sums.clear();
+        sums.resize(range, 0.0);
+        occupied.clear();
+        occupied.resize(range, false);
+        for (i, (&p, &c)) in predicted.iter().zip(keys.iter()).enumerate() {
+            if c != i64::MIN {
+                let c = (c - min) as usize;
                 stats_add(
                     &mut cells[c * width_of..(c + 1) * width_of],
                     k,
@@ -470,6 +505,9 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
                 occupied[c] = true;
             }
         }
+        let occupied_cells = occupied.iter().filter(|o| **o).count();
+        out.means.reserve(occupied_cells);
+        out.stats.reserve(occupied_cells * width_of);
         for c in (0..range).filter(|&c| occupied[c]) {
             let cell_stats = &cells[c * width_of..(c + 1) * width_of];
             let w = cell_stats[0];
@@ -484,11 +522,12 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
         return out;
     }
     // Predictions spread over far more cells than there are particles: sort the keys.
-    let mut keyed: Vec<(i64, u32)> = predicted
+    let mut keyed: Vec<(i64, u32)> = scratch
+        .keys
         .iter()
         .enumerate()
-        .filter(|(_, p)| p.is_finite())
-        .map(|(i, p)| (key(*p), i as u32))
+        .filter(|(_, c)| **c != i64::MIN)
+        .map(|(i, c)| (*c, i as u32))
         .collect();
     keyed.sort_unstable();
     let mut start = 0usize;

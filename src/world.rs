@@ -1091,6 +1091,70 @@ pub struct WorldSet {
     starts: Vec<usize>,
     floors: Vec<Option<f64>>,
     shifts: Vec<Shift>,
+    /// When every world is one upright box, the boxes in columns (`UprightBoxes`).
+    boxes: Option<UprightBoxes>,
+}
+
+/// Every world's one upright box in columns (structure of arrays): the paper's world, whose
+/// slides `WorldSet::predict_into` takes in closed form from eight numbers a world, read in
+/// sequence, instead of from its `Solid`. The arithmetic is `WorldRef::slide_on_one_box`'s, in
+/// the same order, so the predictions are the same bits.
+#[derive(Clone, Debug, Default)]
+struct UprightBoxes {
+    origin: [Vec<f64>; 3],
+    /// The frame's turn about the vertical: `rot[0][0]` and `rot[1][0]`.
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    half: [Vec<f64>; 3],
+}
+
+impl UprightBoxes {
+    fn of(solids: &[Solid], starts: &[usize]) -> Option<UprightBoxes> {
+        let mut b = UprightBoxes::default();
+        for w in starts.windows(2) {
+            let [Solid::Box { frame, half }] = &solids[w[0]..w[1]] else {
+                return None;
+            };
+            if !frame.upright {
+                return None;
+            }
+            for a in 0..3 {
+                b.origin[a].push(frame.origin[a]);
+                b.half[a].push(half[a]);
+            }
+            b.cos.push(frame.rot[0][0]);
+            b.sin.push(frame.rot[1][0]);
+        }
+        Some(b)
+    }
+
+    /// `slide_on_one_box` without its sensor reach for world `i`: `Err(())` where the box does not
+    /// support the probe (the general slide then decides).
+    #[inline(always)]
+    fn slide(&self, i: usize, radius: f64, s: &Segment) -> Result<Option<Outcome>, ()> {
+        let (c, sn) = (self.cos[i], self.sin[i]);
+        let origin = [self.origin[0][i], self.origin[1][i], self.origin[2][i]];
+        let half = [self.half[0][i], self.half[1][i], self.half[2][i]];
+        let d = [s.start.x - origin[0], s.start.y - origin[1], origin[2] - origin[2]];
+        let l = [c * d[0] + sn * d[1], -sn * d[0] + c * d[1], d[2]];
+        let top = origin[2] + half[2];
+        let supported =
+            (top <= s.start.z + radius) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
+        if !supported {
+            return Err(());
+        }
+        let (dx, dy) = (s.direction.x, s.direction.y);
+        if (dx * dx + dy * dy).sqrt() <= EPSILON {
+            return Ok(None);
+        }
+        let v = [dx, dy, 0.0];
+        let local = [c * v[0] + sn * v[1], -sn * v[0] + c * v[1], v[2]];
+        let exit = exit_rounded_rectangle(&half, 0.0, &l, &local);
+        Ok((exit < s.max_length).then(|| Outcome {
+            distance: exit.max(0.0),
+            blocked: false,
+        }))
+    }
 }
 
 impl WorldSet {
@@ -1101,6 +1165,7 @@ impl WorldSet {
             starts: Vec::with_capacity(n + 1),
             floors: Vec::with_capacity(n),
             shifts: Vec::with_capacity(n),
+            boxes: None,
         };
         let hulls = Shared::new(tree);
         let mut scratch = World::default();
@@ -1112,12 +1177,40 @@ impl WorldSet {
             set.floors.push(scratch.floor);
             set.shifts.push(scratch.shift);
         }
+        set.boxes = UprightBoxes::of(&set.solids, &set.starts);
         set
     }
 
     /// Every world's observation of the segment as one number (`WorldRef::predict`), in order.
     pub fn predict(&self, radius: f64, segment: &Segment) -> Vec<f64> {
-        (0..self.len()).map(|i| self.get(i).predict(radius, segment)).collect()
+        let mut out = vec![0.0; self.len()];
+        self.predict_into(radius, segment, 0, &mut out);
+        out
+    }
+
+    /// The observations of worlds `first..first + out.len()` (`WorldRef::predict`) into `out`.
+    /// A horizontal slide in worlds of one upright box and no sensor shift is read from the
+    /// boxes' columns (`UprightBoxes`); anything else from each world.
+    pub fn predict_into(&self, radius: f64, segment: &Segment, first: usize, out: &mut [f64]) {
+        let plain_slide = segment.guard == Guard::Release && segment.direction.z == 0.0;
+        match &self.boxes {
+            Some(boxes) if plain_slide => {
+                for (i, slot) in (first..).zip(out.iter_mut()) {
+                    let shift = self.shifts[i];
+                    *slot = match boxes.slide(i, radius, segment) {
+                        Ok(outcome) if shift.reach == 0.0 && shift.release == 0.0 && shift.contact == 0.0 => {
+                            outcome.map_or(f64::INFINITY, Outcome::value)
+                        }
+                        _ => self.get(i).predict(radius, segment),
+                    };
+                }
+            }
+            _ => {
+                for (i, slot) in (first..).zip(out.iter_mut()) {
+                    *slot = self.get(i).predict(radius, segment);
+                }
+            }
+        }
     }
 
     /// How many worlds.

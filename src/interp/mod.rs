@@ -1359,9 +1359,7 @@ fn score_in(
             for offset in (0..worlds.len()).step_by(PARTICLE_BLOCK) {
                 let end = (offset + PARTICLE_BLOCK).min(worlds.len());
                 for (column, segment) in predictions.iter_mut().zip(&segments) {
-                    for (i, slot) in (offset..end).zip(&mut column[offset..end]) {
-                        *slot = worlds.get(i).predict(radius, segment);
-                    }
+                    worlds.predict_into(radius, segment, offset, &mut column[offset..end]);
                 }
             }
             chunk

@@ -912,7 +912,10 @@ mod tests {
             cases += 1;
         }
         assert!(cases > 250, "{cases} cases needed a search");
-        eprintln!("{cases} searches, {:.1} evaluations each", searched as f64 / cases as f64);
+        eprintln!(
+            "{cases} searches, {:.1} evaluations each",
+            searched as f64 / cases as f64
+        );
         let mean = searched as f64 / cases as f64;
         assert!(
             mean < 20.0,
