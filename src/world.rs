@@ -1135,7 +1135,8 @@ impl UprightBoxes {
         let (c, sn) = (self.cos[i], self.sin[i]);
         let origin = [self.origin[0][i], self.origin[1][i], self.origin[2][i]];
         let half = [self.half[0][i], self.half[1][i], self.half[2][i]];
-        let d = [s.start.x - origin[0], s.start.y - origin[1], origin[2] - origin[2]];
+        // `local_point` of the start at the box's own height: no height difference.
+        let d = [s.start.x - origin[0], s.start.y - origin[1], 0.0];
         let l = [c * d[0] + sn * d[1], -sn * d[0] + c * d[1], d[2]];
         let top = origin[2] + half[2];
         let supported =
@@ -1381,7 +1382,7 @@ pub struct TransferPlanner<'w> {
 
 /// The worlds a planner samples: its own, or those a caller has built already.
 enum Worlds<'w> {
-    Owned(WorldSet),
+    Owned(Box<WorldSet>),
     Borrowed(&'w WorldSet),
 }
 
@@ -1401,7 +1402,7 @@ impl<'w> TransferPlanner<'w> {
         let picked = sample_stride(weights.len());
         let worlds = WorldSet::new(tree, picked.len(), |k| params(picked[k]));
         let weights = picked.iter().map(|&i| weights[i]).collect();
-        TransferPlanner::with(tree, Worlds::Owned(worlds), (0..picked.len()).collect(), weights)
+        TransferPlanner::with(tree, Worlds::Owned(Box::new(worlds)), (0..picked.len()).collect(), weights)
     }
 
     /// The planner over worlds already built for every particle (`worlds.get(i)` the world of the
