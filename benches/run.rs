@@ -1,5 +1,8 @@
-//! `cargo bench --bench run`: the median time of whole simulated runs of the shipped problems
-//! (release build, one thread). A plain harness: it prints medians and needs no extra dependency.
+//! `cargo bench --bench run`: the median time of whole simulated runs of every shipped hierarchy
+//! (`hierarchies/*.hier`, their meshes attached), the truth at the prior mean, over
+//! `SEQASUB_BENCH_REPEATS` seeds (15), release build, rayon's threads (`RAYON_NUM_THREADS`, the
+//! machine's cores by default). A plain harness: it prints medians and needs no extra dependency.
+//! `SEQASUB_BENCH_FILTER=peg` keeps the files whose name contains `peg`.
 
 use seqasub::backend::sim::Simulator;
 use seqasub::seed::{STREAM_NOISE, derive_seed};
@@ -11,13 +14,23 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(15);
-    for file in [
-        "hierarchies/hand_table.hier",
-        "hierarchies/peg_in_hole.hier",
-        "hierarchies/peg_in_hole_pomdp.hier",
-    ] {
-        let text = std::fs::read_to_string(file).expect("read");
-        let tree = seqasub::compile(&text).expect("compile");
+    let filter = std::env::var("SEQASUB_BENCH_FILTER").unwrap_or_default();
+    let mut files: Vec<std::path::PathBuf> = std::fs::read_dir("hierarchies")
+        .expect("the hierarchies directory")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "hier"))
+        .filter(|p| p.to_string_lossy().contains(filter.as_str()))
+        .collect();
+    files.sort();
+    for path in &files {
+        let file = &*path.to_string_lossy();
+        let text = std::fs::read_to_string(path).expect("read");
+        let mut tree = seqasub::compile(&text).expect("compile");
+        let dir = path.parent().expect("a directory");
+        seqasub::mesh::load_assets(&mut tree, |a| {
+            std::fs::read(dir.join(&a.path)).map_err(|e| e.to_string())
+        })
+        .expect("the meshes");
         let mut times = Vec::new();
         let mut actions = 0;
         for seed in 0..repeats as u64 {

@@ -1402,7 +1402,12 @@ impl<'w> TransferPlanner<'w> {
         let picked = sample_stride(weights.len());
         let worlds = WorldSet::new(tree, picked.len(), |k| params(picked[k]));
         let weights = picked.iter().map(|&i| weights[i]).collect();
-        TransferPlanner::with(tree, Worlds::Owned(Box::new(worlds)), (0..picked.len()).collect(), weights)
+        TransferPlanner::with(
+            tree,
+            Worlds::Owned(Box::new(worlds)),
+            (0..picked.len()).collect(),
+            weights,
+        )
     }
 
     /// The planner over worlds already built for every particle (`worlds.get(i)` the world of the
