@@ -1198,11 +1198,20 @@ impl WorldSet {
             Some(boxes) if plain_slide => {
                 for (i, slot) in (first..).zip(out.iter_mut()) {
                     let shift = self.shifts[i];
+                    if !(shift.reach == 0.0 && shift.release == 0.0 && shift.contact == 0.0) {
+                        *slot = self.get(i).predict(radius, segment);
+                        continue;
+                    }
                     *slot = match boxes.slide(i, radius, segment) {
-                        Ok(outcome) if shift.reach == 0.0 && shift.release == 0.0 && shift.contact == 0.0 => {
-                            outcome.map_or(f64::INFINITY, Outcome::value)
-                        }
-                        _ => self.get(i).predict(radius, segment),
+                        Ok(outcome) => outcome.map_or(f64::INFINITY, Outcome::value),
+                        // Not on the box (`slide_general` without a support): released at once,
+                        // unless the probe rests on the floor, whose slide is a cast.
+                        Err(()) => match self.floors[i] {
+                            Some(h) if (segment.start.z - radius - h).abs() <= 1e-3 => {
+                                self.get(i).predict(radius, segment)
+                            }
+                            _ => 0.0,
+                        },
                     };
                 }
             }
