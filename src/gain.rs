@@ -632,14 +632,15 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
     let mut expected = 0.0;
     let mut post = vec![0.0; width_of];
     // Outcome bins: cells of `BIN` sigma over the groups' mean predictions.
-    let bin = |p: f64| floor(p / (BIN * sigma));
+    let width = BIN * sigma;
+    let bins: Vec<i64> = means.iter().map(|&p| floor(p / width)).collect();
     let (mut lo, mut hi) = (0usize, 0usize);
     let mut start = 0usize;
     while start < means.len() {
-        let b = bin(means[start]);
+        let b = bins[start];
         let mut end = start;
         let (mut w_bin, mut o_bin) = (0.0, 0.0);
-        while end < means.len() && bin(means[end]) == b {
+        while end < means.len() && bins[end] == b {
             let w = group(end)[0];
             w_bin += w;
             o_bin += w * means[end];
