@@ -1128,10 +1128,11 @@ impl UprightBoxes {
         Some(b)
     }
 
-    /// `slide_on_one_box` without its sensor reach for world `i`: `Err(())` where the box does not
-    /// support the probe (the general slide then decides).
+    /// `slide_on_one_box` without its sensor reach for world `i` (`moving`: whether the slide's
+    /// horizontal speed is above `EPSILON`): `Err(())` where the box does not support the probe
+    /// (the general slide then decides).
     #[inline(always)]
-    fn slide(&self, i: usize, radius: f64, s: &Segment) -> Result<Option<Outcome>, ()> {
+    fn slide(&self, i: usize, radius: f64, s: &Segment, moving: bool) -> Result<Option<Outcome>, ()> {
         let (c, sn) = (self.cos[i], self.sin[i]);
         let origin = [self.origin[0][i], self.origin[1][i], self.origin[2][i]];
         let half = [self.half[0][i], self.half[1][i], self.half[2][i]];
@@ -1144,11 +1145,10 @@ impl UprightBoxes {
         if !supported {
             return Err(());
         }
-        let (dx, dy) = (s.direction.x, s.direction.y);
-        if (dx * dx + dy * dy).sqrt() <= EPSILON {
+        if !moving {
             return Ok(None);
         }
-        let v = [dx, dy, 0.0];
+        let v = [s.direction.x, s.direction.y, 0.0];
         let local = [c * v[0] + sn * v[1], -sn * v[0] + c * v[1], v[2]];
         let exit = exit_rounded_rectangle(&half, 0.0, &l, &local);
         Ok((exit < s.max_length).then(|| Outcome {
@@ -1196,13 +1196,16 @@ impl WorldSet {
         let plain_slide = segment.guard == Guard::Release && segment.direction.z == 0.0;
         match &self.boxes {
             Some(boxes) if plain_slide => {
+                // Whether the slide moves at all (`slide_on_one_box`'s test), once a segment.
+                let (dx, dy) = (segment.direction.x, segment.direction.y);
+                let moving = (dx * dx + dy * dy).sqrt() > EPSILON;
                 for (i, slot) in (first..).zip(out.iter_mut()) {
                     let shift = self.shifts[i];
                     if !(shift.reach == 0.0 && shift.release == 0.0 && shift.contact == 0.0) {
                         *slot = self.get(i).predict(radius, segment);
                         continue;
                     }
-                    *slot = match boxes.slide(i, radius, segment) {
+                    *slot = match boxes.slide(i, radius, segment, moving) {
                         Ok(outcome) => outcome.map_or(f64::INFINITY, Outcome::value),
                         // Not on the box (`slide_general` without a support): released at once,
                         // unless the probe rests on the floor, whose slide is a cast.
