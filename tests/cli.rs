@@ -593,6 +593,10 @@ fn bench_reports_every_timing_as_json() {
     assert_eq!(v["actions"], 10);
     assert!(v["jobs"].as_u64().is_some_and(|j| j >= 1));
     assert!(v.get("peak_rss_bytes").is_some());
+    // The step's own peak, measured before the bench's N x M matrix exists, is below the whole's.
+    if let (Some(step), Some(whole)) = (v["step_peak_rss_bytes"].as_u64(), v["peak_rss_bytes"].as_u64()) {
+        assert!(step > 0 && step <= whole, "{step} {whole}");
+    }
     let o = seqasub(&[
         "bench",
         "hierarchies/peg_in_hole.hier",

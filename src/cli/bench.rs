@@ -1,7 +1,8 @@
 //! `seqasub bench`: time the kernels of a run on one hierarchy file, as medians over repeats after
 //! a warm-up: (a) predicting the observations of `M` candidate actions for `N` particles, (b) the
 //! information gain of all `M` candidates, (a + b) one selection step as a run takes it, prediction
-//! and gain fused per candidate (`step_s`), (c) one belief update (reweighting by an observation,
+//! and gain fused per candidate (`step_s`; timed first, before (a) and (b) hold their `N x M`
+//! matrix, so that `step_peak_rss_bytes` is the step's peak memory), (c) one belief update (reweighting by an observation,
 //! then systematic resampling; the Metropolis moves that follow in a run are part of (d)), and
 //! (d) one whole simulated run of the file. `--particles` and `--actions` override the particle
 //! count and the action count of the largest lower-level task.
@@ -67,7 +68,11 @@ struct Timings {
     update_s: f64,
     run_s: Option<f64>,
     primitive_actions: usize,
+    /// Peak resident memory of the whole bench (the N x M matrix of (a) and (b) included).
     peak_rss_bytes: Option<u64>,
+    /// Peak resident memory once the fused step was timed, before (a) and (b) (Linux; the
+    /// process's baseline, the belief and its worlds included).
+    step_peak_rss_bytes: Option<u64>,
 }
 
 fn median(mut times: Vec<f64>) -> f64 {
@@ -195,6 +200,12 @@ pub fn bench(args: &BenchArgs) -> ExitCode {
                     if let Some(rss) = t.peak_rss_bytes {
                         println!("  peak RSS {:>10.1} MiB", rss as f64 / (1024.0 * 1024.0));
                     }
+                    if let Some(rss) = t.step_peak_rss_bytes {
+                        println!(
+                            "  step RSS {:>10.1} MiB  (peak by the end of the step, timed first: no N x M matrix)",
+                            rss as f64 / (1024.0 * 1024.0)
+                        );
+                    }
                 }
             }
             ExitCode::SUCCESS
@@ -250,6 +261,23 @@ fn measure(
     if let Ok(style) = indicatif::ProgressStyle::with_template("  [{bar:20}] {pos}/{len} timing {msg} ({elapsed})") {
         bar.set_style(style.progress_chars("#> "));
     }
+    // The fused step first, before anything holds an N x M matrix: the peak memory so far is
+    // the step's (with the process's baseline, the belief and its worlds).
+    bar.set_message("the fused step");
+    let step_s = time(args.repeat, || {
+        std::hint::black_box(score_candidates(
+            tree,
+            &belief,
+            params,
+            &candidates,
+            &executed,
+            tree.probe.home,
+            None,
+            tree.tasks[largest].cost,
+        ));
+    });
+    let step_peak_rss_bytes = peak_rss();
+    bar.inc(1);
     bar.set_message("predict");
     let predict_s = time(args.repeat, || {
         std::hint::black_box(predict(tree, &belief, &candidates, &executed));
@@ -269,19 +297,6 @@ fn measure(
         ));
     });
     bar.inc(1);
-    bar.set_message("the fused step");
-    let step_s = time(args.repeat, || {
-        std::hint::black_box(score_candidates(
-            tree,
-            &belief,
-            params,
-            &candidates,
-            &executed,
-            tree.probe.home,
-            None,
-            tree.tasks[largest].cost,
-        ));
-    });
     let c = candidates[0];
     let s = c.segment();
     let observed = mean_world.predict(tree.probe.radius, &s);
@@ -290,7 +305,8 @@ fn measure(
         .iter()
         .map(|p| sensor.log_likelihood(observed, *p))
         .collect();
-    bar.inc(1);
+    // The run holds its own predictions: free these first, so the peak is the run's.
+    drop(predictions);
     bar.set_message("update");
     let update_s = time(args.repeat, || {
         let mut b = belief.clone();
@@ -298,8 +314,6 @@ fn measure(
         b.update(&log_likelihood);
         std::hint::black_box(b.resample_systematic(&mut r));
     });
-    // The run holds its own predictions: free these first, so the peak is the run's.
-    drop(predictions);
     bar.inc(1);
     bar.set_message("a whole run");
     let mut actions = 0;
@@ -331,5 +345,6 @@ fn measure(
         run_s,
         primitive_actions: actions,
         peak_rss_bytes: peak_rss(),
+        step_peak_rss_bytes,
     })
 }
