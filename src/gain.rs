@@ -486,12 +486,15 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             sums,
             occupied,
         } = scratch;
-        cells.clear();
-        cells.resize(range * width_of, 0.0);
-        sums.clear();
-        sums.resize(range, 0.0);
-        occupied.clear();
-        occupied.resize(range, false);
+        // The buffers are all zeros between calls (the cells used are cleared below, not the
+        // whole range: predictions spread over up to 2 count + 256 cells).
+        if cells.len() < range * width_of {
+            cells.resize(range * width_of, 0.0);
+        }
+        if sums.len() < range {
+            sums.resize(range, 0.0);
+            occupied.resize(range, false);
+        }
         for (i, (&p, &c)) in predicted.iter().zip(keys.iter()).enumerate() {
             if c != i64::MIN {
                 let c = (c - min) as usize;
@@ -505,11 +508,14 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
                 occupied[c] = true;
             }
         }
-        let occupied_cells = occupied.iter().filter(|o| **o).count();
+        let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
         out.stats.reserve(occupied_cells * width_of);
-        for c in (0..range).filter(|&c| occupied[c]) {
-            let cell_stats = &cells[c * width_of..(c + 1) * width_of];
+        for c in 0..range {
+            if !occupied[c] {
+                continue;
+            }
+            let cell_stats = &mut cells[c * width_of..(c + 1) * width_of];
             let w = cell_stats[0];
             out.means.push(if w > 0.0 {
                 sums[c] / w
@@ -518,6 +524,9 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             });
             out.stats.extend_from_slice(cell_stats);
             stats_add_scaled(&mut out.events, 1.0, cell_stats);
+            cell_stats.iter_mut().for_each(|v| *v = 0.0);
+            sums[c] = 0.0;
+            occupied[c] = false;
         }
         return out;
     }
