@@ -1879,4 +1879,60 @@ mod tests {
         }
         assert_eq!(travelled(f64::INFINITY), None);
     }
+
+    /// `WorldSet::predict_into` reads slides in worlds of one upright box from its columns: the
+    /// same bits as each world's own `predict`, on the probe's table top, off it, resting on the
+    /// floor, barely moving, and with the sensor's shifts (which take the general path).
+    #[test]
+    fn the_boxes_columns_predict_what_each_world_does() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut columns_used = 0;
+        for (file, text) in [
+            ("peg_in_hole", include_str!("../hierarchies/peg_in_hole.hier")),
+            ("yawed_box", include_str!("../hierarchies/yawed_box.hier")),
+            (
+                "peg_in_hole_sensor",
+                include_str!("../hierarchies/peg_in_hole_sensor.hier"),
+            ),
+            ("hand_table", include_str!("../hierarchies/hand_table.hier")),
+        ] {
+            let tree = seqasub_lang::compile(text).expect("it compiles");
+            let belief = crate::belief::Belief::from_prior(&tree, 400, &mut rng);
+            let worlds = WorldSet::new(&tree, belief.len(), |i| belief.particle(i));
+            columns_used += usize::from(worlds.boxes.is_some());
+            let radius = tree.probe.radius;
+            for case in 0..60 {
+                let top = World::new(&tree, belief.particle(0))
+                    .solids
+                    .first()
+                    .map_or(0.7, |s| s.aabb().1[2]);
+                let z = match case % 4 {
+                    0 => top + radius,
+                    1 => top + radius + 0.05,
+                    2 => radius,
+                    _ => top + radius + rng.random_range(-0.05..0.05),
+                };
+                let heading: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                let speed = if case % 15 == 0 { 1e-13 } else { 1.0 };
+                let segment = Segment {
+                    start: point([rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3), z]),
+                    direction: Vector::new(speed * heading.cos(), speed * heading.sin(), 0.0),
+                    max_length: rng.random_range(0.05..1.5),
+                    guard: Guard::Release,
+                };
+                let mut fast = vec![0.0; worlds.len()];
+                worlds.predict_into(radius, &segment, 0, &mut fast);
+                for (i, f) in fast.iter().enumerate() {
+                    let each = worlds.get(i).predict(radius, &segment);
+                    assert_eq!(
+                        f.to_bits(),
+                        each.to_bits(),
+                        "{file} case {case} world {i}: {f} against {each}"
+                    );
+                }
+            }
+        }
+        assert!(columns_used >= 2, "the columns were built for {columns_used} files");
+    }
 }
