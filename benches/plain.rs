@@ -13,17 +13,17 @@
 //! Both sides see the same particles (drawn from the prior, seed 1) and the same candidates
 //! (`Detect_E`'s headings, sliding from the prior-mean table's centre).
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
-use seqasub::Motion;
-use seqasub::kernels::{Belief, draw, score_candidates};
-use seqasub::tree::TaskTree;
+use seqasub::kernels::score_candidates;
+
+mod common;
+
+use common::{Fixture, fixture};
 
 fn main() {
     // A check that the two do comparable work (not a test of either's accuracy): the plain
     // kernel's best candidate is among seqasub's best.
-    let f = fixture(2000, 50);
+    let f = fixture(2000, Some(50));
     let ours: Vec<f64> = seqasub_step(&f).iter().map(|g| g.map_or(0.0, |g| g.0)).collect();
     let theirs = plain_step(&plain(&f, detect_e_params(&f)));
     let best = |g: &[f64]| (0..g.len()).max_by(|&a, &b| g[a].total_cmp(&g[b])).unwrap_or(0);
@@ -34,36 +34,6 @@ fn main() {
         "the plain kernel ranks differently: {ours:?} against {theirs:?}"
     );
     divan::main();
-}
-
-struct Fixture {
-    tree: TaskTree,
-    belief: Belief,
-    candidates: Vec<Motion>,
-    params: Vec<usize>,
-    task: usize,
-}
-
-/// `peg_in_hole.hier` with `Detect_E` drawing `actions` headings, and `particles` from the prior.
-fn fixture(particles: usize, actions: usize) -> Fixture {
-    let text = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("read the hierarchy");
-    let text = text.replace("actions 100 {", &format!("actions {actions} {{"));
-    let tree = seqasub::compile(&text).expect("compile");
-    let task = tree.task_by_name("Detect_E").expect("Detect_E");
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let belief = Belief::from_prior(&tree, particles, &mut rng);
-    let z = tree.params[tree.param_by_name("z").expect("z")].mean;
-    let touched = [0.0, 0.0, z + tree.probe.radius];
-    let (candidates, _) = draw(&tree, task, &|e| belief.estimate(e), &|_| Some(touched), &mut rng).expect("candidates");
-    assert_eq!(candidates.len(), actions);
-    let params = tree.tasks[task].localizes.clone();
-    Fixture {
-        tree,
-        belief,
-        candidates,
-        params,
-        task,
-    }
 }
 
 /// The plain kernel's inputs: the table's columns, the task's parameters centred, the headings.
@@ -233,14 +203,14 @@ mod n100k_m1000 {
 
     #[divan::bench(sample_count = 3)]
     fn seqasub(bencher: divan::Bencher) {
-        let f = fixture(100_000, 1000);
+        let f = fixture(100_000, Some(1000));
         bencher.bench(|| seqasub_step(&f));
     }
 
     /// The plain kernel over `Detect_E`'s four parameters, as seqasub's step.
     #[divan::bench(sample_count = 3)]
     fn plain_4_params(bencher: divan::Bencher) {
-        let f = fixture(100_000, 1000);
+        let f = fixture(100_000, Some(1000));
         let p = plain(&f, detect_e_params(&f));
         bencher.bench(|| plain_step(&p));
     }
@@ -248,7 +218,7 @@ mod n100k_m1000 {
     /// The plain kernel over all five parameters, as the issue states it.
     #[divan::bench(sample_count = 3)]
     fn plain_5_params(bencher: divan::Bencher) {
-        let f = fixture(100_000, 1000);
+        let f = fixture(100_000, Some(1000));
         let p = plain(&f, all_params(&f));
         bencher.bench(|| plain_step(&p));
     }
@@ -260,13 +230,13 @@ mod n1000_m100 {
 
     #[divan::bench(sample_count = 30)]
     fn seqasub(bencher: divan::Bencher) {
-        let f = fixture(1000, 100);
+        let f = fixture(1000, Some(100));
         bencher.bench(|| seqasub_step(&f));
     }
 
     #[divan::bench(sample_count = 30)]
     fn plain_4_params(bencher: divan::Bencher) {
-        let f = fixture(1000, 100);
+        let f = fixture(1000, Some(100));
         let p = plain(&f, detect_e_params(&f));
         bencher.bench(|| plain_step(&p));
     }
