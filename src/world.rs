@@ -856,6 +856,12 @@ pub struct Shift {
 }
 
 impl Shift {
+    /// Whether the sensor reports the geometry's events as they are (no reach, no offsets).
+    #[inline]
+    pub fn is_none(&self) -> bool {
+        self.reach == 0.0 && self.release == 0.0 && self.contact == 0.0
+    }
+
     /// The shifts of the world of `params`.
     pub fn of(tree: &TaskTree, params: &[f64]) -> Shift {
         let probe = &tree.probe;
@@ -884,7 +890,7 @@ impl WorldRef<'_> {
             release,
             contact,
         } = self.shift;
-        if reach == 0.0 && release == 0.0 && contact == 0.0 {
+        if self.shift.is_none() {
             return self.geometry(radius, segment);
         }
         // An event the sensor reports earlier than the geometry may lie past the motion's end:
@@ -1021,7 +1027,7 @@ impl WorldRef<'_> {
         let speed = (dx * dx + dy * dy).sqrt();
         let Some((support, level)) = self.support(radius, s) else {
             return match self.floor {
-                Some(h) if (s.start.z - radius - h).abs() <= 1e-3 => self.blocked(radius, s, h),
+                Some(h) if rests_on(h, radius, s) => self.blocked(radius, s, h),
                 _ => Some(Outcome {
                     distance: 0.0,
                     blocked: false,
@@ -1093,6 +1099,13 @@ pub struct WorldSet {
     shifts: Vec<Shift>,
     /// When every world is one upright box, the boxes in columns (`UprightBoxes`).
     boxes: Option<UprightBoxes>,
+}
+
+/// Whether a slide without a support starts with the ball resting on a floor at `h` (its slide is
+/// then a cast along the floor; otherwise it is released at once).
+#[inline]
+fn rests_on(h: f64, radius: f64, s: &Segment) -> bool {
+    (s.start.z - radius - h).abs() <= 1e-3
 }
 
 /// Every world's one upright box in columns (structure of arrays): the paper's world, whose
@@ -1200,8 +1213,7 @@ impl WorldSet {
                 let (dx, dy) = (segment.direction.x, segment.direction.y);
                 let moving = (dx * dx + dy * dy).sqrt() > EPSILON;
                 for (i, slot) in (first..).zip(out.iter_mut()) {
-                    let shift = self.shifts[i];
-                    if !(shift.reach == 0.0 && shift.release == 0.0 && shift.contact == 0.0) {
+                    if !self.shifts[i].is_none() {
                         *slot = self.get(i).predict(radius, segment);
                         continue;
                     }
@@ -1210,9 +1222,7 @@ impl WorldSet {
                         // Not on the box (`slide_general` without a support): released at once,
                         // unless the probe rests on the floor, whose slide is a cast.
                         Err(()) => match self.floors[i] {
-                            Some(h) if (segment.start.z - radius - h).abs() <= 1e-3 => {
-                                self.get(i).predict(radius, segment)
-                            }
+                            Some(h) if rests_on(h, radius, segment) => self.get(i).predict(radius, segment),
                             _ => 0.0,
                         },
                     };

@@ -137,17 +137,19 @@ impl Posterior<'_> {
     /// `predicted` (one slot per step).
     fn log_history(&self, x: &[f64], world: &mut World, predicted: &mut [f64]) -> f64 {
         world.rebuild_with(self.tree, x, &self.shared);
-        let world = &*world;
         let radius = self.tree.probe.radius;
+        for (slot, e) in predicted.iter_mut().zip(self.history) {
+            *slot = world.predict(radius, &e.segment);
+        }
+        self.log_history_known(|k| predicted[k])
+    }
+
+    /// The same sum from each step's known prediction.
+    fn log_history_known(&self, predicted: impl Fn(usize) -> f64) -> f64 {
         self.history
             .iter()
-            .zip(predicted.iter_mut())
             .enumerate()
-            .map(|(k, (e, slot))| {
-                let p = world.predict(radius, &e.segment);
-                *slot = p;
-                self.weight(k) * e.log_likelihood_of(p)
-            })
+            .map(|(k, e)| self.weight(k) * e.log_likelihood_of(predicted(k)))
             .sum()
     }
 
@@ -167,13 +169,7 @@ impl Posterior<'_> {
     fn log_target_known(&self, x: &[f64], predicted: impl Fn(usize) -> f64) -> f64 {
         let prior = self.log_prior(x);
         if prior.is_finite() {
-            prior
-                + self
-                    .history
-                    .iter()
-                    .enumerate()
-                    .map(|(k, e)| self.weight(k) * e.log_likelihood_of(predicted(k)))
-                    .sum::<f64>()
+            prior + self.log_history_known(predicted)
         } else {
             prior
         }
