@@ -495,18 +495,20 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             sums.resize(range, 0.0);
             occupied.resize(range, false);
         }
-        for (i, (&p, &c)) in predicted.iter().zip(keys.iter()).enumerate() {
-            if c != i64::MIN {
-                let c = (c - min) as usize;
-                stats_add(
-                    &mut cells[c * width_of..(c + 1) * width_of],
-                    k,
-                    weights[i],
-                    &values[i * k..(i + 1) * k],
-                );
-                sums[c] += weights[i] * p;
-                occupied[c] = true;
-            }
+        let dense = Dense {
+            weights,
+            values,
+            predicted,
+            keys,
+            min,
+        };
+        match k {
+            1 => dense.accumulate::<1>(cells, sums, occupied),
+            2 => dense.accumulate::<2>(cells, sums, occupied),
+            3 => dense.accumulate::<3>(cells, sums, occupied),
+            4 => dense.accumulate::<4>(cells, sums, occupied),
+            5 => dense.accumulate::<5>(cells, sums, occupied),
+            _ => dense.accumulate_any(k, cells, sums, occupied),
         }
         let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
@@ -561,6 +563,54 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
         start = end;
     }
     out
+}
+
+/// The dense pass of `groups_in`: every particle with an event into its cell, in index order.
+struct Dense<'a> {
+    weights: &'a [f64],
+    values: &'a [f64],
+    predicted: &'a [f64],
+    keys: &'a [i64],
+    min: i64,
+}
+
+impl Dense<'_> {
+    /// With the parameter count a constant, so that the statistics' loops are unrolled.
+    #[inline(never)]
+    fn accumulate<const K: usize>(&self, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
+        let width_of = stride(K);
+        for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
+            if c != i64::MIN {
+                let c = (c - self.min) as usize;
+                let w = self.weights[i];
+                if let (Some(cell), Some(x)) = (
+                    cells.get_mut(c * width_of..(c + 1) * width_of),
+                    self.values.get(i * K..(i + 1) * K),
+                ) {
+                    stats_add_k::<K>(cell, w, x);
+                }
+                sums[c] += w * p;
+                occupied[c] = true;
+            }
+        }
+    }
+
+    fn accumulate_any(&self, k: usize, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
+        let width_of = stride(k);
+        for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
+            if c != i64::MIN {
+                let c = (c - self.min) as usize;
+                stats_add_any(
+                    &mut cells[c * width_of..(c + 1) * width_of],
+                    k,
+                    self.weights[i],
+                    &self.values[i * k..(i + 1) * k],
+                );
+                sums[c] += self.weights[i] * p;
+                occupied[c] = true;
+            }
+        }
+    }
 }
 
 /// What every candidate of one selection shares: the statistics and entropy of the whole belief.

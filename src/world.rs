@@ -1119,15 +1119,21 @@ struct UprightBoxes {
     cos: Vec<f64>,
     sin: Vec<f64>,
     half: [Vec<f64>; 3],
+    /// The floor's height, NaN for none.
+    floor: Vec<f64>,
+    /// Whether the world's sensor is shifted (its slides take the general path).
+    shifted: Vec<bool>,
 }
 
 impl UprightBoxes {
-    fn of(solids: &[Solid], starts: &[usize]) -> Option<UprightBoxes> {
+    fn of(set: &WorldSet) -> Option<UprightBoxes> {
         let mut b = UprightBoxes::default();
-        for w in starts.windows(2) {
-            let [Solid::Box { frame, half }] = &solids[w[0]..w[1]] else {
+        for (i, w) in set.starts.windows(2).enumerate() {
+            let [Solid::Box { frame, half }] = &set.solids[w[0]..w[1]] else {
                 return None;
             };
+            b.floor.push(set.floors[i].unwrap_or(f64::NAN));
+            b.shifted.push(!set.shifts[i].is_none());
             if !frame.upright {
                 return None;
             }
@@ -1141,33 +1147,64 @@ impl UprightBoxes {
         Some(b)
     }
 
-    /// `slide_on_one_box` without its sensor reach for world `i` (`moving`: whether the slide's
-    /// horizontal speed is above `EPSILON`): `Err(())` where the box does not support the probe
-    /// (the general slide then decides).
-    #[inline(always)]
-    fn slide(&self, i: usize, radius: f64, s: &Segment, moving: bool) -> Result<Option<Outcome>, ()> {
-        let (c, sn) = (self.cos[i], self.sin[i]);
-        let origin = [self.origin[0][i], self.origin[1][i], self.origin[2][i]];
-        let half = [self.half[0][i], self.half[1][i], self.half[2][i]];
-        // `local_point` of the start at the box's own height: no height difference.
-        let d = [s.start.x - origin[0], s.start.y - origin[1], 0.0];
-        let l = [c * d[0] + sn * d[1], -sn * d[0] + c * d[1], d[2]];
-        let top = origin[2] + half[2];
-        let supported =
-            (top <= s.start.z + radius) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
-        if !supported {
-            return Err(());
+    /// `slide_on_one_box` without its sensor reach, of worlds `first..first + out.len()` into
+    /// `out` (`Outcome::value`, `INFINITY` for none), in its arithmetic and order but with no
+    /// branch on a world's numbers (the loop is vectorised): an unsupported slide is released at
+    /// once (0).
+    /// A world whose slide needs the general path (a shifted sensor, or a probe resting on its
+    /// floor beside the box) gets NaN; returns whether there is one.
+    fn slides(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
+        let n = out.len();
+        let range = first..first + n;
+        let (ox, oy, oz) = (
+            &self.origin[0][range.clone()],
+            &self.origin[1][range.clone()],
+            &self.origin[2][range.clone()],
+        );
+        let (hx, hy, hz) = (
+            &self.half[0][range.clone()],
+            &self.half[1][range.clone()],
+            &self.half[2][range.clone()],
+        );
+        let (cos, sin) = (&self.cos[range.clone()], &self.sin[range.clone()]);
+        let (floor, shifted) = (&self.floor[range.clone()], &self.shifted[range]);
+        let (vx, vy) = (s.direction.x, s.direction.y);
+        let ceiling = s.start.z + radius;
+        let mut general = false;
+        for j in 0..n {
+            let (c, sn) = (cos[j], sin[j]);
+            let d = [s.start.x - ox[j], s.start.y - oy[j]];
+            let l = [c * d[0] + sn * d[1], -sn * d[0] + c * d[1]];
+            let half = [hx[j], hy[j]];
+            let top = oz[j] + hz[j];
+            let supported = (top <= ceiling) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
+            let local = [c * vx + sn * vy, -sn * vx + c * vy];
+            // `exit_rectangle`, in its order.
+            let mut exit = f64::INFINITY;
+            for a in 0..2 {
+                let side = if local[a] > 0.0 { half[a] } else { -half[a] };
+                let t = (side - l[a]) / local[a];
+                exit = if local[a].abs() > 1e-15 { exit.min(t) } else { exit };
+            }
+            let on_top = if !moving {
+                f64::INFINITY
+            } else if exit < s.max_length {
+                exit.max(0.0)
+            } else {
+                f64::INFINITY
+            };
+            let rests = (s.start.z - radius - floor[j]).abs() <= 1e-3;
+            let special = shifted[j] | (!supported & rests);
+            general |= special;
+            out[j] = if special {
+                f64::NAN
+            } else if supported {
+                on_top
+            } else {
+                0.0
+            };
         }
-        if !moving {
-            return Ok(None);
-        }
-        let v = [s.direction.x, s.direction.y, 0.0];
-        let local = [c * v[0] + sn * v[1], -sn * v[0] + c * v[1], v[2]];
-        let exit = exit_rounded_rectangle(&half, 0.0, &l, &local);
-        Ok((exit < s.max_length).then(|| Outcome {
-            distance: exit.max(0.0),
-            blocked: false,
-        }))
+        general
     }
 }
 
@@ -1191,7 +1228,7 @@ impl WorldSet {
             set.floors.push(scratch.floor);
             set.shifts.push(scratch.shift);
         }
-        set.boxes = UprightBoxes::of(&set.solids, &set.starts);
+        set.boxes = UprightBoxes::of(&set);
         set
     }
 
@@ -1212,20 +1249,15 @@ impl WorldSet {
                 // Whether the slide moves at all (`slide_on_one_box`'s test), once a segment.
                 let (dx, dy) = (segment.direction.x, segment.direction.y);
                 let moving = (dx * dx + dy * dy).sqrt() > EPSILON;
-                for (i, slot) in (first..).zip(out.iter_mut()) {
-                    if !self.shifts[i].is_none() {
-                        *slot = self.get(i).predict(radius, segment);
-                        continue;
+                // Not on the box (`slide_general` without a support): released at once, unless
+                // the probe rests on the floor, whose slide is a cast; those, and worlds with a
+                // shifted sensor, are marked NaN and observed one by one.
+                if boxes.slides(first, radius, segment, moving, out) {
+                    for (i, slot) in (first..).zip(out.iter_mut()) {
+                        if slot.is_nan() {
+                            *slot = self.get(i).predict(radius, segment);
+                        }
                     }
-                    *slot = match boxes.slide(i, radius, segment, moving) {
-                        Ok(outcome) => outcome.map_or(f64::INFINITY, Outcome::value),
-                        // Not on the box (`slide_general` without a support): released at once,
-                        // unless the probe rests on the floor, whose slide is a cast.
-                        Err(()) => match self.floors[i] {
-                            Some(h) if rests_on(h, radius, segment) => self.get(i).predict(radius, segment),
-                            _ => 0.0,
-                        },
-                    };
                 }
             }
             _ => {

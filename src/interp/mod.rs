@@ -1353,19 +1353,23 @@ fn score_in(
     let block = (open.len() / (4 * rayon::current_num_threads())).clamp(1, CANDIDATE_BLOCK);
     let scored: Vec<Vec<(usize, f64, f64)>> = open
         .par_chunks(block)
-        .map(|chunk| {
+        .map_init(Vec::new, |predictions: &mut Vec<f64>, chunk| {
+            // A thread's buffer of a block's predictions, kept between blocks (every value is
+            // written before it is read).
+            let n = worlds.len();
             let segments: Vec<Segment> = chunk.iter().map(|&a| candidates[a].segment()).collect();
-            let mut predictions = vec![vec![0.0; worlds.len()]; chunk.len()];
-            for offset in (0..worlds.len()).step_by(PARTICLE_BLOCK) {
-                let end = (offset + PARTICLE_BLOCK).min(worlds.len());
-                for (column, segment) in predictions.iter_mut().zip(&segments) {
+            predictions.resize(chunk.len() * n.max(1), 0.0);
+            for offset in (0..n).step_by(PARTICLE_BLOCK) {
+                let end = (offset + PARTICLE_BLOCK).min(n);
+                for (column, segment) in predictions.chunks_exact_mut(n.max(1)).zip(&segments) {
                     worlds.predict_into(radius, segment, offset, &mut column[offset..end]);
                 }
             }
             chunk
                 .iter()
-                .zip(&predictions)
+                .zip(predictions.chunks_exact(n.max(1)))
                 .map(|(&a, column)| {
+                    let column = &column[..n];
                     let c = &candidates[a];
                     let sensor = Sensor::of(&tree.probe, c);
                     let gain = prepared.gain(column, &sensor);
