@@ -51,7 +51,9 @@ fn kernel_table() -> &'static [f64] {
 #[inline(always)]
 fn kernel(table: &[f64], z: f64) -> f64 {
     let x = z.abs() * KERNEL_STEPS;
-    let i = x as usize;
+    // Through `i64`: one conversion instruction on baseline x86-64 where `usize` takes a
+    // branch on the sign bit; `x` is never negative, and NaN goes to 0 either way.
+    let i = x as i64 as usize;
     match (table.get(i), table.get(i + 1)) {
         (Some(a), Some(b)) => {
             let f = x - i as f64;
@@ -305,6 +307,21 @@ fn stats_add_scaled(stats: &mut [f64], scale: f64, other: &[f64]) {
 const STACK_K: usize = 8;
 
 fn stats_entropy(stats: &[f64], k: usize, resolution: &[f64]) -> f64 {
+    match k {
+        1 => stats_entropy_k::<1>(stats, k, resolution),
+        2 => stats_entropy_k::<2>(stats, k, resolution),
+        3 => stats_entropy_k::<3>(stats, k, resolution),
+        4 => stats_entropy_k::<4>(stats, k, resolution),
+        5 => stats_entropy_k::<5>(stats, k, resolution),
+        _ => stats_entropy_k::<0>(stats, k, resolution),
+    }
+}
+
+/// `stats_entropy` with the parameter count `K` a constant where it is one of the common ones
+/// (0: read `k`), so that its loops are unrolled; the same arithmetic in the same order.
+#[inline(always)]
+fn stats_entropy_k<const K: usize>(stats: &[f64], k: usize, resolution: &[f64]) -> f64 {
+    let k = if K == 0 { k } else { K };
     let w = stats[0];
     if k == 0 {
         return 0.0;
