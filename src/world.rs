@@ -1965,6 +1965,14 @@ mod tests {
                 };
                 let mut fast = vec![0.0; worlds.len()];
                 worlds.predict_into(radius, &segment, 0, &mut fast);
+                // A block that starts inside the set reads the same worlds' columns.
+                let mut block = vec![0.0; 50];
+                worlds.predict_into(radius, &segment, 7, &mut block);
+                let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+                assert!(
+                    same(&block, &fast[7..57]),
+                    "{file} case {case}: the block of worlds 7..57"
+                );
                 for (i, f) in fast.iter().enumerate() {
                     let each = worlds.get(i).predict(radius, &segment);
                     assert_eq!(
