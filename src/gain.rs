@@ -520,12 +520,12 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             min,
         };
         match k {
-            1 => dense.accumulate::<1>(cells, sums, occupied),
-            2 => dense.accumulate::<2>(cells, sums, occupied),
-            3 => dense.accumulate::<3>(cells, sums, occupied),
-            4 => dense.accumulate::<4>(cells, sums, occupied),
-            5 => dense.accumulate::<5>(cells, sums, occupied),
-            _ => dense.accumulate_any(k, cells, sums, occupied),
+            1 => dense.accumulate::<1>(k, cells, sums, occupied),
+            2 => dense.accumulate::<2>(k, cells, sums, occupied),
+            3 => dense.accumulate::<3>(k, cells, sums, occupied),
+            4 => dense.accumulate::<4>(k, cells, sums, occupied),
+            5 => dense.accumulate::<5>(k, cells, sums, occupied),
+            _ => dense.accumulate::<0>(k, cells, sums, occupied),
         }
         let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
@@ -592,38 +592,23 @@ struct Dense<'a> {
 }
 
 impl Dense<'_> {
-    /// With the parameter count a constant, so that the statistics' loops are unrolled.
+    /// `K` the parameter count where it is one of the common ones (0: read `k`), a constant so
+    /// that the statistics' loops are unrolled.
     #[inline(never)]
-    fn accumulate<const K: usize>(&self, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
-        let width_of = stride(K);
+    fn accumulate<const K: usize>(&self, k: usize, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
+        let k = if K == 0 { k } else { K };
+        let width_of = stride(k);
         for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
             if c != i64::MIN {
                 let c = (c - self.min) as usize;
                 let w = self.weights[i];
                 if let (Some(cell), Some(x)) = (
                     cells.get_mut(c * width_of..(c + 1) * width_of),
-                    self.values.get(i * K..(i + 1) * K),
+                    self.values.get(i * k..(i + 1) * k),
                 ) {
-                    stats_add_k::<K>(cell, w, x);
+                    stats_add_any(cell, k, w, x);
                 }
                 sums[c] += w * p;
-                occupied[c] = true;
-            }
-        }
-    }
-
-    fn accumulate_any(&self, k: usize, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
-        let width_of = stride(k);
-        for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
-            if c != i64::MIN {
-                let c = (c - self.min) as usize;
-                stats_add_any(
-                    &mut cells[c * width_of..(c + 1) * width_of],
-                    k,
-                    self.weights[i],
-                    &self.values[i * k..(i + 1) * k],
-                );
-                sums[c] += self.weights[i] * p;
                 occupied[c] = true;
             }
         }

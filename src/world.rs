@@ -1119,9 +1119,9 @@ struct UprightBoxes {
     cos: Vec<f64>,
     sin: Vec<f64>,
     half: [Vec<f64>; 3],
-    /// The floor's height, NaN for none.
+    /// `WorldSet::floors` as plain numbers, NaN for none (no branch on the option in the loop).
     floor: Vec<f64>,
-    /// Whether the world's sensor is shifted (its slides take the general path).
+    /// `WorldSet::shifts` as one flag: whether the sensor is shifted (the general path then).
     shifted: Vec<bool>,
 }
 
@@ -1179,13 +1179,7 @@ impl UprightBoxes {
             let top = oz[j] + hz[j];
             let supported = (top <= ceiling) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
             let local = [c * vx + sn * vy, -sn * vx + c * vy];
-            // `exit_rectangle`, in its order.
-            let mut exit = f64::INFINITY;
-            for a in 0..2 {
-                let side = if local[a] > 0.0 { half[a] } else { -half[a] };
-                let t = (side - l[a]) / local[a];
-                exit = if local[a].abs() > 1e-15 { exit.min(t) } else { exit };
-            }
+            let exit = exit_rectangle(&[half[0], half[1], 0.0], &[l[0], l[1], 0.0], &[local[0], local[1], 0.0]);
             let on_top = if !moving {
                 f64::INFINITY
             } else if exit < s.max_length {
@@ -1193,7 +1187,7 @@ impl UprightBoxes {
             } else {
                 f64::INFINITY
             };
-            let rests = (s.start.z - radius - floor[j]).abs() <= 1e-3;
+            let rests = rests_on(floor[j], radius, s);
             let special = shifted[j] | (!supported & rests);
             general |= special;
             out[j] = if special {

@@ -1357,17 +1357,20 @@ fn score_in(
             // A thread's buffer of a block's predictions, kept between blocks (every value is
             // written before it is read).
             let n = worlds.len();
+            // One column per candidate (of length 1 when there are no particles: chunks of 0
+            // are not allowed).
+            let column_len = n.max(1);
             let segments: Vec<Segment> = chunk.iter().map(|&a| candidates[a].segment()).collect();
-            predictions.resize(chunk.len() * n.max(1), 0.0);
+            predictions.resize(chunk.len() * column_len, 0.0);
             for offset in (0..n).step_by(PARTICLE_BLOCK) {
                 let end = (offset + PARTICLE_BLOCK).min(n);
-                for (column, segment) in predictions.chunks_exact_mut(n.max(1)).zip(&segments) {
+                for (column, segment) in predictions.chunks_exact_mut(column_len).zip(&segments) {
                     worlds.predict_into(radius, segment, offset, &mut column[offset..end]);
                 }
             }
             chunk
                 .iter()
-                .zip(predictions.chunks_exact(n.max(1)))
+                .zip(predictions.chunks_exact(column_len))
                 .map(|(&a, column)| {
                     let column = &column[..n];
                     let c = &candidates[a];
