@@ -24,6 +24,7 @@
 
 use crate::belief::gaussian_entropy;
 use nalgebra::DMatrix;
+use std::borrow::Cow;
 
 /// Half-width, in sigma, of the window of particles whose Gaussian term is evaluated.
 pub const WINDOW: f64 = 6.0;
@@ -260,8 +261,75 @@ pub fn fisher_combined(tails: &[f64]) -> (f64, f64) {
 
 /// Weighted sufficient statistics of a particle subset, flat: `[sum w, sum w x (k), sum w x x^T
 /// (lower triangle, k (k + 1) / 2)]`. Flat slices, so that thousands of groups need no allocation.
-fn stride(k: usize) -> usize {
+const fn stride(k: usize) -> usize {
     1 + k + k * (k + 1) / 2
+}
+
+/// A cell's row in the grouping's dense pass: the statistics (`stride(k)` lanes) and the weighted
+/// sum of the predictions, padded to a multiple of four lanes (one 256-bit vector each).
+const fn row_width(k: usize) -> usize {
+    (stride(k) + 1).next_multiple_of(4)
+}
+
+/// The largest parameter count whose dense pass has its lanes fixed at compile time.
+const LANES_K: usize = 5;
+
+/// The dense pass's lanes. Lane `j` of a row adds `a[ia[j]] * b[ib[j]]`, where
+/// `a = [w, w x_0, .., w x_{k-1}]` and `b = [1, x_0, .., x_{k-1}, p, 0]`: each statistic is the very
+/// product `stats_add_any` adds (a factor of 1 is exact), with the prediction's `w p` and the
+/// padding's `w 0` after them. The lanes run `w x_a`, then `w x_a x_a`, then `w x_a x_b` for
+/// `b < a`, then `w` and `w p`, so that four neighbouring lanes take their factors from few
+/// places. `order[s]` is the lane of statistic `s` in `stats_add_any`'s layout; the prediction's
+/// lane is `order[stride(k)]`.
+struct Lanes<const W: usize> {
+    ia: [usize; W],
+    ib: [usize; W],
+    order: [usize; W],
+}
+
+impl<const W: usize> Lanes<W> {
+    const fn of(k: usize) -> Lanes<W> {
+        assert!(W == row_width(k));
+        let mut lanes = Lanes {
+            ia: [0; W],
+            ib: [k + 2; W],
+            order: [0; W],
+        };
+        let mut lane = 0;
+        // `w x_a`
+        let mut a = 0;
+        while a < k {
+            lanes.set(lane, 1 + a, 0, 1 + a);
+            lane += 1;
+            a += 1;
+        }
+        // `w x_a x_a`, then `w x_a x_b` for `b < a` (statistic `1 + k + a (a + 1) / 2 + b`)
+        let mut a = 0;
+        while a < k {
+            lanes.set(lane, 1 + a, 1 + a, 1 + k + a * (a + 1) / 2 + a);
+            lane += 1;
+            a += 1;
+        }
+        let mut a = 1;
+        while a < k {
+            let mut b = 0;
+            while b < a {
+                lanes.set(lane, 1 + a, 1 + b, 1 + k + a * (a + 1) / 2 + b);
+                lane += 1;
+                b += 1;
+            }
+            a += 1;
+        }
+        lanes.set(lane, 0, 0, 0);
+        lanes.set(lane + 1, 0, k + 1, stride(k));
+        lanes
+    }
+
+    const fn set(&mut self, lane: usize, a: usize, b: usize, statistic: usize) {
+        self.ia[lane] = a;
+        self.ib[lane] = b;
+        self.order[statistic] = lane;
+    }
 }
 
 #[inline]
@@ -432,6 +500,93 @@ fn floor(x: f64) -> i64 {
     if (t as f64) > x { t - 1 } else { t }
 }
 
+/// The most cells the dense pass numbers (`i32`).
+const I32_CELLS: f64 = 2_147_483_647.0;
+
+/// `2^52`: from here on every `f64` is an integer.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+/// `x.floor()` with neither a call into libm nor a branch, so that loops of it vectorise on
+/// baseline x86-64: `x + 2^52 - 2^52` rounds `x` to an integer, which is then stepped down if it
+/// came out above `x`. Every `f64` from `2^52` on is an integer already.
+#[inline(always)]
+fn floor_f64(x: f64) -> f64 {
+    let big = TWO_52.copysign(x);
+    let r = (x + big) - big;
+    let r = if r > x { r - 1.0 } else { r };
+    if x.abs() < TWO_52 { r } else { x }
+}
+
+/// The least and greatest finite prediction, and how many there are (the events).
+fn extent(predicted: &[f64]) -> (f64, f64, usize) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
+        // compiled with.
+        #[allow(unsafe_code)]
+        return unsafe { extent_avx2(predicted) };
+    }
+    extent_in(predicted)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn extent_avx2(predicted: &[f64]) -> (f64, f64, usize) {
+    extent_in(predicted)
+}
+
+/// `extent`, four lanes at a time.
+#[inline(always)]
+fn extent_in(predicted: &[f64]) -> (f64, f64, usize) {
+    let (mut lo, mut hi, mut count) = ([f64::INFINITY; 4], [f64::NEG_INFINITY; 4], [0u64; 4]);
+    let mut lanes = |j: usize, p: f64| {
+        let finite = p.is_finite();
+        lo[j] = lo[j].min(if finite { p } else { f64::INFINITY });
+        hi[j] = hi[j].max(if finite { p } else { f64::NEG_INFINITY });
+        count[j] += u64::from(finite);
+    };
+    let mut chunks = predicted.chunks_exact(4);
+    for chunk in &mut chunks {
+        for (j, &p) in chunk.iter().enumerate() {
+            lanes(j, p);
+        }
+    }
+    for (j, &p) in chunks.remainder().iter().enumerate() {
+        lanes(j, p);
+    }
+    let lo = lo.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = hi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi, count.iter().sum::<u64>() as usize)
+}
+
+/// Each prediction's cell `floor(p / cell) - min` (from 0 to below `2^31`), -1 for no event.
+/// The integer is read off the bits of `c + 2^52`, whose low 32 bits are `c` in two's complement
+/// for any integer `c` in `i32` (where a conversion `as i32` would not vectorise).
+fn offsets(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
+        // compiled with.
+        #[allow(unsafe_code)]
+        return unsafe { offsets_avx2(predicted, cell, min, keys) };
+    }
+    offsets_in(predicted, cell, min, keys)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn offsets_avx2(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
+    offsets_in(predicted, cell, min, keys)
+}
+
+#[inline(always)]
+fn offsets_in(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
+    for (key, &p) in keys.iter_mut().zip(predicted) {
+        let c = if p.is_finite() { floor_f64(p / cell) - min } else { -1.0 };
+        *key = (c + TWO_52).to_bits() as u32 as i32;
+    }
+}
+
 /// The particles with an event, grouped into cells of `GROUP` sigma on the prediction axis, in
 /// order of prediction: each group's sufficient statistics (flat, `stride(k)` per group), its
 /// weighted mean prediction, and the statistics of all of them. Accumulated cell by cell in one
@@ -448,9 +603,10 @@ struct Groups {
 /// A thread's buffers for `groups`, kept between candidates (no allocation per candidate).
 #[derive(Default)]
 struct Scratch {
-    keys: Vec<i64>,
+    /// Each prediction's cell, counted from the first (-1: no event).
+    keys: Vec<i32>,
+    /// `row_width(k)` a cell, from the first lane aligned to 32 bytes.
     cells: Vec<f64>,
-    sums: Vec<f64>,
     occupied: Vec<bool>,
 }
 
@@ -467,23 +623,7 @@ fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
 
 fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
     let width_of = stride(k);
-    let key = |p: f64| floor(p / cell);
-    let (mut min, mut max) = (i64::MAX, i64::MIN);
-    let mut count = 0usize;
-    // Each prediction's cell once (`i64::MIN` for no event).
-    let keys = &mut scratch.keys;
-    keys.clear();
-    keys.extend(predicted.iter().map(|&p| {
-        if p.is_finite() {
-            let c = key(p);
-            min = min.min(c);
-            max = max.max(c);
-            count += 1;
-            c
-        } else {
-            i64::MIN
-        }
-    }));
+    let (lo, hi, count) = extent(predicted);
     let mut out = Groups {
         stats: Vec::new(),
         means: Vec::new(),
@@ -493,23 +633,28 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
     if count == 0 {
         return out;
     }
-    let range = (max - min) as usize + 1;
-    if range <= 2 * count + 256 {
-        // Few cells: accumulate every particle into its cell in index order (sequential reads),
-        // then keep the occupied cells in order.
-        let Scratch {
-            keys,
-            cells,
-            sums,
-            occupied,
-        } = scratch;
+    // The first and last cells: a prediction's cell `floor(p / cell)` is monotone in `p`.
+    let (a, b) = (floor_f64(lo / cell), floor_f64(hi / cell));
+    let (min, max) = (a.min(b), a.max(b));
+    // Few cells (and their numbers exact): every particle into its cell in index order
+    // (sequential reads), then the occupied cells in order.
+    if max - min < ((2 * count + 256) as f64).min(I32_CELLS) && min.abs() < TWO_52 && max.abs() < TWO_52 {
+        let range = (max - min) as usize + 1;
+        let Scratch { keys, cells, occupied } = scratch;
+        keys.resize(predicted.len(), 0);
+        offsets(predicted, cell, min, keys);
         // The buffers are all zeros between calls (the cells used are cleared below, not the
         // whole range: predictions spread over up to 2 count + 256 cells).
-        if cells.len() < range * width_of {
-            cells.resize(range * width_of, 0.0);
+        let row = row_width(k);
+        // Rows start on 32 bytes, so that no 256-bit store of a row splits a cache line.
+        if cells.len() < range * row + 3 {
+            cells.resize(range * row + 3, 0.0);
         }
-        if sums.len() < range {
-            sums.resize(range, 0.0);
+        let cells = match cells.as_ptr().align_offset(32) {
+            offset if offset <= 3 => &mut cells[offset..],
+            _ => &mut cells[..],
+        };
+        if occupied.len() < range {
             occupied.resize(range, false);
         }
         let dense = Dense {
@@ -517,16 +662,8 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             values,
             predicted,
             keys,
-            min,
         };
-        match k {
-            1 => dense.accumulate::<1>(k, cells, sums, occupied),
-            2 => dense.accumulate::<2>(k, cells, sums, occupied),
-            3 => dense.accumulate::<3>(k, cells, sums, occupied),
-            4 => dense.accumulate::<4>(k, cells, sums, occupied),
-            5 => dense.accumulate::<5>(k, cells, sums, occupied),
-            _ => dense.accumulate::<0>(k, cells, sums, occupied),
-        }
+        let order = dense.accumulate(k, cells, occupied);
         let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
         out.stats.reserve(occupied_cells * width_of);
@@ -534,28 +671,35 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             if !occupied[c] {
                 continue;
             }
-            let cell_stats = &mut cells[c * width_of..(c + 1) * width_of];
-            let w = cell_stats[0];
+            let cell_row = &mut cells[c * row..(c + 1) * row];
+            let w = cell_row[order[0]];
             out.means.push(if w > 0.0 {
-                sums[c] / w
+                cell_row[order[width_of]] / w
             } else {
-                (min + c as i64) as f64 * cell + 0.5 * cell
+                (min + c as f64) * cell + 0.5 * cell
             });
-            out.stats.extend_from_slice(cell_stats);
-            stats_add_scaled(&mut out.events, 1.0, cell_stats);
-            cell_stats.iter_mut().for_each(|v| *v = 0.0);
-            sums[c] = 0.0;
+            let offset = out.stats.len();
+            out.stats.extend(order[..width_of].iter().map(|&lane| cell_row[lane]));
+            stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..]);
+            cell_row.iter_mut().for_each(|v| *v = 0.0);
             occupied[c] = false;
         }
         return out;
     }
     // Predictions spread over far more cells than there are particles: sort the keys.
-    let mut keyed: Vec<(i64, u32)> = scratch
-        .keys
+    sorted(weights, values, k, predicted, cell, &mut out);
+    out
+}
+
+/// `groups_in`'s grouping by a sort of the cell keys, into `out` (its `events` zero): the same
+/// groups as the dense pass, whose test reference it is.
+fn sorted(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64, out: &mut Groups) {
+    let width_of = stride(k);
+    let mut keyed: Vec<(i64, u32)> = predicted
         .iter()
         .enumerate()
-        .filter(|(_, c)| **c != i64::MIN)
-        .map(|(i, c)| (*c, i as u32))
+        .filter(|(_, p)| p.is_finite())
+        .map(|(i, p)| (floor(p / cell), i as u32))
         .collect();
     keyed.sort_unstable();
     let mut start = 0usize;
@@ -579,7 +723,6 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
         stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..offset + width_of]);
         start = end;
     }
-    out
 }
 
 /// The dense pass of `groups_in`: every particle with an event into its cell, in index order.
@@ -587,32 +730,106 @@ struct Dense<'a> {
     weights: &'a [f64],
     values: &'a [f64],
     predicted: &'a [f64],
-    keys: &'a [i64],
-    min: i64,
+    keys: &'a [i32],
 }
 
 impl Dense<'_> {
-    /// `K` the parameter count where it is one of the common ones (0: read `k`), a constant so
-    /// that the statistics' loops are unrolled.
-    #[inline(never)]
-    fn accumulate<const K: usize>(&self, k: usize, cells: &mut [f64], sums: &mut [f64], occupied: &mut [bool]) {
-        let k = if K == 0 { k } else { K };
-        let width_of = stride(k);
+    /// Every particle with an event into its cell's row (`row_width(k)` lanes, laid out as
+    /// `Lanes` says), in index order; returns the lanes' `order`. With AVX2 the rows are added
+    /// four lanes to an instruction: the same products and sums in the same order, so the same
+    /// bits (the test `the_dense_pass_gives_the_same_bits_with_and_without_avx2`).
+    fn accumulate(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> Cow<'static, [usize]> {
+        match k {
+            1 => self.dispatch::<1, { row_width(1) }>(cells, occupied),
+            2 => self.dispatch::<2, { row_width(2) }>(cells, occupied),
+            3 => self.dispatch::<3, { row_width(3) }>(cells, occupied),
+            4 => self.dispatch::<4, { row_width(4) }>(cells, occupied),
+            5 => self.dispatch::<5, { row_width(5) }>(cells, occupied),
+            _ => self.accumulate_any(k, cells, occupied),
+        }
+    }
+
+    fn dispatch<const K: usize, const W: usize>(
+        &self,
+        cells: &mut [f64],
+        occupied: &mut [bool],
+    ) -> Cow<'static, [usize]> {
+        const { assert!(K <= LANES_K) };
+        #[cfg(target_arch = "x86_64")]
+        if avx2() {
+            // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
+            // compiled with.
+            #[allow(unsafe_code)]
+            unsafe {
+                self.accumulate_avx2::<K, W>(cells, occupied)
+            };
+            return Cow::Borrowed(const { &Lanes::<W>::of(K).order });
+        }
+        self.accumulate_k::<K, W>(cells, occupied);
+        Cow::Borrowed(const { &Lanes::<W>::of(K).order })
+    }
+
+    /// The pass with `K` and the row's width `W` constants, so that the lanes' loops unroll.
+    #[inline(always)]
+    fn accumulate_k<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
+        let lanes = const { Lanes::<W>::of(K) };
         for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
-            if c != i64::MIN {
-                let c = (c - self.min) as usize;
+            if c >= 0 {
+                let c = c as usize;
                 let w = self.weights[i];
-                if let (Some(cell), Some(x)) = (
-                    cells.get_mut(c * width_of..(c + 1) * width_of),
-                    self.values.get(i * k..(i + 1) * k),
-                ) {
-                    stats_add_any(cell, k, w, x);
+                if let (Some(cell), Some(x)) = (cells.get_mut(c * W..(c + 1) * W), self.values.get(i * K..(i + 1) * K))
+                {
+                    let (mut a, mut b) = ([0.0; LANES_K + 3], [0.0; LANES_K + 3]);
+                    a[0] = w;
+                    b[0] = 1.0;
+                    for j in 0..K {
+                        a[1 + j] = w * x[j];
+                        b[1 + j] = x[j];
+                    }
+                    b[K + 1] = p;
+                    for j in 0..W {
+                        cell[j] += a[lanes.ia[j]] * b[lanes.ib[j]];
+                    }
                 }
-                sums[c] += w * p;
                 occupied[c] = true;
             }
         }
     }
+
+    /// `accumulate_k` compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline(never)]
+    fn accumulate_avx2<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
+        self.accumulate_k::<K, W>(cells, occupied)
+    }
+
+    /// Any parameter count: the lanes in `stats_add_any`'s layout, then the prediction's.
+    #[inline(never)]
+    fn accumulate_any(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> Cow<'static, [usize]> {
+        let (width_of, row) = (stride(k), row_width(k));
+        for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
+            if c >= 0 {
+                let c = c as usize;
+                let w = self.weights[i];
+                if let (Some(cell), Some(x)) = (
+                    cells.get_mut(c * row..(c + 1) * row),
+                    self.values.get(i * k..(i + 1) * k),
+                ) {
+                    stats_add_any(&mut cell[..width_of], k, w, x);
+                    cell[width_of] += w * p;
+                }
+                occupied[c] = true;
+            }
+        }
+        Cow::Owned((0..row).collect())
+    }
+}
+
+/// Whether the CPU has AVX2 (`std` caches the answer).
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn avx2() -> bool {
+    std::arch::is_x86_feature_detected!("avx2")
 }
 
 /// What every candidate of one selection shares: the statistics and entropy of the whole belief.
@@ -846,5 +1063,180 @@ mod consistency_tests {
         // No event where every particle predicts one: as surprising as a miss.
         let tail = sensor.tail_probability(f64::INFINITY, &predicted, &weights);
         assert!((tail - 0.02).abs() < 1e-12, "{tail}");
+    }
+}
+
+#[cfg(test)]
+mod dense_tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+
+    fn same(a: &[f64], b: &[f64]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    #[test]
+    fn floor_without_libm_is_the_floor() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            1e-300,
+            -1e-300,
+            0.999_999_999_999_999_9,
+            -0.999_999_999_999_999_9,
+            TWO_52 - 0.5,
+            -(TWO_52 - 0.5),
+            TWO_52,
+            -TWO_52,
+            TWO_52 + 1.0,
+            -(TWO_52 + 1.0),
+            2.0 * TWO_52 + 2.0,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+        ];
+        for _ in 0..20_000 {
+            let scale = 10f64.powi(rng.random_range(-3..17));
+            xs.push(rng.random_range(-1.0..1.0) * scale);
+            let n = rng.random_range(-1_000_000i64..1_000_000) as f64;
+            xs.extend([n, n + 0.5, n - f64::EPSILON * n.abs()]);
+        }
+        for x in xs {
+            // Equal as numbers: a negative zero may come out positive, which no cell number minds.
+            assert_eq!(floor_f64(x), x.floor(), "{x:e}");
+        }
+        assert!(floor_f64(f64::NAN).is_nan());
+    }
+
+    /// Particles predicting around `centre` with a spread, a share of them no event, some of
+    /// them the same prediction (copies after resampling), some weightless.
+    fn belief(rng: &mut rand_chacha::ChaCha8Rng, n: usize, k: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let weights: Vec<f64> = (0..n)
+            .map(|i| if i % 37 == 0 { 0.0 } else { rng.random_range(0.0..1.0) })
+            .collect();
+        let values: Vec<f64> = (0..n * k).map(|_| rng.random_range(-0.05..0.05)).collect();
+        let centre = rng.random_range(-0.5..0.8);
+        let mut predicted: Vec<f64> = Vec::with_capacity(n);
+        for i in 0..n {
+            predicted.push(match i % 9 {
+                0 => f64::INFINITY,
+                1 if i > 0 => predicted[i - 1],
+                2 => f64::NAN,
+                _ => centre + rng.random_range(-0.02..0.02),
+            });
+        }
+        (weights, values, predicted)
+    }
+
+    #[test]
+    fn the_dense_pass_groups_as_the_sort_does_to_the_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut scratch = Scratch::default();
+        for case in 0..120 {
+            let k = 1 + case % 7;
+            let n = rng.random_range(1..3000);
+            let (weights, values, predicted) = belief(&mut rng, n, k);
+            let cell = GROUP * rng.random_range(0.0005..0.004);
+            let dense = groups_in(&mut scratch, &weights, &values, k, &predicted, cell);
+            let mut reference = Groups {
+                stats: Vec::new(),
+                means: Vec::new(),
+                events: vec![0.0; stride(k)],
+                count: dense.count,
+            };
+            sorted(&weights, &values, k, &predicted, cell, &mut reference);
+            assert!(
+                same(&dense.stats, &reference.stats),
+                "case {case} (k = {k}, n = {n}): statistics"
+            );
+            assert!(same(&dense.means, &reference.means), "case {case}: means");
+            assert!(same(&dense.events, &reference.events), "case {case}: events");
+            let events = predicted.iter().filter(|p| p.is_finite()).count();
+            assert_eq!(dense.count, events, "case {case}: count");
+        }
+        // The buffers are left all zeros: a second grouping of other data is unaffected.
+        let (weights, values, predicted) = belief(&mut rng, 500, 4);
+        let again = groups_in(&mut scratch, &weights, &values, 4, &predicted, 0.0005);
+        let fresh = groups_in(&mut Scratch::default(), &weights, &values, 4, &predicted, 0.0005);
+        assert!(same(&again.stats, &fresh.stats) && same(&again.means, &fresh.means));
+    }
+
+    /// Where the CPU has AVX2, each kernel compiled for it gives the bits of the same kernel
+    /// compiled for baseline x86-64 (elsewhere only the baseline runs, and this has nothing to
+    /// compare).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_dense_pass_gives_the_same_bits_with_and_without_avx2() {
+        if !avx2() {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+        fn both<const K: usize, const W: usize>(dense: &Dense<'_>, range: usize) -> (Vec<f64>, Vec<f64>) {
+            let (mut plain, mut avx) = (vec![0.0; range * W], vec![0.0; range * W]);
+            let (mut o1, mut o2) = (vec![false; range], vec![false; range]);
+            dense.accumulate_k::<K, W>(&mut plain, &mut o1);
+            // SAFETY: the CPU has AVX2 (checked above).
+            #[allow(unsafe_code)]
+            unsafe {
+                dense.accumulate_avx2::<K, W>(&mut avx, &mut o2)
+            };
+            assert_eq!(o1, o2);
+            (plain, avx)
+        }
+        for case in 0..40 {
+            let k = 1 + case % 5;
+            let n = rng.random_range(1..2000);
+            let (weights, values, predicted) = belief(&mut rng, n, k);
+            let cell = 0.0005;
+            let (lo, hi, count) = extent_in(&predicted);
+            // SAFETY: the CPU has AVX2 (checked above).
+            #[allow(unsafe_code)]
+            let (lo2, hi2, count2) = unsafe { extent_avx2(&predicted) };
+            assert_eq!(
+                (lo.to_bits(), hi.to_bits(), count),
+                (lo2.to_bits(), hi2.to_bits(), count2)
+            );
+            let min = floor_f64(lo / cell);
+            let (mut keys, mut keys2) = (vec![0; n], vec![0; n]);
+            offsets_in(&predicted, cell, min, &mut keys);
+            // SAFETY: the CPU has AVX2 (checked above).
+            #[allow(unsafe_code)]
+            unsafe {
+                offsets_avx2(&predicted, cell, min, &mut keys2)
+            };
+            assert_eq!(keys, keys2, "case {case}: cells");
+            let range = 1 + keys.iter().copied().max().unwrap_or(0).max(0) as usize;
+            let dense = Dense {
+                weights: &weights,
+                values: &values,
+                predicted: &predicted,
+                keys: &keys,
+            };
+            let (plain, avx) = match k {
+                1 => both::<1, { row_width(1) }>(&dense, range),
+                2 => both::<2, { row_width(2) }>(&dense, range),
+                3 => both::<3, { row_width(3) }>(&dense, range),
+                4 => both::<4, { row_width(4) }>(&dense, range),
+                _ => both::<5, { row_width(5) }>(&dense, range),
+            };
+            assert!(same(&plain, &avx), "case {case} (k = {k}): rows");
+            assert!(
+                count > 0 && plain.iter().any(|v| *v != 0.0),
+                "case {case}: something was added"
+            );
+        }
     }
 }

@@ -1154,6 +1154,26 @@ impl UprightBoxes {
     /// A world whose slide needs the general path (a shifted sensor, or a probe resting on its
     /// floor beside the box) gets NaN; returns whether there is one.
     fn slides(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if crate::gain::avx2() {
+            // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
+            // compiled with.
+            #[allow(unsafe_code)]
+            return unsafe { self.slides_avx2(first, radius, s, moving, out) };
+        }
+        self.slides_in(first, radius, s, moving, out)
+    }
+
+    /// `slides` compiled for AVX2: the same operations, four worlds to an instruction.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline(never)]
+    fn slides_avx2(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
+        self.slides_in(first, radius, s, moving, out)
+    }
+
+    #[inline(always)]
+    fn slides_in(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
         let n = out.len();
         let range = first..first + n;
         let (ox, oy, oz) = (
@@ -1967,6 +1987,19 @@ mod tests {
                     same(&block, &fast[7..57]),
                     "{file} case {case}: the block of worlds 7..57"
                 );
+                // The loop compiled for baseline x86-64 marks the same worlds and gives the
+                // same bits as the one `slides` dispatches to (AVX2 where the CPU has it).
+                if let Some(boxes) = &worlds.boxes {
+                    let (dx, dy) = (segment.direction.x, segment.direction.y);
+                    let moving = (dx * dx + dy * dy).sqrt() > EPSILON;
+                    let (mut plain, mut dispatched) = (vec![0.0; worlds.len()], vec![0.0; worlds.len()]);
+                    let general = boxes.slides_in(0, radius, &segment, moving, &mut plain);
+                    assert_eq!(general, boxes.slides(0, radius, &segment, moving, &mut dispatched));
+                    assert!(
+                        same(&plain, &dispatched),
+                        "{file} case {case}: slides_in against slides"
+                    );
+                }
                 for (i, f) in fast.iter().enumerate() {
                     let each = worlds.get(i).predict(radius, &segment);
                     assert_eq!(
