@@ -560,8 +560,9 @@ fn extent_in(predicted: &[f64]) -> (f64, f64, usize) {
 }
 
 /// Each prediction's cell `floor(p / cell) - min` (from 0 to below `2^31`), -1 for no event.
-/// The integer is read off the bits of `c + 2^52`, whose low 32 bits are `c` in two's complement
-/// for any integer `c` in `i32` (where a conversion `as i32` would not vectorise).
+/// The integer is read off the bits of `c + 1.5 2^52`, which lies in `[2^52, 2^53)` (where the
+/// unit is 1) and whose low 32 bits are thus `c` in two's complement, for any integer `c` in
+/// `i32` (where a conversion `as i32` would not vectorise).
 fn offsets(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
     #[cfg(target_arch = "x86_64")]
     if avx2() {
@@ -583,7 +584,7 @@ fn offsets_avx2(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
 fn offsets_in(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
     for (key, &p) in keys.iter_mut().zip(predicted) {
         let c = if p.is_finite() { floor_f64(p / cell) - min } else { -1.0 };
-        *key = (c + TWO_52).to_bits() as u32 as i32;
+        *key = (c + 1.5 * TWO_52).to_bits() as u32 as i32;
     }
 }
 
@@ -791,7 +792,9 @@ impl Dense<'_> {
                         cell[j] += a[lanes.ia[j]] * b[lanes.ib[j]];
                     }
                 }
-                occupied[c] = true;
+                if let Some(o) = occupied.get_mut(c) {
+                    *o = true;
+                }
             }
         }
     }
@@ -1218,6 +1221,14 @@ mod dense_tests {
                 offsets_avx2(&predicted, cell, min, &mut keys2)
             };
             assert_eq!(keys, keys2, "case {case}: cells");
+            for (key, p) in keys.iter().zip(&predicted) {
+                let cell_of = if p.is_finite() {
+                    floor(p / cell) - min as i64
+                } else {
+                    -1
+                };
+                assert_eq!(*key as i64, cell_of, "case {case}: the cell of {p}");
+            }
             let range = 1 + keys.iter().copied().max().unwrap_or(0).max(0) as usize;
             let dense = Dense {
                 weights: &weights,
