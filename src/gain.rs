@@ -92,16 +92,29 @@ fn window_sum<const S: usize>(
         return;
     };
     let mut local = *acc;
-    for g in range {
-        let c = scale * kernel(table, (outcome - means[g]) * inv);
-        if let Ok(v) = <&[f64; S]>::try_from(&stats[g * S..(g + 1) * S]) {
-            for t in 0..S {
-                local[t] += c * v[t];
+    // The kernel's values of a run of groups first, then their sums: the same operations in the
+    // same order, but the table's lookups no longer wait on the sums nor the sums on them.
+    let mut weights = [0.0; WINDOW_RUN];
+    let mut start = range.start;
+    while start < range.end {
+        let end = (start + WINDOW_RUN).min(range.end);
+        for (c, mean) in weights.iter_mut().zip(&means[start..end]) {
+            *c = scale * kernel(table, (outcome - mean) * inv);
+        }
+        for (g, &c) in (start..end).zip(&weights) {
+            if let Ok(v) = <&[f64; S]>::try_from(&stats[g * S..(g + 1) * S]) {
+                for t in 0..S {
+                    local[t] += c * v[t];
+                }
             }
         }
+        start = end;
     }
     *acc = local;
 }
+
+/// Groups whose kernel values `window_sum` computes ahead of their sums.
+const WINDOW_RUN: usize = 32;
 
 /// The sensor of one action: noise, miss probability and the segment's length.
 #[derive(Clone, Copy, Debug)]
