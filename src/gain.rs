@@ -308,40 +308,89 @@ impl<const W: usize> Lanes<W> {
             ib: [k + 2; W],
             order: [0; W],
         };
-        let mut lane = 0;
-        // `w x_a`
-        let mut a = 0;
-        while a < k {
-            lanes.set(lane, 1 + a, 0, 1 + a);
-            lane += 1;
-            a += 1;
-        }
-        // `w x_a x_a`, then `w x_a x_b` for `b < a` (statistic `1 + k + a (a + 1) / 2 + b`)
-        let mut a = 0;
-        while a < k {
-            lanes.set(lane, 1 + a, 1 + a, 1 + k + a * (a + 1) / 2 + a);
-            lane += 1;
-            a += 1;
-        }
-        let mut a = 1;
-        while a < k {
-            let mut b = 0;
-            while b < a {
-                lanes.set(lane, 1 + a, 1 + b, 1 + k + a * (a + 1) / 2 + b);
-                lane += 1;
-                b += 1;
-            }
-            a += 1;
-        }
-        lanes.set(lane, 0, 0, 0);
-        lanes.set(lane + 1, 0, k + 1, stride(k));
+        fill_lanes(k, &mut lanes.ia, &mut lanes.ib, &mut lanes.order);
         lanes
     }
+}
 
-    const fn set(&mut self, lane: usize, a: usize, b: usize, statistic: usize) {
-        self.ia[lane] = a;
-        self.ib[lane] = b;
-        self.order[statistic] = lane;
+/// `Lanes` of any parameter count, built at run time.
+struct LaneTables {
+    ia: Vec<usize>,
+    ib: Vec<usize>,
+    order: Vec<usize>,
+}
+
+impl LaneTables {
+    fn of(k: usize) -> LaneTables {
+        let row = row_width(k);
+        let mut t = LaneTables {
+            ia: vec![0; row],
+            ib: vec![k + 2; row],
+            order: vec![0; row],
+        };
+        fill_lanes(k, &mut t.ia, &mut t.ib, &mut t.order);
+        t
+    }
+
+    /// Adds a particle (weight `w`, parameters `x`, prediction `p`) to a row; `a` and `b` are
+    /// buffers of `k + 3`.
+    fn add(&self, row: &mut [f64], a: &mut [f64], b: &mut [f64], w: f64, x: &[f64], p: f64) {
+        let k = x.len();
+        a[0] = w;
+        b[0] = 1.0;
+        for j in 0..k {
+            a[1 + j] = w * x[j];
+            b[1 + j] = x[j];
+        }
+        b[k + 1] = p;
+        b[k + 2] = 0.0;
+        for (v, (&i, &j)) in row.iter_mut().zip(self.ia.iter().zip(&self.ib)) {
+            *v += a[i] * b[j];
+        }
+    }
+}
+
+/// The lanes of `Lanes`, into tables of `row_width(k)` (`ib` filled with `k + 2`, the padding's).
+const fn fill_lanes(k: usize, ia: &mut [usize], ib: &mut [usize], order: &mut [usize]) {
+    let mut lane = 0;
+    // `w x_a`
+    let mut a = 0;
+    while a < k {
+        (ia[lane], ib[lane], order[1 + a]) = (1 + a, 0, lane);
+        lane += 1;
+        a += 1;
+    }
+    // `w x_a x_a`, then `w x_a x_b` for `b < a` (statistic `1 + k + a (a + 1) / 2 + b`)
+    let mut a = 0;
+    while a < k {
+        (ia[lane], ib[lane], order[1 + k + a * (a + 1) / 2 + a]) = (1 + a, 1 + a, lane);
+        lane += 1;
+        a += 1;
+    }
+    let mut a = 1;
+    while a < k {
+        let mut b = 0;
+        while b < a {
+            (ia[lane], ib[lane], order[1 + k + a * (a + 1) / 2 + b]) = (1 + a, 1 + b, lane);
+            lane += 1;
+            b += 1;
+        }
+        a += 1;
+    }
+    (ia[lane], ib[lane], order[0]) = (0, 0, lane);
+    (ia[lane + 1], ib[lane + 1], order[stride(k)]) = (0, k + 1, lane + 1);
+}
+
+/// `order` of `Lanes`: the lane of each statistic of `stats_add_any`'s layout, then the
+/// prediction's.
+fn row_order(k: usize) -> Cow<'static, [usize]> {
+    match k {
+        1 => Cow::Borrowed(const { &Lanes::<{ row_width(1) }>::of(1).order }),
+        2 => Cow::Borrowed(const { &Lanes::<{ row_width(2) }>::of(2).order }),
+        3 => Cow::Borrowed(const { &Lanes::<{ row_width(3) }>::of(3).order }),
+        4 => Cow::Borrowed(const { &Lanes::<{ row_width(4) }>::of(4).order }),
+        5 => Cow::Borrowed(const { &Lanes::<{ row_width(5) }>::of(5).order }),
+        _ => Cow::Owned(LaneTables::of(k).order),
     }
 }
 
@@ -602,8 +651,9 @@ fn offsets_in(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
 }
 
 /// The particles with an event, grouped into cells of `GROUP` sigma on the prediction axis, in
-/// order of prediction: each group's sufficient statistics (flat, `stride(k)` per group), its
-/// weighted mean prediction, and the statistics of all of them. Accumulated cell by cell in one
+/// order of prediction: each group's sufficient statistics (flat, one row of `row_width(k)`
+/// lanes a group, laid out as `Lanes` says: `row_order(k)` finds a statistic), its weighted mean
+/// prediction, and the statistics of all of them (one row). Accumulated cell by cell in one
 /// pass, `O(N + cells)`; by a sort of the cell keys when the predictions spread over far more
 /// cells than there are particles.
 struct Groups {
@@ -641,7 +691,7 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
     let mut out = Groups {
         stats: Vec::new(),
         means: Vec::new(),
-        events: vec![0.0; width_of],
+        events: vec![0.0; row_width(k)],
         count,
     };
     if count == 0 {
@@ -677,10 +727,11 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             predicted,
             keys,
         };
-        let order = dense.accumulate(k, cells, occupied);
+        dense.accumulate(k, cells, occupied);
+        let order = row_order(k);
         let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
-        out.stats.reserve(occupied_cells * width_of);
+        out.stats.reserve(occupied_cells * row);
         for c in 0..range {
             if !occupied[c] {
                 continue;
@@ -692,9 +743,8 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             } else {
                 (min + c as f64) * cell + 0.5 * cell
             });
-            let offset = out.stats.len();
-            out.stats.extend(order[..width_of].iter().map(|&lane| cell_row[lane]));
-            stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..]);
+            out.stats.extend_from_slice(cell_row);
+            stats_add_scaled(&mut out.events, 1.0, cell_row);
             cell_row.iter_mut().for_each(|v| *v = 0.0);
             occupied[c] = false;
         }
@@ -706,9 +756,11 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
 }
 
 /// `groups_in`'s grouping by a sort of the cell keys, into `out` (its `events` zero): the same
-/// groups as the dense pass, whose test reference it is.
+/// groups, in the same rows, as the dense pass.
 fn sorted(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64, out: &mut Groups) {
-    let width_of = stride(k);
+    let (tables, row) = (LaneTables::of(k), row_width(k));
+    let (w_lane, p_lane) = (tables.order[0], tables.order[stride(k)]);
+    let (mut a, mut b) = (vec![0.0; k + 3], vec![0.0; k + 3]);
     let mut keyed: Vec<(i64, u32)> = predicted
         .iter()
         .enumerate()
@@ -720,21 +772,23 @@ fn sorted(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
     while start < keyed.len() {
         let c = keyed[start].0;
         let offset = out.stats.len();
-        out.stats.resize(offset + width_of, 0.0);
-        let (mut mean, mut end) = (0.0, start);
+        out.stats.resize(offset + row, 0.0);
+        let mut end = start;
         while end < keyed.len() && keyed[end].0 == c {
             let i = keyed[end].1 as usize;
-            stats_add(&mut out.stats[offset..], k, weights[i], &values[i * k..(i + 1) * k]);
-            mean += weights[i] * predicted[i];
+            if let Some(x) = values.get(i * k..(i + 1) * k) {
+                tables.add(&mut out.stats[offset..], &mut a, &mut b, weights[i], x, predicted[i]);
+            }
             end += 1;
         }
-        let w = out.stats[offset];
+        let group = &out.stats[offset..offset + row];
+        let w = group[w_lane];
         out.means.push(if w > 0.0 {
-            mean / w
+            group[p_lane] / w
         } else {
             c as f64 * cell + 0.5 * cell
         });
-        stats_add_scaled(&mut out.events, 1.0, &out.stats[offset..offset + width_of]);
+        stats_add_scaled(&mut out.events, 1.0, group);
         start = end;
     }
 }
@@ -751,8 +805,9 @@ impl Dense<'_> {
     /// Every particle with an event into its cell's row (`row_width(k)` lanes, laid out as
     /// `Lanes` says), in index order; returns the lanes' `order`. With AVX2 the rows are added
     /// four lanes to an instruction: the same products and sums in the same order, so the same
-    /// bits (the test `the_dense_pass_gives_the_same_bits_with_and_without_avx2`).
-    fn accumulate(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> Cow<'static, [usize]> {
+    /// bits (the tests `the_dense_pass_gives_the_same_bits_with_and_without_avx2` and
+    /// `the_groups_are_the_bits_of_stats_add_cell_by_cell`).
+    fn accumulate(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) {
         match k {
             1 => self.dispatch::<1, { row_width(1) }>(cells, occupied),
             2 => self.dispatch::<2, { row_width(2) }>(cells, occupied),
@@ -763,24 +818,16 @@ impl Dense<'_> {
         }
     }
 
-    fn dispatch<const K: usize, const W: usize>(
-        &self,
-        cells: &mut [f64],
-        occupied: &mut [bool],
-    ) -> Cow<'static, [usize]> {
+    fn dispatch<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
         const { assert!(K <= LANES_K) };
         #[cfg(target_arch = "x86_64")]
         if avx2() {
             // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
             // compiled with.
             #[allow(unsafe_code)]
-            unsafe {
-                self.accumulate_avx2::<K, W>(cells, occupied)
-            };
-            return Cow::Borrowed(const { &Lanes::<W>::of(K).order });
+            return unsafe { self.accumulate_avx2::<K, W>(cells, occupied) };
         }
-        self.accumulate_k::<K, W>(cells, occupied);
-        Cow::Borrowed(const { &Lanes::<W>::of(K).order })
+        self.accumulate_k::<K, W>(cells, occupied)
     }
 
     /// The pass with `K` and the row's width `W` constants, so that the lanes' loops unroll.
@@ -820,25 +867,25 @@ impl Dense<'_> {
         self.accumulate_k::<K, W>(cells, occupied)
     }
 
-    /// Any parameter count: the lanes in `stats_add_any`'s layout, then the prediction's.
+    /// Any parameter count, with the lanes' tables built at run time.
     #[inline(never)]
-    fn accumulate_any(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> Cow<'static, [usize]> {
-        let (width_of, row) = (stride(k), row_width(k));
+    fn accumulate_any(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) {
+        let (tables, row) = (LaneTables::of(k), row_width(k));
+        let (mut a, mut b) = (vec![0.0; k + 3], vec![0.0; k + 3]);
         for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
             if c >= 0 {
                 let c = c as usize;
-                let w = self.weights[i];
                 if let (Some(cell), Some(x)) = (
                     cells.get_mut(c * row..(c + 1) * row),
                     self.values.get(i * k..(i + 1) * k),
                 ) {
-                    stats_add_any(&mut cell[..width_of], k, w, x);
-                    cell[width_of] += w * p;
+                    tables.add(cell, &mut a, &mut b, self.weights[i], x, p);
                 }
-                occupied[c] = true;
+                if let Some(o) = occupied.get_mut(c) {
+                    *o = true;
+                }
             }
         }
-        Cow::Owned((0..row).collect())
     }
 }
 
@@ -854,17 +901,22 @@ pub struct Prepared<'b> {
     pub values: &'b [f64],
     pub k: usize,
     pub resolution: &'b [f64],
+    /// The whole belief's statistics, in rows' lanes (`Lanes`).
     all: Vec<f64>,
     prior: f64,
 }
 
 impl<'b> Prepared<'b> {
     pub fn new(weights: &'b [f64], values: &'b [f64], k: usize, resolution: &'b [f64]) -> Prepared<'b> {
-        let mut all = vec![0.0; stride(k)];
+        let mut flat = vec![0.0; stride(k)];
         for (i, w) in weights.iter().enumerate() {
-            stats_add(&mut all, k, *w, &values[i * k..(i + 1) * k]);
+            stats_add(&mut flat, k, *w, &values[i * k..(i + 1) * k]);
         }
-        let prior = stats_entropy(&all, k, resolution);
+        let prior = stats_entropy(&flat, k, resolution);
+        let mut all = vec![0.0; row_width(k)];
+        for (&lane, v) in row_order(k).iter().zip(&flat) {
+            all[lane] = *v;
+        }
         Prepared {
             weights,
             values,
@@ -902,7 +954,9 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
         resolution,
         ..
     } = *prepared;
-    let width_of = stride(k);
+    let row = row_width(k);
+    let order = row_order(k);
+    let w_lane = order[0];
     let prior = prepared.prior;
     let sigma = sensor.sigma;
     let Groups {
@@ -913,18 +967,26 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
     } = groups(weights, values, k, predicted, GROUP * sigma);
     // The particles without an event: all of them but those with one.
     let none: Vec<f64> = if count == predicted.len() {
-        vec![0.0; width_of]
+        vec![0.0; row]
     } else if count == 0 {
         prepared.all.clone()
     } else {
         prepared.all.iter().zip(&events).map(|(a, e)| a - e).collect()
     };
-    let group = |g: usize| &stats[g * width_of..(g + 1) * width_of];
+    let group = |g: usize| &stats[g * row..(g + 1) * row];
+    // A row's statistics in `stats_add_any`'s layout, for the entropy.
+    let mut flat = vec![0.0; stride(k)];
+    let mut entropy = |post: &[f64]| {
+        for (v, &lane) in flat.iter_mut().zip(order.iter()) {
+            *v = post[lane];
+        }
+        stats_entropy(&flat, k, resolution)
+    };
     let table = kernel_table();
     let m = sensor.miss;
     let norm = 1.0 / (sigma * (2.0 * std::f64::consts::PI).sqrt());
     let mut expected = 0.0;
-    let mut post = vec![0.0; width_of];
+    let mut post = vec![0.0; row];
     // Outcome bins: cells of `BIN` sigma over the groups' mean predictions.
     let width = BIN * sigma;
     let bins: Vec<i64> = means.iter().map(|&p| floor(p / width)).collect();
@@ -935,7 +997,7 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
         let mut end = start;
         let (mut w_bin, mut o_bin) = (0.0, 0.0);
         while end < means.len() && bins[end] == b {
-            let w = group(end)[0];
+            let w = group(end)[w_lane];
             w_bin += w;
             o_bin += w * means[end];
             end += 1;
@@ -954,23 +1016,23 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
         }
         post.iter_mut().for_each(|v| *v = 0.0);
         let scale = (1.0 - m) * norm;
-        match width_of {
+        match row {
             // k = 1, 2, 3, 4, 5
-            3 => window_sum::<3>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
-            6 => window_sum::<6>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
-            10 => window_sum::<10>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
-            15 => window_sum::<15>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
-            21 => window_sum::<21>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            4 => window_sum::<4>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            8 => window_sum::<8>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            12 => window_sum::<12>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            16 => window_sum::<16>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
+            24 => window_sum::<24>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
             _ => window_sum::<0>(&mut post, &stats, &means, lo..hi, outcome, sigma, scale, table),
         }
         stats_add_scaled(&mut post, m / sensor.max_length, &none);
-        expected += w_bin * stats_entropy(&post, k, resolution);
+        expected += w_bin * entropy(&post);
     }
-    if none[0] > 0.0 {
+    if none[w_lane] > 0.0 {
         post.iter_mut().for_each(|v| *v = 0.0);
         stats_add_scaled(&mut post, 1.0 - m, &none);
         stats_add_scaled(&mut post, m, &events);
-        expected += none[0] * stats_entropy(&post, k, resolution);
+        expected += none[w_lane] * entropy(&post);
     }
     (prior - expected).max(0.0)
 }
@@ -1156,32 +1218,87 @@ mod dense_tests {
         (weights, values, predicted)
     }
 
+    /// The groups by `stats_add`, one cell at a time in index order: the reference.
+    fn reference(
+        weights: &[f64],
+        values: &[f64],
+        k: usize,
+        predicted: &[f64],
+        cell: f64,
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let mut keyed: Vec<(i64, usize)> = (0..predicted.len())
+            .filter(|&i| predicted[i].is_finite())
+            .map(|i| (floor(predicted[i] / cell), i))
+            .collect();
+        keyed.sort();
+        let (mut stats, mut means, mut events) = (Vec::new(), Vec::new(), vec![0.0; stride(k)]);
+        for run in keyed.chunk_by(|a, b| a.0 == b.0) {
+            let mut group = vec![0.0; stride(k)];
+            let mut sum = 0.0;
+            for &(_, i) in run {
+                stats_add(&mut group, k, weights[i], &values[i * k..(i + 1) * k]);
+                sum += weights[i] * predicted[i];
+            }
+            means.push(if group[0] > 0.0 {
+                sum / group[0]
+            } else {
+                run[0].0 as f64 * cell + 0.5 * cell
+            });
+            stats_add_scaled(&mut events, 1.0, &group);
+            stats.extend(group);
+        }
+        (stats, means, events)
+    }
+
+    /// A grouping's rows in `stats_add_any`'s layout.
+    fn flat(rows: &[f64], k: usize) -> Vec<f64> {
+        let order = row_order(k);
+        rows.chunks(row_width(k))
+            .flat_map(|row| order[..stride(k)].iter().map(|&lane| row[lane]))
+            .collect()
+    }
+
     #[test]
-    fn the_dense_pass_groups_as_the_sort_does_to_the_bit() {
+    fn the_groups_are_the_bits_of_stats_add_cell_by_cell() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let mut scratch = Scratch::default();
-        for case in 0..120 {
+        let (mut dense_cases, mut sorted_cases) = (0, 0);
+        for case in 0..160 {
             let k = 1 + case % 7;
             let n = rng.random_range(1..3000);
-            let (weights, values, predicted) = belief(&mut rng, n, k);
+            let (weights, values, mut predicted) = belief(&mut rng, n, k);
+            if case % 4 == 3 {
+                // Spread far wider than there are particles: the sort's path.
+                predicted.iter_mut().for_each(|p| *p *= 1e3);
+            }
             let cell = GROUP * rng.random_range(0.0005..0.004);
-            let dense = groups_in(&mut scratch, &weights, &values, k, &predicted, cell);
-            let mut reference = Groups {
+            let (stats, means, events) = reference(&weights, &values, k, &predicted, cell);
+            let mut spread = Groups {
                 stats: Vec::new(),
                 means: Vec::new(),
-                events: vec![0.0; stride(k)],
-                count: dense.count,
+                events: vec![0.0; row_width(k)],
+                count: 0,
             };
-            sorted(&weights, &values, k, &predicted, cell, &mut reference);
-            assert!(
-                same(&dense.stats, &reference.stats),
-                "case {case} (k = {k}, n = {n}): statistics"
-            );
-            assert!(same(&dense.means, &reference.means), "case {case}: means");
-            assert!(same(&dense.events, &reference.events), "case {case}: events");
+            sorted(&weights, &values, k, &predicted, cell, &mut spread);
+            let groups = groups_in(&mut scratch, &weights, &values, k, &predicted, cell);
+            let dense = groups.stats.len() == spread.stats.len() && case % 4 != 3;
+            dense_cases += usize::from(dense);
+            sorted_cases += usize::from(case % 4 == 3);
+            for (path, g) in [("groups_in", &groups), ("sorted", &spread)] {
+                assert!(
+                    same(&flat(&g.stats, k), &stats),
+                    "case {case} (k = {k}, n = {n}), {path}: statistics"
+                );
+                assert!(same(&g.means, &means), "case {case}, {path}: means");
+                assert!(same(&flat(&g.events, k), &events), "case {case}, {path}: events");
+            }
             let events = predicted.iter().filter(|p| p.is_finite()).count();
-            assert_eq!(dense.count, events, "case {case}: count");
+            assert_eq!(groups.count, events, "case {case}: count");
         }
+        assert!(
+            dense_cases >= 100 && sorted_cases >= 30,
+            "{dense_cases} dense, {sorted_cases} sorted"
+        );
         // The buffers are left all zeros: a second grouping of other data is unaffected.
         let (weights, values, predicted) = belief(&mut rng, 500, 4);
         let again = groups_in(&mut scratch, &weights, &values, 4, &predicted, 0.0005);
