@@ -662,6 +662,13 @@ struct Groups {
     events: Vec<f64>,
     /// How many particles predict an event.
     count: usize,
+    /// `sum_i w_i f(p_i)` over every particle, in index order (`weighted`).
+    weighted: f64,
+}
+
+/// `sum_i w_i f(p_i)` in index order, as `Iterator::sum` adds (from -0).
+fn weighted(weights: &[f64], predicted: &[f64], f: &impl Fn(f64) -> f64) -> f64 {
+    predicted.iter().zip(weights).map(|(&p, &w)| w * f(p)).sum()
 }
 
 /// A thread's buffers for `groups`, kept between candidates (no allocation per candidate).
@@ -678,14 +685,23 @@ thread_local! {
     static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
 }
 
-fn groups(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
+/// `groups_in` in the thread's buffers; `f` as `Groups::weighted` takes it.
+fn groups<F: Fn(f64) -> f64>(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64, f: &F) -> Groups {
     SCRATCH.with(|scratch| match scratch.try_borrow_mut() {
-        Ok(mut scratch) => groups_in(&mut scratch, weights, values, k, predicted, cell),
-        Err(_) => groups_in(&mut Scratch::default(), weights, values, k, predicted, cell),
+        Ok(mut scratch) => groups_in(&mut scratch, weights, values, k, predicted, cell, f),
+        Err(_) => groups_in(&mut Scratch::default(), weights, values, k, predicted, cell, f),
     })
 }
 
-fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f64) -> Groups {
+fn groups_in<F: Fn(f64) -> f64>(
+    scratch: &mut Scratch,
+    weights: &[f64],
+    values: &[f64],
+    k: usize,
+    predicted: &[f64],
+    cell: f64,
+    f: &F,
+) -> Groups {
     let width_of = stride(k);
     let (lo, hi, count) = extent(predicted);
     let mut out = Groups {
@@ -693,8 +709,10 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
         means: Vec::new(),
         events: vec![0.0; row_width(k)],
         count,
+        weighted: 0.0,
     };
     if count == 0 {
+        out.weighted = weighted(weights, predicted, f);
         return out;
     }
     // The first and last cells: a prediction's cell `floor(p / cell)` is monotone in `p`.
@@ -726,8 +744,9 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
             values,
             predicted,
             keys,
+            f,
         };
-        dense.accumulate(k, cells, occupied);
+        out.weighted = dense.accumulate(k, cells, occupied);
         let order = row_order(k);
         let occupied_cells = occupied[..range].iter().filter(|o| **o).count();
         out.means.reserve(occupied_cells);
@@ -752,6 +771,7 @@ fn groups_in(scratch: &mut Scratch, weights: &[f64], values: &[f64], k: usize, p
     }
     // Predictions spread over far more cells than there are particles: sort the keys.
     sorted(weights, values, k, predicted, cell, &mut out);
+    out.weighted = weighted(weights, predicted, f);
     out
 }
 
@@ -793,21 +813,24 @@ fn sorted(weights: &[f64], values: &[f64], k: usize, predicted: &[f64], cell: f6
     }
 }
 
-/// The dense pass of `groups_in`: every particle with an event into its cell, in index order.
-struct Dense<'a> {
+/// The dense pass of `groups_in`: every particle with an event into its cell, in index order,
+/// and `Groups::weighted` over every particle on the way (its adds wait on each other, which the
+/// pass's stores hide).
+struct Dense<'a, F> {
     weights: &'a [f64],
     values: &'a [f64],
     predicted: &'a [f64],
     keys: &'a [i32],
+    f: &'a F,
 }
 
-impl Dense<'_> {
+impl<F: Fn(f64) -> f64> Dense<'_, F> {
     /// Every particle with an event into its cell's row (`row_width(k)` lanes, laid out as
-    /// `Lanes` says), in index order; returns the lanes' `order`. With AVX2 the rows are added
+    /// `Lanes` says), in index order; returns `Groups::weighted`. With AVX2 the rows are added
     /// four lanes to an instruction: the same products and sums in the same order, so the same
     /// bits (the tests `the_dense_pass_gives_the_same_bits_with_and_without_avx2` and
     /// `the_groups_are_the_bits_of_stats_add_cell_by_cell`).
-    fn accumulate(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) {
+    fn accumulate(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         match k {
             1 => self.dispatch::<1, { row_width(1) }>(cells, occupied),
             2 => self.dispatch::<2, { row_width(2) }>(cells, occupied),
@@ -818,7 +841,7 @@ impl Dense<'_> {
         }
     }
 
-    fn dispatch<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
+    fn dispatch<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         const { assert!(K <= LANES_K) };
         #[cfg(target_arch = "x86_64")]
         if avx2() {
@@ -832,12 +855,14 @@ impl Dense<'_> {
 
     /// The pass with `K` and the row's width `W` constants, so that the lanes' loops unroll.
     #[inline(always)]
-    fn accumulate_k<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
+    fn accumulate_k<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         let lanes = const { Lanes::<W>::of(K) };
+        let mut sum = -0.0;
         for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
+            let w = self.weights.get(i).copied().unwrap_or(0.0);
+            sum += w * (self.f)(p);
             if c >= 0 {
                 let c = c as usize;
-                let w = self.weights[i];
                 if let (Some(cell), Some(x)) = (cells.get_mut(c * W..(c + 1) * W), self.values.get(i * K..(i + 1) * K))
                 {
                     let (mut a, mut b) = ([0.0; LANES_K + 3], [0.0; LANES_K + 3]);
@@ -857,35 +882,40 @@ impl Dense<'_> {
                 }
             }
         }
+        sum
     }
 
     /// `accumulate_k` compiled for AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     #[inline(never)]
-    fn accumulate_avx2<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) {
+    fn accumulate_avx2<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         self.accumulate_k::<K, W>(cells, occupied)
     }
 
     /// Any parameter count, with the lanes' tables built at run time.
     #[inline(never)]
-    fn accumulate_any(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) {
+    fn accumulate_any(&self, k: usize, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         let (tables, row) = (LaneTables::of(k), row_width(k));
         let (mut a, mut b) = (vec![0.0; k + 3], vec![0.0; k + 3]);
+        let mut sum = -0.0;
         for (i, (&p, &c)) in self.predicted.iter().zip(self.keys).enumerate() {
+            let w = self.weights.get(i).copied().unwrap_or(0.0);
+            sum += w * (self.f)(p);
             if c >= 0 {
                 let c = c as usize;
                 if let (Some(cell), Some(x)) = (
                     cells.get_mut(c * row..(c + 1) * row),
                     self.values.get(i * k..(i + 1) * k),
                 ) {
-                    tables.add(cell, &mut a, &mut b, self.weights[i], x, p);
+                    tables.add(cell, &mut a, &mut b, w, x, p);
                 }
                 if let Some(o) = occupied.get_mut(c) {
                     *o = true;
                 }
             }
         }
+        sum
     }
 }
 
@@ -929,7 +959,13 @@ impl<'b> Prepared<'b> {
 
     /// The information gain of one candidate (`information_gain`).
     pub fn gain(&self, predicted: &[f64], sensor: &Sensor) -> f64 {
-        gain_prepared(self, predicted, sensor)
+        gain_prepared(self, predicted, sensor, &|_| 0.0).0
+    }
+
+    /// The information gain of one candidate, and `sum_i w_i f(p_i)` over its predictions in
+    /// index order (the bits of `Iterator::sum` over `w * f(p)`), taken in the same pass.
+    pub fn gain_and_weighted(&self, predicted: &[f64], sensor: &Sensor, f: impl Fn(f64) -> f64) -> (f64, f64) {
+        gain_prepared(self, predicted, sensor, &f)
     }
 }
 
@@ -946,7 +982,7 @@ pub fn information_gain(
     Prepared::new(weights, values, k, resolution).gain(predicted, sensor)
 }
 
-fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) -> f64 {
+fn gain_prepared<F: Fn(f64) -> f64>(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor, f: &F) -> (f64, f64) {
     let Prepared {
         weights,
         values,
@@ -964,7 +1000,8 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
         means,
         events,
         count,
-    } = groups(weights, values, k, predicted, GROUP * sigma);
+        weighted,
+    } = groups(weights, values, k, predicted, GROUP * sigma, f);
     // The particles without an event: all of them but those with one.
     let none: Vec<f64> = if count == predicted.len() {
         vec![0.0; row]
@@ -1034,7 +1071,7 @@ fn gain_prepared(prepared: &Prepared<'_>, predicted: &[f64], sensor: &Sensor) ->
         stats_add_scaled(&mut post, m, &events);
         expected += none[w_lane] * entropy(&post);
     }
-    (prior - expected).max(0.0)
+    ((prior - expected).max(0.0), weighted)
 }
 
 /// The exact `O(N^2)` information gain: every particle's prediction is an outcome. Reference only.
@@ -1278,9 +1315,21 @@ mod dense_tests {
                 means: Vec::new(),
                 events: vec![0.0; row_width(k)],
                 count: 0,
+                weighted: 0.0,
             };
             sorted(&weights, &values, k, &predicted, cell, &mut spread);
-            let groups = groups_in(&mut scratch, &weights, &values, k, &predicted, cell);
+            let none = vec![f64::INFINITY; n];
+            let nothing = groups_in(&mut scratch, &weights, &values, k, &none, cell, &|_| 2.0);
+            let all: f64 = weights.iter().map(|w| w * 2.0).sum();
+            assert_eq!(nothing.weighted.to_bits(), all.to_bits(), "case {case}: no event");
+            let f = |p: f64| if p.is_finite() { p - 0.25 } else { 1.5 };
+            let groups = groups_in(&mut scratch, &weights, &values, k, &predicted, cell, &f);
+            let expected: f64 = predicted.iter().zip(&weights).map(|(&p, &w)| w * f(p)).sum();
+            assert_eq!(
+                groups.weighted.to_bits(),
+                expected.to_bits(),
+                "case {case}: the weighted sum"
+            );
             let dense = groups.stats.len() == spread.stats.len() && case % 4 != 3;
             dense_cases += usize::from(dense);
             sorted_cases += usize::from(case % 4 == 3);
@@ -1301,8 +1350,16 @@ mod dense_tests {
         );
         // The buffers are left all zeros: a second grouping of other data is unaffected.
         let (weights, values, predicted) = belief(&mut rng, 500, 4);
-        let again = groups_in(&mut scratch, &weights, &values, 4, &predicted, 0.0005);
-        let fresh = groups_in(&mut Scratch::default(), &weights, &values, 4, &predicted, 0.0005);
+        let again = groups_in(&mut scratch, &weights, &values, 4, &predicted, 0.0005, &|_| 0.0);
+        let fresh = groups_in(
+            &mut Scratch::default(),
+            &weights,
+            &values,
+            4,
+            &predicted,
+            0.0005,
+            &|_| 0.0,
+        );
         assert!(same(&again.stats, &fresh.stats) && same(&again.means, &fresh.means));
     }
 
@@ -1317,16 +1374,18 @@ mod dense_tests {
             return;
         }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
-        fn both<const K: usize, const W: usize>(dense: &Dense<'_>, range: usize) -> (Vec<f64>, Vec<f64>) {
+        fn both<const K: usize, const W: usize>(
+            dense: &Dense<'_, impl Fn(f64) -> f64>,
+            range: usize,
+        ) -> (Vec<f64>, Vec<f64>) {
             let (mut plain, mut avx) = (vec![0.0; range * W], vec![0.0; range * W]);
             let (mut o1, mut o2) = (vec![false; range], vec![false; range]);
-            dense.accumulate_k::<K, W>(&mut plain, &mut o1);
+            let sum = dense.accumulate_k::<K, W>(&mut plain, &mut o1);
             // SAFETY: the CPU has AVX2 (checked above).
             #[allow(unsafe_code)]
-            unsafe {
-                dense.accumulate_avx2::<K, W>(&mut avx, &mut o2)
-            };
+            let sum2 = unsafe { dense.accumulate_avx2::<K, W>(&mut avx, &mut o2) };
             assert_eq!(o1, o2);
+            assert_eq!(sum.to_bits(), sum2.to_bits());
             (plain, avx)
         }
         for case in 0..40 {
@@ -1360,11 +1419,13 @@ mod dense_tests {
                 assert_eq!(*key as i64, cell_of, "case {case}: the cell of {p}");
             }
             let range = 1 + keys.iter().copied().max().unwrap_or(0).max(0) as usize;
+            let f = |p: f64| if p.is_finite() { p } else { 0.5 };
             let dense = Dense {
                 weights: &weights,
                 values: &values,
                 predicted: &predicted,
                 keys: &keys,
+                f: &f,
             };
             let (plain, avx) = match k {
                 1 => both::<1, { row_width(1) }>(&dense, range),

@@ -1297,15 +1297,10 @@ pub fn predict(tree: &TaskTree, belief: &Belief, candidates: &[Motion], executed
         .collect()
 }
 
-/// Expected cost of a candidate before it runs: its transfer (of length `transfer`) plus the
-/// expected travel.
-fn expected_cost(model: CostModel, transfer: f64, c: &Motion, predictions: &[f64], weights: &[f64]) -> f64 {
-    let travel: f64 = predictions
-        .iter()
-        .zip(weights)
-        .map(|(p, w)| w * travelled(*p).unwrap_or(c.max_length))
-        .sum();
-    action_cost(model, transfer, travel, c.speed)
+/// How far a motion goes in a world that predicts `p`: to its event, or all of it.
+#[inline(always)]
+fn travel_of(c: &Motion, p: f64) -> f64 {
+    travelled(p).unwrap_or(c.max_length)
 }
 
 /// One selection step: the information gain over `params` and the expected cost (from `probe`, where the last motion started at `retreat`,
@@ -1375,8 +1370,9 @@ fn score_in(
                     let column = &column[..n];
                     let c = &candidates[a];
                     let sensor = Sensor::of(&tree.probe, c);
-                    let gain = prepared.gain(column, &sensor);
-                    (a, gain, expected_cost(model, transfers[a], c, column, &belief.weights))
+                    // The expected travel taken in the gain's pass over the predictions.
+                    let (gain, travel) = prepared.gain_and_weighted(column, &sensor, |p| travel_of(c, p));
+                    (a, gain, action_cost(model, transfers[a], travel, c.speed))
                 })
                 .collect()
         })
