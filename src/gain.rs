@@ -919,10 +919,15 @@ impl<F: Fn(f64) -> f64> Dense<'_, F> {
     }
 }
 
-/// Whether the CPU has AVX2 (`std` caches the answer).
+/// Whether the kernels compiled for AVX2 run: the CPU has it, and `SEQASUB_BASELINE_KERNELS` is
+/// not set (which runs the baseline x86-64 builds instead, to check that they give the same bits:
+/// `.ci/run` runs the golden runs so). Read once.
 #[cfg(target_arch = "x86_64")]
 pub(crate) fn avx2() -> bool {
-    std::arch::is_x86_feature_detected!("avx2")
+    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVX2.get_or_init(|| {
+        std::arch::is_x86_feature_detected!("avx2") && std::env::var_os("SEQASUB_BASELINE_KERNELS").is_none()
+    })
 }
 
 /// What every candidate of one selection shares: the statistics and entropy of the whole belief.
@@ -1369,7 +1374,7 @@ mod dense_tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn the_dense_pass_gives_the_same_bits_with_and_without_avx2() {
-        if !avx2() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
