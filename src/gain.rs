@@ -335,19 +335,26 @@ impl LaneTables {
     /// Adds a particle (weight `w`, parameters `x`, prediction `p`) to a row; `a` and `b` are
     /// buffers of `k + 3`.
     fn add(&self, row: &mut [f64], a: &mut [f64], b: &mut [f64], w: f64, x: &[f64], p: f64) {
-        let k = x.len();
-        a[0] = w;
-        b[0] = 1.0;
-        for j in 0..k {
-            a[1 + j] = w * x[j];
-            b[1 + j] = x[j];
-        }
-        b[k + 1] = p;
-        b[k + 2] = 0.0;
+        lane_factors(a, b, w, x, p);
         for (v, (&i, &j)) in row.iter_mut().zip(self.ia.iter().zip(&self.ib)) {
             *v += a[i] * b[j];
         }
     }
+}
+
+/// A particle's factors of `Lanes`: `a = [w, w x_0, .., w x_{k-1}]`, `b = [1, x_0, .., x_{k-1}, p,
+/// 0]` (`a` and `b` at least `k + 3` long).
+#[inline(always)]
+fn lane_factors(a: &mut [f64], b: &mut [f64], w: f64, x: &[f64], p: f64) {
+    let k = x.len();
+    a[0] = w;
+    b[0] = 1.0;
+    for j in 0..k {
+        a[1 + j] = w * x[j];
+        b[1 + j] = x[j];
+    }
+    b[k + 1] = p;
+    b[k + 2] = 0.0;
 }
 
 /// The lanes of `Lanes`, into tables of `row_width(k)` (`ib` filled with `k + 2`, the padding's).
@@ -866,13 +873,7 @@ impl<F: Fn(f64) -> f64> Dense<'_, F> {
                 if let (Some(cell), Some(x)) = (cells.get_mut(c * W..(c + 1) * W), self.values.get(i * K..(i + 1) * K))
                 {
                     let (mut a, mut b) = ([0.0; LANES_K + 3], [0.0; LANES_K + 3]);
-                    a[0] = w;
-                    b[0] = 1.0;
-                    for j in 0..K {
-                        a[1 + j] = w * x[j];
-                        b[1 + j] = x[j];
-                    }
-                    b[K + 1] = p;
+                    lane_factors(&mut a, &mut b, w, x, p);
                     for j in 0..W {
                         cell[j] += a[lanes.ia[j]] * b[lanes.ib[j]];
                     }
