@@ -588,14 +588,7 @@ fn floor_f64(x: f64) -> f64 {
 
 /// The least and greatest finite prediction, and how many there are (the events).
 fn extent(predicted: &[f64]) -> (f64, f64, usize) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
-        // compiled with.
-        #[allow(unsafe_code)]
-        return unsafe { extent_avx2(predicted) };
-    }
-    extent_in(predicted)
+    avx2_or_baseline!(extent_avx2(predicted), extent_in(predicted))
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -633,14 +626,10 @@ fn extent_in(predicted: &[f64]) -> (f64, f64, usize) {
 /// unit is 1) and whose low 32 bits are thus `c` in two's complement, for any integer `c` in
 /// `i32` (where a conversion `as i32` would not vectorise).
 fn offsets(predicted: &[f64], cell: f64, min: f64, keys: &mut [i32]) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2() {
-        // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
-        // compiled with.
-        #[allow(unsafe_code)]
-        return unsafe { offsets_avx2(predicted, cell, min, keys) };
-    }
-    offsets_in(predicted, cell, min, keys)
+    avx2_or_baseline!(
+        offsets_avx2(predicted, cell, min, keys),
+        offsets_in(predicted, cell, min, keys)
+    )
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -850,14 +839,10 @@ impl<F: Fn(f64) -> f64> Dense<'_, F> {
 
     fn dispatch<const K: usize, const W: usize>(&self, cells: &mut [f64], occupied: &mut [bool]) -> f64 {
         const { assert!(K <= LANES_K) };
-        #[cfg(target_arch = "x86_64")]
-        if avx2() {
-            // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
-            // compiled with.
-            #[allow(unsafe_code)]
-            return unsafe { self.accumulate_avx2::<K, W>(cells, occupied) };
-        }
-        self.accumulate_k::<K, W>(cells, occupied)
+        avx2_or_baseline!(
+            self.accumulate_avx2::<K, W>(cells, occupied),
+            self.accumulate_k::<K, W>(cells, occupied)
+        )
     }
 
     /// The pass with `K` and the row's width `W` constants, so that the lanes' loops unroll.
@@ -919,6 +904,28 @@ impl<F: Fn(f64) -> f64> Dense<'_, F> {
         sum
     }
 }
+
+/// `$avx2` (a call of a function compiled with `#[target_feature(enable = "avx2")]` and nothing
+/// else) where the kernels built for AVX2 run (`avx2()`), else `$baseline`: the one place that
+/// calls such a function.
+macro_rules! avx2_or_baseline {
+    ($avx2:expr, $baseline:expr) => {{
+        #[cfg(target_arch = "x86_64")]
+        let out = if $crate::gain::avx2() {
+            // SAFETY: the CPU has AVX2 (detected at run time by `avx2()`), the only feature the
+            // called function is compiled with.
+            #[allow(unsafe_code)]
+            let out = unsafe { $avx2 };
+            out
+        } else {
+            $baseline
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let out = $baseline;
+        out
+    }};
+}
+pub(crate) use avx2_or_baseline;
 
 /// Whether the kernels compiled for AVX2 run: the CPU has it, and `SEQASUB_BASELINE_KERNELS` is
 /// not set (which runs the baseline x86-64 builds instead, to check that they give the same bits:

@@ -1154,14 +1154,10 @@ impl UprightBoxes {
     /// A world whose slide needs the general path (a shifted sensor, or a probe resting on its
     /// floor beside the box) gets NaN; returns whether there is one.
     fn slides(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
-        #[cfg(target_arch = "x86_64")]
-        if crate::gain::avx2() {
-            // SAFETY: the CPU has AVX2 (detected at run time), the only feature the function is
-            // compiled with.
-            #[allow(unsafe_code)]
-            return unsafe { self.slides_avx2(first, radius, s, moving, out) };
-        }
-        self.slides_in(first, radius, s, moving, out)
+        crate::gain::avx2_or_baseline!(
+            self.slides_avx2(first, radius, s, moving, out),
+            self.slides_in(first, radius, s, moving, out)
+        )
     }
 
     /// `slides` compiled for AVX2: the same operations, four worlds to an instruction.
