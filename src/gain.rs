@@ -23,6 +23,7 @@
 //! nats and 1.2 %); a gain of a few hundredths of a nat may be off by most of itself.
 
 use crate::belief::gaussian_entropy;
+use crate::dispatch::avx2_or_baseline;
 use nalgebra::DMatrix;
 use std::borrow::Cow;
 
@@ -903,39 +904,6 @@ impl<F: Fn(f64) -> f64> Dense<'_, F> {
         }
         sum
     }
-}
-
-/// `$avx2` (a call of a function compiled with `#[target_feature(enable = "avx2")]` and nothing
-/// else) where the kernels built for AVX2 run (`avx2()`), else `$baseline`: the one place that
-/// calls such a function.
-macro_rules! avx2_or_baseline {
-    ($avx2:expr, $baseline:expr) => {{
-        #[cfg(target_arch = "x86_64")]
-        let out = if $crate::gain::avx2() {
-            // SAFETY: the CPU has AVX2 (detected at run time by `avx2()`), the only feature the
-            // called function is compiled with.
-            #[allow(unsafe_code)]
-            let out = unsafe { $avx2 };
-            out
-        } else {
-            $baseline
-        };
-        #[cfg(not(target_arch = "x86_64"))]
-        let out = $baseline;
-        out
-    }};
-}
-pub(crate) use avx2_or_baseline;
-
-/// Whether the kernels compiled for AVX2 run: the CPU has it, and `SEQASUB_BASELINE_KERNELS` is
-/// not set (which runs the baseline x86-64 builds instead, to check that they give the same bits:
-/// `.ci/run` runs the golden runs so). Read once.
-#[cfg(target_arch = "x86_64")]
-pub(crate) fn avx2() -> bool {
-    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *AVX2.get_or_init(|| {
-        std::arch::is_x86_feature_detected!("avx2") && std::env::var_os("SEQASUB_BASELINE_KERNELS").is_none()
-    })
 }
 
 /// What every candidate of one selection shares: the statistics and entropy of the whole belief.

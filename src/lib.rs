@@ -64,6 +64,7 @@
 pub mod backend;
 #[allow(missing_docs)] // internal: reached only through the hidden `kernels`
 mod belief;
+mod dispatch;
 /// Experiments: many simulated runs of one file under several policies, their CSV rows, summary
 /// and SVG figures (`seqasub experiment`, and `seqasub.experiment` in Python). Public for those
 /// two front ends; not a stable API.

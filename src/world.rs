@@ -1154,7 +1154,7 @@ impl UprightBoxes {
     /// A world whose slide needs the general path (a shifted sensor, or a probe resting on its
     /// floor beside the box) gets NaN; returns whether there is one.
     fn slides(&self, first: usize, radius: f64, s: &Segment, moving: bool, out: &mut [f64]) -> bool {
-        crate::gain::avx2_or_baseline!(
+        crate::dispatch::avx2_or_baseline!(
             self.slides_avx2(first, radius, s, moving, out),
             self.slides_in(first, radius, s, moving, out)
         )
