@@ -199,6 +199,30 @@ impl Belief {
         let mean = self.mean();
         let k = params.len();
         let mut c = DMatrix::zeros(k, k);
+        let done = match k {
+            1 => self.lower_sums::<1>(params, &mean, &mut c),
+            2 => self.lower_sums::<2>(params, &mean, &mut c),
+            3 => self.lower_sums::<3>(params, &mean, &mut c),
+            4 => self.lower_sums::<4>(params, &mean, &mut c),
+            5 => self.lower_sums::<5>(params, &mean, &mut c),
+            6 => self.lower_sums::<6>(params, &mean, &mut c),
+            _ => false,
+        };
+        if !done {
+            self.lower_sums_any(params, &mean, &mut c);
+        }
+        for a in 0..k {
+            for b in 0..a {
+                c[(b, a)] = c[(a, b)];
+            }
+        }
+        c
+    }
+
+    /// The lower triangle of `covariance`'s sums, added into `c`: each entry `sum_i (w_i d_a) d_b`
+    /// in particle order.
+    fn lower_sums_any(&self, params: &[usize], mean: &[f64], c: &mut DMatrix<f64>) {
+        let k = params.len();
         for (i, w) in self.weights.iter().enumerate() {
             let p = self.particle(i);
             for a in 0..k {
@@ -208,12 +232,39 @@ impl Belief {
                 }
             }
         }
-        for a in 0..k {
-            for b in 0..a {
-                c[(b, a)] = c[(a, b)];
+    }
+
+    /// The lower triangle of `covariance`'s sums with the parameter count `K` a constant, kept in
+    /// registers: each entry `sum_i (w_i d_a) d_b` in particle order, as the loop over any count
+    /// adds it (`d` the particle's deviation from the mean, taken once). False (and `c` untouched)
+    /// when a parameter index is out of range.
+    #[inline(always)]
+    fn lower_sums<const K: usize>(&self, params: &[usize], mean: &[f64], c: &mut DMatrix<f64>) -> bool {
+        let Ok(params) = <&[usize; K]>::try_from(params) else {
+            return false;
+        };
+        if params.iter().any(|&p| p >= self.dim || p >= mean.len()) {
+            return false;
+        }
+        let mut sums = [[0.0; K]; K];
+        for (i, w) in self.weights.iter().enumerate() {
+            let p = self.particle(i);
+            let mut d = [0.0; K];
+            for a in 0..K {
+                d[a] = p[params[a]] - mean[params[a]];
+            }
+            for a in 0..K {
+                for b in 0..=a {
+                    sums[a][b] += w * d[a] * d[b];
+                }
             }
         }
-        c
+        for a in 0..K {
+            for b in 0..=a {
+                c[(a, b)] = sums[a][b];
+            }
+        }
+        true
     }
 
     pub fn std(&self) -> Vec<f64> {
@@ -288,4 +339,48 @@ pub fn gaussian_entropy(cov: &DMatrix<f64>, resolution: &[f64]) -> f64 {
 /// deviation. The one place the formula lives (the experiment's uncertainty reduction uses it too).
 pub fn resolution(tree: &TaskTree) -> Vec<f64> {
     tree.params.iter().map(|p| p.std * RESOLUTION_FRACTION).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// The covariance with the parameter count a constant is the bits of the loop over any
+    /// count, for every count and for parameter lists in any order, with repeats.
+    #[test]
+    fn the_unrolled_covariance_is_the_bits_of_the_loop() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(34);
+        for case in 0..120 {
+            let dim = 1 + case % 8;
+            let n = rng.random_range(1..400);
+            let weights: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+            let belief = Belief {
+                dim,
+                particles: (0..n * dim).map(|_| rng.random_range(-3.0..3.0)).collect(),
+                log_weights: weights.iter().map(|w| w.ln()).collect(),
+                weights,
+                bounds: vec![None; dim],
+                resolution: vec![1e-3; dim],
+                uniform: vec![false; dim],
+            };
+            let k = 1 + rng.random_range(0..dim.min(7));
+            let params: Vec<usize> = (0..k).map(|_| rng.random_range(0..dim)).collect();
+            let mean = belief.mean();
+            let mut expected = DMatrix::zeros(k, k);
+            belief.lower_sums_any(&params, &mean, &mut expected);
+            for a in 0..k {
+                for b in 0..a {
+                    expected[(b, a)] = expected[(a, b)];
+                }
+            }
+            let got = belief.covariance(&params);
+            let bits = |m: &DMatrix<f64>| m.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&got),
+                bits(&expected),
+                "case {case} (dim {dim}, params {params:?})"
+            );
+        }
+    }
 }

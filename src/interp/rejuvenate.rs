@@ -113,17 +113,21 @@ impl Posterior<'_> {
             return f64::NEG_INFINITY;
         }
         // -1/2 d^T P d without allocating (one call per Metropolis proposal), the precision read
-        // row by row from a flat copy.
-        let n = x.len();
-        let mut quadratic = 0.0;
-        for (a, row_of) in self.prior_precision.chunks_exact(n.max(1)).enumerate().take(n) {
-            let da = x[a] - self.prior_mean[a];
-            let mut row = 0.0;
-            for (b, p) in row_of.iter().enumerate() {
-                row += p * (x[b] - self.prior_mean[b]);
-            }
-            quadratic += da * row;
+        // row by row from a flat copy; with the parameter count a constant for the common counts,
+        // so that the loops unroll (the same operations in the same order).
+        let (p, m) = (&self.prior_precision[..], self.prior_mean);
+        let quadratic = match x.len() {
+            1 => quadratic_k::<1>(p, m, x),
+            2 => quadratic_k::<2>(p, m, x),
+            3 => quadratic_k::<3>(p, m, x),
+            4 => quadratic_k::<4>(p, m, x),
+            5 => quadratic_k::<5>(p, m, x),
+            6 => quadratic_k::<6>(p, m, x),
+            7 => quadratic_k::<7>(p, m, x),
+            8 => quadratic_k::<8>(p, m, x),
+            _ => None,
         }
+        .unwrap_or_else(|| quadratic_any(p, m, x));
         -0.5 * quadratic
     }
 
@@ -174,6 +178,45 @@ impl Posterior<'_> {
             prior
         }
     }
+}
+
+/// `d^T P d` for `d = x - mean`, `P` row-major in `precision`: each row's sum `sum_b P_ab d_b` in
+/// order, then `sum_a d_a row_a` in order.
+fn quadratic_any(precision: &[f64], mean: &[f64], x: &[f64]) -> f64 {
+    let n = x.len();
+    let mut quadratic = 0.0;
+    for (a, row_of) in precision.chunks_exact(n.max(1)).enumerate().take(n) {
+        let da = x[a] - mean[a];
+        let mut row = 0.0;
+        for (b, p) in row_of.iter().enumerate() {
+            row += p * (x[b] - mean[b]);
+        }
+        quadratic += da * row;
+    }
+    quadratic
+}
+
+/// `quadratic_any` with the parameter count `D` a constant: the same operations in the same
+/// order. `None` when the slices are not `D` long (and `D x D`).
+#[inline(always)]
+fn quadratic_k<const D: usize>(precision: &[f64], mean: &[f64], x: &[f64]) -> Option<f64> {
+    let x: &[f64; D] = x.try_into().ok()?;
+    let mean: &[f64; D] = mean.try_into().ok()?;
+    let (rows, rest) = precision.as_chunks::<D>();
+    let rows: &[[f64; D]; D] = rows.try_into().ok()?;
+    if !rest.is_empty() {
+        return None;
+    }
+    let mut quadratic = 0.0;
+    for a in 0..D {
+        let da = x[a] - mean[a];
+        let mut row = 0.0;
+        for b in 0..D {
+            row += rows[a][b] * (x[b] - mean[b]);
+        }
+        quadratic += da * row;
+    }
+    Some(quadratic)
 }
 
 impl Interpreter<'_, '_> {
@@ -846,6 +889,39 @@ fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+
+    /// The prior's quadratic form with the parameter count a constant is the bits of the loop
+    /// over any count, for every count it is compiled for; slices of the wrong length fall back.
+    #[test]
+    fn the_unrolled_quadratic_form_is_the_bits_of_the_loop() {
+        use rand::RngExt;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+        for case in 0..800 {
+            let d = 1 + case % 8;
+            let x: Vec<f64> = (0..d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let mean: Vec<f64> = (0..d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let precision: Vec<f64> = (0..d * d).map(|_| rng.random_range(-50.0..50.0)).collect();
+            let expected = quadratic_any(&precision, &mean, &x);
+            let unrolled = match d {
+                1 => quadratic_k::<1>(&precision, &mean, &x),
+                2 => quadratic_k::<2>(&precision, &mean, &x),
+                3 => quadratic_k::<3>(&precision, &mean, &x),
+                4 => quadratic_k::<4>(&precision, &mean, &x),
+                5 => quadratic_k::<5>(&precision, &mean, &x),
+                6 => quadratic_k::<6>(&precision, &mean, &x),
+                7 => quadratic_k::<7>(&precision, &mean, &x),
+                _ => quadratic_k::<8>(&precision, &mean, &x),
+            };
+            assert_eq!(
+                unrolled.map(f64::to_bits),
+                Some(expected.to_bits()),
+                "case {case} (d = {d})"
+            );
+        }
+        assert_eq!(quadratic_k::<2>(&[1.0; 4], &[0.0; 3], &[1.0; 2]), None);
+        assert_eq!(quadratic_k::<2>(&[1.0; 5], &[0.0; 2], &[1.0; 2]), None);
+        assert_eq!(quadratic_k::<2>(&[1.0; 4], &[0.0; 2], &[1.0; 2]), Some(4.0));
+    }
 
     /// The search of `largest_step` against the plain bisection it replaces: the same power, to
     /// the bit, on sets with equal and with unequal weights and observations of every strength,
