@@ -180,6 +180,112 @@ impl Posterior<'_> {
     }
 }
 
+/// `out = centre + width L z` for a lower-triangular `L`, row-major in `l`: each row's sum
+/// `sum_{b <= a} L_ab z_b` in order from -0 (as `Iterator::sum` adds), with the parameter count a
+/// constant for the common counts.
+fn propose(l: &[f64], centre: &[f64], width: f64, z: &[f64], out: &mut [f64]) {
+    let done = match out.len() {
+        1 => propose_k::<1>(l, centre, width, z, out),
+        2 => propose_k::<2>(l, centre, width, z, out),
+        3 => propose_k::<3>(l, centre, width, z, out),
+        4 => propose_k::<4>(l, centre, width, z, out),
+        5 => propose_k::<5>(l, centre, width, z, out),
+        6 => propose_k::<6>(l, centre, width, z, out),
+        7 => propose_k::<7>(l, centre, width, z, out),
+        8 => propose_k::<8>(l, centre, width, z, out),
+        _ => false,
+    };
+    if !done {
+        propose_any(l, centre, width, z, out);
+    }
+}
+
+fn propose_any(l: &[f64], centre: &[f64], width: f64, z: &[f64], out: &mut [f64]) {
+    let d = out.len();
+    for a in 0..d {
+        out[a] = centre[a] + width * (0..=a).map(|b| l[a * d + b] * z[b]).sum::<f64>();
+    }
+}
+
+/// `propose_any` with the parameter count `D` a constant; false (and `out` untouched) when the
+/// slices are not `D` (and `D x D`) long.
+#[inline(always)]
+fn propose_k<const D: usize>(l: &[f64], centre: &[f64], width: f64, z: &[f64], out: &mut [f64]) -> bool {
+    let (Ok(centre), Ok(z), Ok(out)) = (
+        <&[f64; D]>::try_from(centre),
+        <&[f64; D]>::try_from(z),
+        <&mut [f64; D]>::try_from(out),
+    ) else {
+        return false;
+    };
+    let (rows, rest) = l.as_chunks::<D>();
+    let Ok(rows) = <&[[f64; D]; D]>::try_from(rows) else {
+        return false;
+    };
+    if !rest.is_empty() {
+        return false;
+    }
+    for a in 0..D {
+        let mut sum = -0.0;
+        for b in 0..=a {
+            sum += rows[a][b] * z[b];
+        }
+        out[a] = centre[a] + width * sum;
+    }
+    true
+}
+
+/// `sum_a r_a^2` for `r = M (x - mean)`, `M` lower-triangular and row-major in `m`: each `r_a`
+/// summed over `b <= a` in order, then the squares in order, with the parameter count a constant
+/// for the common counts.
+fn triangular_norm(m: &[f64], mean: &[f64], x: &[f64]) -> f64 {
+    match x.len() {
+        1 => triangular_norm_k::<1>(m, mean, x),
+        2 => triangular_norm_k::<2>(m, mean, x),
+        3 => triangular_norm_k::<3>(m, mean, x),
+        4 => triangular_norm_k::<4>(m, mean, x),
+        5 => triangular_norm_k::<5>(m, mean, x),
+        6 => triangular_norm_k::<6>(m, mean, x),
+        7 => triangular_norm_k::<7>(m, mean, x),
+        8 => triangular_norm_k::<8>(m, mean, x),
+        _ => None,
+    }
+    .unwrap_or_else(|| triangular_norm_any(m, mean, x))
+}
+
+fn triangular_norm_any(m: &[f64], mean: &[f64], x: &[f64]) -> f64 {
+    let d = x.len();
+    let mut q = 0.0;
+    for a in 0..d {
+        let mut r = 0.0;
+        for b in 0..=a {
+            r += m[a * d + b] * (x[b] - mean[b]);
+        }
+        q += r * r;
+    }
+    q
+}
+
+#[inline(always)]
+fn triangular_norm_k<const D: usize>(m: &[f64], mean: &[f64], x: &[f64]) -> Option<f64> {
+    let x: &[f64; D] = x.try_into().ok()?;
+    let mean: &[f64; D] = mean.try_into().ok()?;
+    let (rows, rest) = m.as_chunks::<D>();
+    let rows: &[[f64; D]; D] = rows.try_into().ok()?;
+    if !rest.is_empty() {
+        return None;
+    }
+    let mut q = 0.0;
+    for a in 0..D {
+        let mut r = 0.0;
+        for b in 0..=a {
+            r += rows[a][b] * (x[b] - mean[b]);
+        }
+        q += r * r;
+    }
+    Some(q)
+}
+
 /// `d^T P d` for `d = x - mean`, `P` row-major in `precision`: each row's sum `sum_b P_ab d_b` in
 /// order, then `sum_a d_a row_a` in order.
 fn quadratic_any(precision: &[f64], mean: &[f64], x: &[f64]) -> f64 {
@@ -633,16 +739,9 @@ impl Interpreter<'_, '_> {
         }
         use rayon::prelude::*;
         // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
+        let l_inv_flat: Vec<f64> = (0..d * d).map(|i| l_inv[(i / d, i % d)]).collect();
         let log_fit = |x: &[f64]| -> f64 {
-            let mut q = 0.0;
-            for a in 0..d {
-                let mut r = 0.0;
-                for b in 0..=a {
-                    r += l_inv[(a, b)] * (x[b] - fit_mean[b]);
-                }
-                q += r * r;
-            }
-            -0.5 * q / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
+            -0.5 * triangular_norm(&l_inv_flat, &fit_mean, x) / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
         };
         let mut current: Vec<(f64, f64)> = {
             let posterior = self.posterior();
@@ -692,9 +791,7 @@ impl Interpreter<'_, '_> {
                                 (x, scale)
                             };
                             let proposal = &mut proposal[..d];
-                            for a in 0..d {
-                                proposal[a] = centre[a] + width * (0..=a).map(|b| l[a * d + b] * z[b]).sum::<f64>();
-                            }
+                            propose(l, centre, width, z, proposal);
                             let u: f64 = rng.random();
                             let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
                             let fit = log_fit(proposal);
@@ -889,6 +986,40 @@ fn distinct_particles(parents: &[usize], moved: &[bool]) -> usize {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+
+    /// The proposal `centre + width L z` and the fit's norm with the parameter count a constant
+    /// are the bits of the loops over any count (negative zeros included).
+    #[test]
+    fn the_unrolled_proposal_and_fit_are_the_bits_of_the_loops() {
+        use rand::RngExt;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(55);
+        for case in 0..800 {
+            let d = 1 + case % 9;
+            let mut l: Vec<f64> = (0..d * d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            if case % 7 == 0 {
+                // A row of zeros and a negative zero: the sums' signs of zero must agree too.
+                l[..d].iter_mut().for_each(|v| *v = -0.0);
+            }
+            let centre: Vec<f64> = (0..d).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let z: Vec<f64> = (0..d).map(|_| rng.random_range(-3.0..3.0)).collect();
+            let width = rng.random_range(0.01..2.0);
+            let (mut fast, mut plain) = (vec![0.0; d], vec![0.0; d]);
+            propose(&l, &centre, width, &z, &mut fast);
+            propose_any(&l, &centre, width, &z, &mut plain);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fast), bits(&plain), "case {case} (d = {d}): proposal");
+            let x: Vec<f64> = (0..d).map(|_| rng.random_range(-1.0..1.0)).collect();
+            assert_eq!(
+                triangular_norm(&l, &centre, &x).to_bits(),
+                triangular_norm_any(&l, &centre, &x).to_bits(),
+                "case {case} (d = {d}): norm"
+            );
+        }
+        let mut out = [7.0; 2];
+        assert!(!propose_k::<2>(&[1.0; 3], &[0.0; 2], 1.0, &[1.0; 2], &mut out));
+        assert_eq!(out, [7.0; 2]);
+        assert_eq!(triangular_norm_k::<2>(&[1.0; 4], &[0.0; 3], &[1.0; 2]), None);
+    }
 
     /// The prior's quadratic form with the parameter count a constant is the bits of the loop
     /// over any count, for every count it is compiled for; slices of the wrong length fall back.
