@@ -104,31 +104,22 @@ pub(super) struct Posterior<'a> {
 impl Posterior<'_> {
     /// Log prior density (up to a constant); minus infinity outside the bounds.
     fn log_prior(&self, x: &[f64]) -> f64 {
-        let inside = self
-            .bounds
-            .iter()
-            .zip(x)
-            .all(|(b, v)| b.is_none_or(|(lo, hi)| *v >= lo && *v <= hi));
-        if !inside {
-            return f64::NEG_INFINITY;
-        }
         // -1/2 d^T P d without allocating (one call per Metropolis proposal), the precision read
         // row by row from a flat copy; with the parameter count a constant for the common counts,
         // so that the loops unroll (the same operations in the same order).
-        let (p, m) = (&self.prior_precision[..], self.prior_mean);
-        let quadratic = match x.len() {
-            1 => quadratic_k::<1>(p, m, x),
-            2 => quadratic_k::<2>(p, m, x),
-            3 => quadratic_k::<3>(p, m, x),
-            4 => quadratic_k::<4>(p, m, x),
-            5 => quadratic_k::<5>(p, m, x),
-            6 => quadratic_k::<6>(p, m, x),
-            7 => quadratic_k::<7>(p, m, x),
-            8 => quadratic_k::<8>(p, m, x),
+        let (p, m, bounds) = (&self.prior_precision[..], self.prior_mean, self.bounds);
+        match x.len() {
+            1 => log_prior_k::<1>(p, m, bounds, x),
+            2 => log_prior_k::<2>(p, m, bounds, x),
+            3 => log_prior_k::<3>(p, m, bounds, x),
+            4 => log_prior_k::<4>(p, m, bounds, x),
+            5 => log_prior_k::<5>(p, m, bounds, x),
+            6 => log_prior_k::<6>(p, m, bounds, x),
+            7 => log_prior_k::<7>(p, m, bounds, x),
+            8 => log_prior_k::<8>(p, m, bounds, x),
             _ => None,
         }
-        .unwrap_or_else(|| quadratic_any(p, m, x));
-        -0.5 * quadratic
+        .unwrap_or_else(|| log_prior_any(p, m, bounds, x))
     }
 
     /// The exponent of step `k` of the history.
@@ -284,6 +275,40 @@ fn triangular_norm_k<const D: usize>(m: &[f64], mean: &[f64], x: &[f64]) -> Opti
         q += r * r;
     }
     Some(q)
+}
+
+/// The prior's log density up to a constant, `-1/2 (x - mean)^T P (x - mean)`, or minus infinity
+/// outside the bounds.
+fn log_prior_any(precision: &[f64], mean: &[f64], bounds: &[Option<(f64, f64)>], x: &[f64]) -> f64 {
+    let inside = bounds
+        .iter()
+        .zip(x)
+        .all(|(b, v)| b.is_none_or(|(lo, hi)| *v >= lo && *v <= hi));
+    if !inside {
+        return f64::NEG_INFINITY;
+    }
+    -0.5 * quadratic_any(precision, mean, x)
+}
+
+/// `log_prior_any` with the parameter count `D` a constant; `None` when the slices are not `D`
+/// (and `D x D`) long.
+#[inline(always)]
+fn log_prior_k<const D: usize>(
+    precision: &[f64],
+    mean: &[f64],
+    bounds: &[Option<(f64, f64)>],
+    x: &[f64],
+) -> Option<f64> {
+    let bounds: &[Option<(f64, f64)>; D] = bounds.try_into().ok()?;
+    let v: &[f64; D] = x.try_into().ok()?;
+    for a in 0..D {
+        if let Some((lo, hi)) = bounds[a]
+            && !(v[a] >= lo && v[a] <= hi)
+        {
+            return Some(f64::NEG_INFINITY);
+        }
+    }
+    Some(-0.5 * quadratic_k::<D>(precision, mean, x)?)
 }
 
 /// `d^T P d` for `d = x - mean`, `P` row-major in `precision`: each row's sum `sum_b P_ab d_b` in
@@ -1047,6 +1072,42 @@ mod tests {
                 unrolled.map(f64::to_bits),
                 Some(expected.to_bits()),
                 "case {case} (d = {d})"
+            );
+        }
+        for case in 0..800 {
+            let d = 1 + case % 8;
+            let x: Vec<f64> = (0..d)
+                .map(|a| {
+                    if case % 13 == 0 && a == 0 {
+                        f64::NAN
+                    } else {
+                        rng.random_range(-2.0..2.0)
+                    }
+                })
+                .collect();
+            let mean: Vec<f64> = (0..d).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let precision: Vec<f64> = (0..d * d).map(|_| rng.random_range(-50.0..50.0)).collect();
+            let bounds: Vec<Option<(f64, f64)>> = (0..d)
+                .map(|_| {
+                    let lo = rng.random_range(-3.0..1.0);
+                    (rng.random_range(0.0..1.0) < 0.6).then_some((lo, lo + rng.random_range(0.5..3.0)))
+                })
+                .collect();
+            let expected = log_prior_any(&precision, &mean, &bounds, &x);
+            let unrolled = match d {
+                1 => log_prior_k::<1>(&precision, &mean, &bounds, &x),
+                2 => log_prior_k::<2>(&precision, &mean, &bounds, &x),
+                3 => log_prior_k::<3>(&precision, &mean, &bounds, &x),
+                4 => log_prior_k::<4>(&precision, &mean, &bounds, &x),
+                5 => log_prior_k::<5>(&precision, &mean, &bounds, &x),
+                6 => log_prior_k::<6>(&precision, &mean, &bounds, &x),
+                7 => log_prior_k::<7>(&precision, &mean, &bounds, &x),
+                _ => log_prior_k::<8>(&precision, &mean, &bounds, &x),
+            };
+            assert_eq!(
+                unrolled.map(f64::to_bits),
+                Some(expected.to_bits()),
+                "case {case}: log prior"
             );
         }
         assert_eq!(quadratic_k::<2>(&[1.0; 4], &[0.0; 3], &[1.0; 2]), None);
