@@ -171,6 +171,16 @@ impl Posterior<'_> {
     }
 }
 
+/// A row-major `D x D` matrix as rows, or `None` when `m` is not `D * D` long.
+#[inline(always)]
+fn square<const D: usize>(m: &[f64]) -> Option<&[[f64; D]; D]> {
+    let (rows, rest) = m.as_chunks::<D>();
+    if !rest.is_empty() {
+        return None;
+    }
+    rows.try_into().ok()
+}
+
 /// `out = centre + width L z` for a lower-triangular `L`, row-major in `l`: each row's sum
 /// `sum_{b <= a} L_ab z_b` in order from -0 (as `Iterator::sum` adds), with the parameter count a
 /// constant for the common counts.
@@ -209,13 +219,9 @@ fn propose_k<const D: usize>(l: &[f64], centre: &[f64], width: f64, z: &[f64], o
     ) else {
         return false;
     };
-    let (rows, rest) = l.as_chunks::<D>();
-    let Ok(rows) = <&[[f64; D]; D]>::try_from(rows) else {
+    let Some(rows) = square::<D>(l) else {
         return false;
     };
-    if !rest.is_empty() {
-        return false;
-    }
     for a in 0..D {
         let mut sum = -0.0;
         for b in 0..=a {
@@ -257,15 +263,13 @@ fn triangular_norm_any(m: &[f64], mean: &[f64], x: &[f64]) -> f64 {
     q
 }
 
+/// `triangular_norm_any` with the parameter count `D` a constant; `None` when the slices are not
+/// `D` (and `D x D`) long.
 #[inline(always)]
 fn triangular_norm_k<const D: usize>(m: &[f64], mean: &[f64], x: &[f64]) -> Option<f64> {
     let x: &[f64; D] = x.try_into().ok()?;
     let mean: &[f64; D] = mean.try_into().ok()?;
-    let (rows, rest) = m.as_chunks::<D>();
-    let rows: &[[f64; D]; D] = rows.try_into().ok()?;
-    if !rest.is_empty() {
-        return None;
-    }
+    let rows = square::<D>(m)?;
     let mut q = 0.0;
     for a in 0..D {
         let mut r = 0.0;
@@ -333,11 +337,7 @@ fn quadratic_any(precision: &[f64], mean: &[f64], x: &[f64]) -> f64 {
 fn quadratic_k<const D: usize>(precision: &[f64], mean: &[f64], x: &[f64]) -> Option<f64> {
     let x: &[f64; D] = x.try_into().ok()?;
     let mean: &[f64; D] = mean.try_into().ok()?;
-    let (rows, rest) = precision.as_chunks::<D>();
-    let rows: &[[f64; D]; D] = rows.try_into().ok()?;
-    if !rest.is_empty() {
-        return None;
-    }
+    let rows = square::<D>(precision)?;
     let mut quadratic = 0.0;
     for a in 0..D {
         let da = x[a] - mean[a];
