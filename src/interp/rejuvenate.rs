@@ -171,6 +171,12 @@ impl Posterior<'_> {
     }
 }
 
+/// A matrix's entries row by row (the flat layout the unrolled functions read).
+fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+    let columns = m.ncols();
+    (0..m.len()).map(|i| m[(i / columns, i % columns)]).collect()
+}
+
 /// A row-major `D x D` matrix as rows, or `None` when `m` is not `D * D` long.
 #[inline(always)]
 fn square<const D: usize>(m: &[f64]) -> Option<&[[f64; D]; D]> {
@@ -360,11 +366,7 @@ impl Interpreter<'_, '_> {
             temper_from: a.temper_from,
             temper_last: a.temper_last,
             prior_mean: &a.prior_mean,
-            prior_precision: {
-                let p = &a.prior_precision;
-                let d = p.nrows();
-                (0..d * d).map(|i| p[(i / d, i % d)]).collect()
-            },
+            prior_precision: row_major(&a.prior_precision),
             bounds: &a.belief.bounds,
         }
     }
@@ -744,7 +746,7 @@ impl Interpreter<'_, '_> {
         }
         let l: DMatrix<f64> = cholesky(&cov);
         let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
-        let l_flat: Vec<f64> = (0..d * d).map(|i| l[(i / d, i % d)]).collect();
+        let l_flat = row_major(&l);
         // The moves need every particle's predictions of the history to the horizon; steps past it
         // (while re-filtering) would go stale as particles move.
         let horizon = self.assimilation.horizon;
@@ -764,7 +766,7 @@ impl Interpreter<'_, '_> {
         }
         use rayon::prelude::*;
         // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
-        let l_inv_flat: Vec<f64> = (0..d * d).map(|i| l_inv[(i / d, i % d)]).collect();
+        let l_inv_flat = row_major(&l_inv);
         let log_fit = |x: &[f64]| -> f64 {
             -0.5 * triangular_norm(&l_inv_flat, &fit_mean, x) / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
         };
