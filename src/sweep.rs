@@ -196,6 +196,17 @@ impl SweepMesh {
     /// heap).
     fn cast_with<const S: usize>(&self, o: [f64; 3], d: [f64; 3], radius: f64, max: f64) -> Option<f64> {
         let ray = Ray::new(o, d, radius);
+        if ray.any_parallel {
+            self.traverse::<S, true>(&ray, radius, max)
+        } else {
+            self.traverse::<S, false>(&ray, radius, max)
+        }
+    }
+
+    /// `cast_with` for a ray whose box tests take the build `P` (see [`Ray`]).
+    #[inline(always)]
+    fn traverse<const S: usize, const P: bool>(&self, ray: &Ray, radius: f64, max: f64) -> Option<f64> {
+        let (o, d) = (ray.o, ray.d);
         let mut best = max;
         let mut found = false;
         let mut stack = [(Child { first: 0, count: 0 }, 0.0f64); S];
@@ -203,7 +214,9 @@ impl SweepMesh {
         let mut spill = Vec::new();
         let mut wait = [(0usize, 0.0f64); WAIT];
         let mut waiting = 0usize;
-        let mut next = ray.enter(self.low, self.high, best).map(|enter| (self.root, enter));
+        let mut next = ray
+            .enter::<P>(self.low, self.high, best)
+            .map(|enter| (self.root, enter));
         loop {
             let (child, enter) = match next.take() {
                 Some(item) => item,
@@ -227,11 +240,11 @@ impl SweepMesh {
                 let Some(node) = self.nodes.get(child.first as usize) else {
                     continue;
                 };
-                let [ta, tb] = ray.enter_both(node, best);
+                let [ta, tb] = ray.enter_both::<P>(node, best);
                 // The nearer child next, the other on the stack, so that `best` prunes it.
                 // On a tie (coplanar faces, whose boxes the ray enters together) the child more
                 // likely to hold the touch (`nearer_first`).
-                let (near, far) = if ta < tb || (ta == tb && ray.nearer_first(node)) {
+                let (near, far) = if ta < tb || (ta == tb && ray.nearer_first::<P>(node)) {
                     ((node.child[0], ta), (node.child[1], tb))
                 } else {
                     ((node.child[1], tb), (node.child[0], ta))
@@ -251,7 +264,7 @@ impl SweepMesh {
             }
             let (first, count) = (child.first as usize, child.count as usize);
             for (index, tri) in self.tris.iter().enumerate().skip(first).take(count) {
-                let Some(enter) = ray.enter(tri.low, tri.high, best) else {
+                let Some(enter) = ray.enter::<P>(tri.low, tri.high, best) else {
                     continue;
                 };
                 let before = if found { best - 1e-12 } else { best };
@@ -404,19 +417,25 @@ fn bounds(tris: &[Tri], order: &[u32]) -> ([f64; 3], [f64; 3]) {
     (low, high)
 }
 
-/// A ray and the ball's radius, with what the box tests need precomputed: for each axis the side of
-/// a box the ray enters by (`near`, 0 for the low side, 1 for the high), and where those sides are
-/// for the ball's centre (the ray's origin moved by the radius, so that the boxes need not grow).
+/// A ray and the ball's radius, with what the box tests need precomputed: where the sides of a
+/// box are for the ball's centre (the ray's origin moved by the radius, so that the boxes need not
+/// grow).
+///
+/// The box tests come in two builds, chosen once per cast: `P = false` for a ray that moves along
+/// every axis, with no branch (of the two sides of a slab the ray meets the nearer first, so the
+/// entry is the lesser of the two distances and the exit the greater: the same numbers as picking
+/// the entry side by `near`); `P = true` for a ray parallel to some axis, which tests that slab by
+/// position instead.
 struct Ray {
     o: [f64; 3],
     d: [f64; 3],
     inv: [f64; 3],
-    near: [usize; 3],
-    /// The origin, less the radius towards the entry side and more towards the exit side.
-    enter_from: [f64; 3],
-    exit_from: [f64; 3],
-    /// The axes the ray does not move along (or so little that `1 / d` overflows), by the same
-    /// shifted origins: the ray is in the slab when `enter_from >= low` and `exit_from <= high`.
+    /// The origin moved by the radius towards a box's low sides (`o + r`: the ball's centre meets
+    /// `low - r` where the origin shifted so meets `low`) and towards its high sides (`o - r`).
+    from_low: [f64; 3],
+    from_high: [f64; 3],
+    /// The axes the ray does not move along (or so little that `1 / d` overflows): the ray is in
+    /// such a slab when `from_low >= low` and `from_high <= high`.
     parallel: [bool; 3],
     any_parallel: bool,
 }
@@ -426,18 +445,12 @@ impl Ray {
         let inv = d.map(|v| 1.0 / v);
         let parallel = inv.map(|v| !v.is_finite());
         let inv = [0, 1, 2].map(|k| if parallel[k] { 0.0 } else { inv[k] });
-        let near = [0, 1, 2].map(|k| usize::from(inv[k] < 0.0));
-        // Entering by the low side the ball's centre meets `low - r`: the same as the origin
-        // `o + r` meeting `low`.
-        let enter_from = [0, 1, 2].map(|k| if near[k] == 0 { o[k] + radius } else { o[k] - radius });
-        let exit_from = [0, 1, 2].map(|k| if near[k] == 0 { o[k] - radius } else { o[k] + radius });
         Ray {
             o,
             d,
             inv,
-            near,
-            enter_from,
-            exit_from,
+            from_low: o.map(|v| v + radius),
+            from_high: o.map(|v| v - radius),
             parallel,
             any_parallel: parallel.contains(&true),
         }
@@ -445,22 +458,19 @@ impl Ray {
 
     /// Where the segment `[0, best]` enters the box grown by the radius, if it meets it.
     #[inline(always)]
-    fn enter(&self, low: [f64; 3], high: [f64; 3], best: f64) -> Option<f64> {
+    fn enter<const P: bool>(&self, low: [f64; 3], high: [f64; 3], best: f64) -> Option<f64> {
         let (mut enter, mut exit) = (0.0f64, best);
         for k in 0..3 {
-            if self.any_parallel && self.parallel[k] {
-                if self.enter_from[k] < low[k] || self.exit_from[k] > high[k] {
+            if P && self.parallel[k] {
+                if self.from_low[k] < low[k] || self.from_high[k] > high[k] {
                     return None;
                 }
                 continue;
             }
-            let (n, f) = if self.near[k] == 0 {
-                (low[k], high[k])
-            } else {
-                (high[k], low[k])
-            };
-            enter = greater(enter, (n - self.enter_from[k]) * self.inv[k]);
-            exit = lesser(exit, (f - self.exit_from[k]) * self.inv[k]);
+            let a = (low[k] - self.from_low[k]) * self.inv[k];
+            let b = (high[k] - self.from_high[k]) * self.inv[k];
+            enter = greater(enter, lesser(a, b));
+            exit = lesser(exit, greater(a, b));
         }
         (enter <= exit).then_some(enter)
     }
@@ -469,8 +479,8 @@ impl Ray {
     /// the ball's centre line crosses its box and not the other's (the box itself, not grown by
     /// the radius), or, as a last resort, its box is centred no farther from that line.
     #[inline]
-    fn nearer_first(&self, node: &Node) -> bool {
-        let [a, b] = self.enter_both_from(node, self.o, self.o, f64::INFINITY);
+    fn nearer_first<const P: bool>(&self, node: &Node) -> bool {
+        let [a, b] = self.enter_both_from::<P>(node, self.o, self.o, f64::INFINITY);
         if a.is_finite() != b.is_finite() {
             return a.is_finite();
         }
@@ -489,29 +499,36 @@ impl Ray {
 
     /// `enter` for both children of a node, infinity for a child it misses.
     #[inline(always)]
-    fn enter_both(&self, node: &Node, best: f64) -> [f64; 2] {
-        self.enter_both_from(node, self.enter_from, self.exit_from, best)
+    fn enter_both<const P: bool>(&self, node: &Node, best: f64) -> [f64; 2] {
+        self.enter_both_from::<P>(node, self.from_low, self.from_high, best)
     }
 
-    /// `enter_both` for the ray's origin shifted to `enter_from` and `exit_from` towards the
-    /// sides it enters and leaves by.
+    /// `enter_both` for the ray's origin shifted to `from_low` towards the boxes' low sides and
+    /// to `from_high` towards their high sides.
     #[inline(always)]
-    fn enter_both_from(&self, node: &Node, enter_from: [f64; 3], exit_from: [f64; 3], best: f64) -> [f64; 2] {
+    fn enter_both_from<const P: bool>(
+        &self,
+        node: &Node,
+        from_low: [f64; 3],
+        from_high: [f64; 3],
+        best: f64,
+    ) -> [f64; 2] {
         let (mut enter, mut exit) = ([0.0f64; 2], [best; 2]);
         for k in 0..3 {
             let sides = &node.bounds[k];
-            if self.any_parallel && self.parallel[k] {
+            if P && self.parallel[k] {
                 for side in 0..2 {
-                    if enter_from[k] < sides[0][side] || exit_from[k] > sides[1][side] {
+                    if from_low[k] < sides[0][side] || from_high[k] > sides[1][side] {
                         exit[side] = f64::NEG_INFINITY;
                     }
                 }
                 continue;
             }
-            let (n, f) = (&sides[self.near[k] & 1], &sides[(self.near[k] & 1) ^ 1]);
             for side in 0..2 {
-                enter[side] = greater(enter[side], (n[side] - enter_from[k]) * self.inv[k]);
-                exit[side] = lesser(exit[side], (f[side] - exit_from[k]) * self.inv[k]);
+                let a = (sides[0][side] - from_low[k]) * self.inv[k];
+                let b = (sides[1][side] - from_high[k]) * self.inv[k];
+                enter[side] = greater(enter[side], lesser(a, b));
+                exit[side] = lesser(exit[side], greater(a, b));
             }
         }
         [
@@ -692,7 +709,7 @@ mod tests {
         mesh.tris
             .iter()
             .filter_map(|t| {
-                let enter = ray.enter(t.low, t.high, max)?;
+                let enter = ray.enter::<true>(t.low, t.high, max)?;
                 match sweep_face(t, o, d, r, enter, f64::INFINITY) {
                     Face::Miss => None,
                     Face::Hit(x) => Some(x),
