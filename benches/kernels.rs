@@ -1,17 +1,20 @@
 //! `cargo bench --bench kernels`: divan benchmarks of the kernels `seqasub bench` times, on
 //! `peg_in_hole.hier`'s `Detect_E` (100 slides from a contact at the prior mean's table top): the
 //! predictions, the information gain and the fused selection step of every candidate, one belief
-//! update with resampling, and single observations. Regressions show up as changed medians.
+//! update with resampling, and single observations; and on `bracket_6dof.hier`'s `Base_Top` (200
+//! downward touches on a mesh in six degrees of freedom), the selection step of issue 18's mesh
+//! target (N = 10 000, M = 200) and one touch of the mesh, by seqasub's sweep and by parry's shape
+//! cast. Regressions show up as changed medians.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::kernels::Sensor;
-use seqasub::kernels::World;
+use seqasub::kernels::{Segment, Solid, World};
 use seqasub::kernels::{gains, predict, score_candidates};
 
 mod common;
 
-use common::fixture;
+use common::{bracket_fixture, fixture};
 
 fn main() {
     divan::main();
@@ -87,4 +90,53 @@ fn observe_one_slide(bencher: divan::Bencher) {
     let world = World::new(&f.tree, f.belief.particle(0));
     let segment = f.candidates[0].segment();
     bencher.bench(|| world.observe(f.tree.probe.radius, divan::black_box(&segment)));
+}
+
+#[divan::bench(args = PARTICLES, sample_count = 10)]
+fn bracket_selection_step_200_candidates(bencher: divan::Bencher, particles: usize) {
+    let f = bracket_fixture(particles, 200);
+    let executed = vec![false; f.candidates.len()];
+    let cost = f.tree.tasks[f.task].cost;
+    bencher.bench(|| {
+        score_candidates(
+            &f.tree,
+            &f.belief,
+            &f.params,
+            &f.candidates,
+            &executed,
+            f.tree.probe.home,
+            None,
+            cost,
+        )
+    });
+}
+
+/// The bracket's mesh in the first particle's pose, and the first candidate's downward touch.
+fn bracket_touch() -> (Solid, Segment, f64) {
+    let f = bracket_fixture(1, 200);
+    let world = World::new(&f.tree, f.belief.particle(0));
+    let mesh = world
+        .view()
+        .solids
+        .iter()
+        .find(|s| matches!(s, Solid::Mesh { .. }))
+        .cloned()
+        .expect("the bracket is in the world");
+    (mesh, f.candidates[0].segment(), f.tree.probe.radius)
+}
+
+#[divan::bench(sample_count = 50)]
+fn touch_the_mesh_by_the_sweep(bencher: divan::Bencher) {
+    let (mesh, segment, radius) = bracket_touch();
+    assert!(
+        mesh.contact(radius, &segment).is_some(),
+        "the touch reaches the bracket"
+    );
+    bencher.bench(|| mesh.contact(radius, divan::black_box(&segment)));
+}
+
+#[divan::bench(sample_count = 50)]
+fn touch_the_mesh_by_parry(bencher: divan::Bencher) {
+    let (mesh, segment, radius) = bracket_touch();
+    bencher.bench(|| mesh.contact_parry(radius, divan::black_box(&segment)));
 }

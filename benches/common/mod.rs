@@ -1,5 +1,6 @@
-//! The benches' shared fixture: `peg_in_hole.hier`'s `Detect_E` (slides from a contact at the
-//! prior mean's table top) over particles drawn from the prior, seed 1.
+//! The benches' shared fixtures, over particles drawn from the prior, seed 1:
+//! `peg_in_hole.hier`'s `Detect_E` (slides from a contact at the prior mean's table top), and
+//! `bracket_6dof.hier`'s `Base_Top` (downward touches on a mesh posed in six degrees of freedom).
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -38,6 +39,36 @@ pub fn fixture(particles: usize, actions: Option<usize>) -> Fixture {
     if let Some(m) = actions {
         assert_eq!(candidates.len(), m, "Detect_E's candidates");
     }
+    let params = tree.tasks[task].localizes.clone();
+    Fixture {
+        tree,
+        belief,
+        candidates,
+        params,
+        task,
+    }
+}
+
+/// `particles` from `bracket_6dof.hier`'s prior, with its mesh read, and `Base_Top`'s candidates,
+/// `actions` of them drawn from its sampler (as `seqasub bench --actions` does).
+// `benches/plain.rs` shares this module but times the peg-in-hole fixture only.
+#[allow(dead_code)]
+pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
+    let text = std::fs::read_to_string("hierarchies/bracket_6dof.hier").expect("read the hierarchy");
+    let mut tree = seqasub::compile(&text).expect("compile");
+    seqasub::mesh::load_assets(&mut tree, |asset| {
+        std::fs::read(std::path::Path::new("hierarchies").join(&asset.path)).map_err(|e| e.to_string())
+    })
+    .expect("the bracket's mesh");
+    let task = tree.task_by_name("Base_Top").expect("Base_Top");
+    match &mut tree.tasks[task].kind {
+        TaskKind::Lower { samplers, .. } => samplers[0].count = actions,
+        TaskKind::Higher { .. } => panic!("Base_Top is a lower-level task"),
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let belief = Belief::from_prior(&tree, particles, &mut rng);
+    let (candidates, _) = draw(&tree, task, &|e| belief.estimate(e), &|_| None, &mut rng).expect("candidates");
+    assert_eq!(candidates.len(), actions, "Base_Top's candidates");
     let params = tree.tasks[task].localizes.clone();
     Fixture {
         tree,
