@@ -10,6 +10,12 @@
 //! faces, entered together) the one the ball's centre line crosses, else the one centred nearer it. Faces are
 //! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
 //! touch, behind which most of them then lie.
+//!
+//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): a ray that moves along
+//! every axis tests their boxes and the cheap part of their face sweeps in one branch-free pass,
+//! then takes each triangle's decision, in order, from the pass's flags under the bound as it then
+//! is; the same operations and decisions as each triangle alone (the tests below compare them bit
+//! for bit), with the traversal compiled for AVX2 too (`crate::dispatch`).
 
 /// A triangle, with what the sweep needs precomputed.
 #[derive(Clone, Copy, Debug)]
@@ -30,8 +36,8 @@ struct Tri {
     det: f64,
 }
 
-/// A child of an inner node: another inner node (`count == 0`, the node `first`) or a leaf, the
-/// triangles `first..first + count`.
+/// A child of an inner node: another inner node (`count == 0`, the node `first`) or a leaf of
+/// `count` triangles, the pack `first` (whose triangles are `tris[pack.first..pack.first + count]`).
 #[derive(Clone, Copy, Debug)]
 struct Child {
     first: u32,
@@ -47,10 +53,48 @@ struct Node {
     child: [Child; 2],
 }
 
+/// The triangles of a leaf side by side, lane by lane (a leaf of fewer than `LEAF` repeats its
+/// first triangle in the lanes it does not use), so that one pass tests all of them: their boxes
+/// and the cheap part of their sweeps, with the same operations as one triangle's (`Ray::enter`,
+/// `sweep_face`).
+#[derive(Clone, Debug)]
+struct Pack {
+    /// The leaf's first triangle in `SweepMesh::tris`.
+    first: usize,
+    low: [[f64; LEAF]; 3],
+    high: [[f64; LEAF]; 3],
+    a: [[f64; LEAF]; 3],
+    n: [[f64; LEAF]; 3],
+    ab: [[f64; LEAF]; 3],
+    ac: [[f64; LEAF]; 3],
+    gram: [[f64; LEAF]; 3],
+    det: [f64; LEAF],
+    flat: [bool; LEAF],
+}
+
+/// What a pack's pass found for each lane, before the current bound is applied (`Lanes::face`).
+struct Lanes {
+    /// The entry into the triangle's grown box and the exit from it (not yet bounded by `best`).
+    enter: [f64; LEAF],
+    exit: [f64; LEAF],
+    /// Farther than the radius from the plane and not moving towards it.
+    away: [bool; LEAF],
+    /// The bound on a touch: the entry, or where the ray first comes within the radius of the plane.
+    lower: [f64; LEAF],
+    /// The ball starts within the radius of the plane (or the triangle has no area): its closest
+    /// point is checked first.
+    near_plane: [bool; LEAF],
+    /// The ray meets the face offset by the radius at `time`, inside the triangle.
+    hit: [bool; LEAF],
+    time: [f64; LEAF],
+}
+
 /// The triangles of a mesh in a bounding-volume hierarchy.
 #[derive(Clone, Debug)]
 pub struct SweepMesh {
     tris: Vec<Tri>,
+    /// One per leaf; a leaf child's `first` is its pack.
+    packs: Vec<Pack>,
     nodes: Vec<Node>,
     /// The whole mesh's box, and the root (a leaf for a mesh of at most `LEAF` triangles).
     low: [f64; 3],
@@ -176,9 +220,24 @@ impl SweepMesh {
             }
         }
         // Leaves index `order`; store the triangles in that order so a leaf is a slice.
-        let tris = order.iter().map(|&i| tris[i as usize]).collect();
+        let tris: Vec<Tri> = order.iter().map(|&i| tris[i as usize]).collect();
+        // Each leaf's triangles packed, the leaf then naming its pack.
+        let mut packs = Vec::new();
+        let mut pack = |leaf: &mut Child| {
+            if leaf.count > 0 {
+                packs.push(Pack::of(&tris, leaf.first as usize, leaf.count as usize));
+                leaf.first = (packs.len() - 1) as u32;
+            }
+        };
+        pack(&mut root);
+        for node in &mut nodes {
+            for child in &mut node.child {
+                pack(child);
+            }
+        }
         SweepMesh {
             tris,
+            packs,
             nodes,
             low,
             high,
@@ -199,8 +258,20 @@ impl SweepMesh {
         if ray.any_parallel {
             self.traverse::<S, true>(&ray, radius, max)
         } else {
-            self.traverse::<S, false>(&ray, radius, max)
+            crate::dispatch::avx2_or_baseline!(
+                self.traverse_avx2::<S>(&ray, radius, max),
+                self.traverse::<S, false>(&ray, radius, max)
+            )
         }
+    }
+
+    /// `traverse` of a ray that moves along every axis, compiled for AVX2: the same operations,
+    /// a pack's four lanes to an instruction.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline(never)]
+    fn traverse_avx2<const S: usize>(&self, ray: &Ray, radius: f64, max: f64) -> Option<f64> {
+        self.traverse::<S, false>(ray, radius, max)
     }
 
     /// `cast_with` for a ray whose box tests take the build `P` (see [`Ray`]).
@@ -262,13 +333,35 @@ impl SweepMesh {
                 }
                 continue;
             }
-            let (first, count) = (child.first as usize, child.count as usize);
-            for (index, tri) in self.tris.iter().enumerate().skip(first).take(count) {
-                let Some(enter) = ray.enter::<P>(tri.low, tri.high, best) else {
+            let Some(pack) = self.packs.get(child.first as usize) else {
+                continue;
+            };
+            let count = (child.count as usize).min(LEAF);
+            // A ray along every axis tests the pack's triangles in one pass; one parallel to an
+            // axis tests them one by one (its box tests take the other branch).
+            let lanes = (!P).then(|| pack.lanes(ray, radius));
+            for lane in 0..count {
+                let index = pack.first + lane;
+                let Some(tri) = self.tris.get(index) else {
                     continue;
                 };
-                let before = if found { best - 1e-12 } else { best };
-                match sweep_face(tri, o, d, radius, enter, before) {
+                let before_of = |best: f64| if found { best - 1e-12 } else { best };
+                let face = match &lanes {
+                    Some(lanes) => {
+                        let exit = lesser(lanes.exit[lane], best);
+                        if lanes.enter[lane] > exit {
+                            continue;
+                        }
+                        lanes.face(lane, tri, o, radius, before_of(best))
+                    }
+                    None => {
+                        let Some(enter) = ray.enter::<P>(tri.low, tri.high, best) else {
+                            continue;
+                        };
+                        sweep_face(tri, o, d, radius, enter, before_of(best))
+                    }
+                };
+                match face {
                     Face::Miss => {}
                     Face::Hit(t) => {
                         if t <= best {
@@ -306,6 +399,103 @@ impl SweepMesh {
             }
         }
         found.then_some(best)
+    }
+}
+
+impl Pack {
+    /// The `count` (1 to `LEAF`) triangles from `first`, the first repeated in the lanes left over.
+    fn of(tris: &[Tri], first: usize, count: usize) -> Pack {
+        let lane = |l: usize| &tris[first + if l < count { l } else { 0 }];
+        let column = |f: &dyn Fn(&Tri) -> [f64; 3]| [0, 1, 2].map(|k| std::array::from_fn(|l| f(lane(l))[k]));
+        Pack {
+            first,
+            low: column(&|t| t.low),
+            high: column(&|t| t.high),
+            a: column(&|t| t.a),
+            n: column(&|t| t.n),
+            ab: column(&|t| t.ab),
+            ac: column(&|t| t.ac),
+            gram: column(&|t| t.gram),
+            det: std::array::from_fn(|l| lane(l).det),
+            flat: std::array::from_fn(|l| lane(l).flat),
+        }
+    }
+
+    /// The pass over the lanes: `Ray::enter` without the bound, and `sweep_face`'s tests that do
+    /// not depend on it, lane by lane with the same operations (no branch: each test's outcome is
+    /// kept as a flag).
+    #[inline(always)]
+    fn lanes(&self, ray: &Ray, r: f64) -> Lanes {
+        let (o, d) = (ray.o, ray.d);
+        let mut enter = [0.0f64; LEAF];
+        let mut exit = [f64::INFINITY; LEAF];
+        for k in 0..3 {
+            for l in 0..LEAF {
+                let a = (self.low[k][l] - ray.from_low[k]) * ray.inv[k];
+                let b = (self.high[k][l] - ray.from_high[k]) * ray.inv[k];
+                enter[l] = greater(enter[l], lesser(a, b));
+                exit[l] = lesser(exit[l], greater(a, b));
+            }
+        }
+        let mut out = Lanes {
+            enter,
+            exit,
+            away: [false; LEAF],
+            lower: [0.0; LEAF],
+            near_plane: [false; LEAF],
+            hit: [false; LEAF],
+            time: [0.0; LEAF],
+        };
+        for l in 0..LEAF {
+            let col = |v: &[[f64; LEAF]; 3]| [v[0][l], v[1][l], v[2][l]];
+            let (a, n, ab, ac) = (col(&self.a), col(&self.n), col(&self.ab), col(&self.ac));
+            let [d00, d01, d11] = col(&self.gram);
+            let (s0, dn) = (dot(sub(o, a), n), dot(d, n));
+            let flat = self.flat[l];
+            let far = !flat & (s0.abs() > r);
+            out.away[l] = far & (s0 * dn >= 0.0);
+            let approach = greater(enter[l], (s0.abs() - r) / dn.abs());
+            out.lower[l] = if far { approach } else { enter[l] };
+            out.near_plane[l] = (s0.abs() <= r) | flat;
+            // The face offset by r towards the ray's side, and whether the ray meets it inside
+            // the triangle (`inside`).
+            let side = s0.signum();
+            let time = (side * r - s0) / dn;
+            let on_plane = add_scaled(add_scaled(o, d, time), n, -side * r);
+            let v2 = sub(on_plane, a);
+            let (d20, d21) = (dot(v2, ab), dot(v2, ac));
+            let denom = self.det[l];
+            let v = (d11 * d20 - d01 * d21) / denom;
+            let w = (d00 * d21 - d01 * d20) / denom;
+            let slack = 1e-12;
+            let inside = (denom > 0.0) & (v >= -slack) & (w >= -slack) & (v + w <= 1.0 + slack);
+            out.hit[l] = !flat & (s0 * dn < 0.0) & (time >= 0.0) & inside;
+            out.time[l] = time;
+        }
+        out
+    }
+}
+
+impl Lanes {
+    /// `sweep_face` of the lane's triangle `t` (whose box the ray enters), unless it cannot touch
+    /// before `before`: the same decisions in the same order, from the pass's flags.
+    #[inline(always)]
+    fn face(&self, l: usize, t: &Tri, o: [f64; 3], r: f64, before: f64) -> Face {
+        if self.away[l] || self.lower[l] >= before {
+            return Face::Miss;
+        }
+        if self.near_plane[l] {
+            let q = closest_point(t, o);
+            let gap = sub(o, q);
+            if dot(gap, gap) <= r * r {
+                return Face::Hit(0.0);
+            }
+        }
+        if self.hit[l] {
+            Face::Hit(self.time[l])
+        } else {
+            Face::Boundary(self.lower[l])
+        }
     }
 }
 
@@ -739,6 +929,10 @@ mod tests {
                 }
             }
         }
+        // A triangle with no area (its vertices on one line).
+        let base = vertices.len() as u32;
+        vertices.extend([[4.0, 4.0, 1.0], [6.0, 5.0, 1.5], [8.0, 6.0, 2.0]]);
+        triangles.push([base, base + 1, base + 2]);
         for _ in 0..60 {
             let base = vertices.len() as u32;
             let c = [
@@ -790,6 +984,128 @@ mod tests {
             touches += usize::from(expected.is_some());
         }
         // The rays are not all misses.
+        assert!(touches > 1000, "{touches} touches");
+    }
+
+    /// The leaves of the hierarchy (each a pack and its triangle count).
+    fn leaves(mesh: &SweepMesh) -> Vec<Child> {
+        let mut all: Vec<Child> = mesh.nodes.iter().flat_map(|n| n.child).collect();
+        all.push(mesh.root);
+        all.retain(|c| c.count > 0);
+        all
+    }
+
+    /// A random unit direction with no zero component, and a ray's origin that is now and then
+    /// within the radius of the grids' planes (z = 0 and z = 3), where the closest point decides,
+    /// or aimed from above at a point within 1e-9 of a grid line of z = 0, where the slack of the
+    /// test of a point in a triangle decides.
+    fn ray(rng: &mut SplitMix, case: usize) -> ([f64; 3], [f64; 3], f64) {
+        let v = [0, 1, 2].map(|_| uniform(rng, -1.0, 1.0));
+        let len = dot(v, v).sqrt();
+        let mut d = v.map(|x| x / len);
+        let r = uniform(rng, 0.05, 1.5);
+        let z = match case % 4 {
+            0 => uniform(rng, -0.5 * r, 0.5 * r),
+            1 => 3.0 + uniform(rng, -0.5 * r, 0.5 * r),
+            2 => uniform(rng, -3.0, 8.0),
+            _ => {
+                // The ball's centre reaches r above (x, y) on a line x = i, a line y = j or a
+                // diagonal of the squares.
+                d[2] = -d[2].abs();
+                let (i, j, f) = (
+                    uniform(rng, 0.0, 12.0).floor(),
+                    uniform(rng, 0.0, 12.0).floor(),
+                    uniform(rng, 0.0, 1.0),
+                );
+                let off = uniform(rng, -1e-9, 1e-9);
+                let (x, y) = match case / 4 % 3 {
+                    0 => (i + off, j + f),
+                    1 => (i + f, j + off),
+                    _ => (i + f + off, j + f),
+                };
+                let back = uniform(rng, 0.5, 4.0);
+                return ([x - d[0] * back, y - d[1] * back, r - d[2] * back], d, r);
+            }
+        };
+        ([uniform(rng, -2.0, 14.0), uniform(rng, -2.0, 14.0), z], d, r)
+    }
+
+    /// A pack's pass decides, lane by lane, what each of its triangles decides alone (the box
+    /// test under the current bound, then `sweep_face`), to the bit, for any bound.
+    #[test]
+    fn the_packed_leaves_decide_as_each_triangle_alone() {
+        let mut rng = SplitMix(11);
+        let mesh = scene(&mut rng);
+        let (mut hits, mut near, mut boundaries) = (0, 0, 0);
+        for case in 0..3000 {
+            let (o, d, r) = ray(&mut rng, case);
+            let ray = Ray::new(o, d, r);
+            assert!(!ray.any_parallel);
+            let best = uniform(&mut rng, 0.0, 20.0);
+            let before = if case % 2 == 0 { best - 1e-12 } else { best };
+            for leaf in leaves(&mesh) {
+                let pack = &mesh.packs[leaf.first as usize];
+                let lanes = pack.lanes(&ray, r);
+                for lane in 0..leaf.count as usize {
+                    let tri = &mesh.tris[pack.first + lane];
+                    let alone = ray.enter::<false>(tri.low, tri.high, best);
+                    let packed = (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane]);
+                    assert_eq!(
+                        alone.map(f64::to_bits),
+                        packed.map(f64::to_bits),
+                        "case {case}: the box"
+                    );
+                    let Some(enter) = alone else {
+                        continue;
+                    };
+                    near += usize::from(lanes.near_plane[lane]);
+                    match (
+                        sweep_face(tri, o, d, r, enter, before),
+                        lanes.face(lane, tri, o, r, before),
+                    ) {
+                        (Face::Miss, Face::Miss) => {}
+                        (Face::Hit(a), Face::Hit(b)) => {
+                            assert_eq!(a.to_bits(), b.to_bits(), "case {case}: the hit");
+                            hits += 1;
+                        }
+                        (Face::Boundary(a), Face::Boundary(b)) => {
+                            assert_eq!(a.to_bits(), b.to_bits(), "case {case}: the bound");
+                            boundaries += 1;
+                        }
+                        _ => panic!("case {case}: a triangle alone and in its pack decide differently"),
+                    }
+                }
+            }
+        }
+        // Every branch is taken.
+        assert!(
+            hits > 100 && near > 100 && boundaries > 100,
+            "{hits} {near} {boundaries}"
+        );
+    }
+
+    /// Where the CPU has AVX2, the traversal compiled for it gives the bits of the baseline build.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_traversal_gives_the_same_bits_with_and_without_avx2() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let mut rng = SplitMix(12);
+        let mesh = scene(&mut rng);
+        let mut touches = 0;
+        for case in 0..4000 {
+            let (o, d, r) = ray(&mut rng, case);
+            let ray = Ray::new(o, d, r);
+            let max = uniform(&mut rng, 1.0, 20.0);
+            let plain = mesh.traverse::<STACK, false>(&ray, r, max);
+            // SAFETY: the CPU has AVX2 (checked above).
+            #[allow(unsafe_code)]
+            let avx = unsafe { mesh.traverse_avx2::<STACK>(&ray, r, max) };
+            assert_eq!(plain.map(f64::to_bits), avx.map(f64::to_bits), "case {case}");
+            touches += usize::from(plain.is_some());
+        }
         assert!(touches > 1000, "{touches} touches");
     }
 }
