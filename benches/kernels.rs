@@ -10,7 +10,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::kernels::Sensor;
 use seqasub::kernels::{Segment, Solid, World};
-use seqasub::kernels::{gains, predict, score_candidates};
+use seqasub::kernels::{gains, predict};
 
 mod common;
 
@@ -50,20 +50,7 @@ fn gain_100_candidates(bencher: divan::Bencher, particles: usize) {
 #[divan::bench(args = PARTICLES, sample_count = 20)]
 fn selection_step_100_candidates(bencher: divan::Bencher, particles: usize) {
     let f = fixture(particles, None);
-    let executed = vec![false; f.candidates.len()];
-    let cost = f.tree.tasks[f.task].cost;
-    bencher.bench(|| {
-        score_candidates(
-            &f.tree,
-            &f.belief,
-            &f.params,
-            &f.candidates,
-            &executed,
-            f.tree.probe.home,
-            None,
-            cost,
-        )
-    });
+    bencher.bench(|| f.step());
 }
 
 #[divan::bench(args = PARTICLES, sample_count = 20)]
@@ -95,20 +82,7 @@ fn observe_one_slide(bencher: divan::Bencher) {
 #[divan::bench(args = PARTICLES, sample_count = 10)]
 fn bracket_selection_step_200_candidates(bencher: divan::Bencher, particles: usize) {
     let f = bracket_fixture(particles, 200);
-    let executed = vec![false; f.candidates.len()];
-    let cost = f.tree.tasks[f.task].cost;
-    bencher.bench(|| {
-        score_candidates(
-            &f.tree,
-            &f.belief,
-            &f.params,
-            &f.candidates,
-            &executed,
-            f.tree.probe.home,
-            None,
-            cost,
-        )
-    });
+    bencher.bench(|| f.step());
 }
 
 /// The bracket's mesh in the first particle's pose, and the first candidate's downward touch.

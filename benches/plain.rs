@@ -14,7 +14,6 @@
 //! (`Detect_E`'s headings, sliding from the prior-mean table's centre).
 
 use rayon::prelude::*;
-use seqasub::kernels::score_candidates;
 
 mod common;
 
@@ -24,7 +23,7 @@ fn main() {
     // A check that the two do comparable work (not a test of either's accuracy): the plain
     // kernel's best candidate is among seqasub's best.
     let f = fixture(2000, Some(50));
-    let ours: Vec<f64> = seqasub_step(&f).iter().map(|g| g.map_or(0.0, |g| g.0)).collect();
+    let ours: Vec<f64> = f.step().iter().map(|g| g.map_or(0.0, |g| g.0)).collect();
     let theirs = plain_step(&plain(&f, detect_e_params(&f)));
     let best = |g: &[f64]| (0..g.len()).max_by(|&a, &b| g[a].total_cmp(&g[b])).unwrap_or(0);
     let (top, at_theirs) = (ours[best(&ours)], ours[best(&theirs)]);
@@ -172,21 +171,6 @@ fn accumulate<const K: usize>(m: &mut [f64], p: &Plain<K>, i: usize) {
     }
 }
 
-/// seqasub's fused selection step (prediction, gain and expected cost of every candidate).
-fn seqasub_step(f: &Fixture) -> Vec<Option<(f64, f64)>> {
-    let executed = vec![false; f.candidates.len()];
-    score_candidates(
-        &f.tree,
-        &f.belief,
-        &f.params,
-        &f.candidates,
-        &executed,
-        f.tree.probe.home,
-        None,
-        f.tree.tasks[f.task].cost,
-    )
-}
-
 fn detect_e_params(f: &Fixture) -> [usize; 4] {
     let p = |n: &str| f.tree.param_by_name(n).expect("parameter");
     [p("x"), p("y"), p("w"), p("l")]
@@ -204,7 +188,7 @@ mod n100k_m1000 {
     #[divan::bench(sample_count = 3)]
     fn seqasub(bencher: divan::Bencher) {
         let f = fixture(100_000, Some(1000));
-        bencher.bench(|| seqasub_step(&f));
+        bencher.bench(|| f.step());
     }
 
     /// The plain kernel over `Detect_E`'s four parameters, as seqasub's step.
@@ -231,7 +215,7 @@ mod n1000_m100 {
     #[divan::bench(sample_count = 30)]
     fn seqasub(bencher: divan::Bencher) {
         let f = fixture(1000, Some(100));
-        bencher.bench(|| seqasub_step(&f));
+        bencher.bench(|| f.step());
     }
 
     #[divan::bench(sample_count = 30)]

@@ -5,7 +5,7 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::Motion;
-use seqasub::kernels::{Belief, draw};
+use seqasub::kernels::{Belief, draw, score_candidates};
 use seqasub::tree::{TaskKind, TaskTree};
 
 pub struct Fixture {
@@ -14,6 +14,36 @@ pub struct Fixture {
     pub candidates: Vec<Motion>,
     pub params: Vec<usize>,
     pub task: usize,
+}
+
+impl Fixture {
+    /// The fixture of `task`'s candidates, which localise its parameters.
+    fn of(tree: TaskTree, task: usize, belief: Belief, candidates: Vec<Motion>) -> Fixture {
+        let params = tree.tasks[task].localizes.clone();
+        Fixture {
+            tree,
+            belief,
+            candidates,
+            params,
+            task,
+        }
+    }
+
+    /// The fused selection step (prediction, gain and expected cost of every candidate, none
+    /// executed yet), from the probe's home.
+    pub fn step(&self) -> Vec<Option<(f64, f64)>> {
+        let executed = vec![false; self.candidates.len()];
+        score_candidates(
+            &self.tree,
+            &self.belief,
+            &self.params,
+            &self.candidates,
+            &executed,
+            self.tree.probe.home,
+            None,
+            self.tree.tasks[self.task].cost,
+        )
+    }
 }
 
 /// `particles` from the prior and `Detect_E`'s candidates, `actions` of them (`None`: the file's
@@ -39,14 +69,7 @@ pub fn fixture(particles: usize, actions: Option<usize>) -> Fixture {
     if let Some(m) = actions {
         assert_eq!(candidates.len(), m, "Detect_E's candidates");
     }
-    let params = tree.tasks[task].localizes.clone();
-    Fixture {
-        tree,
-        belief,
-        candidates,
-        params,
-        task,
-    }
+    Fixture::of(tree, task, belief, candidates)
 }
 
 /// `particles` from `bracket_6dof.hier`'s prior, with its mesh read, and `Base_Top`'s candidates,
@@ -69,12 +92,5 @@ pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
     let belief = Belief::from_prior(&tree, particles, &mut rng);
     let (candidates, _) = draw(&tree, task, &|e| belief.estimate(e), &|_| None, &mut rng).expect("candidates");
     assert_eq!(candidates.len(), actions, "Base_Top's candidates");
-    let params = tree.tasks[task].localizes.clone();
-    Fixture {
-        tree,
-        belief,
-        candidates,
-        params,
-        task,
-    }
+    Fixture::of(tree, task, belief, candidates)
 }
