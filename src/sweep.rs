@@ -668,7 +668,7 @@ impl Ray {
     /// Of two children the ray enters together, whether the first more likely holds the touch:
     /// the ball's centre line crosses its box and not the other's (the box itself, not grown by
     /// the radius), or, as a last resort, its box is centred no farther from that line.
-    #[inline]
+    #[inline(always)]
     fn nearer_first<const P: bool>(&self, node: &Node) -> bool {
         let [a, b] = self.enter_both_from::<P>(node, self.o, self.o, f64::INFINITY);
         if a.is_finite() != b.is_finite() {
