@@ -11,11 +11,12 @@
 //! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
 //! touch, behind which most of them then lie.
 //!
-//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): a ray that moves along
-//! every axis tests their boxes and the cheap part of their face sweeps in one branch-free pass,
-//! then takes each triangle's decision, in order, from the pass's flags under the bound as it then
-//! is; the same operations and decisions as each triangle alone (the tests below compare them bit
-//! for bit), with the traversal compiled for AVX2 too (`crate::dispatch`).
+//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): one branch-free pass
+//! tests the cheap part of their face sweeps (and their boxes, for a ray that moves along every
+//! axis), then each triangle's decision is taken, in order, from the pass's flags under the bound
+//! as it then is. These are the same operations and decisions as each triangle swept alone
+//! (`sweep_face`, kept as the tests' reference; they compare the two bit for bit), with the
+//! traversal of a ray along every axis compiled for AVX2 too (`crate::dispatch`).
 
 /// A triangle, with what the sweep needs precomputed.
 #[derive(Clone, Copy, Debug)]
@@ -77,10 +78,11 @@ struct Lanes {
     /// The entry into the triangle's grown box and the exit from it (not yet bounded by `best`).
     enter: [f64; LEAF],
     exit: [f64; LEAF],
-    /// Farther than the radius from the plane and not moving towards it.
+    /// Farther than the radius from the plane (`far`), and then not moving towards it (`away`).
+    far: [bool; LEAF],
     away: [bool; LEAF],
-    /// The bound on a touch: the entry, or where the ray first comes within the radius of the plane.
-    lower: [f64; LEAF],
+    /// Where the ray first comes within the radius of the plane (for a `far` lane).
+    approach: [f64; LEAF],
     /// The ball starts within the radius of the plane (or the triangle has no area): its closest
     /// point is checked first.
     near_plane: [bool; LEAF],
@@ -337,31 +339,24 @@ impl SweepMesh {
                 continue;
             };
             let count = (child.count as usize).min(LEAF);
-            // A ray along every axis tests the pack's triangles in one pass; one parallel to an
-            // axis tests them one by one (its box tests take the other branch).
-            let lanes = (!P).then(|| pack.lanes(ray, radius));
+            let lanes = pack.lanes(ray, radius);
             for lane in 0..count {
                 let index = pack.first + lane;
                 let Some(tri) = self.tris.get(index) else {
                     continue;
                 };
-                let before_of = |best: f64| if found { best - 1e-12 } else { best };
-                let face = match &lanes {
-                    Some(lanes) => {
-                        let exit = lesser(lanes.exit[lane], best);
-                        if lanes.enter[lane] > exit {
-                            continue;
-                        }
-                        lanes.face(lane, tri, o, radius, before_of(best))
-                    }
-                    None => {
-                        let Some(enter) = ray.enter::<P>(tri.low, tri.high, best) else {
-                            continue;
-                        };
-                        sweep_face(tri, o, d, radius, enter, before_of(best))
-                    }
+                // The box test under the bound as it now is: from the pass for a ray along every
+                // axis, one by one for a ray parallel to an axis (whose slab the pass cannot test).
+                let enter = if P {
+                    ray.enter::<P>(tri.low, tri.high, best)
+                } else {
+                    (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane])
                 };
-                match face {
+                let Some(enter) = enter else {
+                    continue;
+                };
+                let before = if found { best - 1e-12 } else { best };
+                match lanes.face(lane, tri, o, radius, enter, before) {
                     Face::Miss => {}
                     Face::Hit(t) => {
                         if t <= best {
@@ -421,9 +416,9 @@ impl Pack {
         }
     }
 
-    /// The pass over the lanes: `Ray::enter` without the bound, and `sweep_face`'s tests that do
-    /// not depend on it, lane by lane with the same operations (no branch: each test's outcome is
-    /// kept as a flag).
+    /// The pass over the lanes: `Ray::enter` without the bound (for a ray along every axis), and
+    /// `sweep_face`'s tests that depend on neither the bound nor the entry, lane by lane with the
+    /// same operations (no branch: each test's outcome is kept as a flag).
     #[inline(always)]
     fn lanes(&self, ray: &Ray, r: f64) -> Lanes {
         let (o, d) = (ray.o, ray.d);
@@ -440,8 +435,9 @@ impl Pack {
         let mut out = Lanes {
             enter,
             exit,
+            far: [false; LEAF],
             away: [false; LEAF],
-            lower: [0.0; LEAF],
+            approach: [0.0; LEAF],
             near_plane: [false; LEAF],
             hit: [false; LEAF],
             time: [0.0; LEAF],
@@ -453,9 +449,9 @@ impl Pack {
             let (s0, dn) = (dot(sub(o, a), n), dot(d, n));
             let flat = self.flat[l];
             let far = !flat & (s0.abs() > r);
+            out.far[l] = far;
             out.away[l] = far & (s0 * dn >= 0.0);
-            let approach = greater(enter[l], (s0.abs() - r) / dn.abs());
-            out.lower[l] = if far { approach } else { enter[l] };
+            out.approach[l] = (s0.abs() - r) / dn.abs();
             out.near_plane[l] = (s0.abs() <= r) | flat;
             // The face offset by r towards the ray's side, and whether the ray meets it inside
             // the triangle (`inside`).
@@ -477,11 +473,21 @@ impl Pack {
 }
 
 impl Lanes {
-    /// `sweep_face` of the lane's triangle `t` (whose box the ray enters), unless it cannot touch
-    /// before `before`: the same decisions in the same order, from the pass's flags.
+    /// What the ball's centre ray does with the lane's triangle `t`, grown by `r`, whose grown box it
+    /// enters at `enter`: its offset face, and what bounds a touch of its edges and vertices,
+    /// unless it cannot touch before `before` (`sweep_face`'s decisions, in its order, from the
+    /// pass's flags).
     #[inline(always)]
-    fn face(&self, l: usize, t: &Tri, o: [f64; 3], r: f64, before: f64) -> Face {
-        if self.away[l] || self.lower[l] >= before {
+    fn face(&self, l: usize, t: &Tri, o: [f64; 3], r: f64, enter: f64, before: f64) -> Face {
+        if self.away[l] {
+            return Face::Miss;
+        }
+        let lower = if self.far[l] {
+            greater(enter, self.approach[l])
+        } else {
+            enter
+        };
+        if lower >= before {
             return Face::Miss;
         }
         if self.near_plane[l] {
@@ -494,7 +500,7 @@ impl Lanes {
         if self.hit[l] {
             Face::Hit(self.time[l])
         } else {
-            Face::Boundary(self.lower[l])
+            Face::Boundary(lower)
         }
     }
 }
@@ -791,6 +797,7 @@ enum Face {
 /// The ball's centre ray against one triangle grown by `r`: its offset face, and what bounds a touch
 /// of its edges and vertices (which the ray's entry into the triangle's grown box, `enter`, also
 /// bounds), unless it cannot touch before `before`.
+#[cfg(test)]
 fn sweep_face(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64, enter: f64, before: f64) -> Face {
     let (s0, dn) = (dot(sub(o, t.a), t.n), dot(d, t.n));
     let flat = t.flat;
@@ -867,6 +874,7 @@ fn sweep_boundary(t: &Tri, o: [f64; 3], d: [f64; 3], r: f64) -> Option<f64> {
 }
 
 /// Whether a point of the triangle's plane lies in the triangle (barycentric, with a little slack).
+#[cfg(test)]
 fn inside(t: &Tri, p: [f64; 3]) -> bool {
     let v2 = sub(p, t.a);
     let ([d00, d01, d11], d20, d21) = (t.gram, dot(v2, t.ab), dot(v2, t.ac));
@@ -1031,16 +1039,18 @@ mod tests {
     }
 
     /// A pack's pass decides, lane by lane, what each of its triangles decides alone (the box
-    /// test under the current bound, then `sweep_face`), to the bit, for any bound.
+    /// test under the current bound, then `sweep_face`), to the bit, for any bound; rays parallel
+    /// to an axis take their box test one triangle at a time and the pass's face decisions.
     #[test]
     fn the_packed_leaves_decide_as_each_triangle_alone() {
         let mut rng = SplitMix(11);
         let mesh = scene(&mut rng);
-        let (mut hits, mut near, mut boundaries) = (0, 0, 0);
-        for case in 0..3000 {
+        let axes = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0], [0.0, 0.0, 1.0]];
+        let (mut hits, mut near, mut boundaries, mut parallel) = (0, 0, 0, 0);
+        for case in 0..4000 {
             let (o, d, r) = ray(&mut rng, case);
+            let d = if case % 5 == 0 { axes[case / 5 % axes.len()] } else { d };
             let ray = Ray::new(o, d, r);
-            assert!(!ray.any_parallel);
             let best = uniform(&mut rng, 0.0, 20.0);
             let before = if case % 2 == 0 { best - 1e-12 } else { best };
             for leaf in leaves(&mesh) {
@@ -1048,20 +1058,23 @@ mod tests {
                 let lanes = pack.lanes(&ray, r);
                 for lane in 0..leaf.count as usize {
                     let tri = &mesh.tris[pack.first + lane];
-                    let alone = ray.enter::<false>(tri.low, tri.high, best);
-                    let packed = (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane]);
-                    assert_eq!(
-                        alone.map(f64::to_bits),
-                        packed.map(f64::to_bits),
-                        "case {case}: the box"
-                    );
+                    let alone = ray.enter::<true>(tri.low, tri.high, best);
+                    if !ray.any_parallel {
+                        let packed = (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane]);
+                        assert_eq!(
+                            alone.map(f64::to_bits),
+                            packed.map(f64::to_bits),
+                            "case {case}: the box"
+                        );
+                    }
                     let Some(enter) = alone else {
                         continue;
                     };
                     near += usize::from(lanes.near_plane[lane]);
+                    parallel += usize::from(ray.any_parallel);
                     match (
                         sweep_face(tri, o, d, r, enter, before),
-                        lanes.face(lane, tri, o, r, before),
+                        lanes.face(lane, tri, o, r, enter, before),
                     ) {
                         (Face::Miss, Face::Miss) => {}
                         (Face::Hit(a), Face::Hit(b)) => {
@@ -1079,8 +1092,8 @@ mod tests {
         }
         // Every branch is taken.
         assert!(
-            hits > 100 && near > 100 && boundaries > 100,
-            "{hits} {near} {boundaries}"
+            hits > 100 && near > 100 && boundaries > 100 && parallel > 100,
+            "{hits} {near} {boundaries} {parallel}"
         );
     }
 
