@@ -84,8 +84,12 @@ pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
     })
     .expect("the bracket's mesh");
     let task = tree.task_by_name("Base_Top").expect("Base_Top");
+    // Its first sampler alone, drawn `actions` times.
     match &mut tree.tasks[task].kind {
-        TaskKind::Lower { samplers, .. } => samplers[0].count = actions,
+        TaskKind::Lower { samplers, .. } => {
+            samplers.truncate(1);
+            samplers.first_mut().expect("Base_Top has a sampler").count = actions;
+        }
         TaskKind::Higher { .. } => panic!("Base_Top is a lower-level task"),
     }
     let mut rng = ChaCha8Rng::seed_from_u64(1);
