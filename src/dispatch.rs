@@ -39,3 +39,14 @@ pub(crate) fn avx2() -> bool {
         std::arch::is_x86_feature_detected!("avx2") && std::env::var_os("SEQASUB_BASELINE_KERNELS").is_none()
     })
 }
+
+/// For the tests that compare a kernel's AVX2 build with its baseline build: whether the CPU has
+/// AVX2, saying so loudly when it has not (the test then has nothing to compare).
+#[cfg(all(test, target_arch = "x86_64"))]
+pub(crate) fn avx2_to_compare() -> bool {
+    let has = std::arch::is_x86_feature_detected!("avx2");
+    if !has {
+        eprintln!("no AVX2 on this CPU: nothing to compare");
+    }
+    has
+}

@@ -1350,8 +1350,7 @@ mod dense_tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn the_dense_pass_gives_the_same_bits_with_and_without_avx2() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            eprintln!("no AVX2 on this CPU: nothing to compare");
+        if !crate::dispatch::avx2_to_compare() {
             return;
         }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);

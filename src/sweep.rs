@@ -11,8 +11,8 @@
 //! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
 //! touch, behind which most of them then lie.
 //!
-//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): one branch-free pass
-//! tests the cheap part of their face sweeps (and their boxes, for a ray that moves along every
+//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): one pass tests their
+//! boxes and the cheap part of their face sweeps (branch-free for a ray that moves along every
 //! axis), then each triangle's decision is taken, in order, from the pass's flags under the bound
 //! as it then is. These are the same operations and decisions as each triangle swept alone
 //! (`sweep_face`, kept as the tests' reference; they compare the two bit for bit), with the
@@ -339,20 +339,13 @@ impl SweepMesh {
                 continue;
             };
             let count = (child.count as usize).min(LEAF);
-            let lanes = pack.lanes(ray, radius);
+            let lanes = pack.lanes::<P>(ray, radius);
             for lane in 0..count {
                 let index = pack.first + lane;
                 let Some(tri) = self.tris.get(index) else {
                     continue;
                 };
-                // The box test under the bound as it now is: from the pass for a ray along every
-                // axis, one by one for a ray parallel to an axis (whose slab the pass cannot test).
-                let enter = if P {
-                    ray.enter::<P>(tri.low, tri.high, best)
-                } else {
-                    (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane])
-                };
-                let Some(enter) = enter else {
+                let Some(enter) = lanes.enters(lane, best) else {
                     continue;
                 };
                 let before = if found { best - 1e-12 } else { best };
@@ -416,15 +409,25 @@ impl Pack {
         }
     }
 
-    /// The pass over the lanes: `Ray::enter` without the bound (for a ray along every axis), and
-    /// `sweep_face`'s tests that depend on neither the bound nor the entry, lane by lane with the
-    /// same operations (no branch: each test's outcome is kept as a flag).
+    /// The pass over the lanes: `Ray::enter::<P>` without the bound, and `sweep_face`'s tests that
+    /// depend on neither the bound nor the entry, lane by lane with the same operations (no
+    /// branch for a ray along every axis: each test's outcome is kept as a flag). A box whose
+    /// slab a ray parallel to its axis lies outside gets an exit of minus infinity, which no
+    /// entry reaches (`Lanes::enters`).
     #[inline(always)]
-    fn lanes(&self, ray: &Ray, r: f64) -> Lanes {
+    fn lanes<const P: bool>(&self, ray: &Ray, r: f64) -> Lanes {
         let (o, d) = (ray.o, ray.d);
         let mut enter = [0.0f64; LEAF];
         let mut exit = [f64::INFINITY; LEAF];
         for k in 0..3 {
+            if P && ray.parallel[k] {
+                for l in 0..LEAF {
+                    if ray.from_low[k] < self.low[k][l] || ray.from_high[k] > self.high[k][l] {
+                        exit[l] = f64::NEG_INFINITY;
+                    }
+                }
+                continue;
+            }
             for l in 0..LEAF {
                 let a = (self.low[k][l] - ray.from_low[k]) * ray.inv[k];
                 let b = (self.high[k][l] - ray.from_high[k]) * ray.inv[k];
@@ -473,6 +476,12 @@ impl Pack {
 }
 
 impl Lanes {
+    /// `Ray::enter` of the lane's triangle under the bound `best` as it now is.
+    #[inline(always)]
+    fn enters(&self, l: usize, best: f64) -> Option<f64> {
+        (self.enter[l] <= lesser(self.exit[l], best)).then_some(self.enter[l])
+    }
+
     /// What the ball's centre ray does with the lane's triangle `t`, grown by `r`, whose grown box it
     /// enters at `enter`: its offset face, and what bounds a touch of its edges and vertices,
     /// unless it cannot touch before `before` (`sweep_face`'s decisions, in its order, from the
@@ -1039,8 +1048,8 @@ mod tests {
     }
 
     /// A pack's pass decides, lane by lane, what each of its triangles decides alone (the box
-    /// test under the current bound, then `sweep_face`), to the bit, for any bound; rays parallel
-    /// to an axis take their box test one triangle at a time and the pass's face decisions.
+    /// test under the current bound, then `sweep_face`), to the bit, for any bound, rays parallel
+    /// to an axis included.
     #[test]
     fn the_packed_leaves_decide_as_each_triangle_alone() {
         let mut rng = SplitMix(11);
@@ -1055,18 +1064,19 @@ mod tests {
             let before = if case % 2 == 0 { best - 1e-12 } else { best };
             for leaf in leaves(&mesh) {
                 let pack = &mesh.packs[leaf.first as usize];
-                let lanes = pack.lanes(&ray, r);
+                let lanes = if ray.any_parallel {
+                    pack.lanes::<true>(&ray, r)
+                } else {
+                    pack.lanes::<false>(&ray, r)
+                };
                 for lane in 0..leaf.count as usize {
                     let tri = &mesh.tris[pack.first + lane];
                     let alone = ray.enter::<true>(tri.low, tri.high, best);
-                    if !ray.any_parallel {
-                        let packed = (lanes.enter[lane] <= lesser(lanes.exit[lane], best)).then_some(lanes.enter[lane]);
-                        assert_eq!(
-                            alone.map(f64::to_bits),
-                            packed.map(f64::to_bits),
-                            "case {case}: the box"
-                        );
-                    }
+                    assert_eq!(
+                        alone.map(f64::to_bits),
+                        lanes.enters(lane, best).map(f64::to_bits),
+                        "case {case}: the box"
+                    );
                     let Some(enter) = alone else {
                         continue;
                     };
@@ -1101,8 +1111,7 @@ mod tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn the_traversal_gives_the_same_bits_with_and_without_avx2() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            eprintln!("no AVX2 on this CPU: nothing to compare");
+        if !crate::dispatch::avx2_to_compare() {
             return;
         }
         let mut rng = SplitMix(12);
