@@ -140,6 +140,17 @@ fn lesser(a: f64, b: f64) -> f64 {
     if a < b { a } else { b }
 }
 
+/// Where a ray meets the two sides `low` and `high` of a slab across one axis, from its origin
+/// moved towards each side by the radius (`Ray::from_low`, `Ray::from_high`), with the
+/// reciprocal `inv` of its direction there: of the two distances the lesser is where it enters
+/// and the greater where it leaves (a ray moves towards the nearer side first).
+#[inline(always)]
+fn slab(low: f64, high: f64, from_low: f64, from_high: f64, inv: f64) -> (f64, f64) {
+    let a = (low - from_low) * inv;
+    let b = (high - from_high) * inv;
+    (lesser(a, b), greater(a, b))
+}
+
 /// The larger of two numbers that are never NaN.
 #[inline(always)]
 fn greater(a: f64, b: f64) -> f64 {
@@ -429,10 +440,15 @@ impl Pack {
                 continue;
             }
             for l in 0..LEAF {
-                let a = (self.low[k][l] - ray.from_low[k]) * ray.inv[k];
-                let b = (self.high[k][l] - ray.from_high[k]) * ray.inv[k];
-                enter[l] = greater(enter[l], lesser(a, b));
-                exit[l] = lesser(exit[l], greater(a, b));
+                let (near, far) = slab(
+                    self.low[k][l],
+                    self.high[k][l],
+                    ray.from_low[k],
+                    ray.from_high[k],
+                    ray.inv[k],
+                );
+                enter[l] = greater(enter[l], near);
+                exit[l] = lesser(exit[l], far);
             }
         }
         let mut out = Lanes {
@@ -672,10 +688,9 @@ impl Ray {
                 }
                 continue;
             }
-            let a = (low[k] - self.from_low[k]) * self.inv[k];
-            let b = (high[k] - self.from_high[k]) * self.inv[k];
-            enter = greater(enter, lesser(a, b));
-            exit = lesser(exit, greater(a, b));
+            let (near, far) = slab(low[k], high[k], self.from_low[k], self.from_high[k], self.inv[k]);
+            enter = greater(enter, near);
+            exit = lesser(exit, far);
         }
         (enter <= exit).then_some(enter)
     }
@@ -730,10 +745,9 @@ impl Ray {
                 continue;
             }
             for side in 0..2 {
-                let a = (sides[0][side] - from_low[k]) * self.inv[k];
-                let b = (sides[1][side] - from_high[k]) * self.inv[k];
-                enter[side] = greater(enter[side], lesser(a, b));
-                exit[side] = lesser(exit[side], greater(a, b));
+                let (near, far) = slab(sides[0][side], sides[1][side], from_low[k], from_high[k], self.inv[k]);
+                enter[side] = greater(enter[side], near);
+                exit[side] = lesser(exit[side], far);
             }
         }
         [
