@@ -9,6 +9,10 @@ use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::{Interpreter, RunConfig, RunMetadata};
 use std::time::Instant;
 
+// This bench uses the module's loader only, not its fixtures.
+#[allow(dead_code)]
+mod common;
+
 fn main() {
     let repeats: usize = std::env::var("SEQASUB_BENCH_REPEATS")
         .ok()
@@ -24,13 +28,7 @@ fn main() {
     files.sort();
     for path in &files {
         let file = &*path.to_string_lossy();
-        let text = std::fs::read_to_string(path).expect("read");
-        let mut tree = seqasub::compile(&text).expect("compile");
-        let dir = path.parent().expect("a directory");
-        seqasub::mesh::load_assets(&mut tree, |a| {
-            std::fs::read(dir.join(&a.path)).map_err(|e| e.to_string())
-        })
-        .expect("the meshes");
+        let tree = common::compile_with_meshes(path);
         let mut times = Vec::new();
         let mut actions = 0;
         for seed in 0..repeats as u64 {

@@ -11,8 +11,8 @@
 //! swept as they come; a triangle's edges and vertices wait until the faces have lowered the first
 //! touch, behind which most of them then lie.
 //!
-//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): one pass tests their
-//! boxes and the cheap part of their face sweeps (branch-free for a ray that moves along every
+//! A leaf's (at most four) triangles are also stored lane by lane (`Pack`): one branch-free pass
+//! tests the cheap part of their face sweeps (and their boxes, for a ray that moves along every
 //! axis), then each triangle's decision is taken, in order, from the pass's flags under the bound
 //! as it then is. These are the same operations and decisions as each triangle swept alone
 //! (`sweep_face`, kept as the tests' reference; they compare the two bit for bit), with the
@@ -350,13 +350,20 @@ impl SweepMesh {
                 continue;
             };
             let count = (child.count as usize).min(LEAF);
-            let lanes = pack.lanes::<P>(ray, radius);
+            let lanes = pack.lanes(ray, radius);
             for lane in 0..count {
                 let index = pack.first + lane;
                 let Some(tri) = self.tris.get(index) else {
                     continue;
                 };
-                let Some(enter) = lanes.enters(lane, best) else {
+                // The box test under the bound as it now is: from the pass for a ray along every
+                // axis, one triangle at a time for a ray parallel to an axis (see `Pack::lanes`).
+                let enter = if P {
+                    ray.enter::<P>(tri.low, tri.high, best)
+                } else {
+                    lanes.enters(lane, best)
+                };
+                let Some(enter) = enter else {
                     continue;
                 };
                 let before = if found { best - 1e-12 } else { best };
@@ -420,25 +427,18 @@ impl Pack {
         }
     }
 
-    /// The pass over the lanes: `Ray::enter::<P>` without the bound, and `sweep_face`'s tests that
-    /// depend on neither the bound nor the entry, lane by lane with the same operations (no
-    /// branch for a ray along every axis: each test's outcome is kept as a flag). A box whose
-    /// slab a ray parallel to its axis lies outside gets an exit of minus infinity, which no
-    /// entry reaches (`Lanes::enters`).
+    /// The pass over the lanes: `Ray::enter` without the bound (for a ray along every axis), and
+    /// `sweep_face`'s tests that depend on neither the bound nor the entry, lane by lane with the
+    /// same operations (no branch: each test's outcome is kept as a flag). A ray parallel to an
+    /// axis takes its box tests one triangle at a time instead (`Ray::enter::<true>`, whose early
+    /// return rejects most triangles at a slab): the pass testing those slabs too made a repeated
+    /// touch along -z 1.5 times slower (`touch_the_mesh_by_the_sweep`, 99 ns -> 150 ns).
     #[inline(always)]
-    fn lanes<const P: bool>(&self, ray: &Ray, r: f64) -> Lanes {
+    fn lanes(&self, ray: &Ray, r: f64) -> Lanes {
         let (o, d) = (ray.o, ray.d);
         let mut enter = [0.0f64; LEAF];
         let mut exit = [f64::INFINITY; LEAF];
         for k in 0..3 {
-            if P && ray.parallel[k] {
-                for l in 0..LEAF {
-                    if ray.from_low[k] < self.low[k][l] || ray.from_high[k] > self.high[k][l] {
-                        exit[l] = f64::NEG_INFINITY;
-                    }
-                }
-                continue;
-            }
             for l in 0..LEAF {
                 let (near, far) = slab(
                     self.low[k][l],
@@ -1062,8 +1062,8 @@ mod tests {
     }
 
     /// A pack's pass decides, lane by lane, what each of its triangles decides alone (the box
-    /// test under the current bound, then `sweep_face`), to the bit, for any bound, rays parallel
-    /// to an axis included.
+    /// test under the current bound, then `sweep_face`), to the bit, for any bound; rays parallel
+    /// to an axis take their box test one triangle at a time and the pass's face decisions.
     #[test]
     fn the_packed_leaves_decide_as_each_triangle_alone() {
         let mut rng = SplitMix(11);
@@ -1078,19 +1078,17 @@ mod tests {
             let before = if case % 2 == 0 { best - 1e-12 } else { best };
             for leaf in leaves(&mesh) {
                 let pack = &mesh.packs[leaf.first as usize];
-                let lanes = if ray.any_parallel {
-                    pack.lanes::<true>(&ray, r)
-                } else {
-                    pack.lanes::<false>(&ray, r)
-                };
+                let lanes = pack.lanes(&ray, r);
                 for lane in 0..leaf.count as usize {
                     let tri = &mesh.tris[pack.first + lane];
                     let alone = ray.enter::<true>(tri.low, tri.high, best);
-                    assert_eq!(
-                        alone.map(f64::to_bits),
-                        lanes.enters(lane, best).map(f64::to_bits),
-                        "case {case}: the box"
-                    );
+                    if !ray.any_parallel {
+                        assert_eq!(
+                            alone.map(f64::to_bits),
+                            lanes.enters(lane, best).map(f64::to_bits),
+                            "case {case}: the box"
+                        );
+                    }
                     let Some(enter) = alone else {
                         continue;
                     };

@@ -77,12 +77,7 @@ pub fn fixture(particles: usize, actions: Option<usize>) -> Fixture {
 // `benches/plain.rs` shares this module but times the peg-in-hole fixture only.
 #[allow(dead_code)]
 pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
-    let text = std::fs::read_to_string("hierarchies/bracket_6dof.hier").expect("read the hierarchy");
-    let mut tree = seqasub::compile(&text).expect("compile");
-    seqasub::mesh::load_assets(&mut tree, |asset| {
-        std::fs::read(std::path::Path::new("hierarchies").join(&asset.path)).map_err(|e| e.to_string())
-    })
-    .expect("the bracket's mesh");
+    let mut tree = compile_with_meshes(std::path::Path::new("hierarchies/bracket_6dof.hier"));
     let task = tree.task_by_name("Base_Top").expect("Base_Top");
     // Its first sampler alone, drawn `actions` times.
     match &mut tree.tasks[task].kind {
@@ -97,4 +92,18 @@ pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
     let (candidates, _) = draw(&tree, task, &|e| belief.estimate(e), &|_| None, &mut rng).expect("candidates");
     assert_eq!(candidates.len(), actions, "Base_Top's candidates");
     Fixture::of(tree, task, belief, candidates)
+}
+
+/// The hierarchy at `path`, compiled, with its meshes read from beside it.
+// Not used by `benches/plain.rs`.
+#[allow(dead_code)]
+pub fn compile_with_meshes(path: &std::path::Path) -> TaskTree {
+    let text = std::fs::read_to_string(path).expect("read the hierarchy");
+    let mut tree = seqasub::compile(&text).expect("compile");
+    let dir = path.parent().expect("a directory");
+    seqasub::mesh::load_assets(&mut tree, |asset| {
+        std::fs::read(dir.join(&asset.path)).map_err(|e| e.to_string())
+    })
+    .expect("the meshes");
+    tree
 }
