@@ -71,14 +71,17 @@ mod dispatch;
 #[doc(hidden)]
 #[allow(missing_docs)]
 pub mod experiment;
+pub mod files;
 #[allow(missing_docs)]
 mod gain;
 mod interp;
+pub mod load;
 pub mod log;
 #[allow(missing_docs)]
 mod math;
 pub mod mesh;
 mod motion;
+pub mod reopen;
 pub mod seed;
 mod sweep;
 mod trajectory;

@@ -1,6 +1,6 @@
 //! The architecture's invariants that a crate boundary alone does not state: what each library
-//! crate may depend on, and that the engine's library code does no file IO (only the command line
-//! reads and writes files). See ARCHITECTURE.md.
+//! crate may depend on, and that the engine's library code does no file IO but through
+//! `src/files.rs` (the command line writes files too). See ARCHITECTURE.md.
 
 use std::path::Path;
 use std::process::Command;
@@ -84,14 +84,21 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
+/// The library reads files in one module, `src/files.rs` (`Disk`, under the limits and the rules
+/// for the files a hierarchy names); everything else reaches files through its `Files` trait.
 #[test]
-fn only_the_command_line_touches_files() {
+fn only_the_command_line_and_the_file_access_module_touch_files() {
     let mut files = Vec::new();
     rust_files(Path::new("src"), &mut files);
     rust_files(Path::new("lang/src"), &mut files);
     let library: Vec<_> = files
         .into_iter()
-        .filter(|p| !p.starts_with("src/cli") && !p.starts_with("src/bin") && !p.ends_with("src/main.rs"))
+        .filter(|p| {
+            !p.starts_with("src/cli")
+                && !p.starts_with("src/bin")
+                && !p.ends_with("src/main.rs")
+                && !p.ends_with("src/files.rs")
+        })
         .collect();
     assert!(library.len() > 20, "the library's sources were not found");
     for path in library {

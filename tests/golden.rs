@@ -36,12 +36,9 @@ fn relative(path: &Path) -> String {
     path.to_string_lossy().replace('\\', "/")
 }
 
-/// Attach the tree's meshes, read (as the command line does) below the case's directory.
+/// Attach the tree's meshes, read as every front end reads them: below the case's directory.
 fn load_meshes(tree: &mut seqasub::TaskTree, file: &Path) -> Result<(), Vec<seqasub::Diagnostic>> {
-    let base = file.parent().expect("a case's directory").to_path_buf();
-    seqasub::mesh::load_assets(tree, |asset| {
-        std::fs::read(base.join(&asset.path)).map_err(|e| format!("cannot read it ({})", e.kind()))
-    })
+    seqasub::load::attach_meshes(&seqasub::files::Disk, tree, seqasub::load::directory_of(file))
 }
 
 /// A case compiled and its meshes loaded, or its diagnostics.

@@ -14,14 +14,10 @@ use seqasub::{Interpreter, RunConfig, RunMetadata, RunReport, Simulator, draw_tr
 
 /// A shipped file, its meshes attached.
 fn load(path: &str) -> TaskTree {
-    let text = std::fs::read_to_string(path).expect("read");
-    let mut tree = seqasub::compile(&text).unwrap_or_else(|d| panic!("{path}: {d:?}"));
-    let dir = std::path::Path::new(path).parent().expect("a directory");
-    seqasub::mesh::load_assets(&mut tree, |a| {
-        std::fs::read(dir.join(&a.path)).map_err(|e| e.to_string())
-    })
-    .unwrap_or_else(|d| panic!("{path}: {d:?}"));
-    tree
+    match seqasub::load::load(&seqasub::files::Disk, std::path::Path::new(path)) {
+        Ok(loaded) => loaded.tree,
+        Err(e) => panic!("{e}"),
+    }
 }
 
 /// A truth: which parameters sit where (in prior standard deviations from the prior mean).

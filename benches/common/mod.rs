@@ -98,12 +98,8 @@ pub fn bracket_fixture(particles: usize, actions: usize) -> Fixture {
 // Not used by `benches/plain.rs`.
 #[allow(dead_code)]
 pub fn compile_with_meshes(path: &std::path::Path) -> TaskTree {
-    let text = std::fs::read_to_string(path).expect("read the hierarchy");
-    let mut tree = seqasub::compile(&text).expect("compile");
-    let dir = path.parent().expect("a directory");
-    seqasub::mesh::load_assets(&mut tree, |asset| {
-        std::fs::read(dir.join(&asset.path)).map_err(|e| e.to_string())
-    })
-    .expect("the meshes");
-    tree
+    match seqasub::load::load(&seqasub::files::Disk, path) {
+        Ok(loaded) => loaded.tree,
+        Err(e) => panic!("{e}"),
+    }
 }

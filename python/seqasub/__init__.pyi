@@ -24,10 +24,12 @@ class Backend(Protocol):
 
 def compile(source: str, path: Optional[str] = None) -> Tree:
     """Compile a hierarchy's text; raises CompileError. `path` names it in messages and is
-    where its mesh files are read from."""
+    where its mesh files are read from (below its directory, as the command line reads them)."""
 
 def load(path: str) -> Tree:
-    """Read and compile a hierarchy file and the mesh files it refers to."""
+    """Read and compile a hierarchy file and the mesh files it refers to, with the command
+    line's limits and messages; raises OSError when a file cannot be read, CompileError on
+    diagnostics."""
 
 def run(
     tree: Tree,
@@ -43,7 +45,9 @@ def run(
     """Run the tree: the dict `seqasub run --format json` prints for the same inputs."""
 
 def replay(log_path: str) -> dict[str, Any]:
-    """Run a log again against its own observations; raises ValueError if it diverges."""
+    """Run a log again against its own observations, with the checks of `seqasub replay`;
+    raises ValueError (with its message) if the log was altered or diverges, OSError if it
+    cannot be read."""
 
 def experiment(
     path: str,

@@ -10,7 +10,10 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use seqasub::backend::protocol::{Reply, Request};
-use seqasub::log::{Event, JsonLines, Observer, Recorder, Recording};
+use seqasub::files::Disk;
+use seqasub::load::LoadError;
+use seqasub::log::{Event, JsonLines, Observer};
+use seqasub::reopen::LogError;
 use seqasub::{
     Backend, BackendError, GoalReport, Interpreter, Observation, Policy, RunConfig, RunMetadata, Simulator, TaskTree,
     Trajectory, draw_truth,
@@ -42,9 +45,10 @@ fn dumps(value: &Bound<'_, PyAny>) -> PyResult<String> {
     value.py().import("json")?.call_method1("dumps", (value,))?.extract()
 }
 
-fn compile_error(py: Python<'_>, diagnostics: &[seqasub_lang::Diagnostic], name: &str, source: &str) -> PyErr {
-    let text = seqasub_lang::diagnostics::render(diagnostics, name, source, false);
-    let err = CompileError::new_err(text);
+/// A `CompileError` whose `str()` is `rendered` (what `seqasub check` prints) and whose
+/// `.diagnostics` lists the records of `seqasub check --format json`.
+fn compile_error(py: Python<'_>, rendered: String, diagnostics: &[seqasub_lang::Diagnostic], name: &str, source: &str) -> PyErr {
+    let err = CompileError::new_err(rendered);
     let records: Vec<serde_json::Value> = diagnostics
         .iter()
         .map(|d| serde_json::to_value(d.to_json(name, source)).unwrap_or_default())
@@ -61,20 +65,35 @@ fn compile_error(py: Python<'_>, diagnostics: &[seqasub_lang::Diagnostic], name:
     }
 }
 
+/// A hierarchy that could not be loaded, as the Python exception of its kind, with the message
+/// the command line prints: `OSError` when a file cannot be read, `CompileError` for diagnostics.
+fn load_error(py: Python<'_>, error: &LoadError) -> PyErr {
+    match error {
+        LoadError::File(_) => PyOSError::new_err(error.to_string()),
+        LoadError::Diagnostics {
+            name,
+            text,
+            diagnostics,
+            ..
+        } => compile_error(py, error.to_string(), diagnostics, name, text),
+    }
+}
+
+/// A log that cannot be run again: `OSError` when it cannot be read, `CompileError` when its
+/// hierarchy has diagnostics, `ValueError` otherwise (not a log, altered, diverged), with the
+/// message the command line prints.
+fn log_error(py: Python<'_>, error: &LogError) -> PyErr {
+    match error {
+        LogError::File(_) => PyOSError::new_err(error.to_string()),
+        LogError::Diagnostics(e) => load_error(py, e),
+        _ => PyValueError::new_err(error.to_string()),
+    }
+}
+
 fn compile_tree(py: Python<'_>, source: String, path: Option<String>) -> PyResult<Tree> {
     let name = path.clone().unwrap_or_else(|| "<string>".to_string());
-    let mut tree = seqasub::compile(&source).map_err(|e| compile_error(py, &e.into_diagnostics(), &name, &source))?;
-    if tree.assets_mut().next().is_some() {
-        let base = path
-            .as_deref()
-            .and_then(|p| Path::new(p).parent())
-            .map(Path::to_path_buf)
-            .unwrap_or_default();
-        seqasub::mesh::load_assets(&mut tree, |asset| {
-            std::fs::read(base.join(&asset.path)).map_err(|e| format!("cannot read `{}`: {e}", asset.path))
-        })
-        .map_err(|d| compile_error(py, &d, &name, &source))?;
-    }
+    let directory = path.as_deref().map_or(Path::new(""), |p| seqasub::load::directory_of(Path::new(p)));
+    let tree = seqasub::load::compile_at(&Disk, &source, &name, directory).map_err(|e| load_error(py, &e))?;
     Ok(Tree {
         tree,
         source,
@@ -89,12 +108,15 @@ fn compile(py: Python<'_>, source: String, path: Option<String>) -> PyResult<Tre
     compile_tree(py, source, path)
 }
 
-/// Read and compile a hierarchy file and its mesh files.
+/// Read and compile a hierarchy file and its mesh files, with the command line's limits.
 #[pyfunction]
 fn load(py: Python<'_>, path: PathBuf) -> PyResult<Tree> {
-    let source = std::fs::read_to_string(&path)
-        .map_err(|e| PyOSError::new_err(format!("cannot read `{}`: {e}", path.display())))?;
-    compile_tree(py, source, Some(path.display().to_string()))
+    let loaded = seqasub::load::load(&Disk, &path).map_err(|e| load_error(py, &e))?;
+    Ok(Tree {
+        tree: loaded.tree,
+        source: loaded.text,
+        file: path.display().to_string(),
+    })
 }
 
 #[pymethods]
@@ -353,7 +375,7 @@ fn run<'py>(
     let mut log_file = match &log {
         Some(path) => {
             Some(JsonLines::new(std::fs::File::create(path).map_err(|e| {
-                PyOSError::new_err(format!("cannot create `{}`: {e}", path.display()))
+                PyOSError::new_err(format!("error: cannot create the log `{}`: {e}", path.display()))
             })?))
         }
         None => None,
@@ -402,62 +424,13 @@ fn run<'py>(
     loads(py, &text)
 }
 
-/// Run a log again against its own observations (as `seqasub replay` does): its report, or
-/// `ValueError` naming the first event that differs.
+/// Run a log again against its own observations (as `seqasub replay` does, with the same
+/// checks): its report, or `ValueError` naming the first event that differs.
 #[pyfunction]
 fn replay<'py>(py: Python<'py>, log_path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
-    let text = std::fs::read_to_string(&log_path)
-        .map_err(|e| PyOSError::new_err(format!("cannot read `{}`: {e}", log_path.display())))?;
-    let recording = Recording::parse(&text).map_err(PyValueError::new_err)?;
-    let Event::Header {
-        source,
-        file,
-        seed,
-        particles,
-        truth,
-        policy,
-        overrides,
-        ..
-    } = recording.header()
-    else {
-        return Err(PyValueError::new_err("the log has no header"));
-    };
-    let tree = compile_tree(py, source.clone(), Some(file.clone()))?;
-    let tree_now = overrides.apply(&tree.tree).map_err(PyValueError::new_err)?;
-    let policy = Policy::parse(policy).map_err(PyValueError::new_err)?;
-    let mut config = RunConfig::new(*seed, *particles)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?
-        .with_policy(policy);
-    if let Some(truth) = truth {
-        let values: Option<Vec<f64>> = tree_now.params.iter().map(|p| truth.get(&p.name).copied()).collect();
-        config = config
-            .with_truth(values.ok_or_else(|| PyValueError::new_err("the log's truth does not name every parameter"))?);
-    }
-    let metadata = RunMetadata {
-        file: file.clone(),
-        file_hash: seqasub::log::fingerprint(source),
-        source: source.clone(),
-        overrides: overrides.clone(),
-    };
-    let (events, result) = py.detach(|| {
-        let mut backend = seqasub::backend::replay::Replay::new(&recording);
-        let mut recorder = Recorder::default();
-        let result = Interpreter::new(&tree_now, &mut backend, vec![&mut recorder], config, metadata)
-            .and_then(Interpreter::run)
-            .map_err(|e| e.to_string());
-        (recorder.0, result)
-    });
-    let report = result.map_err(|e| PyValueError::new_err(format!("diverged: {e}")))?;
-    if let Some(k) = (1..events.len().min(recording.events.len())).find(|&k| events[k] != recording.events[k]) {
-        return Err(PyValueError::new_err(format!("diverged at event {} of the log", k + 1)));
-    }
-    if events.len() != recording.events.len() {
-        return Err(PyValueError::new_err(format!(
-            "diverged: the log has {} events, the replay {}",
-            recording.events.len(),
-            events.len()
-        )));
-    }
+    let reopened = seqasub::reopen::open(&Disk, &log_path, None).map_err(|e| log_error(py, &e))?;
+    let verified = py.detach(|| reopened.verify());
+    let report = verified.map_err(|e| log_error(py, &e))?.report;
     let text = serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     loads(py, &text)
 }

@@ -205,3 +205,78 @@ def test_ctrl_c_interrupts_a_run_and_keeps_its_log(tmp_path):
     assert events[0]["event"] == "header"
     assert any(e["event"] == "action" for e in events)
     assert all(e["event"] != "goal" for e in events), "it stopped before the end"
+
+
+def cli_refuses(*args):
+    """The exit code and stderr of a `seqasub` command that must fail."""
+    binary = os.environ.get("SEQASUB_BIN", str(ROOT / "target" / "release" / "seqasub"))
+    done = subprocess.run([binary, *args], cwd=ROOT, capture_output=True, text=True, env={**os.environ, "NO_COLOR": "1"})
+    assert done.returncode != 0, done.stdout
+    return done.returncode, done.stderr.rstrip("\n")
+
+
+TETRAHEDRON = "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+WITH_MESH = (
+    "world {\n  param z ~ normal(0.7 m, 10 cm)\n  mesh part { file \"assets/part.obj\" center [0, 0, z] }\n}\n"
+    "probe { ball 1 cm noise 2 mm home [0, 0, 1.3 m] }\n"
+    "root task Only { localizes z actions 3 { start at [0, 0, 1.2 m] move down until contact within 1.3 m }"
+    " goal reach [0, 0, z] }\n"
+)
+
+
+def hierarchy_with_linked_mesh(tmp_path, target):
+    (tmp_path / "case" / "assets").mkdir(parents=True)
+    hier = tmp_path / "case" / "h.hier"
+    hier.write_text(WITH_MESH)
+    (tmp_path / "case" / "assets" / "part.obj").symlink_to(target)
+    return hier
+
+
+@pytest.mark.parametrize("where", ["outside", "dev_zero"])
+def test_a_mesh_linked_out_of_the_directory_is_refused_as_by_the_command_line(tmp_path, where):
+    if where == "outside":
+        (tmp_path / "elsewhere.obj").write_text(TETRAHEDRON)
+        target = tmp_path / "elsewhere.obj"
+    else:
+        target = pathlib.Path("/dev/zero")
+    hier = hierarchy_with_linked_mesh(tmp_path, target)
+    code, theirs = cli_refuses("check", str(hier))
+    assert code == 1
+    for call in (lambda: seqasub.load(str(hier)), lambda: seqasub.compile(WITH_MESH, str(hier))):
+        with pytest.raises(seqasub.CompileError) as error:
+            call()
+        assert str(error.value) == theirs
+        assert error.value.diagnostics[0]["code"] == "seqasub::asset_unusable"
+        assert "is a link to" in error.value.diagnostics[0]["message"]
+
+
+def test_dev_zero_is_refused_as_a_hierarchy_and_as_a_log_as_by_the_command_line():
+    code, theirs = cli_refuses("check", "/dev/zero")
+    assert code == 2 and "larger than 8 MiB" in theirs
+    with pytest.raises(OSError) as error:
+        seqasub.load("/dev/zero")
+    assert str(error.value) == theirs
+    code, theirs = cli_refuses("replay", "/dev/zero")
+    assert code == 2 and "larger than 256 MiB" in theirs
+    with pytest.raises(OSError) as error:
+        seqasub.replay("/dev/zero")
+    assert str(error.value) == theirs
+
+
+@pytest.mark.parametrize("edit", ["file_hash", "source"])
+def test_a_log_with_an_edited_hash_or_source_is_refused_as_by_the_command_line(tmp_path, edit):
+    log = tmp_path / "run.jsonl"
+    cli("run", "hierarchies/hand_table.hier", "--seed", "2", "--quiet", "--log", str(log))
+    lines = log.read_text().splitlines()
+    header = json.loads(lines[0])
+    if edit == "file_hash":
+        header["file_hash"] = "0123456789abcdef"
+    else:
+        header["source"] = header["source"].replace("home", "home ")
+    lines[0] = json.dumps(header)
+    log.write_text("\n".join(lines) + "\n")
+    code, theirs = cli_refuses("replay", str(log))
+    assert code == 1 and "the log was altered" in theirs
+    with pytest.raises(ValueError) as error:
+        seqasub.replay(str(log))
+    assert str(error.value) == theirs

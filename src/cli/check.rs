@@ -55,7 +55,8 @@ pub fn check(files: &[PathBuf], format: Format) -> ExitCode {
                         );
                         1
                     }
-                    (SourceError::Io(message), Format::Json) => {
+                    (SourceError::File(e), Format::Json) => {
+                        let message = format!("error: {e}");
                         eprintln!("{message}");
                         records.push(serde_json::json!({ "file": name, "ok": false, "error": message }));
                         2

@@ -9,7 +9,9 @@ use seqasub::backend::process::Process;
 use seqasub::backend::replay::{Replay, Resume};
 use seqasub::backend::sim::Simulator;
 use seqasub::diagnostics::suggest;
+use seqasub::files::Disk;
 use seqasub::log::{Event, JsonLines, Observer, Recording};
+use seqasub::reopen::{self, Recorded};
 use seqasub::seed::{STREAM_NOISE, derive_seed};
 use seqasub::tree::TaskTree;
 use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, RunReport, draw_truth};
@@ -248,12 +250,6 @@ pub fn parse_overrides(
     Ok((overrides, notes))
 }
 
-/// Read and parse a run log, with a message naming the file on failure.
-pub fn read_recording(path: &std::path::Path) -> Result<Recording, String> {
-    let text = source::read_limited(path, source::MAX_LOG_BYTES, "a run log")?;
-    Recording::parse(&text).map_err(|e| format!("error: `{}`: {e}", path.display()))
-}
-
 /// Open a log to append to, first cutting a partial last line (a crash mid-write).
 fn open_for_append(path: &std::path::Path) -> std::io::Result<std::fs::File> {
     let bytes = std::fs::read(path)?;
@@ -295,50 +291,6 @@ impl Observer for Resumed {
             None => self.out.event(event),
         }
     }
-}
-
-/// What a replay takes from the log's header: seed, particles and truth.
-pub struct Recorded {
-    pub seed: u64,
-    pub particles: usize,
-    pub truth: Option<Vec<f64>>,
-    pub file_hash: String,
-    pub policy: Policy,
-}
-
-pub fn recorded(recording: &Recording, tree: &TaskTree) -> Result<Recorded, String> {
-    let Event::Header {
-        seed,
-        particles,
-        truth,
-        file_hash,
-        policy,
-        ..
-    } = recording.header()
-    else {
-        return Err("error: the log has no header".into());
-    };
-    let policy = Policy::parse(policy).map_err(|e| format!("error: the log's header: {e}"))?;
-    let truth = match truth {
-        Some(map) => {
-            let mut values = Vec::new();
-            for p in &tree.params {
-                let v = map
-                    .get(&p.name)
-                    .ok_or_else(|| format!("error: the log's truth has no value for `{}`", p.name))?;
-                values.push(*v);
-            }
-            Some(values)
-        }
-        None => None,
-    };
-    Ok(Recorded {
-        seed: *seed,
-        particles: *particles,
-        truth,
-        file_hash: file_hash.clone(),
-        policy,
-    })
 }
 
 /// Why `seqasub run` stops early: the message for stderr (empty when it was printed already) and
@@ -392,81 +344,69 @@ pub fn run(args: &RunArgs) -> ExitCode {
 
 /// Read the file and the log, and settle the policy, seed, particles and truth.
 fn plan(args: &RunArgs) -> Result<Plan, Failure> {
-    let (text, tree) = source::load(&args.file).map_err(|error| Failure {
-        status: source::report(&error),
-        message: String::new(),
-    })?;
-    let file_hash = seqasub::log::fingerprint(&text);
     let source_log = match (args.backend, &args.replay, &args.resume) {
         (BackendKind::Replay, Some(path), _) | (_, _, Some(path)) => Some(path),
-        _ => None,
-    };
-    let recording = match source_log {
-        Some(path) => Some(read_recording(path).map_err(Failure::usage)?),
-        None if args.backend == BackendKind::Replay => {
+        (BackendKind::Replay, None, _) => {
             return Err(Failure::usage(
                 "error: `--backend replay` needs `--replay LOG`, the run log to replay",
             ));
         }
-        None if args.replay.is_some() => return Err(Failure::usage("error: `--replay LOG` needs `--backend replay`")),
-        None => None,
+        (_, Some(_), _) => return Err(Failure::usage("error: `--replay LOG` needs `--backend replay`")),
+        _ => None,
     };
-    // The priors replaced and parameters fixed: the command line's, or the log's when it is
-    // replayed or resumed; the tree is changed before anything reads its parameters.
-    let overrides = match &recording {
-        Some(recording) => {
+    let (text, tree, file_hash, overrides, replay) = match source_log {
+        // A log replayed or resumed: the same checks as `seqasub replay --file`, and the priors
+        // replaced and parameters fixed are the log's.
+        Some(log) => {
             if args.priors_from.is_some() || !args.set.is_empty() {
                 return Err(Failure::usage(
                     "error: `--priors-from` and `--set` cannot be given when replaying or resuming: the log's header records them",
                 ));
             }
-            match recording.header() {
-                Event::Header { overrides, .. } => overrides.clone(),
-                _ => seqasub_lang::Overrides::default(),
+            if args.truth.is_some() {
+                return Err(Failure::usage(
+                    "error: `--truth` cannot be given when replaying or resuming: the truth is the log's",
+                ));
             }
+            let reopened = reopen::open(&Disk, log, Some(&args.file)).map_err(|e| Failure {
+                message: e.render(source::colour()).trim_end().to_string(),
+                status: e.status(),
+            })?;
+            let overrides = reopened.metadata.overrides.clone();
+            (
+                reopened.metadata.source,
+                reopened.tree,
+                reopened.header.file_hash.clone(),
+                overrides,
+                Some((reopened.header, reopened.recording)),
+            )
         }
         None => {
+            let (text, tree) = source::load(&args.file).map_err(|error| Failure {
+                status: source::report(&error),
+                message: String::new(),
+            })?;
             let (overrides, notes) =
                 parse_overrides(&tree, args.priors_from.as_deref(), &args.set).map_err(Failure::usage)?;
             for note in &notes {
                 eprintln!("{note}");
             }
-            overrides
+            // The tree is changed before anything reads its parameters.
+            let tree = if overrides.is_empty() {
+                tree
+            } else {
+                let context = match &args.priors_from {
+                    Some(path) => format!("`--priors-from {}` / `--set`", path.display()),
+                    None => "`--set`".to_string(),
+                };
+                overrides
+                    .apply(&tree)
+                    .map_err(|m| Failure::usage(format!("error: {context}: {m}")))?
+            };
+            let file_hash = seqasub::log::fingerprint(&text);
+            (text, tree, file_hash, overrides, None)
         }
     };
-    let tree = if overrides.is_empty() {
-        tree
-    } else {
-        let context = match &args.priors_from {
-            Some(path) if recording.is_none() => format!("`--priors-from {}` / `--set`", path.display()),
-            _ if recording.is_none() => "`--set`".to_string(),
-            _ => "the log's `overrides`".to_string(),
-        };
-        overrides
-            .apply(&tree)
-            .map_err(|m| Failure::usage(format!("error: {context}: {m}")))?
-    };
-    let replay = match recording {
-        Some(r) => Some(recorded(&r, &tree).map(|h| (h, r)).map_err(Failure::usage)?),
-        None => None,
-    };
-    if let Some((header, recording)) = &replay {
-        if header.file_hash != file_hash {
-            return Err(Failure::fault(format!(
-                "error: replay diverged before step 1: the log was recorded from a file with hash {}, `{}` has hash {file_hash}",
-                header.file_hash,
-                args.file.display()
-            )));
-        }
-        if let Event::Header { assets, .. } = recording.header() {
-            super::replay::same_assets(assets, &tree).map_err(|m| Failure::fault(format!("error: replay {m}")))?;
-        }
-        if args.truth.is_some() {
-            return Err(Failure::usage(
-                "error: `--truth` cannot be given when replaying or resuming: the truth is the log's",
-            ));
-        }
-    }
     let recorded_policy = replay.as_ref().map(|(h, _)| h.policy);
     if let (Some(asked), Some(logged)) = (args.policy, recorded_policy)
         && asked != logged

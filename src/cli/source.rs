@@ -2,126 +2,45 @@
 //! way by every command.
 
 use seqasub::TaskTree;
-use seqasub::diagnostics::{Diagnostic, render};
+use seqasub::diagnostics::Diagnostic;
 use std::io::IsTerminal;
 use std::path::Path;
 
-/// Why a file could not be compiled.
-pub enum SourceError {
-    /// The file could not be read: a usage or IO error (exit 2).
-    Io(String),
-    /// The file has diagnostics (exit 1).
-    Diagnostics {
-        name: String,
-        text: String,
-        diagnostics: Vec<Diagnostic>,
-        /// Found beyond the ones kept (`seqasub_lang::MAX_DIAGNOSTICS`).
-        omitted: usize,
-    },
-}
-
-/// The largest hierarchy file seqasub reads (the shipped ones are a few KiB).
-pub const MAX_FILE_BYTES: u64 = 8 << 20;
-/// The largest run log seqasub reads (a run of 100 000 actions writes about 200 MiB).
-pub const MAX_LOG_BYTES: u64 = 256 << 20;
+use seqasub::files::{Disk, Files, MAX_FILE_BYTES};
+pub use seqasub::files::MAX_LOG_BYTES;
+pub use seqasub::load::LoadError as SourceError;
 
 /// Read a hierarchy file as UTF-8 text, with a message naming the file on failure.
 pub fn read(path: &Path) -> Result<String, String> {
     read_limited(path, MAX_FILE_BYTES, "a hierarchy file")
 }
 
-/// Read a file of at most `limit` bytes as UTF-8 text. The size is checked before reading when the
-/// file has one, and while reading otherwise (a pipe, `/dev/zero`): at most `limit + 1` bytes are
-/// ever read.
+/// Read a file of at most `limit` bytes as UTF-8 text (`seqasub::files::Disk`: at most
+/// `limit + 1` bytes are ever read, a pipe or `/dev/zero` included).
 pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, String> {
-    let bytes = read_bytes(path, limit, what)?;
-    text(bytes, &path.display().to_string())
-}
-
-/// UTF-8 text, or the message naming where it is not.
-fn text(bytes: Vec<u8>, name: &str) -> Result<String, String> {
-    String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "error: `{name}` is not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )
-    })
+    Disk.read_text(path, limit, what).map_err(|e| format!("error: {e}"))
 }
 
 /// Read a hierarchy from stdin: at most `MAX_FILE_BYTES`, UTF-8.
 pub fn read_stdin() -> Result<String, String> {
-    use std::io::Read;
-    let mut bytes = Vec::new();
-    std::io::stdin()
-        .take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("error: cannot read stdin: {e}"))?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(format!("error: stdin is over {} MiB", MAX_FILE_BYTES >> 20));
-    }
-    text(bytes, "<stdin>")
+    let bytes = seqasub::files::read_limited(std::io::stdin(), MAX_FILE_BYTES, "stdin", "a hierarchy file")
+        .map_err(|e| match e.kind {
+            seqasub::files::FileErrorKind::TooLarge { .. } => {
+                format!("error: stdin is over {} MiB", MAX_FILE_BYTES >> 20)
+            }
+            _ => format!("error: cannot read stdin: {e}"),
+        })?;
+    seqasub::files::text(bytes, "<stdin>").map_err(|e| format!("error: {e}"))
 }
 
-/// Read a file of at most `limit` bytes (`read_limited`, without the text check).
-pub fn read_bytes(path: &Path, limit: u64, what: &str) -> Result<Vec<u8>, String> {
-    use std::io::Read;
-    let name = path.display();
-    if path.is_dir() {
-        return Err(format!("error: `{name}` is a directory, not {what}"));
-    }
-    let cannot = |e: std::io::Error| match e.kind() {
-        std::io::ErrorKind::NotFound => format!("error: cannot read `{name}`: no such file"),
-        _ => format!("error: cannot read `{name}`: {e}"),
-    };
-    let file = std::fs::File::open(path).map_err(cannot)?;
-    let too_large = || {
-        format!(
-            "error: `{name}` is larger than {} MiB, the most seqasub reads as {what}",
-            limit >> 20
-        )
-    };
-    if file.metadata().map_err(cannot)?.len() > limit {
-        return Err(too_large());
-    }
-    let mut bytes = Vec::new();
-    file.take(limit + 1).read_to_end(&mut bytes).map_err(cannot)?;
-    if bytes.len() as u64 > limit {
-        return Err(too_large());
-    }
-    Ok(bytes)
-}
-
-/// Read and compile a hierarchy file, then read the mesh files it refers to (below its
-/// directory) and attach them.
+/// Read and compile a hierarchy file with its meshes (`seqasub::load::load` on the disk).
 pub fn load(path: &Path) -> Result<(String, TaskTree), SourceError> {
-    let text = read(path).map_err(SourceError::Io)?;
-    let diagnostics = |text: String, omitted: usize, diagnostics: Vec<Diagnostic>| SourceError::Diagnostics {
-        name: path.display().to_string(),
-        text,
-        omitted,
-        diagnostics,
-    };
-    let mut tree = match seqasub::compile(&text) {
-        Ok(tree) => tree,
-        Err(error) => return Err(diagnostics(text, error.omitted(), error.into_diagnostics())),
-    };
-    if let Err(found) = load_meshes(&mut tree, path) {
-        return Err(diagnostics(text, 0, found));
-    }
-    Ok((text, tree))
+    seqasub::load::load(&Disk, path).map(|loaded| (loaded.text, loaded.tree))
 }
 
-/// Attach the meshes of `tree`, read relative to the directory of the file at `hier`.
+/// Attach the meshes of `tree`, read below the directory of the file at `hier`.
 pub fn load_meshes(tree: &mut TaskTree, hier: &Path) -> Result<(), Vec<Diagnostic>> {
-    let base = hier.parent().unwrap_or(Path::new(""));
-    seqasub::mesh::load_assets(tree, |asset| {
-        let file = base.join(&asset.path);
-        read_bytes(&file, seqasub::mesh::MAX_MESH_BYTES, "a mesh file").map_err(|e| {
-            // The diagnostic names the path as written; say where it was looked for.
-            let e = e.trim_start_matches("error: ");
-            e.to_string()
-        })
-    })
+    seqasub::load::attach_meshes(&Disk, tree, seqasub::load::directory_of(hier))
 }
 
 /// Whether stderr wants colour.
@@ -131,30 +50,10 @@ pub fn colour() -> bool {
 
 /// Print a load error to stderr and give its exit code.
 pub fn report(error: &SourceError) -> u8 {
+    eprint!("{}", error.render(colour()));
     match error {
-        SourceError::Io(message) => {
-            eprintln!("{message}");
-            2
-        }
-        SourceError::Diagnostics {
-            name,
-            text,
-            diagnostics,
-            omitted,
-        } => {
-            eprint!("{}", render(diagnostics, name, text, colour()));
-            let n = diagnostics.len() + omitted;
-            let shown = if *omitted > 0 {
-                format!(" (the first {} are shown)", diagnostics.len())
-            } else {
-                String::new()
-            };
-            eprintln!(
-                "error: `{name}` has {n} problem{}{shown}",
-                if n == 1 { "" } else { "s" }
-            );
-            1
-        }
+        SourceError::File(_) => 2,
+        _ => 1,
     }
 }
 

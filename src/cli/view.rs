@@ -5,7 +5,7 @@
 //! side, a step slider (arrow keys, `#step=N`), each parameter's mean and standard deviation
 //! against the step, and the task tree's states with the higher-level scores.
 
-use super::replay::{rebuild, rerun};
+use super::replay::rebuild;
 use seqasub::log::Event;
 use seqasub::tree::{Dimension, TaskKind, TaskTree};
 use seqasub::{RunReport, Selection};
@@ -133,11 +133,11 @@ pub fn view(args: &ViewArgs) -> ExitCode {
         Err(code) => return code,
     };
     let config = rebuilt.config.clone().with_step_snapshots(true).with_selections(true);
-    let (events, result) = rerun(&rebuilt, config);
+    let (events, result) = rebuilt.rerun(config);
     let recorded = &rebuilt.recording.events;
     // The page shows the log's own events; the replay adds the hypotheses and candidates, and
     // only where it agrees with the log.
-    let agrees = events.len() == recorded.len() && events.iter().zip(recorded).skip(1).all(|(a, b)| a == b);
+    let agrees = rebuilt.agrees(&events);
     let (report, notice) = match result {
         Ok(report) if agrees => (Some(report), None),
         Ok(_) => (

@@ -11,9 +11,8 @@ use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, Simulator, TaskTree};
 /// read below `hierarchies/` (the shipped files' directory).
 pub fn check_source(source: &str) -> Result<(), String> {
     let compiled = seqasub::compile(source).and_then(|mut tree| {
-        let loaded = seqasub::mesh::load_assets(&mut tree, |asset| {
-            std::fs::read(std::path::Path::new("hierarchies").join(&asset.path)).map_err(|e| e.to_string())
-        });
+        let hierarchies = std::path::Path::new("hierarchies");
+        let loaded = seqasub::load::attach_meshes(&seqasub::files::Disk, &mut tree, hierarchies);
         match loaded {
             Ok(()) => Ok(tree),
             Err(diagnostics) => Err(seqasub::CompileError::from_diagnostics(diagnostics, source)),

@@ -1,0 +1,115 @@
+//! Reading a hierarchy with its meshes, the same way for every front end.
+//!
+//! [`load`] reads a `.hier` file through a [`Files`] (at most [`MAX_FILE_BYTES`], UTF-8),
+//! compiles it, and attaches every mesh it names, read below the file's directory by
+//! [`Files::read_below`] (at most [`crate::mesh::MAX_MESH_BYTES`] each). [`compile_at`] does the
+//! same for text already in memory (an editor's buffer, a Python string, a log's recorded
+//! source). A failure is a [`LoadError`]: the file could not be read, or its diagnostics.
+
+use crate::files::{FileError, Files, MAX_FILE_BYTES};
+use seqasub_lang::{Diagnostic, TaskTree};
+use std::path::Path;
+
+/// A hierarchy read, compiled, with its meshes attached.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// The file's text, as read.
+    pub text: String,
+    /// The compiled tree, its meshes attached.
+    pub tree: TaskTree,
+}
+
+/// Why a hierarchy could not be loaded.
+#[derive(Clone, Debug)]
+pub enum LoadError {
+    /// The file could not be read (a usage or IO error: the command line exits 2).
+    File(FileError),
+    /// The file has diagnostics, its meshes' included (the command line exits 1).
+    Diagnostics {
+        /// The file's name, as given.
+        name: String,
+        /// Its text, for rendering the diagnostics.
+        text: String,
+        /// What was found (at most `seqasub_lang::MAX_DIAGNOSTICS`).
+        diagnostics: Vec<Diagnostic>,
+        /// Found beyond the ones kept.
+        omitted: usize,
+    },
+}
+
+impl LoadError {
+    /// The diagnostics rendered as `seqasub check` prints them (without colour), or the file's
+    /// message, with the summary line the command line ends on.
+    pub fn render(&self, colour: bool) -> String {
+        match self {
+            LoadError::File(e) => format!("error: {e}\n"),
+            LoadError::Diagnostics {
+                name,
+                text,
+                diagnostics,
+                omitted,
+            } => {
+                let n = diagnostics.len() + omitted;
+                let shown = if *omitted > 0 {
+                    format!(" (the first {} are shown)", diagnostics.len())
+                } else {
+                    String::new()
+                };
+                format!(
+                    "{}error: `{name}` has {n} problem{}{shown}\n",
+                    seqasub_lang::diagnostics::render(diagnostics, name, text, colour),
+                    if n == 1 { "" } else { "s" }
+                )
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for LoadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.render(false).trim_end())
+    }
+}
+
+impl std::error::Error for LoadError {}
+
+/// Read the hierarchy at `path` and compile it, its meshes read below its directory.
+pub fn load(files: &dyn Files, path: &Path) -> Result<Loaded, LoadError> {
+    let text = files
+        .read_text(path, MAX_FILE_BYTES, "a hierarchy file")
+        .map_err(LoadError::File)?;
+    let name = path.display().to_string();
+    let tree = compile_at(files, &text, &name, directory_of(path))?;
+    Ok(Loaded { text, tree })
+}
+
+/// The directory a hierarchy at `path` reads its meshes below.
+pub fn directory_of(path: &Path) -> &Path {
+    path.parent().unwrap_or(Path::new(""))
+}
+
+/// Compile `text` (named `name` in diagnostics) and attach its meshes, read below `directory`.
+pub fn compile_at(files: &dyn Files, text: &str, name: &str, directory: &Path) -> Result<TaskTree, LoadError> {
+    let diagnostics = |omitted: usize, diagnostics: Vec<Diagnostic>| LoadError::Diagnostics {
+        name: name.to_string(),
+        text: text.to_string(),
+        omitted,
+        diagnostics,
+    };
+    let mut tree = match seqasub_lang::compile(text) {
+        Ok(tree) => tree,
+        Err(error) => return Err(diagnostics(error.omitted(), error.into_diagnostics())),
+    };
+    attach_meshes(files, &mut tree, directory).map_err(|found| diagnostics(0, found))?;
+    Ok(tree)
+}
+
+/// Attach the meshes of `tree`, read below `directory`; every file that cannot be used is a
+/// `seqasub::asset_unusable` diagnostic on its path.
+pub fn attach_meshes(files: &dyn Files, tree: &mut TaskTree, directory: &Path) -> Result<(), Vec<Diagnostic>> {
+    crate::mesh::load_assets(tree, |asset| {
+        files
+            .read_below(directory, &asset.path, crate::mesh::MAX_MESH_BYTES, "a mesh file")
+            .map_err(|e| e.to_string())
+    })
+}
