@@ -10,10 +10,10 @@
 //!   `R = diag(r^2)` and `r` one hundredth of each parameter's prior standard deviation, so that a
 //!   localised parameter cannot drive it to minus infinity.
 
-use crate::tree::{Expr, TaskTree};
 use nalgebra::{DMatrix, DVector};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
+use seqasub_lang::tree::{Expr, TaskTree};
 
 /// Draws per particle before a truncated prior sample is clamped to its bounds.
 pub const MAX_REJECTIONS: usize = 1000;

@@ -1,7 +1,7 @@
 //! File access for every front end: the one place the engine's library reads a file.
 //!
-//! A front end (the command line, Python, the language server, a test) hands the loaders in
-//! [`crate::load`] an implementation of [`Files`]. [`Disk`] reads the real file system under the
+//! A front end (the command line, Python, the language server, a test) hands the loaders of
+//! `seqasub::load` and `seqasub::reopen` an implementation of [`Files`]. [`Disk`] reads the real file system under the
 //! limits below: at most `limit` bytes are ever read (a pipe or `/dev/zero` included), and a file
 //! named by a hierarchy (a mesh) must be a relative path without `..`, must stay below the
 //! hierarchy's directory once every symbolic link is resolved, and must end at a regular file.
@@ -336,17 +336,31 @@ mod tests {
 
     #[test]
     fn memory_files_keep_the_limits_and_the_rules() {
-        let files = InMemory::new().with("dir/a.hier", "x".repeat(10)).with("dir/m/b.obj", "v");
-        assert_eq!(files.read(Path::new("./dir/a.hier"), 10, "a file").map(|b| b.len()), Ok(10));
-        let large = files.read(Path::new("dir/a.hier"), 9, "a hierarchy file").expect_err("too large");
+        let files = InMemory::new()
+            .with("dir/a.hier", "x".repeat(10))
+            .with("dir/m/b.obj", "v");
+        assert_eq!(
+            files.read(Path::new("./dir/a.hier"), 10, "a file").map(|b| b.len()),
+            Ok(10)
+        );
+        let large = files
+            .read(Path::new("dir/a.hier"), 9, "a hierarchy file")
+            .expect_err("too large");
         assert_eq!(
             large.to_string(),
             "`dir/a.hier` is larger than 0 MiB, the most seqasub reads as a hierarchy file"
         );
-        assert_eq!(files.read_below(Path::new("dir"), "m/b.obj", 10, "a mesh"), Ok(b"v".to_vec()));
-        let up = files.read_below(Path::new("dir/m"), "../a.hier", 100, "a mesh").expect_err("..");
+        assert_eq!(
+            files.read_below(Path::new("dir"), "m/b.obj", 10, "a mesh"),
+            Ok(b"v".to_vec())
+        );
+        let up = files
+            .read_below(Path::new("dir/m"), "../a.hier", 100, "a mesh")
+            .expect_err("..");
         assert_eq!(up.kind, FileErrorKind::NotRelative);
-        let dir = files.read(Path::new("dir/m"), 100, "a mesh file").expect_err("a directory");
+        let dir = files
+            .read(Path::new("dir/m"), 100, "a mesh file")
+            .expect_err("a directory");
         assert_eq!(dir.to_string(), "`dir/m` is a directory, not a mesh file");
         let none = files.read(Path::new("dir/c"), 100, "a mesh file").expect_err("missing");
         assert_eq!(none.to_string(), "cannot read `dir/c`: no such file");

@@ -127,7 +127,7 @@ pub struct Sensor {
 
 impl Sensor {
     /// The probe's sensor for a motion of at most `max_length`.
-    pub fn new(probe: &crate::tree::Probe, max_length: f64) -> Sensor {
+    pub fn new(probe: &seqasub_lang::tree::Probe, max_length: f64) -> Sensor {
         Sensor {
             sigma: probe.noise,
             miss: probe.miss,
@@ -137,7 +137,7 @@ impl Sensor {
 
     /// The sensor of one motion: its task's noise and miss probability where it gives them
     /// (`sensor { .. }`), else the probe's.
-    pub fn of(probe: &crate::tree::Probe, motion: &crate::motion::Motion) -> Sensor {
+    pub fn of(probe: &seqasub_lang::tree::Probe, motion: &crate::motion::Motion) -> Sensor {
         Sensor {
             sigma: motion.noise.unwrap_or(probe.noise),
             miss: motion.miss.unwrap_or(probe.miss),

@@ -5,7 +5,7 @@
 //! has one owner.
 
 use crate::motion::{Observation, Trajectory};
-use crate::tree::TaskTree;
+use seqasub_lang::tree::TaskTree;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;

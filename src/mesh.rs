@@ -3,8 +3,8 @@
 //! caller hands [`load_assets`] a function that reads one (the command line reads it below the
 //! `.hier` file's directory, at most [`MAX_MESH_BYTES`]).
 
-use crate::tree::{Asset, MeshData, TaskTree};
 use seqasub_lang::Diagnostic;
+use seqasub_lang::tree::{Asset, MeshData, TaskTree};
 use std::sync::Arc;
 
 /// The largest mesh file seqasub reads (16 MiB).
@@ -124,7 +124,7 @@ fn check(vertices: &[[f64; 3]], triangles: &[[u32; 3]]) -> Result<(), String> {
         return Err("a triangle refers to a vertex the file does not have".into());
     }
     let used: Vec<[f64; 3]> = triangles.iter().flatten().map(|&i| vertices[i as usize]).collect();
-    if !crate::tree::spans_volume(&used) {
+    if !seqasub_lang::tree::spans_volume(&used) {
         return Err("its triangles have no volume (all in one plane)".into());
     }
     Ok(())

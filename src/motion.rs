@@ -4,8 +4,8 @@
 //! Geometry (`world::Segment`), the protocol's messages and the log all convert from these, here.
 
 use crate::math::{point, vector};
-use crate::tree::Guard;
 use crate::world::Segment;
+use seqasub_lang::tree::Guard;
 use serde::{Deserialize, Serialize};
 
 /// A guarded straight motion: from `start` along the unit `direction` until the guard fires or

@@ -12,9 +12,9 @@
 //! - the seed, particle count, policy and truth are usable.
 
 use crate::files::{FileError, Files, MAX_LOG_BYTES};
+use crate::interp::{Interpreter, Policy, RunConfig, RunMetadata, RunReport};
 use crate::load::{self, LoadError};
 use crate::log::{AssetRecord, Event, Recorder, Recording};
-use crate::{Interpreter, Policy, RunConfig, RunMetadata, RunReport};
 use seqasub_lang::TaskTree;
 use std::path::Path;
 
@@ -349,9 +349,15 @@ impl Reopened {
     pub fn rerun(&self, config: RunConfig) -> (Vec<Event>, Result<RunReport, String>) {
         let mut backend = crate::backend::replay::Replay::new(&self.recording);
         let mut events = Recorder::default();
-        let result = Interpreter::new(&self.tree, &mut backend, vec![&mut events], config, self.metadata.clone())
-            .map_err(|e| format!("error: the log's header: {e}"))
-            .and_then(|interpreter| interpreter.run().map_err(|e| format!("diverged: {e}")));
+        let result = Interpreter::new(
+            &self.tree,
+            &mut backend,
+            vec![&mut events],
+            config,
+            self.metadata.clone(),
+        )
+        .map_err(|e| format!("error: the log's header: {e}"))
+        .and_then(|interpreter| interpreter.run().map_err(|e| format!("diverged: {e}")));
         (events.0, result)
     }
 

@@ -2,9 +2,11 @@
 //! step 5), and the cost of a motion under a task's cost model.
 
 use crate::motion::Motion;
-use crate::tree::{CostModel, DirectionSpec, Expr, Known, Sampler, StartSpec, TaskId, TaskTree, VecExpr, eval_vec};
 use rand::RngExt;
 use seqasub_lang::MAX_COORDINATE;
+use seqasub_lang::tree::{
+    CostModel, DirectionSpec, Expr, Known, Sampler, StartSpec, TaskId, TaskTree, VecExpr, eval_vec,
+};
 
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
     a + (b - a) * t

@@ -32,10 +32,10 @@
 //! planner runs on the particles and the simulator on the truth.
 
 use crate::math::{EPSILON, Point, Pose, Vector, point};
-use crate::tree::{Guard, Shape, TaskTree, eval_vec};
 use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
 use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
 use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh};
+use seqasub_lang::tree::{Guard, Shape, TaskTree, eval_vec};
 use std::sync::Arc;
 
 /// How far a slide's support surface may fall below where the slide started before the support
@@ -228,7 +228,7 @@ pub struct ParryMesh {
 
 impl ParryMesh {
     /// The BVH of a loaded mesh, built once per mesh (`None` if parry refuses the triangles).
-    pub fn of(data: &crate::tree::MeshData) -> Option<Arc<ParryMesh>> {
+    pub fn of(data: &seqasub_lang::tree::MeshData) -> Option<Arc<ParryMesh>> {
         let built = data.derived(|d| {
             let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
             let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
@@ -1328,7 +1328,9 @@ impl Shared {
                         .iter()
                         .map(|p| {
                             let v = eval_vec(p, &[]);
-                            p.iter().all(|e| matches!(e, crate::tree::Expr::Const(_))).then_some(v)
+                            p.iter()
+                                .all(|e| matches!(e, seqasub_lang::tree::Expr::Const(_)))
+                                .then_some(v)
                         })
                         .collect();
                     known.and_then(|k| hull(&k))
@@ -1732,7 +1734,7 @@ impl World {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tree::Guard;
+    use seqasub_lang::tree::Guard;
 
     /// The closed form of a pressed ball's release from a box top against bisection on the
     /// distance to the rectangle (the definition: contact while the centre is within `reach` of

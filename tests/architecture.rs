@@ -108,3 +108,98 @@ fn only_the_command_line_and_the_file_access_module_touch_files() {
         }
     }
 }
+
+/// The modules of a crate's library that each module names (`crate::x`, outside comments),
+/// from the top-level modules' files below `dir` (the command line and binaries left out).
+fn module_references(dir: &Path) -> std::collections::BTreeMap<String, std::collections::BTreeSet<String>> {
+    let mut files = Vec::new();
+    rust_files(dir, &mut files);
+    let mut graph: std::collections::BTreeMap<String, std::collections::BTreeSet<String>> = Default::default();
+    for path in files {
+        let relative = path.strip_prefix(dir).expect("below the directory");
+        let first = relative
+            .components()
+            .next()
+            .and_then(|c| c.as_os_str().to_str())
+            .expect("a module's file");
+        let module = first.trim_end_matches(".rs").to_string();
+        if matches!(module.as_str(), "cli" | "bin" | "main" | "lib") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("read a source file");
+        let named = graph.entry(module.clone()).or_default();
+        for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+            for (at, _) in line.match_indices("crate::") {
+                let rest = &line[at + "crate::".len()..];
+                let name: String = rest
+                    .chars()
+                    .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                    .collect();
+                if name != module && !name.is_empty() {
+                    named.insert(name);
+                }
+            }
+        }
+    }
+    graph
+}
+
+/// Every module names only modules of lower layers: no import runs back up, none goes through
+/// the crate root's re-exports (the root is a facade for users), and so there is no circle.
+fn assert_layered(dir: &str, layers: &[&[&str]]) {
+    let layer_of = |m: &str| layers.iter().position(|l| l.contains(&m));
+    let graph = module_references(Path::new(dir));
+    assert!(
+        graph.len() >= layers.iter().map(|l| l.len()).sum::<usize>() - 1,
+        "{dir}: modules not found"
+    );
+    let mut wrong = Vec::new();
+    for (module, named) in &graph {
+        let Some(layer) = layer_of(module) else {
+            wrong.push(format!("`{module}` is in no layer: add it to the test's table"));
+            continue;
+        };
+        for other in named {
+            match layer_of(other) {
+                Some(l) if l < layer => {}
+                Some(_) => wrong.push(format!("`{module}` names `crate::{other}`, which is not below it")),
+                None => wrong.push(format!(
+                    "`{module}` names `crate::{other}`, not a module: a re-export of the crate root"
+                )),
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{dir}:\n{}", wrong.join("\n"));
+}
+
+#[test]
+fn the_engines_modules_are_layered() {
+    assert_layered(
+        "src",
+        &[
+            &["math", "seed", "dispatch", "files"],
+            &["belief", "sweep"],
+            &["world"],
+            &["motion"],
+            &["log", "gain", "trajectory"],
+            &["mesh", "backend"],
+            &["load", "interp"],
+            &["reopen", "experiment"],
+        ],
+    );
+}
+
+#[test]
+fn the_language_crates_modules_are_layered() {
+    assert_layered(
+        "lang/src",
+        &[
+            &["names"],
+            &["tree"],
+            &["diagnostics"],
+            &["syntax"],
+            &["compile", "outline"],
+            &["validate", "edit"],
+        ],
+    );
+}

@@ -39,7 +39,11 @@ fn check(dir: &Path) -> (Option<i32>, String) {
     let records: serde_json::Value = serde_json::from_slice(&o.stdout).expect("check's JSON");
     let mut lines = String::new();
     for d in records[0]["diagnostics"].as_array().expect("a diagnostics list") {
-        lines.push_str(&format!("{}: {}\n", d["code"].as_str().unwrap_or(""), d["message"].as_str().unwrap_or("")));
+        lines.push_str(&format!(
+            "{}: {}\n",
+            d["code"].as_str().unwrap_or(""),
+            d["message"].as_str().unwrap_or("")
+        ));
     }
     (o.status.code(), lines)
 }
@@ -139,7 +143,15 @@ fn edited_log(name: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
     std::fs::create_dir_all(&dir).expect("a scratch directory");
     let log = dir.join(format!("{name}.jsonl"));
     let log = log.to_str().expect("a UTF-8 path").to_string();
-    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--seed", "3", "--quiet", "--log", &log]);
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--seed",
+        "3",
+        "--quiet",
+        "--log",
+        &log,
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let text = std::fs::read_to_string(&log).expect("the log");
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
@@ -152,9 +164,14 @@ fn edited_log(name: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
 
 #[test]
 fn replay_and_resume_refuse_a_log_whose_hash_or_source_was_edited() {
-    let hash = edited_log("edited_hash", |h| h["file_hash"] = serde_json::json!("0123456789abcdef"));
+    let hash = edited_log("edited_hash", |h| {
+        h["file_hash"] = serde_json::json!("0123456789abcdef")
+    });
     let source = edited_log("edited_source", |h| {
-        let text = h["source"].as_str().expect("a recorded source").replace("home", "home ");
+        let text = h["source"]
+            .as_str()
+            .expect("a recorded source")
+            .replace("home", "home ");
         h["source"] = serde_json::json!(text);
     });
     for log in [&hash, &source] {

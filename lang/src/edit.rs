@@ -136,10 +136,10 @@ impl TaskTree {
             return Err(format!("no parameter {id}"));
         };
         let name = p.name.clone();
-        if !value.is_finite() || value.abs() > crate::MAX_COORDINATE {
+        if !value.is_finite() || value.abs() > crate::compile::MAX_COORDINATE {
             return Err(format!(
                 "the value given for `{name}` ({value}) is not a finite number within the workspace bound of {}",
-                crate::MAX_COORDINATE
+                crate::compile::MAX_COORDINATE
             ));
         }
         let renumber = |i: ParamId| -> Option<ParamId> {

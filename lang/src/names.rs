@@ -1,18 +1,23 @@
 //! The names beside the indices of a written tree: a parameter or task index is written as
 //! `(index, "name")` (RON) or `[index, "name"]` (JSON), so that a person can read the tree. While a
-//! [`TaskTree`] is written its names are in scope; while one is read, every name given is checked
-//! against the tree read (a bare index is accepted too). In a sampler's points, where `Param(k)` is
-//! the k-th quantity the sampler reads, indices stay bare.
-
-use crate::tree::TaskTree;
+//! tree is written its [`Names`] are in scope; while one is read, every name given is checked
+//! against the names of the tree read (a bare index is accepted too). In a sampler's points, where
+//! `Param(k)` is the k-th quantity the sampler reads, indices stay bare. This module knows nothing
+//! of the tree itself: `tree.rs` hands it the names.
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::cell::RefCell;
 
+/// A tree's parameter and task names, in index order.
+#[derive(Default)]
+pub(crate) struct Names {
+    pub(crate) params: Vec<String>,
+    pub(crate) tasks: Vec<String>,
+}
+
 #[derive(Default)]
 struct Writing {
-    params: Vec<String>,
-    tasks: Vec<String>,
+    names: Names,
     /// Inside a sampler's points: no names.
     bare: usize,
 }
@@ -32,13 +37,9 @@ thread_local! {
 pub(crate) struct WriteScope(Option<Writing>);
 
 impl WriteScope {
-    pub(crate) fn enter(tree: &TaskTree) -> WriteScope {
-        let names = Writing {
-            params: tree.params.iter().map(|p| p.name.clone()).collect(),
-            tasks: tree.tasks.iter().map(|t| t.name.clone()).collect(),
-            bare: 0,
-        };
-        WriteScope(WRITING.with(|w| w.replace(Some(names))))
+    pub(crate) fn enter(names: Names) -> WriteScope {
+        let writing = Writing { names, bare: 0 };
+        WriteScope(WRITING.with(|w| w.replace(Some(writing))))
     }
 }
 
@@ -58,12 +59,12 @@ impl ReadScope {
     }
 
     /// Every name read is the name of the tree's parameter or task at its index.
-    pub(crate) fn check(self, tree: &TaskTree) -> Result<(), String> {
+    pub(crate) fn check(self, names: &Names) -> Result<(), String> {
         let seen = READ.with(|r| r.borrow_mut().take()).unwrap_or_default();
         for (what, index, name) in seen {
             let (kind, actual) = match what {
-                What::Param => ("parameter", tree.params.get(index).map(|p| p.name.as_str())),
-                What::Task => ("task", tree.tasks.get(index).map(|t| t.name.as_str())),
+                What::Param => ("parameter", names.params.get(index).map(String::as_str)),
+                What::Task => ("task", names.tasks.get(index).map(String::as_str)),
             };
             match actual {
                 Some(actual) if actual == name => {}
@@ -113,8 +114,8 @@ fn name_of(what: What, index: usize) -> Option<String> {
         let w = w.borrow();
         let w = w.as_ref().filter(|w| w.bare == 0)?;
         let names = match what {
-            What::Param => &w.params,
-            What::Task => &w.tasks,
+            What::Param => &w.names.params,
+            What::Task => &w.names.tasks,
         };
         names.get(index).cloned()
     })

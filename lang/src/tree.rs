@@ -53,7 +53,7 @@ struct TreeFields {
 
 impl Serialize for TaskTree {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let _names = crate::names::WriteScope::enter(self);
+        let _names = crate::names::WriteScope::enter(self.names());
         TreeFields::serialize(self, serializer)
     }
 }
@@ -62,8 +62,18 @@ impl<'de> Deserialize<'de> for TaskTree {
     fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<TaskTree, D::Error> {
         let names = crate::names::ReadScope::enter();
         let tree = TreeFields::deserialize(deserializer)?;
-        names.check(&tree).map_err(serde::de::Error::custom)?;
+        names.check(&tree.names()).map_err(serde::de::Error::custom)?;
         Ok(tree)
+    }
+}
+
+impl TaskTree {
+    /// The parameter and task names, for writing and checking the indices beside them.
+    fn names(&self) -> crate::names::Names {
+        crate::names::Names {
+            params: self.params.iter().map(|p| p.name.clone()).collect(),
+            tasks: self.tasks.iter().map(|t| t.name.clone()).collect(),
+        }
     }
 }
 

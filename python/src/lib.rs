@@ -47,7 +47,13 @@ fn dumps(value: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// A `CompileError` whose `str()` is `rendered` (what `seqasub check` prints) and whose
 /// `.diagnostics` lists the records of `seqasub check --format json`.
-fn compile_error(py: Python<'_>, rendered: String, diagnostics: &[seqasub_lang::Diagnostic], name: &str, source: &str) -> PyErr {
+fn compile_error(
+    py: Python<'_>,
+    rendered: String,
+    diagnostics: &[seqasub_lang::Diagnostic],
+    name: &str,
+    source: &str,
+) -> PyErr {
     let err = CompileError::new_err(rendered);
     let records: Vec<serde_json::Value> = diagnostics
         .iter()
@@ -92,7 +98,9 @@ fn log_error(py: Python<'_>, error: &LogError) -> PyErr {
 
 fn compile_tree(py: Python<'_>, source: String, path: Option<String>) -> PyResult<Tree> {
     let name = path.clone().unwrap_or_else(|| "<string>".to_string());
-    let directory = path.as_deref().map_or(Path::new(""), |p| seqasub::load::directory_of(Path::new(p)));
+    let directory = path
+        .as_deref()
+        .map_or(Path::new(""), |p| seqasub::load::directory_of(Path::new(p)));
     let tree = seqasub::load::compile_at(&Disk, &source, &name, directory).map_err(|e| load_error(py, &e))?;
     Ok(Tree {
         tree,
@@ -373,11 +381,9 @@ fn run<'py>(
         overrides: Default::default(),
     };
     let mut log_file = match &log {
-        Some(path) => {
-            Some(JsonLines::new(std::fs::File::create(path).map_err(|e| {
-                PyOSError::new_err(format!("error: cannot create the log `{}`: {e}", path.display()))
-            })?))
-        }
+        Some(path) => Some(JsonLines::new(std::fs::File::create(path).map_err(|e| {
+            PyOSError::new_err(format!("error: cannot create the log `{}`: {e}", path.display()))
+        })?)),
         None => None,
     };
     let raised: Raised = Arc::new(Mutex::new(None));

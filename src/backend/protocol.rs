@@ -2,7 +2,7 @@
 //! One JSON object per line, tagged by `"type"`. Version 2; a bridge of version 1 is still
 //! understood.
 
-use crate::tree::Guard;
+use seqasub_lang::tree::Guard;
 use serde::{Deserialize, Serialize};
 
 /// The newest protocol version this seqasub speaks.

@@ -7,11 +7,11 @@
 //! simulator instance has served: a run resumed from its log meets the same noise.
 
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
-use crate::tree::Guard;
 use crate::world::World;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
+use seqasub_lang::tree::Guard;
 
 /// The geometric simulator of a known truth (see the module's documentation).
 pub struct Simulator {
@@ -26,7 +26,7 @@ pub struct Simulator {
 impl Simulator {
     /// The world of `truth` (one value per parameter of `tree`), its sensor noise drawn from
     /// `noise_seed`'s per-step streams.
-    pub fn new(tree: &crate::tree::TaskTree, truth: &[f64], noise_seed: u64) -> Simulator {
+    pub fn new(tree: &seqasub_lang::tree::TaskTree, truth: &[f64], noise_seed: u64) -> Simulator {
         Simulator {
             world: World::new(tree, truth),
             radius: tree.probe.radius,

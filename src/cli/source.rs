@@ -6,8 +6,8 @@ use seqasub::diagnostics::Diagnostic;
 use std::io::IsTerminal;
 use std::path::Path;
 
-use seqasub::files::{Disk, Files, MAX_FILE_BYTES};
 pub use seqasub::files::MAX_LOG_BYTES;
+use seqasub::files::{Disk, Files, MAX_FILE_BYTES};
 pub use seqasub::load::LoadError as SourceError;
 
 /// Read a hierarchy file as UTF-8 text, with a message naming the file on failure.
@@ -23,13 +23,14 @@ pub fn read_limited(path: &Path, limit: u64, what: &str) -> Result<String, Strin
 
 /// Read a hierarchy from stdin: at most `MAX_FILE_BYTES`, UTF-8.
 pub fn read_stdin() -> Result<String, String> {
-    let bytes = seqasub::files::read_limited(std::io::stdin(), MAX_FILE_BYTES, "stdin", "a hierarchy file")
-        .map_err(|e| match e.kind {
+    let bytes = seqasub::files::read_limited(std::io::stdin(), MAX_FILE_BYTES, "stdin", "a hierarchy file").map_err(
+        |e| match e.kind {
             seqasub::files::FileErrorKind::TooLarge { .. } => {
                 format!("error: stdin is over {} MiB", MAX_FILE_BYTES >> 20)
             }
             _ => format!("error: cannot read stdin: {e}"),
-        })?;
+        },
+    )?;
     seqasub::files::text(bytes, "<stdin>").map_err(|e| format!("error: {e}"))
 }
 

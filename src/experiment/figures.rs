@@ -4,9 +4,9 @@
 
 use super::svg::{Chart, Panel, Series, Shape, colour, panels};
 use super::{Results, stats};
-use crate::Policy;
-use crate::kernels::World;
-use crate::tree::{Dimension, TaskTree, eval_vec};
+use crate::interp::Policy;
+use crate::world::World;
+use seqasub_lang::tree::{Dimension, TaskTree, eval_vec};
 
 /// The most primitive actions a figure's x axis shows.
 const MAX_STEPS: usize = 60;
@@ -394,14 +394,14 @@ fn focus(
     let moving: Vec<_> = tree
         .shapes
         .iter()
-        .filter(|s| !s.is_fixed() && !matches!(s, crate::tree::Shape::Floor { .. }))
+        .filter(|s| !s.is_fixed() && !matches!(s, seqasub_lang::tree::Shape::Floor { .. }))
         .cloned()
         .collect();
     if moving.len()
         == tree
             .shapes
             .iter()
-            .filter(|s| !matches!(s, crate::tree::Shape::Floor { .. }))
+            .filter(|s| !matches!(s, seqasub_lang::tree::Shape::Floor { .. }))
             .count()
     {
         return None;

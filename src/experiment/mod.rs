@@ -17,10 +17,10 @@ mod stats;
 mod svg;
 
 use crate::backend::sim::Simulator;
+use crate::interp::{Interpreter, Policy, RunConfig, RunMetadata, draw_truth};
 use crate::log::{Event, Observer};
 use crate::seed::{STREAM_NOISE, derive_seed};
-use crate::tree::{TaskTree, Termination};
-use crate::{Interpreter, Policy, RunConfig, RunMetadata, draw_truth};
+use seqasub_lang::tree::{TaskTree, Termination};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -285,7 +285,7 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         seed,
         truth: truth.clone(),
         target: target_std(tree),
-        resolution: crate::kernels::resolution(tree),
+        resolution: crate::belief::resolution(tree),
         prior_std: Vec::new(),
         steps: Vec::new(),
         params: Vec::new(),
@@ -576,8 +576,8 @@ impl Results {
             .iter()
             .zip(target_std(tree))
             .map(|(p, t)| match p.dimension {
-                crate::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
-                crate::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
+                seqasub_lang::tree::Dimension::Length => format!("{} {} mm", p.name, t * 1000.0),
+                seqasub_lang::tree::Dimension::Angle => format!("{} {} deg", p.name, t.to_degrees()),
                 _ => format!("{} {t}", p.name),
             })
             .collect();

@@ -31,9 +31,9 @@ use crate::gain::Sensor;
 use crate::log::{CandidateScore, Event};
 use crate::motion::Motion;
 use crate::trajectory::distance;
-use crate::tree::{CostModel, Guard, TaskId, TaskKind, TaskTree, eval_vec};
 use crate::world::{Shared, World};
 use rand::RngExt;
+use seqasub_lang::tree::{CostModel, Guard, TaskId, TaskKind, TaskTree, eval_vec};
 use serde::{Deserialize, Serialize};
 
 /// Re-touches that keep the contact in `dual-execution`.
@@ -94,7 +94,7 @@ impl Policy {
             return Ok(*p);
         }
         let names: Vec<&str> = Policy::ALL.iter().map(|p| p.name()).collect();
-        let hint = crate::diagnostics::suggest(text, names.iter().copied())
+        let hint = seqasub_lang::diagnostics::suggest(text, names.iter().copied())
             .map_or(String::new(), |s| format!(" (did you mean `{s}`?)"));
         Err(format!(
             "`{text}` is not a policy{hint}; the policies are {}",
@@ -505,7 +505,7 @@ impl Interpreter<'_, '_> {
         &mut self,
         pool: &[(TaskId, Motion)],
         executed: &[bool],
-        goal: &crate::tree::VecExpr,
+        goal: &seqasub_lang::tree::VecExpr,
     ) -> (Option<(usize, Motion, Vec<f64>, f64)>, f64) {
         use rayon::prelude::*;
         let tree = self.tree;

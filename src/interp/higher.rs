@@ -21,9 +21,9 @@ use super::{Interpreter, RunError};
 use crate::belief::gaussian_entropy;
 use crate::log::{ChildScore, Event};
 use crate::trajectory::{distance, known_values};
-use crate::tree::{CostModel, Selection, StartSpec, TaskId, TaskKind, Termination, eval_vec};
 use nalgebra::DMatrix;
 use rand::RngExt;
+use seqasub_lang::tree::{CostModel, Selection, StartSpec, TaskId, TaskKind, Termination, eval_vec};
 
 pub const DEFAULT_EPSILON: f64 = 0.05;
 pub const MISSING_PENALTY: f64 = 10.0;

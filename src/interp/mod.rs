@@ -27,11 +27,11 @@ use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, draw};
-use crate::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use crate::world::{Segment, TransferPlanner, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use seqasub_lang::tree::{CostModel, TaskId, TaskKind, TaskTree, Termination, eval_vec};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -942,8 +942,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             text.trim_end_matches('0').trim_end_matches('.').to_string()
         };
         match params.first().map(|&p| self.tree.params[p].dimension) {
-            Some(crate::tree::Dimension::Length) => format!("{} mm", short(value * 1000.0)),
-            Some(crate::tree::Dimension::Angle) => format!("{} deg", short(value.to_degrees())),
+            Some(seqasub_lang::tree::Dimension::Length) => format!("{} mm", short(value * 1000.0)),
+            Some(seqasub_lang::tree::Dimension::Angle) => format!("{} deg", short(value.to_degrees())),
             _ => short(value),
         }
     }
@@ -1209,7 +1209,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.planner.last_start = Some(c.start);
         if let Some(task) = task
             && observation.fired
-            && c.guard == crate::tree::Guard::Contact
+            && c.guard == seqasub_lang::tree::Guard::Contact
         {
             self.planner.last_contact[task] = Some(observation.end);
         }
@@ -1493,7 +1493,7 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
     if !o.fired && o.distance.is_some() {
         return impossible("a distance was given, but the guard did not fire".into());
     }
-    if o.blocked && !(o.fired && t.guard == crate::tree::Guard::Release) {
+    if o.blocked && !(o.fired && t.guard == seqasub_lang::tree::Guard::Release) {
         return impossible("`blocked` is only for a slide (`until release`) whose guard fired".into());
     }
     if let Some(f) = o.force
@@ -1510,7 +1510,7 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
     }
     if let Some(outcome) = o.outcome {
         use crate::motion::Outcome;
-        use crate::tree::Guard;
+        use seqasub_lang::tree::Guard;
         let expected = match (o.fired, t.guard, o.blocked) {
             (false, _, _) => Outcome::None,
             (true, Guard::Contact, _) => Outcome::Contact,

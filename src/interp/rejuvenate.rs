@@ -89,7 +89,7 @@ pub(super) struct Annealed {
 /// The (tempered) posterior the Metropolis moves target, borrowed from the interpreter so that
 /// threads can share it: truncated prior times the likelihood of every observation so far.
 pub(super) struct Posterior<'a> {
-    tree: &'a crate::tree::TaskTree,
+    tree: &'a seqasub_lang::tree::TaskTree,
     /// The tree's hulls and mesh BVHs, built once for every proposal's world.
     shared: Shared,
     history: &'a [super::Executed],
