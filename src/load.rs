@@ -38,8 +38,9 @@ pub enum LoadError {
 }
 
 impl LoadError {
-    /// The diagnostics rendered as `seqasub check` prints them (without colour), or the file's
-    /// message, with the summary line the command line ends on.
+    /// What `seqasub check` prints for it: the diagnostics drawn with their source (plain, or in
+    /// colour for a terminal; one line each without the `fancy` feature) and the summary line,
+    /// or the file's message.
     pub fn render(&self, colour: bool) -> String {
         match self {
             LoadError::File(e) => format!("error: {e}\n"),
@@ -57,12 +58,25 @@ impl LoadError {
                 };
                 format!(
                     "{}error: `{name}` has {n} problem{}{shown}\n",
-                    seqasub_lang::diagnostics::render(diagnostics, name, text, colour),
+                    drawn(diagnostics, name, text, colour),
                     if n == 1 { "" } else { "s" }
                 )
             }
         }
     }
+}
+
+/// Diagnostics drawn with their source (miette, with the `fancy` feature), else one
+/// `name:line:column: message` line each with its help.
+#[cfg(feature = "fancy")]
+fn drawn(diagnostics: &[Diagnostic], name: &str, text: &str, colour: bool) -> String {
+    seqasub_lang::diagnostics::render(diagnostics, name, text, colour)
+}
+
+#[cfg(not(feature = "fancy"))]
+fn drawn(diagnostics: &[Diagnostic], name: &str, text: &str, _colour: bool) -> String {
+    let error = seqasub_lang::CompileError::from_diagnostics(diagnostics.to_vec(), text).with_name(name);
+    format!("{error}\n")
 }
 
 impl std::fmt::Display for LoadError {
