@@ -1,0 +1,69 @@
+//! A triangle mesh: parry's mesh (for bounds, the upper surface and the tests' reference cast)
+//! and the closed-form ball sweep of `sweep.rs`, both in the file's coordinates, with the segment
+//! moved into the mesh's frame and scale.
+
+use super::*;
+
+/// A mesh as the engine queries it: parry's triangle mesh with its BVH, and the largest distance
+/// of a vertex from the file's origin.
+#[derive(Debug)]
+pub struct ParryMesh {
+    pub(super) trimesh: TriMesh,
+    /// The same triangles for the closed-form ball sweep (`sweep.rs`).
+    pub(super) sweep: crate::sweep::SweepMesh,
+    pub(super) bound: f64,
+}
+
+impl ParryMesh {
+    /// The BVH of a loaded mesh, built once per mesh (`None` if parry refuses the triangles).
+    pub fn of(data: &seqasub_lang::tree::MeshData) -> Option<Arc<ParryMesh>> {
+        let built = data.derived(|d| {
+            let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
+            let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
+            let sweep = crate::sweep::SweepMesh::new(&d.vertices, &d.triangles);
+            TriMesh::new(vertices, d.triangles.clone())
+                .ok()
+                .map(|trimesh| Arc::new(ParryMesh { trimesh, sweep, bound }))
+        })?;
+        (*built).clone()
+    }
+
+    /// The number of triangles.
+    pub fn triangles(&self) -> usize {
+        self.trimesh.indices().len()
+    }
+
+    /// parry's mesh, in the file's coordinates.
+    pub fn trimesh(&self) -> &TriMesh {
+        &self.trimesh
+    }
+}
+
+/// Ball against mesh: the segment and the ball moved into the mesh's frame and scaled to the
+/// file's units, swept in closed form through the shared hierarchy (`sweep.rs`).
+pub(super) fn mesh_cast(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: &Segment) -> Option<f64> {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]).map(|v| v / scale);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let t = mesh.sweep.cast(o, d, radius / scale, s.max_length / scale)?;
+    Some(t * scale)
+}
+
+/// `mesh_cast` by parry's shape cast against its triangle mesh (the reference).
+pub(super) fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radius: f64, s: &Segment) -> Option<f64> {
+    let o = frame.local_point([s.start.x, s.start.y, s.start.z]).map(|v| v / scale);
+    let d = frame.local_vector([s.direction.x, s.direction.y, s.direction.z]);
+    let ball = Ball::new(radius / scale);
+    let options = ShapeCastOptions::with_max_time_of_impact(s.max_length / scale);
+    match cast_shapes(
+        &Pose::translation(o[0], o[1], o[2]),
+        &Vector::new(d[0], d[1], d[2]),
+        &ball,
+        &Pose::identity(),
+        &Vector::zeros(),
+        &mesh.trimesh,
+        options,
+    ) {
+        Ok(Some(hit)) => Some((hit.time_of_impact * scale).max(0.0)),
+        _ => None,
+    }
+}
