@@ -13,3 +13,8 @@ pub(super) fn hull(points: &[[f64; 3]]) -> Option<(Arc<ConvexPolyhedron>, f64)> 
     let bound = points.iter().map(|p| norm(*p)).fold(0.0, f64::max);
     Some((Arc::new(hull), bound))
 }
+
+/// The hull's points, in the world.
+pub(super) fn outline_points(frame: &Frame, hull: &ConvexPolyhedron) -> Vec<[f64; 3]> {
+    hull.points().iter().map(|p| frame.to_world([p.x, p.y, p.z])).collect()
+}

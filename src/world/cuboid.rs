@@ -128,3 +128,31 @@ pub(super) fn exit_rounded_rectangle(half: &[f64; 3], reach: f64, o: &[f64; 3], 
     let arc = exit_disc(o[0] - corner[0], o[1] - corner[1], d[0], d[1], reach);
     if arc > 0.0 { arc.min(t) } else { t }
 }
+
+/// The box's eight corners, in the world.
+pub(super) fn outline_points(frame: &Frame, half: &[f64; 3]) -> Vec<[f64; 3]> {
+    let mut v = Vec::with_capacity(8);
+    for sx in [-1.0, 1.0] {
+        for sy in [-1.0, 1.0] {
+            for sz in [-1.0, 1.0] {
+                v.push(frame.to_world([sx * half[0], sy * half[1], sz * half[2]]));
+            }
+        }
+    }
+    v
+}
+
+/// The height of an upright box's top at `(x, y)`, within `reach` of its outline.
+#[inline]
+pub(super) fn top_at(frame: &Frame, half: &[f64; 3], x: f64, y: f64, reach: f64) -> Option<f64> {
+    let l = frame.local_point([x, y, frame.origin[2]]);
+    (l[0].abs() <= half[0] + reach && l[1].abs() <= half[1] + reach).then_some(frame.origin[2] + half[2])
+}
+
+/// Where a slide from `(x, y)` along `(dx, dy)` leaves an upright box's top, grown by `reach`.
+#[inline]
+pub(super) fn support_exit(frame: &Frame, half: &[f64; 3], x: f64, y: f64, dx: f64, dy: f64, reach: f64) -> f64 {
+    let o = frame.local_point([x, y, frame.origin[2]]);
+    let d = frame.local_vector([dx, dy, 0.0]);
+    exit_rounded_rectangle(half, reach, &o, &d)
+}

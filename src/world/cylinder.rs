@@ -56,3 +56,33 @@ pub(super) fn cast_cylinder(frame: &Frame, cr: f64, hh: f64, radius: f64, s: &Se
         Cast::Parry
     }
 }
+
+/// The radius of the sphere round a cylinder's centre that holds it.
+#[inline]
+pub(super) fn bounding_radius(radius: f64, half_height: f64) -> f64 {
+    (radius * radius + half_height * half_height).sqrt()
+}
+
+/// Points round both rims, in the world.
+pub(super) fn outline_points(frame: &Frame, radius: f64, half_height: f64) -> Vec<[f64; 3]> {
+    (0..32)
+        .flat_map(|k| {
+            let (c, s) = ring(k);
+            [-half_height, half_height].map(|z| frame.to_world([radius * c, radius * s, z]))
+        })
+        .collect()
+}
+
+/// The height of an upright cylinder's top at `(x, y)`, within `reach` of its rim.
+#[inline]
+pub(super) fn top_at(frame: &Frame, radius: f64, half_height: f64, x: f64, y: f64, reach: f64) -> Option<f64> {
+    let (dx, dy) = (x - frame.origin[0], y - frame.origin[1]);
+    let r = radius + reach;
+    (dx * dx + dy * dy <= r * r).then_some(frame.origin[2] + half_height)
+}
+
+/// Where a slide leaves an upright cylinder's top, grown by `reach`.
+#[inline]
+pub(super) fn support_exit(frame: &Frame, radius: f64, x: f64, y: f64, dx: f64, dy: f64, reach: f64) -> f64 {
+    exit_disc(x - frame.origin[0], y - frame.origin[1], dx, dy, radius + reach)
+}

@@ -67,3 +67,37 @@ pub(super) fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radiu
         _ => None,
     }
 }
+
+/// The mesh's bounding box in the world: its local box's corners, posed and scaled.
+pub(super) fn aabb(frame: &Frame, mesh: &ParryMesh, scale: f64) -> ([f64; 3], [f64; 3]) {
+    let local = mesh.trimesh.local_aabb();
+    let (mut low, mut high) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for corner in local.vertices() {
+        let p = frame.to_world([corner.x * scale, corner.y * scale, corner.z * scale]);
+        for k in 0..3 {
+            low[k] = low[k].min(p[k]);
+            high[k] = high[k].max(p[k]);
+        }
+    }
+    (low, high)
+}
+
+/// The mesh's vertices, in the world.
+pub(super) fn outline_points(frame: &Frame, mesh: &ParryMesh, scale: f64) -> Vec<[f64; 3]> {
+    mesh.trimesh
+        .vertices()
+        .iter()
+        .map(|p| frame.to_world([p.x * scale, p.y * scale, p.z * scale]))
+        .collect()
+}
+
+/// The height of the mesh's upper surface at `(x, y)`: a ray cast down from above its highest
+/// point `top`.
+pub(super) fn top_at(frame: &Frame, mesh: &ParryMesh, scale: f64, top: f64, x: f64, y: f64) -> Option<f64> {
+    let origin = [x, y, top + 1.0];
+    let o = frame.local_point(origin);
+    let d = frame.local_vector([0.0, 0.0, -1.0]);
+    let ray = Ray::new(point(o.map(|v| v / scale)), Vector::new(d[0], d[1], d[2]));
+    let t = mesh.trimesh.cast_local_ray(&ray, f64::MAX, false)?;
+    Some(origin[2] - t * scale)
+}

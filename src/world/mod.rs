@@ -64,7 +64,7 @@ use convex::hull;
 use cuboid::{cast_box, exit_rectangle, exit_rounded_rectangle};
 use cylinder::cast_cylinder;
 use mesh::{mesh_cast, mesh_cast_parry};
-use solid::{Cast, exit_disc, norm};
+use solid::{Cast, exit_disc, norm, ring};
 use sphere::cast_sphere;
 
 /// How far a slide's support surface may fall below where the slide started before the support

@@ -78,7 +78,7 @@ impl Solid {
                 frame,
                 radius,
                 half_height,
-            } => (frame.origin, (radius * radius + half_height * half_height).sqrt()),
+            } => (frame.origin, cylinder::bounding_radius(*radius, *half_height)),
             Solid::Sphere { centre, radius } => (*centre, *radius),
             Solid::Convex { frame, bound, .. } => (frame.origin, *bound),
             Solid::Mesh { frame, mesh, scale } => (frame.origin, mesh.bound * scale),
@@ -88,24 +88,8 @@ impl Solid {
     /// The solid's bounding box in the world: its lowest and highest corners.
     pub fn aabb(&self) -> ([f64; 3], [f64; 3]) {
         let aabb = match self {
-            Solid::Sphere { centre, radius } => {
-                return (
-                    [centre[0] - radius, centre[1] - radius, centre[2] - radius],
-                    [centre[0] + radius, centre[1] + radius, centre[2] + radius],
-                );
-            }
-            Solid::Mesh { frame, mesh, scale } => {
-                let local = mesh.trimesh.local_aabb();
-                let (mut low, mut high) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-                for corner in local.vertices() {
-                    let p = frame.to_world([corner.x * scale, corner.y * scale, corner.z * scale]);
-                    for k in 0..3 {
-                        low[k] = low[k].min(p[k]);
-                        high[k] = high[k].max(p[k]);
-                    }
-                }
-                return (low, high);
-            }
+            Solid::Sphere { centre, radius } => return sphere::aabb(*centre, *radius),
+            Solid::Mesh { frame, mesh, scale } => return mesh::aabb(frame, mesh, *scale),
             _ => self.with_parry(|shape| shape.compute_aabb(&self.pose())),
         };
         (
@@ -118,50 +102,16 @@ impl Solid {
     /// side, along y), as a closed polygon: the convex hull of its projected points, so a concave
     /// mesh is drawn by its hull.
     pub fn outline_on(&self, axes: [usize; 2]) -> Vec<[f64; 2]> {
-        let ring = |k: usize| {
-            let a = k as f64 * std::f64::consts::TAU / 32.0;
-            (a.cos(), a.sin())
-        };
         let points: Vec<[f64; 3]> = match self {
-            Solid::Sphere { centre, radius } => {
-                // A circle in the plane of the two axes.
-                return (0..32)
-                    .map(|k| {
-                        let (c, s) = ring(k);
-                        [centre[axes[0]] + radius * c, centre[axes[1]] + radius * s]
-                    })
-                    .collect();
-            }
+            Solid::Sphere { centre, radius } => return sphere::outline_on(*centre, *radius, axes),
             Solid::Cylinder {
                 frame,
                 radius,
                 half_height,
-            } => (0..32)
-                .flat_map(|k| {
-                    let (c, s) = ring(k);
-                    [-half_height, *half_height].map(|z| frame.to_world([radius * c, radius * s, z]))
-                })
-                .collect(),
-            Solid::Box { frame, half } => {
-                let mut v = Vec::with_capacity(8);
-                for sx in [-1.0, 1.0] {
-                    for sy in [-1.0, 1.0] {
-                        for sz in [-1.0, 1.0] {
-                            v.push(frame.to_world([sx * half[0], sy * half[1], sz * half[2]]));
-                        }
-                    }
-                }
-                v
-            }
-            Solid::Convex { frame, hull, .. } => {
-                hull.points().iter().map(|p| frame.to_world([p.x, p.y, p.z])).collect()
-            }
-            Solid::Mesh { frame, mesh, scale } => mesh
-                .trimesh
-                .vertices()
-                .iter()
-                .map(|p| frame.to_world([p.x * scale, p.y * scale, p.z * scale]))
-                .collect(),
+            } => cylinder::outline_points(frame, *radius, *half_height),
+            Solid::Box { frame, half } => cuboid::outline_points(frame, half),
+            Solid::Convex { frame, hull, .. } => convex::outline_points(frame, hull),
+            Solid::Mesh { frame, mesh, scale } => mesh::outline_points(frame, mesh, *scale),
         };
         convex_hull_2d(points.iter().map(|p| [p[axes[0]], p[axes[1]]]).collect())
     }
@@ -240,34 +190,14 @@ impl Solid {
     /// `reach` of its outline too: a ball of that radius whose centre is there rests on its edge.
     pub(super) fn top_at(&self, x: f64, y: f64, reach: f64) -> Option<f64> {
         match self {
-            Solid::Box { frame, half } if frame.upright => {
-                let l = frame.local_point([x, y, frame.origin[2]]);
-                (l[0].abs() <= half[0] + reach && l[1].abs() <= half[1] + reach).then_some(frame.origin[2] + half[2])
-            }
+            Solid::Box { frame, half } if frame.upright => cuboid::top_at(frame, half, x, y, reach),
             Solid::Cylinder {
                 frame,
                 radius,
                 half_height,
-            } if frame.upright => {
-                let (dx, dy) = (x - frame.origin[0], y - frame.origin[1]);
-                let r = radius + reach;
-                (dx * dx + dy * dy <= r * r).then_some(frame.origin[2] + half_height)
-            }
-            Solid::Sphere { centre, radius } => {
-                let (dx, dy) = (x - centre[0], y - centre[1]);
-                let r = radius + reach;
-                let q = radius * radius - dx * dx - dy * dy;
-                (dx * dx + dy * dy <= r * r).then(|| centre[2] + q.max(0.0).sqrt())
-            }
-            Solid::Mesh { frame, mesh, scale } => {
-                let (_, high) = self.aabb();
-                let origin = [x, y, high[2] + 1.0];
-                let o = frame.local_point(origin);
-                let d = frame.local_vector([0.0, 0.0, -1.0]);
-                let ray = Ray::new(point(o.map(|v| v / scale)), Vector::new(d[0], d[1], d[2]));
-                let t = mesh.trimesh.cast_local_ray(&ray, f64::MAX, false)?;
-                Some(origin[2] - t * scale)
-            }
+            } if frame.upright => cylinder::top_at(frame, *radius, *half_height, x, y, reach),
+            Solid::Sphere { centre, radius } => sphere::top_at(*centre, *radius, x, y, reach),
+            Solid::Mesh { frame, mesh, scale } => mesh::top_at(frame, mesh, *scale, self.aabb().1[2], x, y),
             _ => {
                 let (_, high) = self.aabb();
                 let origin = point([x, y, high[2] + 1.0]);
@@ -287,22 +217,11 @@ impl Solid {
     /// were crossed square.
     pub(super) fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, reach: f64, limit: f64) -> f64 {
         match self {
-            Solid::Box { frame, half } if frame.upright => {
-                let o = frame.local_point([x, y, frame.origin[2]]);
-                let d = frame.local_vector([dx, dy, 0.0]);
-                exit_rounded_rectangle(half, reach, &o, &d)
-            }
+            Solid::Box { frame, half } if frame.upright => cuboid::support_exit(frame, half, x, y, dx, dy, reach),
             Solid::Cylinder { frame, radius, .. } if frame.upright => {
-                exit_disc(x - frame.origin[0], y - frame.origin[1], dx, dy, *radius + reach)
+                cylinder::support_exit(frame, *radius, x, y, dx, dy, reach)
             }
-            Solid::Sphere { centre, radius } => {
-                let h = (level - centre[2]).max(0.0);
-                let r2 = radius * radius - h * h;
-                if r2 < 0.0 {
-                    return 0.0;
-                }
-                exit_disc(x - centre[0], y - centre[1], dx, dy, r2.sqrt() + reach)
-            }
+            Solid::Sphere { centre, radius } => sphere::support_exit(*centre, *radius, x, y, dx, dy, level, reach),
             _ if reach > 0.0 => {
                 let speed = (dx * dx + dy * dy).sqrt();
                 self.support_exit(x, y, dx, dy, level, 0.0, limit) + reach / speed.max(EPSILON)
@@ -407,4 +326,10 @@ pub(super) fn convex_hull_2d(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
         hull.pop();
     }
     hull
+}
+
+/// The `k`-th of 32 points round the unit circle: `(cos, sin)`, for round solids' outlines.
+pub(super) fn ring(k: usize) -> (f64, f64) {
+    let a = k as f64 * std::f64::consts::TAU / 32.0;
+    (a.cos(), a.sin())
 }
