@@ -1,11 +1,11 @@
 //! Contact geometry against parry, which seqasub did not write: the closed-form casts of boxes,
-//! cylinders and spheres in any orientation agree with parry's shape casts; no guarded motion ends
+//! cylinders, capsules and spheres in any orientation agree with parry's shape casts; no guarded motion ends
 //! inside a solid (by parry's distance query); a slide on a lower solid towards an upper one is
 //! blocked where the ball meets it; the simulator and the particles' predictions agree.
 
 use parry3d_f64::math::Isometry;
 use parry3d_f64::query;
-use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder};
+use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder};
 use proptest::prelude::*;
 use seqasub::kernels::{
     Belief, Frame, Segment, Solid, TransferPlanner, Vector, World, WorldSet, point, predict, transfer_path,
@@ -95,6 +95,11 @@ fn parry_distance(solid: &Solid, p: [f64; 3]) -> f64 {
                 &Cylinder::new(*half_height, *radius),
             )
         }
+        Solid::Capsule {
+            frame,
+            radius,
+            half_length,
+        } => query::distance(&at, &ball, &rotation(frame), &Capsule::new_z(*half_length, *radius)),
         Solid::Sphere { centre, radius } => query::distance(
             &at,
             &ball,
@@ -125,7 +130,7 @@ fn bracket_mesh() -> Arc<seqasub::kernels::ParryMesh> {
 
 prop_compose! {
     fn any_solid()(
-        kind in 0..5usize,
+        kind in 0..6usize,
         cx in -0.3f64..0.3, cy in -0.3f64..0.3, cz in 0.1f64..0.8,
         a in 0.02f64..0.4, b in 0.02f64..0.4, c in 0.02f64..0.3,
         roll in -3.2f64..3.2, pitch in -1.5f64..1.5, yaw in -3.2f64..3.2,
@@ -137,6 +142,7 @@ prop_compose! {
             2 => Solid::Sphere { centre: [cx, cy, cz], radius: a },
             // The bracket (200 x 100 x 140 mm), scaled from 0.6 to 2.5 times.
             3 => Solid::Mesh { frame, mesh: bracket_mesh(), scale: 0.0005 + 0.005 * a },
+            4 => Solid::Capsule { frame, radius: a, half_length: c },
             _ => {
                 let corners: Vec<_> = [(-a, -b, 0.0), (a, -b, 0.0), (0.0, b, 0.0), (0.0, 0.0, 2.0 * c)]
                     .iter()

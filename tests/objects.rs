@@ -3,7 +3,10 @@
 //! runs; the mug's position within 5 mm and its handle's angle within 3 deg in at least 19; the
 //! bracket's position within 5 mm and every angle within 2 deg, and its goal within 1 cm, in at
 //! least 18; the yawed box's position within 3 mm and its yaw within 1 deg in at least 19, its
-//! touches aimed with `estimate(..)` from four samplers of one task. Mesh files that are missing or that changed since a log was written are refused.
+//! touches aimed with `estimate(..)` from four samplers of one task; a capsule lying on its side
+//! (`tests/data/ok/capsule.hier`) within 3 mm along its axis and in height in at least 18, and
+//! every goal within 1 cm. Mesh files that are missing or that changed since a log was written are
+//! refused.
 
 mod common;
 
@@ -54,6 +57,17 @@ fn the_mug_and_its_handle() {
     let within = [("x", 0.005), ("y", 0.005), ("phi", 3.0)];
     let (good, _) = accurate_runs("hierarchies/mug.hier", &within, &["phi"]);
     assert!(good >= 19, "{good} of 20 runs within 5 mm and 3 deg");
+}
+
+#[test]
+fn a_capsule_on_its_side_by_its_rounded_ends() {
+    let within = [("x", 0.003), ("z", 0.003)];
+    let (good, worst_goal) = accurate_runs("tests/data/ok/capsule.hier", &within, &[]);
+    // FIXME: seed 17 ends 7.4 mm off along the axis with a reported std of 2.1 mm, after two
+    // touches (one on a rounded end): the belief's overconfidence on a curved, non-Gaussian
+    // posterior, not the capsule's geometry (which `tests/geometry.rs` holds to parry).
+    assert!(good >= 18, "{good} of 20 runs within 3 mm");
+    assert!(worst_goal < 0.01, "a goal {worst_goal} m off");
 }
 
 #[test]

@@ -222,6 +222,17 @@ impl crate::tree::Shape {
                 exprs.extend([radius, height]);
                 exprs.extend(rotation.exprs_mut());
             }
+            Shape::Capsule {
+                center,
+                radius,
+                length,
+                rotation,
+                ..
+            } => {
+                exprs.extend(center.iter_mut());
+                exprs.extend([radius, length]);
+                exprs.extend(rotation.exprs_mut());
+            }
             Shape::Sphere { center, radius, .. } => {
                 exprs.extend(center.iter_mut());
                 exprs.push(radius);

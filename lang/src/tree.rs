@@ -425,6 +425,22 @@ pub enum Shape {
         /// Its orientation.
         rotation: Orientation,
     },
+    /// A capsule: the points within `radius` of a segment of `length` along its own z axis,
+    /// centred on `center` (a cylinder with a hemisphere on each end).
+    Capsule {
+        /// The name the file gives it.
+        name: String,
+        /// Its `///` documentation comment.
+        doc: Option<String>,
+        /// The centre of its axis (m).
+        center: VecExpr,
+        /// The radius of its side and caps (m).
+        radius: Expr,
+        /// The distance between its caps' centres (m).
+        length: Expr,
+        /// Its orientation.
+        rotation: Orientation,
+    },
     /// A sphere.
     Sphere {
         /// The name the file gives it.
@@ -489,6 +505,13 @@ impl Shape {
                 rotation,
                 ..
             } => vec(center) && fixed(radius) && fixed(height) && rotation.exprs().into_iter().all(fixed),
+            Shape::Capsule {
+                center,
+                radius,
+                length,
+                rotation,
+                ..
+            } => vec(center) && fixed(radius) && fixed(length) && rotation.exprs().into_iter().all(fixed),
             Shape::Sphere { center, radius, .. } => vec(center) && fixed(radius),
             Shape::Convex {
                 center,
@@ -582,6 +605,7 @@ impl Shape {
         match self {
             Shape::Box { name, .. }
             | Shape::Cylinder { name, .. }
+            | Shape::Capsule { name, .. }
             | Shape::Sphere { name, .. }
             | Shape::Convex { name, .. }
             | Shape::Mesh { name, .. } => Some(name),

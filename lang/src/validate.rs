@@ -130,6 +130,20 @@ impl TaskTree {
                     expr(height, n, &what)?;
                     orientation(rotation, n, &what)?;
                 }
+                Shape::Capsule {
+                    name,
+                    center,
+                    radius,
+                    length,
+                    rotation,
+                    ..
+                } => {
+                    let what = format!("capsule `{name}`");
+                    vec_expr(center, n, &what)?;
+                    expr(radius, n, &what)?;
+                    expr(length, n, &what)?;
+                    orientation(rotation, n, &what)?;
+                }
                 Shape::Sphere {
                     name, center, radius, ..
                 } => {

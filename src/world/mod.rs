@@ -4,8 +4,8 @@
 //!
 //! `until contact`: the probe ball is cast along the segment against every solid and the floor;
 //! the observation is the distance travelled at first touch. Boxes (faces, edges and corners),
-//! cylinders and spheres have closed forms (a touch on a cylinder's rim is left to parry); convex
-//! hulls use parry's shape cast;
+//! cylinders, capsules and spheres have closed forms (a touch on a cylinder's rim is left to
+//! parry); convex hulls use parry's shape cast;
 //! meshes the closed-form sweep of `sweep.rs` through a hierarchy shared by every particle, with
 //! the segment moved into the mesh's frame and scale (a mesh is a surface: a ball inside a closed
 //! mesh touches nothing until it reaches a wall).
@@ -40,10 +40,11 @@
 use crate::math::{EPSILON, Point, Pose, Vector, point};
 use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
 use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
-use parry3d_f64::shape::{Ball, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh};
+use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh};
 use seqasub_lang::tree::{Guard, Shape, TaskTree, eval_vec};
 use std::sync::Arc;
 
+mod capsule;
 mod convex;
 mod cuboid;
 mod cylinder;
@@ -455,6 +456,24 @@ impl World {
                         frame: Frame::new(c, a),
                         radius: r,
                         half_height: h / 2.0,
+                    }
+                }
+                Shape::Capsule {
+                    center,
+                    radius,
+                    length,
+                    rotation,
+                    ..
+                } => {
+                    let (c, a) = (eval_vec(center, params), rotation.eval(params));
+                    let (r, l) = (radius.eval(params), length.eval(params));
+                    if !(finite(&c) && finite(&a) && finite(&[r, l])) || r <= 0.0 || l <= 0.0 {
+                        continue;
+                    }
+                    Solid::Capsule {
+                        frame: Frame::new(c, a),
+                        radius: r,
+                        half_length: l / 2.0,
                     }
                 }
                 Shape::Sphere { center, radius, .. } => {

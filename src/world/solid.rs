@@ -26,6 +26,15 @@ pub enum Solid {
         /// Half the height.
         half_height: f64,
     },
+    /// A capsule along its frame's z axis, centred on the frame's origin.
+    Capsule {
+        /// Its frame.
+        frame: Frame,
+        /// The radius of its side and ends.
+        radius: f64,
+        /// Half the distance between its ends' centres.
+        half_length: f64,
+    },
     /// A sphere.
     Sphere {
         /// The centre.
@@ -79,6 +88,11 @@ impl Solid {
                 radius,
                 half_height,
             } => (frame.origin, cylinder::bounding_radius(*radius, *half_height)),
+            Solid::Capsule {
+                frame,
+                radius,
+                half_length,
+            } => (frame.origin, capsule::bounding_radius(*radius, *half_length)),
             Solid::Sphere { centre, radius } => (*centre, *radius),
             Solid::Convex { frame, bound, .. } => (frame.origin, *bound),
             Solid::Mesh { frame, mesh, scale } => (frame.origin, mesh.bound * scale),
@@ -110,6 +124,11 @@ impl Solid {
                 half_height,
             } => cylinder::outline_points(frame, *radius, *half_height),
             Solid::Box { frame, half } => cuboid::outline_points(frame, half),
+            Solid::Capsule {
+                frame,
+                radius,
+                half_length,
+            } => capsule::outline_points(frame, *radius, *half_length, axes),
             Solid::Convex { frame, hull, .. } => convex::outline_points(frame, hull),
             Solid::Mesh { frame, mesh, scale } => mesh::outline_points(frame, mesh, *scale),
         };
@@ -119,7 +138,10 @@ impl Solid {
     /// The solid's pose for parry.
     fn pose(&self) -> Pose {
         match self {
-            Solid::Box { frame, .. } | Solid::Convex { frame, .. } | Solid::Mesh { frame, .. } => frame.pose(),
+            Solid::Box { frame, .. }
+            | Solid::Capsule { frame, .. }
+            | Solid::Convex { frame, .. }
+            | Solid::Mesh { frame, .. } => frame.pose(),
             // parry's cylinder has its axis along its local y: a quarter turn about x maps it to z.
             Solid::Cylinder { frame, .. } => {
                 frame.pose() * UnitQuaternion::from_axis_angle(&Vector::x_axis(), std::f64::consts::FRAC_PI_2)
@@ -135,6 +157,9 @@ impl Solid {
             Solid::Cylinder {
                 radius, half_height, ..
             } => f(&Cylinder::new(*half_height, *radius)),
+            Solid::Capsule {
+                radius, half_length, ..
+            } => f(&Capsule::new_z(*half_length, *radius)),
             Solid::Sphere { radius, .. } => f(&Ball::new(*radius)),
             Solid::Convex { hull, .. } => f(&**hull),
             // Not reached: every query of a mesh has its own arm, in its frame and scale
@@ -157,6 +182,11 @@ impl Solid {
                 radius: cr,
                 half_height,
             } => cast_cylinder(frame, *cr, *half_height, radius, s),
+            Solid::Capsule {
+                frame,
+                radius: cr,
+                half_length,
+            } => capsule::cast(frame, *cr, *half_length, radius, s),
             Solid::Sphere { centre, radius: sr } => cast_sphere(*centre, *sr + radius, s),
             Solid::Convex { .. } => Cast::Parry,
             Solid::Mesh { frame, mesh, scale } => return mesh_cast(frame, mesh, *scale, radius, s),

@@ -254,6 +254,7 @@ const SENSOR_FIELDS: &[&str] = &["noise", "miss"];
 const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
 const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
 const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
+const CAPSULE_FIELDS: &[&str] = &["center", "radius", "length", "roll", "pitch", "yaw"];
 const SPHERE_FIELDS: &[&str] = &["center", "radius"];
 const CONVEX_FIELDS: &[&str] = &["points", "center", "roll", "pitch", "yaw"];
 const MESH_FIELDS: &[&str] = &["file", "scale", "center", "roll", "pitch", "yaw"];
@@ -820,6 +821,14 @@ impl<'a> Compiler<'a> {
                     ("height", "height 10 cm"),
                 ],
             ),
+            K::Capsule => (
+                CAPSULE_FIELDS,
+                &[
+                    ("center", "center [0, 0, 0.75 m]"),
+                    ("radius", "radius 2 cm"),
+                    ("length", "length 10 cm"),
+                ],
+            ),
             K::Sphere => (
                 SPHERE_FIELDS,
                 &[("center", "center [0, 0, 0.75 m]"), ("radius", "radius 4 cm")],
@@ -908,6 +917,18 @@ impl<'a> Compiler<'a> {
                     center: center?,
                     radius: radius?,
                     height: height?,
+                    rotation: rotation?,
+                }
+            }
+            K::Capsule => {
+                let radius = length(self, "radius", "a capsule's radius");
+                let between = length(self, "length", "a capsule's length");
+                Shape::Capsule {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                    length: between?,
                     rotation: rotation?,
                 }
             }

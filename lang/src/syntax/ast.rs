@@ -135,6 +135,7 @@ pub struct CorrelationDecl {
 pub enum SolidKind {
     Box,
     Cylinder,
+    Capsule,
     Sphere,
     Convex,
     Mesh,
@@ -146,6 +147,7 @@ impl SolidKind {
         match self {
             SolidKind::Box => "box",
             SolidKind::Cylinder => "cylinder",
+            SolidKind::Capsule => "capsule",
             SolidKind::Sphere => "sphere",
             SolidKind::Convex => "convex",
             SolidKind::Mesh => "mesh",

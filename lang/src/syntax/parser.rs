@@ -302,7 +302,9 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::item | Rule::file => "a top-level item (`world`, `probe`, `belief`, `root`, `task` or `let`)",
         Rule::let_decl | Rule::let_kw => "a `let` (`let NAME = EXPR`)",
         Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
-        Rule::solid_shape | Rule::solid_kind => "a shape (`box`, `cylinder`, `sphere`, `convex`, `mesh`, `floor`)",
+        Rule::solid_shape | Rule::solid_kind => {
+            "a shape (`box`, `cylinder`, `capsule`, `sphere`, `convex`, `mesh`, `floor`)"
+        }
         Rule::shape_field | Rule::shape_key => {
             "a shape field (`center`, `size`, `radius`, `roll`, `pitch`, `yaw`, ...)"
         }
@@ -575,6 +577,7 @@ fn build_world(pair: Pair<Rule>) -> World {
                         let mut inner = body.into_inner();
                         let kind = match next(&mut inner).as_str() {
                             "cylinder" => SolidKind::Cylinder,
+                            "capsule" => SolidKind::Capsule,
                             "sphere" => SolidKind::Sphere,
                             "convex" => SolidKind::Convex,
                             "mesh" => SolidKind::Mesh,
