@@ -141,25 +141,7 @@ fn an_in_memory_file_set_compiles_to_the_disks_tree() {
 fn edited_log(name: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("loading");
     std::fs::create_dir_all(&dir).expect("a scratch directory");
-    let log = dir.join(format!("{name}.jsonl"));
-    let log = log.to_str().expect("a UTF-8 path").to_string();
-    let o = seqasub(&[
-        "run",
-        "hierarchies/hand_table.hier",
-        "--seed",
-        "3",
-        "--quiet",
-        "--log",
-        &log,
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&log).expect("the log");
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let mut header: serde_json::Value = serde_json::from_str(&lines[0]).expect("the header");
-    edit(&mut header);
-    lines[0] = header.to_string();
-    std::fs::write(&log, lines.join("\n") + "\n").expect("write the log");
-    log
+    common::tampered_log(&dir.join(format!("{name}.jsonl")), edit)
 }
 
 #[test]

@@ -268,23 +268,8 @@ fn a_truth_in_exponent_notation_is_a_number() {
 
 /// A log of `hand_table.hier`, its header changed by `edit`, written to a scratch file.
 fn tampered_log(name: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
-    let log = scratch(&format!("{name}.original.jsonl"), "");
-    let o = seqasub(&[
-        "run",
-        "hierarchies/hand_table.hier",
-        "--seed",
-        "3",
-        "--quiet",
-        "--log",
-        &log,
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&log).expect("log");
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let mut header: serde_json::Value = serde_json::from_str(&lines[0]).expect("header");
-    edit(&mut header);
-    lines[0] = header.to_string();
-    scratch(&format!("{name}.jsonl"), &(lines.join("\n") + "\n"))
+    let path = scratch(&format!("{name}.jsonl"), "");
+    common::tampered_log(std::path::Path::new(&path), edit)
 }
 
 /// Regression: `replay` trusted the header's tree when the log kept no source (`"root": 99`

@@ -71,3 +71,26 @@ pub fn refused(args: &[&str], status: i32, words: &str) -> Output {
     );
     o
 }
+
+/// A log of `hand_table.hier` (seed 3) written to `path`, with its header changed by `edit`; the
+/// path, as a string.
+pub fn tampered_log(path: &std::path::Path, edit: impl Fn(&mut serde_json::Value)) -> String {
+    let log = path.to_string_lossy().into_owned();
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--seed",
+        "3",
+        "--quiet",
+        "--log",
+        &log,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(path).expect("the log");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut header: serde_json::Value = serde_json::from_str(&lines[0]).expect("the header");
+    edit(&mut header);
+    lines[0] = header.to_string();
+    std::fs::write(path, lines.join("\n") + "\n").expect("write the log");
+    log
+}
