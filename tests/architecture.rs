@@ -194,7 +194,7 @@ fn the_language_crates_modules_are_layered() {
     assert_layered(
         "lang/src",
         &[
-            &["names"],
+            &["names", "words"],
             &["tree"],
             &["diagnostics"],
             &["syntax"],

@@ -63,7 +63,7 @@ fn the_grammar_scopes_every_shipped_hierarchy() {
         .env("NODE_PATH", modules)
         .arg("editors/vscode/test/tokenize.js")
         .arg("editors/vscode/syntaxes/seqasub.tmLanguage.json")
-        .arg(seqasub_lang::outline::KEYWORDS.join(","))
+        .arg(seqasub_lang::words::all().join(","))
         .args(&files)
         .output()
         .expect("run node");

@@ -29,6 +29,7 @@ pub mod outline;
 mod syntax;
 pub mod tree;
 mod validate;
+pub mod words;
 
 pub use compile::{
     CompileError, MAX_ACTIONS, MAX_BELIEF_BYTES, MAX_BUDGET, MAX_COORDINATE, MAX_DIAGNOSTICS, MAX_HORIZON, MAX_KNOWN,

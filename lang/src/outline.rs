@@ -1,6 +1,6 @@
 //! What a file declares, for editors: every parameter, `let`, shape and task with the span of its
-//! name and its doc comment ([`symbols`]), and the words of the language ([`KEYWORDS`]). Items
-//! that do not parse declare nothing here (their syntax errors say why).
+//! name and its doc comment ([`symbols`]); the words of the language are in `crate::words`.
+//! Items that do not parse declare nothing here (their syntax errors say why).
 
 use crate::diagnostics::Span;
 use crate::syntax::ast::ShapeDecl;
@@ -97,102 +97,6 @@ pub fn symbols(source: &str) -> Vec<Symbol> {
     out
 }
 
-/// The language's words, for completion: items, sections' fields, clauses, shapes, functions,
-/// directions, guards and units.
-pub const KEYWORDS: &[&str] = &[
-    "world",
-    "probe",
-    "belief",
-    "root",
-    "task",
-    "let",
-    "param",
-    "correlate",
-    "floor",
-    "box",
-    "cylinder",
-    "capsule",
-    "sphere",
-    "convex",
-    "mesh",
-    "center",
-    "size",
-    "radius",
-    "height",
-    "length",
-    "points",
-    "file",
-    "scale",
-    "roll",
-    "pitch",
-    "yaw",
-    "normal",
-    "uniform",
-    "in",
-    "ball",
-    "noise",
-    "miss",
-    "home",
-    "speed",
-    "press",
-    "reach",
-    "release",
-    "contact",
-    "offset",
-    "particles",
-    "resample",
-    "when",
-    "ess",
-    "jitter",
-    "seed",
-    "children",
-    "select",
-    "greedy",
-    "pomdp",
-    "horizon",
-    "goal",
-    "localizes",
-    "actions",
-    "start",
-    "at",
-    "grid",
-    "linspace",
-    "move",
-    "down",
-    "up",
-    "heading",
-    "toward",
-    "cone",
-    "until",
-    "within",
-    "cost",
-    "unit",
-    "path_length",
-    "expected_actions",
-    "time",
-    "constant",
-    "sensor",
-    "std",
-    "entropy",
-    "budget",
-    "gain",
-    "and",
-    "or",
-    "estimate",
-    "min",
-    "max",
-    "abs",
-    "sqrt",
-    "sin",
-    "cos",
-    "m",
-    "cm",
-    "mm",
-    "deg",
-    "rad",
-    "s",
-];
-
 #[cfg(test)]
 mod tests {
     #[test]
@@ -210,21 +114,5 @@ mod tests {
         assert_eq!(e.kind, super::SymbolKind::Task);
         assert_eq!(&source[e.span.start..e.span.end], "Detect_E");
         assert!(source[..e.span.start].ends_with("task "), "the declaration, not a use");
-    }
-
-    #[test]
-    fn every_keyword_is_a_word_of_the_grammar_or_a_unit() {
-        let grammar = include_str!("../../grammar/seqasub.pest");
-        for k in super::KEYWORDS {
-            assert!(
-                grammar.contains(&format!("\"{k}\""))
-                    || [
-                        "estimate", "min", "max", "abs", "sqrt", "sin", "cos", "m", "cm", "mm", "deg", "rad", "s",
-                        "and", "or"
-                    ]
-                    .contains(k),
-                "`{k}` is not in the grammar"
-            );
-        }
     }
 }

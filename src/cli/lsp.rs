@@ -16,7 +16,7 @@ use lsp_types::{
     TextDocumentSyncKind, TextEdit, Uri,
 };
 use seqasub::tree::{CostModel, Dimension, TaskKind, TaskTree};
-use seqasub_lang::outline::{KEYWORDS, Symbol, SymbolKind, symbols};
+use seqasub_lang::outline::{Symbol, SymbolKind, symbols};
 use std::collections::HashMap;
 use std::process::ExitCode;
 
@@ -435,8 +435,8 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
     if before.starts_with("children") || before.ends_with("at ") || before.contains(" at ") && !before.contains('.') {
         return tasks();
     }
-    let mut items: Vec<CompletionItem> = KEYWORDS
-        .iter()
+    let mut items: Vec<CompletionItem> = seqasub_lang::words::all()
+        .into_iter()
         .map(|k| item(k, CompletionItemKind::KEYWORD, None))
         .collect();
     for s in &all {

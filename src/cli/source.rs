@@ -101,16 +101,21 @@ pub fn parse_quantity(text: &str) -> Option<f64> {
 /// `parse_quantity`, with the dimension its unit says (`None` for a bare number).
 pub fn parse_dimensioned(text: &str) -> Option<(f64, Option<seqasub::tree::Dimension>)> {
     use seqasub::tree::Dimension;
+    use seqasub_lang::words::UnitDimension;
     let (number, unit) = text.trim().split_at(number_length(text.trim()));
     let value: f64 = number.trim().parse().ok()?;
+    // The language's units of length and angle (`seqasub_lang::words::UNITS`).
     let (factor, dimension) = match unit.trim() {
         "" => (1.0, None),
-        "m" => (1.0, Some(Dimension::Length)),
-        "rad" => (1.0, Some(Dimension::Angle)),
-        "cm" => (0.01, Some(Dimension::Length)),
-        "mm" => (0.001, Some(Dimension::Length)),
-        "deg" => (std::f64::consts::PI / 180.0, Some(Dimension::Angle)),
-        _ => return None,
+        word => {
+            let unit = seqasub_lang::words::unit_named(word)?;
+            let dimension = match unit.dimension {
+                UnitDimension::Length => Dimension::Length,
+                UnitDimension::Angle => Dimension::Angle,
+                _ => return None,
+            };
+            (unit.factor, Some(dimension))
+        }
     };
     let v = value * factor;
     v.is_finite().then_some((v, dimension))

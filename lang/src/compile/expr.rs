@@ -131,19 +131,17 @@ pub enum Value {
     Vector(Vec<(Expr, DimOrAny)>),
 }
 
-const UNITS: &[(&str, f64, Dim)] = &[
-    ("m", 1.0, Dim::LENGTH),
-    ("cm", 0.01, Dim::LENGTH),
-    ("mm", 0.001, Dim::LENGTH),
-    ("deg", std::f64::consts::PI / 180.0, Dim::ANGLE),
-    ("rad", 1.0, Dim::ANGLE),
-    ("s", 1.0, Dim::TIME),
-    ("m/s", 1.0, Dim::SPEED),
-    ("cm/s", 0.01, Dim::SPEED),
-    ("mm/s", 0.001, Dim::SPEED),
-];
+use crate::words::{FUNCTIONS, UNITS, UnitDimension};
 
-const FUNCTIONS: &[&str] = &["min", "max", "abs", "sqrt", "sin", "cos"];
+/// The dimension a unit of the language's table measures.
+fn unit_dim(dimension: UnitDimension) -> Dim {
+    match dimension {
+        UnitDimension::Length => Dim::LENGTH,
+        UnitDimension::Angle => Dim::ANGLE,
+        UnitDimension::Duration => Dim::TIME,
+        UnitDimension::Speed => Dim::SPEED,
+    }
+}
 
 fn fold1(a: Expr, f: fn(f64) -> f64, make: fn(Box<Expr>) -> Expr) -> Expr {
     match a {
@@ -228,10 +226,13 @@ impl Compiler<'_> {
                 match unit {
                     None if value == 0.0 => Some(Value::Scalar(Expr::Const(0.0), DimOrAny::Any)),
                     None => Some(Value::Scalar(Expr::Const(value), DimOrAny::Is(Dim::NONE))),
-                    Some(unit) => match UNITS.iter().find(|(name, _, _)| *name == unit.name) {
-                        Some((_, factor, dim)) => Some(Value::Scalar(Expr::Const(value * factor), DimOrAny::Is(*dim))),
+                    Some(unit) => match crate::words::unit_named(&unit.name) {
+                        Some(u) => Some(Value::Scalar(
+                            Expr::Const(value * u.factor),
+                            DimOrAny::Is(unit_dim(u.dimension)),
+                        )),
                         None => {
-                            let suggestion = suggest(&unit.name, UNITS.iter().map(|(n, _, _)| *n));
+                            let suggestion = suggest(&unit.name, UNITS.iter().map(|u| u.word));
                             self.fail(
                                 Problem::UnknownUnit {
                                     unit: unit.name.clone(),

@@ -240,24 +240,7 @@ struct Pending<'a> {
     sensor: (Option<f64>, Option<f64>),
 }
 
-const PROBE_FIELDS: &[&str] = &[
-    "ball",
-    "noise",
-    "miss",
-    "press",
-    "release offset",
-    "contact offset",
-    "home",
-    "speed",
-];
-const SENSOR_FIELDS: &[&str] = &["noise", "miss"];
-const BELIEF_FIELDS: &[&str] = &["particles", "resample when ess <", "jitter", "seed"];
-const BOX_FIELDS: &[&str] = &["center", "size", "roll", "pitch", "yaw"];
-const CYLINDER_FIELDS: &[&str] = &["center", "radius", "height", "roll", "pitch", "yaw"];
-const CAPSULE_FIELDS: &[&str] = &["center", "radius", "length", "roll", "pitch", "yaw"];
-const SPHERE_FIELDS: &[&str] = &["center", "radius"];
-const CONVEX_FIELDS: &[&str] = &["points", "center", "roll", "pitch", "yaw"];
-const MESH_FIELDS: &[&str] = &["file", "scale", "center", "roll", "pitch", "yaw"];
+use crate::words::{BELIEF_FIELDS, PROBE_FIELDS, SENSOR_FIELDS};
 
 impl<'a> Compiler<'a> {
     fn report(&mut self, problem: Problem, span: Span) {
@@ -808,38 +791,16 @@ impl<'a> Compiler<'a> {
         fields: &'a [ast::Field],
     ) -> Option<Shape> {
         use ast::SolidKind as K;
-        let (known, required): (&'static [&'static str], &[(&'static str, &'static str)]) = match kind {
-            K::Box => (
-                BOX_FIELDS,
-                &[("center", "center [0, 0, 0.7 m]"), ("size", "size [1 m, 1 m, 4 cm]")],
-            ),
-            K::Cylinder => (
-                CYLINDER_FIELDS,
-                &[
-                    ("center", "center [0, 0, 0.75 m]"),
-                    ("radius", "radius 4 cm"),
-                    ("height", "height 10 cm"),
-                ],
-            ),
-            K::Capsule => (
-                CAPSULE_FIELDS,
-                &[
-                    ("center", "center [0, 0, 0.75 m]"),
-                    ("radius", "radius 2 cm"),
-                    ("length", "length 10 cm"),
-                ],
-            ),
-            K::Sphere => (
-                SPHERE_FIELDS,
-                &[("center", "center [0, 0, 0.75 m]"), ("radius", "radius 4 cm")],
-            ),
-            K::Convex => (
-                CONVEX_FIELDS,
-                &[("points", "points [[0, 0, 0], [1 cm, 0, 0], [0, 1 cm, 0], [0, 0, 1 cm]]")],
-            ),
-            K::Mesh => (MESH_FIELDS, &[("file", "file \"assets/bracket.obj\"")]),
-        };
         let word = kind.word();
+        let Some(words) = crate::words::solid(word) else {
+            return self.fail(
+                Problem::Internal {
+                    message: format!("the solid kind `{word}` is not in the table of words"),
+                },
+                name.span,
+            );
+        };
+        let (known, required) = (words.fields, words.required);
         let fields = self.fields(word, fields, known);
         let mut ok = true;
         for (field, example) in required {

@@ -295,25 +295,28 @@ fn rule_literals(expected: &[String]) -> Vec<&str> {
     out
 }
 
-/// A grammar rule in the words of a user.
-fn rule_words(rule: Rule) -> Option<&'static str> {
-    Some(match rule {
+/// A grammar rule in the words of a user; the lists of solid kinds and of the sections' fields
+/// come from the language's table of words (`crate::words`).
+fn rule_words(rule: Rule) -> Option<String> {
+    use crate::words::{BELIEF_FIELDS, PROBE_FIELDS, SOLIDS, listed};
+    let fixed = match rule {
         Rule::EOI => "end of file",
         Rule::item | Rule::file => "a top-level item (`world`, `probe`, `belief`, `root`, `task` or `let`)",
         Rule::let_decl | Rule::let_kw => "a `let` (`let NAME = EXPR`)",
         Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
         Rule::solid_shape | Rule::solid_kind => {
-            "a shape (`box`, `cylinder`, `capsule`, `sphere`, `convex`, `mesh`, `floor`)"
+            let kinds = SOLIDS.iter().map(|k| k.word).chain(["floor"]);
+            return Some(format!("a shape ({})", listed(kinds)));
         }
         Rule::shape_field | Rule::shape_key => {
             "a shape field (`center`, `size`, `radius`, `roll`, `pitch`, `yaw`, ...)"
         }
         Rule::text => "a quoted file path",
         Rule::probe_field | Rule::probe_key | Rule::offset_key => {
-            "a probe field (`ball`, `noise`, `miss`, `press`, `release offset`, `contact offset`, `home`, `speed`)"
+            return Some(format!("a probe field ({})", listed(PROBE_FIELDS.iter().copied())));
         }
         Rule::belief_field | Rule::belief_key | Rule::resample_key => {
-            "a belief field (`particles`, `resample when ess <`, `jitter`, `seed`)"
+            return Some(format!("a belief field ({})", listed(BELIEF_FIELDS.iter().copied())));
         }
         Rule::task_field => "a task clause",
         Rule::ident | Rule::ident_list | Rule::name => "a name",
@@ -333,7 +336,8 @@ fn rule_words(rule: Rule) -> Option<&'static str> {
         Rule::doc | Rule::docs => "a doc comment",
         Rule::keyword => return None,
         _ => return None,
-    })
+    };
+    Some(fixed.to_string())
 }
 
 /// The diagnostic of pest's error in a part of `source` that starts at byte `base`: at the
@@ -380,7 +384,7 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
         for stack in attempts.call_stacks() {
             let rule = stack.deepest.get_rule().copied().or(stack.parent);
             if let Some(words) = rule.and_then(rule_words) {
-                push(&mut expected, words.to_string());
+                push(&mut expected, words);
             }
         }
     }
@@ -389,7 +393,7 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
     {
         for rule in positives {
             if let Some(words) = rule_words(*rule) {
-                push(&mut expected, words.to_string());
+                push(&mut expected, words);
             }
         }
     }
