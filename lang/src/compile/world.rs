@@ -1,0 +1,704 @@
+//! The world's pass: its `let`s, parameters and priors, correlations, and shapes, each solid's
+//! fields checked against the table of words and its values lowered.
+
+use super::*;
+
+impl<'a> Compiler<'a> {
+    /// At most `MAX_PARAMETERS` parameters and `MAX_SHAPES` shapes, checked before any is compiled.
+    pub(super) fn world_within_limits(&mut self, world: &ast::World) -> bool {
+        let over = |count: usize, limit: usize| count > limit;
+        if over(world.params.len(), MAX_PARAMETERS) {
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of parameters",
+                    value: world.params.len() as f64,
+                    limit: MAX_PARAMETERS as u64,
+                },
+                world.params[MAX_PARAMETERS].name.span,
+            );
+            return false;
+        }
+        if over(world.shapes.len(), MAX_SHAPES) {
+            let span = match &world.shapes[MAX_SHAPES] {
+                ast::ShapeDecl::Solid { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
+            };
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of shapes",
+                    value: world.shapes.len() as f64,
+                    limit: MAX_SHAPES as u64,
+                },
+                span,
+            );
+            return false;
+        }
+        true
+    }
+
+    // ------------------------------------------------------------ world
+
+    #[allow(clippy::type_complexity)]
+    pub(super) fn world(
+        &mut self,
+        world: &'a ast::World,
+        lets: &'a [ast::LetDecl],
+    ) -> (Option<Vec<Param>>, Option<Vec<Vec<f64>>>, Option<Vec<Shape>>) {
+        // Register names first, so that shapes may use any parameter.
+        for decl in &world.params {
+            if self.param_index.contains_key(decl.name.name.as_str()) {
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateParameter {
+                            name: decl.name.name.clone(),
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(
+                        world
+                            .params
+                            .iter()
+                            .find(|p| p.name.name == decl.name.name)
+                            .map_or(decl.span, |p| p.name.span),
+                        "first declared here",
+                    ),
+                );
+                continue;
+            }
+            self.param_index.insert(decl.name.name.as_str(), self.param_names.len());
+            self.param_names.push(decl.name.name.clone());
+            self.param_dims.push(Dimension::Dimensionless);
+            self.param_failed.push(false);
+        }
+        // The dimension of each parameter comes from its prior.
+        let mut params = Vec::new();
+        let mut ok = true;
+        let mut seen = std::collections::HashSet::new();
+        for decl in &world.params {
+            if !seen.insert(decl.name.name.as_str()) {
+                continue;
+            }
+            match self.param(decl) {
+                Some(p) => {
+                    let index = params.len();
+                    self.param_dims[index] = p.dimension;
+
+                    params.push(p);
+                }
+                None => {
+                    ok = false;
+                    let index = params.len();
+                    self.param_failed[index] = true;
+                    params.push(Param {
+                        name: decl.name.name.clone(),
+                        doc: None,
+                        dimension: Dimension::Dimensionless,
+                        mean: 0.0,
+                        std: 1.0,
+                        bounds: None,
+                        uniform: false,
+                    });
+                }
+            }
+        }
+        let covariance = self.covariance(world, &params);
+        // The `let`s, after the parameters they may use and before everything that may use them.
+        self.lets(lets);
+        let shapes = self.shapes(world);
+        (ok.then_some(params), covariance, shapes)
+    }
+
+    /// Lower every `let`, in the file's order: each may use the parameters and the `let`s above
+    /// it. A name already taken, or used before its `let`, is `seqasub::let_name`.
+    pub(super) fn lets(&mut self, lets: &'a [ast::LetDecl]) {
+        self.let_names = lets.iter().map(|l| l.name.name.as_str()).collect();
+        let mut declared: HashMap<&'a str, Span> = HashMap::new();
+        for decl in lets {
+            let name = decl.name.name.as_str();
+            if self.param_index.contains_key(name) {
+                self.report(
+                    Problem::LetTaken {
+                        name: name.to_string(),
+                        by: "a parameter",
+                    },
+                    decl.name.span,
+                );
+                self.lets.insert(name, None);
+                continue;
+            }
+            if let Some(first) = declared.get(name) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::LetTaken {
+                            name: name.to_string(),
+                            by: "declared by another `let`",
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(first, "first declared here"),
+                );
+                continue;
+            }
+            declared.insert(name, decl.name.span);
+            let value = self.lower(&decl.value);
+            self.lets.insert(name, value);
+        }
+    }
+
+    pub(super) fn param(&mut self, decl: &ast::ParamDecl) -> Option<Param> {
+        let bounds = decl.bounds.iter().flat_map(|(a, b, _)| [a, b]);
+        for e in [&decl.mean, &decl.std].into_iter().chain(bounds) {
+            if let Some(name) = expr::first_name(e) {
+                return self.fail(
+                    Problem::NotConstant {
+                        what: "a prior",
+                        param: name.name.clone(),
+                    },
+                    name.span,
+                );
+            }
+        }
+        let mean = self.lower(&decl.mean);
+        let std = self.lower(&decl.std);
+        let (mean, std) = (mean?, std?);
+        let (Value::Scalar(mean_expr, mean_dim), Value::Scalar(std_expr, std_dim)) = (mean, std) else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a prior's mean and standard deviation",
+                    expected: "numbers".into(),
+                    found: "a vector".into(),
+                },
+                decl.mean.span.to(decl.std.span),
+            );
+        };
+        let dim = match (mean_dim, std_dim) {
+            (DimOrAny::Is(a), DimOrAny::Is(b)) if a != b => {
+                return self.fail(
+                    Problem::DimensionMismatch {
+                        op: "compare",
+                        left: a.to_string(),
+                        right: b.to_string(),
+                    },
+                    decl.mean.span.to(decl.std.span),
+                );
+            }
+            (DimOrAny::Is(a), _) | (_, DimOrAny::Is(a)) => a,
+            _ => Dim::NONE,
+        };
+        let dimension = match dim {
+            Dim::LENGTH => Dimension::Length,
+            Dim::ANGLE => Dimension::Angle,
+            Dim::NONE => Dimension::Dimensionless,
+            other => {
+                return self.fail(
+                    Problem::UnitMismatch {
+                        what: "a parameter",
+                        expected: "a length, an angle or a plain number".into(),
+                        hint: UnitHint::Length,
+                        found: other.to_string(),
+                    },
+                    decl.mean.span,
+                );
+            }
+        };
+        let _ = (mean_expr, std_expr);
+        if decl.uniform {
+            return self.uniform_param(decl, dim, dimension);
+        }
+        let mean = self.constant(&decl.mean, "a prior's mean", dim);
+        let std = self.positive(&decl.std, "a prior's standard deviation", dim);
+        let (mean, std) = (mean?, std?);
+        // The covariance squares the spread: a plain-number prior is held to the bound too (with a
+        // unit, `constant` did it already).
+        if dim == Dim::NONE {
+            self.bounded(mean, "a prior's mean", decl.mean.span)?;
+            self.bounded(std, "a prior's standard deviation", decl.std.span)?;
+        }
+        let bounds = match &decl.bounds {
+            None => None,
+            Some((low, high, span)) => {
+                let low = self.constant(low, "a lower bound", dim);
+                let high = self.constant(high, "an upper bound", dim);
+                let (low, high) = (low?, high?);
+                if low >= high {
+                    return self.fail(
+                        Problem::InvalidBounds {
+                            param: decl.name.name.clone(),
+                            reason: format!("the low end {low} is not below the high end {high}"),
+                        },
+                        *span,
+                    );
+                }
+                if mean < low || mean > high {
+                    return self.fail(
+                        Problem::InvalidBounds {
+                            param: decl.name.name.clone(),
+                            reason: format!("the mean {mean} lies outside [{low}, {high}]"),
+                        },
+                        *span,
+                    );
+                }
+                Some((low, high))
+            }
+        };
+        Some(Param {
+            name: decl.name.name.clone(),
+            doc: decl.doc.clone(),
+            dimension,
+            mean,
+            std,
+            bounds,
+            uniform: false,
+        })
+    }
+
+    /// `uniform(LOW, HIGH) [in [A, B]]`: uniform over the ends, cut to the bounds if given; its
+    /// mean and standard deviation are the uniform's, `(lo + hi) / 2` and `(hi - lo) / sqrt(12)`.
+    pub(super) fn uniform_param(&mut self, decl: &ast::ParamDecl, dim: Dim, dimension: Dimension) -> Option<Param> {
+        let low = self.constant(&decl.mean, "a uniform prior's low end", dim);
+        let high = self.constant(&decl.std, "a uniform prior's high end", dim);
+        let (mut low, mut high) = (low?, high?);
+        if dim == Dim::NONE {
+            self.bounded(low, "a uniform prior's low end", decl.mean.span)?;
+            self.bounded(high, "a uniform prior's high end", decl.std.span)?;
+        }
+        if low >= high {
+            return self.fail(
+                Problem::InvalidBounds {
+                    param: decl.name.name.clone(),
+                    reason: format!("the uniform prior's low end {low} is not below its high end {high}"),
+                },
+                decl.mean.span.to(decl.std.span),
+            );
+        }
+        if let Some((a, b, span)) = &decl.bounds {
+            let a = self.constant(a, "a lower bound", dim);
+            let b = self.constant(b, "an upper bound", dim);
+            let (a, b) = (a?, b?);
+            if a.max(low) >= b.min(high) {
+                return self.fail(
+                    Problem::InvalidBounds {
+                        param: decl.name.name.clone(),
+                        reason: format!("[{a}, {b}] leaves nothing of uniform({low}, {high})"),
+                    },
+                    *span,
+                );
+            }
+            (low, high) = (a.max(low), b.min(high));
+        }
+        Some(Param {
+            name: decl.name.name.clone(),
+            doc: decl.doc.clone(),
+            dimension,
+            mean: 0.5 * (low + high),
+            std: (high - low) / 12f64.sqrt(),
+            bounds: Some((low, high)),
+            uniform: true,
+        })
+    }
+
+    pub(super) fn covariance(&mut self, world: &'a ast::World, params: &[Param]) -> Option<Vec<Vec<f64>>> {
+        let n = params.len();
+        let mut correlation = vec![vec![0.0; n]; n];
+        for (i, row) in correlation.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        let mut given: HashMap<(usize, usize), Span> = HashMap::new();
+        let mut ok = true;
+        for decl in &world.correlations {
+            let a = self.param_ref(&decl.first);
+            let b = self.param_ref(&decl.second);
+            let rho = self.in_range(
+                &decl.value,
+                "a correlation",
+                Dim::NONE,
+                (-1.0, 1.0, "(-1, 1)"),
+                false,
+                false,
+            );
+            let (Some(a), Some(b), Some(rho)) = (a, b, rho) else {
+                ok = false;
+                continue;
+            };
+            if let Some(uniform) = [(a, &decl.first), (b, &decl.second)]
+                .into_iter()
+                .find(|(i, _)| params.get(*i).is_some_and(|p| p.uniform))
+            {
+                ok = false;
+                self.report(
+                    Problem::ClauseNotAllowed {
+                        clause: "correlate",
+                        reason: "a correlation couples normal priors, and this parameter's prior is uniform",
+                    },
+                    uniform.1.span,
+                );
+                continue;
+            }
+            if a == b {
+                ok = false;
+                self.report(
+                    Problem::OutOfRange {
+                        what: "a correlation of a parameter with itself",
+                        value: rho,
+                        range: "other parameters only",
+                    },
+                    decl.second.span,
+                );
+                continue;
+            }
+            let key = (a.min(b), a.max(b));
+            if let Some(first) = given.get(&key) {
+                ok = false;
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateField {
+                            section: "world",
+                            field: format!("correlate {}, {}", decl.first.name, decl.second.name),
+                        },
+                        decl.span,
+                    )
+                    .with_related(first, "first given here"),
+                );
+                continue;
+            }
+            given.insert(key, decl.span);
+            correlation[a][b] = rho;
+            correlation[b][a] = rho;
+        }
+        let covariance: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| correlation[i][j] * params[i].std * params[j].std)
+                    .collect()
+            })
+            .collect();
+        if ok && !given.is_empty() && !positive_definite(&correlation) {
+            let mut involved: Vec<usize> = given.keys().flat_map(|(a, b)| [*a, *b]).collect();
+            involved.sort();
+            involved.dedup();
+            let span = world.correlations.first().map_or(world.keyword, |c| c.span);
+            let span = world.correlations.iter().fold(span, |s, c| s.to(c.span));
+            self.report(
+                Problem::NotPositiveDefinite {
+                    params: involved.iter().map(|&i| format!("`{}`", params[i].name)).collect(),
+                },
+                span,
+            );
+            return None;
+        }
+        ok.then_some(covariance)
+    }
+
+    pub(super) fn param_ref(&mut self, ident: &ast::Ident) -> Option<ParamId> {
+        match self.param_index.get(ident.name.as_str()) {
+            Some(&i) => Some(i),
+            // Declared in an item that did not parse: reported there.
+            None if self.unparsed.names.contains(&ident.name) => None,
+            None => {
+                let suggestion = suggest(&ident.name, self.param_index.keys().copied());
+                self.fail(
+                    Problem::UnknownParameter {
+                        name: ident.name.clone(),
+                        suggestion,
+                    },
+                    ident.span,
+                )
+            }
+        }
+    }
+
+    pub(super) fn shapes(&mut self, world: &'a ast::World) -> Option<Vec<Shape>> {
+        let mut shapes = Vec::new();
+        let mut ok = true;
+        let mut names: HashMap<&str, Span> = HashMap::new();
+        for decl in &world.shapes {
+            match decl {
+                ast::ShapeDecl::Floor { doc, height, .. } => {
+                    match self.scalar(height, "the floor's height", Dim::LENGTH) {
+                        Some(height) => shapes.push(Shape::Floor {
+                            doc: doc.clone(),
+                            height,
+                        }),
+                        None => ok = false,
+                    }
+                }
+                ast::ShapeDecl::Solid {
+                    kind,
+                    doc,
+                    name,
+                    fields,
+                    ..
+                } => {
+                    if let Some(first) = names.get(name.name.as_str()) {
+                        let first = *first;
+                        self.diagnostics.push(
+                            Diagnostic::new(
+                                Problem::DuplicateShape {
+                                    name: name.name.clone(),
+                                },
+                                name.span,
+                            )
+                            .with_related(first, "first declared here"),
+                        );
+                        ok = false;
+                        continue;
+                    }
+                    names.insert(name.name.as_str(), name.span);
+                    match self.solid(*kind, doc, name, fields) {
+                        Some(shape) => shapes.push(shape),
+                        None => ok = false,
+                    }
+                }
+            }
+        }
+        ok.then_some(shapes)
+    }
+
+    /// One solid: its fields checked for its kind, its required fields present, its sizes positive
+    /// where they are known, its hull not flat.
+    pub(super) fn solid(
+        &mut self,
+        kind: ast::SolidKind,
+        doc: &Option<String>,
+        name: &ast::Ident,
+        fields: &'a [ast::Field],
+    ) -> Option<Shape> {
+        use ast::SolidKind as K;
+        let word = kind.word();
+        let Some(words) = crate::words::solid(word) else {
+            return self.fail(
+                Problem::Internal {
+                    message: format!("the solid kind `{word}` is not in the table of words"),
+                },
+                name.span,
+            );
+        };
+        let (known, required) = (words.fields, words.required);
+        let fields = self.fields(word, fields, known);
+        let mut ok = true;
+        for (field, example) in required {
+            if !fields.contains_key(field) {
+                self.report(
+                    Problem::MissingField {
+                        owner: format!("{word} `{}`", name.name),
+                        field,
+                        example: example.to_string(),
+                    },
+                    name.span,
+                );
+                ok = false;
+            }
+        }
+        let center = match fields.get("center") {
+            Some(e) => self.vec3(e, "a solid's centre", Dim::LENGTH),
+            None => Some([Expr::Const(0.0), Expr::Const(0.0), Expr::Const(0.0)]),
+        };
+        let angle = |this: &mut Self, field: &str, what: &'static str| match fields.get(field) {
+            Some(e) => this.scalar(e, what, Dim::ANGLE),
+            None => Some(Expr::Const(0.0)),
+        };
+        let roll = angle(self, "roll", "a solid's roll");
+        let pitch = angle(self, "pitch", "a solid's pitch");
+        let yaw = angle(self, "yaw", "a solid's yaw");
+        let rotation = match (roll, pitch, yaw) {
+            (Some(roll), Some(pitch), Some(yaw)) => Some(Orientation { roll, pitch, yaw }),
+            _ => None,
+        };
+        let length = |this: &mut Self, field: &str, what: &'static str| {
+            let e = fields.get(field)?;
+            let value = this.scalar(e, what, Dim::LENGTH)?;
+            if let Expr::Const(v) = value
+                && v <= 0.0
+            {
+                return this.fail(Problem::NotPositive { what, value: v }, e.span);
+            }
+            Some(value)
+        };
+        let name_text = name.name.clone();
+        let shape = match kind {
+            K::Box => {
+                let size = fields.get("size").and_then(|e| {
+                    let size = self.vec3(e, "a box's size", Dim::LENGTH)?;
+                    for component in &size {
+                        if let Expr::Const(v) = component
+                            && *v <= 0.0
+                        {
+                            return self.fail(
+                                Problem::NotPositive {
+                                    what: "a box's size",
+                                    value: *v,
+                                },
+                                e.span,
+                            );
+                        }
+                    }
+                    Some(size)
+                });
+                Shape::Box {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    size: size?,
+                    rotation: rotation?,
+                }
+            }
+            K::Cylinder => {
+                let radius = length(self, "radius", "a cylinder's radius");
+                let height = length(self, "height", "a cylinder's height");
+                Shape::Cylinder {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                    height: height?,
+                    rotation: rotation?,
+                }
+            }
+            K::Capsule => {
+                let radius = length(self, "radius", "a capsule's radius");
+                let between = length(self, "length", "a capsule's length");
+                Shape::Capsule {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                    length: between?,
+                    rotation: rotation?,
+                }
+            }
+            K::Sphere => {
+                let radius = length(self, "radius", "a sphere's radius");
+                Shape::Sphere {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    radius: radius?,
+                }
+            }
+            K::Mesh => {
+                let file = fields.get("file").and_then(|e| self.asset(e));
+                let scale = match fields.get("scale") {
+                    Some(e) => self.scalar(e, "a mesh's scale", Dim::NONE).and_then(|v| match v {
+                        Expr::Const(c) if c <= 0.0 => self.fail(
+                            Problem::NotPositive {
+                                what: "a mesh's scale",
+                                value: c,
+                            },
+                            e.span,
+                        ),
+                        v => Some(v),
+                    }),
+                    None => Some(Expr::Const(1.0)),
+                };
+                Shape::Mesh {
+                    name: name_text,
+                    doc: doc.clone(),
+                    file: file?,
+                    scale: scale?,
+                    center: center?,
+                    rotation: rotation?,
+                }
+            }
+            K::Convex => {
+                let points = fields.get("points").and_then(|e| self.hull_points(e, name));
+                Shape::Convex {
+                    name: name_text,
+                    doc: doc.clone(),
+                    center: center?,
+                    points: points?,
+                    rotation: rotation?,
+                }
+            }
+        };
+        ok.then_some(shape)
+    }
+
+    /// A mesh's `file "PATH"`: a quoted relative path that stays below the `.hier` file's
+    /// directory. The file is not read here.
+    pub(super) fn asset(&mut self, e: &'a ast::Expr) -> Option<Asset> {
+        let ast::ExprKind::Text(path) = &e.kind else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a mesh's file",
+                    expected: "a quoted path".into(),
+                    found: "an expression".into(),
+                },
+                e.span,
+            );
+        };
+        let outside = path.is_empty()
+            || path.starts_with('/')
+            || path.starts_with('\\')
+            || path.as_bytes().get(1) == Some(&b':')
+            || path.split(['/', '\\']).any(|part| part == "..");
+        if outside {
+            return self.fail(Problem::AssetOutside { path: path.clone() }, e.span);
+        }
+        Some(Asset {
+            path: path.clone(),
+            at: (e.span.start, e.span.end),
+            mesh: None,
+        })
+    }
+
+    /// A convex hull's `points [[x, y, z], ...]`: at least four, at most `MAX_HULL_POINTS`, and,
+    /// when they are known numbers, not all in one plane.
+    pub(super) fn hull_points(&mut self, e: &'a ast::Expr, name: &ast::Ident) -> Option<Vec<VecExpr>> {
+        let ast::ExprKind::Vector(items) = &e.kind else {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a convex hull's points",
+                    expected: "a list of points `[[x, y, z], ...]`".into(),
+                    found: "one value".into(),
+                },
+                e.span,
+            );
+        };
+        if items.len() > MAX_HULL_POINTS {
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the number of a convex hull's points",
+                    value: items.len() as f64,
+                    limit: MAX_HULL_POINTS as u64,
+                },
+                e.span,
+            );
+        }
+        let mut points = Vec::with_capacity(items.len());
+        let mut ok = true;
+        for item in items {
+            match self.vec3(item, "a convex hull's point", Dim::LENGTH) {
+                Some(p) => points.push(p),
+                None => ok = false,
+            }
+        }
+        if !ok {
+            return None;
+        }
+        let known: Option<Vec<[f64; 3]>> = points
+            .iter()
+            .map(|p| match p {
+                [Expr::Const(x), Expr::Const(y), Expr::Const(z)] => Some([*x, *y, *z]),
+                _ => None,
+            })
+            .collect();
+        let reason = if points.len() < 4 {
+            Some("it has fewer than four points")
+        } else if known.is_some_and(|k| !spans_volume(&k)) {
+            Some("its points all lie in one plane")
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            return self.fail(
+                Problem::DegenerateShape {
+                    name: name.name.clone(),
+                    reason,
+                },
+                e.span,
+            );
+        }
+        Some(points)
+    }
+}
