@@ -26,13 +26,15 @@
 //!   history before the observation, the observation's tail is measured again under it, and the
 //!   observation is assimilated. The set with the larger evidence is kept.
 
-use super::{Interpreter, RunError};
+use super::{Assimilation, Interpreter, RunError};
 use crate::belief::cholesky;
 use crate::seed::{SplitMix, derive_seed};
 use crate::world::{Shared, World};
 use nalgebra::DMatrix;
 use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
+use seqasub_lang::tree::TaskTree;
 
 /// Metropolis sweeps after each resampling, at least.
 pub const MOVE_SWEEPS: usize = 3;
@@ -356,12 +358,15 @@ fn quadratic_k<const D: usize>(precision: &[f64], mean: &[f64], x: &[f64]) -> Op
     Some(quadratic)
 }
 
-impl Interpreter<'_, '_> {
-    fn posterior(&self) -> Posterior<'_> {
-        let a = &self.assimilation;
+/// The filter: tempering, Metropolis moves and re-filtering of the belief against its history.
+/// Each method takes the tree and, where it draws, the planner's stream; none emits an event:
+/// what they did comes back (`Annealed`, `Moves`, `Replaced`) for the interpreter to log.
+impl Assimilation {
+    fn posterior<'t>(&'t self, tree: &'t TaskTree) -> Posterior<'t> {
+        let a = self;
         Posterior {
-            tree: self.tree,
-            shared: Shared::new(self.tree),
+            tree,
+            shared: Shared::new(tree),
             history: &a.history[..a.horizon],
             temper_from: a.temper_from,
             temper_last: a.temper_last,
@@ -373,14 +378,14 @@ impl Interpreter<'_, '_> {
 
     /// Complete the cache of predictions (`Assimilation::predicted`) for the current set up to
     /// step `upto` of the history: every particle observes the steps the cache lacks.
-    fn fill_predictions(&mut self, upto: usize) {
+    fn fill_predictions(&mut self, tree: &TaskTree, upto: usize) {
         use rayon::prelude::*;
-        let a = &mut self.assimilation;
+        let a = self;
         let have = a.predicted.len();
         if have >= upto {
             return;
         }
-        let (tree, belief) = (self.tree, &a.belief);
+        let (tree, belief) = (tree, &a.belief);
         let steps = &a.history[have..upto];
         let radius = tree.probe.radius;
         let shared = Shared::new(tree);
@@ -397,9 +402,9 @@ impl Interpreter<'_, '_> {
     }
 
     /// Per particle, the log-likelihood of the history from `temper_from` to the horizon.
-    pub(super) fn tempered_log_likelihood(&mut self) -> Vec<f64> {
-        self.fill_predictions(self.assimilation.horizon);
-        let a = &self.assimilation;
+    pub(super) fn tempered_log_likelihood(&mut self, tree: &TaskTree) -> Vec<f64> {
+        self.fill_predictions(tree, self.horizon);
+        let a = self;
         let history = &a.history[a.temper_from..a.horizon];
         let columns = &a.predicted[a.temper_from..a.horizon];
         (0..a.belief.len())
@@ -417,11 +422,18 @@ impl Interpreter<'_, '_> {
     /// given): raise that likelihood to the largest power that keeps the effective sample size at
     /// the file's threshold, resample-move against the tempered posterior, and repeat until the
     /// power reaches one. See the module's documentation for what bounds it.
-    fn anneal(&mut self, from: usize, to: usize, mut log_likelihood: Vec<f64>) -> Result<Annealed, RunError> {
-        let n = self.assimilation.belief.len();
-        let threshold = self.tree.belief.resample_ess * n as f64;
-        self.assimilation.temper_from = from;
-        self.assimilation.horizon = to;
+    fn anneal(
+        &mut self,
+        tree: &TaskTree,
+        rng: &mut ChaCha8Rng,
+        from: usize,
+        to: usize,
+        mut log_likelihood: Vec<f64>,
+    ) -> Result<Annealed, RunError> {
+        let n = self.belief.len();
+        let threshold = tree.belief.resample_ess * n as f64;
+        self.temper_from = from;
+        self.horizon = to;
         let mut done = Annealed {
             lowest_ess: n as f64,
             distinct: n,
@@ -433,7 +445,7 @@ impl Interpreter<'_, '_> {
             done.stages += 1;
             let remaining = 1.0 - lambda;
             let out_of_work = done.stages >= MAX_TEMPER_STAGES || done.sweeps >= MAX_ANNEAL_SWEEPS;
-            let log_weights = &self.assimilation.belief.log_weights;
+            let log_weights = &self.belief.log_weights;
             let ess_remaining = ess_after(log_weights, &log_likelihood, remaining);
             let delta = if ess_remaining >= threshold {
                 remaining
@@ -441,7 +453,7 @@ impl Interpreter<'_, '_> {
                 done.truncated = true;
                 remaining
             } else {
-                let ess_now = self.assimilation.belief.ess();
+                let ess_now = self.belief.ess();
                 largest_step(
                     log_weights,
                     ess_now,
@@ -453,21 +465,21 @@ impl Interpreter<'_, '_> {
                 .0
             };
             let scaled: Vec<f64> = log_likelihood.iter().map(|l| delta * l).collect();
-            done.log_evidence += self.assimilation.belief.update(&scaled);
-            let ess = self.assimilation.belief.ess();
+            done.log_evidence += self.belief.update(&scaled);
+            let ess = self.belief.ess();
             done.lowest_ess = done.lowest_ess.min(ess);
             lambda = if delta >= remaining { 1.0 } else { lambda + delta };
-            self.assimilation.temper_last = lambda;
+            self.temper_last = lambda;
             if lambda < 1.0 || ess < threshold {
                 let budget = MAX_ANNEAL_SWEEPS.saturating_sub(done.sweeps).max(1);
-                let moved = self.rejuvenate(budget)?;
+                let moved = self.rejuvenate(tree, rng, budget)?;
                 done.resamplings += 1;
                 done.sweeps += moved.sweeps;
                 done.distinct = moved.distinct;
                 accepted += moved.accepted;
                 proposed += moved.proposed;
                 if lambda < 1.0 {
-                    log_likelihood = self.tempered_log_likelihood();
+                    log_likelihood = self.tempered_log_likelihood(tree);
                 }
             }
         }
@@ -476,23 +488,224 @@ impl Interpreter<'_, '_> {
         } else {
             0.0
         };
-        let a = &mut self.assimilation;
+        let a = self;
         a.temper_last = 1.0;
         a.temper_from = to;
         a.horizon = a.history.len();
         Ok(done)
     }
 
+    /// Swap in a fresh set drawn from the prior and anneal it into `history[..to]` all at once.
+    /// Returns the set it replaced, with its predictions, and what the annealing did.
+    fn refilter(&mut self, tree: &TaskTree, rng: &mut ChaCha8Rng, to: usize) -> Result<(Replaced, Annealed), RunError> {
+        let n = self.belief.len();
+        let fresh = crate::belief::Belief::from_prior(tree, n, rng);
+        let old = Replaced {
+            belief: std::mem::replace(&mut self.belief, fresh),
+            predicted: std::mem::take(&mut self.predicted),
+        };
+        self.proposal_scale = tree.belief.jitter;
+        if to == 0 {
+            return Ok((old, Annealed::default()));
+        }
+        self.temper_from = 0;
+        self.horizon = to;
+        let log_likelihood = self.tempered_log_likelihood(tree);
+        let done = self.anneal(tree, rng, 0, to, log_likelihood)?;
+        Ok((old, done))
+    }
+
+    /// The posterior-predictive tail of the last observation under the current set.
+    fn tail_of_last(&mut self, tree: &TaskTree) -> f64 {
+        let len = self.history.len();
+        self.fill_predictions(tree, len);
+        let a = self;
+        let (Some(e), Some(predicted)) = (a.history.last(), a.predicted.get(len.wrapping_sub(1))) else {
+            return 1.0;
+        };
+        e.sensor.tail_probability(e.observed, predicted, &a.belief.weights)
+    }
+
+    /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
+    pub(super) fn unexplained_step(&mut self, tree: &TaskTree) -> Option<usize> {
+        let len = self.history.len();
+        self.fill_predictions(tree, len);
+        let a = self;
+        // Each step's mass, summed in particle order (the same on any thread count).
+        let mass: Vec<f64> = a
+            .history
+            .iter()
+            .zip(&a.predicted)
+            .map(|(e, column)| {
+                let mut mass = 0.0;
+                for (p, w) in column.iter().zip(&a.belief.weights) {
+                    if super::explains(&[*p], e.observed, e.sensor.sigma) {
+                        mass += w;
+                    }
+                }
+                mass
+            })
+            .collect();
+        mass.iter().position(|m| *m < CONSISTENT_MASS).map(|k| k + 1)
+    }
+
+    /// Systematic resampling, then Metropolis sweeps against the tempered posterior (see the
+    /// module's documentation), at most `budget` of them.
+    fn rejuvenate(&mut self, tree: &TaskTree, rng: &mut ChaCha8Rng, budget: usize) -> Result<Moves, RunError> {
+        let d = self.belief.dim;
+        let all: Vec<usize> = (0..d).collect();
+        let h = tree.belief.jitter;
+        // The Gaussian fit of the weighted set, before resampling.
+        let fit_mean = self.belief.mean();
+        let mut cov = self.belief.covariance(&all);
+        for i in 0..d {
+            cov[(i, i)] += self.belief.resolution[i].powi(2);
+        }
+        let l: DMatrix<f64> = cholesky(&cov);
+        let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+        let l_flat = row_major(&l);
+        // The moves need every particle's predictions of the history to the horizon; steps past it
+        // (while re-filtering) would go stale as particles move.
+        let horizon = self.horizon;
+        self.predicted.truncate(horizon);
+        self.fill_predictions(tree, horizon);
+        let parents = self.belief.resample_systematic(rng);
+        for column in &mut self.predicted {
+            *column = parents.iter().map(|&p| column[p]).collect();
+        }
+        let n = self.belief.len();
+        let mut done = Moves {
+            distinct: distinct_particles(&parents, &vec![false; n]),
+            ..Moves::default()
+        };
+        if h <= 0.0 || budget == 0 {
+            return Ok(done);
+        }
+        use rayon::prelude::*;
+        // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
+        let l_inv_flat = row_major(&l_inv);
+        let log_fit = |x: &[f64]| -> f64 {
+            -0.5 * triangular_norm(&l_inv_flat, &fit_mean, x) / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
+        };
+        let mut current: Vec<(f64, f64)> = {
+            let posterior = self.posterior(tree);
+            let particles = &self.belief.particles;
+            let columns = &self.predicted;
+            (0..n)
+                .into_par_iter()
+                .map(|i| {
+                    let x = &particles[i * d..(i + 1) * d];
+                    (posterior.log_target_known(x, |k| columns[k][i]), log_fit(x))
+                })
+                .collect()
+        };
+        let mut moved = vec![false; n];
+        loop {
+            let scale = self.proposal_scale;
+            // Every particle's proposal comes from its own stream of this sweep's seed, so the
+            // moves can run in parallel and still give the same set on any thread count.
+            let sweep_seed: u64 = rng.random();
+            // Each particle's proposal, its predictions of the history and its outcome, written
+            // into buffers of the sweep (no allocation per particle).
+            let horizon = self.horizon;
+            let (dd, hh) = (d.max(1), horizon.max(1));
+            let mut proposals = vec![0.0; n * dd];
+            let mut predictions = vec![0.0; n * hh];
+            let mut outcomes: Vec<Outcome> = vec![Outcome::default(); n];
+            {
+                let posterior = self.posterior(tree);
+                let particles = &self.belief.particles;
+                let (current, l, fit_mean, log_fit) = (&current, &l_flat, &fit_mean, &log_fit);
+                outcomes
+                    .par_iter_mut()
+                    .zip(proposals.par_chunks_mut(dd))
+                    .zip(predictions.par_chunks_mut(hh))
+                    .enumerate()
+                    .for_each_init(
+                        || (World::default(), Vec::with_capacity(d)),
+                        |(world, z), (i, ((out, proposal), predicted))| {
+                            let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
+                            let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
+                            z.clear();
+                            z.extend((0..d).map(|_| -> f64 { StandardNormal.sample(&mut rng) }));
+                            let x = &particles[i * d..(i + 1) * d];
+                            let (centre, width) = if independent {
+                                (fit_mean.as_slice(), INDEPENDENT_WIDTH)
+                            } else {
+                                (x, scale)
+                            };
+                            let proposal = &mut proposal[..d];
+                            propose(l, centre, width, z, proposal);
+                            let u: f64 = rng.random();
+                            let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
+                            let fit = log_fit(proposal);
+                            // The independent draw's Hastings correction: q(x) / q(x').
+                            let correction = if independent { current[i].1 - fit } else { 0.0 };
+                            let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
+                            *out = Outcome {
+                                independent,
+                                accepted,
+                                target,
+                                fit,
+                            };
+                        },
+                    );
+            }
+            let mut walk = (0usize, 0usize);
+            let mut accepted_here = 0usize;
+            for (i, out) in outcomes.iter().enumerate() {
+                if !out.independent {
+                    walk.1 += 1;
+                }
+                if out.accepted {
+                    self.belief.particles[i * d..(i + 1) * d].copy_from_slice(&proposals[i * dd..i * dd + d]);
+                    for (k, column) in self.predicted.iter_mut().enumerate() {
+                        column[i] = predictions[i * hh + k];
+                    }
+                    current[i] = (out.target, out.fit);
+                    accepted_here += 1;
+                    moved[i] = true;
+                    if !out.independent {
+                        walk.0 += 1;
+                    }
+                }
+            }
+            done.proposed += n;
+            done.accepted += accepted_here;
+            done.sweeps += 1;
+            // Keep the random walk's acceptance near a quarter: narrower after a poor sweep, wider
+            // after an easy one.
+            if walk.1 > 0 {
+                let rate = walk.0 as f64 / walk.1 as f64;
+                if rate < 0.15 {
+                    self.proposal_scale = (self.proposal_scale * 0.6).max(MIN_SCALE * h);
+                } else if rate > 0.4 {
+                    self.proposal_scale = (self.proposal_scale * 1.5).min(h);
+                }
+            }
+            done.distinct = distinct_particles(&parents, &moved);
+            let enough = done.sweeps >= MOVE_SWEEPS && done.distinct * 2 >= n && done.accepted >= n;
+            if enough || done.sweeps >= MAX_SWEEPS || done.sweeps >= budget {
+                break;
+            }
+        }
+        Ok(done)
+    }
+}
+
+impl Interpreter<'_, '_> {
     /// Assimilate the last observation (already in the history), whose posterior-predictive tail
     /// under the belief before it was `tail`; re-filter from the prior when the set cannot be
     /// trusted with it (see the module's documentation). Returns the observation's tail under the
     /// set kept when the re-filtered one was kept.
     pub(super) fn assimilate(&mut self, log_likelihood: Vec<f64>, tail: f64) -> Result<Option<f64>, RunError> {
         let last = self.assimilation.history.len().saturating_sub(1);
-        let done = self.anneal(last, last + 1, log_likelihood)?;
+        let done = self
+            .assimilation
+            .anneal(self.tree, &mut self.rng, last, last + 1, log_likelihood)?;
         self.assimilation.log_evidence += done.log_evidence;
         let n = self.assimilation.belief.len();
-        let unexplained = self.unexplained_step();
+        let unexplained = self.assimilation.unexplained_step(self.tree);
         let reason = if tail < RECOVERY_TAIL {
             Some(format!("the observation was surprising (tail probability {tail:.1e})"))
         } else if (done.distinct as f64) < MIN_DISTINCT * n as f64 {
@@ -526,26 +739,6 @@ impl Interpreter<'_, '_> {
         })
     }
 
-    /// Swap in a fresh set drawn from the prior and anneal it into `history[..to]` all at once.
-    /// Returns the set it replaced, with its predictions, and what the annealing did.
-    fn refilter(&mut self, to: usize) -> Result<(Replaced, Annealed), RunError> {
-        let n = self.assimilation.belief.len();
-        let fresh = crate::belief::Belief::from_prior(self.tree, n, &mut self.rng);
-        let old = Replaced {
-            belief: std::mem::replace(&mut self.assimilation.belief, fresh),
-            predicted: std::mem::take(&mut self.assimilation.predicted),
-        };
-        self.assimilation.proposal_scale = self.tree.belief.jitter;
-        if to == 0 {
-            return Ok((old, Annealed::default()));
-        }
-        self.assimilation.temper_from = 0;
-        self.assimilation.horizon = to;
-        let log_likelihood = self.tempered_log_likelihood();
-        let done = self.anneal(0, to, log_likelihood)?;
-        Ok((old, done))
-    }
-
     /// Re-filtering: draw a fresh set from the prior, anneal it into the history before the last
     /// observation, measure that observation's tail under it, then assimilate the observation.
     /// The fresh set replaces the old when its log evidence of the history is larger. A run
@@ -560,15 +753,17 @@ impl Interpreter<'_, '_> {
         let last = self.assimilation.history.len().saturating_sub(1);
         let old_evidence = self.assimilation.log_evidence;
         let old_scale = self.assimilation.proposal_scale;
-        let (old_belief, before) = self.refilter(last)?;
+        let (old_belief, before) = self.assimilation.refilter(self.tree, &mut self.rng, last)?;
         // The last observation, as the filter would have met it with this set.
-        let tail = self.tail_of_last();
+        let tail = self.assimilation.tail_of_last(self.tree);
         self.assimilation.temper_from = last;
         self.assimilation.horizon = last + 1;
-        let log_likelihood = self.tempered_log_likelihood();
-        let after = self.anneal(last, last + 1, log_likelihood)?;
+        let log_likelihood = self.assimilation.tempered_log_likelihood(self.tree);
+        let after = self
+            .assimilation
+            .anneal(self.tree, &mut self.rng, last, last + 1, log_likelihood)?;
         let evidence = before.log_evidence + after.log_evidence;
-        let explained_after = self.unexplained_step().is_none();
+        let explained_after = self.assimilation.unexplained_step(self.tree).is_none();
         // Keep the fresh set when it explains the history better; the old one otherwise (both
         // are estimates of the same posterior when neither lost a mode).
         let kept = evidence > old_evidence || !evidence.is_finite() && !old_evidence.is_finite();
@@ -610,15 +805,15 @@ impl Interpreter<'_, '_> {
         self.assimilation.second_opinion_at = Some(len);
         let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
         let old_evidence = self.assimilation.log_evidence;
-        self.fill_predictions(len);
+        self.assimilation.fill_predictions(self.tree, len);
         let (
             Replaced {
                 belief: old,
                 predicted: old_predicted,
             },
             done,
-        ) = self.refilter(len)?;
-        self.fill_predictions(len);
+        ) = self.assimilation.refilter(self.tree, &mut self.rng, len)?;
+        self.assimilation.fill_predictions(self.tree, len);
         let fresh_evidence = done.log_evidence;
         let std_before = old.std();
         let fresh_std = self.assimilation.belief.std();
@@ -681,7 +876,7 @@ impl Interpreter<'_, '_> {
         };
         self.assimilation.temper_from = len;
         self.assimilation.horizon = len;
-        let moved = self.rejuvenate(MAX_SWEEPS)?;
+        let moved = self.assimilation.rejuvenate(self.tree, &mut self.rng, MAX_SWEEPS)?;
         let std_after = self.assimilation.belief.std();
         self.emit(crate::log::Event::SecondOpinion {
             step: self.ledger.step,
@@ -696,184 +891,6 @@ impl Interpreter<'_, '_> {
             stages: done.stages,
             sweeps: done.sweeps + moved.sweeps,
         })
-    }
-
-    /// The posterior-predictive tail of the last observation under the current set.
-    fn tail_of_last(&mut self) -> f64 {
-        let len = self.assimilation.history.len();
-        self.fill_predictions(len);
-        let a = &self.assimilation;
-        let (Some(e), Some(predicted)) = (a.history.last(), a.predicted.get(len.wrapping_sub(1))) else {
-            return 1.0;
-        };
-        e.sensor.tail_probability(e.observed, predicted, &a.belief.weights)
-    }
-
-    /// The first step of the history that less than `CONSISTENT_MASS` of the belief explains.
-    pub(super) fn unexplained_step(&mut self) -> Option<usize> {
-        let len = self.assimilation.history.len();
-        self.fill_predictions(len);
-        let a = &self.assimilation;
-        // Each step's mass, summed in particle order (the same on any thread count).
-        let mass: Vec<f64> = a
-            .history
-            .iter()
-            .zip(&a.predicted)
-            .map(|(e, column)| {
-                let mut mass = 0.0;
-                for (p, w) in column.iter().zip(&a.belief.weights) {
-                    if super::explains(&[*p], e.observed, e.sensor.sigma) {
-                        mass += w;
-                    }
-                }
-                mass
-            })
-            .collect();
-        mass.iter().position(|m| *m < CONSISTENT_MASS).map(|k| k + 1)
-    }
-
-    /// Systematic resampling, then Metropolis sweeps against the tempered posterior (see the
-    /// module's documentation), at most `budget` of them.
-    fn rejuvenate(&mut self, budget: usize) -> Result<Moves, RunError> {
-        let d = self.assimilation.belief.dim;
-        let all: Vec<usize> = (0..d).collect();
-        let h = self.tree.belief.jitter;
-        // The Gaussian fit of the weighted set, before resampling.
-        let fit_mean = self.assimilation.belief.mean();
-        let mut cov = self.assimilation.belief.covariance(&all);
-        for i in 0..d {
-            cov[(i, i)] += self.assimilation.belief.resolution[i].powi(2);
-        }
-        let l: DMatrix<f64> = cholesky(&cov);
-        let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
-        let l_flat = row_major(&l);
-        // The moves need every particle's predictions of the history to the horizon; steps past it
-        // (while re-filtering) would go stale as particles move.
-        let horizon = self.assimilation.horizon;
-        self.assimilation.predicted.truncate(horizon);
-        self.fill_predictions(horizon);
-        let parents = self.assimilation.belief.resample_systematic(&mut self.rng);
-        for column in &mut self.assimilation.predicted {
-            *column = parents.iter().map(|&p| column[p]).collect();
-        }
-        let n = self.assimilation.belief.len();
-        let mut done = Moves {
-            distinct: distinct_particles(&parents, &vec![false; n]),
-            ..Moves::default()
-        };
-        if h <= 0.0 || budget == 0 {
-            return Ok(done);
-        }
-        use rayon::prelude::*;
-        // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
-        let l_inv_flat = row_major(&l_inv);
-        let log_fit = |x: &[f64]| -> f64 {
-            -0.5 * triangular_norm(&l_inv_flat, &fit_mean, x) / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
-        };
-        let mut current: Vec<(f64, f64)> = {
-            let posterior = self.posterior();
-            let particles = &self.assimilation.belief.particles;
-            let columns = &self.assimilation.predicted;
-            (0..n)
-                .into_par_iter()
-                .map(|i| {
-                    let x = &particles[i * d..(i + 1) * d];
-                    (posterior.log_target_known(x, |k| columns[k][i]), log_fit(x))
-                })
-                .collect()
-        };
-        let mut moved = vec![false; n];
-        loop {
-            let scale = self.assimilation.proposal_scale;
-            // Every particle's proposal comes from its own stream of this sweep's seed, so the
-            // moves can run in parallel and still give the same set on any thread count.
-            let sweep_seed: u64 = self.rng.random();
-            // Each particle's proposal, its predictions of the history and its outcome, written
-            // into buffers of the sweep (no allocation per particle).
-            let horizon = self.assimilation.horizon;
-            let (dd, hh) = (d.max(1), horizon.max(1));
-            let mut proposals = vec![0.0; n * dd];
-            let mut predictions = vec![0.0; n * hh];
-            let mut outcomes: Vec<Outcome> = vec![Outcome::default(); n];
-            {
-                let posterior = self.posterior();
-                let particles = &self.assimilation.belief.particles;
-                let (current, l, fit_mean, log_fit) = (&current, &l_flat, &fit_mean, &log_fit);
-                outcomes
-                    .par_iter_mut()
-                    .zip(proposals.par_chunks_mut(dd))
-                    .zip(predictions.par_chunks_mut(hh))
-                    .enumerate()
-                    .for_each_init(
-                        || (World::default(), Vec::with_capacity(d)),
-                        |(world, z), (i, ((out, proposal), predicted))| {
-                            let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
-                            let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
-                            z.clear();
-                            z.extend((0..d).map(|_| -> f64 { StandardNormal.sample(&mut rng) }));
-                            let x = &particles[i * d..(i + 1) * d];
-                            let (centre, width) = if independent {
-                                (fit_mean.as_slice(), INDEPENDENT_WIDTH)
-                            } else {
-                                (x, scale)
-                            };
-                            let proposal = &mut proposal[..d];
-                            propose(l, centre, width, z, proposal);
-                            let u: f64 = rng.random();
-                            let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
-                            let fit = log_fit(proposal);
-                            // The independent draw's Hastings correction: q(x) / q(x').
-                            let correction = if independent { current[i].1 - fit } else { 0.0 };
-                            let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
-                            *out = Outcome {
-                                independent,
-                                accepted,
-                                target,
-                                fit,
-                            };
-                        },
-                    );
-            }
-            let mut walk = (0usize, 0usize);
-            let mut accepted_here = 0usize;
-            for (i, out) in outcomes.iter().enumerate() {
-                if !out.independent {
-                    walk.1 += 1;
-                }
-                if out.accepted {
-                    self.assimilation.belief.particles[i * d..(i + 1) * d]
-                        .copy_from_slice(&proposals[i * dd..i * dd + d]);
-                    for (k, column) in self.assimilation.predicted.iter_mut().enumerate() {
-                        column[i] = predictions[i * hh + k];
-                    }
-                    current[i] = (out.target, out.fit);
-                    accepted_here += 1;
-                    moved[i] = true;
-                    if !out.independent {
-                        walk.0 += 1;
-                    }
-                }
-            }
-            done.proposed += n;
-            done.accepted += accepted_here;
-            done.sweeps += 1;
-            // Keep the random walk's acceptance near a quarter: narrower after a poor sweep, wider
-            // after an easy one.
-            if walk.1 > 0 {
-                let rate = walk.0 as f64 / walk.1 as f64;
-                if rate < 0.15 {
-                    self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 0.6).max(MIN_SCALE * h);
-                } else if rate > 0.4 {
-                    self.assimilation.proposal_scale = (self.assimilation.proposal_scale * 1.5).min(h);
-                }
-            }
-            done.distinct = distinct_particles(&parents, &moved);
-            let enough = done.sweeps >= MOVE_SWEEPS && done.distinct * 2 >= n && done.accepted >= n;
-            if enough || done.sweeps >= MAX_SWEEPS || done.sweeps >= budget {
-                break;
-            }
-        }
-        Ok(done)
     }
 }
 
