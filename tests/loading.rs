@@ -166,3 +166,38 @@ fn replay_and_resume_refuse_a_log_whose_hash_or_source_was_edited() {
         assert_eq!(stderr(&replayed), stderr(&resumed), "one check, one message");
     }
 }
+
+/// Regression: `--resume` accepted a log whose last line was duplicated (exit 0), which `replay`
+/// refused; both now hold the log's events to the run's.
+#[test]
+fn replay_and_resume_refuse_a_log_with_a_duplicated_last_line() {
+    let log = edited_log("duplicated_last_line", |_| {});
+    let mut text = std::fs::read_to_string(&log).expect("the log");
+    let last = text.lines().last().expect("a last line").to_string();
+    text.push_str(&last);
+    text.push('\n');
+    std::fs::write(&log, &text).expect("write the log");
+    let events = text.lines().count();
+    let replayed = seqasub(&["replay", &log]);
+    assert_eq!(replayed.status.code(), Some(1), "{}", stderr(&replayed));
+    assert!(
+        stderr(&replayed).contains(&format!(
+            "diverged: the log has {events} events, the replay {}",
+            events - 1
+        )),
+        "{}",
+        stderr(&replayed)
+    );
+    let resumed = seqasub(&["run", "hierarchies/hand_table.hier", "--resume", &log, "--quiet"]);
+    assert_eq!(resumed.status.code(), Some(1), "{}", stderr(&resumed));
+    assert!(
+        stderr(&resumed).contains(&format!(
+            "diverged: the log has {events} events, the resumed run {}",
+            events - 1
+        )),
+        "{}",
+        stderr(&resumed)
+    );
+    // The log is left as it was: nothing appended.
+    assert_eq!(std::fs::read_to_string(&log).expect("the log"), text);
+}

@@ -450,18 +450,48 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
     })
 }
 
+/// The run log being written: a new file, or a resumed log.
+enum Log {
+    Fresh(JsonLines<std::io::BufWriter<std::fs::File>>),
+    Resumed(Resumed),
+}
+
+impl Observer for Log {
+    fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        match self {
+            Log::Fresh(log) => log.event(event),
+            Log::Resumed(log) => log.event(event),
+        }
+    }
+}
+
+impl Log {
+    /// After the run: a resumed log holds no event the run did not make again (as `replay`
+    /// checks; regression: a duplicated last line was accepted).
+    fn finish(&self) -> Result<(), Failure> {
+        match self {
+            Log::Resumed(r) if r.seen < r.expected.len() => Err(Failure::fault(format!(
+                "diverged: the log has {} events, the resumed run {}",
+                r.expected.len(),
+                r.seen
+            ))),
+            _ => Ok(()),
+        }
+    }
+}
+
 /// The run log: a new file (`--log`), the resumed log appended to (`--resume`), or none.
-fn open_log(args: &RunArgs, plan: &Plan) -> Result<Option<Box<dyn Observer>>, Failure> {
+fn open_log(args: &RunArgs, plan: &Plan) -> Result<Option<Log>, Failure> {
     match (&args.log, &args.resume) {
         (Some(path), _) => match std::fs::File::create(path) {
-            Ok(file) => Ok(Some(Box::new(JsonLines::new(std::io::BufWriter::new(file))))),
+            Ok(file) => Ok(Some(Log::Fresh(JsonLines::new(std::io::BufWriter::new(file))))),
             Err(e) => Err(Failure::usage(format!(
                 "error: cannot create the log `{}`: {e}",
                 path.display()
             ))),
         },
         (None, Some(path)) => match (open_for_append(path), &plan.replay) {
-            (Ok(file), Some((_, recording))) => Ok(Some(Box::new(Resumed::new(recording, file)))),
+            (Ok(file), Some((_, recording))) => Ok(Some(Log::Resumed(Resumed::new(recording, file)))),
             (Err(e), _) => Err(Failure::usage(format!(
                 "error: cannot append to the log `{}`: {e}",
                 path.display()
@@ -560,7 +590,7 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
     // The heartbeat first: it clears its spinner before the narrator prints.
     let mut observers: Vec<&mut dyn Observer> = vec![&mut heartbeat, &mut narrator];
     if let Some(log) = log.as_mut() {
-        observers.push(log.as_mut());
+        observers.push(log);
     }
     let mut config = RunConfig::new(plan.seed, plan.particles)
         .map_err(|e| Failure::usage(format!("error: {e}")))?
@@ -579,6 +609,9 @@ fn execute(args: &RunArgs, plan: Plan) -> Result<(), Failure> {
     let interpreter = Interpreter::new(&plan.tree, backend.as_mut(), observers, config, metadata)
         .map_err(|e| Failure::usage(format!("error: {e}")))?;
     let report = interpreter.run().map_err(|e| Failure::fault(format!("error: {e}")))?;
+    if let Some(log) = &log {
+        log.finish()?;
+    }
     match args.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default()),
         Format::Text => print_summary(&report),
