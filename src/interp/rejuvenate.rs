@@ -358,6 +358,17 @@ fn quadratic_k<const D: usize>(precision: &[f64], mean: &[f64], x: &[f64]) -> Op
     Some(quadratic)
 }
 
+/// What a re-filtering did (`Assimilation::recover`): its event for the log, and what the
+/// interpreter's accounts keep of it.
+struct Recovered {
+    event: crate::log::Event,
+    reason: String,
+    kept: bool,
+    explained_after: bool,
+    /// The last observation's tail under the fresh set.
+    tail: f64,
+}
+
 /// The filter: tempering, Metropolis moves and re-filtering of the belief against its history.
 /// Each method takes the tree and, where it draws, the planner's stream; none emits an event:
 /// what they did comes back (`Annealed`, `Moves`, `Replaced`) for the interpreter to log.
@@ -691,6 +702,172 @@ impl Assimilation {
         }
         Ok(done)
     }
+
+    /// Re-filtering: draw a fresh set from the prior, anneal it into the history before the last
+    /// observation, measure that observation's tail under it, then assimilate the observation.
+    /// The fresh set replaces the old when its log evidence of the history is larger. A run
+    /// re-filters at most once per step. Returns the last observation's tail under the fresh set
+    /// when it was kept.
+    fn recover(
+        &mut self,
+        tree: &TaskTree,
+        rng: &mut ChaCha8Rng,
+        step: usize,
+        reason: String,
+    ) -> Result<Option<Recovered>, RunError> {
+        if self.recovered_at == Some(step) {
+            return Ok(None);
+        }
+        self.recovered_at = Some(step);
+        let last = self.history.len().saturating_sub(1);
+        let old_evidence = self.log_evidence;
+        let old_scale = self.proposal_scale;
+        let (old_belief, before) = self.refilter(tree, rng, last)?;
+        // The last observation, as the filter would have met it with this set.
+        let tail = self.tail_of_last(tree);
+        self.temper_from = last;
+        self.horizon = last + 1;
+        let log_likelihood = self.tempered_log_likelihood(tree);
+        let after = self.anneal(tree, rng, last, last + 1, log_likelihood)?;
+        let evidence = before.log_evidence + after.log_evidence;
+        let explained_after = self.unexplained_step(tree).is_none();
+        // Keep the fresh set when it explains the history better; the old one otherwise (both
+        // are estimates of the same posterior when neither lost a mode).
+        let kept = evidence > old_evidence || !evidence.is_finite() && !old_evidence.is_finite();
+        if kept {
+            self.log_evidence = evidence;
+        } else {
+            self.belief = old_belief.belief;
+            self.predicted = old_belief.predicted;
+            self.proposal_scale = old_scale;
+        }
+        let event = crate::log::Event::Recovery {
+            step,
+            reason: reason.clone(),
+            explained_after,
+            kept,
+            evidence_before: finite_or_null(old_evidence),
+            evidence_after: finite_or_null(evidence),
+            tail_after: tail,
+            stages: before.stages + after.stages,
+            sweeps: before.sweeps + after.sweeps,
+        };
+        Ok(Some(Recovered {
+            event,
+            reason,
+            kept,
+            explained_after,
+            tail,
+        }))
+    }
+
+    /// A second opinion before a task stops on its thresholds: a set re-filtered from the prior
+    /// into the whole history, independently of the sequential filter, is merged with the current
+    /// set, each in proportion to its evidence, and the merged set is resampled and moved. Both
+    /// target the same posterior, so the merge changes little when neither lost a mode; when the
+    /// sequential filter lost one that the fresh set holds (or the other way round), the merged
+    /// set holds both and its spread says so. Asked at most once per observation.
+    fn second_opinion(
+        &mut self,
+        tree: &TaskTree,
+        rng: &mut ChaCha8Rng,
+        step: usize,
+        task: &str,
+    ) -> Result<Option<crate::log::Event>, RunError> {
+        let len = self.history.len();
+        if len == 0 || self.second_opinion_at == Some(len) {
+            return Ok(None);
+        }
+        self.second_opinion_at = Some(len);
+        let all: Vec<usize> = (0..self.belief.dim).collect();
+        let old_evidence = self.log_evidence;
+        self.fill_predictions(tree, len);
+        let (
+            Replaced {
+                belief: old,
+                predicted: old_predicted,
+            },
+            done,
+        ) = self.refilter(tree, rng, len)?;
+        self.fill_predictions(tree, len);
+        let fresh_evidence = done.log_evidence;
+        let std_before = old.std();
+        let fresh_std = self.belief.std();
+        let mean_gap = {
+            let (a, b) = (old.mean(), self.belief.mean());
+            all.iter()
+                .map(|&k| (a[k] - b[k]).abs() / (std_before[k].hypot(fresh_std[k])).max(1e-300))
+                .fold(0.0, f64::max)
+        };
+        // Each set's weight in the merge is its evidence; a set that explains nothing gets none.
+        let (lo, lf) = (
+            if old_evidence.is_finite() {
+                old_evidence
+            } else {
+                f64::NEG_INFINITY
+            },
+            if fresh_evidence.is_finite() {
+                fresh_evidence
+            } else {
+                f64::NEG_INFINITY
+            },
+        );
+        let top = lo.max(lf);
+        let share = if !top.is_finite() {
+            0.5
+        } else {
+            let (a, b) = ((lo - top).exp(), (lf - top).exp());
+            b / (a + b)
+        };
+        let n = old.len();
+        let mut merged = old;
+        let fresh = std::mem::replace(&mut self.belief, merged.clone());
+        merged.particles.extend_from_slice(&fresh.particles);
+        let (wo, wf) = (
+            (1.0 - share).max(f64::MIN_POSITIVE).ln(),
+            share.max(f64::MIN_POSITIVE).ln(),
+        );
+        let mut log_weights: Vec<f64> = merged.log_weights.iter().map(|w| w + wo).collect();
+        log_weights.extend(fresh.log_weights.iter().map(|w| w + wf));
+        merged.log_weights = log_weights;
+        merged.normalise();
+        let parents = merged.resample_systematic_to(n, rng);
+        self.belief = merged;
+        // The merged set's predictions: the old set's, then the fresh one's, as resampled.
+        let fresh_predicted = std::mem::take(&mut self.predicted);
+        self.predicted = old_predicted
+            .iter()
+            .zip(&fresh_predicted)
+            .map(|(o, f)| {
+                parents
+                    .iter()
+                    .map(|&p| if p < o.len() { o[p] } else { f[p - o.len()] })
+                    .collect()
+            })
+            .collect();
+        self.log_evidence = if top.is_finite() {
+            top + ((lo - top).exp() + (lf - top).exp()).ln() - std::f64::consts::LN_2
+        } else {
+            f64::NEG_INFINITY
+        };
+        self.temper_from = len;
+        self.horizon = len;
+        let moved = self.rejuvenate(tree, rng, MAX_SWEEPS)?;
+        let std_after = self.belief.std();
+        Ok(Some(crate::log::Event::SecondOpinion {
+            step,
+            task: task.to_string(),
+            share,
+            mean_gap,
+            evidence_before: finite_or_null(old_evidence),
+            evidence_after: finite_or_null(fresh_evidence),
+            std_before,
+            mean: self.belief.mean(),
+            std_after,
+            stages: done.stages,
+            sweeps: done.sweeps + moved.sweeps,
+        }))
+    }
 }
 
 impl Interpreter<'_, '_> {
@@ -739,158 +916,28 @@ impl Interpreter<'_, '_> {
         })
     }
 
-    /// Re-filtering: draw a fresh set from the prior, anneal it into the history before the last
-    /// observation, measure that observation's tail under it, then assimilate the observation.
-    /// The fresh set replaces the old when its log evidence of the history is larger. A run
-    /// re-filters at most once per step. Returns the last observation's tail under the fresh set
-    /// when it was kept.
+    /// A re-filtering (`Assimilation::recover`), counted and logged. Returns the last
+    /// observation's tail under the fresh set when it was kept.
     fn recover(&mut self, reason: String) -> Result<Option<f64>, RunError> {
-        if self.assimilation.recovered_at == Some(self.ledger.step) {
+        let step = self.ledger.step;
+        let Some(done) = self.assimilation.recover(self.tree, &mut self.rng, step, reason)? else {
             return Ok(None);
-        }
-        self.assimilation.recovered_at = Some(self.ledger.step);
+        };
         self.ledger.recoveries += 1;
-        let last = self.assimilation.history.len().saturating_sub(1);
-        let old_evidence = self.assimilation.log_evidence;
-        let old_scale = self.assimilation.proposal_scale;
-        let (old_belief, before) = self.assimilation.refilter(self.tree, &mut self.rng, last)?;
-        // The last observation, as the filter would have met it with this set.
-        let tail = self.assimilation.tail_of_last(self.tree);
-        self.assimilation.temper_from = last;
-        self.assimilation.horizon = last + 1;
-        let log_likelihood = self.assimilation.tempered_log_likelihood(self.tree);
-        let after = self
-            .assimilation
-            .anneal(self.tree, &mut self.rng, last, last + 1, log_likelihood)?;
-        let evidence = before.log_evidence + after.log_evidence;
-        let explained_after = self.assimilation.unexplained_step(self.tree).is_none();
-        // Keep the fresh set when it explains the history better; the old one otherwise (both
-        // are estimates of the same posterior when neither lost a mode).
-        let kept = evidence > old_evidence || !evidence.is_finite() && !old_evidence.is_finite();
-        if kept {
-            self.assimilation.log_evidence = evidence;
-            self.ledger
-                .recovered
-                .push((self.ledger.step, reason.clone(), explained_after));
-        } else {
-            self.assimilation.belief = old_belief.belief;
-            self.assimilation.predicted = old_belief.predicted;
-            self.assimilation.proposal_scale = old_scale;
+        if done.kept {
+            self.ledger.recovered.push((step, done.reason, done.explained_after));
         }
-        self.emit(crate::log::Event::Recovery {
-            step: self.ledger.step,
-            reason,
-            explained_after,
-            kept,
-            evidence_before: finite_or_null(old_evidence),
-            evidence_after: finite_or_null(evidence),
-            tail_after: tail,
-            stages: before.stages + after.stages,
-            sweeps: before.sweeps + after.sweeps,
-        })?;
-        Ok(kept.then_some(tail))
+        self.emit(done.event)?;
+        Ok(done.kept.then_some(done.tail))
     }
 
-    /// A second opinion before a task stops on its thresholds: a set re-filtered from the prior
-    /// into the whole history, independently of the sequential filter, is merged with the current
-    /// set, each in proportion to its evidence, and the merged set is resampled and moved. Both
-    /// target the same posterior, so the merge changes little when neither lost a mode; when the
-    /// sequential filter lost one that the fresh set holds (or the other way round), the merged
-    /// set holds both and its spread says so. Asked at most once per observation.
+    /// The second opinion (`Assimilation::second_opinion`), logged.
     pub(super) fn second_opinion(&mut self, task: &str) -> Result<(), RunError> {
-        let len = self.assimilation.history.len();
-        if len == 0 || self.assimilation.second_opinion_at == Some(len) {
-            return Ok(());
+        let step = self.ledger.step;
+        match self.assimilation.second_opinion(self.tree, &mut self.rng, step, task)? {
+            Some(event) => self.emit(event),
+            None => Ok(()),
         }
-        self.assimilation.second_opinion_at = Some(len);
-        let all: Vec<usize> = (0..self.assimilation.belief.dim).collect();
-        let old_evidence = self.assimilation.log_evidence;
-        self.assimilation.fill_predictions(self.tree, len);
-        let (
-            Replaced {
-                belief: old,
-                predicted: old_predicted,
-            },
-            done,
-        ) = self.assimilation.refilter(self.tree, &mut self.rng, len)?;
-        self.assimilation.fill_predictions(self.tree, len);
-        let fresh_evidence = done.log_evidence;
-        let std_before = old.std();
-        let fresh_std = self.assimilation.belief.std();
-        let mean_gap = {
-            let (a, b) = (old.mean(), self.assimilation.belief.mean());
-            all.iter()
-                .map(|&k| (a[k] - b[k]).abs() / (std_before[k].hypot(fresh_std[k])).max(1e-300))
-                .fold(0.0, f64::max)
-        };
-        // Each set's weight in the merge is its evidence; a set that explains nothing gets none.
-        let (lo, lf) = (
-            if old_evidence.is_finite() {
-                old_evidence
-            } else {
-                f64::NEG_INFINITY
-            },
-            if fresh_evidence.is_finite() {
-                fresh_evidence
-            } else {
-                f64::NEG_INFINITY
-            },
-        );
-        let top = lo.max(lf);
-        let share = if !top.is_finite() {
-            0.5
-        } else {
-            let (a, b) = ((lo - top).exp(), (lf - top).exp());
-            b / (a + b)
-        };
-        let n = old.len();
-        let mut merged = old;
-        let fresh = std::mem::replace(&mut self.assimilation.belief, merged.clone());
-        merged.particles.extend_from_slice(&fresh.particles);
-        let (wo, wf) = (
-            (1.0 - share).max(f64::MIN_POSITIVE).ln(),
-            share.max(f64::MIN_POSITIVE).ln(),
-        );
-        let mut log_weights: Vec<f64> = merged.log_weights.iter().map(|w| w + wo).collect();
-        log_weights.extend(fresh.log_weights.iter().map(|w| w + wf));
-        merged.log_weights = log_weights;
-        merged.normalise();
-        let parents = merged.resample_systematic_to(n, &mut self.rng);
-        self.assimilation.belief = merged;
-        // The merged set's predictions: the old set's, then the fresh one's, as resampled.
-        let fresh_predicted = std::mem::take(&mut self.assimilation.predicted);
-        self.assimilation.predicted = old_predicted
-            .iter()
-            .zip(&fresh_predicted)
-            .map(|(o, f)| {
-                parents
-                    .iter()
-                    .map(|&p| if p < o.len() { o[p] } else { f[p - o.len()] })
-                    .collect()
-            })
-            .collect();
-        self.assimilation.log_evidence = if top.is_finite() {
-            top + ((lo - top).exp() + (lf - top).exp()).ln() - std::f64::consts::LN_2
-        } else {
-            f64::NEG_INFINITY
-        };
-        self.assimilation.temper_from = len;
-        self.assimilation.horizon = len;
-        let moved = self.assimilation.rejuvenate(self.tree, &mut self.rng, MAX_SWEEPS)?;
-        let std_after = self.assimilation.belief.std();
-        self.emit(crate::log::Event::SecondOpinion {
-            step: self.ledger.step,
-            task: task.to_string(),
-            share,
-            mean_gap,
-            evidence_before: finite_or_null(old_evidence),
-            evidence_after: finite_or_null(fresh_evidence),
-            std_before,
-            mean: self.assimilation.belief.mean(),
-            std_after,
-            stages: done.stages,
-            sweeps: done.sweeps + moved.sweeps,
-        })
     }
 }
 
