@@ -745,7 +745,7 @@ impl Problem {
                 None,
             ),
             Problem::OutOfRange { what, value, range } => d(
-                format!("{what} must lie in {range}, found {value}"),
+                format!("{what} must lie in {range}, found {}", shown(*value)),
                 "out of range".into(),
                 None,
             ),
@@ -1337,5 +1337,15 @@ mod tests {
         assert_eq!(line_column("ab\ncd", 0), (1, 1));
         assert_eq!(line_column("ab\ncd", 4), (2, 2));
         assert_eq!(line_column("ab", 99), (1, 3));
+    }
+}
+
+/// A number as a message shows it: as Rust writes it, or in scientific notation when it is very
+/// small or very large (`1e-302`, not three hundred zeros).
+fn shown(value: f64) -> String {
+    if value != 0.0 && value.is_finite() && !(1e-6..1e15).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
     }
 }

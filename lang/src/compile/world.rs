@@ -387,6 +387,24 @@ impl<'a> Compiler<'a> {
             );
             return None;
         }
+        // What compiles must run: the validator factorises the covariance too. A spread so small
+        // that its square is not a normal number fails there (regression: `normal(0.7 m, 1e-300
+        // cm)` compiled, and `run` refused its own tree with no diagnostic).
+        if ok && !positive_definite(&covariance) {
+            let smallest = (0..n).min_by(|&a, &b| params[a].std.total_cmp(&params[b].std));
+            let span = smallest
+                .and_then(|i| world.params.get(i))
+                .map_or(world.keyword, |d| if d.uniform { d.span } else { d.std.span });
+            self.report(
+                Problem::OutOfRange {
+                    what: "a prior's standard deviation",
+                    value: smallest.map_or(0.0, |i| params[i].std),
+                    range: "about [1e-150, 1e6] in SI units (the square of a smaller one is not a normal number)",
+                },
+                span,
+            );
+            return None;
+        }
         ok.then_some(covariance)
     }
 
