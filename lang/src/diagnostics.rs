@@ -1308,6 +1308,16 @@ fn levenshtein(a: &str, b: &str) -> usize {
     previous[b.len()]
 }
 
+/// A number as a message shows it: as Rust writes it, or in scientific notation when it is very
+/// small or very large (`1e-302`, not three hundred zeros).
+fn shown(value: f64) -> String {
+    if value != 0.0 && value.is_finite() && !(1e-6..1e15).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1337,15 +1347,5 @@ mod tests {
         assert_eq!(line_column("ab\ncd", 0), (1, 1));
         assert_eq!(line_column("ab\ncd", 4), (2, 2));
         assert_eq!(line_column("ab", 99), (1, 3));
-    }
-}
-
-/// A number as a message shows it: as Rust writes it, or in scientific notation when it is very
-/// small or very large (`1e-302`, not three hundred zeros).
-fn shown(value: f64) -> String {
-    if value != 0.0 && value.is_finite() && !(1e-6..1e15).contains(&value.abs()) {
-        format!("{value:e}")
-    } else {
-        format!("{value}")
     }
 }
