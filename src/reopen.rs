@@ -162,6 +162,7 @@ pub fn open(files: &dyn Files, log: &Path, file: Option<&Path>) -> Result<Reopen
         }
     };
     let recorded_name = format!("{recorded_file} (recorded in the log)");
+    let recorded_directory = load::directory_of(Path::new(recorded_file));
     let (tree, source) = match file {
         Some(path) => {
             let loaded = load::load(files, path).map_err(LogError::Diagnostics)?;
@@ -178,27 +179,14 @@ pub fn open(files: &dyn Files, log: &Path, file: Option<&Path>) -> Result<Reopen
             }
             (tree, loaded.text)
         }
+        // The source the header records, compiled and its meshes read below the directory of
+        // the file it names, as `load` does; with the header's overrides, it must give the
+        // header's tree.
         None if !recorded_source.is_empty() => {
-            let compiled = seqasub_lang::compile(recorded_source).map_err(|error| {
-                LogError::Diagnostics(LoadError::Diagnostics {
-                    name: recorded_name.clone(),
-                    text: recorded_source.clone(),
-                    omitted: error.omitted(),
-                    diagnostics: error.into_diagnostics(),
-                })
-            })?;
-            let mut tree = with_overrides(&compiled)?;
+            let compiled = load::compile_at(files, recorded_source, &recorded_name, recorded_directory)
+                .map_err(LogError::Diagnostics)?;
+            let tree = with_overrides(&compiled)?;
             same_tree(&tree)?;
-            load::attach_meshes(files, &mut tree, load::directory_of(Path::new(recorded_file))).map_err(
-                |diagnostics| {
-                    LogError::Diagnostics(LoadError::Diagnostics {
-                        name: recorded_name.clone(),
-                        text: recorded_source.clone(),
-                        omitted: 0,
-                        diagnostics,
-                    })
-                },
-            )?;
             (tree, recorded_source.clone())
         }
         None => {
@@ -207,16 +195,14 @@ pub fn open(files: &dyn Files, log: &Path, file: Option<&Path>) -> Result<Reopen
             let mut tree = (**recorded_tree).clone();
             tree.validate()
                 .map_err(|e| diverged(format!("error: the log's header: the task tree is not valid: {e}")))?;
-            load::attach_meshes(files, &mut tree, load::directory_of(Path::new(recorded_file))).map_err(
-                |diagnostics| {
-                    LogError::Diagnostics(LoadError::Diagnostics {
-                        name: recorded_name.clone(),
-                        text: String::new(),
-                        omitted: 0,
-                        diagnostics,
-                    })
-                },
-            )?;
+            load::attach_meshes(files, &mut tree, recorded_directory).map_err(|diagnostics| {
+                LogError::Diagnostics(LoadError::Diagnostics {
+                    name: recorded_name.clone(),
+                    text: String::new(),
+                    omitted: 0,
+                    diagnostics,
+                })
+            })?;
             (tree, String::new())
         }
     };
