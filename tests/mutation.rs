@@ -11,9 +11,42 @@ mod common;
 
 use std::time::{Duration, Instant};
 
-const INSERTS: [&str; 22] = [
-    "{", "}", "(", ")", "[", "]", ",", "-", "0", "1e999", "deg", "root", "task", "children", "at", ".contact", "x",
-    "/", "\u{e9}", "\n", "0 / 0", "1e300 m",
+/// What the insertions draw from: punctuation, keywords, extreme numbers, multi-byte text
+/// (accented, four-byte, a bidirectional override) and the pieces of `let` chains (with the
+/// `let_doubling` and `let_uses` files in the corpus, mutants that double a `let` again or use it
+/// once more).
+const INSERTS: [&str; 31] = [
+    "{",
+    "}",
+    "(",
+    ")",
+    "[",
+    "]",
+    ",",
+    "-",
+    "0",
+    "1e999",
+    "deg",
+    "root",
+    "task",
+    "children",
+    "at",
+    ".contact",
+    "x",
+    "/",
+    "\u{e9}",
+    "\n",
+    "0 / 0",
+    "1e300 m",
+    "// caf\u{e9}\n",
+    "\u{1f980}",
+    "\u{202e}",
+    "\"caf\u{e9}\"",
+    "\nlet ",
+    " = ",
+    " + ",
+    "a10",
+    "z",
 ];
 
 /// Draws of mutant `k`: the `i`-th is `derive_seed(k, i)`, so a mutant is a function of `k` alone.
@@ -30,7 +63,7 @@ impl Draws {
 }
 
 fn corpus() -> Vec<String> {
-    ["hierarchies", "tests/data/ok", "tests/data/err"]
+    ["hierarchies", "tests/data/ok", "tests/data/err", "tests/data/trust"]
         .iter()
         .flat_map(|dir| common::hier_files(dir))
         .filter(|p| std::fs::metadata(p).is_ok_and(|m| m.len() < 20_000))

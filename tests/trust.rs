@@ -189,6 +189,39 @@ fn an_operator_flood_is_refused_before_parsing() {
     assert!(start.elapsed() < Duration::from_secs(20), "took {:?}", start.elapsed());
 }
 
+/// Regression (issue 33): 22 `let`s, each using the one before twice, compiled into 2^22 terms
+/// (1 GB, and an abort at 26); a run's log of that tree was refused by `replay`. The compiled size
+/// is bounded now, at the `let` that crosses it (goldens `err/let_doubling`, `err/let_uses`), and
+/// a chain right at the bound compiles, runs and replays.
+#[test]
+fn let_chains_are_bounded_and_what_compiles_replays() {
+    for (file, words) in [
+        (
+            "tests/data/err/let_doubling.hier",
+            "`a11` would be more than 4096 tokens",
+        ),
+        ("tests/data/err/let_uses.hier", "over 262144 tokens in all"),
+    ] {
+        let o = refused(&["check", file], 1, "seqasub::too_long");
+        assert!(stderr(&o).contains(words), "{}", stderr(&o));
+    }
+    let log = scratch("let_chain.jsonl", "");
+    let _ = std::fs::remove_file(&log);
+    let o = seqasub(&[
+        "run",
+        "tests/data/trust/let_chain.hier",
+        "--truth",
+        "z=0.71",
+        "--log",
+        &log,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = seqasub(&["replay", &log]);
+    let _ = std::fs::remove_file(&log);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(common::stdout(&o).contains("identical"), "{}", common::stdout(&o));
+}
+
 /// A file whose world holds `z` and then `world`, with `belief` and the probe and root after it.
 fn file_with(world: &str, belief: &str) -> String {
     format!("world {{\n  param z ~ normal(0.65 m, 0.1 m)\n{world}}}\n{belief}{PROBE_AND_ROOT}")

@@ -51,6 +51,16 @@ pub(crate) enum Problem {
     TooLong {
         limit: usize,
     },
+    /// An expression, or a `let`, that is too large once the `let`s it uses are written out.
+    WrittenOut {
+        what: String,
+        limit: usize,
+    },
+    /// A use of a `let` that takes what the file's `let`s write out, all together, over the limit.
+    TooManyUses {
+        name: String,
+        limit: usize,
+    },
     UnknownParameter {
         name: String,
         suggestion: Option<String>,
@@ -411,7 +421,9 @@ impl Code {
         match self {
             Code::Syntax => "the text does not follow the grammar",
             Code::TooDeep => "brackets or parentheses nest deeper than the compiler accepts",
-            Code::TooLong => "an expression with more operators than the compiler accepts",
+            Code::TooLong => {
+                "an expression with more operators than the compiler accepts, in the text or once its `let`s are written out"
+            }
             Code::UnknownParameter => "a name that is not a declared world parameter",
             Code::UnknownTask => "a name that is not a declared task",
             Code::UnknownFunction => "a call of a function the expression language does not have",
@@ -482,7 +494,7 @@ impl Problem {
         match self {
             Problem::Syntax { .. } => Code::Syntax,
             Problem::TooDeep { .. } => Code::TooDeep,
-            Problem::TooLong { .. } => Code::TooLong,
+            Problem::TooLong { .. } | Problem::WrittenOut { .. } | Problem::TooManyUses { .. } => Code::TooLong,
             Problem::UnknownParameter { .. } => Code::UnknownParameter,
             Problem::UnknownTask { .. } => Code::UnknownTask,
             Problem::UnknownFunction { .. } => Code::UnknownFunction,
@@ -568,6 +580,16 @@ impl Problem {
                 format!("this expression has more than {limit} operators"),
                 "too long".into(),
                 Some("split it; no hierarchy file needs an expression this long".into()),
+            ),
+            Problem::WrittenOut { what, limit } => d(
+                format!("{what} would be more than {limit} tokens once the `let`s are written out"),
+                "too large once written out".into(),
+                Some("a `let` is copied wherever it is used: use each one fewer times, or write the expression more simply".into()),
+            ),
+            Problem::TooManyUses { name, limit } => d(
+                format!("writing `{name}` out here takes the file's `let`s over {limit} tokens in all"),
+                "one use too many".into(),
+                Some("a `let` is copied wherever it is used: use the large ones fewer times".into()),
             ),
             Problem::UnknownParameter { name, suggestion } => d(
                 format!("unknown parameter `{name}`"),

@@ -227,6 +227,34 @@ pub enum Token {
 }
 
 impl Expr {
+    /// How many postfix tokens the expression is written as, counted up to `cap`: a result of
+    /// `cap` means "at least `cap`", and measuring costs at most `cap` steps however large the
+    /// expression is.
+    pub fn tokens_up_to(&self, cap: usize) -> usize {
+        let mut count = 0;
+        let mut stack = vec![self];
+        while let Some(e) = stack.pop() {
+            if count >= cap {
+                return cap;
+            }
+            count += 1;
+            match e {
+                Expr::Const(_) | Expr::Param(_) => {}
+                Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => stack.push(a),
+                Expr::Add(a, b)
+                | Expr::Sub(a, b)
+                | Expr::Mul(a, b)
+                | Expr::Div(a, b)
+                | Expr::Min(a, b)
+                | Expr::Max(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+            }
+        }
+        count.min(cap)
+    }
+
     /// The expression in postfix order.
     pub fn to_postfix(&self) -> Vec<Token> {
         fn walk(e: &Expr, out: &mut Vec<Token>) {
@@ -1139,6 +1167,9 @@ mod tests {
         );
         let tokens = e.to_postfix();
         assert_eq!(tokens.len(), 7);
+        assert_eq!(e.tokens_up_to(100), 7);
+        assert_eq!(e.tokens_up_to(7), 7);
+        assert_eq!(e.tokens_up_to(3), 3);
         assert_eq!(Expr::from_postfix(&tokens), Ok(e.clone()));
         let ron = ron::to_string(&e).expect("write");
         assert_eq!(ron::from_str::<Expr>(&ron).expect("read"), e);

@@ -4,7 +4,7 @@
 use super::Compiler;
 use crate::diagnostics::{Problem, Span, UnitHint, suggest};
 use crate::syntax::ast::{self, BinaryOp, ExprKind};
-use crate::tree::{Dimension, Expr, Known};
+use crate::tree::{Dimension, Expr, Known, MAX_EXPR_TOKENS};
 use std::fmt;
 
 /// A physical dimension as exponents of length, angle and time.
@@ -158,6 +158,30 @@ fn fold2(a: Expr, b: Expr, f: fn(f64, f64) -> f64, make: fn(Box<Expr>, Box<Expr>
 }
 
 /// The first name an expression refers to, as written.
+/// The postfix tokens of each component of a value, each counted up to one over
+/// `MAX_EXPR_TOKENS`.
+fn component_tokens(value: &Value) -> impl Iterator<Item = usize> + '_ {
+    let cap = MAX_EXPR_TOKENS + 1;
+    let (scalar, items) = match value {
+        Value::Scalar(x, _) => (Some(x), &[][..]),
+        Value::Vector(items) => (None, &items[..]),
+    };
+    scalar
+        .into_iter()
+        .chain(items.iter().map(|(x, _)| x))
+        .map(move |x| x.tokens_up_to(cap))
+}
+
+/// The tokens a value adds where it is written out: all its components.
+fn value_tokens(value: &Value) -> usize {
+    component_tokens(value).sum()
+}
+
+/// The tokens of a value's largest component, the one that must fit in `MAX_EXPR_TOKENS`.
+pub(super) fn widest_tokens(value: &Value) -> usize {
+    component_tokens(value).max().unwrap_or(0)
+}
+
 pub fn first_name(e: &ast::Expr) -> Option<&ast::Ident> {
     match &e.kind {
         ExprKind::Number { .. } | ExprKind::Text(_) | ExprKind::Contact(_) => None,
@@ -247,7 +271,25 @@ impl Compiler<'_> {
             ExprKind::Name(ident) => {
                 let outside_estimate = self.plan.as_ref().is_some_and(|p| !p.in_estimate);
                 if let Some(value) = self.lets.get(ident.name.as_str()) {
-                    let value = value.clone()?;
+                    let value = value.as_ref()?;
+                    // A `let` is written out where it is used: the file's uses together may add
+                    // at most `MAX_INLINED` tokens, so that a chain of `let`s each using the one
+                    // before twice cannot build an expression of 2^n terms.
+                    let size = value_tokens(value);
+                    if self.inlined > super::MAX_INLINED {
+                        return None;
+                    }
+                    self.inlined += size;
+                    if self.inlined > super::MAX_INLINED {
+                        return self.fail(
+                            Problem::TooManyUses {
+                                name: ident.name.clone(),
+                                limit: super::MAX_INLINED,
+                            },
+                            ident.span,
+                        );
+                    }
+                    let value = value.clone();
                     let depends = match &value {
                         Value::Scalar(x, _) => first_param(x),
                         Value::Vector(items) => items.iter().find_map(|(x, _)| first_param(x)),
@@ -686,6 +728,16 @@ impl Compiler<'_> {
     /// when it has a unit (regression: `1e200 m * 1e200` and `home [0, 0, 1e250 m]` leaked
     /// infinities into the outputs).
     fn check_folded(&mut self, x: &Expr, what: &'static str, dim: Dim, span: Span) -> Option<()> {
+        let tokens = x.tokens_up_to(MAX_EXPR_TOKENS + 1);
+        if tokens > MAX_EXPR_TOKENS {
+            return self.fail(
+                Problem::WrittenOut {
+                    what: "this expression".into(),
+                    limit: MAX_EXPR_TOKENS,
+                },
+                span,
+            );
+        }
         if let Expr::Const(v) = x {
             if !v.is_finite() {
                 return self.fail(Problem::NotFinite { what }, span);

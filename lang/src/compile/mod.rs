@@ -35,6 +35,10 @@ pub const MAX_TASKS: usize = 1000;
 pub const MAX_SAMPLERS: usize = 64;
 /// The most quantities (`estimate(..)` components, `T.contact` coordinates) one sampler may read.
 pub const MAX_KNOWN: usize = 256;
+/// The most tokens the `let`s of a file may add where they are used, all uses together: every
+/// use writes the `let`'s expression out, so this bounds what a file's `let`s can make the
+/// compiled tree (and a run's log) weigh, whatever the file's own size.
+pub const MAX_INLINED: usize = 1 << 18;
 /// The most world parameters a file may declare (every particle holds one value of each, and the
 /// belief's covariance is their square).
 pub const MAX_PARAMETERS: usize = 64;
@@ -213,6 +217,8 @@ pub(crate) struct Compiler<'a> {
     let_names: std::collections::HashSet<&'a str>,
     /// The `let`s lowered so far (`None`: it had an error, and its uses report nothing more).
     lets: HashMap<&'a str, Option<expr::Value>>,
+    /// The tokens that uses of `let`s have written out so far (at most `MAX_INLINED`).
+    inlined: usize,
     /// While a sampler's starts and `toward` target are lowered: what they read when the task
     /// starts (`estimate(..)`, `T.contact`).
     plan: Option<Plan>,

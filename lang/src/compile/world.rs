@@ -140,7 +140,20 @@ impl<'a> Compiler<'a> {
                 continue;
             }
             declared.insert(name, decl.name.span);
-            let value = self.lower(&decl.value);
+            let mut value = self.lower(&decl.value);
+            if let Some(v) = &value {
+                let widest = expr::widest_tokens(v);
+                if widest > MAX_EXPR_TOKENS {
+                    self.report(
+                        Problem::WrittenOut {
+                            what: format!("`{name}`"),
+                            limit: MAX_EXPR_TOKENS,
+                        },
+                        decl.name.span,
+                    );
+                    value = None;
+                }
+            }
             self.lets.insert(name, value);
         }
     }
