@@ -1,12 +1,16 @@
 //! `seqasub lsp` through JSON-RPC on its stdin and stdout, as an editor drives it: a broken file
 //! gets its diagnostics (the codes and helps of `seqasub check`), the fixed file none; hover,
-//! definition, completion and formatting answer; shutdown and exit end the process with 0.
+//! definition, completion and formatting answer; shutdown and exit end the process with 0; and a
+//! random-edit fuzz (`SEQASUB_LSP_FUZZ_SECONDS`) finds no panic, error answer or runaway memory.
 
+mod common;
+
+use common::mutate::{Draws, INSERTS, corpus, mutant};
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{Receiver, channel};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// `seqasub lsp`, its stdin piped.
 fn server(stdout: Stdio, stderr: Stdio) -> Child {
@@ -265,4 +269,187 @@ fn garbage_on_stdin_ends_the_server_with_an_error_not_a_panic() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("error: seqasub lsp"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// Regression (issue 33): hover and definition right after a multi-byte character (the end of
+/// `// café`) panicked the server, and `Content-Length: 99999999999999` aborted it allocating.
+/// Positions count UTF-16 units; a message over the size limit is answered with an error and the
+/// session goes on.
+#[test]
+fn multi_byte_text_and_oversized_messages_are_answered() {
+    let text = std::fs::read_to_string("tests/data/trust/lsp_multibyte.hier").expect("read");
+    let uri = "file:///tmp/seqasub-lsp-multibyte.hier";
+    let mut c = Client::start();
+    c.request(
+        "initialize",
+        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+    );
+    c.notify("initialized", json!({}));
+    c.notify(
+        "textDocument/didOpen",
+        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
+    );
+    c.diagnostics(uri);
+    let doc = json!({ "uri": uri });
+    // Every position of the file's lines, one UTF-16 unit past each end too.
+    for (line, l) in text.lines().enumerate() {
+        for character in 0..=l.encode_utf16().count() + 1 {
+            let position = json!({ "line": line, "character": character });
+            for method in [
+                "textDocument/hover",
+                "textDocument/definition",
+                "textDocument/completion",
+            ] {
+                c.request(method, json!({ "textDocument": doc, "position": position }));
+            }
+        }
+    }
+    // After the crab (two UTF-16 units), `z` is still found as the parameter.
+    let hover = c.request(
+        "textDocument/hover",
+        json!({ "textDocument": doc, "position": at(&text, "\u{1f980} z", 5) }),
+    );
+    let shown = hover["contents"]["value"].as_str().unwrap_or_default();
+    assert!(shown.contains("**parameter** `z`"), "{hover}");
+
+    // A request over the limit is answered by its id, with an error, without being read whole.
+    let body = format!(
+        r#"{{"jsonrpc":"2.0","id":4242,"method":"textDocument/hover","params":"{}"}}"#,
+        " ".repeat(65 << 20)
+    );
+    write!(c.stdin, "Content-Length: {}\r\n\r\n{body}", body.len()).expect("write");
+    c.stdin.flush().expect("flush");
+    loop {
+        let m = c.next();
+        if m["id"] == 4242 {
+            assert_eq!(m["error"]["code"], -32600, "{m}");
+            let message = m["error"]["message"].as_str().unwrap_or_default();
+            assert!(message.contains("over the limit of 64 MiB"), "{m}");
+            break;
+        }
+    }
+    // Garbage is refused and the session goes on.
+    write!(c.stdin, "Content-Length: 5\r\n\r\nhello").expect("write");
+    c.stdin.flush().expect("flush");
+    assert_eq!(c.request("shutdown", Value::Null), Value::Null);
+    c.notify("exit", Value::Null);
+    assert!(c.child.wait().expect("exit").success());
+
+    // A size no machine has, then the input ends: a clean error, not an abort.
+    let mut child = server(Stdio::null(), Stdio::piped());
+    let mut stdin = child.stdin.take().expect("stdin");
+    let init = r#"{"jsonrpc":"2.0","id":1,"method":"initialize","params":{"processId":null,"rootUri":null,"capabilities":{}}}"#;
+    write!(stdin, "Content-Length: {}\r\n\r\n{init}", init.len()).expect("write");
+    stdin
+        .write_all(b"Content-Length: 99999999999999\r\n\r\n{\"id\":2}")
+        .expect("write");
+    drop(stdin);
+    let out = child.wait_with_output().expect("exit");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("error: seqasub lsp"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// The server's peak resident memory, from `/proc` (Linux), in bytes.
+fn peak_memory(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// A random-edit fuzz of the server: for `SEQASUB_LSP_FUZZ_SECONDS` (3 by default; `.ci/run`
+/// gives it 60), the document becomes a mutant of a corpus file (`common::mutate`, multi-byte text
+/// and `let` chains among the insertions) or has a troublemaker inserted at a random character,
+/// and hover, definition, completion and formatting are asked at random positions, some past the
+/// ends of lines and of the text. Every request must be answered without an error, the server must
+/// not panic, and its peak memory must stay under 512 MiB. Step `k` is a function of `k` alone:
+/// a failure names it, and `SEQASUB_LSP_FUZZ_START=k` starts there.
+#[test]
+fn random_edits_never_break_the_language_server() {
+    let seconds: u64 = std::env::var("SEQASUB_LSP_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    let start: u64 = std::env::var("SEQASUB_LSP_FUZZ_START")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
+    let files = corpus();
+    let uri = "file:///tmp/seqasub-lsp-fuzz/fuzz.hier";
+    let doc = json!({ "uri": uri });
+    let mut c = Client::start();
+    c.request(
+        "initialize",
+        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+    );
+    c.notify("initialized", json!({}));
+    let mut text = files[0].clone();
+    c.notify(
+        "textDocument/didOpen",
+        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
+    );
+    let deadline = Instant::now() + Duration::from_secs(seconds);
+    let (mut steps, mut requests) = (0u64, 0u64);
+    let mut k = start;
+    while Instant::now() < deadline {
+        let mut rng = Draws::new(k.wrapping_mul(7919));
+        if rng.below(3) == 0 {
+            let boundaries: Vec<usize> = (0..=text.len()).filter(|&i| text.is_char_boundary(i)).collect();
+            let at = boundaries[rng.below(boundaries.len())];
+            text.insert_str(at, INSERTS[rng.below(INSERTS.len())]);
+        } else {
+            text = mutant(&files, k);
+        }
+        c.notify(
+            "textDocument/didChange",
+            json!({ "textDocument": { "uri": uri, "version": k + 1 }, "contentChanges": [{ "text": text }] }),
+        );
+        let lines = text.lines().count() + 2;
+        for _ in 0..4 {
+            let method = [
+                "textDocument/hover",
+                "textDocument/definition",
+                "textDocument/completion",
+                "textDocument/formatting",
+            ][rng.below(4)];
+            let position = json!({ "line": rng.below(lines), "character": rng.below(160) });
+            let params = if method == "textDocument/formatting" {
+                json!({ "textDocument": doc, "options": { "tabSize": 2, "insertSpaces": true } })
+            } else {
+                json!({ "textDocument": doc, "position": position })
+            };
+            let id = c.next_id;
+            c.next_id += 1;
+            c.send(json!({ "jsonrpc": "2.0", "id": id, "method": method, "params": params }));
+            loop {
+                let m = c.messages.recv_timeout(Duration::from_secs(30)).unwrap_or_else(|_| {
+                    panic!(
+                        "step {k} (SEQASUB_LSP_FUZZ_START={k}): no answer to {method} at {position}\n--- text\n{text}"
+                    )
+                });
+                if m["id"] == json!(id) {
+                    assert!(
+                        m.get("error").is_none(),
+                        "step {k} (SEQASUB_LSP_FUZZ_START={k}): {method} at {position}: {m}\n--- text\n{text}"
+                    );
+                    break;
+                }
+            }
+            requests += 1;
+        }
+        steps += 1;
+        k += 1;
+    }
+    let peak = peak_memory(c.child.id());
+    assert_eq!(c.request("shutdown", Value::Null), Value::Null);
+    c.notify("exit", Value::Null);
+    let status = c.child.wait().expect("the server exits");
+    assert!(status.success(), "{status} after step {k}");
+    eprintln!("{steps} edits and {requests} requests in {seconds} s, peak memory {peak:?} bytes");
+    assert!(steps >= 20, "only {steps} edits were made");
+    if let Some(peak) = peak {
+        assert!(peak < 512 << 20, "the server peaked at {} MiB", peak >> 20);
+    }
 }

@@ -32,6 +32,7 @@ pub fn events(log: impl AsRef<std::path::Path>) -> Vec<serde_json::Value> {
     json_lines(&std::fs::read_to_string(log).unwrap_or_default())
 }
 pub mod calibration;
+pub mod mutate;
 pub mod soundness;
 
 /// The `.hier` files of a directory, sorted.

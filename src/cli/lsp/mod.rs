@@ -1,14 +1,17 @@
-//! `seqasub lsp`: a language server over stdio (`lsp-server` for the transport, `lsp-types` for
-//! the messages). It keeps each open document's text (full synchronisation) and answers from it:
+//! `seqasub lsp`: a language server over stdio (`lsp-server`'s message types read and written by
+//! `wire.rs`, which bounds every size; `lsp-types` for the messages' contents). It keeps each open document's text (full synchronisation) and answers from it:
 //! diagnostics on open and change (the codes, messages and helps of `seqasub check`, meshes read
 //! below the document's directory), hover (a parameter's prior, unit and doc comment; a task's
 //! kind, what it localises and its cost model; a shape's or a `let`'s doc), go to definition of
 //! tasks, parameters, shapes and `let`s, completion (the language's words, the parameters and
 //! `let`s; only tasks after `children` and in `T.contact`), and formatting through `seqasub fmt`.
 
-use lsp_server::{Connection, Message, Notification, Request, RequestId, Response};
-use lsp_types::notification::Notification as _;
+mod wire;
+
+use lsp_server::{Message, Notification, Request, RequestId, Response};
+use lsp_types::notification::{Exit, Notification as _};
 use lsp_types::request::Request as _;
+use lsp_types::request::{Initialize, Shutdown};
 use lsp_types::{
     CompletionItem, CompletionItemKind, CompletionOptions, CompletionResponse, Diagnostic, DiagnosticSeverity, Hover,
     HoverContents, HoverProviderCapability, InitializeParams, Location, MarkupContent, MarkupKind, NumberOrString,
@@ -18,7 +21,9 @@ use lsp_types::{
 use seqasub::tree::{CostModel, Dimension, TaskKind, TaskTree};
 use seqasub_lang::outline::{Symbol, SymbolKind, symbols};
 use std::collections::HashMap;
+use std::io::{BufRead, Write};
 use std::process::ExitCode;
+use wire::Incoming;
 
 /// The most bytes of a document the server reads (the limit of a `.hier` file).
 const MAX_DOCUMENT: usize = 8 << 20;
@@ -31,17 +36,11 @@ struct Document {
 }
 
 pub fn lsp() -> ExitCode {
-    let (connection, threads) = Connection::stdio();
-    let result = serve(&connection);
-    drop(connection);
-    let joined = threads.join();
-    match (result, joined) {
-        (Ok(()), Ok(())) => ExitCode::SUCCESS,
-        (Err(e), _) => {
-            eprintln!("error: seqasub lsp: {e}");
-            ExitCode::from(1)
-        }
-        (_, Err(e)) => {
+    let stdin = std::io::stdin();
+    let stdout = std::io::stdout();
+    match serve(&mut stdin.lock(), &mut stdout.lock()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
             eprintln!("error: seqasub lsp: {e}");
             ExitCode::from(1)
         }
@@ -62,25 +61,95 @@ fn capabilities() -> ServerCapabilities {
     }
 }
 
-fn serve(connection: &Connection) -> Result<(), String> {
-    let caps = serde_json::to_value(capabilities()).map_err(|e| e.to_string())?;
-    let params = connection.initialize(caps).map_err(|e| e.to_string())?;
-    // The client's settings are not needed; reading them checks that they are an initialize's.
-    let _: InitializeParams = serde_json::from_value(params).map_err(|e| format!("the initialize request: {e}"))?;
-    let mut documents: HashMap<String, Document> = HashMap::new();
-    for message in &connection.receiver {
-        match message {
-            Message::Request(request) => {
-                if connection.handle_shutdown(&request).map_err(|e| e.to_string())? {
-                    return Ok(());
+/// A refused message: an error answer when it was a request whose id could be read, else a
+/// line on stderr (which editors show in the server's log) and a message to the user.
+fn refuse(output: &mut impl Write, id: Option<RequestId>, why: String) -> Result<(), String> {
+    eprintln!("seqasub lsp: ignored {why}");
+    let message = match id {
+        Some(id) => Message::Response(Response::new_err(id, lsp_server::ErrorCode::InvalidRequest as i32, why)),
+        None => Message::Notification(Notification::new(
+            lsp_types::notification::ShowMessage::METHOD.to_string(),
+            lsp_types::ShowMessageParams {
+                typ: lsp_types::MessageType::ERROR,
+                message: format!("seqasub lsp ignored {why}"),
+            },
+        )),
+    };
+    wire::write(output, message).map_err(|e| e.to_string())
+}
+
+/// One session: the initialize handshake, then requests and notifications until `exit`. The
+/// exit is clean (`Ok`) only after a `shutdown`, as the protocol asks.
+fn serve(input: &mut impl BufRead, output: &mut impl Write) -> Result<(), String> {
+    let send = |output: &mut _, m: Message| wire::write(output, m).map_err(|e| e.to_string());
+    loop {
+        match wire::read(input).map_err(|e| e.to_string())? {
+            Incoming::End => return Err("the client closed the connection before `initialize`".into()),
+            Incoming::Refused { id, why } => refuse(output, id, why)?,
+            Incoming::Message(Message::Request(r)) if r.method == Initialize::METHOD => {
+                // The client's settings are not needed; reading them checks that they are an
+                // initialize's.
+                match serde_json::from_value::<InitializeParams>(r.params) {
+                    Ok(_) => {
+                        let result = lsp_types::InitializeResult {
+                            capabilities: capabilities(),
+                            server_info: Some(lsp_types::ServerInfo {
+                                name: "seqasub".into(),
+                                version: Some(env!("CARGO_PKG_VERSION").into()),
+                            }),
+                        };
+                        send(output, Message::Response(Response::new_ok(r.id, result)))?;
+                        break;
+                    }
+                    Err(e) => send(
+                        output,
+                        Message::Response(invalid(r.id, format!("the initialize request: {e}"))),
+                    )?,
                 }
-                let response = answer(&documents, request);
-                connection
-                    .sender
-                    .send(Message::Response(response))
-                    .map_err(|e| e.to_string())?;
             }
-            Message::Notification(n) => {
+            Incoming::Message(Message::Request(r)) => send(
+                output,
+                Message::Response(Response::new_err(
+                    r.id,
+                    lsp_server::ErrorCode::ServerNotInitialized as i32,
+                    "the server is not initialized".into(),
+                )),
+            )?,
+            Incoming::Message(Message::Notification(n)) if n.method == Exit::METHOD => {
+                return Err("`exit` before `initialize`".into());
+            }
+            Incoming::Message(_) => {}
+        }
+    }
+    let mut documents: HashMap<String, Document> = HashMap::new();
+    let mut shut_down = false;
+    loop {
+        match wire::read(input).map_err(|e| e.to_string())? {
+            Incoming::End => return Err("the client closed the connection before `exit`".into()),
+            Incoming::Refused { id, why } => refuse(output, id, why)?,
+            Incoming::Message(Message::Request(request)) => {
+                let response = if request.method == Shutdown::METHOD {
+                    shut_down = true;
+                    Response::new_ok(request.id, ())
+                } else if shut_down {
+                    Response::new_err(
+                        request.id,
+                        lsp_server::ErrorCode::InvalidRequest as i32,
+                        "the server is shutting down".into(),
+                    )
+                } else {
+                    answer(&documents, request)
+                };
+                send(output, Message::Response(response))?;
+            }
+            Incoming::Message(Message::Notification(n)) if n.method == Exit::METHOD => {
+                return if shut_down {
+                    Ok(())
+                } else {
+                    Err("`exit` before `shutdown`".into())
+                };
+            }
+            Incoming::Message(Message::Notification(n)) => {
                 if let Some(uri) = update(&mut documents, n)
                     && let Some(doc) = documents.get_mut(&uri)
                 {
@@ -92,16 +161,12 @@ fn serve(connection: &Connection) -> Result<(), String> {
                     };
                     let note =
                         Notification::new(lsp_types::notification::PublishDiagnostics::METHOD.to_string(), params);
-                    connection
-                        .sender
-                        .send(Message::Notification(note))
-                        .map_err(|e| e.to_string())?;
+                    send(output, Message::Notification(note))?;
                 }
             }
-            Message::Response(_) => {}
+            Incoming::Message(Message::Response(_)) => {}
         }
     }
-    Ok(())
 }
 
 /// Apply a document notification; the document whose diagnostics are now due, if any.
@@ -224,8 +289,17 @@ fn is_word(c: char) -> bool {
 
 /// The identifier at a byte offset, with its start.
 fn word_at(text: &str, at: usize) -> Option<(usize, &str)> {
-    let at = at.min(text.len());
-    let start = text[..at].rfind(|c: char| !is_word(c)).map_or(0, |i| i + 1);
+    let mut at = at.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
+    }
+    // The byte after the last character that is not part of a word (which may be several bytes
+    // long: `é`).
+    let start = text[..at]
+        .char_indices()
+        .rev()
+        .find(|(_, c)| !is_word(*c))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     let end = text[at..].find(|c: char| !is_word(c)).map_or(text.len(), |i| at + i);
     (start < end).then(|| (start, &text[start..end]))
 }
@@ -470,6 +544,25 @@ mod tests {
         assert_eq!(offset(text, p), text.find('c').expect("c"));
         assert_eq!(offset(text, Position::new(9, 9)), text.len());
         assert_eq!(word_at("task Detect_E {", 7), Some((5, "Detect_E")));
+        // Regression (issue 33): a word right after a multi-byte character panicked.
+        let text = "// caf\u{e9}\nz\u{1f980}x \u{e9}t\u{e9}";
+        for at in 0..=text.len() + 2 {
+            let _ = word_at(text, at);
+            let p = position(text, at);
+            let o = offset(text, p);
+            assert!(text.is_char_boundary(o) && o <= text.len(), "{at}");
+        }
+        assert_eq!(word_at(text, text.len()), None);
+        let x = text.find('x').expect("x");
+        assert_eq!(word_at(text, x), Some((x, "x")));
+        // The crab is two UTF-16 units: the column of `x` counts it twice.
+        assert_eq!(position(text, x), Position::new(1, 3));
+        assert_eq!(offset(text, Position::new(1, 3)), x);
+        assert_eq!(
+            offset(text, Position::new(1, 2)),
+            x,
+            "inside the surrogate pair: the next character"
+        );
         assert_eq!(file_path("file:///a%20b/c.hier"), Some("/a b/c.hier".into()));
     }
 }
