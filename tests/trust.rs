@@ -465,3 +465,51 @@ fn thread_and_repeat_counts_are_bounded() {
         refused(&args, 2, "between 1 and");
     }
 }
+
+/// Regression (issue 33): a bridge's `infeasible` reason, its `error` message and the excerpt of
+/// a line that is not the protocol reached the terminal raw (`tests/data/trust/hostile_bridge.sh`).
+/// They are shown cleaned, each on one line; the log keeps the reason's exact characters.
+#[test]
+fn a_bridge_cannot_write_to_the_terminal() {
+    let infeasible = "sh tests/data/trust/hostile_bridge.sh infeasible".to_string();
+    let error = "sh tests/data/trust/hostile_bridge.sh error".to_string();
+    let garbage = "sh tests/data/trust/hostile_bridge.sh garbage".to_string();
+    let log = scratch("hostile.jsonl", "");
+    for (cmd, words) in [
+        (&infeasible, "infeasible for the robot"),
+        (&error, "the bridge reported an error"),
+        (&garbage, "not JSON"),
+    ] {
+        let _ = std::fs::remove_file(&log);
+        let o = seqasub(&[
+            "run",
+            "hierarchies/hand_table.hier",
+            "--backend",
+            "process",
+            "--cmd",
+            cmd,
+            "--timeout",
+            "5",
+            "--log",
+            &log,
+        ]);
+        let shown = format!("{}{}", common::stdout(&o), stderr(&o));
+        assert!(shown.contains(words), "{cmd}: expected `{words}` in {shown}");
+        for bad in ['\u{1b}', '\u{7}', '\u{202e}', '\0'] {
+            assert!(!shown.contains(bad), "{cmd}: {bad:?} reached the terminal: {shown:?}");
+        }
+        assert!(
+            !shown.lines().any(|l| l.starts_with("localised: 1 primitive action")),
+            "{cmd}: the bridge wrote a line of its own: {shown}"
+        );
+        if cmd == &infeasible {
+            let text = std::fs::read_to_string(&log).expect("the log");
+            assert!(text.contains(r"\u001b[2J"), "the log keeps the exact reason");
+            assert!(
+                text.contains('\u{202e}') || text.contains(r"\u202e"),
+                "the log keeps the override"
+            );
+        }
+    }
+    let _ = std::fs::remove_file(&log);
+}

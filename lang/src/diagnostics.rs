@@ -1201,6 +1201,15 @@ pub fn printable(text: &str) -> String {
     text.chars().map(|c| if unprintable(c) { '?' } else { c }).collect()
 }
 
+/// Text from outside (a bridge's reason or error, a line it printed) as one line a terminal shows
+/// as it is: every unprintable character, and every line break and tab, as `?`, so that it can
+/// neither act on the terminal nor pass for a line of seqasub's own.
+pub fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| if unprintable(c) || c.is_control() { '?' } else { c })
+        .collect()
+}
+
 #[cfg(feature = "fancy")]
 /// The source with every unprintable character replaced by as many `?` as it has bytes, and a
 /// carriage return not followed by a line feed too: every byte offset, so every span, stays valid.

@@ -72,9 +72,24 @@ pub enum BackendError {
     Other(String),
 }
 
+/// Shown to a person, a backend error is one clean line: the bridge's own words in it (a reason,
+/// an error message, an excerpt of what it printed) have their control characters, escape
+/// sequences, bidirectional overrides and line breaks as `?` (`seqasub_lang::diagnostics::one_line`).
+/// The log keeps the exact strings, as JSON.
 impl std::fmt::Display for BackendError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
+        let text = self.uncleaned();
+        f.write_str(&seqasub_lang::diagnostics::one_line(&text))
+    }
+}
+
+impl BackendError {
+    /// The message with the bridge's words as they came.
+    fn uncleaned(&self) -> String {
+        use std::fmt::Write as _;
+        let mut out = String::new();
+        let f = &mut out;
+        let _ = match self {
             BackendError::Start { command, source } => write!(f, "cannot start the bridge `{command}`: {source}"),
             BackendError::Exited {
                 status,
@@ -106,7 +121,8 @@ impl std::fmt::Display for BackendError {
                 at[0], at[1], at[2]
             ),
             BackendError::Io(e) => write!(f, "{e}"),
-        }
+        };
+        out
     }
 }
 

@@ -87,12 +87,9 @@ pub struct Process {
 }
 
 /// A bridge's bytes as text a terminal shows as it is: invalid UTF-8 replaced, control characters
-/// (escape sequences) as `?`.
+/// (escape sequences) and bidirectional overrides as `?`.
 fn printable(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes)
-        .chars()
-        .map(|c| if c.is_control() && c != '\t' { '?' } else { c })
-        .collect()
+    seqasub_lang::diagnostics::one_line(&String::from_utf8_lossy(bytes))
 }
 
 fn truncate(line: &str) -> String {

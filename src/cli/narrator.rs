@@ -3,6 +3,7 @@
 use seqasub::Observer;
 use seqasub::log::{BeliefSummary, CandidateScore, ChildScore, Event};
 use seqasub::{Observation, TaskTree};
+use seqasub_lang::diagnostics::one_line;
 use std::collections::BTreeMap;
 
 /// Tells a person what is happening, one line per event.
@@ -170,8 +171,9 @@ impl Narrator {
 
     fn task_left(&self, task: &str, succeeded: bool, reason: &str, actions: usize) {
         println!(
-            "    < {task}: {} after {actions} ({reason})",
-            if succeeded { "succeeded" } else { "FAILED" }
+            "    < {task}: {} after {actions} ({})",
+            if succeeded { "succeeded" } else { "FAILED" },
+            one_line(reason)
         );
     }
 
@@ -270,7 +272,8 @@ impl Observer for Narrator {
                 reason,
                 ..
             } => println!(
-                "      - {task}[{index}] infeasible for the robot at step {step}: {reason}; trying the next best"
+                "      - {task}[{index}] infeasible for the robot at step {step}: {}; trying the next best",
+                one_line(reason)
             ),
             Event::Drawn { known, starts, .. } => println!(
                 "      drew {} candidates from {} sampler{}, aimed with {} values known at the start",
