@@ -207,3 +207,64 @@ fn fmt_writes_in_place_and_check_lists_what_would_change() {
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Regression (issue 33): on a file with semantic errors, `fmt` wrote one with a syntax error.
+/// Mutants of every file (`common::mutate`) that parse are formatted for `SEQASUB_FMT_FUZZ_SECONDS`
+/// (3 by default): the result must parse, and formatting it again must change nothing.
+#[test]
+fn formatting_never_turns_a_file_that_parses_into_one_that_does_not() {
+    let seconds: u64 = std::env::var("SEQASUB_FMT_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    let files = common::mutate::corpus();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    let (mut tried, mut formatted) = (0u64, 0u64);
+    let mut k = 1;
+    while std::time::Instant::now() < deadline {
+        let mut source = common::mutate::mutant(&files, k);
+        // Half the mutants also get troublemakers at random characters, not only between tokens.
+        let mut draws = common::mutate::Draws::new(k ^ 0x5eed);
+        if draws.below(2) == 0 {
+            for _ in 0..1 + draws.below(3) {
+                let boundaries: Vec<usize> = (0..=source.len()).filter(|&i| source.is_char_boundary(i)).collect();
+                let at = boundaries[draws.below(boundaries.len())];
+                let insert = common::mutate::INSERTS[draws.below(common::mutate::INSERTS.len())];
+                source.insert_str(at, insert);
+            }
+        }
+        let out = match seqasub::format(&source) {
+            Ok(out) => out,
+            Err(e) => {
+                // A syntax error is the file's; the layout's guard refusing a file that parses
+                // (`seqasub::internal`) is a bug of the layout.
+                let internal = e.diagnostics().iter().find(|d| d.code() == "seqasub::internal");
+                assert!(
+                    internal.is_none(),
+                    "mutant {k}: {}\n--- source\n{source}",
+                    internal.map(|d| d.message()).unwrap_or_default()
+                );
+                tried += 1;
+                k += 1;
+                continue;
+            }
+        };
+        {
+            formatted += 1;
+            match seqasub::format(&out) {
+                Ok(again) => assert_eq!(
+                    again, out,
+                    "mutant {k}: formatting twice changed it\n--- source\n{source}"
+                ),
+                Err(e) => panic!(
+                    "mutant {k}: the formatted file does not parse: {}\n--- source\n{source}\n--- formatted\n{out}",
+                    e.into_diagnostics().first().map(|d| d.message()).unwrap_or_default()
+                ),
+            }
+        }
+        tried += 1;
+        k += 1;
+    }
+    eprintln!("{tried} mutants, {formatted} formatted");
+    assert!(formatted >= 20, "only {formatted} mutants parsed");
+}

@@ -51,12 +51,44 @@ pub fn format(source: &str) -> Result<String, CompileError> {
     if !syntax.is_empty() {
         return Err(CompileError::from_diagnostics(syntax, source));
     }
-    syntax::format(source).ok_or_else(|| {
-        CompileError::from_diagnostics(
-            vec![Diagnostic::internal(
-                "the file parses, but its layout could not be read",
-            )],
-            source,
-        )
-    })
+    let internal = |why: &str| CompileError::from_diagnostics(vec![Diagnostic::internal(why)], source);
+    let out = syntax::format(source).ok_or_else(|| internal("the file parses, but its layout could not be read"))?;
+    checked_layout(source, &out).map_err(|why| internal(&why))?;
+    Ok(out)
+}
+
+/// The guard on every layout `format` returns: the new text differs from the old in spaces and
+/// line breaks only, and it parses. Should the layout ever break either, the file is refused and
+/// kept, never rewritten into one that means something else or does not parse.
+fn checked_layout(source: &str, out: &str) -> Result<(), String> {
+    let visible = |t: &str| t.chars().filter(|c| !c.is_whitespace()).collect::<String>();
+    if visible(source) != visible(out) {
+        return Err("the layout would change more than spaces and line breaks; the file was left as it is".into());
+    }
+    let ok = match syntax::parse(out) {
+        Ok((_, diagnostics)) => diagnostics.is_empty(),
+        Err(_) => false,
+    };
+    if !ok {
+        return Err("the layout would not parse; the file was left as it is".into());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::checked_layout;
+
+    #[test]
+    fn a_layout_that_changes_more_than_spaces_or_does_not_parse_is_refused() {
+        let source = "world { param z ~ normal(1 m, 1 cm) }\n";
+        assert!(checked_layout(source, "world {\n  param z ~ normal(1 m, 1 cm)\n}\n").is_ok());
+        let lost_comment = checked_layout("world { param z ~ normal(1 m, 1 cm) } // c\n", source);
+        assert!(lost_comment.is_err_and(|e| e.contains("more than spaces")));
+        // Spaces that matter: `release offset` split into two words no longer parses.
+        let probe = "probe { ball 1 cm  release offset 2 mm }\n";
+        assert!(checked_layout(probe, probe).is_ok());
+        let split = "probe { ball 1 cm  release\noffset 2 mm }\n";
+        assert!(checked_layout(probe, split).is_err_and(|e| e.contains("would not parse")));
+    }
 }

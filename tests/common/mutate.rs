@@ -6,7 +6,7 @@
 /// (accented, four-byte, a bidirectional override) and the pieces of `let` chains (with the
 /// `let_doubling` and `let_uses` files in the corpus, mutants that double a `let` again or use it
 /// once more).
-pub const INSERTS: [&str; 31] = [
+pub const INSERTS: [&str; 38] = [
     "{",
     "}",
     "(",
@@ -38,6 +38,13 @@ pub const INSERTS: [&str; 31] = [
     " + ",
     "a10",
     "z",
+    "/// doc\n",
+    "//",
+    "- -",
+    ".",
+    "1.",
+    "e5",
+    "\t",
 ];
 
 /// Draws of mutant `k`: the `i`-th is `derive_seed(k, i)`, so a mutant is a function of `k` alone.
