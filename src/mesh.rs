@@ -111,14 +111,29 @@ fn parse_stl(bytes: &[u8]) -> Result<Triangles, String> {
     Ok((vertices, triangles))
 }
 
+/// The largest coordinate a mesh file's vertex may have, in its own units: far beyond any object,
+/// small enough that scaled and squared it stays finite.
+const MAX_VERTEX: f64 = 1e9;
+
 /// A mesh must have triangles, finite vertices that its triangles index, and volume (not all in
 /// one plane).
 fn check(vertices: &[[f64; 3]], triangles: &[[u32; 3]]) -> Result<(), String> {
     if triangles.is_empty() {
         return Err("it has no triangles".into());
     }
-    if vertices.iter().flatten().any(|v| !v.is_finite() || v.abs() > 1e9) {
-        return Err("a vertex is not a finite number".into());
+    for (k, vertex) in vertices.iter().enumerate() {
+        if let Some(v) = vertex.iter().find(|v| !v.is_finite()) {
+            return Err(format!(
+                "vertex {} has a coordinate that is not a finite number ({v})",
+                k + 1
+            ));
+        }
+        if let Some(v) = vertex.iter().find(|v| v.abs() > MAX_VERTEX) {
+            return Err(format!(
+                "vertex {} has a coordinate of {v:e}, too large: at most {MAX_VERTEX:e} in the file's units",
+                k + 1
+            ));
+        }
     }
     if triangles.iter().flatten().any(|&i| i as usize >= vertices.len()) {
         return Err("a triangle refers to a vertex the file does not have".into());
@@ -185,7 +200,13 @@ mod tests {
             (
                 "a.obj",
                 b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n".as_slice(),
-                "finite",
+                "vertex 1 has a coordinate that is not a finite number",
+            ),
+            // Regression (issue 33): a vertex of 1e300 was reported as "not finite".
+            (
+                "a.obj",
+                b"v 0 0 0\nv 1 0 0\nv 0 1e300 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n".as_slice(),
+                "vertex 3 has a coordinate of 1e300, too large: at most 1e9",
             ),
             ("a.obj", b"v 0 0 0\nf 1 2 3\n".as_slice(), "OBJ"),
         ] {
