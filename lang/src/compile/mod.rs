@@ -29,8 +29,7 @@ pub const MAX_BUDGET: u64 = 100_000;
 pub const MAX_HORIZON: u64 = 16;
 /// The most children a `select pomdp` task may have (its state space is 2^children).
 pub const MAX_POMDP_CHILDREN: usize = 12;
-/// The most tasks a file may declare (the hierarchy checks recurse over the tree).
-pub const MAX_TASKS: usize = 1000;
+pub use crate::syntax::MAX_TASKS;
 /// The most samplers (`actions N { .. }` blocks) one task may have.
 pub const MAX_SAMPLERS: usize = 64;
 /// The most quantities (`estimate(..)` components, `T.contact` coordinates) one sampler may read.

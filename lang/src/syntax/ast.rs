@@ -74,6 +74,17 @@ pub struct File {
     pub unparsed: Unparsed,
 }
 
+impl File {
+    /// Add the items of a later part of the same file.
+    pub fn extend(&mut self, part: File) {
+        self.worlds.extend(part.worlds);
+        self.probes.extend(part.probes);
+        self.beliefs.extend(part.beliefs);
+        self.tasks.extend(part.tasks);
+        self.lets.extend(part.lets);
+    }
+}
+
 /// What items that did not parse declared, read from their words, so that the compiler does not
 /// report them missing or their uses unknown.
 #[derive(Clone, Debug, Default, PartialEq)]

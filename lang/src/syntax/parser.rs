@@ -18,6 +18,9 @@ pub const MAX_NESTING: usize = 64;
 /// The most operators one expression may have (the AST of an expression is walked recursively).
 pub const MAX_OPERATORS: usize = 256;
 
+/// The most tasks a file may declare (the hierarchy checks recurse over the tree).
+pub const MAX_TASKS: usize = 1000;
+
 /// Parse a whole file. `Err` holds a problem that stops everything (nesting or an expression over
 /// the limits); otherwise the file holds every item that parsed, and the diagnostics one syntax
 /// error for each item that did not (`File::unparsed` says what those declared).
@@ -29,6 +32,44 @@ pub fn parse(source: &str) -> Result<(File, Vec<Diagnostic>), Vec<Diagnostic>> {
         return Err(vec![Diagnostic::new(Problem::TooLong { limit: MAX_OPERATORS }, span)]);
     }
     pest::set_error_detail(true);
+    // Item by item first: pest's tree takes about 70 bytes a byte of text, so a file parsed whole
+    // would take 600 MB at the 8 MiB limit; one item at a time takes what its largest item does.
+    // The items of a file that parses are each a file that parses, and together they are the
+    // file (`recover::items` cuts it at the words that begin items, where no token spans the cut).
+    let parts = super::recover::items(source);
+    let tasks = parts
+        .iter()
+        .filter(|&&(start, end)| matches!(super::recover::first_word(&source[start..end]), "task" | "root"))
+        .count();
+    let mut file = File::default();
+    let mut all_parsed = true;
+    for &(start, end) in &parts {
+        match parse_part(source, &source[start..end], start) {
+            Ok(part) => {
+                file.extend(part);
+                // Over the limit of tasks, the rest is not built: its tree would take about
+                // 50 bytes a byte of text only to be refused.
+                if tasks > MAX_TASKS && file.tasks.len() > MAX_TASKS {
+                    let problem = Problem::OverLimit {
+                        what: "the number of tasks",
+                        value: tasks as f64,
+                        limit: MAX_TASKS as u64,
+                    };
+                    return Err(vec![Diagnostic::new(problem, file.tasks[MAX_TASKS].name.span)]);
+                }
+            }
+            Err(Fatal(d)) => return Err(vec![*d]),
+            Err(Syntax(_)) => {
+                all_parsed = false;
+                break;
+            }
+        }
+    }
+    if all_parsed && (!parts.is_empty() || HierParser::parse(Rule::file, source).is_ok()) {
+        return Ok((file, Vec::new()));
+    }
+    // An item that does not parse alone: the file is parsed whole, in case the cut was wrong
+    // (an item's word at the start of a line inside a block), and item by item for its errors.
     match parse_part(source, source, 0) {
         Ok(file) => Ok((file, Vec::new())),
         Err(Fatal(d)) => Err(vec![*d]),
@@ -59,13 +100,7 @@ fn parse_items(source: &str, whole: Diagnostic) -> (File, Vec<Diagnostic>) {
             continue;
         }
         match parse_part(source, text, start) {
-            Ok(part) => {
-                file.worlds.extend(part.worlds);
-                file.probes.extend(part.probes);
-                file.beliefs.extend(part.beliefs);
-                file.tasks.extend(part.tasks);
-                file.lets.extend(part.lets);
-            }
+            Ok(part) => file.extend(part),
             Err(Fatal(d)) | Err(Syntax(d)) => {
                 diagnostics.push(*d);
                 super::recover::note_unparsed(text, &mut file.unparsed);

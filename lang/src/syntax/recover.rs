@@ -106,6 +106,22 @@ pub fn items(source: &str) -> Vec<(usize, usize)> {
     out
 }
 
+/// The first word of an item's text, after its whitespace and comments (`""` when it has none).
+pub fn first_word(text: &str) -> &str {
+    let mut rest = text;
+    loop {
+        rest = rest.trim_start();
+        if rest.starts_with("//") {
+            rest = rest.find('\n').map_or("", |i| &rest[i..]);
+            continue;
+        }
+        let end = rest
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .unwrap_or(rest.len());
+        return &rest[..end];
+    }
+}
+
 /// Record what an item that did not parse declares, read from its words: the names after
 /// `param` and `let`, the tasks after `task`. A misspelt keyword
 /// (`wrld { param z ... }`) still declares its parameters this way.
