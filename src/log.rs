@@ -358,6 +358,29 @@ pub struct Recording {
     pub events: Vec<Event>,
 }
 
+/// Whether a line holds exactly what the log writer makes of its event: the same fields with the
+/// same values, an extra field or a number written another way (`1` for `1.0`, `0.50` read
+/// back as `0.5` is the same) refused; key order and spaces inside the line aside. serde_json
+/// writes the shortest text that reads back to each number and reads numbers exactly
+/// (`float_roundtrip`), so a line seqasub wrote always is.
+fn canonical(line: &str, event: &Event) -> Result<(), String> {
+    let written = serde_json::to_value(event).map_err(|e| e.to_string())?;
+    let read: serde_json::Value = serde_json::from_str(line).map_err(|e| e.to_string())?;
+    if written == read {
+        return Ok(());
+    }
+    let (serde_json::Value::Object(w), serde_json::Value::Object(r)) = (&written, &read) else {
+        return Err("it is not an object".into());
+    };
+    if let Some(extra) = r.keys().find(|k| !w.contains_key(*k)) {
+        return Err(format!("a field seqasub does not write, `{extra}`"));
+    }
+    match w.iter().find(|(k, v)| r.get(*k) != Some(*v)) {
+        Some((k, _)) => Err(format!("the field `{k}` written another way")),
+        None => Err("a field written another way".into()),
+    }
+}
+
 impl Recording {
     /// Parse a log; a line that is not an event is an error naming the line, except an unfinished
     /// last line (no line break after it: the writer was killed mid-line), which is left out.
@@ -368,15 +391,34 @@ impl Recording {
             _ => text,
         };
         let mut events = Vec::new();
-        for (i, line) in complete.lines().enumerate() {
+        let lines = complete.strip_suffix('\n').unwrap_or(complete);
+        for (i, line) in lines.split('\n').enumerate() {
+            if complete.is_empty() {
+                break;
+            }
             if line.trim().is_empty() {
-                continue;
+                return Err(format!(
+                    "line {} of the log is blank: a log holds one event a line, as seqasub writes it",
+                    i + 1
+                ));
+            }
+            if line.ends_with('\r') {
+                return Err(format!(
+                    "line {} of the log ends in CR LF: seqasub ends its lines with LF alone (was the log converted?)",
+                    i + 1
+                ));
             }
             if events.is_empty() {
                 check_version(line)?;
             }
             let event: Event =
                 serde_json::from_str(line).map_err(|e| format!("line {} of the log is not a run event: {e}", i + 1))?;
+            canonical(line, &event).map_err(|why| {
+                format!(
+                    "line {} of the log is not as seqasub writes its event ({why}): it was edited",
+                    i + 1
+                )
+            })?;
             events.push(event);
         }
         match events.first() {

@@ -336,7 +336,10 @@ fn tampered_logs_are_refused_without_a_panic() {
             "cycle",
             tampered_log(
                 "cycle",
-                without_source(|h| h["tree"]["tasks"][0]["kind"]["Higher"]["children"] = serde_json::json!([1, 0])),
+                without_source(|h| {
+                    h["tree"]["tasks"][0]["kind"]["Higher"]["children"] =
+                        serde_json::json!([[1, "Detect_Z"], [0, "Root"]])
+                }),
             ),
             1,
             "not a task below the root",
@@ -561,4 +564,60 @@ fn refusing_a_file_of_many_tasks_takes_little_memory() {
         peak_kb < limit_kb,
         "peak {peak_kb} KB, over ten times the file ({limit_kb} KB)"
     );
+}
+
+/// Regression (issue 33): a last-digit edit of a logged distance, a blank line, CR LF line ends
+/// and an extra field all passed `replay`. Each is refused now, at its line (docs/protocol.md,
+/// "What `replay` guarantees").
+#[test]
+fn a_log_edited_in_any_way_replay_can_see_is_refused() {
+    let log = scratch("edited_base.jsonl", "");
+    let _ = std::fs::remove_file(&log);
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--log", &log, "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&log).expect("the log");
+    let o = seqasub(&["replay", &log]);
+    assert!(
+        o.status.success() && common::stdout(&o).contains("identical"),
+        "{}",
+        stderr(&o)
+    );
+    let lines: Vec<&str> = text.lines().collect();
+    let action = lines
+        .iter()
+        .position(|l| l.contains("\"distance\":"))
+        .expect("an action");
+    let at = lines[action].find("\"distance\":").expect("distance") + "\"distance\":".len();
+    let digits = lines[action][at..]
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .expect("the number's end");
+    let last = at + digits - 1;
+    let mut edited_digit = lines[action].to_string();
+    let d = edited_digit.as_bytes()[last];
+    let digit = (b'0' + (d - b'0' + 1) % 10) as char;
+    edited_digit.replace_range(last..=last, &digit.to_string());
+    let with = |k: usize, line: String| {
+        let mut all: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        all[k] = line;
+        all.join("\n") + "\n"
+    };
+    let extra = lines[action].strip_suffix('}').expect("an object").to_string() + ",\"extra\":1}";
+    for (name, edited, words) in [
+        ("digit", with(action, edited_digit.clone()), "diverged at event"),
+        ("blank", with(action, format!("\n{}", lines[action])), "is blank"),
+        ("crlf", text.replace('\n', "\r\n"), "ends in CR LF"),
+        ("extra", with(action, extra), "a field seqasub does not write, `extra`"),
+    ] {
+        assert_ne!(edited, text, "{name}");
+        let path = scratch(&format!("edited_{name}.jsonl"), &edited);
+        let o = seqasub(&["replay", &path]);
+        let _ = std::fs::remove_file(&path);
+        assert_ne!(o.status.code(), Some(0), "{name}: {}", common::stdout(&o));
+        assert!(
+            stderr(&o).contains(words),
+            "{name}: expected `{words}` in {}",
+            stderr(&o)
+        );
+    }
+    let _ = std::fs::remove_file(&log);
 }
