@@ -518,52 +518,72 @@ fn a_bridge_cannot_write_to_the_terminal() {
 }
 
 /// Regression (issue 33): refusing an 8 MiB file of 70 000 tasks took about 600 MB (pest's tree
-/// of the whole file, then the AST of every task). The file is parsed item by item and the parser
-/// stops at the task over the limit: the peak stays within ten times the file's size. The peak is
-/// read from `/proc` while the process runs (Linux; elsewhere only the refusal is checked).
+/// of the whole file, then the AST of every task), and a world of 128 000 boxes as much. The file
+/// is parsed item by item, the parser stops at the task over the limit, and a world's parameters
+/// and shapes are counted before it is parsed: the peak stays within ten times the file's size.
+/// The peak is read from `/proc` while the process runs (Linux; elsewhere only the refusal is
+/// checked).
 #[test]
-fn refusing_a_file_of_many_tasks_takes_little_memory() {
+fn refusing_a_file_far_over_the_limits_takes_little_memory() {
     let head = std::fs::read_to_string("tests/data/trust/many_tasks.hier").expect("read");
     let last = head.lines().last().expect("a task line").to_string();
-    let mut text = head.clone();
+    let mut tasks = head.clone();
     let mut k = 1;
-    while text.len() + last.len() + 8 < 8 << 20 {
-        text.push_str(&last.replacen("T0", &format!("T{k}"), 1));
-        text.push('\n');
+    while tasks.len() + last.len() + 8 < 8 << 20 {
+        tasks.push_str(&last.replacen("T0", &format!("T{k}"), 1));
+        tasks.push('\n');
         k += 1;
     }
-    let path = scratch("many_tasks.hier", &text);
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_seqasub"))
-        .args(["check", &path])
-        .env("NO_COLOR", "1")
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("start seqasub");
-    let status_file = format!("/proc/{}/status", child.id());
-    let mut peak_kb = 0u64;
-    while child.try_wait().expect("wait").is_none() {
-        if let Ok(status) = std::fs::read_to_string(&status_file)
-            && let Some(kb) = status
-                .lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|v| v.parse::<u64>().ok())
-        {
-            peak_kb = peak_kb.max(kb);
+    let (mut params, mut shapes) = (String::new(), String::new());
+    for i in 0.. {
+        if shapes.len() + 2000 > 8 << 20 {
+            break;
         }
-        std::thread::sleep(Duration::from_millis(2));
+        shapes.push_str(&format!(
+            "  box b{i} {{ center [{i} m, 0, z]  size [1 cm, 1 cm, 1 cm] }}\n"
+        ));
+        if params.len() + 2000 < 8 << 20 {
+            params.push_str(&format!("  param p{i} ~ normal(0 m, 1 cm)\n"));
+        }
     }
-    let out = child.wait_with_output().expect("exit");
-    let _ = std::fs::remove_file(&path);
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("the number of tasks") && err.contains("1000"), "{err}");
-    let limit_kb = 10 * text.len() as u64 / 1024;
-    assert!(
-        peak_kb < limit_kb,
-        "peak {peak_kb} KB, over ten times the file ({limit_kb} KB)"
-    );
+    for (name, text, words) in [
+        ("tasks", tasks, "the number of tasks"),
+        ("shapes", file_with(&shapes, ""), "the number of shapes"),
+        ("params", file_with(&params, ""), "the number of parameters"),
+    ] {
+        let path = scratch(&format!("many_{name}.hier"), &text);
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_seqasub"))
+            .args(["check", &path])
+            .env("NO_COLOR", "1")
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("start seqasub");
+        let status_file = format!("/proc/{}/status", child.id());
+        let mut peak_kb = 0u64;
+        while child.try_wait().expect("wait").is_none() {
+            if let Ok(status) = std::fs::read_to_string(&status_file)
+                && let Some(kb) = status
+                    .lines()
+                    .find(|l| l.starts_with("VmHWM:"))
+                    .and_then(|l| l.split_whitespace().nth(1))
+                    .and_then(|v| v.parse::<u64>().ok())
+            {
+                peak_kb = peak_kb.max(kb);
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        let out = child.wait_with_output().expect("exit");
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(out.status.code(), Some(1), "{name}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(words), "{name}: {err}");
+        let limit_kb = 10 * text.len() as u64 / 1024;
+        assert!(
+            peak_kb < limit_kb,
+            "{name}: peak {peak_kb} KB, over ten times the file ({limit_kb} KB)"
+        );
+    }
 }
 
 /// Regression (issue 33): a last-digit edit of a logged distance, a blank line, CR LF line ends

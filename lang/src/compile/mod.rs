@@ -29,7 +29,7 @@ pub const MAX_BUDGET: u64 = 100_000;
 pub const MAX_HORIZON: u64 = 16;
 /// The most children a `select pomdp` task may have (its state space is 2^children).
 pub const MAX_POMDP_CHILDREN: usize = 12;
-pub use crate::syntax::MAX_TASKS;
+pub use crate::syntax::{MAX_PARAMETERS, MAX_SHAPES, MAX_TASKS};
 /// The most samplers (`actions N { .. }` blocks) one task may have.
 pub const MAX_SAMPLERS: usize = 64;
 /// The most quantities (`estimate(..)` components, `T.contact` coordinates) one sampler may read.
@@ -38,11 +38,6 @@ pub const MAX_KNOWN: usize = 256;
 /// use writes the `let`'s expression out, so this bounds what a file's `let`s can make the
 /// compiled tree (and a run's log) weigh, whatever the file's own size.
 pub const MAX_INLINED: usize = 1 << 18;
-/// The most world parameters a file may declare (every particle holds one value of each, and the
-/// belief's covariance is their square).
-pub const MAX_PARAMETERS: usize = 64;
-/// The most shapes a world may have (every particle holds its own copy of each).
-pub const MAX_SHAPES: usize = 256;
 /// The most points a convex hull may list.
 pub const MAX_HULL_POINTS: usize = 1000;
 /// The most memory the belief of a run may need, by [`TaskTree::belief_bytes`]: 4 GiB.

@@ -7,4 +7,4 @@ mod parser;
 mod recover;
 
 pub use format::format;
-pub use parser::{MAX_NESTING, MAX_OPERATORS, MAX_TASKS, parse};
+pub use parser::{MAX_NESTING, MAX_OPERATORS, MAX_PARAMETERS, MAX_SHAPES, MAX_TASKS, parse};

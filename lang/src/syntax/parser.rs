@@ -20,6 +20,11 @@ pub const MAX_OPERATORS: usize = 256;
 
 /// The most tasks a file may declare (the hierarchy checks recurse over the tree).
 pub const MAX_TASKS: usize = 1000;
+/// The most world parameters a file may declare (every particle holds one value of each, and the
+/// belief's covariance is their square).
+pub const MAX_PARAMETERS: usize = 64;
+/// The most shapes a world may have (every particle holds its own copy of each).
+pub const MAX_SHAPES: usize = 256;
 
 /// Parse a whole file. `Err` holds a problem that stops everything (nesting or an expression over
 /// the limits); otherwise the file holds every item that parsed, and the diagnostics one syntax
@@ -41,6 +46,27 @@ pub fn parse(source: &str) -> Result<(File, Vec<Diagnostic>), Vec<Diagnostic>> {
         .iter()
         .filter(|&&(start, end)| matches!(super::recover::first_word(&source[start..end]), "task" | "root"))
         .count();
+    for &(start, end) in &parts {
+        let text = &source[start..end];
+        if super::recover::first_word(text) != "world" {
+            continue;
+        }
+        let (params, shapes) = super::recover::world_declarations(text);
+        for (found, limit, what) in [
+            (&params, MAX_PARAMETERS, "the number of parameters"),
+            (&shapes, MAX_SHAPES, "the number of shapes"),
+        ] {
+            if found.len() > limit {
+                let (a, b) = found[limit];
+                let problem = Problem::OverLimit {
+                    what,
+                    value: found.len() as f64,
+                    limit: limit as u64,
+                };
+                return Err(vec![Diagnostic::new(problem, Span::new(start + a, start + b))]);
+            }
+        }
+    }
     let mut file = File::default();
     let mut all_parsed = true;
     for &(start, end) in &parts {

@@ -106,6 +106,72 @@ pub fn items(source: &str) -> Vec<(usize, usize)> {
     out
 }
 
+/// A byte range, start and end.
+pub type Range = (usize, usize);
+
+/// The parameters and the shapes a `world` item's text declares, each as the byte range of its
+/// first word, read from the words at the world's own brace level: `param NAME ~`, `floor at`,
+/// and a solid's kind followed by `NAME {`. Read without parsing, so that a world of a hundred
+/// thousand boxes is refused over the limits before pest builds its tree.
+pub fn world_declarations(text: &str) -> (Vec<Range>, Vec<Range>) {
+    let bytes = text.as_bytes();
+    let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    // The tokens at depth 1: words with their range, and the punctuation `{` and `~`.
+    let mut tokens: Vec<Range> = Vec::new();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        if b == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            while i < bytes.len() && bytes[i] != b'\n' {
+                i += 1;
+            }
+            continue;
+        }
+        if b == b'"' {
+            i += 1;
+            while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
+                i += 1;
+            }
+            i += 1;
+            continue;
+        }
+        if word(b) {
+            let start = i;
+            while i < bytes.len() && word(bytes[i]) {
+                i += 1;
+            }
+            if depth == 1 {
+                tokens.push((start, i));
+            }
+            continue;
+        }
+        match b {
+            b'{' => {
+                if depth == 1 {
+                    tokens.push((i, i + 1));
+                }
+                depth += 1;
+            }
+            b'}' => depth = depth.saturating_sub(1),
+            b'~' if depth == 1 => tokens.push((i, i + 1)),
+            _ => {}
+        }
+        i += 1;
+    }
+    let at = |k: usize| tokens.get(k).map_or("", |&(a, b)| &text[a..b]);
+    let (mut params, mut shapes) = (Vec::new(), Vec::new());
+    for k in 0..tokens.len() {
+        match at(k) {
+            "param" if at(k + 2) == "~" => params.push(tokens[k]),
+            "floor" if at(k + 1) == "at" => shapes.push(tokens[k]),
+            w if crate::words::solid(w).is_some() && at(k + 2) == "{" => shapes.push(tokens[k]),
+            _ => {}
+        }
+    }
+    (params, shapes)
+}
+
 /// The first word of an item's text, after its whitespace and comments (`""` when it has none).
 pub fn first_word(text: &str) -> &str {
     let mut rest = text;
