@@ -51,6 +51,10 @@ pub(crate) enum Problem {
     TooLong {
         limit: usize,
     },
+    /// A doc comment (`///`) in front of a section, which takes none.
+    DocBeforeSection {
+        section: String,
+    },
     /// An expression, or a `let`, that is too large once the `let`s it uses are written out.
     WrittenOut {
         what: String,
@@ -492,7 +496,7 @@ impl Problem {
     /// The stable code of this problem: one arm per variant, so a new problem needs a code.
     pub(crate) fn code(&self) -> Code {
         match self {
-            Problem::Syntax { .. } => Code::Syntax,
+            Problem::Syntax { .. } | Problem::DocBeforeSection { .. } => Code::Syntax,
             Problem::TooDeep { .. } => Code::TooDeep,
             Problem::TooLong { .. } | Problem::WrittenOut { .. } | Problem::TooManyUses { .. } => Code::TooLong,
             Problem::UnknownParameter { .. } => Code::UnknownParameter,
@@ -585,6 +589,11 @@ impl Problem {
                 format!("{what} would be more than {limit} tokens once the `let`s are written out"),
                 "too large once written out".into(),
                 Some("a `let` is copied wherever it is used: use each one fewer times, or write the expression more simply".into()),
+            ),
+            Problem::DocBeforeSection { section } => d(
+                format!("a doc comment cannot stand before `{section}`"),
+                "this `///`".into(),
+                Some("doc comments document parameters, shapes, tasks and `let`s; write `//` for a plain comment".into()),
             ),
             Problem::TooManyUses { name, limit } => d(
                 format!("writing `{name}` out here takes the file's `let`s over {limit} tokens in all"),

@@ -469,6 +469,21 @@ fn syntax_diagnostic(source: &str, error: &pest::error::Error<Rule>, base: usize
         !(named_by_rule || stray_operator)
     });
     expected.sort();
+    // `/// ...` in front of a section: only parameters, shapes, tasks and `let`s take docs.
+    let word_here = token_at(source, offset);
+    if matches!(word_here, "world" | "probe" | "belief")
+        && let Some(line) = source[..offset].trim_end().rsplit('\n').next()
+        && line.trim_start().starts_with("///")
+    {
+        let line_start = source[..offset].trim_end().len() - line.len();
+        let doc = line_start + (line.len() - line.trim_start().len());
+        return Diagnostic::new(
+            Problem::DocBeforeSection {
+                section: word_here.to_string(),
+            },
+            Span::new(doc, doc + 3),
+        );
+    }
     let found = found_words(source, offset);
     let end = source[offset..]
         .char_indices()
