@@ -34,15 +34,19 @@ def load(path: str) -> Tree:
 def run(
     tree: Tree,
     *,
-    backend: Union[str, Backend] = "sim",
-    seed: int = 0,
+    backend: Union[str, Backend, None] = None,
+    seed: Optional[int] = None,
     truth: Optional[dict[str, float]] = None,
     particles: Optional[int] = None,
     policy: str = "hierarchical",
     log: Optional[str] = None,
     on_event: Optional[Callable[[dict[str, Any]], None]] = None,
 ) -> dict[str, Any]:
-    """Run the tree: the dict `seqasub run --format json` prints for the same inputs."""
+    """Run the tree: the dict `seqasub run --format json` prints for the same inputs.
+
+    `backend` is the built-in simulator when None or "sim", else an object with execute() and
+    reach(); `seed` is the file's `belief { seed }` when None (0 if the file has none), as on
+    the command line."""
 
 def replay(log_path: str) -> dict[str, Any]:
     """Run a log again against its own observations, with the checks of `seqasub replay`;

@@ -327,13 +327,13 @@ impl Observer for PyObserver {
 
 /// Run a tree: the dict `seqasub run --format json` prints for the same inputs.
 #[pyfunction]
-#[pyo3(signature = (tree, *, backend = None, seed = 0, truth = None, particles = None, policy = "hierarchical", log = None, on_event = None))]
+#[pyo3(signature = (tree, *, backend = None, seed = None, truth = None, particles = None, policy = "hierarchical", log = None, on_event = None))]
 #[allow(clippy::too_many_arguments)]
 fn run<'py>(
     py: Python<'py>,
     tree: &Tree,
     backend: Option<Bound<'py, PyAny>>,
-    seed: u64,
+    seed: Option<u64>,
     truth: Option<HashMap<String, f64>>,
     particles: Option<usize>,
     policy: &str,
@@ -341,6 +341,8 @@ fn run<'py>(
     on_event: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let t = &tree.tree;
+    // As on the command line: the file's `belief { seed }` where no seed is given, else 0.
+    let seed = seed.or(t.belief.seed).unwrap_or(0);
     let policy = Policy::parse(policy).map_err(PyValueError::new_err)?;
     let backend_object = match backend {
         None => None,

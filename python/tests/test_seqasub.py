@@ -57,6 +57,8 @@ def test_a_sim_run_is_the_command_lines_json():
         ours = seqasub.run(tree, seed=seed)
         theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", str(seed), "--format", "json"))
         assert canonical(ours) == canonical(theirs)
+    # No seed: the file's, as on the command line.
+    assert canonical(seqasub.run(tree)) == canonical(json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--format", "json")))
     ours = seqasub.run(tree, seed=2, truth={"x": 0.05}, particles=400, policy="flat")
     theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", "2", "--truth", "x=0.05",
                             "--particles", "400", "--policy", "flat", "--format", "json"))
