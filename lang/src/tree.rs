@@ -68,6 +68,32 @@ impl<'de> Deserialize<'de> for TaskTree {
 }
 
 impl TaskTree {
+    /// A value for parameter `index` as a person writes it (`--truth z=70cm`, Python's
+    /// `truth={"z": "70 cm"}`): a number in SI units, or with a unit of the parameter's dimension
+    /// (`m`, `cm`, `mm`, `deg`, `rad`), within the workspace bound. `Err` says what is wrong,
+    /// to follow "value `TEXT` for `NAME`".
+    pub fn parse_value(&self, index: usize, text: &str) -> Result<f64, String> {
+        let words = |d: Dimension| match d {
+            Dimension::Length => "a length (m, cm, mm)",
+            Dimension::Angle => "an angle (deg, rad)",
+            Dimension::Dimensionless => "a plain number",
+        };
+        let (value, unit) = parse_dimensioned(text).ok_or("is not a number (SI, or with m, cm, mm, deg, rad)")?;
+        let dimension = self.params.get(index).map_or(Dimension::Dimensionless, |p| p.dimension);
+        let name = self.params.get(index).map_or("", |p| p.name.as_str());
+        if let Some(unit) = unit
+            && unit != dimension
+        {
+            return Err(format!("is {}, but `{name}` is {}", words(unit), words(dimension)));
+        }
+        if value.abs() > MAX_COORDINATE {
+            return Err(format!(
+                "is beyond the workspace bound of {} (SI units)",
+                MAX_COORDINATE
+            ));
+        }
+        Ok(value)
+    }
     /// The parameter and task names, for writing and checking the indices beside them.
     fn names(&self) -> crate::names::Names {
         crate::names::Names {
@@ -188,6 +214,12 @@ impl Expr {
         }
     }
 }
+
+/// The largest magnitude of a quantity with a unit (SI: m, rad, s, m/s) and of a prior's mean and
+/// standard deviation: a workspace bound of a thousand kilometres, far beyond any robot, which
+/// keeps every square, sum and distance the engine computes finite. Backends' positions are held
+/// to it too.
+pub const MAX_COORDINATE: f64 = 1e6;
 
 /// The most tokens an expression read from a file may have: far above what the language's
 /// limits let the compiler produce (256 operators), and small enough that evaluating and dropping
@@ -1153,6 +1185,53 @@ pub fn spans_volume(points: &[[f64; 3]]) -> bool {
         .map(|p| (dot(normal, sub(*p, o)) / area).abs())
         .fold(0.0, f64::max);
     height > 1e-9 * extent
+}
+
+/// The length of the number at the start of `text`: digits and a point, then an exponent (`e`, an
+/// optional sign, digits) only if digits follow it, so that `7e-1` is a number and `7 m` is not an
+/// exponent (regression: `--truth z=7e-1` read the `e` as a unit).
+fn number_length(text: &str) -> usize {
+    let bytes = text.as_bytes();
+    let mut i = usize::from(matches!(bytes.first(), Some(b'+' | b'-')));
+    while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+        i += 1;
+    }
+    if i < bytes.len() && matches!(bytes[i], b'e' | b'E') {
+        let mut j = i + 1;
+        if j < bytes.len() && matches!(bytes[j], b'+' | b'-') {
+            j += 1;
+        }
+        if j < bytes.len() && bytes[j].is_ascii_digit() {
+            while j < bytes.len() && bytes[j].is_ascii_digit() {
+                j += 1;
+            }
+            i = j;
+        }
+    }
+    i
+}
+
+/// A length or an angle as a person writes it (SI, or with `m`, `cm`, `mm`, `deg`, `rad`), in SI
+/// units, with the dimension its unit says (`None` for a bare number).
+pub fn parse_dimensioned(text: &str) -> Option<(f64, Option<Dimension>)> {
+    use crate::words::UnitDimension;
+    let text = text.trim();
+    let (number, unit) = text.split_at(number_length(text));
+    let value: f64 = number.trim().parse().ok()?;
+    let (factor, dimension) = match unit.trim() {
+        "" => (1.0, None),
+        word => {
+            let unit = crate::words::unit_named(word)?;
+            let dimension = match unit.dimension {
+                UnitDimension::Length => Dimension::Length,
+                UnitDimension::Angle => Dimension::Angle,
+                _ => return None,
+            };
+            (unit.factor, Some(dimension))
+        }
+    };
+    let v = value * factor;
+    v.is_finite().then_some((v, dimension))
 }
 
 #[cfg(test)]

@@ -36,7 +36,7 @@ def run(
     *,
     backend: Union[str, Backend, None] = None,
     seed: Optional[int] = None,
-    truth: Optional[dict[str, float]] = None,
+    truth: Optional[dict[str, Union[float, str]]] = None,
     particles: Optional[int] = None,
     policy: str = "hierarchical",
     log: Optional[str] = None,
@@ -46,7 +46,8 @@ def run(
 
     `backend` is the built-in simulator when None or "sim", else an object with execute() and
     reach(); `seed` is the file's `belief { seed }` when None (0 if the file has none), as on
-    the command line."""
+    the command line. `truth` gives parameters in SI units or as texts with a unit ("70 cm"),
+    as `--truth` does."""
 
 def replay(log_path: str) -> dict[str, Any]:
     """Run a log again against its own observations, with the checks of `seqasub replay`;

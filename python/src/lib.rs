@@ -334,7 +334,7 @@ fn run<'py>(
     tree: &Tree,
     backend: Option<Bound<'py, PyAny>>,
     seed: Option<u64>,
-    truth: Option<HashMap<String, f64>>,
+    truth: Option<HashMap<String, Bound<'py, PyAny>>>,
     particles: Option<usize>,
     policy: &str,
     log: Option<PathBuf>,
@@ -366,7 +366,24 @@ fn run<'py>(
                     "truth: the tree has no parameter `{name}`"
                 )));
             };
-            values[i] = *v;
+            // A number in SI units, or a text with a unit as `--truth` takes it ("70 cm").
+            values[i] = match (v.extract::<f64>(), v.extract::<String>()) {
+                (Ok(x), _) if x.is_finite() && x.abs() <= seqasub_lang::MAX_COORDINATE => x,
+                (Ok(x), _) => {
+                    return Err(PyValueError::new_err(format!(
+                        "truth: value {x} for `{name}` is not a finite number within the workspace bound of {} (SI units)",
+                        seqasub_lang::MAX_COORDINATE
+                    )));
+                }
+                (_, Ok(text)) => t.parse_value(i, &text).map_err(|why| {
+                    PyValueError::new_err(format!("truth: value `{}` for `{name}` {why}", text.trim()))
+                })?,
+                _ => {
+                    return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                        "truth: the value for `{name}` must be a number (SI units) or a text with a unit, such as \"70 cm\""
+                    )));
+                }
+            };
         }
     }
     let known_truth = backend_object.is_none() || truth.is_some();

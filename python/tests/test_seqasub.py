@@ -59,6 +59,12 @@ def test_a_sim_run_is_the_command_lines_json():
         assert canonical(ours) == canonical(theirs)
     # No seed: the file's, as on the command line.
     assert canonical(seqasub.run(tree)) == canonical(json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--format", "json")))
+    # A truth with a unit, as --truth takes it; a wrong unit is a ValueError, a wrong type a TypeError.
+    assert canonical(seqasub.run(tree, seed=2, truth={"x": "5 cm"})) == canonical(seqasub.run(tree, seed=2, truth={"x": 0.05}))
+    with pytest.raises(ValueError, match="is an angle"):
+        seqasub.run(tree, truth={"x": "5 deg"})
+    with pytest.raises(TypeError, match="must be a number"):
+        seqasub.run(tree, truth={"x": [1]})
     ours = seqasub.run(tree, seed=2, truth={"x": 0.05}, particles=400, policy="flat")
     theirs = json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", "2", "--truth", "x=0.05",
                             "--particles", "400", "--policy", "flat", "--format", "json"))

@@ -139,34 +139,10 @@ fn param_named(tree: &TaskTree, name: &str, flag: &str) -> Result<usize, String>
 /// A value given on the command line for parameter `index`: SI, or with a unit of its dimension,
 /// within the workspace bound.
 fn quantity(tree: &TaskTree, index: usize, text: &str, flag: &str) -> Result<f64, String> {
-    use seqasub::tree::Dimension;
     let name = tree.params[index].name.as_str();
     let text = text.trim();
-    let (value, unit) = source::parse_dimensioned(text).ok_or_else(|| {
-        format!("error: `{flag}` value `{text}` for `{name}` is not a number (SI, or with m, cm, mm, deg, rad)")
-    })?;
-    let words = |d: Dimension| match d {
-        Dimension::Length => "a length (m, cm, mm)",
-        Dimension::Angle => "an angle (deg, rad)",
-        Dimension::Dimensionless => "a plain number",
-    };
-    let dimension = tree.params[index].dimension;
-    if let Some(unit) = unit
-        && unit != dimension
-    {
-        return Err(format!(
-            "error: `{flag}` value `{text}` for `{name}` is {}, but `{name}` is {}",
-            words(unit),
-            words(dimension)
-        ));
-    }
-    if value.abs() > seqasub_lang::MAX_COORDINATE {
-        return Err(format!(
-            "error: `{flag}` value `{text}` for `{name}` is beyond the workspace bound of {} (SI units)",
-            seqasub_lang::MAX_COORDINATE
-        ));
-    }
-    Ok(value)
+    tree.parse_value(index, text)
+        .map_err(|why| format!("error: `{flag}` value `{text}` for `{name}` {why}"))
 }
 
 /// The overrides `--priors-from` and `--set` ask for, checked against the tree, with a note per

@@ -69,54 +69,7 @@ pub fn check_particles(particles: usize) -> Result<usize, String> {
     Ok(particles)
 }
 
-/// The length of the number at the start of `text`: digits and a point, then an exponent (`e`, an
-/// optional sign, digits) only if digits follow it, so that `7e-1` is a number and `7 m` is not an
-/// exponent (regression: `--truth z=7e-1` read the `e` as a unit).
-fn number_length(text: &str) -> usize {
-    let bytes = text.as_bytes();
-    let mut i = usize::from(matches!(bytes.first(), Some(b'+' | b'-')));
-    while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
-        i += 1;
-    }
-    if i < bytes.len() && matches!(bytes[i], b'e' | b'E') {
-        let mut j = i + 1;
-        if j < bytes.len() && matches!(bytes[j], b'+' | b'-') {
-            j += 1;
-        }
-        if j < bytes.len() && bytes[j].is_ascii_digit() {
-            while j < bytes.len() && bytes[j].is_ascii_digit() {
-                j += 1;
-            }
-            i = j;
-        }
-    }
-    i
-}
-
 /// A length or angle as the command line takes it: SI, or with `m`, `cm`, `mm`, `deg`, `rad`.
 pub fn parse_quantity(text: &str) -> Option<f64> {
-    parse_dimensioned(text).map(|(v, _)| v)
-}
-
-/// `parse_quantity`, with the dimension its unit says (`None` for a bare number).
-pub fn parse_dimensioned(text: &str) -> Option<(f64, Option<seqasub::tree::Dimension>)> {
-    use seqasub::tree::Dimension;
-    use seqasub_lang::words::UnitDimension;
-    let (number, unit) = text.trim().split_at(number_length(text.trim()));
-    let value: f64 = number.trim().parse().ok()?;
-    // The language's units of length and angle (`seqasub_lang::words::UNITS`).
-    let (factor, dimension) = match unit.trim() {
-        "" => (1.0, None),
-        word => {
-            let unit = seqasub_lang::words::unit_named(word)?;
-            let dimension = match unit.dimension {
-                UnitDimension::Length => Dimension::Length,
-                UnitDimension::Angle => Dimension::Angle,
-                _ => return None,
-            };
-            (unit.factor, Some(dimension))
-        }
-    };
-    let v = value * factor;
-    v.is_finite().then_some((v, dimension))
+    seqasub::tree::parse_dimensioned(text).map(|(v, _)| v)
 }

@@ -42,11 +42,7 @@ pub const MAX_INLINED: usize = 1 << 18;
 pub const MAX_HULL_POINTS: usize = 1000;
 /// The most memory the belief of a run may need, by [`TaskTree::belief_bytes`]: 4 GiB.
 pub const MAX_BELIEF_BYTES: u64 = 4 << 30;
-/// The largest magnitude of a quantity with a unit (SI: m, rad, s, m/s) and of a prior's mean and
-/// standard deviation: a workspace bound of a thousand kilometres, far beyond any robot, which
-/// keeps every square, sum and distance the engine computes finite. Backends' positions are held
-/// to it too.
-pub const MAX_COORDINATE: f64 = 1e6;
+pub use crate::tree::MAX_COORDINATE;
 /// The largest seed (integers above 2^53 cannot be written exactly as numbers).
 pub const MAX_SEED: u64 = 1 << 53;
 
