@@ -351,14 +351,6 @@ fn multi_byte_text_and_oversized_messages_are_answered() {
     assert!(!err.contains("panicked"), "{err}");
 }
 
-/// The server's peak resident memory, from `/proc` (Linux), in bytes.
-fn peak_memory(pid: u32) -> Option<u64> {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kb * 1024)
-}
-
 /// A random-edit fuzz of the server: for `SEQASUB_LSP_FUZZ_SECONDS` (3 by default; `.ci/run`
 /// gives it 60), the document becomes a mutant of a corpus file (`common::mutate`, multi-byte text
 /// and `let` chains among the insertions) or has a troublemaker inserted at a random character,
@@ -442,7 +434,7 @@ fn random_edits_never_break_the_language_server() {
         steps += 1;
         k += 1;
     }
-    let peak = peak_memory(c.child.id());
+    let peak = common::peak_memory_kb(c.child.id()).map(|kb| kb * 1024);
     assert_eq!(c.request("shutdown", Value::Null), Value::Null);
     c.notify("exit", Value::Null);
     let status = c.child.wait().expect("the server exits");

@@ -559,18 +559,9 @@ fn refusing_a_file_far_over_the_limits_takes_little_memory() {
             .stderr(std::process::Stdio::piped())
             .spawn()
             .expect("start seqasub");
-        let status_file = format!("/proc/{}/status", child.id());
         let mut peak_kb = 0u64;
         while child.try_wait().expect("wait").is_none() {
-            if let Ok(status) = std::fs::read_to_string(&status_file)
-                && let Some(kb) = status
-                    .lines()
-                    .find(|l| l.starts_with("VmHWM:"))
-                    .and_then(|l| l.split_whitespace().nth(1))
-                    .and_then(|v| v.parse::<u64>().ok())
-            {
-                peak_kb = peak_kb.max(kb);
-            }
+            peak_kb = peak_kb.max(common::peak_memory_kb(child.id()).unwrap_or(0));
             std::thread::sleep(Duration::from_millis(2));
         }
         let out = child.wait_with_output().expect("exit");

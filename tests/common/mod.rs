@@ -31,6 +31,14 @@ pub fn json_lines(text: &str) -> Vec<serde_json::Value> {
 pub fn events(log: impl AsRef<std::path::Path>) -> Vec<serde_json::Value> {
     json_lines(&std::fs::read_to_string(log).unwrap_or_default())
 }
+/// A process's peak resident memory so far, in KiB, from `/proc` (Linux; `None` elsewhere or
+/// once it has exited).
+pub fn peak_memory_kb(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
 pub mod calibration;
 pub mod mutate;
 pub mod soundness;

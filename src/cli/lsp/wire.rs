@@ -114,7 +114,7 @@ fn broken(why: String) -> io::Error {
 fn excerpt(bytes: &[u8]) -> String {
     let text = String::from_utf8_lossy(&bytes[..bytes.len().min(240)]);
     let start: String = text.chars().take(60).collect();
-    let shown = seqasub_lang::diagnostics::printable(&start).replace(['\n', '\r', '\t'], " ");
+    let shown = seqasub_lang::diagnostics::one_line(&start);
     format!("`{shown}`")
 }
 
