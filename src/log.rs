@@ -224,6 +224,10 @@ pub enum Event {
         step: usize,
         /// The task about to stop.
         task: String,
+        /// Why the sequential filter was doubted (a surprising observation, a truncated or
+        /// degenerate assimilation, a re-filtering since the last second opinion).
+        #[serde(default)]
+        reason: String,
         /// The re-filtered set's share of the merge (its evidence against the belief's).
         share: f64,
         /// The largest difference of the two sets' means, in their combined standard deviations.

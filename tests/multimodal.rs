@@ -120,3 +120,98 @@ fn the_belief_keeps_both_modes_of_a_mirror_symmetric_touch() {
     let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(checked, 9);
 }
+
+/// The two modes of eight touches are in the report's census (`modes`), though their spread
+/// (std 1 cm) is under half the prior's.
+#[test]
+fn the_report_counts_the_two_modes() {
+    let o = common::seqasub(&[
+        "run",
+        "tests/data/multimodal/two_modes.hier",
+        "--truth",
+        "x=0.02",
+        "--seed",
+        "1",
+        "--format",
+        "json",
+    ]);
+    let report: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("a JSON report");
+    assert_eq!(report["modes"], 2, "{report}");
+    assert!(
+        report["posterior"]["x"]["std"].as_f64().expect("std") < 0.012,
+        "{report}"
+    );
+}
+
+/// box_on_table.hier over 200 truths from the prior: the box's yaw and position can be explained
+/// by two poses, the second mode a few nats below the first. Every parameter's z-score
+/// (`(mean - truth) / std`) must have a std within [0.85, 1.15] (calibrated: neither
+/// over-confident nor timid), and no run that reports success may have any parameter more than 5
+/// of its std from the truth (a lost mode put the truth 8-14 std away). Runs that report success
+/// with the goal more than 1 cm off are counted and printed: the file's threshold, std(bx, by)
+/// under 5 mm, lets a calibrated belief be 2-3 std off now and then, and an exact posterior
+/// (importance sampling around the run's) gives those runs the same spread.
+#[test]
+fn box_on_table_is_calibrated_over_200_truths() {
+    use seqasub::{Interpreter, RunConfig, RunMetadata, Simulator, draw_truth};
+    let tree = match seqasub::load::load(
+        &seqasub::files::Disk,
+        std::path::Path::new("hierarchies/box_on_table.hier"),
+    ) {
+        Ok(l) => l.tree,
+        Err(e) => panic!("{e}"),
+    };
+    let runs = 200u64;
+    let mut z: Vec<Vec<f64>> = vec![Vec::new(); tree.params.len()];
+    let mut far = Vec::new();
+    let mut wrong = Vec::new();
+    for seed in 1..=runs {
+        let truth = draw_truth(&tree, seed);
+        // The noise's own stream, as `seqasub run --seed` takes it: the simulator seeds step k's
+        // noise with derive_seed(its seed, k), so a raw `seed` would draw step 2's noise from
+        // the truth's stream.
+        let noise = seqasub::seed::derive_seed(seed, seqasub::seed::STREAM_NOISE);
+        let mut backend = Simulator::new(&tree, &truth, noise);
+        let config = RunConfig::for_tree(&tree).with_seed(seed).with_truth(truth.clone());
+        let report = Interpreter::new(&tree, &mut backend, vec![], config, RunMetadata::default())
+            .and_then(Interpreter::run)
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        let mut worst: f64 = 0.0;
+        for (p, param) in tree.params.iter().enumerate() {
+            let e = &report.posterior[&param.name];
+            let score = (e.mean - truth[p]) / e.std;
+            worst = worst.max(score.abs());
+            z[p].push(score);
+        }
+        if report.succeeded {
+            if worst > 5.0 {
+                wrong.push((seed, worst));
+            }
+            if report.goal_error_m.is_some_and(|g| g > 0.01) {
+                far.push((seed, report.goal_error_m));
+            }
+        }
+    }
+    let spread: Vec<(String, f64)> = tree
+        .params
+        .iter()
+        .enumerate()
+        .map(|(p, param)| {
+            let n = z[p].len() as f64;
+            let mean = z[p].iter().sum::<f64>() / n;
+            (
+                param.name.clone(),
+                (z[p].iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt(),
+            )
+        })
+        .collect();
+    eprintln!("z-score std: {spread:?}");
+    for (name, std) in &spread {
+        assert!((0.85..=1.15).contains(std), "{name}: z-score std {std:.2}");
+    }
+    eprintln!("runs reporting success with the goal more than 1 cm off: {far:?}");
+    assert!(
+        wrong.is_empty(),
+        "runs reporting success more than 5 std from the truth: {wrong:?}"
+    );
+}

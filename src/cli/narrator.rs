@@ -129,9 +129,22 @@ impl Narrator {
         )
     }
 
-    fn second_opinion(&self, share: f64, mean_gap: f64, std_before: &[f64], std_after: &[f64], stages: usize) {
+    fn second_opinion(
+        &self,
+        reason: &str,
+        share: f64,
+        mean_gap: f64,
+        std_before: &[f64],
+        std_after: &[f64],
+        stages: usize,
+    ) {
+        let why = if reason.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", one_line(reason))
+        };
         println!(
-            "      ? second opinion: re-filtered from the prior in {stages} stages; it holds {:.0} % of the merged set, its means {mean_gap:.1} std from the belief's",
+            "      ? second opinion{why}: re-filtered from the prior in {stages} stages; it holds {:.0} % of the merged set, its means {mean_gap:.1} std from the belief's",
             share * 100.0
         );
         if std_before != std_after {
@@ -230,13 +243,14 @@ impl Observer for Narrator {
                 ..
             } => self.assimilated(*stages, *lowest_ess, *sweeps, *acceptance, *distinct, *truncated),
             Event::SecondOpinion {
+                reason,
                 share,
                 mean_gap,
                 std_before,
                 std_after,
                 stages,
                 ..
-            } => self.second_opinion(*share, *mean_gap, std_before, std_after, *stages),
+            } => self.second_opinion(reason, *share, *mean_gap, std_before, std_after, *stages),
             Event::Recovery {
                 step,
                 reason,

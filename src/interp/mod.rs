@@ -16,6 +16,7 @@
 
 mod baselines;
 mod higher;
+mod mixture;
 mod rejuvenate;
 
 pub use baselines::Policy;
@@ -281,6 +282,10 @@ pub struct RunReport {
     pub resamplings: usize,
     /// Times the set was re-filtered from the prior (`recovery` events; kept or not).
     pub recoveries: usize,
+    /// The mode census of the final belief over the parameters the localisation thresholds
+    /// name (every parameter when none does): how many separated modes hold more than 1 % of
+    /// the weight. A threshold does not hold on a belief with more than one.
+    pub modes: usize,
     /// Wall-clock seconds spent choosing actions and subtasks (not in the JSON: it is the one
     /// quantity that differs between identical runs).
     #[serde(skip)]
@@ -490,6 +495,9 @@ struct Assimilation {
     log_evidence: f64,
     /// The history's length at the last second opinion (`Interpreter::second_opinion`).
     second_opinion_at: Option<usize>,
+    /// Why the sequential filter may have lost part of the posterior since the last second
+    /// opinion (`rejuvenate::DOUBT_TAIL` and the other signs), if it may have.
+    doubt: Option<String>,
     /// Every particle's predicted observation of the first `predicted.len()` steps of the
     /// history (`[step][particle]`), for the current set: the Metropolis moves, the tempering and
     /// the consistency checks read a particle's past from here instead of re-observing it, and
@@ -598,6 +606,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 horizon: 0,
                 log_evidence: 0.0,
                 second_opinion_at: None,
+                doubt: None,
                 predicted: Vec::new(),
             },
             ledger: Ledger {
@@ -757,6 +766,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             tasks: self.ledger.reports.clone(),
             resamplings: self.ledger.resamplings,
             recoveries: self.ledger.recoveries,
+            modes: self.modes(&self.threshold_params()),
             plan_time_s: self.ledger.plan_time.as_secs_f64(),
             decisions: self.ledger.decisions,
             snapshots: std::mem::take(&mut self.ledger.snapshots),
@@ -779,6 +789,15 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     .find_map(|term| match term {
                         Termination::Std { params, below } => {
                             let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
+                            let modes = self.modes(params);
+                            if std[worst] < *below && modes > 1 {
+                                let names: Vec<&str> =
+                                    params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
+                                return Some(format!(
+                                    " (the belief has {modes} separated modes over {})",
+                                    names.join(", ")
+                                ));
+                            }
                             Some(format!(
                                 " (std({}) is {}, the threshold {})",
                                 self.tree.params[worst].name,
@@ -948,6 +967,35 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         }
     }
 
+    /// Every parameter a localisation threshold of the file names, in order (every parameter
+    /// when none does).
+    fn threshold_params(&self) -> Vec<usize> {
+        let mut params: Vec<usize> = Vec::new();
+        for t in &self.tree.tasks {
+            for term in t.until.iter().flat_map(Termination::leaves) {
+                if let Termination::Std { params: p, .. }
+                | Termination::Entropy { params: p, .. }
+                | Termination::Mass { params: p, .. } = term
+                {
+                    params.extend(p);
+                }
+            }
+        }
+        params.sort_unstable();
+        params.dedup();
+        if params.is_empty() {
+            (0..self.tree.params.len()).collect()
+        } else {
+            params
+        }
+    }
+
+    /// The mode census of the belief over `params` (`mixture::modes`): how many
+    /// separated modes hold more than 1 % of its weight.
+    fn modes(&self, params: &[usize]) -> usize {
+        mixture::modes(&self.assimilation.belief, params)
+    }
+
     /// The first localisation term that holds, described.
     fn localised(&self, until: &[Termination]) -> Option<String> {
         until.iter().find_map(|term| self.holds(term))
@@ -962,16 +1010,18 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 .collect::<Vec<_>>()
                 .join(", ")
         };
+        // A localisation term holds only on a belief with one mode over its parameters: the
+        // spread of a multimodal belief can pass a threshold its modes do not.
+        let single = |params: &[usize]| self.modes(params) <= 1;
         match term {
             Termination::Std { params, below } => {
                 let std = self.assimilation.belief.std();
-                params
-                    .iter()
-                    .all(|&p| std[p] < *below)
+                (params.iter().all(|&p| std[p] < *below) && single(params))
                     .then(|| format!("std({}) < {}", names(params), self.quantity(params, *below)))
             }
-            Termination::Entropy { params, below } => (self.assimilation.belief.entropy(params) < *below)
-                .then(|| format!("entropy({}) < {}", names(params), below)),
+            Termination::Entropy { params, below } => (self.assimilation.belief.entropy(params) < *below
+                && single(params))
+            .then(|| format!("entropy({}) < {}", names(params), below)),
             Termination::Mass {
                 params,
                 tolerance,
@@ -986,7 +1036,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     })
                     .map(|i| self.assimilation.belief.weights[i])
                     .sum();
-                (mass > *above).then(|| {
+                (mass > *above && single(params)).then(|| {
                     format!(
                         "p({} +- {}) > {}",
                         names(params),

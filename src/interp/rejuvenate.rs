@@ -53,6 +53,11 @@ pub const BISECTIONS: usize = 40;
 /// The most evaluations of the effective sample size the secant search that brackets a stage's
 /// power (`largest_step`) takes before the bisection.
 pub const MAX_SECANT_STEPS: usize = 40;
+/// An observation whose posterior-predictive tail is below this raises a doubt: the next stop
+/// on a threshold takes a second opinion (`Assimilation::second_opinion`).
+pub const DOUBT_TAIL: f64 = 0.05;
+/// So does an assimilation that leaves fewer distinct particles than this fraction.
+pub const DOUBT_DISTINCT: f64 = 0.5;
 /// The fraction of Metropolis proposals drawn independently from the set's Gaussian fit.
 pub const INDEPENDENT_FRACTION: f64 = 0.5;
 /// The independent proposals' spread, as a multiple of the fit's standard deviations.
@@ -243,7 +248,7 @@ fn propose_k<const D: usize>(l: &[f64], centre: &[f64], width: f64, z: &[f64], o
 /// `sum_a r_a^2` for `r = M (x - mean)`, `M` lower-triangular and row-major in `m`: each `r_a`
 /// summed over `b <= a` in order, then the squares in order, with the parameter count a constant
 /// for the common counts.
-fn triangular_norm(m: &[f64], mean: &[f64], x: &[f64]) -> f64 {
+pub(super) fn triangular_norm(m: &[f64], mean: &[f64], x: &[f64]) -> f64 {
     match x.len() {
         1 => triangular_norm_k::<1>(m, mean, x),
         2 => triangular_norm_k::<2>(m, mean, x),
@@ -566,15 +571,15 @@ impl Assimilation {
         let d = self.belief.dim;
         let all: Vec<usize> = (0..d).collect();
         let h = tree.belief.jitter;
-        // The Gaussian fit of the weighted set, before resampling.
-        let fit_mean = self.belief.mean();
+        // The Gaussian fit of the weighted set, before resampling: the random walk's shape.
         let mut cov = self.belief.covariance(&all);
         for i in 0..d {
             cov[(i, i)] += self.belief.resolution[i].powi(2);
         }
         let l: DMatrix<f64> = cholesky(&cov);
-        let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
         let l_flat = row_major(&l);
+        // The mixture fitted to it: the independent proposal.
+        let mixture = super::mixture::Mixture::fit(&self.belief, INDEPENDENT_WIDTH);
         // The moves need every particle's predictions of the history to the horizon; steps past it
         // (while re-filtering) would go stale as particles move.
         let horizon = self.horizon;
@@ -593,11 +598,8 @@ impl Assimilation {
             return Ok(done);
         }
         use rayon::prelude::*;
-        // `-1/2 |L^-1 (x - m)|^2 / k^2`: the independent proposal's log density up to a constant.
-        let l_inv_flat = row_major(&l_inv);
-        let log_fit = |x: &[f64]| -> f64 {
-            -0.5 * triangular_norm(&l_inv_flat, &fit_mean, x) / (INDEPENDENT_WIDTH * INDEPENDENT_WIDTH)
-        };
+        // The independent proposal's log density up to a constant.
+        let log_fit = |x: &[f64]| -> f64 { mixture.log_density(x) };
         let mut current: Vec<(f64, f64)> = {
             let posterior = self.posterior(tree);
             let particles = &self.belief.particles;
@@ -626,7 +628,7 @@ impl Assimilation {
             {
                 let posterior = self.posterior(tree);
                 let particles = &self.belief.particles;
-                let (current, l, fit_mean, log_fit) = (&current, &l_flat, &fit_mean, &log_fit);
+                let (current, l, mixture, log_fit) = (&current, &l_flat, &mixture, &log_fit);
                 outcomes
                     .par_iter_mut()
                     .zip(proposals.par_chunks_mut(dd))
@@ -640,19 +642,22 @@ impl Assimilation {
                             z.clear();
                             z.extend((0..d).map(|_| -> f64 { StandardNormal.sample(&mut rng) }));
                             let x = &particles[i * d..(i + 1) * d];
-                            let (centre, width) = if independent {
-                                (fit_mean.as_slice(), INDEPENDENT_WIDTH)
-                            } else {
-                                (x, scale)
-                            };
                             let proposal = &mut proposal[..d];
-                            propose(l, centre, width, z, proposal);
+                            if independent {
+                                mixture.draw(rng.random(), z, proposal);
+                            } else {
+                                propose(l, x, scale, z, proposal);
+                            }
                             let u: f64 = rng.random();
                             let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
-                            let fit = log_fit(proposal);
-                            // The independent draw's Hastings correction: q(x) / q(x').
+                            // The independent draw's Hastings correction: q(x) / q(x'). A random
+                            // walk's proposal needs its density only once it is accepted.
+                            let mut fit = if independent { log_fit(proposal) } else { 0.0 };
                             let correction = if independent { current[i].1 - fit } else { 0.0 };
                             let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
+                            if accepted && !independent {
+                                fit = log_fit(proposal);
+                            }
                             *out = Outcome {
                                 independent,
                                 accepted,
@@ -719,6 +724,7 @@ impl Assimilation {
             return Ok(None);
         }
         self.recovered_at = Some(step);
+        self.doubt.get_or_insert_with(|| format!("step {step} was re-filtered"));
         let last = self.history.len().saturating_sub(1);
         let old_evidence = self.log_evidence;
         let old_scale = self.proposal_scale;
@@ -778,6 +784,9 @@ impl Assimilation {
         if len == 0 || self.second_opinion_at == Some(len) {
             return Ok(None);
         }
+        let Some(doubt) = self.doubt.take() else {
+            return Ok(None);
+        };
         self.second_opinion_at = Some(len);
         let all: Vec<usize> = (0..self.belief.dim).collect();
         let old_evidence = self.log_evidence;
@@ -857,6 +866,7 @@ impl Assimilation {
         Ok(Some(crate::log::Event::SecondOpinion {
             step,
             task: task.to_string(),
+            reason: doubt,
             share,
             mean_gap,
             evidence_before: finite_or_null(old_evidence),
@@ -883,6 +893,18 @@ impl Interpreter<'_, '_> {
         self.assimilation.log_evidence += done.log_evidence;
         let n = self.assimilation.belief.len();
         let unexplained = self.assimilation.unexplained_step(self.tree);
+        let a = &mut self.assimilation;
+        if a.doubt.is_none() {
+            a.doubt = if done.truncated {
+                Some("an assimilation was truncated".to_string())
+            } else if tail < DOUBT_TAIL {
+                Some(format!("an observation's tail probability was {tail:.1e}"))
+            } else if (done.distinct as f64) < DOUBT_DISTINCT * n as f64 {
+                Some(format!("only {} of {n} particles were distinct", done.distinct))
+            } else {
+                None
+            };
+        }
         let reason = if tail < RECOVERY_TAIL {
             Some(format!("the observation was surprising (tail probability {tail:.1e})"))
         } else if (done.distinct as f64) < MIN_DISTINCT * n as f64 {

@@ -1,0 +1,504 @@
+//! A Gaussian mixture fitted to the weighted particles: the Metropolis moves' independent
+//! proposal, and the mode census of a run's report.
+//!
+//! - **Clusters.** The particles are whitened by the set's own covariance (plus the entropy
+//!   resolution, so that a localised parameter does not divide by zero) and split into at most
+//!   `MAX_COMPONENTS` clusters by weighted k-means: the first centre is the heaviest particle,
+//!   each next one the particle farthest from the centres so far (among those that carry weight),
+//!   then `LLOYD_ITERATIONS` rounds of assigning and re-centring. Farthest-point seeding gives a
+//!   small separated mode a centre of its own however few particles it holds, which is what lets
+//!   the moves keep it. Everything is a sum in particle order: the same bits on any thread count.
+//! - **Components.** Each cluster's weighted mean and covariance, its covariance shrunk towards a
+//!   quarter of the set's (with the weight of `d + 1` particles) so that a cluster of one or two
+//!   particles still proposes a spread.
+//! - **Proposal.** A component is chosen with probability half its weight plus half of uniform
+//!   (every mode, however light, is proposed into), then a draw from `N(mean, k^2 Sigma)` with
+//!   `k = INDEPENDENT_WIDTH`. `log_density` is the mixture's density, for the Hastings correction.
+//! - **Census** (`modes`). Clusters are joined while two of them overlap (their centres closer
+//!   than `SEPARATED_SIGMA` of their pooled spread along the line between them); the modes are
+//!   the joined groups holding more than `MODE_MASS` of the weight. The test is conservative:
+//!   modes count only when their gap is wide (over 5.6 of their std for equal spreads), so that
+//!   the pieces k-means cuts one mode into, or a curved ridge, stay one.
+
+use super::rejuvenate::triangular_norm;
+use crate::belief::{Belief, cholesky};
+use nalgebra::DMatrix;
+
+/// The most components a fit has.
+pub const MAX_COMPONENTS: usize = 4;
+/// At most this many particles (a regular subsample of the set) are clustered.
+pub const MAX_FIT_PARTICLES: usize = 4096;
+/// Rounds of k-means after the seeding.
+pub const LLOYD_ITERATIONS: usize = 4;
+/// A particle carries weight for the seeding when its weight is at least this fraction of the
+/// mean weight.
+pub const SEED_WEIGHT: f64 = 0.1;
+/// Two clusters are one mode when their centres are within this many of their pooled standard
+/// deviations along the line between them.
+pub const SEPARATED_SIGMA: f64 = 4.0;
+/// A component whose log density term is this far below the largest adds less than 1e-16 of
+/// it, and is left out of the sum.
+pub const NEGLIGIBLE: f64 = 37.0;
+/// A mode counts in the census when it holds more than this share of the weight.
+pub const MODE_MASS: f64 = 0.01;
+
+/// One component: `N(mean, Sigma)`, `Sigma = L L^T`.
+#[derive(Clone, Debug)]
+struct Component {
+    weight: f64,
+    mean: Vec<f64>,
+    /// `L`, row-major.
+    l: Vec<f64>,
+    /// `L^-1`, row-major.
+    l_inv: Vec<f64>,
+    /// `-sum ln L_aa`: the log of the density's normaliser, up to the constant all share.
+    log_norm: f64,
+    /// The Cholesky factor of the cluster's own covariance (with the resolution), row-major: the
+    /// census's spread.
+    spread: Vec<f64>,
+    /// The log of the probability the proposal picks this component.
+    log_choice: f64,
+    /// The cumulative choice probability up to and including this component.
+    cumulative: f64,
+}
+
+/// A Gaussian mixture over the parameters (see the module's documentation).
+#[derive(Clone, Debug)]
+pub struct Mixture {
+    dim: usize,
+    width: f64,
+    components: Vec<Component>,
+}
+
+fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+    let columns = m.ncols();
+    (0..m.len()).map(|i| m[(i / columns, i % columns)]).collect()
+}
+
+/// The weighted mean and covariance of the particles `members` (weights `w`), or `None` when
+/// they carry no weight. Sums in member order.
+fn moments(belief: &Belief, members: &[usize], w: &[f64]) -> Option<(f64, Vec<f64>, DMatrix<f64>)> {
+    let d = belief.dim;
+    let total: f64 = members.iter().map(|&i| w[i]).sum();
+    if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        return None;
+    }
+    let mut mean = vec![0.0; d];
+    for &i in members {
+        for (m, v) in mean.iter_mut().zip(belief.particle(i)) {
+            *m += w[i] * v;
+        }
+    }
+    mean.iter_mut().for_each(|m| *m /= total);
+    // The lower triangle, row by row.
+    let mut lower = vec![0.0; d * (d + 1) / 2];
+    let mut centred = vec![0.0; d];
+    for &i in members {
+        for ((c, x), m) in centred.iter_mut().zip(belief.particle(i)).zip(&mean) {
+            *c = x - m;
+        }
+        let mut k = 0;
+        for a in 0..d {
+            let wa = w[i] * centred[a];
+            for (slot, cb) in lower[k..k + a + 1].iter_mut().zip(&centred[..=a]) {
+                *slot += wa * cb;
+            }
+            k += a + 1;
+        }
+    }
+    let mut cov = DMatrix::zeros(d, d);
+    let mut k = 0;
+    for a in 0..d {
+        for b in 0..=a {
+            cov[(a, b)] = lower[k] / total;
+            cov[(b, a)] = cov[(a, b)];
+            k += 1;
+        }
+    }
+    Some((total, mean, cov))
+}
+
+/// A fitted cluster: its particles' weight, the effective number of them, mean and covariance.
+struct Cluster {
+    weight: f64,
+    count: f64,
+    mean: Vec<f64>,
+    cov: DMatrix<f64>,
+}
+
+/// Weighted k-means of the set in whitened coordinates (see the module's documentation).
+fn clusters(belief: &Belief, max_components: usize) -> (Option<DMatrix<f64>>, Vec<Cluster>) {
+    let (n, d) = (belief.len(), belief.dim);
+    if n == 0 || d == 0 {
+        return (None, Vec::new());
+    }
+    let w = &belief.weights;
+    let all: Vec<usize> = (0..n).collect();
+    let Some((_, mean, global)) = moments(belief, &all, w) else {
+        return (None, Vec::new());
+    };
+    let mut cov = global.clone();
+    for a in 0..d {
+        cov[(a, a)] += belief.resolution[a].powi(2);
+    }
+    let l = cholesky(&cov);
+    let l_inv = row_major(&l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d)));
+    // The particles clustered: every one, or a regular subsample of a large set, whitened
+    // (`L^-1 (x - m)`), row-major.
+    let stride = n.div_ceil(MAX_FIT_PARTICLES).max(1);
+    let picked: Vec<usize> = (0..n).step_by(stride).collect();
+    let m = picked.len();
+    let mut whitened = vec![0.0; m * d];
+    for (j, &i) in picked.iter().enumerate() {
+        let x = belief.particle(i);
+        for a in 0..d {
+            let mut r = 0.0;
+            for b in 0..=a {
+                r += l_inv[a * d + b] * (x[b] - mean[b]);
+            }
+            whitened[j * d + a] = r;
+        }
+    }
+    let row = |j: usize| &whitened[j * d..(j + 1) * d];
+    let distance = |y: &[f64], c: &[f64]| -> f64 { y.iter().zip(c).map(|(a, b)| (a - b) * (a - b)).sum() };
+    let mean_weight = picked.iter().map(|&i| w[i]).sum::<f64>() / m as f64;
+    let seedable: Vec<usize> = (0..m).filter(|&j| w[picked[j]] >= SEED_WEIGHT * mean_weight).collect();
+    let Some(&first) = seedable
+        .iter()
+        .max_by(|&&a, &&b| w[picked[a]].total_cmp(&w[picked[b]]).then(b.cmp(&a)))
+    else {
+        return (Some(global), Vec::new());
+    };
+    // Centres, row-major.
+    let mut centres: Vec<f64> = row(first).to_vec();
+    let mut nearest: Vec<f64> = (0..m).map(|j| distance(row(j), row(first))).collect();
+    while centres.len() < max_components * d {
+        // The farthest seedable particle; ties to the lower index.
+        let mut best: Option<(usize, f64)> = None;
+        for &j in &seedable {
+            if best.is_none_or(|(_, far)| nearest[j] > far) {
+                best = Some((j, nearest[j]));
+            }
+        }
+        let Some((chosen, far)) = best else { break };
+        if far.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            break;
+        }
+        for j in 0..m {
+            nearest[j] = nearest[j].min(distance(row(j), row(chosen)));
+        }
+        centres.extend_from_slice(row(chosen));
+    }
+    let k = centres.len() / d;
+    let mut assignment = vec![0usize; m];
+    for round in 0..=LLOYD_ITERATIONS {
+        for j in 0..m {
+            let mut best = (0usize, f64::INFINITY);
+            for c in 0..k {
+                let dist = distance(row(j), &centres[c * d..(c + 1) * d]);
+                if dist < best.1 {
+                    best = (c, dist);
+                }
+            }
+            assignment[j] = best.0;
+        }
+        if round == LLOYD_ITERATIONS {
+            break;
+        }
+        let mut sums = vec![0.0; k * d];
+        let mut totals = vec![0.0; k];
+        for j in 0..m {
+            let (c, wj) = (assignment[j], w[picked[j]]);
+            for a in 0..d {
+                sums[c * d + a] += wj * whitened[j * d + a];
+            }
+            totals[c] += wj;
+        }
+        for c in 0..k {
+            if totals[c] > 0.0 {
+                for a in 0..d {
+                    centres[c * d + a] = sums[c * d + a] / totals[c];
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for c in 0..k {
+        let members: Vec<usize> = (0..m).filter(|&j| assignment[j] == c).map(|j| picked[j]).collect();
+        let Some((weight, mean, cov)) = moments(belief, &members, w) else {
+            continue;
+        };
+        let square: f64 = members.iter().map(|&i| w[i] * w[i]).sum();
+        out.push(Cluster {
+            weight,
+            count: if square > 0.0 { weight * weight / square } else { 0.0 },
+            mean,
+            cov,
+        });
+    }
+    let total: f64 = out.iter().map(|c| c.weight).sum();
+    if total > 0.0 {
+        out.iter_mut().for_each(|c| c.weight /= total);
+    }
+    (Some(global), out)
+}
+
+impl Mixture {
+    /// The mixture fitted to the weighted set, each component's spread multiplied by `width`.
+    pub fn fit(belief: &Belief, width: f64) -> Mixture {
+        let d = belief.dim;
+        let (global, found) = clusters(belief, MAX_COMPONENTS);
+        let k = found.len().max(1) as f64;
+        let shrink = (d + 1) as f64;
+        let mut components = Vec::with_capacity(found.len());
+        let mut cumulative = 0.0;
+        for c in &found {
+            let mut own = c.cov.clone();
+            for a in 0..d {
+                own[(a, a)] += belief.resolution[a].powi(2);
+            }
+            let spread = row_major(&cholesky(&own));
+            let mut cov = c.cov.clone();
+            if let Some(g) = &global {
+                cov = (cov * c.count + g * (0.25 * shrink)) / (c.count + shrink);
+            }
+            for a in 0..d {
+                cov[(a, a)] += belief.resolution[a].powi(2);
+            }
+            let l = cholesky(&cov);
+            let l_inv = l.clone().try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
+            let choice = 0.5 * c.weight + 0.5 / k;
+            cumulative += choice;
+            components.push(Component {
+                weight: c.weight,
+                mean: c.mean.clone(),
+                log_norm: -(0..d).map(|a| l[(a, a)].ln()).sum::<f64>(),
+                l: row_major(&l),
+                spread,
+                l_inv: row_major(&l_inv),
+                log_choice: choice.ln(),
+                cumulative,
+            });
+        }
+        Mixture {
+            dim: d,
+            width,
+            components,
+        }
+    }
+
+    /// A draw: the component `u` (uniform in `[0, 1)`) picks, then `mean + width L z`.
+    pub fn draw(&self, u: f64, z: &[f64], out: &mut [f64]) {
+        let Some(last) = self.components.last() else {
+            return;
+        };
+        let target = u * last.cumulative;
+        let c = self.components.iter().find(|c| target < c.cumulative).unwrap_or(last);
+        let d = self.dim;
+        for a in 0..d {
+            let mut sum = -0.0;
+            for b in 0..=a {
+                sum += c.l[a * d + b] * z[b];
+            }
+            out[a] = c.mean[a] + self.width * sum;
+        }
+    }
+
+    /// The proposal's log density at `x`, up to a constant: the components' terms in order,
+    /// those more than `NEGLIGIBLE` below the largest left out of the sum.
+    pub fn log_density(&self, x: &[f64]) -> f64 {
+        let scale = -0.5 / (self.width * self.width);
+        let mut terms = [f64::NEG_INFINITY; MAX_COMPONENTS];
+        let mut top = f64::NEG_INFINITY;
+        for (t, c) in terms.iter_mut().zip(&self.components) {
+            let norm = triangular_norm(&c.l_inv, &c.mean, x);
+            *t = c.log_choice + c.log_norm + scale * norm;
+            top = top.max(*t);
+        }
+        if !top.is_finite() {
+            return top;
+        }
+        let sum: f64 = terms
+            .iter()
+            .filter(|t| **t > top - NEGLIGIBLE)
+            .map(|t| (t - top).exp())
+            .sum();
+        top + sum.ln()
+    }
+}
+
+/// The mode census of a weighted set over the parameters `of` (every one when empty): the
+/// clusters of its mixture (`Mixture::fit`) are joined while two of them overlap, their centres
+/// closer than `SEPARATED_SIGMA` of their pooled standard deviation along the line between
+/// them (single linkage); the modes are the groups holding more than `MODE_MASS` of the weight.
+pub fn modes(belief: &Belief, of: &[usize]) -> usize {
+    let mixture = Mixture::fit(belief, 1.0);
+    let of: Vec<usize> = if of.is_empty() {
+        (0..belief.dim).collect()
+    } else {
+        of.to_vec()
+    };
+    let k = mixture.components.len();
+    let mut group: Vec<usize> = (0..k).collect();
+    for i in 0..k {
+        for j in i + 1..k {
+            if group[i] != group[j] && mixture.overlap(i, j, &of) {
+                let (from, to) = (group[j], group[i]);
+                group.iter_mut().filter(|g| **g == from).for_each(|g| *g = to);
+            }
+        }
+    }
+    let mut mass = vec![0.0; k];
+    for (c, g) in group.iter().enumerate() {
+        mass[*g] += mixture.components[c].weight;
+    }
+    mass.iter().filter(|m| **m > MODE_MASS).count().max(1)
+}
+
+impl Mixture {
+    /// Whether components `i` and `j` are one mode over the parameters `of`: their centres within
+    /// `SEPARATED_SIGMA` of the pooled standard deviation along the line between them.
+    fn overlap(&self, i: usize, j: usize, of: &[usize]) -> bool {
+        let d = self.dim;
+        let (a, b) = (&self.components[i], &self.components[j]);
+        let delta: Vec<f64> = of.iter().map(|&p| b.mean[p] - a.mean[p]).collect();
+        let length = delta.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if length.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return true;
+        }
+        // The variance along the unit direction u: u^T S S^T u, S the cluster's own factor.
+        let along = |c: &Component| -> f64 {
+            (0..d)
+                .map(|col| {
+                    of.iter()
+                        .enumerate()
+                        .filter(|&(_, &p)| col <= p)
+                        .map(|(k, &p)| delta[k] / length * c.spread[p * d + col])
+                        .sum::<f64>()
+                        .powi(2)
+                })
+                .sum()
+        };
+        length <= SEPARATED_SIGMA * (along(a) + along(b)).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_distr::{Distribution, StandardNormal};
+
+    /// A belief of `n` equally weighted particles drawn by `draw`.
+    fn belief(n: usize, d: usize, mut draw: impl FnMut(usize) -> Vec<f64>) -> Belief {
+        let mut particles = Vec::with_capacity(n * d);
+        for i in 0..n {
+            particles.extend(draw(i));
+        }
+        let mut b = Belief {
+            dim: d,
+            particles,
+            log_weights: vec![-(n as f64).ln(); n],
+            weights: vec![1.0 / n as f64; n],
+            bounds: vec![None; d],
+            resolution: vec![1e-4; d],
+            uniform: vec![false; d],
+        };
+        b.normalise();
+        b
+    }
+
+    fn normal(rng: &mut rand_chacha::ChaCha8Rng) -> f64 {
+        StandardNormal.sample(rng)
+    }
+
+    #[test]
+    fn the_census_counts_separated_modes_and_not_the_pieces_of_one() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        // One Gaussian in three dimensions: one mode, however k-means cuts it.
+        let one = belief(2000, 3, |_| (0..3).map(|_| normal(&mut rng)).collect());
+        assert_eq!(modes(&one, &[]), 1);
+        // A curved ridge (a banana): one mode.
+        let banana = belief(2000, 2, |_| {
+            let t: f64 = rng.random_range(-2.0..2.0);
+            vec![t, t * t + 0.05 * normal(&mut rng)]
+        });
+        assert_eq!(modes(&banana, &[]), 1);
+        // 93 % and 7 % of the weight, 12 of their std apart along the third parameter: two modes
+        // over it and over every parameter, one over the first two.
+        let two = belief(2000, 3, |i| {
+            let shift = if i % 100 < 7 { 12.0 } else { 0.0 };
+            vec![normal(&mut rng), normal(&mut rng), shift + normal(&mut rng)]
+        });
+        assert_eq!(modes(&two, &[]), 2);
+        assert_eq!(modes(&two, &[2]), 2);
+        assert_eq!(modes(&two, &[0, 1]), 1);
+        // A mode with less than 1 % of the weight does not count.
+        let light = belief(2000, 1, |i| vec![if i % 200 == 0 { 50.0 } else { normal(&mut rng) }]);
+        assert_eq!(modes(&light, &[]), 1);
+    }
+
+    /// The proposal's density is the mixture's: against a brute-force sum over the components,
+    /// up to the constant, and the draws pick each component as often as its choice says.
+    #[test]
+    fn the_proposal_density_is_the_mixture_it_draws_from() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let two = belief(1500, 2, |i| {
+            let shift = if i % 4 == 0 { 8.0 } else { 0.0 };
+            vec![shift + normal(&mut rng), 0.5 * normal(&mut rng)]
+        });
+        let fit = Mixture::fit(&two, 1.25);
+        let brute = |x: &[f64]| -> f64 {
+            fit.components
+                .iter()
+                .map(|c| {
+                    let l = DMatrix::from_row_slice(2, 2, &c.l) * 1.25;
+                    let cov = &l * l.transpose();
+                    let inv = cov.clone().try_inverse().expect("a covariance");
+                    let v = nalgebra::DVector::from_iterator(2, (0..2).map(|a| x[a] - c.mean[a]));
+                    let q = (v.transpose() * inv * &v)[(0, 0)];
+                    c.log_choice.exp() * (-0.5 * q).exp() / cov.determinant().sqrt()
+                })
+                .sum::<f64>()
+                .ln()
+        };
+        let points = [[0.0, 0.0], [8.0, 0.3], [4.0, -0.5], [-2.0, 1.0]];
+        for p in &points {
+            let (a, b) = (
+                fit.log_density(p) - fit.log_density(&points[0]),
+                brute(p) - brute(&points[0]),
+            );
+            assert!((a - b).abs() < 1e-9, "{p:?}: {a} against {b}");
+        }
+        // Draws: the share that lands near x = 8 is the choice probability of that mode.
+        let near: f64 = fit
+            .components
+            .iter()
+            .filter(|c| c.mean[0] > 4.0)
+            .map(|c| c.log_choice.exp())
+            .sum::<f64>()
+            / fit.components.iter().map(|c| c.log_choice.exp()).sum::<f64>();
+        let mut out = [0.0; 2];
+        let draws = 20_000;
+        let mut landed = 0;
+        for _ in 0..draws {
+            let z = [normal(&mut rng), normal(&mut rng)];
+            fit.draw(rng.random(), &z, &mut out);
+            if out[0] > 4.0 {
+                landed += 1;
+            }
+        }
+        let share = landed as f64 / draws as f64;
+        assert!(
+            (share - near).abs() < 0.03,
+            "{share} of the draws near 8, the choice {near}"
+        );
+        let k = fit.components.len() as f64;
+        for c in &fit.components {
+            assert!(
+                c.log_choice.exp() >= 0.5 / k - 1e-12,
+                "every component is proposed into"
+            );
+        }
+    }
+}
