@@ -114,6 +114,8 @@ fn the_belief_keeps_both_modes_of_a_mirror_symmetric_touch() {
             assert!((0.2..0.8).contains(&upper), "{what}");
             assert!((0.9..1.1).contains(&(got_std / std)), "{what}");
             assert!((got_mean - mean).abs() < 0.15 * std, "{what}");
+            // And the census sees them.
+            assert_eq!(report["modes"], 2, "{what}");
             checked += 1;
         }
     }
@@ -121,26 +123,33 @@ fn the_belief_keeps_both_modes_of_a_mirror_symmetric_touch() {
     assert_eq!(checked, 9);
 }
 
-/// The two modes of eight touches are in the report's census (`modes`), though their spread
-/// (std 1 cm) is under half the prior's.
+/// `two_modes_threshold.hier`: after the touches, a task asks for std(x) < 1.5 cm, which the two
+/// modes' spread (about 1 cm) passes. The census does not: over three seeds the run reports two
+/// modes, the threshold unmet with the census as the reason, and does not call itself localised.
 #[test]
-fn the_report_counts_the_two_modes() {
-    let o = common::seqasub(&[
-        "run",
-        "tests/data/multimodal/two_modes.hier",
-        "--truth",
-        "x=0.02",
-        "--seed",
-        "1",
-        "--format",
-        "json",
-    ]);
-    let report: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("a JSON report");
-    assert_eq!(report["modes"], 2, "{report}");
-    assert!(
-        report["posterior"]["x"]["std"].as_f64().expect("std") < 0.012,
-        "{report}"
-    );
+fn a_belief_with_two_modes_is_not_localised() {
+    for seed in ["1", "2", "3"] {
+        let o = common::seqasub(&[
+            "run",
+            "tests/data/multimodal/two_modes_threshold.hier",
+            "--truth",
+            "x=0.02",
+            "--seed",
+            seed,
+            "--format",
+            "json",
+        ]);
+        let report: serde_json::Value = serde_json::from_str(&common::stdout(&o)).expect("a JSON report");
+        assert_eq!(report["modes"], 2, "seed {seed}: {report}");
+        assert!(
+            report["posterior"]["x"]["std"].as_f64().expect("std") < 0.015,
+            "seed {seed}: {report}"
+        );
+        assert_eq!(report["thresholds_met"], false, "seed {seed}: {report}");
+        assert_eq!(report["succeeded"], false, "seed {seed}: {report}");
+        let warnings = report["warnings"].to_string();
+        assert!(warnings.contains("2 separated modes over x"), "seed {seed}: {warnings}");
+    }
 }
 
 /// box_on_table.hier over 200 truths from the prior: the box's yaw and position can be explained

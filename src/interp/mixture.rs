@@ -14,11 +14,12 @@
 //! - **Proposal.** A component is chosen with probability half its weight plus half of uniform
 //!   (every mode, however light, is proposed into), then a draw from `N(mean, k^2 Sigma)` with
 //!   `k = INDEPENDENT_WIDTH`. `log_density` is the mixture's density, for the Hastings correction.
-//! - **Census** (`modes`). Clusters are joined while two of them overlap (their centres closer
-//!   than `SEPARATED_SIGMA` of their pooled spread along the line between them); the modes are
-//!   the joined groups holding more than `MODE_MASS` of the weight. The test is conservative:
-//!   modes count only when their gap is wide (over 5.6 of their std for equal spreads), so that
-//!   the pieces k-means cuts one mode into, or a curved ridge, stay one.
+//! - **Census** (`modes`). The clusters are merged, the closest pair first and each merged pair
+//!   with the moments of both, while the closest pair's centres are within `SEPARATED_SIGMA` of
+//!   their pooled spread along the line between them; the modes are the groups left holding more
+//!   than `MODE_MASS` of the weight. Two modes of equal spread count apart once their centres are
+//!   more than 5.7 of their std apart; the pieces k-means cuts one mode into, or a curved ridge,
+//!   stay one.
 
 use super::rejuvenate::triangular_norm;
 use crate::belief::{Belief, cholesky};
@@ -92,18 +93,31 @@ fn moments(belief: &Belief, members: &[usize], w: &[f64]) -> Option<(f64, Vec<f6
     mean.iter_mut().for_each(|m| *m /= total);
     // The lower triangle, row by row.
     let mut lower = vec![0.0; d * (d + 1) / 2];
-    let mut centred = vec![0.0; d];
-    for &i in members {
-        for ((c, x), m) in centred.iter_mut().zip(belief.particle(i)).zip(&mean) {
-            *c = x - m;
-        }
-        let mut k = 0;
-        for a in 0..d {
-            let wa = w[i] * centred[a];
-            for (slot, cb) in lower[k..k + a + 1].iter_mut().zip(&centred[..=a]) {
-                *slot += wa * cb;
+    let done = match d {
+        1 => lower_k::<1>(belief, members, w, &mean, &mut lower),
+        2 => lower_k::<2>(belief, members, w, &mean, &mut lower),
+        3 => lower_k::<3>(belief, members, w, &mean, &mut lower),
+        4 => lower_k::<4>(belief, members, w, &mean, &mut lower),
+        5 => lower_k::<5>(belief, members, w, &mean, &mut lower),
+        6 => lower_k::<6>(belief, members, w, &mean, &mut lower),
+        7 => lower_k::<7>(belief, members, w, &mean, &mut lower),
+        8 => lower_k::<8>(belief, members, w, &mean, &mut lower),
+        _ => false,
+    };
+    if !done {
+        let mut centred = vec![0.0; d];
+        for &i in members {
+            for ((c, x), m) in centred.iter_mut().zip(belief.particle(i)).zip(&mean) {
+                *c = x - m;
             }
-            k += a + 1;
+            let mut k = 0;
+            for a in 0..d {
+                let wa = w[i] * centred[a];
+                for (slot, cb) in lower[k..k + a + 1].iter_mut().zip(&centred[..=a]) {
+                    *slot += wa * cb;
+                }
+                k += a + 1;
+            }
         }
     }
     let mut cov = DMatrix::zeros(d, d);
@@ -116,6 +130,61 @@ fn moments(belief: &Belief, members: &[usize], w: &[f64]) -> Option<(f64, Vec<f6
         }
     }
     Some((total, mean, cov))
+}
+
+/// The weighted sums of `(x - mean)_a (x - mean)_b`, `b <= a`, row by row into `lower`, with
+/// the parameter count `D` a constant (the same operations in the same order as the loop over
+/// any count). False when the slices are not `D` long.
+#[inline(always)]
+fn lower_k<const D: usize>(belief: &Belief, members: &[usize], w: &[f64], mean: &[f64], lower: &mut [f64]) -> bool {
+    let (Ok(mean), true) = (<&[f64; D]>::try_from(mean), lower.len() == D * (D + 1) / 2) else {
+        return false;
+    };
+    let mut acc = [[0.0f64; D]; D];
+    for &i in members {
+        let Ok(x) = <&[f64; D]>::try_from(belief.particle(i)) else {
+            return false;
+        };
+        let mut c = [0.0f64; D];
+        for a in 0..D {
+            c[a] = x[a] - mean[a];
+        }
+        for a in 0..D {
+            let wa = w[i] * c[a];
+            for b in 0..=a {
+                acc[a][b] += wa * c[b];
+            }
+        }
+    }
+    let mut k = 0;
+    for a in 0..D {
+        for b in 0..=a {
+            lower[k] = acc[a][b];
+            k += 1;
+        }
+    }
+    true
+}
+
+/// The index of the centre (row-major, `D` wide) nearest `y`, the first of equals: the
+/// distances summed in order, as the loop over any count sums them. `None` when `y` is not `D`
+/// long.
+#[inline(always)]
+fn nearest_k<const D: usize>(y: &[f64], centres: &[f64]) -> Option<usize> {
+    let y: &[f64; D] = y.try_into().ok()?;
+    let (rows, _) = centres.as_chunks::<D>();
+    let mut best = (0usize, f64::INFINITY);
+    for (c, centre) in rows.iter().enumerate() {
+        let mut dist = 0.0;
+        for a in 0..D {
+            let t = y[a] - centre[a];
+            dist += t * t;
+        }
+        if dist < best.1 {
+            best = (c, dist);
+        }
+    }
+    Some(best.0)
 }
 
 /// A fitted cluster: its particles' weight, the effective number of them, mean and covariance.
@@ -171,7 +240,7 @@ fn clusters(belief: &Belief, max_components: usize) -> (Option<DMatrix<f64>>, Ve
     };
     // Centres, row-major.
     let mut centres: Vec<f64> = row(first).to_vec();
-    let mut nearest: Vec<f64> = (0..m).map(|j| distance(row(j), row(first))).collect();
+    let mut nearest: Vec<f64> = whitened.chunks_exact(d).map(|y| distance(y, row(first))).collect();
     while centres.len() < max_components * d {
         // The farthest seedable particle; ties to the lower index.
         let mut best: Option<(usize, f64)> = None;
@@ -184,40 +253,57 @@ fn clusters(belief: &Belief, max_components: usize) -> (Option<DMatrix<f64>>, Ve
         if far.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             break;
         }
-        for j in 0..m {
-            nearest[j] = nearest[j].min(distance(row(j), row(chosen)));
+        let c = row(chosen).to_vec();
+        for (near, y) in nearest.iter_mut().zip(whitened.chunks_exact(d)) {
+            *near = near.min(distance(y, &c));
         }
-        centres.extend_from_slice(row(chosen));
+        centres.extend_from_slice(&c);
     }
     let k = centres.len() / d;
-    let mut assignment = vec![0usize; m];
+    let mut assignment = vec![usize::MAX; m];
     for round in 0..=LLOYD_ITERATIONS {
-        for j in 0..m {
-            let mut best = (0usize, f64::INFINITY);
-            for c in 0..k {
-                let dist = distance(row(j), &centres[c * d..(c + 1) * d]);
-                if dist < best.1 {
-                    best = (c, dist);
-                }
+        let mut changed = false;
+        for (slot, y) in assignment.iter_mut().zip(whitened.chunks_exact(d)) {
+            let best = match d {
+                1 => nearest_k::<1>(y, &centres),
+                2 => nearest_k::<2>(y, &centres),
+                3 => nearest_k::<3>(y, &centres),
+                4 => nearest_k::<4>(y, &centres),
+                5 => nearest_k::<5>(y, &centres),
+                6 => nearest_k::<6>(y, &centres),
+                7 => nearest_k::<7>(y, &centres),
+                8 => nearest_k::<8>(y, &centres),
+                _ => None,
             }
-            assignment[j] = best.0;
+            .unwrap_or_else(|| {
+                let mut best = (0usize, f64::INFINITY);
+                for (c, centre) in centres.chunks_exact(d).enumerate() {
+                    let dist = distance(y, centre);
+                    if dist < best.1 {
+                        best = (c, dist);
+                    }
+                }
+                best.0
+            });
+            changed |= *slot != best;
+            *slot = best;
         }
-        if round == LLOYD_ITERATIONS {
+        if round == LLOYD_ITERATIONS || !changed {
             break;
         }
         let mut sums = vec![0.0; k * d];
         let mut totals = vec![0.0; k];
-        for j in 0..m {
-            let (c, wj) = (assignment[j], w[picked[j]]);
-            for a in 0..d {
-                sums[c * d + a] += wj * whitened[j * d + a];
+        for ((&c, y), &i) in assignment.iter().zip(whitened.chunks_exact(d)).zip(&picked) {
+            let wj = w[i];
+            for (s, v) in sums[c * d..(c + 1) * d].iter_mut().zip(y) {
+                *s += wj * v;
             }
             totals[c] += wj;
         }
-        for c in 0..k {
-            if totals[c] > 0.0 {
-                for a in 0..d {
-                    centres[c * d + a] = sums[c * d + a] / totals[c];
+        for ((centre, sum), total) in centres.chunks_exact_mut(d).zip(sums.chunks_exact(d)).zip(&totals) {
+            if *total > 0.0 {
+                for (x, s) in centre.iter_mut().zip(sum) {
+                    *x = s / total;
                 }
             }
         }
@@ -328,9 +414,11 @@ impl Mixture {
 }
 
 /// The mode census of a weighted set over the parameters `of` (every one when empty): the
-/// clusters of its mixture (`Mixture::fit`) are joined while two of them overlap, their centres
-/// closer than `SEPARATED_SIGMA` of their pooled standard deviation along the line between
-/// them (single linkage); the modes are the groups holding more than `MODE_MASS` of the weight.
+/// clusters of its mixture (`Mixture::fit`), each with its own weight, mean and covariance, are
+/// merged pair by pair, the closest pair first, while the closest pair's centres are within
+/// `SEPARATED_SIGMA` of their pooled standard deviation along the line between them (over
+/// `of`); a merged pair has the moments of the two together. The modes are the groups left that
+/// hold more than `MODE_MASS` of the weight.
 pub fn modes(belief: &Belief, of: &[usize]) -> usize {
     let mixture = Mixture::fit(belief, 1.0);
     let of: Vec<usize> = if of.is_empty() {
@@ -338,49 +426,70 @@ pub fn modes(belief: &Belief, of: &[usize]) -> usize {
     } else {
         of.to_vec()
     };
-    let k = mixture.components.len();
-    let mut group: Vec<usize> = (0..k).collect();
-    for i in 0..k {
-        for j in i + 1..k {
-            if group[i] != group[j] && mixture.overlap(i, j, &of) {
-                let (from, to) = (group[j], group[i]);
-                group.iter_mut().filter(|g| **g == from).for_each(|g| *g = to);
-            }
-        }
-    }
-    let mut mass = vec![0.0; k];
-    for (c, g) in group.iter().enumerate() {
-        mass[*g] += mixture.components[c].weight;
-    }
-    mass.iter().filter(|m| **m > MODE_MASS).count().max(1)
-}
-
-impl Mixture {
-    /// Whether components `i` and `j` are one mode over the parameters `of`: their centres within
-    /// `SEPARATED_SIGMA` of the pooled standard deviation along the line between them.
-    fn overlap(&self, i: usize, j: usize, of: &[usize]) -> bool {
-        let d = self.dim;
-        let (a, b) = (&self.components[i], &self.components[j]);
-        let delta: Vec<f64> = of.iter().map(|&p| b.mean[p] - a.mean[p]).collect();
+    let d = mixture.dim;
+    // Groups: weight, mean and covariance over `of`.
+    let mut groups: Vec<(f64, Vec<f64>, DMatrix<f64>)> = mixture
+        .components
+        .iter()
+        .map(|c| {
+            let cov = DMatrix::from_fn(of.len(), of.len(), |a, b| {
+                (0..d)
+                    .map(|col| c.spread[of[a] * d + col] * c.spread[of[b] * d + col])
+                    .sum::<f64>()
+            });
+            (c.weight, of.iter().map(|&p| c.mean[p]).collect(), cov)
+        })
+        .collect();
+    // How far apart two groups are: their centres' distance over their pooled standard
+    // deviation along the line between them.
+    let apart = |a: &(f64, Vec<f64>, DMatrix<f64>), b: &(f64, Vec<f64>, DMatrix<f64>)| -> f64 {
+        let delta: Vec<f64> = a.1.iter().zip(&b.1).map(|(x, y)| y - x).collect();
         let length = delta.iter().map(|v| v * v).sum::<f64>().sqrt();
         if length.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-            return true;
+            return 0.0;
         }
-        // The variance along the unit direction u: u^T S S^T u, S the cluster's own factor.
-        let along = |c: &Component| -> f64 {
-            (0..d)
-                .map(|col| {
-                    of.iter()
-                        .enumerate()
-                        .filter(|&(_, &p)| col <= p)
-                        .map(|(k, &p)| delta[k] / length * c.spread[p * d + col])
-                        .sum::<f64>()
-                        .powi(2)
-                })
-                .sum()
+        let along = |cov: &DMatrix<f64>| -> f64 {
+            let mut total = 0.0;
+            for (i, di) in delta.iter().enumerate() {
+                for (j, dj) in delta.iter().enumerate() {
+                    total += di * cov[(i, j)] * dj;
+                }
+            }
+            total / (length * length)
         };
-        length <= SEPARATED_SIGMA * (along(a) + along(b)).sqrt()
+        let pooled = (along(&a.2) + along(&b.2)).max(0.0).sqrt();
+        if pooled > 0.0 { length / pooled } else { f64::INFINITY }
+    };
+    while groups.len() > 1 {
+        let mut closest: Option<(usize, usize, f64)> = None;
+        for i in 0..groups.len() {
+            for j in i + 1..groups.len() {
+                let r = apart(&groups[i], &groups[j]);
+                if closest.is_none_or(|(_, _, best)| r < best) {
+                    closest = Some((i, j, r));
+                }
+            }
+        }
+        let Some((i, j, r)) = closest else { break };
+        if r > SEPARATED_SIGMA {
+            break;
+        }
+        let (wb, mb, cb) = groups.remove(j);
+        let (wa, ma, ca) = &groups[i];
+        let w = wa + wb;
+        if w.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            continue;
+        }
+        let mean: Vec<f64> = ma.iter().zip(&mb).map(|(x, y)| (wa * x + wb * y) / w).collect();
+        let m = mean.len();
+        let cov = DMatrix::from_fn(m, m, |p, q| {
+            (wa * (ca[(p, q)] + (ma[p] - mean[p]) * (ma[q] - mean[q]))
+                + wb * (cb[(p, q)] + (mb[p] - mean[p]) * (mb[q] - mean[q])))
+                / w
+        });
+        groups[i] = (w, mean, cov);
     }
+    groups.iter().filter(|g| g.0 > MODE_MASS).count().max(1)
 }
 
 #[cfg(test)]

@@ -404,17 +404,31 @@ struct Executed {
     log_hit: f64,
     log_norm: f64,
     log_none: f64,
+    /// An upper bound of `log_likelihood_of` over every prediction, at least 0: the Metropolis
+    /// moves' early rejection (`rejuvenate::Posterior::log_target_above`).
+    log_most: f64,
 }
 
 impl Executed {
     fn new(segment: Segment, observed: f64, sensor: Sensor) -> Executed {
+        let log_hit = (1.0 - sensor.miss).ln();
+        let log_norm = (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln();
+        let log_none = sensor.log_likelihood(observed, f64::INFINITY);
+        // The Gaussian's peak, a world that predicts no event, and the probabilities (at most 1)
+        // of the kinds of outcome.
+        let peak = if observed.is_finite() { log_hit - log_norm } else { 0.0 };
+        let log_most = [peak, log_none, 0.0]
+            .into_iter()
+            .filter(|v| !v.is_nan())
+            .fold(0.0, f64::max);
         Executed {
             segment,
             observed,
             sensor,
-            log_hit: (1.0 - sensor.miss).ln(),
-            log_norm: (sensor.sigma * (2.0 * std::f64::consts::PI).sqrt()).ln(),
-            log_none: sensor.log_likelihood(observed, f64::INFINITY),
+            log_hit,
+            log_norm,
+            log_none,
+            log_most,
         }
     }
 

@@ -58,6 +58,9 @@ pub const MAX_SECANT_STEPS: usize = 40;
 pub const DOUBT_TAIL: f64 = 0.05;
 /// So does an assimilation that leaves fewer distinct particles than this fraction.
 pub const DOUBT_DISTINCT: f64 = 0.5;
+/// The early rejection's margin, relative to the bound: far above the rounding of a sum of a
+/// history's terms, far below any difference a decision turns on.
+pub const EARLY_MARGIN: f64 = 1e-9;
 /// The fraction of Metropolis proposals drawn independently from the set's Gaussian fit.
 pub const INDEPENDENT_FRACTION: f64 = 0.5;
 /// The independent proposals' spread, as a multiple of the fit's standard deviations.
@@ -134,18 +137,6 @@ impl Posterior<'_> {
         if k >= self.temper_from { self.temper_last } else { 1.0 }
     }
 
-    /// Log-likelihood of every observation so far for one parameter vector, observed afresh (the
-    /// history from `temper_from` on raised to `temper_last`); each step's prediction is left in
-    /// `predicted` (one slot per step).
-    fn log_history(&self, x: &[f64], world: &mut World, predicted: &mut [f64]) -> f64 {
-        world.rebuild_with(self.tree, x, &self.shared);
-        let radius = self.tree.probe.radius;
-        for (slot, e) in predicted.iter_mut().zip(self.history) {
-            *slot = world.predict(radius, &e.segment);
-        }
-        self.log_history_known(|k| predicted[k])
-    }
-
     /// The same sum from each step's known prediction.
     fn log_history_known(&self, predicted: impl Fn(usize) -> f64) -> f64 {
         self.history
@@ -155,15 +146,38 @@ impl Posterior<'_> {
             .sum()
     }
 
-    /// The target's log density at a parameter vector not yet observed (its predictions are left
-    /// in `predicted` when it is within the bounds).
-    fn log_target(&self, x: &[f64], world: &mut World, predicted: &mut [f64]) -> f64 {
+    /// The target's log density at a parameter vector not yet observed (its predictions are
+    /// left in `predicted`), or `None` once it is sure to be at most `floor`: the newest step is
+    /// observed first, and the evaluation stops as soon as the terms so far plus every other
+    /// step's largest possible term (`Executed::log_most`) fall below `floor` (with a margin far
+    /// above rounding). A value it returns is the full sum's, to the bit; it returns `None` only
+    /// where that sum is below `floor`, so a Metropolis decision `target > floor` is the same
+    /// either way, and only the work differs.
+    fn log_target_above(&self, x: &[f64], world: &mut World, predicted: &mut [f64], floor: f64) -> Option<f64> {
         let prior = self.log_prior(x);
-        if prior.is_finite() {
-            prior + self.log_history(x, world, predicted)
-        } else {
-            prior
+        if !prior.is_finite() {
+            return Some(prior);
         }
+        world.rebuild_with(self.tree, x, &self.shared);
+        let radius = self.tree.probe.radius;
+        // The bound: the prior, the steps observed, the others at their most.
+        let mut bound = prior
+            + self
+                .history
+                .iter()
+                .enumerate()
+                .map(|(k, e)| self.weight(k) * e.log_most)
+                .sum::<f64>();
+        for k in (0..self.history.len()).rev() {
+            let e = &self.history[k];
+            predicted[k] = world.predict(radius, &e.segment);
+            let w = self.weight(k);
+            bound += w * e.log_likelihood_of(predicted[k]) - w * e.log_most;
+            if bound + EARLY_MARGIN * (1.0 + bound.abs()) < floor {
+                return None;
+            }
+        }
+        Some(prior + self.log_history_known(|k| predicted[k]))
     }
 
     /// The same for a particle whose predictions of the history are known: the same sum in the
@@ -649,11 +663,16 @@ impl Assimilation {
                                 propose(l, x, scale, z, proposal);
                             }
                             let u: f64 = rng.random();
-                            let target = posterior.log_target(proposal, world, &mut predicted[..horizon]);
                             // The independent draw's Hastings correction: q(x) / q(x'). A random
                             // walk's proposal needs its density only once it is accepted.
                             let mut fit = if independent { log_fit(proposal) } else { 0.0 };
                             let correction = if independent { current[i].1 - fit } else { 0.0 };
+                            // Accepted when the target exceeds this; a proposal sure to fall
+                            // short is rejected before the rest of its history is observed.
+                            let floor = u.ln() + current[i].0 - correction;
+                            let target = posterior
+                                .log_target_above(proposal, world, &mut predicted[..horizon], floor)
+                                .unwrap_or(f64::NEG_INFINITY);
                             let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
                             if accepted && !independent {
                                 fit = log_fit(proposal);
