@@ -404,12 +404,14 @@ impl Mixture {
         if !top.is_finite() {
             return top;
         }
+        // exp(0) and ln(1) are exact: the largest term, and a sum that is that term alone, skip
+        // the calls (the same bits).
         let sum: f64 = terms
             .iter()
             .filter(|t| **t > top - NEGLIGIBLE)
-            .map(|t| (t - top).exp())
+            .map(|t| if *t == top { 1.0 } else { (t - top).exp() })
             .sum();
-        top + sum.ln()
+        if sum == 1.0 { top + 0.0 } else { top + sum.ln() }
     }
 }
 
