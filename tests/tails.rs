@@ -62,7 +62,11 @@ fn run(tree: &TaskTree, tail: &Tail, seed: u64) -> Option<Result<Outcome, String
         }
         truth[p] = v;
     }
-    let mut backend = Simulator::new(tree, &truth, seed);
+    // The noise's own stream, as `seqasub run --seed` seeds it: the simulator seeds step k's
+    // noise with derive_seed(its seed, k), so the raw seed would draw step 2's noise from the
+    // truth's stream (`STREAM_TRUTH` is 2).
+    let noise = seqasub::seed::derive_seed(seed, seqasub::seed::STREAM_NOISE);
+    let mut backend = Simulator::new(tree, &truth, noise);
     let config = RunConfig::for_tree(tree).with_seed(seed).with_truth(truth.clone());
     let report =
         match Interpreter::new(tree, &mut backend, vec![], config, RunMetadata::default()).and_then(Interpreter::run) {
@@ -140,10 +144,9 @@ fn peg_in_hole_localises_truths_in_the_tails() {
 
 /// The other shipped files, each held to the honest rate measured over these seeds (the runs are
 /// a function of their seeds, so the rates are exact; the floors leave one run of slack where a
-/// run falls short). Measured: box_on_table 51 of 52 (one theta at -3 sd settles on the mirror
-/// pose the prior favours, as the exact posterior does: its observations fit both), yawed_box 15
-/// of 16 (a corner truth makes a transfer run into the box: the transfer is planned clear of the
-/// particles' worlds, and the truth lies outside all of them), every other file all.
+/// run falls short). Measured: yawed_box 15 of 16 (a corner truth makes a transfer run into the
+/// box: the transfer is planned clear of the particles' worlds, and the truth lies outside all of
+/// them), every other file all (box_on_table 52 of 52).
 #[test]
 fn every_shipped_hierarchy_is_honest_in_the_tails() {
     let mut short = Vec::new();
