@@ -21,7 +21,7 @@
 //!   more than 5.7 of their std apart; the pieces k-means cuts one mode into, or a curved ridge,
 //!   stay one.
 
-use super::rejuvenate::triangular_norm;
+use super::rejuvenate::{propose, row_major, triangular_norm};
 use crate::belief::{Belief, cholesky};
 use nalgebra::DMatrix;
 
@@ -69,11 +69,6 @@ pub struct Mixture {
     dim: usize,
     width: f64,
     components: Vec<Component>,
-}
-
-fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
-    let columns = m.ncols();
-    (0..m.len()).map(|i| m[(i / columns, i % columns)]).collect()
 }
 
 /// The weighted mean and covariance of the particles `members` (weights `w`), or `None` when
@@ -380,14 +375,7 @@ impl Mixture {
         };
         let target = u * last.cumulative;
         let c = self.components.iter().find(|c| target < c.cumulative).unwrap_or(last);
-        let d = self.dim;
-        for a in 0..d {
-            let mut sum = -0.0;
-            for b in 0..=a {
-                sum += c.l[a * d + b] * z[b];
-            }
-            out[a] = c.mean[a] + self.width * sum;
-        }
+        propose(&c.l, &c.mean, self.width, z, out);
     }
 
     /// The proposal's log density at `x`, up to a constant: the components' terms in order,

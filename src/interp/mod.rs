@@ -417,10 +417,8 @@ impl Executed {
         // The Gaussian's peak, a world that predicts no event, and the probabilities (at most 1)
         // of the kinds of outcome.
         let peak = if observed.is_finite() { log_hit - log_norm } else { 0.0 };
-        let log_most = [peak, log_none, 0.0]
-            .into_iter()
-            .filter(|v| !v.is_nan())
-            .fold(0.0, f64::max);
+        // (`f64::max` passes over a NaN.)
+        let log_most = peak.max(log_none).max(0.0);
         Executed {
             segment,
             observed,
@@ -803,8 +801,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     .find_map(|term| match term {
                         Termination::Std { params, below } => {
                             let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
-                            let modes = self.modes(params);
-                            if std[worst] < *below && modes > 1 {
+                            let modes = if std[worst] < *below { self.modes(params) } else { 1 };
+                            if modes > 1 {
                                 let names: Vec<&str> =
                                     params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
                                 return Some(format!(

@@ -193,7 +193,7 @@ impl Posterior<'_> {
 }
 
 /// A matrix's entries row by row (the flat layout the unrolled functions read).
-fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+pub(super) fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
     let columns = m.ncols();
     (0..m.len()).map(|i| m[(i / columns, i % columns)]).collect()
 }
@@ -211,7 +211,7 @@ fn square<const D: usize>(m: &[f64]) -> Option<&[[f64; D]; D]> {
 /// `out = centre + width L z` for a lower-triangular `L`, row-major in `l`: each row's sum
 /// `sum_{b <= a} L_ab z_b` in order from -0 (as `Iterator::sum` adds), with the parameter count a
 /// constant for the common counts.
-fn propose(l: &[f64], centre: &[f64], width: f64, z: &[f64], out: &mut [f64]) {
+pub(super) fn propose(l: &[f64], centre: &[f64], width: f64, z: &[f64], out: &mut [f64]) {
     let done = match out.len() {
         1 => propose_k::<1>(l, centre, width, z, out),
         2 => propose_k::<2>(l, centre, width, z, out),
