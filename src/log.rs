@@ -10,13 +10,14 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
 
-/// Version of the log format; bumped on incompatible changes. Version 6 logs one `assimilated`
+/// Version of the log format; bumped on incompatible changes. Version 7 says why a second
+/// opinion was taken (`second_opinion`'s `reason`). Version 6 logs one `assimilated`
 /// event per observation (instead of one `resampled` per tempering stage) and says what a
 /// `recovery` kept; version 5 logs what samplers read (`drawn`); version 4 gives each action the
 /// tail probability of its observation and may record a header's `overrides`; version 3 poses solids with a
 /// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
 /// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
-pub const LOG_VERSION: u32 = 6;
+pub const LOG_VERSION: u32 = 7;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Default, Debug, PartialEq, Serialize, Deserialize)]
