@@ -90,11 +90,13 @@ mod world;
 
 pub use backend::{Backend, BackendError, GoalReport, Motion, Observation, Simulator, Trajectory};
 pub use interp::{
-    CONSISTENCY_P, DEFAULT_MIN_GAIN, EXPLAINED_SIGMA, Estimate, Interpreter, Policy, RunConfig, RunError, RunMetadata,
-    RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Selection, Snapshot, TaskReport, draw_truth,
+    CONSISTENCY_P, CollisionReport, DEFAULT_MIN_GAIN, EXPLAINED_SIGMA, Estimate, Interpreter, Policy, RunConfig,
+    RunError, RunMetadata, RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Selection, Snapshot, TaskReport, draw_truth,
 };
 pub use log::{Event, Observer};
+pub use motion::{Collision, Leg};
 pub use seqasub_lang::{CompileError, Diagnostic, Span, TaskTree, compile, diagnostics, format, tree};
+pub use world::{Risk, TRANSFER_RISK};
 
 /// The kernels of a run, for seqasub's own benchmarks, tests and tools: not a stable interface.
 #[doc(hidden)]

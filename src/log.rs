@@ -17,7 +17,7 @@ use std::io::Write;
 /// tail probability of its observation and may record a header's `overrides`; version 3 poses solids with a
 /// rotation (roll, pitch, yaw), may record mesh files' hashes, blocked slides and lifted
 /// transfers; version 2 gave boxes a yaw alone; version 1 nested expressions (2 writes them flat).
-pub const LOG_VERSION: u32 = 7;
+pub const LOG_VERSION: u32 = 8;
 
 /// The belief at one moment, as the log records it.
 #[derive(Clone, Default, Debug, PartialEq, Serialize, Deserialize)]
@@ -175,6 +175,13 @@ pub enum Event {
         tail: f64,
         /// The best candidates' scores at the choice.
         top: Vec<CandidateScore>,
+        /// How safe the motion was planned to be: the shares of the belief's weight in which its
+        /// start, and its transfer, came within the probe's clearance of a solid.
+        #[serde(default)]
+        risk: crate::world::Risk,
+        /// How many candidates were withheld at the choice as unsafe.
+        #[serde(default)]
+        withheld: usize,
         /// The belief after the update.
         belief: BeliefSummary,
     },

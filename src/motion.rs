@@ -28,6 +28,11 @@ pub struct Motion {
     /// Its miss probability when its task gives its own, else the probe's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub miss: Option<f64>,
+    /// Its start is meant to lie on a surface (`trajectory::starts_on_surface`: read from where a
+    /// task touched, or a slide's): the planner holds it only to lie in no solid, not to the
+    /// clearance.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub on_surface: bool,
 }
 
 impl Motion {
@@ -86,6 +91,10 @@ pub struct Trajectory {
     /// The motion's miss probability when its task gives its own; absent when it is the probe's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub miss: Option<f64>,
+    /// The start lies on a surface (`Motion::on_surface`); absent when it is not. It is
+    /// not sent to a bridge.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub on_surface: bool,
 }
 
 impl Trajectory {
@@ -107,6 +116,7 @@ impl Trajectory {
             retreat: plan.retreat,
             noise: motion.noise,
             miss: motion.miss,
+            on_surface: motion.on_surface,
         }
     }
 
@@ -138,6 +148,7 @@ impl Trajectory {
             speed: self.speed,
             noise: self.noise,
             miss: self.miss,
+            on_surface: self.on_surface,
         }
     }
 
@@ -186,6 +197,66 @@ pub struct Observation {
     /// The surface's unit normal at the contact, when the bridge knows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub normal: Option<[f64; 3]>,
+    /// The transfer to the motion's start ran into something (the simulator's truth): where, and
+    /// on which leg. Absent when it did not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision: Option<Collision>,
+}
+
+/// A contact that was not a guard's: an unguarded transfer ran into a solid or the floor.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Collision {
+    /// Which leg of the transfer.
+    pub leg: Leg,
+    /// Where the probe's centre was when it touched (m).
+    pub at: [f64; 3],
+}
+
+/// A leg of a transfer (`world::transfer_path`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Leg {
+    /// The straight transfer.
+    Straight,
+    /// The retreat along the last motion.
+    Retreat,
+    /// The rise to the crossing height.
+    Lift,
+    /// The crossing at that height.
+    Crossing,
+    /// The descent to the start.
+    Descent,
+}
+
+impl Leg {
+    /// The `index`th leg of a transfer with these many waypoints, retreating first or not.
+    pub fn of(index: usize, waypoints: usize, retreat: bool) -> Leg {
+        let retreat = usize::from(retreat);
+        if index < retreat {
+            Leg::Retreat
+        } else if waypoints == 2 + retreat {
+            // Not lifted: straight on from where the retreat ended.
+            Leg::Straight
+        } else if index == retreat {
+            Leg::Lift
+        } else if index == retreat + 1 {
+            Leg::Crossing
+        } else {
+            Leg::Descent
+        }
+    }
+}
+
+impl std::fmt::Display for Leg {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Leg::Straight => "the straight transfer",
+            Leg::Retreat => "the retreat",
+            Leg::Lift => "the lift",
+            Leg::Crossing => "the crossing",
+            Leg::Descent => "the descent",
+        })
+    }
 }
 
 impl Observation {

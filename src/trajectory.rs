@@ -54,6 +54,21 @@ pub fn draw(
     Ok((candidates, known))
 }
 
+/// Whether a sampler's starts are meant to lie on a surface: they are read from where a task
+/// touched (`start at T.contact`, or a point computed from one), or its motions are slides
+/// (`until release`), which start on the surface they slide on.
+pub fn starts_on_surface(sampler: &Sampler) -> bool {
+    sampler.guard == seqasub_lang::tree::Guard::Release
+        || sampler.start.points().iter().any(|p| {
+            p.iter().any(|e| {
+                e.to_postfix().iter().any(|t| {
+                    matches!(t, seqasub_lang::tree::Token::Param(i)
+                    if matches!(sampler.known.get(*i), Some(Known::Contact { .. })))
+                })
+            })
+        })
+}
+
 /// A sampler's point for the values of its known quantities; an error when it is not a finite
 /// point within the workspace bound.
 fn point(p: &VecExpr, known: &[f64], what: &str) -> Result<[f64; 3], String> {
@@ -106,6 +121,7 @@ pub fn sample(
         _ => None,
     };
     let (a, b) = corners;
+    let on_surface = starts_on_surface(sampler);
     for i in 0..n {
         let start = match &sampler.start {
             StartSpec::Fixed(_) => a,
@@ -178,6 +194,7 @@ pub fn sample(
             speed: sampler.speed.unwrap_or(default_speed),
             noise: sampler.noise,
             miss: sampler.miss,
+            on_surface,
         });
     }
     Ok(out)

@@ -280,6 +280,7 @@ fn the_simulator_and_the_predictions_agree() {
             speed: 0.05,
             noise: None,
             miss: None,
+            on_surface: false,
         });
         let heading = 6.0 * u;
         for z in [0.76, 0.81, 0.86] {
@@ -291,6 +292,7 @@ fn the_simulator_and_the_predictions_agree() {
                 speed: 0.05,
                 noise: None,
                 miss: None,
+                on_surface: false,
             });
         }
     }
@@ -324,9 +326,10 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 
     /// A wall that every particle agrees stands between two points (its position and height
-    /// uncertain, but always in the way): the planned transfer never crosses it in any
-    /// particle's world, and in the simulator's world of any particle it is flown without a
-    /// collision; the straight segment would have collided.
+    /// uncertain, but always in the way): the planned transfer keeps the probe's clearance (1 cm,
+    /// the default) from it in every particle's world, and in the simulator's world of any
+    /// particle it is flown without a collision; the straight segment would have collided, and
+    /// the simulator reports that collision and goes on.
     #[test]
     fn a_transfer_never_crosses_an_object_every_particle_agrees_on(
         seed in 0u64..1000, fx in -0.6f64..-0.3, tx in 0.3f64..0.6, y in -0.2f64..0.2, z in 0.75f64..0.9,
@@ -350,22 +353,30 @@ proptest! {
         let belief = Belief::from_prior(&tree, 200, &mut rng);
         let planner = TransferPlanner::new(&tree, &belief.weights, |i| belief.particle(i));
         let (from, to) = ([fx, y, z], [tx, -y, z]);
-        let plan = planner.plan(from, to, None);
+        let possible = planner.possible(from, &[]);
+        prop_assert!(possible.iter().all(|p| *p), "the probe in mid-air contradicts no world");
+        let (plan, risk) = planner.plan(from, to, None, false, &possible);
         prop_assert!(plan.lift.is_some(), "{:?}", plan);
+        prop_assert_eq!(risk, 0.0);
         let path = transfer_path(from, to, plan);
         let worlds = WorldSet::new(&tree, belief.len(), |i| belief.particle(i));
         let tolerance = 0.003;
         for i in 0..worlds.len() {
             let w = worlds.get(i);
-            prop_assert!(w.transfer_collision(0.01, tolerance, &path).is_none(), "particle {} collides on {:?}", i, path);
+            // A ball of the probe's radius and its clearance, all along the path.
+            prop_assert!(w.transfer_collision(0.02 + tolerance, tolerance, &path).is_none(), "particle {} comes within the clearance on {:?}", i, path);
             prop_assert!(w.transfer_collision(0.01, tolerance, &[from, to]).is_some(), "the straight transfer was clear for {}", i);
         }
-        let motion = Motion { start: to, direction: [0.0, 0.0, -1.0], max_length: 1.0, guard: Guard::Contact, speed: 0.1, noise: None, miss: None };
+        let motion = Motion { start: to, direction: [0.0, 0.0, -1.0], max_length: 1.0, guard: Guard::Contact, speed: 0.1, noise: None, miss: None, on_surface: false };
         let mut sim = Simulator::new(&tree, belief.particle(0), 1);
-        prop_assert!(sim.execute(1, &Trajectory::planned(from, &motion, plan)).is_ok());
-        // The straight transfer through the wall is never silent.
-        let error = sim.execute(2, &Trajectory::new(from, &motion)).expect_err("it runs into the wall");
-        prop_assert!(error.to_string().contains("the straight transfer to the motion's start ran into an object"), "{}", error);
+        let flown = sim.execute(1, &Trajectory::planned(from, &motion, plan)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert!(flown.collision.is_none(), "{:?}", flown.collision);
+        // The straight transfer through the wall is never silent: the simulator records where it
+        // ran into the wall, on which leg, and goes on.
+        let straight = sim.execute(2, &Trajectory::new(from, &motion)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let collision = straight.collision.ok_or_else(|| TestCaseError::fail("no collision on the straight transfer"))?;
+        prop_assert_eq!(collision.leg.to_string(), "the straight transfer");
+        prop_assert!((collision.at[0] - belief.particle(0)[0]).abs() < 0.05, "{:?}", collision.at);
     }
 }
 

@@ -392,6 +392,7 @@ fn a_tasks_sensor_overrides_the_probes_noise_in_the_likelihood_and_the_simulator
         speed: 0.1,
         noise: Some(0.02),
         miss: None,
+        on_surface: false,
     };
     let trajectory = Trajectory::new([0.0, 0.0, 1.2], &motion);
     let values: Vec<f64> = (1..=400)

@@ -703,9 +703,20 @@ pub struct Probe {
     pub home: [f64; 3],
     /// Default speed of motions (m/s).
     pub speed: f64,
+    /// How far a transfer keeps the ball from every solid, and a touch's start must lie from
+    /// them, in the worlds that hold nearly all the belief's weight (m).
+    #[serde(default = "Probe::default_clearance")]
+    pub clearance: f64,
 }
 
 impl Probe {
+    /// The clearance when a file gives none: 1 cm.
+    pub const DEFAULT_CLEARANCE: f64 = 0.01;
+
+    fn default_clearance() -> f64 {
+        Probe::DEFAULT_CLEARANCE
+    }
+
     /// How far past an edge a ball pressed `press` into the surface still touches it:
     /// sqrt(r^2 - (r - press)^2).
     pub fn release_reach(&self) -> f64 {

@@ -213,6 +213,10 @@ impl TaskTree {
         check((0.0..probe.radius).contains(&probe.press), || {
             format!("the press {} is not in [0, the ball's radius)", probe.press)
         })?;
+        finite(probe.clearance, "the clearance")?;
+        check((0.0..=1.0).contains(&probe.clearance), || {
+            format!("the clearance {} m is not in [0, 1 m]", probe.clearance)
+        })?;
         expr(&probe.release_offset, n, "the release offset")?;
         expr(&probe.contact_offset, n, "the contact offset")?;
         let belief = &self.belief;

@@ -76,6 +76,7 @@ pub const PROBE_FIELDS: &[&str] = &[
     "contact offset",
     "home",
     "speed",
+    "clearance",
 ];
 
 /// The fields of a task's `sensor { }`.

@@ -62,9 +62,8 @@ pub enum BackendError {
     Collision {
         /// Where the probe's centre was when it touched (m).
         at: [f64; 3],
-        /// Which leg of the transfer (`the straight transfer`, `the retreat`, `the lift`, `the
-        /// crossing`, `the descent`).
-        leg: &'static str,
+        /// Which leg of the transfer.
+        leg: crate::motion::Leg,
     },
     /// Reading or writing failed.
     Io(std::io::Error),

@@ -87,6 +87,7 @@ impl From<Motion> for crate::motion::Motion {
             speed: m.speed,
             noise: None,
             miss: None,
+            on_surface: false,
         }
     }
 }
@@ -185,6 +186,7 @@ impl Reply {
                     outcome,
                     contact_point,
                     normal,
+                    collision: None,
                 },
             )),
             other => Err(other),

@@ -2,11 +2,13 @@
 //! guard's distance plus Gaussian noise of the motion's sigma (its task's `sensor { noise .. }`, else
 //! the probe's; clamped to the segment), and leaves the
 //! probe where it stopped. A transfer that runs into the true world (deeper than
-//! `world::transfer_tolerance`) stops the run with `BackendError::Collision`. It does not simulate misfires. The noise of step `k` comes from its own
+//! `world::transfer_tolerance`) is a collision: the observation says where (`Observation::collision`)
+//! and the simulator goes on as if the probe had passed. It does not simulate misfires. The noise of step `k` comes from its own
 //! stream (`noise_seed`, `k`), so a step's observation does not depend on how many steps this
 //! simulator instance has served: a run resumed from its log meets the same noise.
 
 use super::{Backend, BackendError, GoalReport, Observation, Trajectory};
+use crate::motion::{Collision, Leg};
 use crate::world::World;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -45,21 +47,16 @@ impl Backend for Simulator {
     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
         let mut rng = ChaCha8Rng::seed_from_u64(crate::seed::derive_seed(self.noise_seed, step as u64));
         let path = t.transfer_path();
-        if let Some((leg, at)) = self.world.view().transfer_collision(self.radius, self.tolerance, &path) {
-            let retreat = usize::from(t.retreat.is_some());
-            let leg = if path.len() == 2 {
-                "the straight transfer"
-            } else if leg < retreat {
-                "the retreat"
-            } else if leg == retreat {
-                "the lift"
-            } else if leg == retreat + 1 {
-                "the crossing"
-            } else {
-                "the descent"
-            };
-            return Err(BackendError::Collision { at, leg });
-        }
+        // A transfer that runs into the truth is counted, not stopped: the simulator goes on as
+        // if the probe had passed, so that a run shows every collision it would have had.
+        let collision = self
+            .world
+            .view()
+            .transfer_collision(self.radius, self.tolerance, &path)
+            .map(|(leg, at)| Collision {
+                leg: Leg::of(leg, path.len(), t.retreat.is_some()),
+                at,
+            });
         let segment = t.motion().segment();
         let truth = self.world.observe(self.radius, &segment);
         // The motion's own noise when its task gives one (`sensor { noise .. }`).
@@ -86,6 +83,7 @@ impl Backend for Simulator {
             end,
             force: None,
             blocked,
+            collision,
             ..Observation::default()
         })
     }

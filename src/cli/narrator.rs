@@ -92,6 +92,7 @@ impl Narrator {
         tail: f64,
         top: &[CandidateScore],
         belief: &BeliefSummary,
+        withheld: usize,
     ) {
         let seen = match observation.distance {
             Some(d) if observation.fired => format!("fired at {:.1} mm", d * 1000.0),
@@ -100,7 +101,20 @@ impl Narrator {
         let score = top.first().map_or(String::new(), |c| {
             format!("gain {:.3} nats, score {:.3}", c.gain, c.score)
         });
-        println!("      #{step} {task}[{index}] {score}: {seen}, ESS {:.0}", belief.ess);
+        let withheld = match withheld {
+            0 => String::new(),
+            n => format!(" ({n} withheld as unsafe)"),
+        };
+        println!(
+            "      #{step} {task}[{index}] {score}{withheld}: {seen}, ESS {:.0}",
+            belief.ess
+        );
+        if let Some(c) = &observation.collision {
+            println!(
+                "         COLLISION: {} ran into an object at [{:.4}, {:.4}, {:.4}] m",
+                c.leg, c.at[0], c.at[1], c.at[2]
+            );
+        }
         if tail < seqasub::SURPRISING_TAIL {
             println!("         surprising: tail probability {tail:.1e} under the belief before it");
         }
@@ -231,8 +245,9 @@ impl Observer for Narrator {
                 tail,
                 top,
                 belief,
+                withheld,
                 ..
-            } => self.action(*step, task, *index, observation, *tail, top, belief),
+            } => self.action(*step, task, *index, observation, *tail, top, belief, *withheld),
             Event::Assimilated {
                 stages,
                 lowest_ess,

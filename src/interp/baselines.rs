@@ -230,6 +230,7 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
             speed,
             noise: None,
             miss: None,
+            on_surface: false,
         });
     }
     let centre = [(e.low[0] + e.high[0]) / 2.0, (e.low[1] + e.high[1]) / 2.0];
@@ -252,6 +253,7 @@ fn flat_candidates(tree: &TaskTree, belief: &Belief, count: usize, rng: &mut imp
             speed,
             noise: None,
             miss: None,
+            on_surface: false,
         });
     }
     out
@@ -388,7 +390,17 @@ impl Interpreter<'_, '_> {
                 score: -cost,
             }];
             // An infeasible candidate counts against the budget here: the order is tried once.
-            let observation = self.perform(Some(task), &t.name, index, c, t.cost, &preds, top, None)?;
+            let observation = self.perform(
+                Some(task),
+                &t.name,
+                index,
+                c,
+                t.cost,
+                &preds,
+                top,
+                None,
+                Default::default(),
+            )?;
             done += 1;
             if observation.is_some_and(|o| o.fired) {
                 contact = Some(c);
@@ -420,6 +432,7 @@ impl Interpreter<'_, '_> {
                     &preds,
                     Vec::new(),
                     None,
+                    Default::default(),
                 )?;
                 held += 1;
                 done += 1;
@@ -490,7 +503,7 @@ impl Interpreter<'_, '_> {
             }
             // An infeasible action counts against the budget, so that a macro action the robot
             // refuses cannot be chosen forever.
-            self.perform(task, name, index, c, model, &preds, top, None)?;
+            self.perform(task, name, index, c, model, &preds, top, None, Default::default())?;
             done += 1;
         };
         let succeeded = self.all_localised(&tasks).is_some();
@@ -543,6 +556,7 @@ impl Interpreter<'_, '_> {
                     speed: tree.probe.speed,
                     noise: None,
                     miss: None,
+                    on_surface: false,
                 });
                 mask.push(false);
             }

@@ -28,7 +28,7 @@ use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, draw};
-use crate::world::{Segment, TransferPlanner, WorldSet, transfer_length, travelled};
+use crate::world::{Risk, Segment, TransferPlan, TransferPlanner, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -42,6 +42,9 @@ pub const DEFAULT_MIN_GAIN: f64 = 1e-4;
 pub const EXPLAINED_SIGMA: f64 = 5.0;
 /// How many candidates each action event lists.
 const TOP_CANDIDATES: usize = 3;
+/// How many of the last motions' paths the transfer planner holds the belief's worlds to
+/// (`Planner::swept`).
+const SWEPT: usize = 32;
 
 /// How to run a tree, validated: a seed, a particle count in `1..=MAX_PARTICLES`, the policy,
 /// the truth when it is known, and optional caps. Built with [`RunConfig::new`] (or
@@ -286,6 +289,10 @@ pub struct RunReport {
     /// name (every parameter when none does): how many separated modes hold more than 1 % of
     /// the weight. A threshold does not hold on a belief with more than one.
     pub modes: usize,
+    /// Every contact that was not a guard's: a transfer that ran into an object in the world the
+    /// backend reports (the simulator's truth). A safe run has none.
+    #[serde(default)]
+    pub collisions: Vec<CollisionReport>,
     /// Wall-clock seconds spent choosing actions and subtasks (not in the JSON: it is the one
     /// quantity that differs between identical runs).
     #[serde(skip)]
@@ -469,6 +476,9 @@ struct Planner {
     probe: [f64; 3],
     /// Where the last guarded motion started (a transfer may back out to it).
     last_start: Option<[f64; 3]>,
+    /// The last `SWEPT` motions' paths, start to end: the probe has been there, so a world with a
+    /// solid across one is not the true one (`TransferPlanner::possible`).
+    swept: Vec<([f64; 3], [f64; 3])>,
     /// Each task's last contact point, for starts anchored on it.
     last_contact: Vec<Option<[f64; 3]>>,
     /// Each task's outcome once it has run.
@@ -537,6 +547,8 @@ struct Ledger {
     /// The steps at which the re-filtered set was kept (`recover`), with why and whether it
     /// explains every observation.
     recovered: Vec<(usize, String, bool)>,
+    /// The run's collisions so far.
+    collisions: Vec<CollisionReport>,
 }
 
 impl<'a, 'o> Interpreter<'a, 'o> {
@@ -602,6 +614,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             planner: Planner {
                 probe: tree.probe.home,
                 last_start: None,
+                swept: Vec::new(),
                 last_contact: vec![None; tree.tasks.len()],
                 outcome: vec![None; tree.tasks.len()],
                 policy_rng: ChaCha8Rng::seed_from_u64(derive_seed(options.seed, STREAM_POLICY)),
@@ -636,6 +649,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 last_model: None,
                 tails: Vec::new(),
                 recovered: Vec::new(),
+                collisions: Vec::new(),
             },
             options,
             metadata,
@@ -742,6 +756,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let consistency = self.consistency();
         let mut warnings = consistency.warnings.clone();
         warnings.extend(unmet);
+        for c in &self.ledger.collisions {
+            warnings.push(format!(
+                "step {}: {} to the motion's start ran into an object at [{:.4}, {:.4}, {:.4}] m",
+                c.step, c.leg, c.at[0], c.at[1], c.at[2]
+            ));
+        }
         let std = self.assimilation.belief.std();
         let posterior = self
             .names()
@@ -779,6 +799,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             resamplings: self.ledger.resamplings,
             recoveries: self.ledger.recoveries,
             modes: self.modes(&self.threshold_params()),
+            collisions: self.ledger.collisions.clone(),
             plan_time_s: self.ledger.plan_time.as_secs_f64(),
             decisions: self.ledger.decisions,
             snapshots: std::mem::take(&mut self.ledger.snapshots),
@@ -896,6 +917,21 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.ledger.plan_time += start.elapsed();
         self.ledger.decisions += 1;
         out
+    }
+
+    /// Why a task ends when every candidate left is unsafe.
+    fn nothing_safe(&self, withheld: usize) -> String {
+        let clearance = self.tree.probe.clearance;
+        format!(
+            "no safe candidate left: {withheld} withheld, their start or every transfer to it within {} of \
+             a solid in more than {} % of the belief",
+            if clearance > 0.0 {
+                format!("the {} mm clearance", clearance * 1e3)
+            } else {
+                "touching distance".to_string()
+            },
+            crate::world::TRANSFER_RISK * 100.0
+        )
     }
 
     /// Whether the run's cap on primitive actions (`RunConfig::with_max_actions`) is reached.
@@ -1108,6 +1144,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let mut executed = vec![false; candidates.len()];
         let mut done = 0usize;
         let mut refused = 0usize;
+        let mut withheld;
         let random = self.options.policy == Policy::Random;
         let reason = loop {
             if localised(self).is_some() {
@@ -1127,26 +1164,36 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 break "every candidate action executed".to_string();
             }
             let (chosen, preds, scores, worlds) = if random {
-                self.timed(|me| {
+                // Among the safe candidates left, one at random.
+                let planned = self.timed(|me| {
+                    let belief = &me.assimilation.belief;
+                    let planner = TransferPlanner::new(me.tree, &belief.weights, |i| belief.particle(i));
                     let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
-                    let index = open[me.planner.policy_rng.random_range(0..open.len())];
-                    (index, me.predict_one(&candidates[index]), Vec::new(), None)
-                })
+                    plan_candidates(&planner, candidates, &open, &me.planner.whereabouts())
+                });
+                withheld = unsafe_count(&planned);
+                let open: Vec<usize> = (0..candidates.len())
+                    .filter(|&i| planned[i].is_some_and(|p| p.risk.is_safe()))
+                    .collect();
+                if open.is_empty() {
+                    break self.nothing_safe(withheld);
+                }
+                let index = open[self.planner.policy_rng.random_range(0..open.len())];
+                (index, self.predict_one(&candidates[index]), Vec::new(), None)
             } else {
-                let (scores, worlds) = self.timed(|me| {
+                let (scores, worlds, planned) = self.timed(|me| {
                     let belief = &me.assimilation.belief;
                     // The particles' worlds once for the step: the scores, the chosen candidate's
                     // predictions and its transfer's plan.
                     let worlds = WorldSet::new(me.tree, belief.len(), |i| belief.particle(i));
-                    let scored = score_in(
+                    let (scored, planned) = score_in(
                         me.tree,
                         &worlds,
                         belief,
                         set.localizes,
                         candidates,
                         &executed,
-                        me.planner.probe,
-                        me.planner.last_start,
+                        &me.planner.whereabouts(),
                         set.cost,
                     );
                     let mut scores: Vec<CandidateScore> = scored
@@ -1162,9 +1209,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                         })
                         .collect();
                     scores.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.index.cmp(&b.index)));
-                    (scores, worlds)
+                    (scores, worlds, planned)
                 });
-                let best = scores[0].clone();
+                withheld = unsafe_count(&planned);
+                let Some(best) = scores.first().cloned() else {
+                    break self.nothing_safe(withheld);
+                };
                 if self.options.selections {
                     self.ledger.selections.push(Selection {
                         task: set.name.to_string(),
@@ -1183,13 +1233,18 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 let segment = candidates[best.index].segment();
                 let radius = self.tree.probe.radius;
                 let pred = worlds.predict(radius, &segment);
-                (best.index, pred, scores, Some(worlds))
+                (best.index, pred, scores, Some((worlds, planned[best.index])))
             };
             executed[chosen] = true;
             let top = scores.into_iter().take(TOP_CANDIDATES).collect();
             let c = candidates[chosen];
             // A candidate the robot cannot do is dropped; the next best is tried, no step spent.
-            match self.perform(set.task, set.name, chosen, c, set.cost, &preds, top, worlds.as_ref())? {
+            let (worlds, planned) = match &worlds {
+                Some((w, p)) => (Some(w), *p),
+                None => (None, None),
+            };
+            let safety = Safety { planned, withheld };
+            match self.perform(set.task, set.name, chosen, c, set.cost, &preds, top, worlds, safety)? {
                 Some(_) => done += 1,
                 None => refused += 1,
             }
@@ -1218,6 +1273,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         pred: &[f64],
         top: Vec<CandidateScore>,
         worlds: Option<&WorldSet>,
+        safety: Safety,
     ) -> Result<Option<Observation>, RunError> {
         let step = self.ledger.step + 1;
         let failed = |error| RunError::Backend { step, error };
@@ -1238,13 +1294,20 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 self.planner.probe = at;
             }
         }
-        let belief = &self.assimilation.belief;
-        let transfers = match worlds {
-            Some(worlds) => TransferPlanner::over(self.tree, worlds, &belief.weights),
-            None => TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i)),
+        // The plan scored at the choice, unless the probe has moved since (a bridge's `at`).
+        let planned = match safety.planned {
+            Some(p) if p.from == self.planner.probe => p,
+            _ => {
+                let belief = &self.assimilation.belief;
+                let transfers = match worlds {
+                    Some(worlds) => TransferPlanner::over(self.tree, worlds, &belief.weights),
+                    None => TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i)),
+                };
+                let at = self.planner.whereabouts();
+                plan_one(&transfers, &c, &at, &transfers.possible(at.probe, &at.swept))
+            }
         };
-        let plan = transfers.plan(self.planner.probe, c.start, self.planner.last_start);
-        let trajectory = Trajectory::planned(self.planner.probe, &c, plan);
+        let trajectory = Trajectory::planned(self.planner.probe, &c, planned.plan);
         let observation = match self.backend.execute(step, &trajectory) {
             Ok(observation) => observation,
             Err(BackendError::Infeasible(reason)) => {
@@ -1261,6 +1324,13 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         };
         self.ledger.step = step;
         validate(&observation, &trajectory).map_err(failed)?;
+        if let Some(collision) = observation.collision {
+            self.ledger.collisions.push(CollisionReport {
+                step,
+                leg: collision.leg,
+                at: collision.at,
+            });
+        }
         let transfer = trajectory.transfer_length();
         let travelled = distance(c.start, observation.end);
         let cost = action_cost(model, transfer, travelled, c.speed);
@@ -1269,6 +1339,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.ledger.path_length += transfer + travelled;
         self.planner.probe = observation.end;
         self.planner.last_start = Some(c.start);
+        if self.planner.swept.len() == SWEPT {
+            self.planner.swept.remove(0);
+        }
+        self.planner.swept.push((c.start, observation.end));
         if let Some(task) = task
             && observation.fired
             && c.guard == seqasub_lang::tree::Guard::Contact
@@ -1308,6 +1382,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             cost,
             tail,
             top,
+            risk: planned.risk,
+            withheld: safety.withheld,
             belief: summary,
         };
         self.emit(event)?;
@@ -1319,6 +1395,17 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         }
         Ok(Some(observation))
     }
+}
+
+/// A collision of a run (`RunReport::collisions`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CollisionReport {
+    /// The step whose transfer it was.
+    pub step: usize,
+    /// Which leg of the transfer.
+    pub leg: crate::motion::Leg,
+    /// Where the probe's centre was when it touched (m).
+    pub at: [f64; 3],
 }
 
 /// One lower-level action set and how to choose from it.
@@ -1380,10 +1467,16 @@ pub fn score_candidates(
     model: CostModel,
 ) -> Vec<Option<(f64, f64)>> {
     let worlds = WorldSet::new(tree, belief.len(), |i| belief.particle(i));
-    score_in(
-        tree, &worlds, belief, params, candidates, executed, probe, retreat, model,
-    )
+    let at = Whereabouts {
+        probe,
+        retreat,
+        swept: retreat.map(|r| (r, probe)).into_iter().collect(),
+    };
+    score_in(tree, &worlds, belief, params, candidates, executed, &at, model).0
 }
+
+/// A candidate's information gain and expected cost.
+type GainCost = (f64, f64);
 
 /// `score_candidates` in the worlds of the belief's particles, built by the caller.
 #[allow(clippy::too_many_arguments)]
@@ -1394,16 +1487,29 @@ fn score_in(
     params: &[usize],
     candidates: &[Motion],
     executed: &[bool],
-    probe: [f64; 3],
-    retreat: Option<[f64; 3]>,
+    at: &Whereabouts,
     model: CostModel,
-) -> Vec<Option<(f64, f64)>> {
+) -> (Vec<Option<GainCost>>, Vec<Option<Planned>>) {
     use rayon::prelude::*;
     let radius = tree.probe.radius;
     let (values, resolution) = gain_inputs(belief, params);
     let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
-    let open: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
-    let transfers = transfer_lengths(tree, worlds, &belief.weights, candidates, &open, probe, retreat, model);
+    let unexecuted: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
+    let planner = TransferPlanner::over(tree, worlds, &belief.weights);
+    let planned = plan_candidates(&planner, candidates, &unexecuted, at);
+    // Only the safe candidates are scored (and offered).
+    let open: Vec<usize> = unexecuted
+        .into_iter()
+        .filter(|&a| planned[a].is_some_and(|p| p.risk.is_safe()))
+        .collect();
+    let counts_length = matches!(model, CostModel::PathLength | CostModel::Time);
+    let transfers: Vec<f64> = planned
+        .iter()
+        .map(|p| match p {
+            Some(p) if counts_length => p.length,
+            _ => 0.0,
+        })
+        .collect();
     // Candidates go in blocks, and each block's predictions are made particle block by particle
     // block, so that a block of worlds is read from cache once per candidate of the block instead
     // of from memory. The block sizes change the order of work only, never a value.
@@ -1443,43 +1549,89 @@ fn score_in(
     for (a, gain, cost) in scored.into_iter().flatten() {
         out[a] = Some((gain, cost));
     }
+    (out, planned)
+}
+
+/// A candidate's transfer as it would be flown from `from`, its length, and how safe it and the
+/// candidate's start are in the belief's worlds.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Planned {
+    from: [f64; 3],
+    plan: TransferPlan,
+    length: f64,
+    risk: Risk,
+}
+
+/// What `perform` knows of a candidate's safety from its choice: the plan scored, and how many
+/// candidates were withheld as unsafe at that step.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Safety {
+    planned: Option<Planned>,
+    withheld: usize,
+}
+
+/// Where the probe is and has been, for planning its next transfer.
+pub(crate) struct Whereabouts {
+    probe: [f64; 3],
+    /// Where the last motion started.
+    retreat: Option<[f64; 3]>,
+    /// The paths of the last motions (`Planner::swept`).
+    swept: Vec<([f64; 3], [f64; 3])>,
+}
+
+impl Planner {
+    fn whereabouts(&self) -> Whereabouts {
+        Whereabouts {
+            probe: self.probe,
+            retreat: self.last_start,
+            swept: self.swept.clone(),
+        }
+    }
+}
+
+/// `candidate`'s transfer from where the probe is, and its risk among the `possible` worlds.
+fn plan_one(planner: &TransferPlanner, c: &Motion, at: &Whereabouts, possible: &[bool]) -> Planned {
+    let (plan, transfer) = planner.plan(at.probe, c.start, at.retreat, c.on_surface, possible);
+    let start = planner.start_risk(c.start, c.on_surface, possible);
+    Planned {
+        from: at.probe,
+        plan,
+        length: transfer_length(at.probe, c.start, plan),
+        risk: Risk { start, transfer },
+    }
+}
+
+/// `plan_one` of each of the candidates `open` (`None` for the others), planned once per
+/// distinct start.
+fn plan_candidates(
+    planner: &TransferPlanner,
+    candidates: &[Motion],
+    open: &[usize],
+    at: &Whereabouts,
+) -> Vec<Option<Planned>> {
+    let mut out = vec![None; candidates.len()];
+    let possible = planner.possible(at.probe, &at.swept);
+    let mut planned: Vec<(([f64; 3], bool), Planned)> = Vec::new();
+    for &a in open {
+        let c = &candidates[a];
+        let key = (c.start, c.on_surface);
+        out[a] = Some(match planned.iter().find(|(k, _)| *k == key) {
+            Some((_, p)) => *p,
+            None => {
+                let p = plan_one(planner, c, at, &possible);
+                if planned.len() < 64 {
+                    planned.push((key, p));
+                }
+                p
+            }
+        });
+    }
     out
 }
 
-/// The length of the transfer to each open candidate's start from `probe` as it would be flown
-/// (`TransferPlanner`), planned once per distinct start; only the cost models that count length
-/// need it (0 for the others).
-#[allow(clippy::too_many_arguments)]
-fn transfer_lengths(
-    tree: &TaskTree,
-    worlds: &WorldSet,
-    weights: &[f64],
-    candidates: &[Motion],
-    open: &[usize],
-    probe: [f64; 3],
-    retreat: Option<[f64; 3]>,
-    model: CostModel,
-) -> Vec<f64> {
-    let mut lengths = vec![0.0; candidates.len()];
-    if !matches!(model, CostModel::PathLength | CostModel::Time) {
-        return lengths;
-    }
-    let planner = TransferPlanner::over(tree, worlds, weights);
-    let mut planned: Vec<([f64; 3], f64)> = Vec::new();
-    for &a in open {
-        let start = candidates[a].start;
-        lengths[a] = match planned.iter().find(|(s, _)| *s == start) {
-            Some((_, length)) => *length,
-            None => {
-                let length = transfer_length(probe, start, planner.plan(probe, start, retreat));
-                if planned.len() < 64 {
-                    planned.push((start, length));
-                }
-                length
-            }
-        };
-    }
-    lengths
+/// How many of the planned candidates are unsafe.
+fn unsafe_count(planned: &[Option<Planned>]) -> usize {
+    planned.iter().flatten().filter(|p| !p.risk.is_safe()).count()
 }
 
 /// What the gain of any candidate over `params` needs from the belief: the parameters centred on

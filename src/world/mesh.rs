@@ -12,6 +12,10 @@ pub struct ParryMesh {
     /// The same triangles for the closed-form ball sweep (`sweep.rs`).
     pub(super) sweep: crate::sweep::SweepMesh,
     pub(super) bound: f64,
+    /// The same mesh with its pseudo-normals, which tell a point inside from one outside; `None`
+    /// when parry finds the mesh not closed and consistently oriented (a point is then never
+    /// inside it, only near its faces).
+    pub(super) oriented: Option<TriMesh>,
 }
 
 impl ParryMesh {
@@ -21,9 +25,16 @@ impl ParryMesh {
             let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
             let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
             let sweep = crate::sweep::SweepMesh::new(&d.vertices, &d.triangles);
-            TriMesh::new(vertices, d.triangles.clone())
-                .ok()
-                .map(|trimesh| Arc::new(ParryMesh { trimesh, sweep, bound }))
+            TriMesh::new(vertices, d.triangles.clone()).ok().map(|trimesh| {
+                let mut oriented = trimesh.clone();
+                let oriented = oriented.set_flags(TriMeshFlags::ORIENTED).ok().map(|()| oriented);
+                Arc::new(ParryMesh {
+                    trimesh,
+                    sweep,
+                    bound,
+                    oriented,
+                })
+            })
         })?;
         (*built).clone()
     }
@@ -66,6 +77,14 @@ pub(super) fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radiu
         Ok(Some(hit)) => Some((hit.time_of_impact * scale).max(0.0)),
         _ => None,
     }
+}
+
+/// The distance from `p` (in the world) to the mesh, 0 inside it when its orientation tells.
+pub(super) fn distance(frame: &Frame, mesh: &ParryMesh, scale: f64, p: [f64; 3]) -> f64 {
+    use parry3d_f64::query::PointQuery;
+    let local = point(frame.local_point(p).map(|v| v / scale));
+    let shape = mesh.oriented.as_ref().unwrap_or(&mesh.trimesh);
+    shape.distance_to_local_point(&local, true) * scale
 }
 
 /// The mesh's bounding box in the world: its local box's corners, posed and scaled.

@@ -40,7 +40,9 @@
 use crate::math::{EPSILON, Point, Pose, Vector, point};
 use nalgebra::{Matrix3, Rotation3, Translation3, UnitQuaternion};
 use parry3d_f64::query::{Ray, RayCast, ShapeCastOptions, cast_shapes};
-use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh};
+use parry3d_f64::shape::{
+    Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, Shape as ParryShape, TriMesh, TriMeshFlags,
+};
 use seqasub_lang::tree::{Guard, Shape, TaskTree, eval_vec};
 use std::sync::Arc;
 
@@ -59,7 +61,9 @@ pub use frame::Frame;
 pub use mesh::ParryMesh;
 pub use set::{Shared, WorldSet};
 pub use solid::Solid;
-pub use transfer::{TransferPlan, TransferPlanner, transfer_length, transfer_path, transfer_tolerance};
+pub use transfer::{
+    Risk, TRANSFER_RISK, TransferPlan, TransferPlanner, transfer_length, transfer_path, transfer_tolerance,
+};
 
 use convex::hull;
 use cuboid::{cast_box, exit_rectangle, exit_rounded_rectangle};

@@ -198,6 +198,26 @@ impl Solid {
         }
     }
 
+    /// Whether a ball of `radius` centred at `p` overlaps this solid (touching counts; a centre
+    /// inside the solid does too). Closed forms for spheres, parry's point query for the rest; a
+    /// mesh's inside is told by its faces' orientation (`mesh::distance`).
+    pub fn overlaps_ball(&self, p: [f64; 3], radius: f64) -> bool {
+        let (c, r) = self.bounding_sphere();
+        let d = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
+        if norm(d) > r + radius {
+            return false;
+        }
+        let distance = match self {
+            Solid::Sphere { radius: s, .. } => (norm(d) - s).max(0.0),
+            Solid::Mesh { frame, mesh, scale } => mesh::distance(frame, mesh, *scale, p),
+            _ => {
+                let pose = self.pose();
+                self.with_parry(|shape| shape.distance_to_point(&pose, &point(p), true))
+            }
+        };
+        distance < radius
+    }
+
     /// The ball cast against this solid with parry alone (the reference of the closed forms).
     pub fn contact_parry(&self, radius: f64, s: &Segment) -> Option<f64> {
         if let Solid::Mesh { frame, mesh, scale } = self {

@@ -55,6 +55,10 @@ impl<'a> Compiler<'a> {
             },
             None => Some(0.0),
         };
+        let clearance = match fields.get("clearance") {
+            Some(e) => self.in_range(e, "the clearance", Dim::LENGTH, (0.0, 1.0, "[0, 1 m]"), true, true),
+            None => Some(Probe::DEFAULT_CLEARANCE),
+        };
         let mut offset = |key: &str, what: &'static str| match fields.get(key) {
             Some(e) => self.scalar(e, what, Dim::LENGTH),
             None => Some(Expr::Const(0.0)),
@@ -73,6 +77,7 @@ impl<'a> Compiler<'a> {
             contact_offset: contact_offset?,
             home: home?,
             speed: speed?,
+            clearance: clearance?,
         })
     }
 
