@@ -468,10 +468,16 @@ impl Recording {
         })
     }
 
-    /// Where the backend relocated the probe, per step.
-    pub(crate) fn relocations(&self) -> impl Iterator<Item = (usize, [f64; 3])> {
-        self.events.iter().filter_map(|e| match e {
-            Event::Relocated { step, at, .. } => Some((*step, *at)),
+    /// Where the backend relocated the probe: the step, how many attempts the log holds before
+    /// it (a relocation after an `infeasible` comes between two attempts of one step), and where.
+    pub(crate) fn relocations(&self) -> impl Iterator<Item = (usize, usize, [f64; 3])> {
+        let mut attempts = 0;
+        self.events.iter().filter_map(move |e| match e {
+            Event::Action { .. } | Event::Infeasible { .. } => {
+                attempts += 1;
+                None
+            }
+            Event::Relocated { step, at, .. } => Some((*step, attempts, *at)),
             _ => None,
         })
     }

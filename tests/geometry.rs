@@ -8,7 +8,7 @@ use parry3d_f64::query;
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder};
 use proptest::prelude::*;
 use seqasub::kernels::{
-    Belief, Frame, Segment, Solid, TransferPlanner, Vector, World, WorldSet, point, predict, transfer_path,
+    Belief, Frame, Segment, Shift, Solid, TransferPlanner, Vector, World, WorldSet, point, predict, transfer_path,
 };
 use seqasub::tree::Guard;
 use seqasub::{Backend, Motion, Simulator, Trajectory};
@@ -435,6 +435,117 @@ proptest! {
             // The mesh's edge and corner touches against the box's closed form, to 1e-6.
             (Some(a), Some(b)) => prop_assert!((a - b).abs() < 1e-6, "mesh {} vs box {}", a, b),
             (a, b) => prop_assert_eq!(a, b),
+        }
+    }
+}
+
+/// A 40 x 20 x 10 cm box centred at 0.7 m, yawed, in four forms: the upright box (the closed
+/// form), the same box turned upside down (the general path), the convex hull of its corners, and
+/// its mesh of 12 triangles.
+fn one_box_four_ways(yaw: f64) -> Vec<Solid> {
+    let h = [0.2, 0.1, 0.05];
+    let upright = Frame::new([0.0, 0.0, 0.7], [0.0, 0.0, yaw]);
+    let flipped = Frame::new([0.0, 0.0, 0.7], [std::f64::consts::PI, 0.0, yaw]);
+    let mut corners = Vec::new();
+    let mut obj = String::new();
+    for x in [-h[0], h[0]] {
+        for y in [-h[1], h[1]] {
+            for z in [-h[2], h[2]] {
+                corners.push(point([x, y, z]));
+                obj.push_str(&format!("v {x} {y} {z}\n"));
+            }
+        }
+    }
+    for f in ["1 3 4 2", "5 6 8 7", "1 2 6 5", "3 7 8 4", "1 5 7 3", "2 4 8 6"] {
+        let v: Vec<&str> = f.split(' ').collect();
+        obj.push_str(&format!("f {} {} {}\nf {} {} {}\n", v[0], v[1], v[2], v[0], v[2], v[3]));
+    }
+    let hull = ConvexPolyhedron::from_convex_hull(&corners).expect("a box's hull");
+    let data = seqasub::mesh::parse("box.obj", obj.as_bytes()).expect("a box");
+    vec![
+        Solid::Box {
+            frame: upright,
+            half: h,
+        },
+        Solid::Box {
+            frame: flipped,
+            half: h,
+        },
+        Solid::Convex {
+            frame: upright,
+            hull: Arc::new(hull),
+            bound: (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt(),
+        },
+        Solid::Mesh {
+            frame: upright,
+            mesh: seqasub::kernels::ParryMesh::of(&data).expect("parry accepts it"),
+            scale: 1.0,
+        },
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// The press and the release offset act across the edge, for every solid kind: a slide on
+    /// the box's top releases where its centre leaves the top's outline grown by the press's
+    /// reach and the offset, `(reach + offset) / cos(angle)` past the edge along a slide that
+    /// crosses it at an angle. The general path (the flipped box, the hull, the mesh) finds
+    /// where the closed form does, to 10 um, and the closed form is the geometry's edge plus
+    /// that much on a crossing of the long side's interior.
+    #[test]
+    fn offsets_act_across_the_edge_on_every_solid_kind(
+        yaw in -3.2f64..3.2, heading in 0.0f64..std::f64::consts::TAU,
+        ox in -0.15f64..0.15, oy in -0.07f64..0.07, press in 0.0f64..0.004, offset in 0.0f64..0.01,
+    ) {
+        let radius = 0.01;
+        let shift = Shift { reach: (radius * radius - (radius - press) * (radius - press)).sqrt(), release: offset, contact: 0.0, depth: radius - press };
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let start = point([ox * c - oy * s, ox * s + oy * c, 0.75 + radius]);
+        let direction = Vector::new(heading.cos(), heading.sin(), 0.0);
+        let slide = Segment { start, direction, max_length: 1.0, guard: Guard::Release };
+        let release = |solid: &Solid, shift: Shift| {
+            World { solids: vec![solid.clone()], floor: None, shift }.view().observe(radius, &slide).map(|o| o.distance)
+        };
+        let solids = one_box_four_ways(yaw);
+        let closed = release(&solids[0], shift).expect("a release within 1 m");
+        for solid in &solids[1..] {
+            let general = release(solid, shift).expect("a release within 1 m");
+            prop_assert!((general - closed).abs() < 1e-5, "{:?}: {} against the closed form's {}", solid, general, closed);
+        }
+        // Crossing the long side (local y = +-0.1) away from the corners: the edge plus the
+        // grown reach over the cosine of the crossing angle.
+        let edge = release(&solids[0], Shift::default()).expect("an edge");
+        let local = heading - yaw;
+        let across = local.sin().abs();
+        let crossing_x = ox + edge * local.cos();
+        if across > 0.3 && crossing_x.abs() < 0.2 - 0.05 {
+            let expected = edge + (shift.reach + offset) / across;
+            prop_assert!((closed - expected).abs() < 1e-6, "{} against {}", closed, expected);
+        }
+    }
+
+    /// The contact offset acts normal to the surface: a touch on the box's top at an angle from
+    /// the vertical fires `offset / cos(angle)` later than the geometry's, on every solid kind.
+    #[test]
+    fn the_contact_offset_acts_normal_to_the_surface(
+        yaw in -3.2f64..3.2, tilt in 0.0f64..1.0, heading in 0.0f64..std::f64::consts::TAU,
+        offset in -0.004f64..0.004, ox in -0.1f64..0.1, oy in -0.05f64..0.05,
+    ) {
+        let radius = 0.01;
+        let direction = Vector::new(tilt.sin() * heading.cos(), tilt.sin() * heading.sin(), -tilt.cos());
+        // Aimed at a point of the top well inside its outline, from 30 cm away.
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let aim = [ox * c - oy * s, ox * s + oy * c, 0.75 + radius];
+        let start = point([aim[0] - 0.3 * direction.x, aim[1] - 0.3 * direction.y, aim[2] - 0.3 * direction.z]);
+        let touch = Segment { start, direction, max_length: 1.0, guard: Guard::Contact };
+        let shift = Shift { contact: offset, depth: radius, ..Shift::default() };
+        for solid in one_box_four_ways(yaw) {
+            let world = |shift| World { solids: vec![solid.clone()], floor: None, shift };
+            let plain = world(Shift::default()).view().observe(radius, &touch).expect("a touch").distance;
+            let shifted = world(shift).view().observe(radius, &touch).expect("a touch").distance;
+            prop_assert!((plain - 0.3).abs() < 1e-6, "{:?}: {}", solid, plain);
+            prop_assert!((shifted - plain - offset / tilt.cos()).abs() < 1e-6, "{:?}: {} against {}", solid, shifted - plain, offset / tilt.cos());
         }
     }
 }

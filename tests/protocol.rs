@@ -89,6 +89,15 @@ fn the_handshake_refuses_a_missing_guard_and_another_probe_before_any_motion() {
             "the bridge's probe has a radius of 10.60 mm, the hierarchy's 10.00 mm",
         ),
         ("--protocol 3", "speaks protocol version 3"),
+        // peg_in_hole.hier's ball does not press, and adds no offset to a release.
+        (
+            "--announce-press 0.002",
+            "the bridge's probe has a press of 2.00 mm, the hierarchy's 0.00 mm: more than 0.1 mm apart",
+        ),
+        (
+            "--announce-release-offset 0.003",
+            "the bridge's probe has a release offset of 3.00 mm, the hierarchy's 0.00 mm",
+        ),
     ] {
         let log = temp("handshake.jsonl");
         let o = run(flags, &log, &[]);
@@ -130,6 +139,45 @@ fn the_handshake_refuses_a_missing_guard_and_another_probe_before_any_motion() {
     let _ = std::fs::remove_file(&log);
 }
 
+/// `--allow-probe-mismatch` runs against a bridge whose probe differs, and says so: on stderr at
+/// the handshake, and in the report's warnings, every mismatch.
+#[test]
+fn an_allowed_probe_mismatch_runs_with_a_warning() {
+    let log = temp("allowed.jsonl");
+    let o = run(
+        "--announce-press 0.002 --announce-contact-offset -0.001",
+        &log,
+        &["--allow-probe-mismatch"],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("warning: the bridge's probe has a press of 2.00 mm"),
+        "{}",
+        stderr(&o)
+    );
+    let warnings = report(&o)["warnings"].clone();
+    let warnings: Vec<&str> = warnings
+        .as_array()
+        .expect("warnings")
+        .iter()
+        .filter_map(|w| w.as_str())
+        .collect();
+    for words in [
+        "the bridge's probe has a press of 2.00 mm, the hierarchy's 0.00 mm: more than 0.1 mm apart, let pass by --allow-probe-mismatch",
+        "the bridge's probe has a contact offset of -1.00 mm, the hierarchy's 0.00 mm",
+    ] {
+        assert!(warnings.iter().any(|w| w.contains(words)), "{words}: {warnings:?}");
+    }
+    // A bridge whose probe matches (it states the press, 0, and no offsets): no warning.
+    let o = run("", &log, &["--allow-probe-mismatch"]);
+    assert!(
+        report(&o)["warnings"].as_array().is_some_and(Vec::is_empty),
+        "{}",
+        stdout(&o)
+    );
+    let _ = std::fs::remove_file(&log);
+}
+
 #[test]
 fn an_infeasible_first_candidate_is_logged_dropped_and_replayed() {
     let log = temp("first.jsonl");
@@ -155,6 +203,63 @@ fn an_infeasible_first_candidate_is_logged_dropped_and_replayed() {
     assert_eq!(replay.status.code(), Some(0), "{}", stderr(&replay));
     let again = seqasub(&["run", FILE, "--backend", "replay", "--replay", &log, "--format", "json"]);
     assert_eq!(stdout(&again), stdout(&o), "{}", stderr(&again));
+    let _ = std::fs::remove_file(&log);
+}
+
+/// An `infeasible` reply that says where the robot is (it moved before it refused): the next
+/// transfer starts there, the log says so (`relocated`), and replay reproduces the run.
+#[test]
+fn an_infeasible_reply_with_at_moves_the_next_transfer() {
+    let log = temp("moved.jsonl");
+    let o = run("--infeasible 1 --infeasible-at 0.3,0,1.1", &log, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let logged = events(&log);
+    assert_eq!(of_kind(&logged, "infeasible").len(), 1);
+    let relocated = of_kind(&logged, "relocated");
+    assert_eq!(relocated.len(), 1, "{relocated:?}");
+    assert_eq!(relocated[0]["step"], 1);
+    assert_eq!(relocated[0]["at"], serde_json::json!([0.3, 0.0, 1.1]));
+    let actions = of_kind(&logged, "action");
+    assert_eq!(actions[0]["trajectory"]["from"], serde_json::json!([0.3, 0.0, 1.1]));
+    let again = seqasub(&["run", FILE, "--backend", "replay", "--replay", &log, "--format", "json"]);
+    assert_eq!(stdout(&again), stdout(&o), "{}", stderr(&again));
+    // A position outside the workspace is a protocol error naming the step.
+    let o = run("--infeasible 1 --infeasible-at 0,0,1e9", &log, &[]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("step 1"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("not a position within the workspace"),
+        "{}",
+        stderr(&o)
+    );
+    let _ = std::fs::remove_file(&log);
+}
+
+/// A bridge's `force_limit`: an observation above it ends the run as a fault at its step (a
+/// protective stop), the log keeping every step before; below it, the run goes on and the
+/// narration shows the force.
+#[test]
+fn a_force_above_the_bridges_limit_is_a_protective_stop() {
+    let log = temp("force.jsonl");
+    let o = run("--force 80 --force-limit 50", &log, &[]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o)
+            .contains("the contact force was 80.0 N, above the bridge's force limit of 50.0 N: a protective stop"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stderr(&o).contains("step 1"), "{}", stderr(&o));
+    assert_eq!(of_kind(&events(&log), "action").len(), 0);
+    let o = run("--force 20 --force-limit 50", &log, &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let cmd = bridge("--force 20 --force-limit 50");
+    let text = seqasub(&["run", FILE, "--backend", "process", "--cmd", &cmd, "--seed", "3"]);
+    assert!(stdout(&text).contains(", force 20.0 N, ESS"), "{}", stdout(&text));
+    // A limit that is not a positive number is refused at the handshake.
+    let o = run("--force-limit -1", &log, &[]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("a force limit of -1 N"), "{}", stderr(&o));
     let _ = std::fs::remove_file(&log);
 }
 

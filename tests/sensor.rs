@@ -164,6 +164,7 @@ fn press_removes_the_bias_a_pressed_ball_gives_the_table() {
         let seeds = 8;
         for seed in 1..=seeds {
             let cmd = format!("{BRIDGE} --table 0.01,-0.02,0.72,{w},{l} --press 0.002 --seed {seed}");
+            // The shipped file's ball does not press: a mismatch with this bridge's, allowed here.
             let o = seqasub(&[
                 "run",
                 file,
@@ -175,6 +176,7 @@ fn press_removes_the_bias_a_pressed_ball_gives_the_table() {
                 &seed.to_string(),
                 "--format",
                 "json",
+                "--allow-probe-mismatch",
             ]);
             let report: serde_json::Value =
                 serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{file} seed {seed}: {e}\n{}", stderr(&o)));
@@ -362,6 +364,71 @@ fn bad_priors_and_set_values_are_refused_with_the_value_at_fault() {
         2,
         "/nonexistent/cal.json",
     );
+}
+
+/// `--priors-from` checks the calibration it takes: a run that missed its threshold (the
+/// simulator's seed 1 of `calibrate_release.hier` ends with std(c) 0.70 mm, above its 0.7 mm) is
+/// used with a warning that names the threshold, and `--strict` refuses it; an inconsistent run
+/// and one that collided are named too; a calibration that succeeded passes silently.
+#[test]
+fn priors_from_warns_of_a_calibration_that_did_not_meet_what_it_set_out_to() {
+    let calibration = |seed: &str| {
+        let o = seqasub(&[
+            "run",
+            "hierarchies/calibrate_release.hier",
+            "--seed",
+            seed,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stdout(&o)
+    };
+    let file = "hierarchies/peg_in_hole_sensor.hier";
+    let missed = calibration("1");
+    let report: serde_json::Value = serde_json::from_str(&missed).expect("a report");
+    assert_eq!(
+        (report["succeeded"].clone(), report["thresholds_met"].clone()),
+        (false.into(), false.into())
+    );
+    let path = temp("missed.json");
+    std::fs::write(&path, &missed).expect("write the calibration");
+    let o = seqasub(&["run", file, "--priors-from", &path, "--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let words = format!(
+        "warning: `--priors-from {path}`: the calibration run did not succeed; did not meet its localisation thresholds (task `Contact`: its localisation threshold does not hold at the end (std(c) is "
+    );
+    assert!(stderr(&o).contains(&words), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains(" mm, the threshold 0.7 mm)); its priors are used all the same"),
+        "{}",
+        stderr(&o)
+    );
+    common::refused(
+        &["run", file, "--priors-from", &path, "--strict"],
+        2,
+        "the calibration run did not succeed",
+    );
+    // Inconsistent, and collided: each named.
+    let mut edited = report.clone();
+    edited["consistent"] = false.into();
+    edited["consistency_p"] = 1e-5.into();
+    edited["collisions"] = serde_json::json!([{"step": 3, "leg": "descent", "at": [0.0, 0.0, 0.8]}]);
+    std::fs::write(&path, edited.to_string()).expect("write the calibration");
+    let o = seqasub(&["run", file, "--priors-from", &path, "--quiet"]);
+    for words in [
+        "was inconsistent: no world it held explains its observations (p = 1.0e-5)",
+        "ran into an object 1 time",
+    ] {
+        assert!(stderr(&o).contains(words), "{words}: {}", stderr(&o));
+    }
+    // A calibration that met its thresholds: no warning, and `--strict` takes it.
+    let met = calibration("3");
+    std::fs::write(&path, &met).expect("write the calibration");
+    let o = seqasub(&["run", file, "--priors-from", &path, "--strict", "--quiet"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+    let _ = std::fs::remove_file(&path);
 }
 
 /// `sensor { noise .. }` in a task: its motions carry the noise (in the log too), the simulator

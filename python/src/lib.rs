@@ -209,6 +209,8 @@ struct PyBackend {
     object: Py<PyAny>,
     next_id: u64,
     raised: Raised,
+    /// Where an `infeasible` reply said the probe is now, until the next request asks.
+    moved: Option<[f64; 3]>,
 }
 
 impl PyBackend {
@@ -262,8 +264,14 @@ impl Backend for PyBackend {
                 self.check_id(&at, id, got)?;
                 Ok(observation)
             }
-            Err(Reply::Infeasible { id: got, reason }) => {
+            Err(Reply::Infeasible {
+                id: got,
+                reason,
+                at: moved,
+            }) => {
                 self.check_id(&at, id, got)?;
+                // The robot moved before it refused: the interpreter checks the position.
+                self.moved = moved;
                 Err(BackendError::Infeasible(reason))
             }
             Err(Reply::Error { message, .. }) => Err(BackendError::Other(format!("the Python backend: {message}"))),
@@ -287,7 +295,7 @@ impl Backend for PyBackend {
                 }
                 Ok(GoalReport { reached })
             }
-            Reply::Infeasible { id: got, reason } => {
+            Reply::Infeasible { id: got, reason, .. } => {
                 self.check_id(&at, id, got)?;
                 Err(BackendError::Infeasible(reason))
             }
@@ -296,6 +304,10 @@ impl Backend for PyBackend {
                 "the Python backend answered {other:?} to a goal during {at}"
             ))),
         }
+    }
+
+    fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
+        Ok(self.moved.take())
     }
 }
 
@@ -427,6 +439,7 @@ fn run<'py>(
                     object,
                     next_id: 1,
                     raised: raised.clone(),
+                    moved: None,
                 };
                 &mut python
             }

@@ -57,13 +57,13 @@ pub enum BackendError {
     ImpossibleObservation(String),
     /// A replayed or resumed run asked for another motion than the log holds.
     Diverged(String),
-    /// The unguarded transfer to a motion's start ran into the world (the simulator's truth, or
-    /// a robot that reports it).
-    Collision {
-        /// Where the probe's centre was when it touched (m).
-        at: [f64; 3],
-        /// Which leg of the transfer.
-        leg: crate::motion::Leg,
+    /// The contact force of an observation exceeded the limit the bridge stated at its handshake
+    /// (`force_limit`): the robot's protective stop. The run ends as a fault.
+    ProtectiveStop {
+        /// The observation's force (N).
+        force: f64,
+        /// The bridge's limit (N).
+        limit: f64,
     },
     /// Reading or writing failed.
     Io(std::io::Error),
@@ -113,11 +113,9 @@ impl BackendError {
             | BackendError::Diverged(message)
             | BackendError::Other(message) => f.write_str(message),
             BackendError::ImpossibleObservation(message) => write!(f, "impossible observation: {message}"),
-            BackendError::Collision { at, leg } => write!(
+            BackendError::ProtectiveStop { force, limit } => write!(
                 f,
-                "{leg} to the motion's start ran into an object at [{:.4}, {:.4}, {:.4}] m (a transfer is \
-                 planned clear of the particles' worlds where a straight or a lifted path is)",
-                at[0], at[1], at[2]
+                "the contact force was {force:.1} N, above the bridge's force limit of {limit:.1} N: a protective stop"
             ),
             BackendError::Io(e) => write!(f, "{e}"),
         };
@@ -148,5 +146,10 @@ pub trait Backend {
     /// The default: it does not say.
     fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
         Ok(None)
+    }
+    /// What the backend let pass that the run's report should warn of (a bridge's probe that
+    /// differs from the hierarchy's, under `--allow-probe-mismatch`). The default: nothing.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
     }
 }

@@ -63,10 +63,10 @@ pub struct Handshake {
     pub guards: Vec<GuardName>,
     /// The first request's id: 1, or after a resume one more than the log's requests.
     pub first_id: u64,
+    /// A bridge whose probe differs from the hierarchy's is run with a warning, not refused
+    /// (`--allow-probe-mismatch`).
+    pub allow_probe_mismatch: bool,
 }
-
-/// How far (m) the radius of the bridge's probe may differ from the hierarchy's.
-pub const RADIUS_TOLERANCE: f64 = 5e-4;
 
 /// The external-process backend (see the module's documentation).
 pub struct Process {
@@ -84,6 +84,10 @@ pub struct Process {
     pub bridge: String,
     /// The bridge's own probe, if its handshake said.
     pub bridge_probe: Option<ProbeInfo>,
+    /// What the handshake let pass with a warning (`Handshake::allow_probe_mismatch`).
+    warnings: Vec<String>,
+    /// The contact force above which the robot stops itself (N), if its handshake said.
+    force_limit: Option<f64>,
 }
 
 /// A bridge's bytes as text a terminal shows as it is: invalid UTF-8 replaced, control characters
@@ -170,12 +174,15 @@ impl Process {
             at: None,
             bridge: String::new(),
             bridge_probe: None,
+            warnings: Vec::new(),
+            force_limit: None,
         })
     }
 
     /// Shake hands, once, before the first request: the version (one of `PROTOCOL_VERSIONS`),
-    /// the guards the hierarchy needs among the bridge's capabilities, and its probe's radius
-    /// within `RADIUS_TOLERANCE` of the hierarchy's. Done lazily, so that the run log's header is
+    /// the guards the hierarchy needs among the bridge's capabilities, and its probe's radius,
+    /// press and offsets, where it states them, within `PROBE_TOLERANCE` of the hierarchy's (or,
+    /// with `allow_probe_mismatch`, a warning). Done lazily, so that the run log's header is
     /// written first and a failed handshake leaves a log to resume.
     fn connect(&mut self) -> Result<(), BackendError> {
         if self.protocol.is_some() {
@@ -189,14 +196,15 @@ impl Process {
             guards: self.handshake.guards.clone(),
         };
         self.send(&hello, "the handshake")?;
-        let (protocol, bridge, capabilities, probe, at) = match self.receive("the handshake")? {
+        let (protocol, bridge, capabilities, probe, at, force_limit) = match self.receive("the handshake")? {
             Reply::Hello {
                 protocol,
                 bridge,
                 capabilities,
                 probe,
                 at,
-            } => (protocol, bridge, capabilities, probe, at),
+                force_limit,
+            } => (protocol, bridge, capabilities, probe, at, force_limit),
             other => return Err(self.unexpected("the handshake", &other)),
         };
         let refuse = |me: &mut Process, message: String| {
@@ -226,17 +234,21 @@ impl Process {
             }
         }
         if let Some(p) = probe {
-            let ours = self.handshake.probe.radius;
-            if !p.radius.is_finite() || (p.radius - ours).abs() > RADIUS_TOLERANCE {
-                return refuse(
-                    self,
-                    format!(
-                        "the bridge's probe has a radius of {:.2} mm, the hierarchy's {:.2} mm: more than {} mm apart",
-                        p.radius * 1000.0,
-                        ours * 1000.0,
-                        RADIUS_TOLERANCE * 1000.0
-                    ),
-                );
+            let mismatches = self.handshake.probe.mismatches(&p);
+            if !mismatches.is_empty() {
+                if !self.handshake.allow_probe_mismatch {
+                    return refuse(
+                        self,
+                        format!(
+                            "{} (a belief built for another probe is wrong everywhere; `--allow-probe-mismatch` runs anyway, with a warning)",
+                            mismatches.join("; ")
+                        ),
+                    );
+                }
+                for m in mismatches {
+                    eprintln!("warning: {m}");
+                    self.warnings.push(format!("{m}, let pass by --allow-probe-mismatch"));
+                }
             }
         }
         if let Some(at) = at
@@ -249,7 +261,16 @@ impl Process {
                 format!("the bridge's handshake says the probe is at {at:?}, not a position within the workspace"),
             );
         }
+        if let Some(limit) = force_limit
+            && !(limit.is_finite() && limit > 0.0)
+        {
+            return refuse(
+                self,
+                format!("the bridge's handshake gives a force limit of {limit} N, not a positive number"),
+            );
+        }
         self.protocol = Some(protocol);
+        self.force_limit = force_limit;
         self.bridge = bridge;
         self.bridge_probe = probe;
         self.at = at;
@@ -393,14 +414,39 @@ impl Backend for Process {
         match self.receive(&at)?.into_observation() {
             Ok((got, observation)) => {
                 self.check_id(&at, id, got)?;
+                if let (Some(force), Some(limit)) = (observation.force, self.force_limit)
+                    && force > limit
+                {
+                    return Err(BackendError::ProtectiveStop { force, limit });
+                }
                 Ok(observation)
             }
-            Err(Reply::Infeasible { id: got, reason }) => {
+            Err(Reply::Infeasible {
+                id: got,
+                reason,
+                at: moved,
+            }) => {
                 self.check_id(&at, id, got)?;
+                // The robot moved before it refused: the next transfer starts where it is.
+                if let Some(p) = moved {
+                    if !p
+                        .iter()
+                        .all(|v| v.is_finite() && v.abs() <= seqasub_lang::MAX_COORDINATE)
+                    {
+                        return Err(BackendError::Protocol(format!(
+                            "the bridge's `infeasible` during {at} says the probe is at {p:?}, not a position within the workspace"
+                        )));
+                    }
+                    self.at = Some(p);
+                }
                 Err(infeasible(reason))
             }
             Err(other) => Err(self.unexpected(&at, &other)),
         }
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
     }
 
     fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
@@ -415,7 +461,7 @@ impl Backend for Process {
         let at = format!("the goal motion (request id {id})");
         self.send(&Request::Goal { id, target }, &at)?;
         match self.receive(&at)? {
-            Reply::Infeasible { id: got, reason } => {
+            Reply::Infeasible { id: got, reason, .. } => {
                 self.check_id(&at, id, got)?;
                 Err(infeasible(reason))
             }

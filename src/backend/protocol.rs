@@ -15,9 +15,65 @@ pub const PROTOCOL_VERSIONS: [u32; 2] = [1, 2];
 pub struct ProbeInfo {
     /// The ball's radius (m).
     pub radius: f64,
-    /// How far it presses into a surface it slides on (m).
-    #[serde(default)]
-    pub press: f64,
+    /// How far it presses into a surface it slides on (m), when stated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub press: Option<f64>,
+    /// The length added to every release's distance (m), when stated (seqasub states it when the
+    /// hierarchy's `release offset` is a constant).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub release_offset: Option<f64>,
+    /// The length added to every contact's distance (m), when stated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_offset: Option<f64>,
+}
+
+/// How far (m) the radius, the press and the offsets of the bridge's probe may differ from the
+/// hierarchy's before they are a mismatch.
+pub const PROBE_TOLERANCE: ProbeInfo = ProbeInfo {
+    radius: 5e-4,
+    press: Some(1e-4),
+    release_offset: Some(5e-4),
+    contact_offset: Some(5e-4),
+};
+
+impl ProbeInfo {
+    /// How `bridge`'s probe differs from this one (the hierarchy's), in words, one line a
+    /// quantity both state: those more than `PROBE_TOLERANCE` apart, or not finite.
+    pub fn mismatches(&self, bridge: &ProbeInfo) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut check = |what: &str, ours: Option<f64>, theirs: Option<f64>, tolerance: Option<f64>| {
+            if let (Some(ours), Some(theirs), Some(tolerance)) = (ours, theirs, tolerance)
+                && (!theirs.is_finite() || (theirs - ours).abs() > tolerance)
+            {
+                out.push(format!(
+                    "the bridge's probe has {what} of {:.2} mm, the hierarchy's {:.2} mm: more than {} mm apart",
+                    theirs * 1000.0,
+                    ours * 1000.0,
+                    tolerance * 1000.0
+                ));
+            }
+        };
+        check(
+            "a radius",
+            Some(self.radius),
+            Some(bridge.radius),
+            Some(PROBE_TOLERANCE.radius),
+        );
+        check("a press", self.press, bridge.press, PROBE_TOLERANCE.press);
+        check(
+            "a release offset",
+            self.release_offset,
+            bridge.release_offset,
+            PROBE_TOLERANCE.release_offset,
+        );
+        check(
+            "a contact offset",
+            self.contact_offset,
+            bridge.contact_offset,
+            PROBE_TOLERANCE.contact_offset,
+        );
+        out
+    }
 }
 
 /// The transfer part of a request: a free motion between two points.
@@ -214,6 +270,10 @@ pub enum Reply {
         /// Where the probe's centre is now (m), if the bridge knows (version 2).
         #[serde(default)]
         at: Option<[f64; 3]>,
+        /// The contact force (N) above which the robot stops itself, if it has one: an
+        /// observation above it ends the run as a fault.
+        #[serde(default)]
+        force_limit: Option<f64>,
     },
     /// What the sensor felt during an `execute`.
     Observation {
@@ -249,6 +309,10 @@ pub enum Reply {
         /// Why, in words.
         #[serde(default)]
         reason: String,
+        /// Where the probe's centre is now (m), when the robot moved before it refused: the next
+        /// transfer starts there.
+        #[serde(default)]
+        at: Option<[f64; 3]>,
     },
     /// The answer to `goal`.
     Reached {

@@ -12,7 +12,8 @@ pub struct Replay {
     /// observation or the backend's reason it was infeasible.
     attempts: Vec<(usize, Trajectory, Result<Observation, String>)>,
     next: usize,
-    relocations: Vec<(usize, [f64; 3])>,
+    /// Where the probe was relocated: the step, the attempts before it, and where.
+    relocations: Vec<(usize, usize, [f64; 3])>,
     next_relocation: usize,
     goal: Option<([f64; 3], [f64; 3])>,
 }
@@ -90,7 +91,7 @@ impl Backend for Replay {
 
     fn position(&mut self, step: usize) -> Result<Option<[f64; 3]>, BackendError> {
         match self.relocations.get(self.next_relocation) {
-            Some((at_step, at)) if *at_step == step => {
+            Some((at_step, before, at)) if *at_step == step && *before == self.next => {
                 self.next_relocation += 1;
                 Ok(Some(*at))
             }

@@ -72,6 +72,15 @@ struct Args {
     /// The probe radius to announce at the handshake (default: --radius)
     #[arg(long)]
     announce_radius: Option<f64>,
+    /// The press to announce at the handshake (default: --press)
+    #[arg(long)]
+    announce_press: Option<f64>,
+    /// A release offset to announce at the handshake (default: none stated)
+    #[arg(long, allow_negative_numbers = true)]
+    announce_release_offset: Option<f64>,
+    /// A contact offset to announce at the handshake (default: none stated)
+    #[arg(long, allow_negative_numbers = true)]
+    announce_contact_offset: Option<f64>,
     /// Where the probe is, announced at the handshake, e.g. `0,0,1.3`
     #[arg(long)]
     at: Option<String>,
@@ -90,6 +99,15 @@ struct Args {
     /// Fault: report a negative force after K requests
     #[arg(long)]
     negative_force_after: Option<u64>,
+    /// Report this contact force (N) with every touch that fired
+    #[arg(long)]
+    force: Option<f64>,
+    /// Announce this force limit (N) at the handshake
+    #[arg(long, allow_negative_numbers = true)]
+    force_limit: Option<f64>,
+    /// With `--infeasible`: say the probe moved here before refusing, e.g. `0.3,0,1.1`
+    #[arg(long)]
+    infeasible_at: Option<String>,
     /// Fault: report `fired: false` with a distance after K requests
     #[arg(long)]
     unfired_distance_after: Option<u64>,
@@ -144,6 +162,7 @@ fn world(args: &Args) -> Result<World, String> {
             reach: (r * r - (r - d) * (r - d)).sqrt(),
             release: 0.0,
             contact: args.contact_offset,
+            depth: r - d,
         },
     })
 }
@@ -158,6 +177,18 @@ fn main() {
         }
     };
     let at = match args.at.as_deref().map(|t| point(t, "--at")).transpose() {
+        Ok(at) => at,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
+    let infeasible_at = match args
+        .infeasible_at
+        .as_deref()
+        .map(|t| point(t, "--infeasible-at"))
+        .transpose()
+    {
         Ok(at) => at,
         Err(e) => {
             eprintln!("error: {e}");
@@ -223,9 +254,12 @@ fn main() {
                     capabilities: args.capabilities.split(',').map(|c| c.trim().to_string()).collect(),
                     probe: v2.then_some(ProbeInfo {
                         radius: args.announce_radius.unwrap_or(args.radius),
-                        press: args.press,
+                        press: Some(args.announce_press.unwrap_or(args.press)),
+                        release_offset: args.announce_release_offset,
+                        contact_offset: args.announce_contact_offset,
                     }),
                     at: if v2 { at } else { None },
+                    force_limit: args.force_limit.filter(|_| v2),
                 },
                 &mut out,
             ),
@@ -233,6 +267,7 @@ fn main() {
                 &Reply::Infeasible {
                     id,
                     reason: format!("request {id} is outside this robot's reach (as asked by --infeasible)"),
+                    at: infeasible_at,
                 },
                 &mut out,
             ),
@@ -268,7 +303,8 @@ fn main() {
                 if after(args.wrong_outcome_after) {
                     outcome = if fired { Outcome::None } else { Outcome::Contact };
                 }
-                let (mut fired, mut force, mut normal, mut contact_point) = (fired, None, None, None);
+                let force = args.force.filter(|_| fired);
+                let (mut fired, mut force, mut normal, mut contact_point) = (fired, force, None, None);
                 if after(args.unfired_distance_after) {
                     fired = false;
                     distance = Some(0.1);
@@ -306,6 +342,7 @@ fn main() {
                 &Reply::Infeasible {
                     id,
                     reason: "the goal is outside this robot's reach (as asked by --infeasible-goal)".into(),
+                    at: None,
                 },
                 &mut out,
             ),

@@ -98,6 +98,10 @@ impl Narrator {
             Some(d) if observation.fired => format!("fired at {:.1} mm", d * 1000.0),
             _ => "no event".to_string(),
         };
+        let seen = match observation.force {
+            Some(f) => format!("{seen}, force {f:.1} N"),
+            None => seen,
+        };
         let score = top.first().map_or(String::new(), |c| {
             format!("gain {:.3} nats, score {:.3}", c.gain, c.score)
         });

@@ -70,6 +70,14 @@ pub struct RunArgs {
     /// belief no longer estimates it, and the simulator's world has it
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Run against a bridge whose probe (radius, press, offsets, where its handshake states them)
+    /// differs from the hierarchy's, with a warning, instead of refusing it
+    #[arg(long)]
+    pub allow_probe_mismatch: bool,
+    /// Refuse a `--priors-from` calibration that did not succeed, missed its thresholds, was
+    /// inconsistent or collided, instead of warning
+    #[arg(long, requires = "priors_from")]
+    pub strict: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -146,11 +154,13 @@ fn quantity(tree: &TaskTree, index: usize, text: &str, flag: &str) -> Result<f64
 }
 
 /// The overrides `--priors-from` and `--set` ask for, checked against the tree, with a note per
-/// replaced prior for stderr.
+/// replaced prior for stderr, and a warning when the calibration did not meet what it set out to
+/// (`calibration_problems`; with `strict`, an error).
 pub fn parse_overrides(
     tree: &TaskTree,
     priors_from: Option<&std::path::Path>,
     set: &[String],
+    strict: bool,
 ) -> Result<(seqasub_lang::Overrides, Vec<String>), String> {
     let mut overrides = seqasub_lang::Overrides::default();
     let mut notes = Vec::new();
@@ -181,6 +191,16 @@ pub fn parse_overrides(
                 "error: `--priors-from {shown}` has no `posterior` object; it takes the report of `seqasub run CAL.hier --format json`"
             ));
         };
+        let problems = calibration_problems(&report);
+        if !problems.is_empty() {
+            let what = format!("`--priors-from {shown}`: the calibration {}", problems.join("; "));
+            if strict {
+                return Err(format!("error: {what} (`--strict` refuses it)"));
+            }
+            notes.push(format!(
+                "warning: {what}; its priors are used all the same (`--strict` refuses them)"
+            ));
+        }
         let mut unused = Vec::new();
         for (name, estimate) in posterior {
             let number = |field: &str| estimate.get(field).and_then(serde_json::Value::as_f64);
@@ -224,6 +244,45 @@ pub fn parse_overrides(
         }
     }
     Ok((overrides, notes))
+}
+
+/// What a calibration report (`seqasub run CAL.hier --format json`) says it did not meet, in
+/// words: a run that did not succeed, with the thresholds it missed (its warnings that name a
+/// task), observations no world explains, and collisions.
+fn calibration_problems(report: &serde_json::Value) -> Vec<String> {
+    let mut out = Vec::new();
+    let warnings: Vec<&str> = report
+        .get("warnings")
+        .and_then(serde_json::Value::as_array)
+        .map(|w| w.iter().filter_map(serde_json::Value::as_str).collect())
+        .unwrap_or_default();
+    if report.get("succeeded") == Some(&serde_json::Value::Bool(false)) {
+        out.push("run did not succeed".to_string());
+    }
+    if report.get("thresholds_met") == Some(&serde_json::Value::Bool(false)) {
+        let unmet: Vec<&str> = warnings.iter().copied().filter(|w| w.starts_with("task `")).collect();
+        out.push(if unmet.is_empty() {
+            "did not meet its localisation thresholds".to_string()
+        } else {
+            format!("did not meet its localisation thresholds ({})", unmet.join("; "))
+        });
+    }
+    if report.get("consistent") == Some(&serde_json::Value::Bool(false)) {
+        let p = report.get("consistency_p").and_then(serde_json::Value::as_f64);
+        out.push(match p {
+            Some(p) => format!("was inconsistent: no world it held explains its observations (p = {p:.1e})"),
+            None => "was inconsistent: no world it held explains its observations".to_string(),
+        });
+    }
+    if let Some(n) = report
+        .get("collisions")
+        .and_then(serde_json::Value::as_array)
+        .map(Vec::len)
+        .filter(|n| *n > 0)
+    {
+        out.push(format!("ran into an object {n} time{}", if n == 1 { "" } else { "s" }));
+    }
+    out
 }
 
 /// Open a log to append to, first cutting a partial last line (a crash mid-write).
@@ -363,7 +422,7 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
                 message: String::new(),
             })?;
             let (overrides, notes) =
-                parse_overrides(&tree, args.priors_from.as_deref(), &args.set).map_err(Failure::usage)?;
+                parse_overrides(&tree, args.priors_from.as_deref(), &args.set, args.strict).map_err(Failure::usage)?;
             for note in &notes {
                 eprintln!("{note}");
             }
@@ -491,7 +550,7 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
                 "error: `--timeout {}` must be a positive number of seconds, at most {MAX_TIMEOUT_S} (a day)",
                 args.timeout
             ))),
-            Some(cmd) => process_backend(cmd, args.timeout, plan),
+            Some(cmd) => process_backend(cmd, args, plan),
             None => Err(Failure::usage(
                 "error: `--backend process` needs `--cmd \"...\"`, the bridge command",
             )),
@@ -513,7 +572,7 @@ fn live_backend(args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure
 const MAX_TIMEOUT_S: f64 = 86_400.0;
 
 #[cfg(all(feature = "process", unix))]
-fn process_backend(cmd: &str, timeout: f64, plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
+fn process_backend(cmd: &str, args: &RunArgs, plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
     use seqasub::backend::process::Handshake;
     use seqasub::backend::protocol::{GuardName, ProbeInfo};
     // The guards the hierarchy's motions use (a flat or POMDP baseline's own motions are contacts).
@@ -531,22 +590,33 @@ fn process_backend(cmd: &str, timeout: f64, plan: &Plan) -> Result<Box<dyn Backe
     {
         guards.push(GuardName::Release);
     }
+    // An offset the hierarchy estimates (a parameter's expression) is not stated.
+    let constant = |e: &seqasub::tree::Expr| {
+        let fixed = !e
+            .to_postfix()
+            .iter()
+            .any(|t| matches!(t, seqasub::tree::Token::Param(_)));
+        fixed.then(|| e.eval(&[]))
+    };
     let handshake = Handshake {
         probe: ProbeInfo {
             radius: plan.tree.probe.radius,
-            press: plan.tree.probe.press,
+            press: Some(plan.tree.probe.press),
+            release_offset: constant(&plan.tree.probe.release_offset),
+            contact_offset: constant(&plan.tree.probe.contact_offset),
         },
+        allow_probe_mismatch: args.allow_probe_mismatch,
         guards,
         // Ids continue across a resume: the log's requests come first.
         first_id: plan.replay.as_ref().map_or(0, |(_, r)| r.requests()) + 1,
     };
-    Process::spawn(cmd, std::time::Duration::from_secs_f64(timeout), handshake)
+    Process::spawn(cmd, std::time::Duration::from_secs_f64(args.timeout), handshake)
         .map(|p| Box::new(p) as Box<dyn Backend>)
         .map_err(|e| Failure::fault(format!("error: {e}")))
 }
 
 #[cfg(not(all(feature = "process", unix)))]
-fn process_backend(_cmd: &str, _timeout: f64, _plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
+fn process_backend(_cmd: &str, _args: &RunArgs, _plan: &Plan) -> Result<Box<dyn Backend>, Failure> {
     Err(Failure::usage(
         "error: this seqasub was built without the `process` backend (it needs Unix and the `process` feature)",
     ))

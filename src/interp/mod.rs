@@ -754,7 +754,8 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         })?;
         let (thresholds_met, unmet) = self.thresholds();
         let consistency = self.consistency();
-        let mut warnings = consistency.warnings.clone();
+        let mut warnings = self.backend.warnings();
+        warnings.extend(consistency.warnings.clone());
         warnings.extend(unmet);
         for c in &self.ledger.collisions {
             warnings.push(format!(

@@ -60,6 +60,7 @@ mod transfer;
 pub use frame::Frame;
 pub use mesh::ParryMesh;
 pub use set::{Shared, WorldSet};
+use solid::Grown;
 pub use solid::Solid;
 pub use transfer::{
     Risk, TRANSFER_RISK, TransferPlan, TransferPlanner, transfer_length, transfer_path, transfer_tolerance,
@@ -136,12 +137,20 @@ pub struct World {
 pub struct Shift {
     /// How far past its support's outline a pressed ball still touches it, across the outline
     /// (`Probe::release_reach`): a slide releases where the centre leaves the outline grown by
-    /// this much, `reach / cos(angle)` along a motion that crosses an edge at an angle.
+    /// this much and the release offset, `(reach + release) / cos(angle)` along a motion that
+    /// crosses an edge at an angle.
     pub reach: f64,
-    /// Added to a release's distance along the motion: the release offset.
+    /// The release offset: it grows the outline with the reach (across the edge); a negative
+    /// sum is taken along the motion instead, from the edge.
     pub release: f64,
-    /// Added to a contact's distance (a touch, or a slide blocked by a solid).
+    /// The contact offset: a touch fires when the ball is this much deeper, normal to the
+    /// surface (the ball shrunk by it, `contact / cos(angle)` along an oblique approach); a
+    /// blocked slide's distance gains it along the motion.
     pub contact: f64,
+    /// How high above its support a pressed ball's centre slides (its radius less the press):
+    /// where a solid without a closed form is grown, the ball keeps touching it while its centre
+    /// is within `hypot(reach + release, depth)` of it.
+    pub depth: f64,
 }
 
 impl Shift {
@@ -158,6 +167,7 @@ impl Shift {
             reach: probe.release_reach(),
             release: probe.release_offset.eval(params),
             contact: probe.contact_offset.eval(params),
+            depth: probe.radius - probe.press,
         }
     }
 }
@@ -178,23 +188,40 @@ impl WorldRef<'_> {
             reach,
             release,
             contact,
+            depth,
         } = self.shift;
         if self.shift.is_none() {
             return self.geometry(radius, segment);
         }
+        // The outline grows by the reach and the release offset; a negative sum, and a blocked
+        // slide's contact offset, shift the event along the motion.
+        let grow = reach + release;
+        let along = |blocked: bool| match (segment.guard, blocked) {
+            (Guard::Release, false) => grow.min(0.0),
+            (Guard::Release, true) => contact,
+            (Guard::Contact, _) if radius - contact > EPSILON => 0.0,
+            // An offset as large as the ball: along the motion.
+            (Guard::Contact, _) => contact,
+        };
         // An event the sensor reports earlier than the geometry may lie past the motion's end:
         // look that much farther, then keep what the shifted event leaves within the motion.
-        let early = release.min(contact).min(0.0);
+        let early = along(false).min(along(true)).min(0.0);
         let longer = Segment {
             max_length: segment.max_length - early,
             ..*segment
         };
         let outcome = match longer.guard {
+            Guard::Contact if radius - contact > EPSILON => {
+                self.contact(radius - contact, &longer).map(|distance| Outcome {
+                    distance,
+                    blocked: false,
+                })?
+            }
             Guard::Contact => self.geometry(radius, &longer)?,
-            Guard::Release => self.slide(radius, reach, &longer)?,
+            Guard::Release => self.slide(radius, grow.max(0.0), depth, &longer)?,
         };
         let released = segment.guard == Guard::Release && !outcome.blocked;
-        let distance = (outcome.distance + if released { release } else { contact }).max(0.0);
+        let distance = (outcome.distance + along(outcome.blocked)).max(0.0);
         let within = if released {
             distance < segment.max_length
         } else {
@@ -211,7 +238,7 @@ impl WorldRef<'_> {
                 distance,
                 blocked: false,
             }),
-            Guard::Release => self.slide(radius, 0.0, segment),
+            Guard::Release => self.slide(radius, 0.0, radius, segment),
         }
     }
 
@@ -269,16 +296,17 @@ impl WorldRef<'_> {
     }
 
     /// `until release` (module documentation). `reach`: how far past the support's outline the
-    /// (pressed) ball still touches it.
+    /// (pressed) ball still touches it; `depth`: how high above the support its centre slides
+    /// (`Shift::depth`).
     #[inline]
-    fn slide(&self, radius: f64, reach: f64, s: &Segment) -> Option<Outcome> {
+    fn slide(&self, radius: f64, reach: f64, depth: f64, s: &Segment) -> Option<Outcome> {
         if let [Solid::Box { frame, half }] = self.solids
             && frame.upright
             && s.direction.z == 0.0
         {
-            return self.slide_on_one_box(frame, half, radius, reach, s);
+            return self.slide_on_one_box(frame, half, radius, reach, depth, s);
         }
-        self.slide_general(radius, reach, s)
+        self.slide_general(radius, reach, depth, s)
     }
 
     /// `slide` in a world of one upright box, the paper's (the same answer as the general path,
@@ -291,6 +319,7 @@ impl WorldRef<'_> {
         half: &[f64; 3],
         radius: f64,
         reach: f64,
+        depth: f64,
         s: &Segment,
     ) -> Option<Outcome> {
         let l = frame.local_point([s.start.x, s.start.y, frame.origin[2]]);
@@ -298,7 +327,7 @@ impl WorldRef<'_> {
         let supported =
             (top <= s.start.z + radius) & (l[0].abs() <= half[0] + radius) & (l[1].abs() <= half[1] + radius);
         if !supported {
-            return self.slide_general(radius, reach, s);
+            return self.slide_general(radius, reach, depth, s);
         }
         let (dx, dy) = (s.direction.x, s.direction.y);
         if (dx * dx + dy * dy).sqrt() <= EPSILON {
@@ -311,7 +340,7 @@ impl WorldRef<'_> {
         })
     }
 
-    fn slide_general(&self, radius: f64, reach: f64, s: &Segment) -> Option<Outcome> {
+    fn slide_general(&self, radius: f64, reach: f64, depth: f64, s: &Segment) -> Option<Outcome> {
         let (dx, dy) = (s.direction.x, s.direction.y);
         let speed = (dx * dx + dy * dy).sqrt();
         let Some((support, level)) = self.support(radius, s) else {
@@ -327,7 +356,12 @@ impl WorldRef<'_> {
         let released = if speed <= EPSILON {
             f64::INFINITY
         } else {
-            support.support_exit(s.start.x, s.start.y, dx, dy, level - SUPPORT_DROP, reach, s.max_length)
+            let grown = Grown {
+                reach,
+                depth,
+                support: level,
+            };
+            support.support_exit(s.start.x, s.start.y, dx, dy, level - SUPPORT_DROP, grown, s.max_length)
         };
         match blocked {
             Some(b) if b.distance <= released => Some(b),

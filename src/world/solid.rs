@@ -261,11 +261,13 @@ impl Solid {
 
     /// How far a path from `(x, y)` along the horizontal part `(dx, dy)` of a motion goes, in the
     /// motion's distance, before this solid's upper surface under it falls below `level` (the
-    /// path starts where it is at or above), looking no farther than `limit`. With `reach`, the
-    /// outline of that surface grown by `reach` across it (a pressed ball's release): exact for
-    /// flat tops and spheres; on other solids `reach` is added along the motion, as if the edge
-    /// were crossed square.
-    pub(super) fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, reach: f64, limit: f64) -> f64 {
+    /// path starts where it is at or above), looking no farther than `limit`. With a `grown`
+    /// reach, the outline of that surface grown by it across the edge (a pressed ball's release,
+    /// and the release offset): closed forms for flat tops and spheres; on other solids, where
+    /// the ball's centre, sliding `grown.depth` above the support, gets farther than
+    /// `hypot(reach, depth)` from the solid (the same point on a flat top's edge).
+    pub(super) fn support_exit(&self, x: f64, y: f64, dx: f64, dy: f64, level: f64, grown: Grown, limit: f64) -> f64 {
+        let reach = grown.reach;
         match self {
             Solid::Box { frame, half } if frame.upright => cuboid::support_exit(frame, half, x, y, dx, dy, reach),
             Solid::Cylinder { frame, radius, .. } if frame.upright => {
@@ -273,8 +275,36 @@ impl Solid {
             }
             Solid::Sphere { centre, radius } => sphere::support_exit(*centre, *radius, x, y, dx, dy, level, reach),
             _ if reach > 0.0 => {
-                let speed = (dx * dx + dy * dy).sqrt();
-                self.support_exit(x, y, dx, dy, level, 0.0, limit) + reach / speed.max(EPSILON)
+                let edge = self.support_exit(x, y, dx, dy, level, Grown::NONE, limit);
+                if !edge.is_finite() {
+                    return edge;
+                }
+                // Past the edge, the centre's distance to the solid grows (convex solids: it is
+                // convex along the line); bisect for where it passes hypot(reach, depth).
+                let z = grown.support + grown.depth;
+                let touches = |t: f64| self.overlaps_ball([x + t * dx, y + t * dy, z], grown.reach.hypot(grown.depth));
+                let speed = (dx * dx + dy * dy).sqrt().max(EPSILON);
+                let (mut lo, mut step) = (edge, reach / speed);
+                let mut hi = edge + step;
+                let mut k = 0;
+                while touches(hi) && k < 32 {
+                    lo = hi;
+                    step *= 2.0;
+                    hi += step;
+                    k += 1;
+                }
+                for _ in 0..48 {
+                    if hi - lo <= 1e-9 {
+                        break;
+                    }
+                    let mid = 0.5 * (lo + hi);
+                    if touches(mid) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                hi.min(limit.max(edge))
             }
             _ => {
                 // The upper surface of a convex solid is concave along a line: the part at or
@@ -312,6 +342,26 @@ impl Solid {
             }
         }
     }
+}
+
+/// How far a support's outline is grown for a release (`Solid::support_exit`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Grown {
+    /// Across the edge (m).
+    pub reach: f64,
+    /// How high above the support the ball's centre slides (m).
+    pub depth: f64,
+    /// The support's height (m).
+    pub support: f64,
+}
+
+impl Grown {
+    /// Not grown.
+    pub const NONE: Grown = Grown {
+        reach: 0.0,
+        depth: 0.0,
+        support: 0.0,
+    };
 }
 
 impl Solid {

@@ -105,9 +105,25 @@ pub fn experiment(bridge: impl Fn(&str, f64, u64) -> String, calibration: &str) 
             "--format",
             "json",
         ];
-        let mut args = vec!["run", "hierarchies/peg_in_hole.hier", "--truth", &given];
+        // The shipped file assumes a ball that does not press: against this bridge's pressed one,
+        // a mismatch its handshake refuses unless allowed, and then warns of.
+        let mut args = vec![
+            "run",
+            "hierarchies/peg_in_hole.hier",
+            "--truth",
+            &given,
+            "--allow-probe-mismatch",
+        ];
         args.extend_from_slice(&common);
-        plain.push((truth.clone(), run_json(&args)));
+        let report = run_json(&args);
+        let warned = report["warnings"].as_array().is_some_and(|w| {
+            w.iter().any(|w| {
+                w.as_str()
+                    .is_some_and(|w| w.starts_with("the bridge's probe has a press of 2.00 mm"))
+            })
+        });
+        assert!(warned, "seed {seed}: no warning of the press: {report}");
+        plain.push((truth.clone(), report));
         let with_sensor = format!("{given},b=0,c=0");
         let mut args = vec![
             "run",
