@@ -265,21 +265,21 @@ impl<'w> TransferPlanner<'w> {
                 retreat: Some(r),
             });
         }
-        let mut scored: Vec<(f64, f64, TransferPlan)> = options
+        // In order of length (a stable sort: the order above on a tie), the first safe one; else
+        // the least risky (the shorter on a tie). Risks are computed in that order, until one
+        // is safe.
+        let mut by_length: Vec<(f64, TransferPlan)> = options
             .into_iter()
-            .map(|plan| {
-                let path = transfer_path(from, to, plan);
-                (
-                    self.risk(&path, plan.retreat.is_some(), lands, possible),
-                    transfer_length(from, to, plan),
-                    plan,
-                )
-            })
+            .map(|plan| (transfer_length(from, to, plan), plan))
             .collect();
-        // In order of length, the first safe one; else the least risky (the shorter on a tie).
-        scored.sort_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some(&(risk, _, plan)) = scored.iter().find(|(risk, ..)| *risk <= TRANSFER_RISK) {
-            return (plan, risk);
+        by_length.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut scored: Vec<(f64, f64, TransferPlan)> = Vec::with_capacity(by_length.len());
+        for (length, plan) in by_length {
+            let risk = self.risk(&transfer_path(from, to, plan), plan.retreat.is_some(), lands, possible);
+            if risk <= TRANSFER_RISK {
+                return (plan, risk);
+            }
+            scored.push((risk, length, plan));
         }
         let least = scored
             .iter()
@@ -316,6 +316,10 @@ impl<'w> TransferPlanner<'w> {
             return 0.0;
         }
         let pieces = self.pieces(path, retreats, lands);
+        // No piece comes near any sampled world's solids or floor: no world to ask.
+        if pieces.iter().all(|p| !self.crosses(p.from, p.to, p.ball)) {
+            return 0.0;
+        }
         self.share(possible, |w| {
             pieces.iter().any(|p| {
                 let d = [p.to[0] - p.from[0], p.to[1] - p.from[1], p.to[2] - p.from[2]];
