@@ -28,7 +28,7 @@ use crate::log::{BeliefSummary, CandidateScore, Event, Observer};
 use crate::motion::Motion;
 use crate::seed::{STREAM_PLANNER, STREAM_POLICY, STREAM_TRUTH, derive_seed};
 use crate::trajectory::{action_cost, distance, draw};
-use crate::world::{Risk, Segment, TransferPlan, TransferPlanner, WorldSet, transfer_length, travelled};
+use crate::world::{Risk, Segment, TRANSFER_RISK, TransferPlan, TransferPlanner, WorldSet, transfer_length, travelled};
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -1592,8 +1592,13 @@ impl Planner {
 
 /// `candidate`'s transfer from where the probe is, and its risk among the `possible` worlds.
 fn plan_one(planner: &TransferPlanner, c: &Motion, at: &Whereabouts, possible: &[bool]) -> Planned {
-    let (plan, transfer) = planner.plan(at.probe, c.start, at.retreat, c.on_surface, possible);
     let start = planner.start_risk(c.start, c.on_surface, possible);
+    // A start that is not safe withholds the candidate whatever its transfer: not planned.
+    let (plan, transfer) = if start <= TRANSFER_RISK {
+        planner.plan(at.probe, c.start, at.retreat, c.on_surface, possible)
+    } else {
+        (TransferPlan::default(), f64::NAN)
+    };
     Planned {
         from: at.probe,
         plan,

@@ -273,13 +273,28 @@ impl<'w> TransferPlanner<'w> {
             .map(|plan| (transfer_length(from, to, plan), plan))
             .collect();
         by_length.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let risk = |plan: TransferPlan, cap| {
+            self.risk(
+                &transfer_path(from, to, plan),
+                plan.retreat.is_some(),
+                lands,
+                possible,
+                cap,
+            )
+        };
         let mut scored: Vec<(f64, f64, TransferPlan)> = Vec::with_capacity(by_length.len());
-        for (length, plan) in by_length {
-            let risk = self.risk(&transfer_path(from, to, plan), plan.retreat.is_some(), lands, possible);
-            if risk <= TRANSFER_RISK {
-                return (plan, risk);
+        for &(length, plan) in &by_length {
+            match risk(plan, Some(TRANSFER_RISK)) {
+                Some(r) if r <= TRANSFER_RISK => return (plan, r),
+                Some(r) => scored.push((r, length, plan)),
+                // Past the cap: its exact risk only if nothing is safe.
+                None => scored.push((f64::NAN, length, plan)),
             }
-            scored.push((risk, length, plan));
+        }
+        for s in &mut scored {
+            if s.0.is_nan() {
+                s.0 = risk(s.2, None).unwrap_or(1.0);
+            }
         }
         let least = scored
             .iter()
@@ -310,17 +325,18 @@ impl<'w> TransferPlanner<'w> {
 
     /// The weighted share of the sampled worlds in which `path` comes within the clearance of a
     /// solid away from its ends, or runs into one near them (`lands`: `to` lies on a surface).
-    fn risk(&self, path: &[[f64; 3]], retreats: bool, lands: bool, possible: &[bool]) -> f64 {
+    /// With a `cap`, `None` as soon as the share is sure to exceed it.
+    fn risk(&self, path: &[[f64; 3]], retreats: bool, lands: bool, possible: &[bool], cap: Option<f64>) -> Option<f64> {
         // No transfer: the probe is at the start already.
         if path.windows(2).all(|w| distance3(w[0], w[1]) <= EPSILON) {
-            return 0.0;
+            return Some(0.0);
         }
         let pieces = self.pieces(path, retreats, lands);
         // No piece comes near any sampled world's solids or floor: no world to ask.
         if pieces.iter().all(|p| !self.crosses(p.from, p.to, p.ball)) {
-            return 0.0;
+            return Some(0.0);
         }
-        self.share(possible, |w| {
+        self.share_capped(possible, cap, |w| {
             pieces.iter().any(|p| {
                 let d = [p.to[0] - p.from[0], p.to[1] - p.from[1], p.to[2] - p.from[2]];
                 let length = norm(d);
@@ -469,6 +485,12 @@ impl<'w> TransferPlanner<'w> {
 
     /// The weighted share of the `possible` sampled worlds for which `f` holds.
     fn share(&self, possible: &[bool], f: impl Fn(WorldRef<'_>) -> bool) -> f64 {
+        self.share_capped(possible, None, f).unwrap_or(1.0)
+    }
+
+    /// `share`, or with a `cap`, `None` once the worlds for which `f` holds are sure to weigh
+    /// more than it (the share's bits are the same when it is computed).
+    fn share_capped(&self, possible: &[bool], cap: Option<f64>, f: impl Fn(WorldRef<'_>) -> bool) -> Option<f64> {
         let total: f64 = self
             .weights
             .iter()
@@ -476,16 +498,19 @@ impl<'w> TransferPlanner<'w> {
             .filter(|(_, p)| **p)
             .map(|(w, _)| w)
             .sum();
-        let hit: f64 = self
-            .picked
-            .iter()
-            .zip(&self.weights)
-            .zip(possible)
-            .filter(|&((&k, _), &p)| p && f(self.worlds.get(k)))
-            .map(|((_, w), _)| w)
-            .sum();
+        // A margin, so that a share the division would put at the cap is computed, not cut.
+        let limit = cap.map(|c| c * total * (1.0 + 1e-9));
+        let mut hit = -0.0;
+        for ((&k, &w), &p) in self.picked.iter().zip(&self.weights).zip(possible) {
+            if p && f(self.worlds.get(k)) {
+                hit += w;
+                if limit.is_some_and(|l| hit > l) {
+                    return None;
+                }
+            }
+        }
         // `+ 0.0`: an empty sum is -0.
-        if total > 0.0 { hit / total + 0.0 } else { 0.0 }
+        Some(if total > 0.0 { hit / total + 0.0 } else { 0.0 })
     }
 }
 
