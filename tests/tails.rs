@@ -2,9 +2,9 @@
 //! +2.5 and +3 prior standard deviations (the others drawn from the prior), and two corners, a few
 //! seeds each, on the built-in simulator. A run is *honest* when every parameter's estimate is
 //! within its tolerance (1 cm, 1 deg, or 0.01 for a number) or within 4 posterior standard
-//! deviations of the truth: it may be unsure, but it is not confidently wrong. `peg_in_hole.hier`
-//! is held to more: every run within 1 cm of every parameter, and none that reports success
-//! otherwise.
+//! deviations of the truth, and it ran into nothing: it may be unsure, but it is not confidently
+//! wrong. `peg_in_hole.hier` is held to more: every run within 1 cm of every parameter, and none
+//! that reports success otherwise.
 //!
 //! The rates are the measured ones (see each file's floor); the closing notes of the tail issue
 //! give the wider tables (20 seeds a truth) from `seqasub run --truth`.
@@ -83,6 +83,8 @@ fn run(tree: &TaskTree, tail: &Tail, seed: u64) -> Option<Result<Outcome, String
             honest = false;
         }
     }
+    // A run that ran into an object is not honest, however close its estimates.
+    honest &= report.collisions.is_empty();
     Some(Ok(Outcome { errors, honest, report }))
 }
 
@@ -144,14 +146,15 @@ fn peg_in_hole_localises_truths_in_the_tails() {
 
 /// The other shipped files, each held to the honest rate measured over these seeds (the runs are
 /// a function of their seeds, so the rates are exact; the floors leave one run of slack where a
-/// run falls short). Measured: yawed_box 15 of 16 (a corner truth makes a transfer run into the
-/// box: the transfer is planned clear of the particles' worlds, and the truth lies outside all of
-/// them), every other file all (box_on_table 52 of 52).
+/// run falls short). Measured: yawed_box 15 of 16 (its corner truth, x and y both at -2.5 sd,
+/// the prior's bounds: a region of about 4e-5 of the prior in which the belief holds no particle,
+/// so a transfer that keeps the clearance in every sampled world runs into the true box, and the
+/// run, which goes on, lists the collision), every other file all (box_on_table 52 of 52).
 #[test]
 fn every_shipped_hierarchy_is_honest_in_the_tails() {
     let mut short = Vec::new();
     for (path, seeds, floor) in [
-        ("hierarchies/box_on_table.hier", 1..3, 0.95),
+        ("hierarchies/box_on_table.hier", 1..3, 1.0),
         ("hierarchies/bracket_6dof.hier", 1..2, 1.0),
         ("hierarchies/calibrate_release.hier", 1..3, 1.0),
         ("hierarchies/hand_table.hier", 1..4, 1.0),

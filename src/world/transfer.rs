@@ -336,15 +336,24 @@ impl<'w> TransferPlanner<'w> {
         if pieces.iter().all(|p| !self.crosses(p.from, p.to, p.ball)) {
             return Some(0.0);
         }
+        // What lies higher than a ball's radius above every sampled world's highest point meets
+        // nothing: each piece is cut to the rest (the crossing of a lifted path, most of its
+        // lift and its descent).
+        let pieces: Vec<Piece> = pieces.into_iter().filter_map(|p| self.below_ceiling(p)).collect();
+        // Where a piece starts, its ball is checked for overlap only where it could begin one
+        // the piece before did not cast through: at the path's start, and where the ball grows.
+        let starts_anew: Vec<bool> = (0..pieces.len())
+            .map(|i| i == 0 || pieces[i].ball > pieces[i - 1].ball)
+            .collect();
         self.share_capped(possible, cap, |w| {
-            pieces.iter().any(|p| {
+            pieces.iter().zip(&starts_anew).any(|(p, &anew)| {
                 let d = [p.to[0] - p.from[0], p.to[1] - p.from[1], p.to[2] - p.from[2]];
                 let length = norm(d);
                 let inside = |q: [f64; 3]| {
                     w.floor.is_some_and(|f| q[2] - p.ball < f) || w.solids.iter().any(|s| s.overlaps_ball(q, p.ball))
                 };
                 if length <= EPSILON {
-                    return inside(p.from);
+                    return anew && inside(p.from);
                 }
                 let s = Segment {
                     start: point(p.from),
@@ -352,7 +361,7 @@ impl<'w> TransferPlanner<'w> {
                     max_length: length,
                     guard: Guard::Contact,
                 };
-                inside(p.from) || w.contact(p.ball, &s).is_some()
+                (anew && inside(p.from)) || w.contact(p.ball, &s).is_some()
             })
         })
     }
@@ -459,28 +468,30 @@ impl<'w> TransferPlanner<'w> {
             .collect()
     }
 
+    /// The part of `p` whose ball may reach below the ceiling, if any.
+    fn below_ceiling(&self, p: Piece) -> Option<Piece> {
+        let top = self.ceiling + p.ball;
+        let (za, zb) = (p.from[2], p.to[2]);
+        if za <= top && zb <= top {
+            return Some(p);
+        }
+        if za > top && zb > top {
+            return None;
+        }
+        // One end above: cut where the centre is at `top`.
+        let t = (top - za) / (zb - za);
+        let cut = [0, 1, 2].map(|k| p.from[k] + (p.to[k] - p.from[k]) * t);
+        Some(if za > top {
+            Piece { from: cut, ..p }
+        } else {
+            Piece { to: cut, ..p }
+        })
+    }
+
     /// Whether the segment `a`-`b`, grown by `ball`, may cross the box that holds every sampled
     /// world's solids (a slab test), or dips below the highest floor.
     fn crosses(&self, a: [f64; 3], b: [f64; 3], ball: f64) -> bool {
-        let (low, high) = self.bounds;
-        if a[2].min(b[2]) - ball < self.floor {
-            return true;
-        }
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for i in 0..3 {
-            let d = b[i] - a[i];
-            let (lo, hi) = (low[i] - ball, high[i] + ball);
-            if d.abs() <= EPSILON {
-                if a[i] < lo || a[i] > hi {
-                    return false;
-                }
-            } else {
-                let (u, v) = ((lo - a[i]) / d, (hi - a[i]) / d);
-                t0 = t0.max(u.min(v));
-                t1 = t1.min(u.max(v));
-            }
-        }
-        t0 <= t1
+        a[2].min(b[2]) - ball < self.floor || meets_box(a, b, ball, self.bounds)
     }
 
     /// The weighted share of the `possible` sampled worlds for which `f` holds.
@@ -512,6 +523,25 @@ impl<'w> TransferPlanner<'w> {
         // `+ 0.0`: an empty sum is -0.
         Some(if total > 0.0 { hit / total + 0.0 } else { 0.0 })
     }
+}
+
+/// Whether the segment `a`-`b`, grown by `ball`, meets the box `low`-`high` (a slab test).
+fn meets_box(a: [f64; 3], b: [f64; 3], ball: f64, (low, high): ([f64; 3], [f64; 3])) -> bool {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for i in 0..3 {
+        let d = b[i] - a[i];
+        let (lo, hi) = (low[i] - ball, high[i] + ball);
+        if d.abs() <= EPSILON {
+            if a[i] < lo || a[i] > hi {
+                return false;
+            }
+        } else {
+            let (u, v) = ((lo - a[i]) / d, (hi - a[i]) / d);
+            t0 = t0.max(u.min(v));
+            t1 = t1.min(u.max(v));
+        }
+    }
+    t0 <= t1
 }
 
 /// The least ball of `TransferPlanner::possible`'s test (m).
