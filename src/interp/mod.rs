@@ -1305,7 +1305,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     None => TransferPlanner::new(self.tree, &belief.weights, |i| belief.particle(i)),
                 };
                 let at = self.planner.whereabouts();
-                plan_one(&transfers, &c, &at, &transfers.possible(at.probe, &at.swept))
+                plan_one(&transfers, &c, &at, &transfers.possible(at.probe, &at.swept), false)
             }
         };
         let trajectory = Trajectory::planned(self.planner.probe, &c, planned.plan);
@@ -1591,10 +1591,11 @@ impl Planner {
 }
 
 /// `candidate`'s transfer from where the probe is, and its risk among the `possible` worlds.
-fn plan_one(planner: &TransferPlanner, c: &Motion, at: &Whereabouts, possible: &[bool]) -> Planned {
+/// A candidate only being chosen among (`choosing`) whose start is not safe is withheld whatever
+/// its transfer, which is not planned (its risk NaN); one about to be executed always is.
+fn plan_one(planner: &TransferPlanner, c: &Motion, at: &Whereabouts, possible: &[bool], choosing: bool) -> Planned {
     let start = planner.start_risk(c.start, c.on_surface, possible);
-    // A start that is not safe withholds the candidate whatever its transfer: not planned.
-    let (plan, transfer) = if start <= TRANSFER_RISK {
+    let (plan, transfer) = if !choosing || start <= TRANSFER_RISK {
         planner.plan(at.probe, c.start, at.retreat, c.on_surface, possible)
     } else {
         (TransferPlan::default(), f64::NAN)
@@ -1624,7 +1625,7 @@ fn plan_candidates(
         out[a] = Some(match planned.iter().find(|(k, _)| *k == key) {
             Some((_, p)) => *p,
             None => {
-                let p = plan_one(planner, c, at, &possible);
+                let p = plan_one(planner, c, at, &possible, true);
                 if planned.len() < 64 {
                     planned.push((key, p));
                 }
