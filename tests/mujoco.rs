@@ -70,7 +70,9 @@ fn the_mujoco_bridge_speaks_version_2() {
     let log = temp("v2.jsonl");
     // Detect_Z's starts are within 10 cm of the origin: a workspace that ends at x = 0.05 m
     // refuses some of them, and every slide towards +x beyond it.
-    let cmd = format!("{python} {BRIDGE} {table} --seed 4 --workspace=-2,0.05,-2,2,0,2");
+    // peg_in_hole.hier's ball does not press: the bridge's must not either, or the handshake
+    // refuses the mismatch.
+    let cmd = format!("{python} {BRIDGE} {table} --seed 4 --press 0 --workspace=-2,0.05,-2,2,0,2");
     let o = seqasub(&[
         "run",
         "hierarchies/peg_in_hole.hier",
