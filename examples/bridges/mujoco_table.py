@@ -17,8 +17,11 @@ capabilities, a motion whose start, waypoints or farthest point leave `--workspa
 `infeasible` reply, and observations carry `outcome`, `contact_point`, `normal` and `force`.
 Step k's noise depends only on `--seed` and k, so a resumed run meets the same noise.
 
-    seqasub run hierarchies/peg_in_hole.hier --backend process \\
+    seqasub run hierarchies/peg_in_hole_sensor.hier --backend process \\
       --cmd "python3 examples/bridges/mujoco_table.py --table 0.01,-0.02,0.72,0.85,1.15"
+
+(`peg_in_hole.hier`, whose ball does not press, needs `--allow-probe-mismatch` against this
+bridge's 2 mm press, or `--press 0` here.)
 
 Only the standard library, numpy and mujoco are used. Logging goes to stderr.
 """
