@@ -60,7 +60,24 @@ pub fn transfer_length(from: [f64; 3], to: [f64; 3], plan: TransferPlan) -> f64 
         .sum()
 }
 
+/// The unguarded straight motion from `a` to `b` (`None` when they are the same point).
+fn between(a: [f64; 3], b: [f64; 3]) -> Option<Segment> {
+    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let length = norm(d);
+    (length > EPSILON).then(|| Segment {
+        start: point(a),
+        direction: Vector::new(d[0] / length, d[1] / length, d[2] / length),
+        max_length: length,
+        guard: Guard::Contact,
+    })
+}
+
 impl WorldRef<'_> {
+    /// Whether a ball of `ball` at `p` overlaps a solid or dips below the floor.
+    fn overlaps_ball(&self, p: [f64; 3], ball: f64) -> bool {
+        self.floor.is_some_and(|f| p[2] - ball < f) || self.solids.iter().any(|s| s.overlaps_ball(p, ball))
+    }
+
     /// Where a transfer along `path` first runs into a solid or the floor of this world (deeper
     /// than `tolerance`): the leg's index and the ball's centre there.
     pub fn transfer_collision(&self, radius: f64, tolerance: f64, path: &[[f64; 3]]) -> Option<(usize, [f64; 3])> {
@@ -318,9 +335,7 @@ impl<'w> TransferPlanner<'w> {
         if !self.near(start, ball) {
             return 0.0;
         }
-        self.share(possible, |w| {
-            w.floor.is_some_and(|f| start[2] - ball < f) || w.solids.iter().any(|s| s.overlaps_ball(start, ball))
-        })
+        self.share(possible, |w| w.overlaps_ball(start, ball))
     }
 
     /// The weighted share of the sampled worlds in which `path` comes within the clearance of a
@@ -347,21 +362,8 @@ impl<'w> TransferPlanner<'w> {
             .collect();
         self.share_capped(possible, cap, |w| {
             pieces.iter().zip(&starts_anew).any(|(p, &anew)| {
-                let d = [p.to[0] - p.from[0], p.to[1] - p.from[1], p.to[2] - p.from[2]];
-                let length = norm(d);
-                let inside = |q: [f64; 3]| {
-                    w.floor.is_some_and(|f| q[2] - p.ball < f) || w.solids.iter().any(|s| s.overlaps_ball(q, p.ball))
-                };
-                if length <= EPSILON {
-                    return anew && inside(p.from);
-                }
-                let s = Segment {
-                    start: point(p.from),
-                    direction: Vector::new(d[0] / length, d[1] / length, d[2] / length),
-                    max_length: length,
-                    guard: Guard::Contact,
-                };
-                (anew && inside(p.from)) || w.contact(p.ball, &s).is_some()
+                (anew && w.overlaps_ball(p.from, p.ball))
+                    || between(p.from, p.to).is_some_and(|s| w.contact(p.ball, &s).is_some())
             })
         })
     }
@@ -443,16 +445,8 @@ impl<'w> TransferPlanner<'w> {
         let ball = self.evidence;
         let segments: Vec<Segment> = swept
             .iter()
-            .filter(|(a, b)| distance3(*a, *b) > EPSILON && self.crosses(*a, *b, ball))
-            .map(|&(a, b)| {
-                let length = distance3(a, b);
-                Segment {
-                    start: point(a),
-                    direction: Vector::new((b[0] - a[0]) / length, (b[1] - a[1]) / length, (b[2] - a[2]) / length),
-                    max_length: length,
-                    guard: Guard::Contact,
-                }
-            })
+            .filter(|(a, b)| self.crosses(*a, *b, ball))
+            .filter_map(|&(a, b)| between(a, b))
             .collect();
         if !self.near(probe, ball) && segments.is_empty() {
             return vec![true; self.picked.len()];
@@ -461,9 +455,7 @@ impl<'w> TransferPlanner<'w> {
             .iter()
             .map(|&k| {
                 let w = self.worlds.get(k);
-                let inside = w.floor.is_some_and(|f| probe[2] - ball < f)
-                    || w.solids.iter().any(|s| s.overlaps_ball(probe, ball));
-                !inside && !segments.iter().any(|s| w.contact(ball, s).is_some())
+                !w.overlaps_ball(probe, ball) && !segments.iter().any(|s| w.contact(ball, s).is_some())
             })
             .collect()
     }
