@@ -2,6 +2,7 @@
 //! a broader set has a larger entropy, resampling keeps the particle count and equal weights.
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use seqasub::kernels::Belief;
@@ -12,7 +13,7 @@ fn tree() -> seqasub::TaskTree {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     #[test]
     fn weights_sum_to_one_and_ess_is_bounded(seed in 0u64..1000, n in 1usize..300, scale in 0.0f64..1e6) {

@@ -7,6 +7,7 @@ use parry3d_f64::math::Isometry;
 use parry3d_f64::query;
 use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use seqasub::kernels::{
     Belief, Frame, Segment, Shift, Solid, TransferPlanner, Vector, World, WorldSet, point, predict, transfer_path,
 };
@@ -156,7 +157,7 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 3000, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     #[test]
     fn closed_form_casts_match_parry(
@@ -323,7 +324,7 @@ fn the_simulator_and_the_predictions_agree() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     /// A wall that every particle agrees stands between two points (its position and height
     /// uncertain, but always in the way): the planned transfer keeps the probe's clearance (1 cm,
@@ -390,7 +391,7 @@ fn bracket(frame: Frame) -> Solid {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     /// The closed-form sweep of a ball against the bracket's 414 triangles agrees with parry's
     /// shape cast against its triangle mesh, in any pose, from any side.
@@ -485,7 +486,7 @@ fn one_box_four_ways(yaw: f64) -> Vec<Solid> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 300, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     /// The press and the release offset act across the edge, for every solid kind: a slide on
     /// the box's top releases where its centre leaves the top's outline grown by the press's

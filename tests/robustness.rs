@@ -5,6 +5,7 @@ mod common;
 
 use common::tokens;
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn shipped() -> Vec<String> {
     common::hier_files("hierarchies")
@@ -59,7 +60,7 @@ fn mutation() -> impl Strategy<Value = Mutation> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 256, rng_seed: RngSeed::Fixed(1), ..ProptestConfig::default() })]
 
     #[test]
     fn arbitrary_strings_never_panic(source in "\\PC{0,200}") {

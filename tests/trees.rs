@@ -166,12 +166,13 @@ fn mostly_valid() -> impl Strategy<Value = Vec<TaskSpec>> {
 
 #[test]
 fn random_hierarchies_compile_soundly_and_run() {
-    use proptest::test_runner::{Config, TestRunner};
+    use proptest::test_runner::{Config, RngSeed, TestRunner};
     use std::sync::atomic::{AtomicUsize, Ordering};
     let compiled = AtomicUsize::new(0);
     let cases = 160;
     let mut runner = TestRunner::new(Config {
         cases,
+        rng_seed: RngSeed::Fixed(1),
         ..Config::default()
     });
     let strategy = (

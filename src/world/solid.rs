@@ -7,6 +7,10 @@
 
 use super::*;
 
+/// How far past a hit parry reports the ball must overlap the solid for the hit to count
+/// (`Solid::contact_parry_confirmed`): 10 um, a motion meeting a face at more than 1e-4 rad.
+const CONFIRM: f64 = 1e-5;
+
 /// One solid of a world, posed.
 #[derive(Clone, Debug)]
 pub enum Solid {
@@ -194,8 +198,36 @@ impl Solid {
         match cast {
             Cast::Hit(t) => (t <= s.max_length).then_some(t),
             Cast::Miss => None,
-            Cast::Parry => self.contact_parry(radius, s),
+            Cast::Parry => self.contact_parry_confirmed(radius, s),
         }
+    }
+
+    /// parry's cast with every hit confirmed. A ball gliding parallel to a face within parry's
+    /// tolerance of it (about 1e-7 m: a slide's blocking cast runs that close over its support)
+    /// may be reported touching it where it never does. A hit counts when the ball, `CONFIRM`
+    /// farther along, would overlap the solid; otherwise the cast goes on from there, at most
+    /// four times (then the last hit counts: a spurious stop rather than a missed contact).
+    fn contact_parry_confirmed(&self, radius: f64, s: &Segment) -> Option<f64> {
+        let mut from = 0.0;
+        let mut last = None;
+        for _ in 0..4 {
+            let rest = Segment {
+                start: s.start + s.direction * from,
+                max_length: s.max_length - from,
+                ..*s
+            };
+            let t = from + self.contact_parry(radius, &rest)?;
+            let ahead = s.start + s.direction * (t + CONFIRM);
+            if self.overlaps_ball([ahead.x, ahead.y, ahead.z], radius) {
+                return Some(t);
+            }
+            last = Some(t);
+            from = t + CONFIRM;
+            if from > s.max_length {
+                return None;
+            }
+        }
+        last
     }
 
     /// Whether a ball of `radius` centred at `p` overlaps this solid (touching counts; a centre
