@@ -125,3 +125,141 @@ fn the_mujoco_bridge_speaks_version_2() {
         stderr(&o)
     );
 }
+
+const ARM: &str = "examples/bridges/mujoco_arm.py";
+
+/// Issue 35: an arm (three servo-driven joints with limits, the ball on its forearm) calibrated on
+/// the plate, then `oblique_table.hier`, whose every slide crosses an edge at 45 degrees: the mean
+/// error of `w` and `l` over 12 truths at most 1.5 mm, every run consistent, the goal within 1 cm,
+/// no collision (a transfer that runs into anything is a protective stop: the run fails).
+///
+/// The calibration is `calibrate_release.hier` with four times the slides and `std(b) < 0.35 mm`:
+/// the release offset grows the outline on both sides, so its error counts twice in `w` and `l`,
+/// and the file's own 0.7 mm would leave them 1.4 mm apart from run to run on its own.
+#[test]
+fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
+    let Some(python) = python() else { return };
+    let source = std::fs::read_to_string("hierarchies/calibrate_release.hier").expect("the calibration file");
+    let finer = source
+        .replace("actions 12 {", "actions 48 {")
+        .replace("linspace(0 deg, 330 deg)", "linspace(0 deg, 352.5 deg)")
+        .replace(
+            "until std(b) < 0.7 mm or budget 12",
+            "until std(b) < 0.35 mm or budget 48",
+        );
+    assert_ne!(finer, source);
+    assert_eq!(finer.matches("48").count(), source.matches("48").count() + 2, "{finer}");
+    let calibration_file = temp("arm-calibration.hier");
+    std::fs::write(&calibration_file, finer).expect("write the calibration file");
+    let cmd = format!("{python} {ARM} --table=0,0,0.75,0.4,0.3 --thickness 0.02 --seed 99");
+    let report = common::calibration::run_json(&[
+        "run",
+        &calibration_file,
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(report["thresholds_met"], true, "the calibration: {report}");
+    let b_std = report["posterior"]["b"]["std"].as_f64().expect("std(b)");
+    assert!(b_std < 0.00035, "{report}");
+    let calibration = temp("arm-cal.json");
+    std::fs::write(&calibration, report.to_string()).expect("write the calibration");
+
+    let file = "hierarchies/oblique_table.hier";
+    let tree = seqasub::compile(&std::fs::read_to_string(file).expect("the file")).expect("it compiles");
+    let names = ["w", "l", "x", "y", "z"];
+    let mut runs = Vec::new();
+    for seed in 1..=12u64 {
+        let truth = seqasub::draw_truth(&tree, seed);
+        let value = |n: &str| truth[tree.param_by_name(n).expect("a parameter")];
+        let table = format!(
+            "{},{},{},{},{}",
+            value("x"),
+            value("y"),
+            value("z"),
+            value("w"),
+            value("l")
+        );
+        let given: Vec<String> = names.iter().map(|n| format!("{n}={}", value(n))).collect();
+        let given = format!("{},b=0,c=0", given.join(","));
+        let cmd = format!("{python} {ARM} --table={table} --thickness 0.04 --seed {seed}");
+        let seed_text = seed.to_string();
+        let report = common::calibration::run_json(&[
+            "run",
+            file,
+            "--backend",
+            "process",
+            "--cmd",
+            &cmd,
+            "--priors-from",
+            &calibration,
+            "--truth",
+            &given,
+            "--seed",
+            &seed_text,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(report["succeeded"], true, "seed {seed}: {report}");
+        runs.push((truth, report));
+    }
+    let table = common::calibration::summarise(&tree, &names, &runs);
+    eprintln!(
+        "the arm, 45-degree slides, calibrated (b {:.2} +- {:.2} mm):\n{}",
+        report["posterior"]["b"]["mean"].as_f64().unwrap_or(f64::NAN) * 1000.0,
+        b_std * 1000.0,
+        table.render("arm, calibrated")
+    );
+    for name in ["w", "l"] {
+        let error = table.column(name).mean_error;
+        assert!(
+            error.abs() <= 0.0015,
+            "the mean error of {name} is {error} m: {table:?}"
+        );
+    }
+    assert_eq!(table.consistent, table.runs, "{table:?}");
+    assert_eq!(table.goal_within_1cm, table.runs, "{table:?}");
+    let _ = std::fs::remove_file(&calibration);
+    let _ = std::fs::remove_file(&calibration_file);
+}
+
+/// The arm refuses what its joints cannot do, before it moves: `peg_in_hole.hier`'s 1.5 m slides
+/// off a table of 0.8 x 1.2 m reach past the arm's 1.1 m, and some starts lie beyond a joint's
+/// limit. Each refusal is an `infeasible` reply naming the point and the reason; the run goes on
+/// with the next best candidate and ends without an error.
+#[test]
+fn the_arm_refuses_what_its_joints_cannot_reach() {
+    let Some(python) = python() else { return };
+    let log = temp("arm-reach.jsonl");
+    let cmd = format!("{python} {ARM} --table=0,0,0.7,0.8,1.2 --thickness 0.04 --press 0 --base=-0.6,0,0.9");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/peg_in_hole.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--log",
+        &log,
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let events = common::events(&log);
+    let reasons: Vec<String> = events
+        .iter()
+        .filter(|e| e["event"] == "infeasible")
+        .map(|e| e["reason"].as_str().unwrap_or_default().to_string())
+        .collect();
+    assert!(
+        reasons
+            .iter()
+            .any(|r| r.starts_with("no joint solution") && r.contains("out of reach")),
+        "{reasons:?}"
+    );
+    let actions = events.iter().filter(|e| e["event"] == "action").count();
+    assert!(actions > 0, "no motion was feasible");
+    let _ = std::fs::remove_file(&log);
+}

@@ -53,7 +53,7 @@ impl Table {
     }
 }
 
-fn run_json(args: &[&str]) -> serde_json::Value {
+pub fn run_json(args: &[&str]) -> serde_json::Value {
     let o = seqasub(args);
     assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
     serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{args:?}: {e}\n{}", stderr(&o)))
@@ -136,38 +136,44 @@ pub fn experiment(bridge: impl Fn(&str, f64, u64) -> String, calibration: &str) 
         args.extend_from_slice(&common);
         calibrated.push((truth, run_json(&args)));
     }
-    let summarise = |runs: &[(Vec<f64>, serde_json::Value)]| {
-        let columns = names
-            .iter()
-            .map(|&name| {
-                let i = tree.param_by_name(name).expect("a parameter");
-                let errors: Vec<(f64, f64)> = runs
-                    .iter()
-                    .map(|(truth, r)| {
-                        let mean = r["posterior"][name]["mean"].as_f64().expect("a mean");
-                        let std = r["posterior"][name]["std"].as_f64().expect("a std");
-                        (mean - truth[i], std)
-                    })
-                    .collect();
-                let n = errors.len() as f64;
-                let mean_error = errors.iter().map(|(e, _)| e).sum::<f64>() / n;
-                let z: Vec<f64> = errors.iter().map(|(e, s)| e / s).collect();
-                let z_mean = z.iter().sum::<f64>() / n;
-                let z_sd = (z.iter().map(|v| (v - z_mean) * (v - z_mean)).sum::<f64>() / (n - 1.0)).sqrt();
-                Column { name, mean_error, z_sd }
-            })
-            .collect();
-        Table {
-            columns,
-            goal_within_1cm: runs
+    (summarise(&tree, &names, &plain), summarise(&tree, &names, &calibrated))
+}
+
+/// The table of `runs` (each a truth and its report) for the parameters `names` of `tree`.
+pub fn summarise(
+    tree: &seqasub::tree::TaskTree,
+    names: &[&'static str],
+    runs: &[(Vec<f64>, serde_json::Value)],
+) -> Table {
+    let columns = names
+        .iter()
+        .map(|&name| {
+            let i = tree.param_by_name(name).expect("a parameter");
+            let errors: Vec<(f64, f64)> = runs
                 .iter()
-                .filter(|(_, r)| r["goal_error_m"].as_f64().is_some_and(|e| e < 0.01))
-                .count(),
-            consistent: runs.iter().filter(|(_, r)| r["consistent"] == true).count(),
-            runs: runs.len(),
-        }
-    };
-    (summarise(&plain), summarise(&calibrated))
+                .map(|(truth, r)| {
+                    let mean = r["posterior"][name]["mean"].as_f64().expect("a mean");
+                    let std = r["posterior"][name]["std"].as_f64().expect("a std");
+                    (mean - truth[i], std)
+                })
+                .collect();
+            let n = errors.len() as f64;
+            let mean_error = errors.iter().map(|(e, _)| e).sum::<f64>() / n;
+            let z: Vec<f64> = errors.iter().map(|(e, s)| e / s).collect();
+            let z_mean = z.iter().sum::<f64>() / n;
+            let z_sd = (z.iter().map(|v| (v - z_mean) * (v - z_mean)).sum::<f64>() / (n - 1.0)).sqrt();
+            Column { name, mean_error, z_sd }
+        })
+        .collect();
+    Table {
+        columns,
+        goal_within_1cm: runs
+            .iter()
+            .filter(|(_, r)| r["goal_error_m"].as_f64().is_some_and(|e| e < 0.01))
+            .count(),
+        consistent: runs.iter().filter(|(_, r)| r["consistent"] == true).count(),
+        runs: runs.len(),
+    }
 }
 
 /// What issue 13 asks of the experiment: without calibration the table comes out too large; after
