@@ -1,5 +1,6 @@
-//! The MuJoCo bridge (`examples/bridges/mujoco_table.py`) as a child process: contact from a
-//! physics engine seqasub did not write. `.ci/run` installs `mujoco` into a virtual environment
+//! The MuJoCo bridges as child processes: contact from a physics engine seqasub did not write,
+//! on a floating ball (`examples/bridges/mujoco_table.py`) and on an arm driven through its
+//! joints (`examples/bridges/mujoco_arm.py`). `.ci/run` installs `mujoco` into a virtual environment
 //! and sets `SEQASUB_PYTHON` to its interpreter; then every test here must pass. Without it, the
 //! tests look for `python3` with `mujoco` importable, and are skipped with a loud message where
 //! there is none.
@@ -142,7 +143,7 @@ fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
     let source = std::fs::read_to_string("hierarchies/calibrate_release.hier").expect("the calibration file");
     let finer = source
         .replace("actions 12 {", "actions 48 {")
-        .replace("linspace(0 deg, 330 deg)", "linspace(0 deg, 352.5 deg)")
+        .replace("linspace(0 deg, 330 deg)", "linspace(0 deg, 360 deg)")
         .replace(
             "until std(b) < 0.7 mm or budget 12",
             "until std(b) < 0.35 mm or budget 48",
@@ -187,9 +188,12 @@ fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
         let given = format!("{},b=0,c=0", given.join(","));
         let cmd = format!("{python} {ARM} --table={table} --thickness 0.04 --seed {seed}");
         let seed_text = seed.to_string();
+        let log = temp(&format!("arm-oblique-{seed}.jsonl"));
         let report = common::calibration::run_json(&[
             "run",
             file,
+            "--log",
+            &log,
             "--backend",
             "process",
             "--cmd",
@@ -204,6 +208,17 @@ fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
             "json",
         ]);
         assert_eq!(report["succeeded"], true, "seed {seed}: {report}");
+        // Every slide heads at 45 degrees to the table's edges.
+        for e in common::events(&log) {
+            let t = &e["trajectory"];
+            if e["event"] == "action" && t["guard"] == "Release" {
+                let d = |k: usize| t["direction"][k].as_f64().expect("a direction");
+                let heading = d(1).atan2(d(0)).to_degrees();
+                let off = (heading - 45.0).rem_euclid(90.0);
+                assert!(off.min(90.0 - off) < 1e-6, "seed {seed}: a slide at {heading} degrees");
+            }
+        }
+        let _ = std::fs::remove_file(&log);
         runs.push((truth, report));
     }
     let table = common::calibration::summarise(&tree, &names, &runs);
@@ -261,5 +276,38 @@ fn the_arm_refuses_what_its_joints_cannot_reach() {
     );
     let actions = events.iter().filter(|e| e["event"] == "action").count();
     assert!(actions > 0, "no motion was feasible");
+    let _ = std::fs::remove_file(&log);
+}
+
+/// A real arm stops when it runs into something: against a plate 5 cm higher than
+/// `calibrate_release.hier` knows it, the arm's way down onto the goal meets the plate 6 cm
+/// early, and the bridge's protective stop ends the run with an error naming the goal motion and
+/// where it hit; the log keeps every action before it.
+#[test]
+fn the_arm_stops_when_it_runs_into_what_the_belief_does_not_hold() {
+    let Some(python) = python() else { return };
+    let log = temp("arm-stop.jsonl");
+    let cmd = format!("{python} {ARM} --table=0,0,0.8,0.4,0.3 --thickness 0.05");
+    let o = seqasub(&[
+        "run",
+        "hierarchies/calibrate_release.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        &cmd,
+        "--log",
+        &log,
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("during the goal motion")
+            && stderr(&o).contains("ran into table at [")
+            && stderr(&o).contains("a protective stop"),
+        "{}",
+        stderr(&o)
+    );
+    let actions = common::events(&log).iter().filter(|e| e["event"] == "action").count();
+    assert!(actions > 0, "the log lost the actions before the stop");
     let _ = std::fs::remove_file(&log);
 }

@@ -29,7 +29,9 @@ forces from MuJoCo's collision detection and contact solver.
   really presses depends on the servos and the contact's softness: a calibration measures it
   (docs/calibration.md).
 
-Only the ball collides; the links do not (they are drawn but pass through solids). Protocol
+Only the ball collides; the links do not (they are drawn but pass through solids). The contact
+is frictionless (`condim 1`, a ball-transfer tip): with friction, MuJoCo's contact under these
+stiff servos chatters, and a slide loses its surface again and again before the edge. Protocol
 version 2 (docs/protocol.md). Step k's noise depends only on `--seed` and k.
 
     seqasub run hierarchies/calibrate_release.hier --backend process \\
@@ -230,7 +232,7 @@ class Arm:
             if float(np.max(np.abs(self.data.qvel))) < 1e-3:
                 break
 
-    def fly(self, points, speed, step_number):
+    def fly(self, points, speed, what):
         """The transfer: through `points` at `speed`. A contact on the way is a collision, but
         with the surface the ball leaves, and in the last LANDING of the path (a start that lies
         on a surface, where the ball stops once it presses as hard as a touch would)."""
@@ -253,7 +255,7 @@ class Arm:
                     continue
                 for g, pos, _, force in touching:
                     if g not in leaving and force > self.collision:
-                        raise Collision(f"step {step_number}: the ball ran into {self.names[g]} at "
+                        raise Collision(f"{what}: the ball ran into {self.names[g]} at "
                                         f"{[round(float(v), 4) for v in pos]} during the transfer "
                                         f"({force:.1f} N): a protective stop")
             remaining -= length
@@ -412,7 +414,7 @@ def main():
                 say({"type": "infeasible", "id": ident, "reason": f"no joint solution: {e}"})
                 continue
             try:
-                arm.fly(path, args.transfer_speed, step)
+                arm.fly(path, args.transfer_speed, f"step {step}")
             except Collision as e:
                 log(str(e))
                 say({"type": "error", "id": ident, "message": str(e)})
@@ -434,19 +436,25 @@ def main():
                 log(f"step {step}: {motion['guard']} {result['outcome']} at {reply.get('distance')}")
             say(reply)
         elif kind == "goal":
-            target = request["target"]
+            target = [float(v) for v in request["target"]]
             here = [float(v) for v in arm.ball_at()]
+            # Up 5 cm, across, and down onto the goal (which a ball cannot reach on a surface: it
+            # stops where it presses as hard as a touch would).
+            high = max(here[2], target[2]) + 0.05
+            path = [here, [here[0], here[1], high], [target[0], target[1], high], target]
             try:
                 if not inside(box, target):
                     raise Unreachable(f"the goal {target} is outside the workspace")
-                arm.check([here, target])
+                arm.check(path)
             except Unreachable as e:
                 say({"type": "infeasible", "id": request["id"], "reason": f"no joint solution: {e}"})
                 continue
-            # The goal is pressed onto: a contact there is no collision.
-            for k in range(1, 401):
-                arm.step_to(np.asarray(here) + (np.asarray(target) - np.asarray(here)) * (k / 400))
-            arm.settle(target)
+            try:
+                arm.fly(path, args.transfer_speed, "the goal")
+            except Collision as e:
+                log(str(e))
+                say({"type": "error", "id": request["id"], "message": str(e)})
+                continue
             say({"type": "reached", "id": request["id"], "reached": [float(v) for v in arm.ball_at()]})
         elif kind == "shutdown":
             return

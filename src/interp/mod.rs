@@ -470,6 +470,17 @@ pub struct Interpreter<'a, 'o> {
     ledger: Ledger,
 }
 
+/// Where backing out along a motion from `start` along `direction` ends, for a probe that
+/// stopped at `end`: `start` itself when `end` lies on the motion's line (the simulator's), else
+/// the point of that line shifted as `end` lies off it. A robot that stops pressing after a slide
+/// ends a millimetre or two above the line, and backing out to `start` itself would run it back
+/// into the surface it slid on.
+fn retraced(start: [f64; 3], direction: [f64; 3], end: [f64; 3]) -> [f64; 3] {
+    let along: f64 = (0..3).map(|k| (end[k] - start[k]) * direction[k]).sum();
+    let back = [0, 1, 2].map(|k| end[k] - along * direction[k]);
+    if distance(back, start) <= 1e-9 { start } else { back }
+}
+
 /// What the choice of the next action depends on besides the belief: where the probe is, the
 /// anchors' contacts, which tasks have run.
 struct Planner {
@@ -1339,7 +1350,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         self.ledger.total_cost += cost;
         self.ledger.path_length += transfer + travelled;
         self.planner.probe = observation.end;
-        self.planner.last_start = Some(c.start);
+        self.planner.last_start = Some(retraced(c.start, c.direction, observation.end));
         if self.planner.swept.len() == SWEPT {
             self.planner.swept.remove(0);
         }
