@@ -111,26 +111,66 @@ fn no_shipped_hierarchy_collides_or_runs_out_of_safe_motions() {
     assert!(withheld > 0);
 }
 
-/// On `anywhere.hier` (a box anywhere within 8 cm, in any yaw), the random policy picks among
-/// the safe candidates only: its starts on a fixed grid lie inside the box in some of the belief's
-/// worlds, and without the safety check 8 of its first 8 seeds ran into the box.
+/// The baselines are held to the same safety as SeqASUB: on `anywhere.hier` (a box anywhere
+/// within 8 cm, in any yaw) the random policy and dual-execution pick among the safe candidates
+/// only (its starts on a fixed grid lie inside the box in some of the belief's worlds, and
+/// without the safety check 8 of random's first 8 seeds ran into the box), and pomdp-qmdp does on
+/// hand_table.hier: no collision, and every executed action's start and transfer risk within
+/// `TRANSFER_RISK` in the log.
 #[test]
-fn the_random_policy_is_held_to_the_safe_candidates() {
-    for seed in 1..=8u64 {
-        let o = seqasub(&[
-            "run",
-            "hierarchies/anywhere.hier",
-            "--policy",
-            "random",
-            "--seed",
-            &seed.to_string(),
-            "--format",
-            "json",
-        ]);
-        assert!(o.status.success(), "seed {seed}: {}", stderr(&o));
-        let report: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("a JSON report");
-        assert_eq!(report["collisions"], serde_json::json!([]), "seed {seed}: {report}");
+fn every_policy_is_held_to_the_safe_candidates() {
+    let dir = std::env::temp_dir().join(format!("seqasub-policies-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    // pomdp-qmdp cannot run on anywhere.hier (its slides start at a contact): hand_table.hier,
+    // the paper's problem for it, where it starts its macro actions from the table it touched.
+    let runs = [
+        ("random", "hierarchies/anywhere.hier", 1..=8u64),
+        ("dual-execution", "hierarchies/anywhere.hier", 1..=8),
+        ("pomdp-qmdp", "hierarchies/hand_table.hier", 1..=4),
+    ];
+    for (policy, file, seeds) in runs {
+        for seed in seeds {
+            let log = dir
+                .join(format!("{policy}-{seed}.jsonl"))
+                .to_string_lossy()
+                .into_owned();
+            let o = seqasub(&[
+                "run",
+                file,
+                "--policy",
+                policy,
+                "--seed",
+                &seed.to_string(),
+                "--format",
+                "json",
+                "--log",
+                &log,
+            ]);
+            assert!(o.status.success(), "{policy} seed {seed}: {}", stderr(&o));
+            let report: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("a JSON report");
+            assert_eq!(
+                report["collisions"],
+                serde_json::json!([]),
+                "{policy} seed {seed}: {report}"
+            );
+            let mut actions = 0;
+            for e in common::events(&log) {
+                if e["event"] == "action" {
+                    actions += 1;
+                    let risk = &e["risk"];
+                    let start = risk["start"].as_f64().expect("a start risk");
+                    let transfer = risk["transfer"].as_f64().expect("a transfer risk");
+                    assert!(
+                        start <= 1e-3 && transfer <= 1e-3,
+                        "{policy} seed {seed}: step {} executed with risk {risk}",
+                        e["step"]
+                    );
+                }
+            }
+            assert!(actions > 0, "{policy} seed {seed}: no action");
+        }
     }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A truth that no particle holds (the box 10 cm from where a 1 mm prior puts it, in the

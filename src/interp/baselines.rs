@@ -377,11 +377,20 @@ impl Interpreter<'_, '_> {
         let budget = t.budget().unwrap_or(candidates.len()).min(candidates.len());
         let mut done = 0;
         let mut contact: Option<Motion> = None;
+        let mut withheld = 0;
         for &(cost, index) in &order {
             if done >= budget || self.capped() {
                 break;
             }
             let c = candidates[index];
+            // Held to the safety of every policy: a start or transfer the belief finds unsafe is
+            // passed over.
+            let mut only = vec![true; candidates.len()];
+            only[index] = false;
+            if !self.safe_candidates(&candidates, &only)[index] {
+                withheld += 1;
+                continue;
+            }
             let preds = self.predict_one(&c);
             let top = vec![CandidateScore {
                 index,
@@ -390,17 +399,11 @@ impl Interpreter<'_, '_> {
                 score: -cost,
             }];
             // An infeasible candidate counts against the budget here: the order is tried once.
-            let observation = self.perform(
-                Some(task),
-                &t.name,
-                index,
-                c,
-                t.cost,
-                &preds,
-                top,
-                None,
-                Default::default(),
-            )?;
+            let safety = super::Safety {
+                planned: None,
+                withheld: std::mem::take(&mut withheld),
+            };
+            let observation = self.perform(Some(task), &t.name, index, c, t.cost, &preds, top, None, safety)?;
             done += 1;
             if observation.is_some_and(|o| o.fired) {
                 contact = Some(c);
@@ -417,9 +420,12 @@ impl Interpreter<'_, '_> {
                     },
                     -DUAL_BACKOFF,
                 );
+                // Backed off along the motion that touched: a start on the path the probe has just
+                // swept, held (as a start read from a contact is) only to lie in no solid.
                 let touch = Motion {
                     start,
                     max_length: 2.0 * DUAL_BACKOFF,
+                    on_surface: true,
                     ..c
                 };
                 let preds = self.predict_one(&touch);
@@ -540,7 +546,10 @@ impl Interpreter<'_, '_> {
             targets.push(goals[j]);
         }
         let mut actions: Vec<Motion> = pool.iter().map(|(_, c)| *c).collect();
-        let mut mask = executed.to_vec();
+        // The pool's candidates are held to the safety of every policy; a macro action starts
+        // where the probe is.
+        let safe = self.safe_candidates(&actions, executed);
+        let mut mask: Vec<bool> = executed.iter().zip(&safe).map(|(e, s)| *e || !s).collect();
         for g in &targets {
             let length = distance(self.planner.probe, *g);
             if length > 1e-3 {
@@ -556,7 +565,9 @@ impl Interpreter<'_, '_> {
                     speed: tree.probe.speed,
                     noise: None,
                     miss: None,
-                    on_surface: false,
+                    // It starts where the probe is, perhaps resting on what it last touched:
+                    // held only to lie in no solid.
+                    on_surface: true,
                 });
                 mask.push(false);
             }

@@ -932,6 +932,19 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     /// Why a task ends when every candidate left is unsafe.
+    /// Which of `candidates` may be offered now, those `skip` says not aside: their start and
+    /// transfer safe under the belief (`plan_one`, choosing), as the greedy and random choices
+    /// hold theirs. The baselines ask it of theirs.
+    pub(super) fn safe_candidates(&mut self, candidates: &[Motion], skip: &[bool]) -> Vec<bool> {
+        let planned = self.timed(|me| {
+            let belief = &me.assimilation.belief;
+            let planner = TransferPlanner::new(me.tree, &belief.weights, |i| belief.particle(i));
+            let open: Vec<usize> = (0..candidates.len()).filter(|&i| !skip[i]).collect();
+            plan_candidates(&planner, candidates, &open, &me.planner.whereabouts())
+        });
+        planned.iter().map(|p| p.is_some_and(|p| p.risk.is_safe())).collect()
+    }
+
     fn nothing_safe(&self, withheld: usize) -> String {
         let clearance = self.tree.probe.clearance;
         format!(
