@@ -526,6 +526,29 @@ proptest! {
         }
     }
 
+    /// A ball overlaps a box the same whether the box is the closed form, its hull or its mesh
+    /// (whose faces, as `one_box_four_ways` writes them, wind inwards), deep inside included:
+    /// a centre inside the mesh farther than the radius from every face once did not count.
+    #[test]
+    fn a_ball_overlaps_a_mesh_as_it_does_the_box_inside_included(
+        yaw in -3.2f64..3.2, px in -0.3f64..0.3, py in -0.2f64..0.2, pz in 0.6f64..0.8, radius in 0.001f64..0.05,
+    ) {
+        let p = [px, py, pz];
+        let solids = one_box_four_ways(yaw);
+        // Away from the boundary of the grown box, where rounding may decide either way.
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let local = [px * c + py * s, -px * s + py * c, pz - 0.7];
+        let h = [0.2, 0.1, 0.05];
+        let outside = [0, 1, 2].map(|k| (local[k].abs() - h[k]).max(0.0));
+        let gap = (outside[0].powi(2) + outside[1].powi(2) + outside[2].powi(2)).sqrt();
+        prop_assume!((gap - radius).abs() > 1e-6);
+        let expected = solids[0].overlaps_ball(p, radius);
+        prop_assert_eq!(expected, gap < radius);
+        for solid in &solids[1..] {
+            prop_assert_eq!(solid.overlaps_ball(p, radius), expected, "{:?} at {:?}, radius {}", solid, p, radius);
+        }
+    }
+
     /// The contact offset acts normal to the surface: a touch on the box's top at an angle from
     /// the vertical fires `offset / cos(angle)` later than the geometry's, on every solid kind.
     #[test]

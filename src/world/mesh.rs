@@ -25,9 +25,17 @@ impl ParryMesh {
             let vertices: Vec<Point> = d.vertices.iter().map(|v| point(*v)).collect();
             let bound = d.vertices.iter().map(|v| norm(*v)).fold(0.0, f64::max);
             let sweep = crate::sweep::SweepMesh::new(&d.vertices, &d.triangles);
-            TriMesh::new(vertices, d.triangles.clone()).ok().map(|trimesh| {
-                let mut oriented = trimesh.clone();
-                let oriented = oriented.set_flags(TriMeshFlags::ORIENTED).ok().map(|()| oriented);
+            TriMesh::new(vertices.clone(), d.triangles.clone()).ok().map(|trimesh| {
+                // The pseudo-normals tell inside from outside only when the faces wind outwards
+                // (a positive enclosed volume); a mesh wound the other way is turned for them.
+                let outwards = signed_volume(&d.vertices, &d.triangles) >= 0.0;
+                let turned: Vec<[u32; 3]> = d.triangles.iter().map(|t| [t[0], t[2], t[1]]).collect();
+                let oriented = if outwards {
+                    Some(trimesh.clone())
+                } else {
+                    TriMesh::new(vertices, turned).ok()
+                };
+                let oriented = oriented.and_then(|mut m| m.set_flags(TriMeshFlags::ORIENTED).ok().map(|()| m));
                 Arc::new(ParryMesh {
                     trimesh,
                     sweep,
@@ -79,12 +87,52 @@ pub(super) fn mesh_cast_parry(frame: &Frame, mesh: &ParryMesh, scale: f64, radiu
     }
 }
 
-/// The distance from `p` (in the world) to the mesh, 0 inside it when its orientation tells.
-pub(super) fn distance(frame: &Frame, mesh: &ParryMesh, scale: f64, p: [f64; 3]) -> f64 {
+/// Whether `local` lies inside the outward-wound `shape`: the first face a ray from it meets is
+/// met from behind (the ray leaves the solid there). The ray's direction is one no mesh is
+/// likely aligned with, so that it does not graze an edge.
+fn inside(shape: &TriMesh, local: Point) -> bool {
+    use parry3d_f64::query::RayCast;
+    let ray = parry3d_f64::query::Ray::new(local, Vector::new(0.3141, 0.2718, 0.9096).normalize());
+    shape
+        .cast_local_ray_and_get_normal(&ray, f64::MAX, false)
+        .is_some_and(|hit| shape.is_backface(hit.feature))
+}
+
+/// Six times the volume the triangles enclose, signed: positive when they wind outwards
+/// (counter-clockwise seen from outside).
+fn signed_volume(vertices: &[[f64; 3]], triangles: &[[u32; 3]]) -> f64 {
+    triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| vertices.get(i as usize).copied().unwrap_or([0.0; 3]));
+            a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])
+        })
+        .sum()
+}
+
+/// Whether a ball of `radius` centred at `p` (in the world) overlaps the mesh: it comes within
+/// `radius` of a face, or its centre lies inside a closed, consistently oriented mesh. Outside
+/// the mesh's box grown by the radius it does not; within the radius of a face, parry's
+/// projection bounded by the radius answers; a centre farther from every face is inside when a
+/// ray up from it leaves the solid through the first face it meets (parry's pseudo-normal test
+/// called points 3-7 mm off the bracket's end face inside).
+pub(super) fn overlaps(frame: &Frame, mesh: &ParryMesh, scale: f64, p: [f64; 3], radius: f64) -> bool {
     use parry3d_f64::query::PointQuery;
     let local = point(frame.local_point(p).map(|v| v / scale));
-    let shape = mesh.oriented.as_ref().unwrap_or(&mesh.trimesh);
-    shape.distance_to_local_point(&local, true) * scale
+    let r = radius / scale;
+    let aabb = mesh.trimesh.local_aabb();
+    if (0..3).any(|k| local[k] < aabb.mins[k] - r || local[k] > aabb.maxs[k] + r) {
+        return false;
+    }
+    let near = |shape: &TriMesh| {
+        shape
+            .project_local_point_with_max_dist(&local, true, r)
+            .map(|proj| proj.is_inside || (proj.point - local).norm() < r)
+    };
+    match &mesh.oriented {
+        Some(shape) => near(shape).unwrap_or_else(|| inside(shape, local)),
+        None => near(&mesh.trimesh).unwrap_or(false),
+    }
 }
 
 /// The mesh's bounding box in the world: its local box's corners, posed and scaled.

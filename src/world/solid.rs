@@ -232,7 +232,7 @@ impl Solid {
 
     /// Whether a ball of `radius` centred at `p` overlaps this solid (touching counts; a centre
     /// inside the solid does too). Closed forms for spheres, parry's point query for the rest; a
-    /// mesh's inside is told by its faces' orientation (`mesh::distance`).
+    /// mesh's inside is told by its faces' orientation (`mesh::overlaps`).
     pub fn overlaps_ball(&self, p: [f64; 3], radius: f64) -> bool {
         let (c, r) = self.bounding_sphere();
         let d = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
@@ -241,7 +241,7 @@ impl Solid {
         }
         let distance = match self {
             Solid::Sphere { radius: s, .. } => (norm(d) - s).max(0.0),
-            Solid::Mesh { frame, mesh, scale } => mesh::distance(frame, mesh, *scale, p),
+            Solid::Mesh { frame, mesh, scale } => return mesh::overlaps(frame, mesh, *scale, p, radius),
             _ => {
                 let pose = self.pose();
                 self.with_parry(|shape| shape.distance_to_point(&pose, &point(p), true))
