@@ -932,16 +932,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     /// Why a task ends when every candidate left is unsafe.
-    /// Which of `candidates` may be offered now, those `skip` says not aside: their start and
-    /// transfer safe under the belief (`plan_one`, choosing), as the greedy and random choices
-    /// hold theirs. The baselines ask it of theirs.
-    pub(super) fn safe_candidates(&mut self, candidates: &[Motion], skip: &[bool]) -> Vec<bool> {
-        let planned = self.timed(|me| {
+    /// The plan and risk of each of `candidates` that `skip` leaves open (`plan_candidates`
+    /// against the belief now; `None` for the others), for the choices that do not score.
+    fn plan_open(&mut self, candidates: &[Motion], skip: &[bool]) -> Vec<Option<Planned>> {
+        self.timed(|me| {
             let belief = &me.assimilation.belief;
             let planner = TransferPlanner::new(me.tree, &belief.weights, |i| belief.particle(i));
             let open: Vec<usize> = (0..candidates.len()).filter(|&i| !skip[i]).collect();
             plan_candidates(&planner, candidates, &open, &me.planner.whereabouts())
-        });
+        })
+    }
+
+    /// Which of `candidates` may be offered now, those `skip` says not aside: their start and
+    /// transfer safe under the belief (`plan_one`, choosing), as the greedy and random choices
+    /// hold theirs. The baselines ask it of theirs.
+    pub(super) fn safe_candidates(&mut self, candidates: &[Motion], skip: &[bool]) -> Vec<bool> {
+        let planned = self.plan_open(candidates, skip);
         planned.iter().map(|p| p.is_some_and(|p| p.risk.is_safe())).collect()
     }
 
@@ -1190,12 +1196,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             }
             let (chosen, preds, scores, worlds) = if random {
                 // Among the safe candidates left, one at random.
-                let planned = self.timed(|me| {
-                    let belief = &me.assimilation.belief;
-                    let planner = TransferPlanner::new(me.tree, &belief.weights, |i| belief.particle(i));
-                    let open: Vec<usize> = (0..candidates.len()).filter(|&i| !executed[i]).collect();
-                    plan_candidates(&planner, candidates, &open, &me.planner.whereabouts())
-                });
+                let planned = self.plan_open(candidates, &executed);
                 withheld = unsafe_count(&planned);
                 let open: Vec<usize> = (0..candidates.len())
                     .filter(|&i| planned[i].is_some_and(|p| p.risk.is_safe()))
