@@ -129,6 +129,21 @@ fn the_mujoco_bridge_speaks_version_2() {
 
 const ARM: &str = "examples/bridges/mujoco_arm.py";
 
+/// `seqasub run FILE` against the bridge `cmd`, quiet, logging to `log`.
+fn run_logged(file: &str, cmd: &str, log: &str) -> std::process::Output {
+    seqasub(&[
+        "run",
+        file,
+        "--backend",
+        "process",
+        "--cmd",
+        cmd,
+        "--log",
+        log,
+        "--quiet",
+    ])
+}
+
 /// Issue 35: an arm (three servo-driven joints with limits, the ball on its forearm) calibrated on
 /// the plate, then `oblique_table.hier`, whose every slide crosses an edge at 45 degrees: the mean
 /// error of `w` and `l` over 12 truths at most 1.5 mm, every run consistent, the goal within 1 cm,
@@ -242,25 +257,14 @@ fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
 }
 
 /// The arm refuses what its joints cannot do, before it moves: `peg_in_hole.hier`'s 1.5 m slides
-/// off a table of 0.8 x 1.2 m reach past the arm's 1.1 m, and some starts lie beyond a joint's
-/// limit. Each refusal is an `infeasible` reply naming the point and the reason; the run goes on
+/// off a table of 0.8 x 1.2 m reach past the arm's 1.1 m. Each refusal is an `infeasible` reply naming the point and the reason; the run goes on
 /// with the next best candidate and ends without an error.
 #[test]
 fn the_arm_refuses_what_its_joints_cannot_reach() {
     let Some(python) = python() else { return };
     let log = temp("arm-reach.jsonl");
     let cmd = format!("{python} {ARM} --table=0,0,0.7,0.8,1.2 --thickness 0.04 --press 0 --base=-0.6,0,0.9");
-    let o = seqasub(&[
-        "run",
-        "hierarchies/peg_in_hole.hier",
-        "--backend",
-        "process",
-        "--cmd",
-        &cmd,
-        "--log",
-        &log,
-        "--quiet",
-    ]);
+    let o = run_logged("hierarchies/peg_in_hole.hier", &cmd, &log);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let events = common::events(&log);
     let reasons: Vec<String> = events
@@ -288,17 +292,7 @@ fn the_arm_stops_when_it_runs_into_what_the_belief_does_not_hold() {
     let Some(python) = python() else { return };
     let log = temp("arm-stop.jsonl");
     let cmd = format!("{python} {ARM} --table=0,0,0.8,0.4,0.3 --thickness 0.05");
-    let o = seqasub(&[
-        "run",
-        "hierarchies/calibrate_release.hier",
-        "--backend",
-        "process",
-        "--cmd",
-        &cmd,
-        "--log",
-        &log,
-        "--quiet",
-    ]);
+    let o = run_logged("hierarchies/calibrate_release.hier", &cmd, &log);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("during the goal motion")

@@ -43,10 +43,15 @@ Logging goes to stderr (`--verbose` for every motion).
 import argparse
 import json
 import math
+import os
 import sys
 
 import mujoco
 import numpy as np
+
+# The table bridge beside this file: its parsing of comma-separated flags and workspace test.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mujoco_table import inside, numbers  # noqa: E402
 
 PROTOCOL = 2
 # How finely a path is checked for reach and joint limits before the arm moves (m).
@@ -58,16 +63,6 @@ LANDING = 0.02
 
 def log(*parts):
     print("[mujoco_arm]", *parts, file=sys.stderr, flush=True)
-
-
-def numbers(text, count, flag):
-    try:
-        values = [float(v) for v in text.split(",")]
-    except ValueError:
-        raise SystemExit(f"error: {flag} needs numbers separated by commas, got {text!r}")
-    if len(values) not in count:
-        raise SystemExit(f"error: {flag} needs {' or '.join(str(c) for c in count)} numbers, got {text!r}")
-    return values
 
 
 class Unreachable(Exception):
@@ -334,10 +329,6 @@ class Arm:
         for k in range(1, n + 1):
             self.step_to(here + (up - here) * (k / n))
         self.settle(up, most=100)
-
-
-def inside(box, p):
-    return all(box[2 * k] <= p[k] <= box[2 * k + 1] for k in range(3))
 
 
 def main():

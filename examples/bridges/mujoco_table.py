@@ -45,7 +45,10 @@ def log(*parts):
 
 
 def numbers(text, count, flag):
-    values = [float(v) for v in text.split(",")]
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise SystemExit(f"error: {flag} needs numbers separated by commas, got {text!r}")
     if len(values) not in count:
         raise SystemExit(f"error: {flag} needs {' or '.join(str(c) for c in count)} numbers, got {text!r}")
     return values
