@@ -194,6 +194,20 @@ impl Belief {
             .sum()
     }
 
+    /// The posterior standard deviation of an expression of the parameters (`std(EXPR)`): its
+    /// weighted spread over the particles, about its weighted mean.
+    pub fn std_of(&self, e: &Expr) -> f64 {
+        let values: Vec<f64> = (0..self.len()).map(|i| e.eval(self.particle(i))).collect();
+        let mean: f64 = self.weights.iter().zip(&values).map(|(w, v)| w * v).sum();
+        let variance: f64 = self
+            .weights
+            .iter()
+            .zip(&values)
+            .map(|(w, v)| w * (v - mean) * (v - mean))
+            .sum();
+        variance.max(0.0).sqrt()
+    }
+
     /// Weighted covariance of the listed parameters.
     pub fn covariance(&self, params: &[usize]) -> DMatrix<f64> {
         let mean = self.mean();
@@ -380,6 +394,40 @@ mod tests {
                 bits(&got),
                 bits(&expected),
                 "case {case} (dim {dim}, params {params:?})"
+            );
+        }
+    }
+
+    /// `std(EXPR)` of a linear expression is what the covariance gives it:
+    /// `var(a z + b h) = a^2 var z + 2 a b cov(z, h) + b^2 var h`.
+    #[test]
+    fn the_spread_of_a_linear_expression_is_the_covariance_s() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(36);
+        for _ in 0..50 {
+            let n = rng.random_range(2..300);
+            let weights: Vec<f64> = (0..n).map(|_| rng.random_range(0.01..1.0)).collect();
+            let total: f64 = weights.iter().sum();
+            let weights: Vec<f64> = weights.iter().map(|w| w / total).collect();
+            let belief = Belief {
+                dim: 2,
+                particles: (0..2 * n).map(|_| rng.random_range(-3.0..3.0)).collect(),
+                log_weights: weights.iter().map(|w| w.ln()).collect(),
+                weights,
+                bounds: vec![None; 2],
+                resolution: vec![1e-3; 2],
+                uniform: vec![false; 2],
+            };
+            let (a, b) = (rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+            let e = Expr::Add(
+                Box::new(Expr::Mul(Box::new(Expr::Const(a)), Box::new(Expr::Param(0)))),
+                Box::new(Expr::Mul(Box::new(Expr::Const(b)), Box::new(Expr::Param(1)))),
+            );
+            let c = belief.covariance(&[0, 1]);
+            let expected = (a * a * c[(0, 0)] + 2.0 * a * b * c[(0, 1)] + b * b * c[(1, 1)]).sqrt();
+            let got = belief.std_of(&e);
+            assert!(
+                (got - expected).abs() <= 1e-9 * (1.0 + expected),
+                "{got} against {expected}"
             );
         }
     }

@@ -155,6 +155,15 @@ impl TaskTree {
         };
         for task in &mut self.tasks {
             for term in &mut task.until {
+                for e in term.exprs_mut() {
+                    e.map_params(&substitute);
+                    if e.params().is_empty() {
+                        return Err(format!(
+                            "fixing `{name}` leaves a termination of task `{}` with no parameter to measure",
+                            task.name
+                        ));
+                    }
+                }
                 for params in term.params_mut() {
                     *params = params.iter().filter_map(|&i| renumber(i)).collect();
                     if params.is_empty() {

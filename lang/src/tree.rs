@@ -201,6 +201,33 @@ impl Expr {
         }
     }
 
+    /// The parameters the expression reads, each once, in the order it first reads them.
+    pub fn params(&self) -> Vec<ParamId> {
+        fn walk(e: &Expr, out: &mut Vec<ParamId>) {
+            match e {
+                Expr::Const(_) => {}
+                Expr::Param(i) => {
+                    if !out.contains(i) {
+                        out.push(*i);
+                    }
+                }
+                Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => walk(a, out),
+                Expr::Add(a, b)
+                | Expr::Sub(a, b)
+                | Expr::Mul(a, b)
+                | Expr::Div(a, b)
+                | Expr::Min(a, b)
+                | Expr::Max(a, b) => {
+                    walk(a, out);
+                    walk(b, out);
+                }
+            }
+        }
+        let mut out = Vec::new();
+        walk(self, &mut out);
+        out
+    }
+
     /// The constant 0.
     pub fn zero() -> Expr {
         Expr::Const(0.0)
@@ -865,6 +892,18 @@ pub enum Termination {
         /// The threshold (SI units).
         below: f64,
     },
+    /// The standard deviation of an expression of the parameters is below `below`:
+    /// `std(z + h / 2) < 2 mm`.
+    StdOf {
+        /// The expression as the file writes it, for messages.
+        text: String,
+        /// The expression.
+        expr: Expr,
+        /// Its dimension (a length, an angle or a plain number).
+        dimension: Dimension,
+        /// The threshold (SI units).
+        below: f64,
+    },
     /// The Gaussian entropy of the listed parameters is below `below` (nats).
     Entropy {
         /// The parameters.
@@ -899,6 +938,7 @@ impl Termination {
         matches!(
             self,
             Termination::Std { .. }
+                | Termination::StdOf { .. }
                 | Termination::Entropy { .. }
                 | Termination::Mass { .. }
                 | Termination::All(_)
@@ -922,9 +962,68 @@ impl Termination {
             | Termination::Mass { params, .. } => {
                 vec![params]
             }
-            Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
+            Termination::StdOf { .. } | Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
             Termination::All(terms) | Termination::Any(terms) => {
                 terms.iter_mut().flat_map(Termination::params_mut).collect()
+            }
+        }
+    }
+
+    /// The spread this simple term asks of one parameter, if it measures it: a `std` term's
+    /// threshold, half a `p(.. +- tol)` term's tolerance; for `std(EXPR)` over `k` parameters,
+    /// the threshold shared evenly among them, `below / (sqrt(k) |d EXPR / d param|)`, the slope
+    /// taken at `at` (the prior means: the expression's linear part there).
+    pub fn target_spread(&self, param: ParamId, at: &[f64]) -> Option<f64> {
+        match self {
+            Termination::Std { params, below } if params.contains(&param) => Some(*below),
+            Termination::Mass { params, tolerance, .. } if params.contains(&param) => Some(tolerance / 2.0),
+            Termination::StdOf { expr, below, .. } => {
+                let params = expr.params();
+                if !params.contains(&param) {
+                    return None;
+                }
+                let mut point = at.to_vec();
+                let x = *point.get(param)?;
+                let h = 1e-6 * x.abs().max(1e-3);
+                point[param] = x + h;
+                let up = expr.eval(&point);
+                point[param] = x - h;
+                let down = expr.eval(&point);
+                let slope = ((up - down) / (2.0 * h)).abs();
+                let target = below / ((params.len() as f64).sqrt() * slope);
+                (target.is_finite() && target > 0.0).then_some(target)
+            }
+            _ => None,
+        }
+    }
+
+    /// The expressions of this term and the terms inside it (`std(EXPR)`'s).
+    pub fn exprs_mut(&mut self) -> Vec<&mut Expr> {
+        match self {
+            Termination::StdOf { expr, .. } => vec![expr],
+            Termination::All(terms) | Termination::Any(terms) => {
+                terms.iter_mut().flat_map(Termination::exprs_mut).collect()
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// The parameters this term measures: its list, or those its expression reads, in order.
+    pub fn measured(&self) -> Vec<ParamId> {
+        match self {
+            Termination::Std { params, .. }
+            | Termination::Entropy { params, .. }
+            | Termination::Mass { params, .. } => params.clone(),
+            Termination::StdOf { expr, .. } => expr.params(),
+            Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
+            Termination::All(terms) | Termination::Any(terms) => {
+                let mut out: Vec<ParamId> = Vec::new();
+                for p in terms.iter().flat_map(Termination::measured) {
+                    if !out.contains(&p) {
+                        out.push(p);
+                    }
+                }
+                out
             }
         }
     }

@@ -282,6 +282,15 @@ impl TaskTree {
                             format!("{what} has a threshold that is not finite")
                         })?;
                     }
+                    Termination::StdOf { expr: e, below, .. } => {
+                        expr(e, n, &what)?;
+                        check(!e.params().is_empty(), || {
+                            format!("{what} has a `std(..)` of an expression that reads no parameter")
+                        })?;
+                        check(below.is_finite() && *below > 0.0, || {
+                            format!("{what} has a threshold that is not a positive number")
+                        })?;
+                    }
                     Termination::Mass {
                         params,
                         tolerance,

@@ -146,19 +146,18 @@ pub struct RunFailure {
     pub message: String,
 }
 
-/// Every parameter's target spread: the smallest `std` threshold any task sets on it (or half the
-/// smallest `p(... +- tol)` tolerance); its prior standard deviation if none does.
+/// Every parameter's target spread: the smallest any task's term asks of it
+/// (`Termination::target_spread`: a `std` threshold, half a `p(... +- tol)` tolerance, a share of
+/// a `std(EXPR)` threshold); its prior standard deviation if none does.
 pub fn target_std(tree: &TaskTree) -> Vec<f64> {
     let mut target: Vec<f64> = tree.params.iter().map(|p| p.std).collect();
+    let means: Vec<f64> = tree.params.iter().map(|p| p.mean).collect();
     for t in &tree.tasks {
         for term in t.until.iter().flat_map(Termination::leaves) {
-            let (params, spread) = match term {
-                Termination::Std { params, below } => (params, *below),
-                Termination::Mass { params, tolerance, .. } => (params, tolerance / 2.0),
-                _ => continue,
-            };
-            for &p in params {
-                target[p] = target[p].min(spread);
+            for p in 0..target.len() {
+                if let Some(spread) = term.target_spread(p, &means) {
+                    target[p] = target[p].min(spread);
+                }
             }
         }
     }

@@ -180,12 +180,9 @@ impl Interpreter<'_, '_> {
     fn target_std(&self, task: TaskId, param: usize) -> f64 {
         let t = &self.tree.tasks[task];
         let mut target: Option<f64> = None;
+        let prior_means: Vec<f64> = self.tree.params.iter().map(|p| p.mean).collect();
         for u in t.until.iter().flat_map(Termination::leaves) {
-            let candidate = match u {
-                Termination::Std { params, below } if params.contains(&param) => Some(*below),
-                Termination::Mass { params, tolerance, .. } if params.contains(&param) => Some(tolerance / 2.0),
-                _ => None,
-            };
+            let candidate = u.target_spread(param, &prior_means);
             if let Some(v) = candidate {
                 target = Some(target.map_or(v, |t: f64| t.min(v)));
             }

@@ -850,6 +850,29 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                                 self.quantity(&[worst], *below)
                             ))
                         }
+                        Termination::StdOf {
+                            text,
+                            expr,
+                            dimension,
+                            below,
+                        } => {
+                            let std = self.assimilation.belief.std_of(expr);
+                            let params = expr.params();
+                            let modes = if std < *below { self.modes(&params) } else { 1 };
+                            if modes > 1 {
+                                let names: Vec<&str> =
+                                    params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
+                                return Some(format!(
+                                    " (the belief has {modes} separated modes over {})",
+                                    names.join(", ")
+                                ));
+                            }
+                            Some(format!(
+                                " (std({text}) is {}, the threshold {})",
+                                quantity(*dimension, std),
+                                quantity(*dimension, *below)
+                            ))
+                        }
                         _ => None,
                     });
                 unmet.push(format!(
@@ -1035,15 +1058,12 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 
     /// A threshold in the unit of the parameters it is about (mm for lengths, degrees for angles).
     fn quantity(&self, params: &[usize], value: f64) -> String {
-        let short = |v: f64| {
-            let text = format!("{v:.4}");
-            text.trim_end_matches('0').trim_end_matches('.').to_string()
-        };
-        match params.first().map(|&p| self.tree.params[p].dimension) {
-            Some(seqasub_lang::tree::Dimension::Length) => format!("{} mm", short(value * 1000.0)),
-            Some(seqasub_lang::tree::Dimension::Angle) => format!("{} deg", short(value.to_degrees())),
-            _ => short(value),
-        }
+        let dimension = params
+            .first()
+            .map_or(seqasub_lang::tree::Dimension::Dimensionless, |&p| {
+                self.tree.params[p].dimension
+            });
+        quantity(dimension, value)
     }
 
     /// Every parameter a localisation threshold of the file names, in order (every parameter
@@ -1052,12 +1072,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let mut params: Vec<usize> = Vec::new();
         for t in &self.tree.tasks {
             for term in t.until.iter().flat_map(Termination::leaves) {
-                if let Termination::Std { params: p, .. }
-                | Termination::Entropy { params: p, .. }
-                | Termination::Mass { params: p, .. } = term
-                {
-                    params.extend(p);
-                }
+                params.extend(term.measured());
             }
         }
         params.sort_unstable();
@@ -1097,6 +1112,16 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 let std = self.assimilation.belief.std();
                 (params.iter().all(|&p| std[p] < *below) && single(params))
                     .then(|| format!("std({}) < {}", names(params), self.quantity(params, *below)))
+            }
+            Termination::StdOf {
+                text,
+                expr,
+                dimension,
+                below,
+            } => {
+                let std = self.assimilation.belief.std_of(expr);
+                (std < *below && single(&expr.params()))
+                    .then(|| format!("std({text}) < {}", quantity(*dimension, *below)))
             }
             Termination::Entropy { params, below } => (self.assimilation.belief.entropy(params) < *below
                 && single(params))
@@ -1804,4 +1829,18 @@ fn validate(o: &Observation, t: &Trajectory) -> Result<(), BackendError> {
         }
     }
     Ok(())
+}
+
+/// A value in the unit of its dimension, as messages write it: mm for lengths, degrees for
+/// angles, at most four decimals.
+fn quantity(dimension: seqasub_lang::tree::Dimension, value: f64) -> String {
+    let short = |v: f64| {
+        let text = format!("{v:.4}");
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    match dimension {
+        seqasub_lang::tree::Dimension::Length => format!("{} mm", short(value * 1000.0)),
+        seqasub_lang::tree::Dimension::Angle => format!("{} deg", short(value.to_degrees())),
+        seqasub_lang::tree::Dimension::Dimensionless => short(value),
+    }
 }

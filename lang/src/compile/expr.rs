@@ -727,7 +727,7 @@ impl Compiler<'_> {
     /// A lowered quantity that folded to a number must be finite, and within the workspace bound
     /// when it has a unit (regression: `1e200 m * 1e200` and `home [0, 0, 1e250 m]` leaked
     /// infinities into the outputs).
-    fn check_folded(&mut self, x: &Expr, what: &'static str, dim: Dim, span: Span) -> Option<()> {
+    pub(super) fn check_folded(&mut self, x: &Expr, what: &'static str, dim: Dim, span: Span) -> Option<()> {
         let tokens = x.tokens_up_to(MAX_EXPR_TOKENS + 1);
         if tokens > MAX_EXPR_TOKENS {
             return self.fail(

@@ -238,6 +238,60 @@ impl<'a> Compiler<'a> {
                     params,
                 ))
             }
+            TermKind::StdOf { expr, text, below } => {
+                let what = "the expression of `std(..)`";
+                let (x, d) = match self.lower(expr)? {
+                    Value::Scalar(x, d) => (x, d),
+                    Value::Vector(items) => {
+                        return self.fail(
+                            Problem::TypeMismatch {
+                                what,
+                                expected: "a number".into(),
+                                found: format!("a {}-vector", items.len()),
+                            },
+                            expr.span,
+                        );
+                    }
+                };
+                let dimension = match d {
+                    DimOrAny::Is(Dim::LENGTH) => Dimension::Length,
+                    DimOrAny::Is(Dim::ANGLE) => Dimension::Angle,
+                    DimOrAny::Is(Dim::NONE) => Dimension::Dimensionless,
+                    other => {
+                        return self.fail(
+                            Problem::UnitMismatch {
+                                what,
+                                expected: "a length, an angle or a plain number".into(),
+                                hint: UnitHint::Plain,
+                                found: other.describe(),
+                            },
+                            expr.span,
+                        );
+                    }
+                };
+                self.check_folded(&x, what, Dim::from_dimension(dimension), expr.span)?;
+                if x.as_const().is_some() {
+                    return self.fail(
+                        Problem::TypeMismatch {
+                            what,
+                            expected: "an expression of the world's parameters".into(),
+                            found: "a constant, whose spread is always 0".into(),
+                        },
+                        expr.span,
+                    );
+                }
+                let below = self.positive(below, "a standard-deviation threshold", Dim::from_dimension(dimension))?;
+                let params = x.params().into_iter().map(|p| (p, expr.span)).collect();
+                Some((
+                    Termination::StdOf {
+                        text: text.clone(),
+                        expr: x,
+                        dimension,
+                        below,
+                    },
+                    params,
+                ))
+            }
             TermKind::Entropy { params, below } => {
                 let params = self.params_of(params)?;
                 let below = self.constant(below, "an entropy threshold (nats)", Dim::NONE)?;

@@ -328,6 +328,13 @@ pub enum TermKind {
         params: Vec<Ident>,
         below: Expr,
     },
+    /// `std(EXPR) < X`: the spread of an expression of the parameters.
+    StdOf {
+        expr: Expr,
+        /// The expression as written, its spaces collapsed (comments left out).
+        text: String,
+        below: Expr,
+    },
     Entropy {
         params: Vec<Ident>,
         below: Expr,

@@ -959,10 +959,30 @@ fn build_term(pair: Pair<Rule>) -> TermDecl {
     let rule = pair.as_rule();
     let mut inner = pair.into_inner();
     let kind = match rule {
-        Rule::term_std => TermKind::Std {
-            params: idents(next(&mut inner)),
-            below: build_expr(next(&mut inner)),
-        },
+        Rule::term_std => {
+            let what = next(&mut inner);
+            let below = build_expr(next(&mut inner));
+            if what.as_rule() == Rule::ident_list {
+                TermKind::Std {
+                    params: idents(what),
+                    below,
+                }
+            } else {
+                // As written on one line: comments left out, runs of spaces made one.
+                let text = what
+                    .as_str()
+                    .lines()
+                    .map(|line| line.split("//").next().unwrap_or(""))
+                    .flat_map(str::split_whitespace)
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                TermKind::StdOf {
+                    expr: build_expr(what),
+                    text,
+                    below,
+                }
+            }
+        }
         Rule::term_entropy => TermKind::Entropy {
             params: idents(next(&mut inner)),
             below: build_expr(next(&mut inner)),
