@@ -273,3 +273,52 @@ fn a_run_config_is_validated() {
     }
     assert!(recorder.0.is_empty(), "nothing ran");
 }
+
+/// `after T`: the waiting task is not chosen before `T` has ended, and is chosen once `T` ended,
+/// even when `T` failed (a budget of one touch that cannot meet a 1 um threshold).
+#[test]
+fn a_task_after_another_waits_for_it_to_end_whether_or_not_it_succeeded() {
+    let text = std::fs::read_to_string("tests/data/ok/after.hier").expect("read");
+    for (source, top_succeeds) in [
+        (text.clone(), true),
+        (
+            text.replace("until std(z) < 2 mm or budget 2", "until std(z) < 0.001 mm or budget 1"),
+            false,
+        ),
+    ] {
+        let tree = seqasub::compile(&source).expect("compiles");
+        for seed in 1..=5 {
+            let mut recorder = Recorder(Vec::new());
+            let r = run_with(&tree, seed, truth_from_prior(&tree, seed), vec![&mut recorder]);
+            assert_eq!(r.task_order, ["Root", "Top", "Side"], "seed {seed}");
+            let first = recorder
+                .0
+                .iter()
+                .find_map(|e| match e {
+                    Event::Choice { scores, chosen, .. } => Some((scores.clone(), chosen.clone())),
+                    _ => None,
+                })
+                .expect("a choice");
+            assert_eq!(first.1, "Top");
+            let side = first.0.iter().find(|s| s.child == "Side").expect("Side scored");
+            assert!(!side.eligible, "Side is not eligible before Top ended");
+            let top_outcome = recorder.0.iter().find_map(|e| match e {
+                Event::TaskLeft { task, succeeded, .. } if task == "Top" => Some(*succeeded),
+                _ => None,
+            });
+            assert_eq!(top_outcome, Some(top_succeeds), "seed {seed}");
+        }
+    }
+}
+
+/// The control of the test above: without `after`, the greedy parent chooses `Side` first in
+/// some of the same seeds, so the order there is the clause's doing.
+#[test]
+fn without_after_the_side_task_may_go_first() {
+    let text = std::fs::read_to_string("tests/data/ok/after.hier").expect("read");
+    let tree = seqasub::compile(&text.replace("  after Top\n", "")).expect("compiles");
+    let side_first = (1..=5)
+        .filter(|&seed| run(&tree, seed).task_order == ["Root", "Side", "Top"])
+        .count();
+    assert!(side_first > 0, "Side never went first without `after`");
+}

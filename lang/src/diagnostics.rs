@@ -163,6 +163,13 @@ pub(crate) enum Problem {
         anchor: String,
         reason: String,
     },
+    /// `after T` that cannot be arranged: the task itself, an ancestor or a descendant, or a
+    /// cycle of waits.
+    AfterNotPossible {
+        task: String,
+        after: String,
+        reason: String,
+    },
     ThresholdNotLocalized {
         param: String,
         task: String,
@@ -299,6 +306,7 @@ pub(crate) enum Code {
     ClauseNotAllowed,
     AnchorNotLower,
     AnchorNotBefore,
+    AfterNotPossible,
     ThresholdNotLocalized,
     NotPositive,
     NotFinite,
@@ -321,7 +329,7 @@ pub(crate) enum Code {
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 45] = [
+    pub(crate) const ALL: [Code; 46] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -349,6 +357,7 @@ impl Code {
         Code::ClauseNotAllowed,
         Code::AnchorNotLower,
         Code::AnchorNotBefore,
+        Code::AfterNotPossible,
         Code::ThresholdNotLocalized,
         Code::NotPositive,
         Code::NotFinite,
@@ -399,6 +408,7 @@ impl Code {
             Code::ClauseNotAllowed => "seqasub::clause_not_allowed",
             Code::AnchorNotLower => "seqasub::anchor_not_lower",
             Code::AnchorNotBefore => "seqasub::anchor_not_before",
+            Code::AfterNotPossible => "seqasub::after_not_possible",
             Code::ThresholdNotLocalized => "seqasub::threshold_not_localized",
             Code::NotPositive => "seqasub::not_positive",
             Code::NotFinite => "seqasub::not_finite",
@@ -452,6 +462,9 @@ impl Code {
             Code::ClauseNotAllowed => "a clause that this kind of task cannot have",
             Code::AnchorNotLower => "an anchor names a task that makes no contact of its own",
             Code::AnchorNotBefore => "an anchor names a task that is not guaranteed to run first",
+            Code::AfterNotPossible => {
+                "`after T` naming the task itself, one that holds it or is below it, or closing a cycle of waits"
+            }
             Code::ThresholdNotLocalized => "a termination threshold on a parameter the task does not localise",
             Code::NotPositive => "a quantity that must be positive is zero or negative",
             Code::NotFinite => "a number that is infinite or not a number",
@@ -523,6 +536,7 @@ impl Problem {
             Problem::ClauseNotAllowed { .. } => Code::ClauseNotAllowed,
             Problem::AnchorNotLower { .. } => Code::AnchorNotLower,
             Problem::AnchorNotBefore { .. } => Code::AnchorNotBefore,
+            Problem::AfterNotPossible { .. } => Code::AfterNotPossible,
             Problem::ThresholdNotLocalized { .. } => Code::ThresholdNotLocalized,
             Problem::NotPositive { .. } => Code::NotPositive,
             Problem::NotFinite { .. } => Code::NotFinite,
@@ -754,6 +768,11 @@ impl Problem {
                 format!("`{task}` starts at the contact of `{anchor}`, which is not guaranteed to run first"),
                 reason.clone(),
                 Some("anchor on a task in another branch of the hierarchy, so that its branch runs first".into()),
+            ),
+            Problem::AfterNotPossible { task, after, reason } => d(
+                format!("`{task}` waits for `{after}` to end, which cannot be arranged"),
+                reason.clone(),
+                Some("wait for a task in another branch of the hierarchy; the parent chooses that branch first".into()),
             ),
             Problem::ThresholdNotLocalized { param, task } => d(
                 format!("task `{task}` has a threshold on `{param}`, which it does not localise"),

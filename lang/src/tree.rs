@@ -798,6 +798,10 @@ pub enum TaskKind {
         /// For each child (same order as `children`), the indices into `children` of the siblings
         /// that must have succeeded before it is eligible (from anchored starts).
         requires: Vec<Vec<usize>>,
+        /// For each child, the siblings that must have ended (run, whether or not they
+        /// succeeded) before it is eligible (from `after`); empty when no child waits so.
+        #[serde(default, skip_serializing_if = "no_waits")]
+        after: Vec<Vec<usize>>,
         /// Where to go when the task is done (the root's goal ends the run).
         goal: Option<VecExpr>,
     },
@@ -809,6 +813,11 @@ pub enum TaskKind {
         /// Where to go when the task is done (the root's goal ends the run).
         goal: Option<VecExpr>,
     },
+}
+
+/// Whether no child waits for another to end (`TaskKind::Higher::after`).
+fn no_waits(after: &[Vec<usize>]) -> bool {
+    after.iter().all(Vec::is_empty)
 }
 
 impl Task {

@@ -319,8 +319,15 @@ impl TaskTree {
                     children,
                     select,
                     requires,
+                    after,
                     goal,
                 } => {
+                    check(after.is_empty() || after.len() == children.len(), || {
+                        format!("{what} has {} waits for {} children", after.len(), children.len())
+                    })?;
+                    check(after.iter().flatten().all(|&r| r < children.len()), || {
+                        format!("{what} waits for a child it does not have")
+                    })?;
                     check(requires.len() == children.len(), || {
                         format!(
                             "{what} has {} preconditions for {} children",

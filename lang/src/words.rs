@@ -167,6 +167,7 @@ pub const OTHER_WORDS: &[&str] = &[
     "contact",
     "release",
     "sensor",
+    "after",
     "cost",
     "unit",
     "time",

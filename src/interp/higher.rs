@@ -36,6 +36,7 @@ impl Interpreter<'_, '_> {
             children,
             select,
             requires,
+            after,
             ..
         } = &t.kind
         else {
@@ -57,7 +58,11 @@ impl Interpreter<'_, '_> {
                 .map(|&c| self.planner.outcome[c] == Some(true))
                 .collect();
             let eligible: Vec<bool> = (0..children.len())
-                .map(|k| !ran[k] && requires[k].iter().all(|&r| succeeded[r]))
+                .map(|k| {
+                    !ran[k]
+                        && requires[k].iter().all(|&r| succeeded[r])
+                        && after.get(k).is_none_or(|a| a.iter().all(|&r| ran[r]))
+                })
                 .collect();
             if !eligible.iter().any(|e| *e) {
                 break if ran.iter().all(|r| *r) {
@@ -93,7 +98,7 @@ impl Interpreter<'_, '_> {
                         .map(|&c| epsilon.unwrap_or_else(|| self.task_epsilon(c)))
                         .collect();
                     let state: usize = (0..children.len()).filter(|&k| succeeded[k]).map(|k| 1 << k).sum();
-                    let q = q_values(&costs, &eps, requires, &ran, state, *horizon as usize);
+                    let q = q_values(&costs, &eps, requires, after, &ran, state, *horizon as usize);
                     let mut scores = Vec::new();
                     for (k, &c) in children.iter().enumerate() {
                         scores.push(ChildScore {
@@ -270,11 +275,14 @@ impl Interpreter<'_, '_> {
 }
 
 /// Q-values (expected cost to go, lower is better) of every child at `state`, by value iteration
-/// over `horizon` steps; `None` for children that cannot be chosen.
+/// over `horizon` steps; `None` for children that cannot be chosen. The model's state is which
+/// children have succeeded; a child that waits for another to end (`after`) is available where
+/// that one has succeeded in the model or has already run (ended) now.
 pub fn q_values(
     costs: &[f64],
     eps: &[f64],
     requires: &[Vec<usize>],
+    after: &[Vec<usize>],
     ran: &[bool],
     state: usize,
     horizon: usize,
@@ -282,7 +290,14 @@ pub fn q_values(
     let k = costs.len();
     let full = (1usize << k) - 1;
     let penalty = MISSING_PENALTY * costs.iter().sum::<f64>().max(1.0);
-    let available = |s: usize, a: usize| s & (1 << a) == 0 && !ran[a] && requires[a].iter().all(|&r| s & (1 << r) != 0);
+    let available = |s: usize, a: usize| {
+        s & (1 << a) == 0
+            && !ran[a]
+            && requires[a].iter().all(|&r| s & (1 << r) != 0)
+            && after
+                .get(a)
+                .is_none_or(|w| w.iter().all(|&r| ran[r] || s & (1 << r) != 0))
+    };
     // V_0: the penalty per missing child.
     let mut value: Vec<f64> = (0..=full)
         .map(|s| penalty * (k - (s as u32).count_ones() as usize) as f64)
@@ -325,12 +340,27 @@ mod tests {
         let costs = [1.0, 50.5];
         let eps = [0.05, 0.05];
         let free = [vec![], vec![]];
-        let q = q_values(&costs, &eps, &free, &[false, false], 0, 2);
+        let q = q_values(&costs, &eps, &free, &[], &[false, false], 0, 2);
         assert!(q[0].expect("Z") < q[1].expect("E"));
         let anchored = [vec![], vec![0]];
-        let q = q_values(&costs, &eps, &anchored, &[false, false], 0, 2);
+        let q = q_values(&costs, &eps, &anchored, &[], &[false, false], 0, 2);
         assert!(q[1].is_none(), "E waits for Z");
-        let q = q_values(&costs, &eps, &anchored, &[true, false], 1, 2);
+        let q = q_values(&costs, &eps, &anchored, &[], &[true, false], 1, 2);
         assert!(q[1].is_some() && q[0].is_none());
+    }
+
+    /// A child that waits for a sibling to end (`after`) is not available before it runs, and is
+    /// once it has run, whether or not it succeeded.
+    #[test]
+    fn the_pomdp_waits_for_a_sibling_to_end() {
+        let costs = [1.0, 1.0];
+        let eps = [0.05, 0.05];
+        let free = [vec![], vec![]];
+        let after = [vec![], vec![0]];
+        let q = q_values(&costs, &eps, &free, &after, &[false, false], 0, 3);
+        assert!(q[0].is_some() && q[1].is_none(), "{q:?}");
+        // The first child ran and failed (its bit is not in the state): the second is open.
+        let q = q_values(&costs, &eps, &free, &after, &[true, false], 0, 3);
+        assert!(q[0].is_none() && q[1].is_some(), "{q:?}");
     }
 }

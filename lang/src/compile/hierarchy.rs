@@ -32,6 +32,7 @@ pub(super) fn check(
         reached: vec![false; n],
         localizes: vec![None; n],
         requires: Vec::new(),
+        after: Vec::new(),
     };
     h.check_kinds();
     h.link_children();
@@ -44,6 +45,7 @@ pub(super) fn check(
     h.check_placed_clauses();
     h.check_thresholds();
     h.resolve_anchors();
+    h.resolve_after();
     h.check_anchor_order();
     if !h.ok {
         return None;
@@ -103,8 +105,10 @@ struct Hierarchy<'c, 'a, 'p, 'i> {
     reached: Vec<bool>,
     /// The parameters each task localises (its own, or its children's union), once computed.
     localizes: Vec<Option<Vec<ParamId>>>,
-    /// For each task, for each child, the siblings that child waits for (anchors).
+    /// For each task, for each child, the siblings that child waits for to succeed (anchors).
     requires: Vec<Vec<Vec<usize>>>,
+    /// For each task, for each child, the siblings that child waits for to end (`after`).
+    after: Vec<Vec<Vec<usize>>>,
 }
 
 impl Hierarchy<'_, '_, '_, '_> {
@@ -443,42 +447,111 @@ impl Hierarchy<'_, '_, '_, '_> {
         if !self.reached[t] || !self.reached[a] {
             return None;
         }
-        let chain_t = self.ancestors(t);
-        let chain_a = self.ancestors(a);
-        let lca_pos = chain_t.iter().position(|x| chain_a.contains(x))?;
-        let lca = chain_t[lca_pos];
-        let pos_a = chain_a.iter().position(|x| *x == lca)?;
         // One task contains the other: it has actions and children, a mixed task already
         // reported (regression: this underflowed the index of the branch below the ancestor).
-        if lca_pos == 0 || pos_a == 0 {
-            return None;
-        }
-        let branch_t = chain_t[lca_pos - 1];
-        let branch_a = chain_a[pos_a - 1];
-        let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
-        let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
-        if let (Some(it), Some(ia)) = (index_t, index_a)
-            && !self.requires[lca][it].contains(&ia)
-        {
+        let (lca, it, ia) = self.branches(t, a).ok()?;
+        if !self.requires[lca][it].contains(&ia) {
             self.requires[lca][it].push(ia);
         }
         Some(a)
     }
 
+    /// Where tasks `t` and `a` part: their lowest common ancestor and the indices, among its
+    /// children, of the branches holding each; `Err(true)` when `t` contains `a`, `Err(false)`
+    /// when `a` contains `t` (or either is not placed below the root).
+    fn branches(&self, t: usize, a: usize) -> Result<(usize, usize, usize), bool> {
+        let chain_t = self.ancestors(t);
+        let chain_a = self.ancestors(a);
+        let lca_pos = chain_t.iter().position(|x| chain_a.contains(x)).ok_or(false)?;
+        let lca = chain_t[lca_pos];
+        let pos_a = chain_a.iter().position(|x| *x == lca).ok_or(false)?;
+        if pos_a == 0 {
+            return Err(false);
+        }
+        if lca_pos == 0 {
+            return Err(true);
+        }
+        let branch_t = chain_t[lca_pos - 1];
+        let branch_a = chain_a[pos_a - 1];
+        let index_t = self.children[lca].iter().position(|(ch, _)| *ch == branch_t);
+        let index_a = self.children[lca].iter().position(|(ch, _)| *ch == branch_a);
+        match (index_t, index_a) {
+            (Some(it), Some(ia)) => Ok((lca, it, ia)),
+            _ => Err(false),
+        }
+    }
+
+    /// `after T`: the waiting task's branch is not chosen until `T`'s branch has ended, at their
+    /// lowest common ancestor. `T` is any task placed in the hierarchy other than the task, its
+    /// ancestors and its descendants.
+    fn resolve_after(&mut self) {
+        self.after = self.children.iter().map(|ch| vec![Vec::new(); ch.len()]).collect();
+        for t in 0..self.pending.len() {
+            let names: Vec<crate::syntax::ast::Ident> = self.pending[t].after.iter().map(|&n| n.clone()).collect();
+            for name in names {
+                let Some(&a) = self.index.get(name.name.as_str()) else {
+                    self.unknown_task(&name);
+                    continue;
+                };
+                if !self.reached[t] || !self.reached[a] {
+                    continue;
+                }
+                let reason = match self.branches(t, a) {
+                    Ok((lca, it, ia)) => {
+                        if !self.after[lca][it].contains(&ia) {
+                            self.after[lca][it].push(ia);
+                        }
+                        continue;
+                    }
+                    Err(_) if a == t => "a task cannot wait for itself".to_string(),
+                    Err(true) => format!("`{}` is below `{}`, so it runs only inside it", name.name, self.name(t)),
+                    Err(false) => format!("`{}` holds `{}`, so it ends only after it", name.name, self.name(t)),
+                };
+                let problem = Problem::AfterNotPossible {
+                    task: self.name(t),
+                    after: name.name.clone(),
+                    reason,
+                };
+                self.report(problem, name.span);
+            }
+        }
+    }
+
     /// No two branches wait for each other.
     fn check_anchor_order(&mut self) {
         for lca in 0..self.pending.len() {
-            if let Some(cycle) = requires_cycle(&self.requires[lca]) {
+            // Both kinds of wait order the branches: a cycle through either is a deadlock.
+            let waits: Vec<Vec<usize>> = (0..self.requires[lca].len())
+                .map(|k| {
+                    let mut w = self.requires[lca][k].clone();
+                    w.extend(self.after.get(lca).and_then(|a| a.get(k)).into_iter().flatten());
+                    w
+                })
+                .collect();
+            if let Some(cycle) = requires_cycle(&waits) {
                 let names: Vec<String> = cycle.iter().map(|&k| self.name(self.children[lca][k].0)).collect();
                 let span = self.children[lca][cycle[0]].1;
-                let problem = Problem::AnchorNotBefore {
-                    task: names[0].clone(),
-                    anchor: names.get(1).cloned().unwrap_or_default(),
-                    reason: format!("the branches {} each wait for the other", names.join(" and ")),
+                let reason = format!("the branches {} each wait for the other", names.join(" and "));
+                let (task, other) = (names[0].clone(), names.get(1).cloned().unwrap_or_default());
+                // Each branch of the cycle waits for the next (the last for the first).
+                let anchors_only =
+                    (0..cycle.len()).all(|i| self.requires[lca][cycle[i]].contains(&cycle[(i + 1) % cycle.len()]));
+                let problem = if anchors_only {
+                    Problem::AnchorNotBefore {
+                        task,
+                        anchor: other,
+                        reason,
+                    }
+                } else {
+                    Problem::AfterNotPossible {
+                        task,
+                        after: other,
+                        reason,
+                    }
                 };
                 self.report(problem, span);
             }
-            for r in &mut self.requires[lca] {
+            for r in self.requires[lca].iter_mut().chain(self.after[lca].iter_mut()) {
                 r.sort();
             }
         }
@@ -511,6 +584,12 @@ impl Hierarchy<'_, '_, '_, '_> {
                     children: self.children[i].iter().map(|(ch, _)| *ch).collect(),
                     select: p.select.unwrap_or(Selection::Greedy),
                     requires: self.requires[i].clone(),
+                    // No wait at all is written as none (the tree's file leaves it out).
+                    after: if self.after[i].iter().all(Vec::is_empty) {
+                        Vec::new()
+                    } else {
+                        self.after[i].clone()
+                    },
                     goal: p.goal,
                 }
             };

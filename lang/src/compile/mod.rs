@@ -243,6 +243,8 @@ struct Pending<'a> {
     has_actions: bool,
     /// The task's own sensor noise and miss probability (`sensor { .. }`), each else the probe's.
     sensor: (Option<f64>, Option<f64>),
+    /// The tasks it waits for (`after T, U`), as written.
+    after: Vec<&'a ast::Ident>,
 }
 
 use crate::words::{BELIEF_FIELDS, PROBE_FIELDS, SENSOR_FIELDS};

@@ -51,6 +51,7 @@ impl<'a> Compiler<'a> {
             samplers: Vec::new(),
             has_actions: false,
             sensor: (None, None),
+            after: Vec::new(),
         };
         let mut seen: HashMap<&'static str, Span> = HashMap::new();
         for clause in &decl.clauses {
@@ -110,6 +111,7 @@ impl<'a> Compiler<'a> {
                     p.samplers.push(sampler);
                 }
                 Clause::Sensor { fields, .. } => p.sensor = self.task_sensor(fields),
+                Clause::After { names, .. } => p.after = names.iter().collect(),
             }
         }
         let total: usize = p.samplers.iter().flatten().map(|(s, _)| s.count).sum();

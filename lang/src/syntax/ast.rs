@@ -228,6 +228,10 @@ pub enum Clause {
         keyword: Span,
         fields: Vec<Field>,
     },
+    After {
+        keyword: Span,
+        names: Vec<Ident>,
+    },
 }
 
 impl Clause {
@@ -240,7 +244,8 @@ impl Clause {
             | Clause::Actions { keyword, .. }
             | Clause::Cost { keyword, .. }
             | Clause::Until { keyword, .. }
-            | Clause::Sensor { keyword, .. } => *keyword,
+            | Clause::Sensor { keyword, .. }
+            | Clause::After { keyword, .. } => *keyword,
         }
     }
 
@@ -255,6 +260,7 @@ impl Clause {
             Clause::Cost { .. } => "cost",
             Clause::Until { .. } => "until",
             Clause::Sensor { .. } => "sensor",
+            Clause::After { .. } => "after",
         }
     }
 }

@@ -283,6 +283,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::sensor_kw
                     | Rule::let_kw
                     | Rule::toward_kw
+                    | Rule::after_kw
                     | Rule::pomdp_key
             )
         })
@@ -762,6 +763,13 @@ fn build_clause(pair: Pair<Rule>) -> Clause {
             keyword,
             names: idents(next(&mut inner)),
         },
+        Rule::after => {
+            let _keyword = next(&mut inner);
+            Clause::After {
+                keyword,
+                names: idents(next(&mut inner)),
+            }
+        }
         Rule::localizes => Clause::Localizes {
             keyword,
             names: idents(next(&mut inner)),
