@@ -13,10 +13,15 @@
 use nalgebra::{DMatrix, DVector};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
-use seqasub_lang::tree::{Expr, TaskTree};
+use seqasub_lang::tree::{Constraint, Expr, TaskTree};
 
 /// Draws per particle before a truncated prior sample is clamped to its bounds.
 pub const MAX_REJECTIONS: usize = 1000;
+/// How many prior draws loading makes to check a file's constraints (`where ...`)...
+pub const CONSTRAINT_DRAWS: usize = 10_000;
+/// ... and the fraction of them that must hold every constraint: below it, the truncated prior is
+/// too small a part of the prior to draw by rejection (a file is refused rather than clamped).
+pub const MIN_ADMISSIBLE_FRACTION: f64 = 0.01;
 /// The entropy regulariser as a fraction of each parameter's prior standard deviation.
 pub const RESOLUTION_FRACTION: f64 = 0.01;
 
@@ -34,6 +39,8 @@ pub struct Belief {
     pub resolution: Vec<f64>,
     /// Which parameters have a uniform prior (drawn uniformly over their bounds).
     pub uniform: Vec<bool>,
+    /// The world's constraints (`where ...`), to which the prior is truncated with the bounds.
+    pub constraints: Vec<Constraint>,
 }
 
 /// The Cholesky factor of a covariance, with a small ridge if it is only semi-definite.
@@ -51,11 +58,12 @@ pub fn cholesky(cov: &DMatrix<f64>) -> DMatrix<f64> {
     DMatrix::from_diagonal(&DVector::from_iterator(n, (0..n).map(|i| cov[(i, i)].max(0.0).sqrt())))
 }
 
-fn in_bounds(bounds: &[Option<(f64, f64)>], x: &[f64]) -> bool {
+fn in_bounds(bounds: &[Option<(f64, f64)>], constraints: &[Constraint], x: &[f64]) -> bool {
     bounds
         .iter()
         .zip(x)
         .all(|(b, v)| b.is_none_or(|(lo, hi)| *v >= lo && *v <= hi))
+        && constraints.iter().all(|c| c.holds(x))
 }
 
 impl Belief {
@@ -73,11 +81,26 @@ impl Belief {
             bounds,
             resolution: resolution(tree),
             uniform: tree.params.iter().map(|p| p.uniform).collect(),
+            constraints: tree.constraints.clone(),
         };
         let l = cholesky(&cov);
         for _ in 0..n {
             let x = belief.draw_truncated(&mean, &l, rng);
             belief.particles.extend_from_slice(&x);
+        }
+        // A draw clamped to the bounds after `MAX_REJECTIONS` may still violate a constraint
+        // (loading checks that at least `MIN_ADMISSIBLE_FRACTION` of prior draws hold, so this is
+        // rare): it takes the place of an admissible draw instead.
+        if !belief.constraints.is_empty() {
+            let admissible: Vec<usize> = (0..n).filter(|&i| belief.in_bounds(belief.particle(i))).collect();
+            if !admissible.is_empty() && admissible.len() < n {
+                for i in 0..n {
+                    if !belief.in_bounds(belief.particle(i)) {
+                        let from = admissible[i % admissible.len()];
+                        belief.particles.copy_within(from * dim..(from + 1) * dim, i * dim);
+                    }
+                }
+            }
         }
         belief
     }
@@ -99,7 +122,7 @@ impl Belief {
                     x[i] = rng.random_range(lo..hi);
                 }
             }
-            if in_bounds(&self.bounds, &x) {
+            if in_bounds(&self.bounds, &self.constraints, &x) {
                 return x;
             }
         }
@@ -326,9 +349,9 @@ impl Belief {
         chosen
     }
 
-    /// Whether a parameter vector lies within the prior's bounds.
+    /// Whether a parameter vector lies within the prior's bounds and meets its constraints.
     pub fn in_bounds(&self, x: &[f64]) -> bool {
-        in_bounds(&self.bounds, x)
+        in_bounds(&self.bounds, &self.constraints, x)
     }
 }
 
@@ -377,6 +400,7 @@ mod tests {
                 bounds: vec![None; dim],
                 resolution: vec![1e-3; dim],
                 uniform: vec![false; dim],
+                constraints: Vec::new(),
             };
             let k = 1 + rng.random_range(0..dim.min(7));
             let params: Vec<usize> = (0..k).map(|_| rng.random_range(0..dim)).collect();
@@ -416,6 +440,7 @@ mod tests {
                 bounds: vec![None; 2],
                 resolution: vec![1e-3; 2],
                 uniform: vec![false; 2],
+                constraints: Vec::new(),
             };
             let (a, b) = (rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
             let e = Expr::Add(

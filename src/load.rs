@@ -115,7 +115,62 @@ pub fn compile_at(files: &dyn Files, text: &str, name: &str, directory: &Path) -
         Err(error) => return Err(diagnostics(error.omitted(), error.into_diagnostics())),
     };
     attach_meshes(files, &mut tree, directory).map_err(|found| diagnostics(0, found))?;
+    check_constraints(&tree).map_err(|found| diagnostics(0, found))?;
     Ok(tree)
+}
+
+/// Check that the prior truncated to the world's constraints (`where ...`) can be drawn by
+/// rejection: of [`CONSTRAINT_DRAWS`] draws from the prior within its bounds (a fixed seed, so the
+/// same file gets the same answer), at least [`MIN_ADMISSIBLE_FRACTION`] meet every constraint
+/// together. Each constraint that fails on its own is a `seqasub::constraint_rarely_holds`
+/// diagnostic; when each holds often enough but not all together, the last one is.
+pub fn check_constraints(tree: &TaskTree) -> Result<(), Vec<Diagnostic>> {
+    use crate::belief::{Belief, CONSTRAINT_DRAWS, MIN_ADMISSIBLE_FRACTION};
+    use rand::SeedableRng;
+    if tree.constraints.is_empty() {
+        return Ok(());
+    }
+    let unconstrained = TaskTree {
+        constraints: Vec::new(),
+        ..tree.clone()
+    };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x5eed_c0de);
+    let draws = Belief::from_prior(&unconstrained, CONSTRAINT_DRAWS, &mut rng);
+    let needed = (CONSTRAINT_DRAWS as f64 * MIN_ADMISSIBLE_FRACTION).ceil() as usize;
+    let held = |c: &seqasub_lang::tree::Constraint| (0..draws.len()).filter(|&i| c.holds(draws.particle(i))).count();
+    let mut found: Vec<Diagnostic> = tree
+        .constraints
+        .iter()
+        .filter_map(|c| {
+            let n = held(c);
+            (n < needed).then(|| Diagnostic::constraint_rarely_holds(c, n, CONSTRAINT_DRAWS, needed))
+        })
+        .collect();
+    if found.is_empty() {
+        let all = (0..draws.len())
+            .filter(|&i| tree.violated(draws.particle(i)).is_none())
+            .count();
+        if all < needed
+            && let Some(last) = tree.constraints.last()
+        {
+            let together = seqasub_lang::tree::Constraint {
+                text: tree
+                    .constraints
+                    .iter()
+                    .map(|c| c.text.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" and "),
+                ..last.clone()
+            };
+            found.push(Diagnostic::constraint_rarely_holds(
+                &together,
+                all,
+                CONSTRAINT_DRAWS,
+                needed,
+            ));
+        }
+    }
+    if found.is_empty() { Ok(()) } else { Err(found) }
 }
 
 /// Attach the meshes of `tree`, read below `directory`; every file that cannot be used is a

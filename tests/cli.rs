@@ -171,6 +171,21 @@ fn run_rejects_bad_truth_and_bad_files_clearly() {
     let o = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--truth", "w=wide"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("not a number"));
+    // A truth the world's constraints rule out (`where l > w + 1 cm`).
+    let o = seqasub(&["run", "tests/data/ok/where.hier", "--truth", "w=7cm,l=7.5cm,x=0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("violates the world's constraint `where l > w + 1 cm`") && stderr(&o).contains("l=0.075"),
+        "{}",
+        stderr(&o)
+    );
+    let o = seqasub(&["run", "tests/data/err/where_rarely_holds.hier"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("seqasub::constraint_rarely_holds"),
+        "{}",
+        stderr(&o)
+    );
     let o = seqasub(&["run", "tests/data/err/many_errors.hier"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("seqasub::unknown_unit"));

@@ -45,6 +45,7 @@ fn load_meshes(tree: &mut seqasub::TaskTree, file: &Path) -> Result<(), Vec<seqa
 fn build(source: &str, file: &Path) -> Result<seqasub::TaskTree, Vec<seqasub::Diagnostic>> {
     let mut tree = seqasub::compile(source).map_err(|e| e.into_diagnostics())?;
     load_meshes(&mut tree, file)?;
+    seqasub::load::check_constraints(&tree)?;
     Ok(tree)
 }
 

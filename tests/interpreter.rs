@@ -322,3 +322,60 @@ fn without_after_the_side_task_may_go_first() {
         .count();
     assert!(side_first > 0, "Side never went first without `after`");
 }
+
+/// `where`: the prior is truncated to the constraints. Drawn by the belief, it matches rejection
+/// sampling written here from the priors alone; every run keeps its estimate inside them and
+/// localises the block.
+#[test]
+fn a_constrained_prior_is_the_truncated_prior_and_runs_stay_inside_it() {
+    use rand_distr::{Distribution, Normal};
+    let tree = load("tests/data/ok/where.hier");
+    let (w, l, x) = (0, 1, 2);
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let belief = Belief::from_prior(&tree, 20_000, &mut rng);
+    let holds = |p: &[f64]| p[l] > p[w] + 0.01 && p[x] + p[l] / 2.0 <= 0.10;
+    assert!((0..belief.len()).all(|i| holds(belief.particle(i))));
+    // The reference: independent normal draws, kept where both constraints hold.
+    let mut reference = ChaCha8Rng::seed_from_u64(12);
+    let (nw, nl, nx) = (
+        Normal::new(0.06, 0.01).expect("normal"),
+        Normal::new(0.08, 0.01).expect("normal"),
+        Normal::new(0.0, 0.02).expect("normal"),
+    );
+    let kept: Vec<[f64; 3]> = (0..200_000)
+        .map(|_| {
+            [
+                nw.sample(&mut reference),
+                nl.sample(&mut reference),
+                nx.sample(&mut reference),
+            ]
+        })
+        .filter(|p| holds(p))
+        .collect();
+    let mean_of = |n: usize, get: &dyn Fn(usize) -> f64| (0..n).map(get).sum::<f64>() / n as f64;
+    for k in [w, l, x] {
+        let ours = mean_of(belief.len(), &|i| belief.particle(i)[k]);
+        let exact = mean_of(kept.len(), &|i| kept[i][k]);
+        // The truncation moves w down and l up by about 2.5 mm; 20 000 draws know a mean to 0.1 mm.
+        assert!((ours - exact).abs() < 3e-4, "parameter {k}: {ours} against {exact}");
+    }
+    let prior_l = 0.08;
+    assert!(
+        mean_of(kept.len(), &|i| kept[i][l]) > prior_l + 0.002,
+        "the constraint must matter here"
+    );
+    let mut localised = 0;
+    for seed in 1..=10 {
+        let r = run(&tree, seed);
+        let mean: Vec<f64> = ["w", "l", "x"].iter().map(|k| r.posterior[*k].mean).collect();
+        assert!(
+            tree.violated(&mean).is_none(),
+            "seed {seed}: the estimate {mean:?} leaves the constraints"
+        );
+        let truth = r.truth.as_ref().expect("truth");
+        if truth.iter().all(|(k, t)| (r.posterior[k].mean - t).abs() < 0.003) {
+            localised += 1;
+        }
+    }
+    assert!(localised >= 9, "{localised} of 10 runs localised the block to 3 mm");
+}

@@ -5,7 +5,8 @@
 //! least 18; the yawed box's position within 3 mm and its yaw within 1 deg in at least 19, its
 //! touches aimed with `estimate(..)` from four samplers of one task; a capsule lying on its side
 //! (`tests/data/ok/capsule.hier`) within 3 mm along its axis and in height in at least 18, and
-//! every goal within 1 cm. Mesh files that are missing or that changed since a log was written are
+//! every goal within 1 cm; the part in the tilted tray (frames) within 3 mm and 2 deg in at least 19,
+//! with no run claiming success outside that. Mesh files that are missing or that changed since a log was written are
 //! refused.
 
 mod common;
@@ -15,7 +16,15 @@ use common::{seqasub, stderr, stdout};
 /// How many of seeds 1-20 put every listed parameter within its tolerance (metres, or degrees
 /// for the names in `angles`), and the largest goal error.
 fn accurate_runs(file: &str, tolerances: &[(&str, f64)], angles: &[&str]) -> (usize, f64) {
+    let (good, worst_goal, _) = accurate_and_confident(file, tolerances, angles);
+    (good, worst_goal)
+}
+
+/// `accurate_runs`, and how many runs reported success with some parameter outside its
+/// tolerance (confidently wrong).
+fn accurate_and_confident(file: &str, tolerances: &[(&str, f64)], angles: &[&str]) -> (usize, f64, usize) {
     let mut good = 0;
+    let mut wrong = 0;
     let mut worst_goal = 0.0f64;
     for seed in 1..=20 {
         let o = seqasub(&["run", file, "--seed", &seed.to_string(), "--format", "json"]);
@@ -33,9 +42,27 @@ fn accurate_runs(file: &str, tolerances: &[(&str, f64)], angles: &[&str]) -> (us
             ok &= error <= *tolerance;
         }
         good += usize::from(ok);
+        wrong += usize::from(!ok && report["succeeded"].as_bool() == Some(true));
         worst_goal = worst_goal.max(report["goal_error_m"].as_f64().expect("a goal error"));
     }
-    (good, worst_goal)
+    (good, worst_goal, wrong)
+}
+
+/// A part in a tilted tray, both placed with frames (`box part in tray { .. yaw t }`): the tray's
+/// height, tilt and the part's place and yaw in its plane.
+#[test]
+fn the_part_in_the_tilted_tray() {
+    let within = [
+        ("z", 0.003),
+        ("a", 2.0),
+        ("b", 2.0),
+        ("u", 0.003),
+        ("v", 0.003),
+        ("t", 2.0),
+    ];
+    let (good, _, wrong) = accurate_and_confident("hierarchies/tray.hier", &within, &["a", "b", "t"]);
+    assert!(good >= 19, "{good} of 20 runs within 3 mm and 2 deg");
+    assert_eq!(wrong, 0, "runs that claimed success outside the tolerance");
 }
 
 #[test]

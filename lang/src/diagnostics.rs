@@ -258,6 +258,21 @@ pub(crate) enum Problem {
         path: String,
         reason: String,
     },
+    NotAFrame {
+        name: String,
+        /// What the name is instead: `a solid`, or none.
+        found: Option<&'static str>,
+        suggestion: Option<String>,
+    },
+    FrameCycle {
+        path: Vec<String>,
+    },
+    ConstraintRarelyHolds {
+        constraint: String,
+        held: usize,
+        draws: usize,
+        needed: usize,
+    },
     Internal {
         message: String,
     },
@@ -324,12 +339,15 @@ pub(crate) enum Code {
     DegenerateShape,
     AssetOutside,
     AssetUnusable,
+    NotAFrame,
+    FrameCycle,
+    ConstraintRarelyHolds,
     Internal,
 }
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 46] = [
+    pub(crate) const ALL: [Code; 49] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -375,6 +393,9 @@ impl Code {
         Code::DegenerateShape,
         Code::AssetOutside,
         Code::AssetUnusable,
+        Code::NotAFrame,
+        Code::FrameCycle,
+        Code::ConstraintRarelyHolds,
         Code::Internal,
     ];
 
@@ -426,6 +447,9 @@ impl Code {
             Code::DegenerateShape => "seqasub::degenerate_shape",
             Code::AssetOutside => "seqasub::asset_outside",
             Code::AssetUnusable => "seqasub::asset_unusable",
+            Code::NotAFrame => "seqasub::not_a_frame",
+            Code::FrameCycle => "seqasub::frame_cycle",
+            Code::ConstraintRarelyHolds => "seqasub::constraint_rarely_holds",
             Code::Internal => "seqasub::internal",
         }
     }
@@ -483,6 +507,11 @@ impl Code {
             Code::AssetOutside => "a mesh file outside the hierarchy file's directory (an absolute path or `..`)",
             Code::AssetUnusable => {
                 "a mesh file that is missing, unreadable, too large, not OBJ or STL, or has no volume"
+            }
+            Code::NotAFrame => "`in NAME` where NAME is not a declared frame (a solid, or no name at all)",
+            Code::FrameCycle => "frames that stand in one another in a cycle",
+            Code::ConstraintRarelyHolds => {
+                "a `where` constraint that fewer than 1 % of 10 000 draws from the prior meet"
             }
             Code::Internal => "a bug in seqasub; please report it",
         }
@@ -555,6 +584,9 @@ impl Problem {
             Problem::DegenerateShape { .. } => Code::DegenerateShape,
             Problem::AssetOutside { .. } => Code::AssetOutside,
             Problem::AssetUnusable { .. } => Code::AssetUnusable,
+            Problem::NotAFrame { .. } => Code::NotAFrame,
+            Problem::FrameCycle { .. } => Code::FrameCycle,
+            Problem::ConstraintRarelyHolds { .. } => Code::ConstraintRarelyHolds,
             Problem::Internal { .. } => Code::Internal,
         }
     }
@@ -900,6 +932,53 @@ impl Problem {
                 "this file".into(),
                 Some("meshes are OBJ or STL (ASCII or binary) files of at most 16 MiB and 200 000 triangles".into()),
             ),
+            Problem::NotAFrame {
+                name,
+                found,
+                suggestion,
+            } => d(
+                match found {
+                    Some(what) => format!("`{name}` is {what}, not a frame"),
+                    None => format!("unknown frame `{name}`"),
+                },
+                match found {
+                    Some(_) => "a solid or a frame stands in a frame".into(),
+                    None => "no frame has this name".into(),
+                },
+                did_you_mean(suggestion).or_else(|| {
+                    Some(match found {
+                        Some(_) => format!(
+                            "a solid holds no others: give `{name}`'s pose a frame (`frame NAME {{ center [x, y, z]  yaw a }}`) and stand both in it"
+                        ),
+                        None => format!("declare it in the world with `frame {name} {{ center [x, y, z]  yaw a }}`"),
+                    })
+                }),
+            ),
+            Problem::FrameCycle { path } => d(
+                format!("frames stand in one another in a cycle: {}", path.join(" in ")),
+                "this placement closes the cycle".into(),
+                Some("a frame cannot stand in itself or in a frame that stands in it".into()),
+            ),
+            Problem::ConstraintRarelyHolds {
+                constraint,
+                held,
+                draws,
+                needed,
+            } => d(
+                format!(
+                    "`{constraint}` holds in {held} of {draws} draws from the prior; at least {needed} are needed"
+                ),
+                if *held == 0 {
+                    "no prior draw meets this".into()
+                } else {
+                    "too few prior draws meet this".into()
+                },
+                Some(
+                    "the prior is truncated to the constraint by rejection: widen the priors or move their means \
+                     to where it holds"
+                        .into(),
+                ),
+            ),
             Problem::Internal { message } => d(
                 format!("internal error: {message}"),
                 "while compiling this".into(),
@@ -982,6 +1061,26 @@ impl Diagnostic {
                 reason: reason.into(),
             },
             Span::new(asset.at.0, asset.at.1),
+        )
+    }
+
+    /// The diagnostic of a constraint that too few prior draws meet, on its span
+    /// (`seqasub::constraint_rarely_holds`); the engine draws, as the front end has no random
+    /// numbers.
+    pub fn constraint_rarely_holds(
+        constraint: &crate::tree::Constraint,
+        held: usize,
+        draws: usize,
+        needed: usize,
+    ) -> Diagnostic {
+        Diagnostic::new(
+            Problem::ConstraintRarelyHolds {
+                constraint: constraint.text.clone(),
+                held,
+                draws,
+                needed,
+            },
+            Span::new(constraint.at.0, constraint.at.1),
         )
     }
 

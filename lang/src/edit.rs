@@ -197,6 +197,20 @@ impl TaskTree {
         for shape in &mut self.shapes {
             shape.map_params(&substitute);
         }
+        for frame in &mut self.frames {
+            for e in frame.center.iter_mut().chain(frame.rotation.exprs_mut()) {
+                e.map_params(&substitute);
+            }
+        }
+        // A constraint left with no parameter either holds (and says nothing more) or rules out
+        // the value.
+        for c in &mut self.constraints {
+            c.margin.map_params(&substitute);
+            if c.margin.params().is_empty() && !c.holds(&[]) {
+                return Err(format!("the value given for `{name}` ({value}) violates `{}`", c.text));
+            }
+        }
+        self.constraints.retain(|c| !c.margin.params().is_empty());
         self.probe.release_offset.map_params(&substitute);
         self.probe.contact_offset.map_params(&substitute);
         self.params.remove(id);

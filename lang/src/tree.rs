@@ -24,6 +24,11 @@ pub struct TaskTree {
     /// The prior covariance (row-major, `params.len()` squared), from the standard deviations and
     /// the correlations.
     pub covariance: Vec<Vec<f64>>,
+    /// The world's constraints (`where w > l + 1 cm`): the prior is truncated to where every one
+    /// holds.
+    pub constraints: Vec<Constraint>,
+    /// The world's frames (`frame tray { .. }`), each after the frame it stands in.
+    pub frames: Vec<Frame>,
     /// The world's shapes, built from the parameters.
     pub shapes: Vec<Shape>,
     /// The probe and its sensor.
@@ -43,6 +48,10 @@ pub struct TaskTree {
 struct TreeFields {
     params: Vec<Param>,
     covariance: Vec<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    constraints: Vec<Constraint>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    frames: Vec<Frame>,
     shapes: Vec<Shape>,
     probe: Probe,
     belief: BeliefSettings,
@@ -94,6 +103,49 @@ impl TaskTree {
         }
         Ok(value)
     }
+    /// Whether a shape is the same in every particle's world: its own fields and every frame it
+    /// stands in are constants.
+    pub fn is_fixed(&self, shape: &Shape) -> bool {
+        let mut frame = shape.frame();
+        let mut steps = 0;
+        while let Some(f) = frame.and_then(|i| self.frames.get(i)) {
+            let fixed = |e: &Expr| e.as_const().is_some();
+            if !(f.center.iter().all(fixed) && f.rotation.exprs().into_iter().all(fixed)) {
+                return false;
+            }
+            frame = f.parent;
+            steps += 1;
+            if steps > self.frames.len() {
+                return false;
+            }
+        }
+        shape.is_fixed()
+    }
+
+    /// The first of the world's constraints that `params` violates.
+    pub fn violated(&self, params: &[f64]) -> Option<&Constraint> {
+        self.constraints.iter().find(|c| !c.holds(params))
+    }
+
+    /// Whether a truth meets the world's constraints; `Err` names the first it violates and the
+    /// values it reads ("the truth (w=0.05, l=0.06) violates the world's constraint `where w > l`").
+    pub fn check_constraints(&self, truth: &[f64]) -> Result<(), String> {
+        let Some(c) = self.violated(truth) else {
+            return Ok(());
+        };
+        let values: Vec<String> = c
+            .margin
+            .params()
+            .into_iter()
+            .filter_map(|i| Some(format!("{}={}", self.params.get(i)?.name, truth.get(i)?)))
+            .collect();
+        Err(format!(
+            "the truth ({}) violates the world's constraint `{}`",
+            values.join(", "),
+            c.text
+        ))
+    }
+
     /// The parameter and task names, for writing and checking the indices beside them.
     fn names(&self) -> crate::names::Names {
         crate::names::Names {
@@ -133,6 +185,50 @@ pub struct Param {
     /// is correlated with nothing.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub uniform: bool,
+}
+
+/// Index of a frame in `TaskTree::frames`.
+pub type FrameId = usize;
+
+/// A frame of the world (`frame tray { center [x, y, 0.76 m] roll a }`): a pose that solids and
+/// frames stand in, their centres and angles given in its coordinates. Its own `center` and
+/// angles are in the coordinates of `parent`, or of the world.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    /// The name the file gives it.
+    pub name: String,
+    /// Its `///` documentation comment.
+    pub doc: Option<String>,
+    /// Its origin (m).
+    pub center: VecExpr,
+    /// Its orientation.
+    pub rotation: Orientation,
+    /// The frame it stands in, always earlier in `TaskTree::frames`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parent: Option<FrameId>,
+}
+
+/// A constraint between the parameters (`where w > l + 1 cm`): it holds where `margin` is
+/// positive (or zero, when `strict` is false).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Constraint {
+    /// As the file writes it, on one line: `where w > l + 1 cm`.
+    pub text: String,
+    /// The larger side minus the smaller (SI units).
+    pub margin: Expr,
+    /// `>` or `<` rather than `>=` or `<=`.
+    pub strict: bool,
+    /// Where it is in the source (byte offsets), for diagnostics found after compiling.
+    pub at: (usize, usize),
+}
+
+impl Constraint {
+    /// Whether it holds for one assignment of the parameters (a NaN margin does not).
+    #[inline]
+    pub fn holds(&self, params: &[f64]) -> bool {
+        let m = self.margin.eval(params);
+        if self.strict { m > 0.0 } else { m >= 0.0 }
+    }
 }
 
 /// An expression over world parameters, evaluated per particle. In files (RON, JSON) it is written
@@ -496,6 +592,9 @@ pub enum Shape {
         size: VecExpr,
         /// Its orientation.
         rotation: Orientation,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// A capped cylinder whose axis is its own z axis, centred on `center`.
     Cylinder {
@@ -511,6 +610,9 @@ pub enum Shape {
         height: Expr,
         /// Its orientation.
         rotation: Orientation,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// A capsule: the points within `radius` of a segment of `length` along its own z axis,
     /// centred on `center` (a cylinder with a hemisphere on each end).
@@ -527,6 +629,9 @@ pub enum Shape {
         length: Expr,
         /// Its orientation.
         rotation: Orientation,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// A sphere.
     Sphere {
@@ -538,6 +643,9 @@ pub enum Shape {
         center: VecExpr,
         /// The radius (m).
         radius: Expr,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// The convex hull of points given in the solid's own frame.
     Convex {
@@ -551,6 +659,9 @@ pub enum Shape {
         points: Vec<VecExpr>,
         /// Its orientation.
         rotation: Orientation,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// A triangle mesh read from a file (OBJ or STL), in the solid's own frame, scaled.
     Mesh {
@@ -566,6 +677,9 @@ pub enum Shape {
         center: VecExpr,
         /// Its orientation.
         rotation: Orientation,
+        /// The frame it stands in: its centre and angles are in the frame's coordinates.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<FrameId>,
     },
     /// The ground plane `z = height`, infinite and below everything.
     Floor {
@@ -698,6 +812,33 @@ impl Shape {
             | Shape::Mesh { name, .. } => Some(name),
             Shape::Floor { .. } => None,
         }
+    }
+
+    /// The frame the shape stands in (`None` for the world's, and for the floor).
+    pub fn frame(&self) -> Option<FrameId> {
+        match self {
+            Shape::Box { frame, .. }
+            | Shape::Cylinder { frame, .. }
+            | Shape::Capsule { frame, .. }
+            | Shape::Sphere { frame, .. }
+            | Shape::Convex { frame, .. }
+            | Shape::Mesh { frame, .. } => *frame,
+            Shape::Floor { .. } => None,
+        }
+    }
+
+    /// The shape standing in `frame` (the floor stands in none).
+    pub fn in_frame(mut self, within: Option<FrameId>) -> Shape {
+        match &mut self {
+            Shape::Box { frame, .. }
+            | Shape::Cylinder { frame, .. }
+            | Shape::Capsule { frame, .. }
+            | Shape::Sphere { frame, .. }
+            | Shape::Convex { frame, .. }
+            | Shape::Mesh { frame, .. } => *frame = within,
+            Shape::Floor { .. } => {}
+        }
+        self
     }
 
     /// Whether the shape is a solid object (not the floor).

@@ -102,6 +102,32 @@ impl TaskTree {
         check(self.shapes.len() <= MAX_SHAPES, || {
             format!("{} shapes, over the limit of {MAX_SHAPES}", self.shapes.len())
         })?;
+        check(self.constraints.len() <= MAX_SHAPES, || {
+            format!("{} constraints, over the limit of {MAX_SHAPES}", self.constraints.len())
+        })?;
+        for c in &self.constraints {
+            expr(&c.margin, n, &format!("the constraint `{}`", c.text))?;
+        }
+        check(self.frames.len() <= MAX_SHAPES, || {
+            format!("{} frames, over the limit of {MAX_SHAPES}", self.frames.len())
+        })?;
+        for (i, f) in self.frames.iter().enumerate() {
+            let what = format!("frame `{}`", f.name);
+            vec_expr(&f.center, n, &what)?;
+            orientation(&f.rotation, n, &what)?;
+            check(f.parent.is_none_or(|p| p < i), || {
+                format!("{what} stands in a frame that is not before it")
+            })?;
+        }
+        for shape in &self.shapes {
+            check(shape.frame().is_none_or(|k| k < self.frames.len()), || {
+                format!(
+                    "solid `{}` stands in a frame beyond the {} of the tree",
+                    shape.name().unwrap_or(""),
+                    self.frames.len()
+                )
+            })?;
+        }
         for shape in &self.shapes {
             match shape {
                 Shape::Box {

@@ -138,6 +138,9 @@ pub fn unit_named(word: &str) -> Option<&'static Unit> {
 /// The functions of expressions.
 pub const FUNCTIONS: &[&str] = &["min", "max", "abs", "sqrt", "sin", "cos"];
 
+/// The fields of a `frame`.
+pub const FRAME_FIELDS: &[&str] = &["center", "roll", "pitch", "yaw"];
+
 /// The top-level items.
 pub const ITEMS: &[&str] = &["world", "probe", "belief", "root", "task", "let"];
 
@@ -146,6 +149,8 @@ pub const ITEMS: &[&str] = &["world", "probe", "belief", "root", "task", "let"];
 pub const OTHER_WORDS: &[&str] = &[
     "param",
     "correlate",
+    "where",
+    "frame",
     "floor",
     "normal",
     "uniform",

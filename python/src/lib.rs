@@ -397,6 +397,8 @@ fn run<'py>(
                 }
             };
         }
+        t.check_constraints(&values)
+            .map_err(|why| PyValueError::new_err(format!("truth: {why}")))?;
     }
     let known_truth = backend_object.is_none() || truth.is_some();
     let mut config = RunConfig::new(seed, particles.unwrap_or(t.belief.particles))

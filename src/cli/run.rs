@@ -125,6 +125,7 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
             )),
         }
     }
+    tree.check_constraints(&truth).map_err(|why| format!("error: {why}"))?;
     Ok((truth, notes))
 }
 

@@ -394,7 +394,7 @@ fn focus(
     let moving: Vec<_> = tree
         .shapes
         .iter()
-        .filter(|s| !s.is_fixed() && !matches!(s, seqasub_lang::tree::Shape::Floor { .. }))
+        .filter(|s| !tree.is_fixed(s) && !matches!(s, seqasub_lang::tree::Shape::Floor { .. }))
         .cloned()
         .collect();
     if moving.len()

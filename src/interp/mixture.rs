@@ -502,6 +502,7 @@ mod tests {
             bounds: vec![None; d],
             resolution: vec![1e-4; d],
             uniform: vec![false; d],
+            constraints: Vec::new(),
         };
         b.normalise();
         b

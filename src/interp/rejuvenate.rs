@@ -112,8 +112,12 @@ pub(super) struct Posterior<'a> {
 }
 
 impl Posterior<'_> {
-    /// Log prior density (up to a constant); minus infinity outside the bounds.
+    /// Log prior density (up to a constant); minus infinity outside the bounds or where a
+    /// constraint (`where ...`) fails.
     fn log_prior(&self, x: &[f64]) -> f64 {
+        if self.tree.violated(x).is_some() {
+            return f64::NEG_INFINITY;
+        }
         // -1/2 d^T P d without allocating (one call per Metropolis proposal), the precision read
         // row by row from a flat copy; with the parameter count a constant for the common counts,
         // so that the loops unroll (the same operations in the same order).

@@ -31,6 +31,23 @@ impl Frame {
         }
     }
 
+    /// The frame `inner`, whose origin and rotation are given in this frame, in the world: a
+    /// solid standing in a `frame` of the file.
+    pub fn then(&self, inner: &Frame) -> Frame {
+        let (a, b) = (&self.rot, &inner.rot);
+        let mut rot = [[0.0; 3]; 3];
+        for (i, row) in rot.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+            }
+        }
+        Frame {
+            rot,
+            origin: self.to_world(inner.origin),
+            upright: self.upright && inner.upright,
+        }
+    }
+
     /// The rotation matrix (world from local).
     pub fn rotation(&self) -> [[f64; 3]; 3] {
         self.rot

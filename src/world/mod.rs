@@ -428,6 +428,25 @@ pub struct Segment {
     pub guard: Guard,
 }
 
+/// The tree's frames in the world for one parameter vector, each composed with the frame it
+/// stands in (earlier in the list); `None` for one whose fields, or its parent's, are not finite.
+fn placed_frames(tree: &TaskTree, params: &[f64]) -> Vec<Option<Frame>> {
+    let mut out: Vec<Option<Frame>> = Vec::with_capacity(tree.frames.len());
+    for f in &tree.frames {
+        let (c, a) = (eval_vec(&f.center, params), f.rotation.eval(params));
+        let own = (c.iter().chain(&a).all(|v| v.is_finite())).then(|| Frame::new(c, a));
+        let placed = match f.parent {
+            None => own,
+            Some(p) => match (out.get(p).copied().flatten(), own) {
+                (Some(parent), Some(own)) => Some(parent.then(&own)),
+                _ => None,
+            },
+        };
+        out.push(placed);
+    }
+    out
+}
+
 impl World {
     /// Build the world for one parameter vector. Shapes whose sizes come out non-positive or not
     /// finite for this vector are left out (the particle's world has no such solid).
@@ -460,6 +479,13 @@ impl World {
         world.floor = None;
         world.shift = Shift::of(tree, params);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        // The file's frames in the world (none where a field is not finite); a solid standing in
+        // one is placed by it, the others as they are.
+        let frames = placed_frames(tree, params);
+        let place = |shape: &Shape, own: Frame| match shape.frame() {
+            None => Some(own),
+            Some(k) => frames.get(k).copied().flatten().map(|f| f.then(&own)),
+        };
         for (index, shape) in tree.shapes.iter().enumerate() {
             let solid = match shape {
                 Shape::Floor { height, .. } => {
@@ -476,7 +502,13 @@ impl World {
                     if !(finite(&c) && finite(&s) && finite(&a)) || s.iter().any(|v| *v <= 0.0) {
                         continue;
                     }
-                    Solid::cuboid(c, [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0], a)
+                    let Some(frame) = place(shape, Frame::new(c, a)) else {
+                        continue;
+                    };
+                    Solid::Box {
+                        frame,
+                        half: [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0],
+                    }
                 }
                 Shape::Cylinder {
                     center,
@@ -490,8 +522,11 @@ impl World {
                     if !(finite(&c) && finite(&a) && finite(&[r, h])) || r <= 0.0 || h <= 0.0 {
                         continue;
                     }
+                    let Some(frame) = place(shape, Frame::new(c, a)) else {
+                        continue;
+                    };
                     Solid::Cylinder {
-                        frame: Frame::new(c, a),
+                        frame,
                         radius: r,
                         half_height: h / 2.0,
                     }
@@ -508,8 +543,11 @@ impl World {
                     if !(finite(&c) && finite(&a) && finite(&[r, l])) || r <= 0.0 || l <= 0.0 {
                         continue;
                     }
+                    let Some(frame) = place(shape, Frame::new(c, a)) else {
+                        continue;
+                    };
                     Solid::Capsule {
-                        frame: Frame::new(c, a),
+                        frame,
                         radius: r,
                         half_length: l / 2.0,
                     }
@@ -519,7 +557,13 @@ impl World {
                     if !(finite(&c) && r.is_finite()) || r <= 0.0 {
                         continue;
                     }
-                    Solid::Sphere { centre: c, radius: r }
+                    let Some(frame) = place(shape, Frame::new(c, [0.0; 3])) else {
+                        continue;
+                    };
+                    Solid::Sphere {
+                        centre: frame.origin(),
+                        radius: r,
+                    }
                 }
                 Shape::Convex {
                     center,
@@ -538,11 +582,10 @@ impl World {
                     }) else {
                         continue;
                     };
-                    Solid::Convex {
-                        frame: Frame::new(c, a),
-                        hull,
-                        bound,
-                    }
+                    let Some(frame) = place(shape, Frame::new(c, a)) else {
+                        continue;
+                    };
+                    Solid::Convex { frame, hull, bound }
                 }
                 Shape::Mesh {
                     center,
@@ -557,11 +600,10 @@ impl World {
                     if !(finite(&c) && finite(&a) && k.is_finite()) || k <= 0.0 {
                         continue;
                     }
-                    Solid::Mesh {
-                        frame: Frame::new(c, a),
-                        mesh,
-                        scale: k,
-                    }
+                    let Some(frame) = place(shape, Frame::new(c, a)) else {
+                        continue;
+                    };
+                    Solid::Mesh { frame, mesh, scale: k }
                 }
             };
             world.solids.push(solid);
@@ -688,6 +730,55 @@ mod tests {
         assert!((distance(&w, &s).expect("floor") - 1.19).abs() < 1e-9);
         let short = Segment { max_length: 0.5, ..s };
         assert_eq!(w.observe(0.01, &short), None);
+    }
+
+    /// Solids standing in frames (`box part in tray`, a frame in a frame) are placed by the
+    /// frames' poses composed as nalgebra composes isometries.
+    #[test]
+    fn a_solid_in_a_frame_has_the_pose_nalgebra_composes() {
+        use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
+        let tree = seqasub_lang::compile(include_str!("../../tests/data/ok/frames.hier")).expect("compiles");
+        let deg = std::f64::consts::PI / 180.0;
+        let iso = |t: [f64; 3], [r, p, y]: [f64; 3]| {
+            Isometry3::from_parts(
+                Translation3::new(t[0], t[1], t[2]),
+                UnitQuaternion::from_euler_angles(r, p, y),
+            )
+        };
+        for [x, u, t] in [[0.0, 0.0, 0.0], [0.013, -0.007, 0.3], [-0.02, 0.015, -1.2]] {
+            let world = World::new(&tree, &[x, u, t]);
+            let tray = iso([x, 0.0, 0.76], [5.0 * deg, -3.0 * deg, 10.0 * deg]);
+            let corner = tray * iso([0.12, 0.08, 0.01], [0.0, 0.0, 45.0 * deg]);
+            let expected = [
+                tray * iso([0.0, 0.0, -0.005], [0.0; 3]),
+                tray * iso([u, 0.0, 0.01], [0.0, 0.0, t]),
+            ];
+            assert_eq!(world.solids.len(), 3);
+            for (solid, want) in world.solids.iter().zip(&expected) {
+                let Solid::Box { frame, .. } = solid else {
+                    panic!("a box, found {solid:?}");
+                };
+                let m = want.rotation.to_rotation_matrix();
+                let (r, o) = (frame.rotation(), frame.origin());
+                for i in 0..3 {
+                    assert!(
+                        (o[i] - want.translation.vector[i]).abs() < 1e-12,
+                        "{o:?} against {want}"
+                    );
+                    for j in 0..3 {
+                        assert!((r[i][j] - m[(i, j)]).abs() < 1e-12, "{r:?} against {m}");
+                    }
+                }
+            }
+            let Solid::Sphere { centre, .. } = &world.solids[2] else {
+                panic!("a sphere");
+            };
+            let want = corner * Point3::new(0.0, 0.0, 0.01);
+            assert!(
+                (0..3).all(|i| (centre[i] - want[i]).abs() < 1e-12),
+                "{centre:?} against {want}"
+            );
+        }
     }
 
     #[test]

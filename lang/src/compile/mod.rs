@@ -290,8 +290,12 @@ impl<'a> Compiler<'a> {
             Some(w) => self.world(w, &file.lets),
             None => {
                 self.lets(&file.lets);
-                (Some(Vec::new()), Some(Vec::new()), Some(Vec::new()))
+                (Some(Vec::new()), Some(Vec::new()), Some((Vec::new(), Vec::new())))
             }
+        };
+        let constraints = match world {
+            Some(w) => self.constraints(w),
+            None => Some(Vec::new()),
         };
         let lets_ok = self.lets.values().all(Option::is_some);
         let probe = match file.probes.first() {
@@ -316,7 +320,9 @@ impl<'a> Compiler<'a> {
         let tree = TaskTree {
             params: params?,
             covariance: covariance?,
-            shapes: shapes?,
+            constraints: constraints?,
+            frames: shapes.as_ref()?.0.clone(),
+            shapes: shapes?.1,
             probe: probe?,
             belief: belief?,
             tasks: tasks.as_ref()?.0.clone(),

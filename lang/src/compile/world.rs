@@ -32,6 +32,28 @@ impl<'a> Compiler<'a> {
             );
             return false;
         }
+        if over(world.frames.len(), MAX_SHAPES) {
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of frames",
+                    value: world.frames.len() as f64,
+                    limit: MAX_SHAPES as u64,
+                },
+                world.frames[MAX_SHAPES].span,
+            );
+            return false;
+        }
+        if over(world.constraints.len(), MAX_SHAPES) {
+            self.report(
+                Problem::OverLimit {
+                    what: "the number of constraints",
+                    value: world.constraints.len() as f64,
+                    limit: MAX_SHAPES as u64,
+                },
+                world.constraints[MAX_SHAPES].span,
+            );
+            return false;
+        }
         true
     }
 
@@ -42,7 +64,11 @@ impl<'a> Compiler<'a> {
         &mut self,
         world: &'a ast::World,
         lets: &'a [ast::LetDecl],
-    ) -> (Option<Vec<Param>>, Option<Vec<Vec<f64>>>, Option<Vec<Shape>>) {
+    ) -> (
+        Option<Vec<Param>>,
+        Option<Vec<Vec<f64>>>,
+        Option<(Vec<Frame>, Vec<Shape>)>,
+    ) {
         // Register names first, so that shapes may use any parameter.
         for decl in &world.params {
             if self.param_index.contains_key(decl.name.name.as_str()) {
@@ -103,7 +129,12 @@ impl<'a> Compiler<'a> {
         let covariance = self.covariance(world, &params);
         // The `let`s, after the parameters they may use and before everything that may use them.
         self.lets(lets);
-        let shapes = self.shapes(world);
+        let (frames, placed) = self.frames(world);
+        let shapes = self.shapes(world, &placed);
+        let shapes = match (frames, shapes) {
+            (Some(frames), Some(shapes)) => Some((frames, shapes)),
+            _ => None,
+        };
         (ok.then_some(params), covariance, shapes)
     }
 
@@ -439,10 +470,10 @@ impl<'a> Compiler<'a> {
         }
     }
 
-    pub(super) fn shapes(&mut self, world: &'a ast::World) -> Option<Vec<Shape>> {
+    pub(super) fn shapes(&mut self, world: &'a ast::World, frames: &Placed<'a>) -> Option<Vec<Shape>> {
         let mut shapes = Vec::new();
         let mut ok = true;
-        let mut names: HashMap<&str, Span> = HashMap::new();
+        let mut names: HashMap<&str, Span> = frames.spans.clone();
         for decl in &world.shapes {
             match decl {
                 ast::ShapeDecl::Floor { doc, height, .. } => {
@@ -458,6 +489,7 @@ impl<'a> Compiler<'a> {
                     kind,
                     doc,
                     name,
+                    within,
                     fields,
                     ..
                 } => {
@@ -476,8 +508,18 @@ impl<'a> Compiler<'a> {
                         continue;
                     }
                     names.insert(name.name.as_str(), name.span);
+                    let frame = match within {
+                        Some(f) => match self.placement(f, world, frames) {
+                            Some(i) => Some(i),
+                            None => {
+                                ok = false;
+                                continue;
+                            }
+                        },
+                        None => None,
+                    };
                     match self.solid(*kind, doc, name, fields) {
-                        Some(shape) => shapes.push(shape),
+                        Some(shape) => shapes.push(shape.in_frame(frame)),
                         None => ok = false,
                     }
                 }
@@ -572,6 +614,7 @@ impl<'a> Compiler<'a> {
                     center: center?,
                     size: size?,
                     rotation: rotation?,
+                    frame: None,
                 }
             }
             K::Cylinder => {
@@ -584,6 +627,7 @@ impl<'a> Compiler<'a> {
                     radius: radius?,
                     height: height?,
                     rotation: rotation?,
+                    frame: None,
                 }
             }
             K::Capsule => {
@@ -596,6 +640,7 @@ impl<'a> Compiler<'a> {
                     radius: radius?,
                     length: between?,
                     rotation: rotation?,
+                    frame: None,
                 }
             }
             K::Sphere => {
@@ -605,6 +650,7 @@ impl<'a> Compiler<'a> {
                     doc: doc.clone(),
                     center: center?,
                     radius: radius?,
+                    frame: None,
                 }
             }
             K::Mesh => {
@@ -629,6 +675,7 @@ impl<'a> Compiler<'a> {
                     scale: scale?,
                     center: center?,
                     rotation: rotation?,
+                    frame: None,
                 }
             }
             K::Convex => {
@@ -639,6 +686,7 @@ impl<'a> Compiler<'a> {
                     center: center?,
                     points: points?,
                     rotation: rotation?,
+                    frame: None,
                 }
             }
         };
@@ -731,5 +779,230 @@ impl<'a> Compiler<'a> {
             );
         }
         Some(points)
+    }
+}
+
+impl Compiler<'_> {
+    /// Lower every `where LEFT > RIGHT`: the two sides of one dimension, their difference an
+    /// expression of the parameters (a constant constraint says nothing about them).
+    pub(super) fn constraints(&mut self, world: &ast::World) -> Option<Vec<Constraint>> {
+        let mut out = Vec::new();
+        let mut ok = true;
+        for decl in &world.constraints {
+            let (larger, smaller) = if decl.greater {
+                (&decl.left, &decl.right)
+            } else {
+                (&decl.right, &decl.left)
+            };
+            let difference = ast::Expr {
+                kind: ast::ExprKind::Binary(ast::BinaryOp::Sub, Box::new(larger.clone()), Box::new(smaller.clone())),
+                span: decl.left.span.to(decl.right.span),
+            };
+            match self.constraint(decl, &difference) {
+                Some(margin) => out.push(Constraint {
+                    text: decl.text.clone(),
+                    margin,
+                    strict: decl.strict,
+                    at: (decl.span.start, decl.span.end),
+                }),
+                None => ok = false,
+            }
+        }
+        ok.then_some(out)
+    }
+
+    fn constraint(&mut self, decl: &ast::ConstraintDecl, difference: &ast::Expr) -> Option<Expr> {
+        let what = "a constraint's sides";
+        let (x, d) = match self.lower(difference)? {
+            Value::Scalar(x, d) => (x, d),
+            Value::Vector(items) => {
+                return self.fail(
+                    Problem::TypeMismatch {
+                        what,
+                        expected: "numbers".into(),
+                        found: format!("a {}-vector", items.len()),
+                    },
+                    difference.span,
+                );
+            }
+        };
+        let dim = match d {
+            DimOrAny::Is(d) => d,
+            DimOrAny::Any => Dim::NONE,
+        };
+        self.check_folded(&x, what, dim, difference.span)?;
+        if x.as_const().is_some() {
+            return self.fail(
+                Problem::TypeMismatch {
+                    what: "a constraint",
+                    expected: "a comparison of expressions of the world's parameters".into(),
+                    found: "a comparison of constants, which says nothing about them".into(),
+                },
+                decl.span,
+            );
+        }
+        Some(x)
+    }
+}
+
+/// The world's frames by name, as compiled: each name's index in `TaskTree::frames` (none for a
+/// frame that failed), and where each name is declared.
+#[derive(Default)]
+pub(super) struct Placed<'a> {
+    index: HashMap<&'a str, Option<FrameId>>,
+    spans: HashMap<&'a str, Span>,
+}
+
+impl<'a> Compiler<'a> {
+    /// The world's frames, ordered so that each comes after the frame it stands in: their names
+    /// checked (unique among frames and solids), their placements resolved (`in` a solid or an
+    /// unknown name is `seqasub::not_a_frame`, a cycle `seqasub::frame_cycle`), their fields
+    /// lowered.
+    pub(super) fn frames(&mut self, world: &'a ast::World) -> (Option<Vec<Frame>>, Placed<'a>) {
+        let mut placed = Placed::default();
+        let mut ok = true;
+        let decls = &world.frames;
+        let mut unique = Vec::new();
+        for (i, decl) in decls.iter().enumerate() {
+            if let Some(first) = placed.spans.get(decl.name.name.as_str()) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateShape {
+                            name: decl.name.name.clone(),
+                        },
+                        decl.name.span,
+                    )
+                    .with_related(first, "first declared here"),
+                );
+                ok = false;
+                continue;
+            }
+            placed.spans.insert(decl.name.name.as_str(), decl.name.span);
+            unique.push(i);
+        }
+        let by_name: HashMap<&str, usize> = unique.iter().map(|&i| (decls[i].name.name.as_str(), i)).collect();
+        // Each frame's parent, by declaration index.
+        let mut parent: HashMap<usize, Option<usize>> = HashMap::new();
+        for &i in &unique {
+            let p = match &decls[i].within {
+                None => None,
+                Some(f) => match by_name.get(f.name.as_str()) {
+                    Some(&j) => Some(j),
+                    None => {
+                        self.not_a_frame(f, world, by_name.keys().copied());
+                        ok = false;
+                        continue;
+                    }
+                },
+            };
+            parent.insert(i, p);
+        }
+        // Cycles: follow each frame's parents; one that comes back to a frame already on its
+        // path closes a cycle (reported once, at the placement that closes it).
+        let mut in_cycle: std::collections::HashSet<usize> = std::collections::HashSet::new();
+        for &i in &unique {
+            let mut path = vec![i];
+            let mut at = i;
+            while let Some(Some(p)) = parent.get(&at) {
+                if let Some(k) = path.iter().position(|q| q == p) {
+                    let cycle: Vec<usize> = path[k..].to_vec();
+                    if cycle.iter().all(|c| !in_cycle.contains(c)) {
+                        let mut names: Vec<String> = cycle.iter().map(|&c| decls[c].name.name.clone()).collect();
+                        names.push(decls[*p].name.name.clone());
+                        let closing = decls[at].within.as_ref().map_or(decls[at].name.span, |w| w.span);
+                        self.report(Problem::FrameCycle { path: names }, closing);
+                        ok = false;
+                    }
+                    in_cycle.extend(cycle);
+                    break;
+                }
+                path.push(*p);
+                at = *p;
+            }
+        }
+        // The order: a frame once the frame it stands in has its place, else in the file's order.
+        let mut index: HashMap<usize, FrameId> = HashMap::new();
+        let mut order = Vec::new();
+        loop {
+            let before = order.len();
+            for &i in &unique {
+                if index.contains_key(&i) || in_cycle.contains(&i) {
+                    continue;
+                }
+                match parent.get(&i) {
+                    Some(None) => {}
+                    Some(Some(p)) if index.contains_key(p) => {}
+                    _ => continue,
+                }
+                index.insert(i, order.len());
+                order.push(i);
+            }
+            if order.len() == before {
+                break;
+            }
+        }
+        let mut frames = Vec::new();
+        for &i in &order {
+            let decl = &decls[i];
+            let fields = self.fields("frame", &decl.fields, crate::words::FRAME_FIELDS);
+            let center = match fields.get("center") {
+                Some(e) => self.vec3(e, "a frame's centre", Dim::LENGTH),
+                None => Some([Expr::Const(0.0), Expr::Const(0.0), Expr::Const(0.0)]),
+            };
+            let mut angle = |field: &str, what: &'static str| match fields.get(field) {
+                Some(e) => self.scalar(e, what, Dim::ANGLE),
+                None => Some(Expr::Const(0.0)),
+            };
+            let (roll, pitch, yaw) = (
+                angle("roll", "a frame's roll"),
+                angle("pitch", "a frame's pitch"),
+                angle("yaw", "a frame's yaw"),
+            );
+            match (center, roll, pitch, yaw) {
+                (Some(center), Some(roll), Some(pitch), Some(yaw)) => frames.push(Frame {
+                    name: decl.name.name.clone(),
+                    doc: decl.doc.clone(),
+                    center,
+                    rotation: Orientation { roll, pitch, yaw },
+                    parent: parent.get(&i).copied().flatten().and_then(|p| index.get(&p).copied()),
+                }),
+                _ => ok = false,
+            }
+        }
+        for &i in &unique {
+            placed.index.insert(decls[i].name.name.as_str(), index.get(&i).copied());
+        }
+        (ok.then_some(frames), placed)
+    }
+
+    /// The frame a solid stands in (`in NAME`), or its diagnostic.
+    fn placement(&mut self, name: &ast::Ident, world: &ast::World, frames: &Placed<'a>) -> Option<FrameId> {
+        match frames.index.get(name.name.as_str()) {
+            Some(Some(i)) => Some(*i),
+            // A frame that failed has its own diagnostic.
+            Some(None) => None,
+            None => {
+                self.not_a_frame(name, world, frames.index.keys().copied());
+                None
+            }
+        }
+    }
+
+    /// `in NAME` where NAME is a solid, or nothing declared.
+    fn not_a_frame<'k>(&mut self, name: &ast::Ident, world: &ast::World, frames: impl Iterator<Item = &'k str>) {
+        let solid = world
+            .shapes
+            .iter()
+            .any(|s| matches!(s, ast::ShapeDecl::Solid { name: n, .. } if n.name == name.name));
+        let suggestion = if solid { None } else { suggest(&name.name, frames) };
+        self.report(
+            Problem::NotAFrame {
+                name: name.name.clone(),
+                found: solid.then_some("a solid"),
+                suggestion,
+            },
+            name.span,
+        );
     }
 }

@@ -118,7 +118,20 @@ pub struct World {
     pub keyword: Span,
     pub params: Vec<ParamDecl>,
     pub correlations: Vec<CorrelationDecl>,
+    pub constraints: Vec<ConstraintDecl>,
+    pub frames: Vec<FrameDecl>,
     pub shapes: Vec<ShapeDecl>,
+}
+
+/// `frame NAME [in FRAME] { center VEC roll A pitch A yaw A }`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameDecl {
+    pub doc: Option<String>,
+    pub name: Ident,
+    /// The frame it stands in.
+    pub within: Option<Ident>,
+    pub fields: Vec<Field>,
+    pub span: Span,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -138,6 +151,20 @@ pub struct CorrelationDecl {
     pub first: Ident,
     pub second: Ident,
     pub value: Expr,
+    pub span: Span,
+}
+
+/// A constraint between parameters: `where LEFT > RIGHT` (or `<`, `>=`, `<=`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstraintDecl {
+    pub left: Expr,
+    /// `>` or `>=`: the left side is the larger (else the right).
+    pub greater: bool,
+    /// `>` or `<` rather than `>=` or `<=`.
+    pub strict: bool,
+    pub right: Expr,
+    /// As written on one line: comments left out, runs of spaces made one.
+    pub text: String,
     pub span: Span,
 }
 
@@ -172,6 +199,8 @@ pub enum ShapeDecl {
         kind: SolidKind,
         doc: Option<String>,
         name: Ident,
+        /// The frame it stands in (`box part in tray { .. }`).
+        within: Option<Ident>,
         fields: Vec<Field>,
         span: Span,
     },

@@ -98,7 +98,10 @@ fn tokens(source: &str) -> Vec<Token> {
                 i += 1;
             }
             Kind::Word
-        } else if b == b'+' && bytes.get(i + 1) == Some(&b'-') {
+        } else if (b == b'+' && bytes.get(i + 1) == Some(&b'-'))
+            || ((b == b'<' || b == b'>') && bytes.get(i + 1) == Some(&b'='))
+        {
+            // `+-`, `<=` and `>=` are one token each.
             i += 2;
             Kind::Punct
         } else {
@@ -196,8 +199,11 @@ fn describe(source: &str, pair: Pair<Rule>, shape: &mut Shape) {
         }
         Rule::param
         | Rule::correlate
+        | Rule::constraint
+        | Rule::frame_decl
         | Rule::shape
         | Rule::children
+        | Rule::after
         | Rule::select
         | Rule::goal
         | Rule::localizes
@@ -237,7 +243,7 @@ fn describe(source: &str, pair: Pair<Rule>, shape: &mut Shape) {
     let span = (pair.as_span().start(), pair.as_span().end());
     match rule {
         Rule::world | Rule::probe | Rule::belief | Rule::task | Rule::actions => shape.block_spans.push(span),
-        Rule::solid_shape | Rule::sensor => shape.inline_spans.push(span),
+        Rule::solid_shape | Rule::frame_decl | Rule::sensor => shape.inline_spans.push(span),
         _ => {}
     }
     // The fields of `probe` and `belief` (and of a `sensor`, one line): keys padded in a block.
@@ -365,17 +371,18 @@ pub fn format(source: &str) -> Option<String> {
         for (k, t) in inside.iter().enumerate() {
             width += t.text.len() + if k == 0 { 0 } else { gap(inside[k - 1], t, &shape).len() };
         }
-        // The words before the brace (`box handle `, `sensor `) and two levels of indentation.
-        let before: Vec<&Token> = toks[..toks.partition_point(|t| t.start < open)]
-            .iter()
-            .rev()
-            .take(2)
-            .collect();
-        let lead = match before.as_slice() {
-            [name, kind, ..] if name.text != "sensor" => kind.text.len() + name.text.len() + 2,
-            [word, ..] => word.text.len() + 1,
-            [] => 0,
-        };
+        // The words before the brace (`box handle `, `box part in tray `, `sensor `), from the
+        // one that starts the clause, and two levels of indentation.
+        let mut lead = 0;
+        for t in toks[..toks.partition_point(|t| t.start < open)].iter().rev().take(8) {
+            if matches!(t.kind, Kind::Comment | Kind::Doc) || t.text == "{" || t.text == "}" {
+                break;
+            }
+            lead += t.text.len() + 1;
+            if shape.clause.contains(&t.start) {
+                break;
+            }
+        }
         let one_line = !comment && 4 + lead + width <= WIDTH;
         inline_open.insert(open, one_line);
         inline_close.insert(close, one_line);

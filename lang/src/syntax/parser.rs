@@ -284,6 +284,7 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::let_kw
                     | Rule::toward_kw
                     | Rule::after_kw
+                    | Rule::frame_kw
                     | Rule::pomdp_key
             )
         })
@@ -365,7 +366,12 @@ fn rule_words(rule: Rule) -> Option<String> {
         Rule::EOI => "end of file",
         Rule::item | Rule::file => "a top-level item (`world`, `probe`, `belief`, `root`, `task` or `let`)",
         Rule::let_decl | Rule::let_kw => "a `let` (`let NAME = EXPR`)",
-        Rule::world_item | Rule::param | Rule::shape | Rule::correlate => "a parameter, correlation or shape",
+        Rule::world_item | Rule::param | Rule::shape | Rule::correlate | Rule::constraint => {
+            "a parameter, correlation, constraint, frame or shape"
+        }
+        Rule::compare => "a comparison (`>`, `<`, `>=`, `<=`)",
+        Rule::frame_decl | Rule::frame_kw => "a frame",
+        Rule::placement => "`in` and a frame's name",
         Rule::solid_shape | Rule::solid_kind => {
             let kinds = SOLIDS.iter().map(|k| k.word).chain(["floor"]);
             return Some(format!("a shape ({})", listed(kinds)));
@@ -605,11 +611,37 @@ fn keyword_span(pair: &Pair<Rule>, keyword: &str) -> Span {
     Span::new(start, start + keyword.len())
 }
 
+/// Source as written on one line: comments left out, runs of spaces made one.
+fn one_line(source: &str) -> String {
+    source
+        .lines()
+        .map(|line| line.split("//").next().unwrap_or(""))
+        .flat_map(str::split_whitespace)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// A solid's or a frame's `in FRAME`, if written, and its fields.
+fn placed_fields(inner: Pairs<Rule>) -> (Option<Ident>, Vec<Field>) {
+    let mut within = None;
+    let mut fields = Vec::new();
+    for p in inner {
+        if p.as_rule() == Rule::placement {
+            within = p.into_inner().next().map(ident);
+        } else {
+            fields.push(build_field(p));
+        }
+    }
+    (within, fields)
+}
+
 fn build_world(pair: Pair<Rule>) -> World {
     let mut world = World {
         keyword: keyword_span(&pair, "world"),
         params: Vec::new(),
         correlations: Vec::new(),
+        constraints: Vec::new(),
+        frames: Vec::new(),
         shapes: Vec::new(),
     };
     for item in pair.into_inner() {
@@ -648,6 +680,35 @@ fn build_world(pair: Pair<Rule>) -> World {
                     span: item_span,
                 });
             }
+            Rule::constraint => {
+                let text = one_line(item.as_str());
+                let mut inner = item.into_inner();
+                let left = build_expr(next(&mut inner));
+                let op = next(&mut inner).as_str();
+                let right = build_expr(next(&mut inner));
+                world.constraints.push(ConstraintDecl {
+                    left,
+                    greater: op.starts_with('>'),
+                    strict: !op.ends_with('='),
+                    span: Span::new(item_span.start, right.span.end),
+                    right,
+                    text,
+                });
+            }
+            Rule::frame_decl => {
+                let mut inner = item.into_inner();
+                let doc = docs(next(&mut inner));
+                let _keyword = next(&mut inner);
+                let name = ident(next(&mut inner));
+                let (within, fields) = placed_fields(inner);
+                world.frames.push(FrameDecl {
+                    doc,
+                    name,
+                    within,
+                    fields,
+                    span: item_span,
+                });
+            }
             Rule::shape => {
                 let mut inner = item.into_inner();
                 let doc = docs(next(&mut inner));
@@ -665,11 +726,12 @@ fn build_world(pair: Pair<Rule>) -> World {
                             _ => SolidKind::Box,
                         };
                         let name = ident(next(&mut inner));
-                        let fields = inner.map(build_field).collect();
+                        let (within, fields) = placed_fields(inner);
                         world.shapes.push(ShapeDecl::Solid {
                             kind,
                             doc,
                             name,
+                            within,
                             fields,
                             span: body_span,
                         });
@@ -976,14 +1038,7 @@ fn build_term(pair: Pair<Rule>) -> TermDecl {
                     below,
                 }
             } else {
-                // As written on one line: comments left out, runs of spaces made one.
-                let text = what
-                    .as_str()
-                    .lines()
-                    .map(|line| line.split("//").next().unwrap_or(""))
-                    .flat_map(str::split_whitespace)
-                    .collect::<Vec<_>>()
-                    .join(" ");
+                let text = one_line(what.as_str());
                 TermKind::StdOf {
                     expr: build_expr(what),
                     text,
