@@ -120,9 +120,8 @@ pub fn compile_at(files: &dyn Files, text: &str, name: &str, directory: &Path) -
 }
 
 /// Check that the prior truncated to the world's constraints (`where ...`) can be drawn by
-/// rejection: of [`CONSTRAINT_DRAWS`] draws from the prior within its bounds (a fixed seed, so the
-/// same file gets the same answer), at least [`MIN_ADMISSIBLE_FRACTION`] meet every constraint
-/// together. Each constraint that fails on its own is a `seqasub::constraint_rarely_holds`
+/// rejection: of 10 000 draws from the prior within its bounds (a fixed seed, so the same file
+/// gets the same answer), at least 1 % meet every constraint together. Each constraint that fails on its own is a `seqasub::constraint_rarely_holds`
 /// diagnostic; when each holds often enough but not all together, the last one is.
 pub fn check_constraints(tree: &TaskTree) -> Result<(), Vec<Diagnostic>> {
     use crate::belief::{Belief, CONSTRAINT_DRAWS, MIN_ADMISSIBLE_FRACTION};
