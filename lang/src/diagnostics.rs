@@ -188,7 +188,7 @@ pub(crate) enum Problem {
     OutOfRange {
         what: &'static str,
         value: f64,
-        range: &'static str,
+        range: std::borrow::Cow<'static, str>,
     },
     OverLimit {
         what: &'static str,

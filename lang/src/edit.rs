@@ -228,22 +228,29 @@ impl crate::tree::Shape {
         let mut exprs: Vec<&mut Expr> = Vec::new();
         match self {
             Shape::Box {
-                center, size, rotation, ..
+                center,
+                size,
+                rotation,
+                wall,
+                ..
             } => {
                 exprs.extend(center.iter_mut());
                 exprs.extend(size.iter_mut());
                 exprs.extend(rotation.exprs_mut());
+                exprs.extend(wall.as_mut());
             }
             Shape::Cylinder {
                 center,
                 radius,
                 height,
                 rotation,
+                wall,
                 ..
             } => {
                 exprs.extend(center.iter_mut());
                 exprs.extend([radius, height]);
                 exprs.extend(rotation.exprs_mut());
+                exprs.extend(wall.as_mut());
             }
             Shape::Capsule {
                 center,

@@ -187,6 +187,11 @@ pub struct Param {
     pub uniform: bool,
 }
 
+/// How many flat segments make a cylinder container's side wall (`cylinder cup { .. wall 3 mm }`):
+/// their outer faces touch the circle of its radius, so its outer surface is within
+/// `1 / cos(pi / 24) - 1` (0.86 %) of the radius outside the true cylinder's.
+pub const CYLINDER_WALL_SEGMENTS: usize = 24;
+
 /// Index of a frame in `TaskTree::frames`.
 pub type FrameId = usize;
 
@@ -592,6 +597,9 @@ pub enum Shape {
         size: VecExpr,
         /// Its orientation.
         rotation: Orientation,
+        /// A container open at its top (its own +z face): walls and a bottom of this thickness (m).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        wall: Option<Expr>,
         /// The frame it stands in: its centre and angles are in the frame's coordinates.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         frame: Option<FrameId>,
@@ -610,6 +618,10 @@ pub enum Shape {
         height: Expr,
         /// Its orientation.
         rotation: Orientation,
+        /// A container open at its top (its own +z face): a side wall and a bottom of this
+        /// thickness (m).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        wall: Option<Expr>,
         /// The frame it stands in: its centre and angles are in the frame's coordinates.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         frame: Option<FrameId>,
@@ -697,15 +709,26 @@ impl Shape {
         let vec = |v: &VecExpr| v.iter().all(fixed);
         match self {
             Shape::Box {
-                center, size, rotation, ..
-            } => vec(center) && vec(size) && rotation.exprs().into_iter().all(fixed),
+                center,
+                size,
+                rotation,
+                wall,
+                ..
+            } => vec(center) && vec(size) && rotation.exprs().into_iter().all(fixed) && wall.iter().all(fixed),
             Shape::Cylinder {
                 center,
                 radius,
                 height,
                 rotation,
+                wall,
                 ..
-            } => vec(center) && fixed(radius) && fixed(height) && rotation.exprs().into_iter().all(fixed),
+            } => {
+                vec(center)
+                    && fixed(radius)
+                    && fixed(height)
+                    && rotation.exprs().into_iter().all(fixed)
+                    && wall.iter().all(fixed)
+            }
             Shape::Capsule {
                 center,
                 radius,
@@ -1354,7 +1377,17 @@ impl TaskTree {
                 _ => 0,
             })
             .sum();
-        let per_particle = 16 * self.params.len() as u64 + 192 * self.shapes.len() as u64 + hulls + 300;
+        // A container is several solids: a box's five, a cylinder's bottom and side segments.
+        let solids: u64 = self
+            .shapes
+            .iter()
+            .map(|s| match s {
+                Shape::Box { wall: Some(_), .. } => 5,
+                Shape::Cylinder { wall: Some(_), .. } => 1 + CYLINDER_WALL_SEGMENTS as u64,
+                _ => 1,
+            })
+            .sum();
+        let per_particle = 16 * self.params.len() as u64 + 192 * solids + hulls + 300;
         particles as u64 * per_particle
     }
 

@@ -135,12 +135,14 @@ impl TaskTree {
                     center,
                     size,
                     rotation,
+                    wall,
                     ..
                 } => {
                     let what = format!("box `{name}`");
                     vec_expr(center, n, &what)?;
                     vec_expr(size, n, &what)?;
                     orientation(rotation, n, &what)?;
+                    wall.iter().try_for_each(|e| expr(e, n, &what))?;
                 }
                 Shape::Cylinder {
                     name,
@@ -148,6 +150,7 @@ impl TaskTree {
                     radius,
                     height,
                     rotation,
+                    wall,
                     ..
                 } => {
                     let what = format!("cylinder `{name}`");
@@ -155,6 +158,7 @@ impl TaskTree {
                     expr(radius, n, &what)?;
                     expr(height, n, &what)?;
                     orientation(rotation, n, &what)?;
+                    wall.iter().try_for_each(|e| expr(e, n, &what))?;
                 }
                 Shape::Capsule {
                     name,

@@ -23,12 +23,12 @@ const ANGLES: [&str; 3] = ["roll", "pitch", "yaw"];
 pub const SOLIDS: &[SolidWords] = &[
     SolidWords {
         word: "box",
-        fields: &["center", "size", ANGLES[0], ANGLES[1], ANGLES[2]],
+        fields: &["center", "size", ANGLES[0], ANGLES[1], ANGLES[2], "wall"],
         required: &[("center", "center [0, 0, 0.7 m]"), ("size", "size [1 m, 1 m, 4 cm]")],
     },
     SolidWords {
         word: "cylinder",
-        fields: &["center", "radius", "height", ANGLES[0], ANGLES[1], ANGLES[2]],
+        fields: &["center", "radius", "height", ANGLES[0], ANGLES[1], ANGLES[2], "wall"],
         required: &[
             ("center", "center [0, 0, 0.75 m]"),
             ("radius", "radius 4 cm"),

@@ -47,6 +47,7 @@ use seqasub_lang::tree::{Guard, Shape, TaskTree, eval_vec};
 use std::sync::Arc;
 
 mod capsule;
+mod container;
 mod convex;
 mod cuboid;
 mod cylinder;
@@ -496,7 +497,11 @@ impl World {
                     continue;
                 }
                 Shape::Box {
-                    center, size, rotation, ..
+                    center,
+                    size,
+                    rotation,
+                    wall,
+                    ..
                 } => {
                     let (c, s, a) = (eval_vec(center, params), eval_vec(size, params), rotation.eval(params));
                     if !(finite(&c) && finite(&s) && finite(&a)) || s.iter().any(|v| *v <= 0.0) {
@@ -505,16 +510,21 @@ impl World {
                     let Some(frame) = place(shape, Frame::new(c, a)) else {
                         continue;
                     };
-                    Solid::Box {
-                        frame,
-                        half: [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0],
+                    let half = [s[0] / 2.0, s[1] / 2.0, s[2] / 2.0];
+                    if let Some(wall) = wall {
+                        world
+                            .solids
+                            .extend(container::box_parts(&frame, half, wall.eval(params)));
+                        continue;
                     }
+                    Solid::Box { frame, half }
                 }
                 Shape::Cylinder {
                     center,
                     radius,
                     height,
                     rotation,
+                    wall,
                     ..
                 } => {
                     let (c, a) = (eval_vec(center, params), rotation.eval(params));
@@ -525,6 +535,12 @@ impl World {
                     let Some(frame) = place(shape, Frame::new(c, a)) else {
                         continue;
                     };
+                    if let Some(wall) = wall {
+                        world
+                            .solids
+                            .extend(container::cylinder_parts(&frame, r, h / 2.0, wall.eval(params)));
+                        continue;
+                    }
                     Solid::Cylinder {
                         frame,
                         radius: r,

@@ -716,7 +716,7 @@ impl Compiler<'_> {
                 Problem::OutOfRange {
                     what,
                     value: v,
-                    range: "[-1e6, 1e6] in SI units (m, rad, s), the workspace bound",
+                    range: "[-1e6, 1e6] in SI units (m, rad, s), the workspace bound".into(),
                 },
                 span,
             );
@@ -784,7 +784,14 @@ impl Compiler<'_> {
         let above = if low_inclusive { v >= low } else { v > low };
         let below = if high_inclusive { v <= high } else { v < high };
         if !(above && below) {
-            return self.fail(Problem::OutOfRange { what, value: v, range }, e.span);
+            return self.fail(
+                Problem::OutOfRange {
+                    what,
+                    value: v,
+                    range: range.into(),
+                },
+                e.span,
+            );
         }
         Some(v)
     }

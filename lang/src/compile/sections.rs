@@ -47,7 +47,7 @@ impl<'a> Compiler<'a> {
                     Problem::OutOfRange {
                         what: "the press",
                         value: d,
-                        range: "[0, the ball's radius)",
+                        range: "[0, the ball's radius)".into(),
                     },
                     e.span,
                 ),
@@ -142,7 +142,7 @@ impl<'a> Compiler<'a> {
                         Problem::OutOfRange {
                             what: "the seed",
                             value: v,
-                            range: "[0, 2^53]",
+                            range: "[0, 2^53]".into(),
                         },
                         e.span,
                     ),

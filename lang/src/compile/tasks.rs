@@ -496,7 +496,7 @@ impl<'a> Compiler<'a> {
                         Problem::OutOfRange {
                             what: "the upper corner of the start box",
                             value: high[axis].as_const().unwrap_or(f64::NAN),
-                            range: "at or above the lower corner in x, y and z",
+                            range: "at or above the lower corner in x, y and z".into(),
                         },
                         b.span,
                     );
@@ -604,7 +604,7 @@ impl<'a> Compiler<'a> {
                         Problem::OutOfRange {
                             what: "the upper heading",
                             value: high,
-                            range: "above the lower heading",
+                            range: "above the lower heading".into(),
                         },
                         b.span,
                     );

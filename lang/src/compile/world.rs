@@ -384,7 +384,7 @@ impl<'a> Compiler<'a> {
                     Problem::OutOfRange {
                         what: "a correlation of a parameter with itself",
                         value: rho,
-                        range: "other parameters only",
+                        range: "other parameters only".into(),
                     },
                     decl.second.span,
                 );
@@ -443,7 +443,8 @@ impl<'a> Compiler<'a> {
                 Problem::OutOfRange {
                     what: "a prior's standard deviation",
                     value: smallest.map_or(0.0, |i| params[i].std),
-                    range: "about [1e-150, 1e6] in SI units (the square of a smaller one is not a normal number)",
+                    range: "about [1e-150, 1e6] in SI units (the square of a smaller one is not a normal number)"
+                        .into(),
                 },
                 span,
             );
@@ -608,18 +609,38 @@ impl<'a> Compiler<'a> {
                     }
                     Some(size)
                 });
+                let wall = self.wall(
+                    &fields,
+                    "a box's wall",
+                    size.as_ref().map(|s| {
+                        let mut sizes: Vec<f64> = s.iter().filter_map(Expr::as_const).collect();
+                        // The wall takes both sides of each horizontal extent, and one of the height.
+                        if let [x, y, z] = sizes[..] {
+                            sizes = vec![x / 2.0, y / 2.0, z];
+                        } else {
+                            sizes.clear();
+                        }
+                        sizes
+                    }),
+                );
                 Shape::Box {
                     name: name_text,
                     doc: doc.clone(),
                     center: center?,
                     size: size?,
                     rotation: rotation?,
+                    wall: wall?,
                     frame: None,
                 }
             }
             K::Cylinder => {
                 let radius = length(self, "radius", "a cylinder's radius");
                 let height = length(self, "height", "a cylinder's height");
+                let known = [radius.as_ref(), height.as_ref()]
+                    .into_iter()
+                    .map(|e| e.and_then(Expr::as_const))
+                    .collect::<Option<Vec<f64>>>();
+                let wall = self.wall(&fields, "a cylinder's wall", known);
                 Shape::Cylinder {
                     name: name_text,
                     doc: doc.clone(),
@@ -627,6 +648,7 @@ impl<'a> Compiler<'a> {
                     radius: radius?,
                     height: height?,
                     rotation: rotation?,
+                    wall: wall?,
                     frame: None,
                 }
             }
@@ -691,6 +713,39 @@ impl<'a> Compiler<'a> {
             }
         };
         ok.then_some(shape)
+    }
+
+    /// A container's `wall T`, if written: a positive length, and, where the solid's sizes are
+    /// known, thinner than each of `within` (half a box's width and length, its height; a
+    /// cylinder's radius and height). `Some(None)` when there is none.
+    fn wall(
+        &mut self,
+        fields: &HashMap<&'static str, &'a ast::Expr>,
+        what: &'static str,
+        within: Option<Vec<f64>>,
+    ) -> Option<Option<Expr>> {
+        let Some(e) = fields.get("wall") else {
+            return Some(None);
+        };
+        let value = self.scalar(e, what, Dim::LENGTH)?;
+        if let Expr::Const(t) = value {
+            if t <= 0.0 {
+                return self.fail(Problem::NotPositive { what, value: t }, e.span);
+            }
+            if let Some(least) = within.and_then(|w| w.into_iter().reduce(f64::min))
+                && t >= least
+            {
+                return self.fail(
+                    Problem::OutOfRange {
+                        what,
+                        value: t,
+                        range: format!("(0, {least}) m, so that the container is hollow").into(),
+                    },
+                    e.span,
+                );
+            }
+        }
+        Some(Some(value))
     }
 
     /// A mesh's `file "PATH"`: a quoted relative path that stays below the `.hier` file's
