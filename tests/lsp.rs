@@ -445,3 +445,61 @@ fn random_edits_never_break_the_language_server() {
         assert!(peak < 512 << 20, "the server peaked at {} MiB", peak >> 20);
     }
 }
+
+/// Frames in an editor: hover says what a frame holds, definition goes to it from `in NAME`, and
+/// completion after `box NAME in ` offers the frames; `after ` offers the tasks.
+#[test]
+fn an_editor_knows_frames_and_waits() {
+    let text = std::fs::read_to_string("hierarchies/tray.hier").expect("read");
+    let dir = std::env::temp_dir().join(format!("seqasub-lsp-frames-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let uri = format!("file://{}/tray.hier", dir.display());
+    let mut c = Client::start();
+    c.request(
+        "initialize",
+        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+    );
+    c.notify("initialized", json!({}));
+    c.notify(
+        "textDocument/didOpen",
+        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
+    );
+    assert!(c.diagnostics(&uri).is_empty());
+    let doc = json!({ "uri": uri });
+    let h = c.request(
+        "textDocument/hover",
+        json!({ "textDocument": doc, "position": at(&text, "\n  box part in tray", 15) }),
+    );
+    let shown = h["contents"]["value"].as_str().expect("markdown");
+    assert!(
+        shown.contains("**frame** `tray`") && shown.contains("holds `base`, `part`"),
+        "{shown}"
+    );
+    let def = c.request(
+        "textDocument/definition",
+        json!({ "textDocument": doc, "position": at(&text, "\n  box part in tray", 15) }),
+    );
+    assert_eq!(def["range"]["start"], at(&text, "frame tray", 6), "{def}");
+    let labels = |items: serde_json::Value| -> Vec<String> {
+        items
+            .as_array()
+            .expect("items")
+            .iter()
+            .filter_map(|i| i["label"].as_str().map(str::to_string))
+            .collect()
+    };
+    let found = labels(c.request(
+        "textDocument/completion",
+        json!({ "textDocument": doc, "position": at(&text, "\n  box part in ", 15) }),
+    ));
+    assert_eq!(found, ["tray"], "frames after `in`");
+    let found = labels(c.request(
+        "textDocument/completion",
+        json!({ "textDocument": doc, "position": at(&text, "\n  after ", 9) }),
+    ));
+    assert!(
+        found.contains(&"Find_Tray".to_string()) && !found.contains(&"z".to_string()),
+        "{found:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

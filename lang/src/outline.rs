@@ -1,4 +1,4 @@
-//! What a file declares, for editors: every parameter, `let`, shape and task with the span of its
+//! What a file declares, for editors: every parameter, `let`, frame, shape and task with the span of its
 //! name and its doc comment ([`symbols`]); the words of the language are in `crate::words`.
 //! Items that do not parse declare nothing here (their syntax errors say why).
 
@@ -14,6 +14,8 @@ pub enum SymbolKind {
     Let,
     /// A solid of a world (`box NAME { .. }`, ...).
     Shape,
+    /// `frame NAME { .. }` in a world.
+    Frame,
     /// `task NAME { .. }` (or `root task`).
     Task,
 }
@@ -25,6 +27,7 @@ impl SymbolKind {
             SymbolKind::Parameter => "parameter",
             SymbolKind::Let => "let",
             SymbolKind::Shape => "shape",
+            SymbolKind::Frame => "frame",
             SymbolKind::Task => "task",
         }
     }
@@ -45,8 +48,8 @@ pub struct Symbol {
     pub detail: Option<&'static str>,
 }
 
-/// Every parameter, `let`, shape and task the file declares, in the file's order of sections
-/// (worlds' parameters and shapes, then `let`s, then tasks). A file with syntax errors gives the
+/// Every parameter, `let`, frame, shape and task the file declares, in the file's order of
+/// sections (worlds' parameters, frames and shapes, then `let`s, then tasks). A file with syntax errors gives the
 /// declarations of the items that parse.
 pub fn symbols(source: &str) -> Vec<Symbol> {
     let file = match crate::syntax::parse(source) {
@@ -61,6 +64,15 @@ pub fn symbols(source: &str) -> Vec<Symbol> {
                 kind: SymbolKind::Parameter,
                 span: p.name.span,
                 doc: p.doc.clone(),
+                detail: None,
+            });
+        }
+        for f in &world.frames {
+            out.push(Symbol {
+                name: f.name.name.clone(),
+                kind: SymbolKind::Frame,
+                span: f.name.span,
+                doc: f.doc.clone(),
                 detail: None,
             });
         }

@@ -454,6 +454,31 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
             }
         }
         SymbolKind::Shape => lines.push(format!("**{}** `{}`", s.detail.unwrap_or("shape"), s.name)),
+        SymbolKind::Frame => {
+            lines.push(format!("**frame** `{}`", s.name));
+            if let Some(t) = tree
+                && let Some(i) = t.frames.iter().position(|f| f.name == s.name)
+            {
+                if let Some(p) = t.frames[i].parent {
+                    lines.push(format!("stands in `{}`", t.frames[p].name));
+                }
+                let held: Vec<String> = t
+                    .shapes
+                    .iter()
+                    .filter(|shape| shape.frame() == Some(i))
+                    .filter_map(|shape| shape.name().map(|n| format!("`{n}`")))
+                    .chain(
+                        t.frames
+                            .iter()
+                            .filter(|f| f.parent == Some(i))
+                            .map(|f| format!("`{}`", f.name)),
+                    )
+                    .collect();
+                if !held.is_empty() {
+                    lines.push(format!("holds {}", held.join(", ")));
+                }
+            }
+        }
         SymbolKind::Let => lines.push(format!("**let** `{}`", s.name)),
     }
     if let Some(doc) = &s.doc {
@@ -505,8 +530,21 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
             .map(|s| item(&s.name, CompletionItemKind::CLASS, Some("task".into())))
             .collect::<Vec<_>>()
     };
-    // `children A, B` and `start at T.contact` name tasks.
-    if before.starts_with("children") || before.ends_with("at ") || before.contains(" at ") && !before.contains('.') {
+    // `KIND NAME in F` names a frame.
+    let words: Vec<&str> = before.split_whitespace().collect();
+    if before.ends_with(' ') && words.len() == 3 && words[2] == "in" && words[0] != "param" {
+        return all
+            .iter()
+            .filter(|s| s.kind == SymbolKind::Frame)
+            .map(|s| item(&s.name, CompletionItemKind::MODULE, Some("frame".into())))
+            .collect();
+    }
+    // `children A, B`, `after A` and `start at T.contact` name tasks.
+    if before.starts_with("children")
+        || before.starts_with("after")
+        || before.ends_with("at ")
+        || before.contains(" at ") && !before.contains('.')
+    {
         return tasks();
     }
     let mut items: Vec<CompletionItem> = seqasub_lang::words::all()
@@ -517,7 +555,7 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
         match s.kind {
             SymbolKind::Parameter => items.push(item(&s.name, CompletionItemKind::VARIABLE, Some("parameter".into()))),
             SymbolKind::Let => items.push(item(&s.name, CompletionItemKind::CONSTANT, Some("let".into()))),
-            SymbolKind::Task | SymbolKind::Shape => {}
+            SymbolKind::Task | SymbolKind::Shape | SymbolKind::Frame => {}
         }
     }
     items
