@@ -378,4 +378,14 @@ fn a_constrained_prior_is_the_truncated_prior_and_runs_stay_inside_it() {
         }
     }
     assert!(localised >= 9, "{localised} of 10 runs localised the block to 3 mm");
+    // A truth the constraints rule out is a configuration error, naming the constraint.
+    let outside = vec![0.07, 0.075, 0.0];
+    let mut backend = Simulator::new(&tree, &outside, 1);
+    let config = RunConfig::for_tree(&tree).with_seed(1).with_truth(outside);
+    let refused = Interpreter::new(&tree, &mut backend, Vec::new(), config, RunMetadata::new("test", ""));
+    let why = refused.err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(
+        why.contains("violates the world's constraint `where l > w + 1 cm`"),
+        "{why}"
+    );
 }

@@ -593,6 +593,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     seqasub_lang::MAX_COORDINATE
                 )));
             }
+            tree.check_constraints(truth).map_err(RunError::Config)?;
         }
         let bytes = tree.belief_bytes(options.particles);
         if bytes > seqasub_lang::MAX_BELIEF_BYTES {
