@@ -105,6 +105,59 @@ root task T {
         );
     }
 
+    /// Contacts with the containers' parts by the closed forms agree with parry's shape casts on
+    /// the same poses, over random motions into, across and beside them.
+    #[test]
+    fn container_contacts_agree_with_parry() {
+        use rand::{RngExt, SeedableRng};
+        let tree = seqasub_lang::compile(SOURCE).expect("compiles");
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(36);
+        let (mut hits, mut compared) = (0, 0);
+        for _ in 0..3000 {
+            let x = rng.random_range(-0.02..0.02);
+            let world = World::new(&tree, &[x]);
+            let centre = if rng.random::<bool>() {
+                [x, 0.0, 0.5]
+            } else {
+                [x + 0.5, 0.0, 0.5]
+            };
+            let start = [
+                centre[0] + rng.random_range(-0.2..0.2),
+                centre[1] + rng.random_range(-0.15..0.15),
+                centre[2] + rng.random_range(-0.02..0.2),
+            ];
+            let target = [
+                centre[0] + rng.random_range(-0.12..0.12),
+                centre[1] + rng.random_range(-0.08..0.08),
+                centre[2] + rng.random_range(-0.06..0.06),
+            ];
+            let d = Vector::new(target[0] - start[0], target[1] - start[1], target[2] - start[2]);
+            if d.norm() < 1e-3 {
+                continue;
+            }
+            let s = Segment {
+                start: point(start),
+                direction: d.normalize(),
+                max_length: 0.5,
+                guard: Guard::Contact,
+            };
+            let (ours, parry) = (world.view().contact(0.01, &s), world.contact_parry(0.01, &s));
+            compared += 1;
+            match (ours, parry) {
+                (Some(a), Some(b)) => {
+                    hits += 1;
+                    assert!(
+                        (a - b).abs() < 1e-6,
+                        "{start:?} towards {target:?}: {a} against parry's {b}"
+                    );
+                }
+                (None, None) => {}
+                other => panic!("{start:?} towards {target:?}: {other:?}"),
+            }
+        }
+        assert!(hits > compared / 2, "{hits} of {compared} motions touched");
+    }
+
     /// The containers' surfaces where their geometry puts them: the bottom inside, the rim, the
     /// inner and the outer faces of the walls (the cylinder's within its segments' 0.86 % of the
     /// radius), and nothing inside but the bottom.
