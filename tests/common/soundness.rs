@@ -12,7 +12,10 @@ use seqasub::{Interpreter, Policy, RunConfig, RunMetadata, Simulator, TaskTree};
 pub fn check_source(source: &str) -> Result<(), String> {
     let compiled = seqasub::compile(source).and_then(|mut tree| {
         let hierarchies = std::path::Path::new("hierarchies");
-        let loaded = seqasub::load::attach_meshes(&seqasub::files::Disk, &mut tree, hierarchies);
+        // As every front end loads: meshes attached, then the constraints checked against prior
+        // draws.
+        let loaded = seqasub::load::attach_meshes(&seqasub::files::Disk, &mut tree, hierarchies)
+            .and_then(|()| seqasub::load::check_constraints(&tree));
         match loaded {
             Ok(()) => Ok(tree),
             Err(diagnostics) => Err(seqasub::CompileError::from_diagnostics(diagnostics, source)),
