@@ -304,28 +304,15 @@ impl Expr {
 
     /// The parameters the expression reads, each once, in the order it first reads them.
     pub fn params(&self) -> Vec<ParamId> {
-        fn walk(e: &Expr, out: &mut Vec<ParamId>) {
-            match e {
-                Expr::Const(_) => {}
-                Expr::Param(i) => {
-                    if !out.contains(i) {
-                        out.push(*i);
-                    }
-                }
-                Expr::Neg(a) | Expr::Abs(a) | Expr::Sqrt(a) | Expr::Sin(a) | Expr::Cos(a) => walk(a, out),
-                Expr::Add(a, b)
-                | Expr::Sub(a, b)
-                | Expr::Mul(a, b)
-                | Expr::Div(a, b)
-                | Expr::Min(a, b)
-                | Expr::Max(a, b) => {
-                    walk(a, out);
-                    walk(b, out);
-                }
+        // The postfix form reads the operands left to right, as a recursive walk does.
+        let mut out = Vec::new();
+        for token in self.to_postfix() {
+            if let Token::Param(i) = token
+                && !out.contains(&i)
+            {
+                out.push(i);
             }
         }
-        let mut out = Vec::new();
-        walk(self, &mut out);
         out
     }
 

@@ -835,14 +835,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                     .find_map(|term| match term {
                         Termination::Std { params, below } => {
                             let worst = params.iter().copied().max_by(|a, b| std[*a].total_cmp(&std[*b]))?;
-                            let modes = if std[worst] < *below { self.modes(params) } else { 1 };
-                            if modes > 1 {
-                                let names: Vec<&str> =
-                                    params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
-                                return Some(format!(
-                                    " (the belief has {modes} separated modes over {})",
-                                    names.join(", ")
-                                ));
+                            if std[worst] < *below
+                                && let Some(note) = self.several_modes(params)
+                            {
+                                return Some(note);
                             }
                             Some(format!(
                                 " (std({}) is {}, the threshold {})",
@@ -858,15 +854,10 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                             below,
                         } => {
                             let std = self.assimilation.belief.std_of(expr);
-                            let params = expr.params();
-                            let modes = if std < *below { self.modes(&params) } else { 1 };
-                            if modes > 1 {
-                                let names: Vec<&str> =
-                                    params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
-                                return Some(format!(
-                                    " (the belief has {modes} separated modes over {})",
-                                    names.join(", ")
-                                ));
+                            if std < *below
+                                && let Some(note) = self.several_modes(&expr.params())
+                            {
+                                return Some(note);
                             }
                             Some(format!(
                                 " (std({text}) is {}, the threshold {})",
@@ -1087,6 +1078,15 @@ impl<'a, 'o> Interpreter<'a, 'o> {
 
     /// The mode census of the belief over `params` (`mixture::modes`): how many
     /// separated modes hold more than 1 % of its weight.
+    /// " (the belief has N separated modes over a, b)" when it has more than one over `params`.
+    fn several_modes(&self, params: &[usize]) -> Option<String> {
+        let modes = self.modes(params);
+        (modes > 1).then(|| {
+            let names: Vec<&str> = params.iter().map(|&p| self.tree.params[p].name.as_str()).collect();
+            format!(" (the belief has {modes} separated modes over {})", names.join(", "))
+        })
+    }
+
     fn modes(&self, params: &[usize]) -> usize {
         mixture::modes(&self.assimilation.belief, params)
     }
