@@ -41,6 +41,9 @@ pub struct Belief {
     pub uniform: Vec<bool>,
     /// The world's constraints (`where ...`), to which the prior is truncated with the bounds.
     pub constraints: Vec<Constraint>,
+    /// Each discrete parameter's prior probabilities (`categorical(..)`), empty for a continuous
+    /// one: its value is the index of one of them.
+    pub categories: Vec<Vec<f64>>,
 }
 
 /// The Cholesky factor of a covariance, with a small ridge if it is only semi-definite.
@@ -56,6 +59,18 @@ pub fn cholesky(cov: &DMatrix<f64>) -> DMatrix<f64> {
         ridge = if ridge == 0.0 { scale * 1e-12 } else { ridge * 100.0 };
     }
     DMatrix::from_diagonal(&DVector::from_iterator(n, (0..n).map(|i| cov[(i, i)].max(0.0).sqrt())))
+}
+
+/// The index that `u` (uniform in `[0, 1)`) picks from probabilities adding up to one.
+pub fn categorical_draw(probabilities: &[f64], u: f64) -> usize {
+    let mut cumulative = 0.0;
+    for (i, p) in probabilities.iter().enumerate() {
+        cumulative += p;
+        if u < cumulative {
+            return i;
+        }
+    }
+    probabilities.len().saturating_sub(1)
 }
 
 fn in_bounds(bounds: &[Option<(f64, f64)>], constraints: &[Constraint], x: &[f64]) -> bool {
@@ -82,6 +97,11 @@ impl Belief {
             resolution: resolution(tree),
             uniform: tree.params.iter().map(|p| p.uniform).collect(),
             constraints: tree.constraints.clone(),
+            categories: tree
+                .params
+                .iter()
+                .map(|p| p.categories.iter().map(|c| c.probability).collect())
+                .collect(),
         };
         let l = cholesky(&cov);
         for _ in 0..n {
@@ -122,6 +142,12 @@ impl Belief {
                     x[i] = rng.random_range(lo..hi);
                 }
             }
+            // A discrete parameter (uncorrelated) draws one of its values by their probabilities.
+            for (i, probabilities) in self.categories.iter().enumerate() {
+                if !probabilities.is_empty() && i < dim {
+                    x[i] = categorical_draw(probabilities, rng.random()) as f64;
+                }
+            }
             if in_bounds(&self.bounds, &self.constraints, &x) {
                 return x;
             }
@@ -136,6 +162,60 @@ impl Belief {
 
     pub fn len(&self) -> usize {
         self.log_weights.len()
+    }
+
+    /// The discrete parameters (`categorical(..)`), in order.
+    pub fn discrete(&self) -> Vec<usize> {
+        (0..self.dim)
+            .filter(|&i| self.categories.get(i).is_some_and(|c| !c.is_empty()))
+            .collect()
+    }
+
+    /// The posterior probability of each value of discrete parameter `param` (empty for a
+    /// continuous one).
+    pub fn probabilities(&self, param: usize) -> Vec<f64> {
+        let k = self.categories.get(param).map_or(0, Vec::len);
+        let mut out = vec![0.0; k];
+        for (i, w) in self.weights.iter().enumerate() {
+            let v = self.particle(i)[param];
+            if v >= 0.0 && (v as usize) < k {
+                out[v as usize] += w;
+            }
+        }
+        out
+    }
+
+    /// The set over its continuous parameters only (`None` when it has no discrete one), and
+    /// which parameter each of its dimensions is: what the Gaussian fits (the independent
+    /// proposal, the mode census) read, a value's index being no coordinate.
+    pub fn continuous_view(&self) -> Option<(Belief, Vec<usize>)> {
+        let discrete = self.discrete();
+        if discrete.is_empty() {
+            return None;
+        }
+        let kept: Vec<usize> = (0..self.dim).filter(|i| !discrete.contains(i)).collect();
+        let d = kept.len();
+        let mut particles = Vec::with_capacity(self.len() * d);
+        for i in 0..self.len() {
+            let p = self.particle(i);
+            particles.extend(kept.iter().map(|&k| p[k]));
+        }
+        let pick = |v: &[Option<(f64, f64)>]| kept.iter().map(|&k| v[k]).collect();
+        let view = Belief {
+            dim: d,
+            particles,
+            log_weights: self.log_weights.clone(),
+            weights: self.weights.clone(),
+            bounds: pick(&self.bounds),
+            resolution: kept.iter().map(|&k| self.resolution[k]).collect(),
+            uniform: kept
+                .iter()
+                .map(|&k| self.uniform.get(k).copied().unwrap_or(false))
+                .collect(),
+            constraints: Vec::new(),
+            categories: vec![Vec::new(); d],
+        };
+        Some((view, kept))
     }
 
     pub fn is_empty(&self) -> bool {
@@ -401,6 +481,7 @@ mod tests {
                 resolution: vec![1e-3; dim],
                 uniform: vec![false; dim],
                 constraints: Vec::new(),
+                categories: Vec::new(),
             };
             let k = 1 + rng.random_range(0..dim.min(7));
             let params: Vec<usize> = (0..k).map(|_| rng.random_range(0..dim)).collect();
@@ -441,6 +522,7 @@ mod tests {
                 resolution: vec![1e-3; 2],
                 uniform: vec![false; 2],
                 constraints: Vec::new(),
+                categories: Vec::new(),
             };
             let (a, b) = (rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
             let e = Expr::Add(

@@ -30,6 +30,11 @@ pub struct BeliefSummary {
     pub entropy: f64,
     /// The effective sample size of the weights.
     pub ess: f64,
+    /// With discrete parameters, each parameter's values' probabilities in the file's order
+    /// (empty for a continuous one); empty without discrete parameters. A discrete parameter's
+    /// `mean` and `std` are its index's.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub probabilities: Vec<Vec<f64>>,
 }
 
 /// One candidate action's score at a lower-level choice.
@@ -511,5 +516,37 @@ fn check_version(first_line: &str) -> Result<(), String> {
             "the log is of format version {version}; this seqasub reads version {LOG_VERSION}"
         )),
         _ => Ok(()),
+    }
+}
+
+/// A list of `(name, number)` pairs as a JSON object in the list's order (a map would sort its
+/// keys): a discrete parameter's values in the file's order.
+pub mod ordered_map {
+    use serde::de::{MapAccess, Visitor};
+    use serde::{Deserializer, Serializer};
+
+    /// Write the pairs as an object.
+    pub fn serialize<S: Serializer>(pairs: &[(String, f64)], serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_map(pairs.iter().map(|(k, v)| (k, v)))
+    }
+
+    /// Read an object into pairs, in its order.
+    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<(String, f64)>, D::Error> {
+        struct Pairs;
+        impl<'de> Visitor<'de> for Pairs {
+            type Value = Vec<(String, f64)>;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an object of numbers")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+                let mut out = Vec::new();
+                while let Some(pair) = map.next_entry::<String, f64>()? {
+                    // Bounded by the input: a map is as long as the text that holds it.
+                    out.push(pair);
+                }
+                Ok(out)
+            }
+        }
+        deserializer.deserialize_map(Pairs)
     }
 }

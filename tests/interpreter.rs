@@ -57,7 +57,9 @@ fn peg_in_hole_acceptance(path: &str) {
         let r = run(&tree, seed);
         assert_eq!(r.task_order, ["Root", "Detect_Z", "Detect_E"], "seed {seed}");
         let truth = r.truth.as_ref().expect("truth");
-        let params_ok = truth.iter().all(|(k, t)| (r.posterior[k].mean - t).abs() < 0.01);
+        let params_ok = truth
+            .iter()
+            .all(|(k, t)| t.number().is_some_and(|t| (r.posterior[k].mean - t).abs() < 0.01));
         let goal_ok = r.goal_error_m.expect("error") < 0.01;
         if params_ok && goal_ok {
             good += 1;
@@ -373,7 +375,10 @@ fn a_constrained_prior_is_the_truncated_prior_and_runs_stay_inside_it() {
             "seed {seed}: the estimate {mean:?} leaves the constraints"
         );
         let truth = r.truth.as_ref().expect("truth");
-        if truth.iter().all(|(k, t)| (r.posterior[k].mean - t).abs() < 0.003) {
+        if truth
+            .iter()
+            .all(|(k, t)| t.number().is_some_and(|t| (r.posterior[k].mean - t).abs() < 0.003))
+        {
             localised += 1;
         }
     }

@@ -273,6 +273,22 @@ pub(crate) enum Problem {
         draws: usize,
         needed: usize,
     },
+    UnknownValue {
+        param: String,
+        value: String,
+        values: Vec<String>,
+        suggestion: Option<String>,
+    },
+    NotDiscrete {
+        /// Where it was used: `when`, `prob(..)`.
+        what: &'static str,
+        param: String,
+    },
+    DiscreteInExpression {
+        param: String,
+        /// Where: "an expression", "a correlation", "a `std` threshold".
+        place: &'static str,
+    },
     Internal {
         message: String,
     },
@@ -342,12 +358,15 @@ pub(crate) enum Code {
     NotAFrame,
     FrameCycle,
     ConstraintRarelyHolds,
+    UnknownValue,
+    NotDiscrete,
+    DiscreteInExpression,
     Internal,
 }
 
 impl Code {
     /// Every code, in the order of the variants.
-    pub(crate) const ALL: [Code; 49] = [
+    pub(crate) const ALL: [Code; 52] = [
         Code::Syntax,
         Code::TooDeep,
         Code::TooLong,
@@ -396,6 +415,9 @@ impl Code {
         Code::NotAFrame,
         Code::FrameCycle,
         Code::ConstraintRarelyHolds,
+        Code::UnknownValue,
+        Code::NotDiscrete,
+        Code::DiscreteInExpression,
         Code::Internal,
     ];
 
@@ -450,6 +472,9 @@ impl Code {
             Code::NotAFrame => "seqasub::not_a_frame",
             Code::FrameCycle => "seqasub::frame_cycle",
             Code::ConstraintRarelyHolds => "seqasub::constraint_rarely_holds",
+            Code::UnknownValue => "seqasub::unknown_value",
+            Code::NotDiscrete => "seqasub::not_discrete",
+            Code::DiscreteInExpression => "seqasub::discrete_in_expression",
             Code::Internal => "seqasub::internal",
         }
     }
@@ -512,6 +537,11 @@ impl Code {
             Code::FrameCycle => "frames that stand in one another in a cycle",
             Code::ConstraintRarelyHolds => {
                 "a `where` constraint that fewer than 1 % of 10 000 draws from the prior meet"
+            }
+            Code::UnknownValue => "`when P == V` naming a value that the discrete parameter does not have",
+            Code::NotDiscrete => "`when` or `prob(..)` on a parameter whose prior is not `categorical(..)`",
+            Code::DiscreteInExpression => {
+                "a discrete parameter where a number is needed: an expression, a correlation, bounds, a `std` or `entropy` threshold"
             }
             Code::Internal => "a bug in seqasub; please report it",
         }
@@ -587,6 +617,9 @@ impl Problem {
             Problem::NotAFrame { .. } => Code::NotAFrame,
             Problem::FrameCycle { .. } => Code::FrameCycle,
             Problem::ConstraintRarelyHolds { .. } => Code::ConstraintRarelyHolds,
+            Problem::UnknownValue { .. } => Code::UnknownValue,
+            Problem::NotDiscrete { .. } => Code::NotDiscrete,
+            Problem::DiscreteInExpression { .. } => Code::DiscreteInExpression,
             Problem::Internal { .. } => Code::Internal,
         }
     }
@@ -978,6 +1011,30 @@ impl Problem {
                      to where it holds"
                         .into(),
                 ),
+            ),
+            Problem::UnknownValue {
+                param,
+                value,
+                values,
+                suggestion,
+            } => d(
+                format!("`{param}` has no value `{value}`"),
+                "not one of its values".into(),
+                did_you_mean(suggestion).or_else(|| Some(format!("its values are {}", values.join(", ")))),
+            ),
+            Problem::NotDiscrete { what, param } => d(
+                format!("{what} needs a discrete parameter, and `{param}` is continuous"),
+                "not `categorical(..)`".into(),
+                Some(format!(
+                    "a discrete parameter's prior names its values: `param {param} ~ categorical(a = 0.5, b = 0.5)`"
+                )),
+            ),
+            Problem::DiscreteInExpression { param, place } => d(
+                format!("the discrete parameter `{param}` cannot stand in {place}"),
+                "its values are names, not numbers".into(),
+                Some(format!(
+                    "choose solids by its value with `when {param} == VALUE {{ .. }}`, and end a task on it with `prob({param}) > 0.95`"
+                )),
             ),
             Problem::Internal { message } => d(
                 format!("internal error: {message}"),

@@ -142,6 +142,12 @@ impl TaskTree {
                 crate::compile::MAX_COORDINATE
             ));
         }
+        if p.is_categorical() && !(value >= 0.0 && value.fract() == 0.0 && (value as usize) < p.categories.len()) {
+            return Err(format!(
+                "the value given for the discrete parameter `{name}` ({value}) is not the index of one of its {} values",
+                p.categories.len()
+            ));
+        }
         let renumber = |i: ParamId| -> Option<ParamId> {
             match i.cmp(&id) {
                 std::cmp::Ordering::Less => Some(i),
@@ -162,6 +168,19 @@ impl TaskTree {
                             "fixing `{name}` leaves a termination of task `{}` with no parameter to measure",
                             task.name
                         ));
+                    }
+                }
+                for leaf in term.leaves_mut() {
+                    if let crate::tree::Termination::Mode { param, .. } = leaf {
+                        match renumber(*param) {
+                            Some(j) => *param = j,
+                            None => {
+                                return Err(format!(
+                                    "fixing `{name}` leaves a termination of task `{}` with no parameter to measure",
+                                    task.name
+                                ));
+                            }
+                        }
                     }
                 }
                 for params in term.params_mut() {
@@ -213,6 +232,24 @@ impl TaskTree {
         self.constraints.retain(|c| !c.margin.params().is_empty());
         self.probe.release_offset.map_params(&substitute);
         self.probe.contact_offset.map_params(&substitute);
+        // Fixing a discrete parameter keeps only the solids of its value.
+        let absent: Vec<usize> = (0..self.shapes.len())
+            .filter(|&s| {
+                self.conditions
+                    .iter()
+                    .any(|c| c.shape == s && c.param == id && c.value as f64 != value)
+            })
+            .collect();
+        let mut index = 0;
+        self.shapes.retain(|_| {
+            index += 1;
+            !absent.contains(&(index - 1))
+        });
+        self.conditions.retain(|c| c.param != id);
+        for c in &mut self.conditions {
+            c.shape -= absent.iter().filter(|&&a| a < c.shape).count();
+            c.param = renumber(c.param).unwrap_or(c.param);
+        }
         self.params.remove(id);
         self.covariance.remove(id);
         for row in &mut self.covariance {

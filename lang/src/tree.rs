@@ -31,6 +31,9 @@ pub struct TaskTree {
     pub frames: Vec<Frame>,
     /// The world's shapes, built from the parameters.
     pub shapes: Vec<Shape>,
+    /// The shapes that exist only where a discrete parameter has one value (`when kind == mug
+    /// { .. }`); a shape named in none exists in every world.
+    pub conditions: Vec<Condition>,
     /// The probe and its sensor.
     pub probe: Probe,
     /// How the belief is represented and updated.
@@ -53,6 +56,8 @@ struct TreeFields {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     frames: Vec<Frame>,
     shapes: Vec<Shape>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    conditions: Vec<Condition>,
     probe: Probe,
     belief: BeliefSettings,
     tasks: Vec<Task>,
@@ -81,7 +86,17 @@ impl TaskTree {
     /// `truth={"z": "70 cm"}`): a number in SI units, or with a unit of the parameter's dimension
     /// (`m`, `cm`, `mm`, `deg`, `rad`), within the workspace bound. `Err` says what is wrong,
     /// to follow "value `TEXT` for `NAME`".
+    ///
+    /// A discrete parameter's value is one of its values' names (`--truth kind=mug`); the result
+    /// is its index.
     pub fn parse_value(&self, index: usize, text: &str) -> Result<f64, String> {
+        if let Some(p) = self.params.get(index).filter(|p| p.is_categorical()) {
+            let text = text.trim();
+            return p.category_index(text).map(|i| i as f64).ok_or_else(|| {
+                let names: Vec<String> = p.categories.iter().map(|c| format!("`{}`", c.name)).collect();
+                format!("is not one of its values ({})", names.join(", "))
+            });
+        }
         let words = |d: Dimension| match d {
             Dimension::Length => "a length (m, cm, mm)",
             Dimension::Angle => "an angle (deg, rad)",
@@ -103,9 +118,68 @@ impl TaskTree {
         }
         Ok(value)
     }
-    /// Whether a shape is the same in every particle's world: its own fields and every frame it
-    /// stands in are constants.
+    /// Whether shape `index` exists in the world of `params`: it is under no `when`, or the
+    /// discrete parameter has the value its `when` names.
+    pub fn exists(&self, index: usize, params: &[f64]) -> bool {
+        self.conditions
+            .iter()
+            .filter(|c| c.shape == index)
+            .all(|c| params.get(c.param).is_some_and(|v| *v == c.value as f64))
+    }
+
+    /// The value of discrete parameter `param` in `params`, as an index into its values (`None`
+    /// for a continuous parameter or a value that is not one of them).
+    pub fn category(&self, param: ParamId, params: &[f64]) -> Option<usize> {
+        let p = self.params.get(param)?;
+        let v = *params.get(param)?;
+        (v >= 0.0 && v.fract() == 0.0 && (v as usize) < p.categories.len()).then_some(v as usize)
+    }
+
+    /// The parameters the world of `params` reads: those of the shapes that exist in it and of the
+    /// frames they stand in, and every discrete parameter a `when` reads. A parameter used only
+    /// by solids under another value is not among them: its posterior there is its prior.
+    pub fn params_in_world(&self, params: &[f64]) -> Vec<ParamId> {
+        let mut used = vec![false; self.params.len()];
+        let mut mark = |e: &Expr| {
+            for i in e.params() {
+                if let Some(u) = used.get_mut(i) {
+                    *u = true;
+                }
+            }
+        };
+        for (index, shape) in self.shapes.iter().enumerate() {
+            if !self.exists(index, params) {
+                continue;
+            }
+            shape.exprs().into_iter().for_each(&mut mark);
+            let mut frame = shape.frame();
+            let mut steps = 0;
+            while let Some(f) = frame.and_then(|i| self.frames.get(i)) {
+                f.center.iter().for_each(&mut mark);
+                f.rotation.exprs().into_iter().for_each(&mut mark);
+                frame = f.parent;
+                steps += 1;
+                if steps > self.frames.len() {
+                    break;
+                }
+            }
+        }
+        for c in &self.conditions {
+            if let Some(u) = used.get_mut(c.param) {
+                *u = true;
+            }
+        }
+        (0..self.params.len()).filter(|&i| used[i]).collect()
+    }
+
+    /// Whether a shape is the same in every particle's world: it exists in every world, and its
+    /// own fields and every frame it stands in are constants.
     pub fn is_fixed(&self, shape: &Shape) -> bool {
+        if let Some(index) = self.shapes.iter().position(|s| std::ptr::eq(s, shape))
+            && self.conditions.iter().any(|c| c.shape == index)
+        {
+            return false;
+        }
         let mut frame = shape.frame();
         let mut steps = 0;
         while let Some(f) = frame.and_then(|i| self.frames.get(i)) {
@@ -144,6 +218,15 @@ impl TaskTree {
             values.join(", "),
             c.text
         ))
+    }
+
+    /// Parameter `index`'s value in `params` as a person reads it: a discrete parameter's value
+    /// by name, a number to four places otherwise.
+    pub fn show_value(&self, index: usize, params: &[f64]) -> String {
+        match self.category(index, params) {
+            Some(k) if self.params[index].is_categorical() => self.params[index].categories[k].name.clone(),
+            _ => params.get(index).map_or_else(String::new, |v| format!("{v:.4}")),
+        }
     }
 
     /// The parameter and task names, for writing and checking the indices beside them.
@@ -185,6 +268,45 @@ pub struct Param {
     /// is correlated with nothing.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub uniform: bool,
+    /// A discrete parameter's values (`categorical(mug = 0.5, can = 0.5)`), empty for a
+    /// continuous one. Its value in a parameter vector is the index of one of them; `mean` and
+    /// `std` are the index's under the prior, `bounds` `(0, K - 1)`, and it is correlated with
+    /// nothing.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub categories: Vec<Category>,
+}
+
+impl Param {
+    /// Whether it is a discrete parameter (`categorical(..)`).
+    pub fn is_categorical(&self) -> bool {
+        !self.categories.is_empty()
+    }
+
+    /// The index of the value named `name`.
+    pub fn category_index(&self, name: &str) -> Option<usize> {
+        self.categories.iter().position(|c| c.name == name)
+    }
+}
+
+/// A value of a discrete parameter (`categorical(mug = 0.5, ..)`) and its prior probability.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Category {
+    /// The value's name.
+    pub name: String,
+    /// Its prior probability, in (0, 1]; a parameter's add up to one.
+    pub probability: f64,
+}
+
+/// A shape that exists only where a discrete parameter has one value: `when kind == mug { .. }`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Condition {
+    /// The index of the shape in `TaskTree::shapes`.
+    pub shape: usize,
+    /// The discrete parameter.
+    #[serde(with = "crate::names::param")]
+    pub param: ParamId,
+    /// The index of the value in the parameter's `categories`.
+    pub value: usize,
 }
 
 /// How many flat segments make a cylinder container's side wall (`cylinder cup { .. wall 3 mm }`):
@@ -541,6 +663,11 @@ impl Orientation {
         [&self.roll, &self.pitch, &self.yaw]
     }
 
+    /// The three angles' expressions.
+    pub fn exprs_ref(&self) -> [&Expr; 3] {
+        self.exprs()
+    }
+
     /// The three angles' expressions, to rewrite (`edit.rs`).
     pub(crate) fn exprs_mut(&mut self) -> [&mut Expr; 3] {
         [&mut self.roll, &mut self.pitch, &mut self.yaw]
@@ -692,8 +819,12 @@ pub enum Shape {
 impl Shape {
     /// Whether every field of the shape is a constant: it is the same in every particle's world.
     pub fn is_fixed(&self) -> bool {
-        let fixed = |e: &Expr| e.as_const().is_some();
-        let vec = |v: &VecExpr| v.iter().all(fixed);
+        self.exprs().into_iter().all(|e| e.as_const().is_some())
+    }
+
+    /// Every expression of the shape's own fields (not of the frame it stands in).
+    pub fn exprs(&self) -> Vec<&Expr> {
+        let mut out: Vec<&Expr> = Vec::new();
         match self {
             Shape::Box {
                 center,
@@ -701,7 +832,10 @@ impl Shape {
                 rotation,
                 wall,
                 ..
-            } => vec(center) && vec(size) && rotation.exprs().into_iter().all(fixed) && wall.iter().all(fixed),
+            } => {
+                out.extend(center.iter().chain(size.iter()).chain(rotation.exprs()));
+                out.extend(wall);
+            }
             Shape::Cylinder {
                 center,
                 radius,
@@ -710,11 +844,8 @@ impl Shape {
                 wall,
                 ..
             } => {
-                vec(center)
-                    && fixed(radius)
-                    && fixed(height)
-                    && rotation.exprs().into_iter().all(fixed)
-                    && wall.iter().all(fixed)
+                out.extend(center.iter().chain([radius, height]).chain(rotation.exprs()));
+                out.extend(wall);
             }
             Shape::Capsule {
                 center,
@@ -722,22 +853,23 @@ impl Shape {
                 length,
                 rotation,
                 ..
-            } => vec(center) && fixed(radius) && fixed(length) && rotation.exprs().into_iter().all(fixed),
-            Shape::Sphere { center, radius, .. } => vec(center) && fixed(radius),
+            } => out.extend(center.iter().chain([radius, length]).chain(rotation.exprs())),
+            Shape::Sphere { center, radius, .. } => out.extend(center.iter().chain([radius])),
             Shape::Convex {
                 center,
                 points,
                 rotation,
                 ..
-            } => vec(center) && points.iter().all(vec) && rotation.exprs().into_iter().all(fixed),
+            } => out.extend(center.iter().chain(points.iter().flatten()).chain(rotation.exprs())),
             Shape::Mesh {
                 scale,
                 center,
                 rotation,
                 ..
-            } => fixed(scale) && vec(center) && rotation.exprs().into_iter().all(fixed),
-            Shape::Floor { height, .. } => fixed(height),
+            } => out.extend([scale].into_iter().chain(center.iter()).chain(rotation.exprs())),
+            Shape::Floor { height, .. } => out.push(height),
         }
+        out
     }
 }
 
@@ -1083,6 +1215,16 @@ pub enum Termination {
         above: f64,
     },
     /// At most this many actions.
+    /// The most probable value of a discrete parameter has a probability above `above`:
+    /// `prob(kind) > 0.95`.
+    Mode {
+        /// The discrete parameter.
+        #[serde(with = "crate::names::param")]
+        param: ParamId,
+        /// The probability to exceed, in (0, 1).
+        above: f64,
+    },
+    /// At most this many actions.
     Budget(u32),
     /// The best remaining action gains less than this (nats).
     Gain(f64),
@@ -1100,6 +1242,7 @@ impl Termination {
             Termination::Std { .. }
                 | Termination::StdOf { .. }
                 | Termination::Entropy { .. }
+                | Termination::Mode { .. }
                 | Termination::Mass { .. }
                 | Termination::All(_)
                 | Termination::Any(_)
@@ -1114,6 +1257,16 @@ impl Termination {
         }
     }
 
+    /// This term and the terms inside it that are not groups, to rewrite.
+    pub fn leaves_mut(&mut self) -> Vec<&mut Termination> {
+        match self {
+            Termination::All(terms) | Termination::Any(terms) => {
+                terms.iter_mut().flat_map(Termination::leaves_mut).collect()
+            }
+            other => vec![other],
+        }
+    }
+
     /// The parameter lists of this term and the terms inside it.
     pub fn params_mut(&mut self) -> Vec<&mut Vec<ParamId>> {
         match self {
@@ -1122,7 +1275,9 @@ impl Termination {
             | Termination::Mass { params, .. } => {
                 vec![params]
             }
-            Termination::StdOf { .. } | Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
+            Termination::StdOf { .. } | Termination::Mode { .. } | Termination::Budget(_) | Termination::Gain(_) => {
+                Vec::new()
+            }
             Termination::All(terms) | Termination::Any(terms) => {
                 terms.iter_mut().flat_map(Termination::params_mut).collect()
             }
@@ -1175,6 +1330,7 @@ impl Termination {
             | Termination::Entropy { params, .. }
             | Termination::Mass { params, .. } => params.clone(),
             Termination::StdOf { expr, .. } => expr.params(),
+            Termination::Mode { param, .. } => vec![*param],
             Termination::Budget(_) | Termination::Gain(_) => Vec::new(),
             Termination::All(terms) | Termination::Any(terms) => {
                 let mut out: Vec<ParamId> = Vec::new();

@@ -48,6 +48,59 @@ fn param_list(list: &[ParamId], params: usize, what: &str) -> Result<(), Invalid
 }
 
 impl TaskTree {
+    /// The discrete parameters' values, the `when` conditions, and that no expression of the
+    /// world reads a discrete parameter.
+    fn validate_discrete(&self) -> Result<(), Invalid> {
+        for p in self.params.iter().filter(|p| p.is_categorical()) {
+            let what = format!("discrete parameter `{}`", p.name);
+            let k = p.categories.len();
+            check(k >= 2, || format!("{what} has fewer than two values"))?;
+            check(
+                p.categories
+                    .iter()
+                    .all(|c| c.probability.is_finite() && c.probability > 0.0 && c.probability <= 1.0),
+                || format!("{what} has a probability outside (0, 1]"),
+            )?;
+            let sum: f64 = p.categories.iter().map(|c| c.probability).sum();
+            check((sum - 1.0).abs() <= 1e-6, || {
+                format!("{what}'s probabilities add up to {sum}, not 1")
+            })?;
+            check(!p.uniform && p.bounds == Some((0.0, (k - 1) as f64)), || {
+                format!("{what} is not bounded to the indices of its values")
+            })?;
+            for (i, c) in p.categories.iter().enumerate() {
+                check(p.categories[..i].iter().all(|d| d.name != c.name), || {
+                    format!("{what} has the value `{}` twice", c.name)
+                })?;
+            }
+        }
+        for c in &self.conditions {
+            check(c.shape < self.shapes.len(), || {
+                format!("a `when` names shape {} of {}", c.shape, self.shapes.len())
+            })?;
+            let values = self.params.get(c.param).map_or(0, |p| p.categories.len());
+            check(c.value < values, || {
+                "a `when` names a parameter that is not discrete, or a value it does not have".into()
+            })?;
+        }
+        let discrete: Vec<ParamId> = (0..self.params.len())
+            .filter(|&i| self.params[i].is_categorical())
+            .collect();
+        if discrete.is_empty() {
+            return Ok(());
+        }
+        let reads = |e: &Expr| e.params().iter().any(|p| discrete.contains(p));
+        let frames = self
+            .frames
+            .iter()
+            .flat_map(|f| f.center.iter().chain(f.rotation.exprs_ref()));
+        let shapes = self.shapes.iter().flat_map(Shape::exprs);
+        let constraints = self.constraints.iter().map(|c| &c.margin);
+        check(!frames.chain(shapes).chain(constraints).any(reads), || {
+            "an expression of the world reads a discrete parameter".into()
+        })
+    }
+
     /// Check that this tree is one the compiler could have produced: every index in range, the
     /// hierarchy a tree below `root`, the covariance a positive-definite square of the
     /// parameters' count, every number finite, every limit of the language kept.
@@ -89,11 +142,17 @@ impl TaskTree {
         check(n == 0 || positive_definite(&self.covariance), || {
             "the covariance is not positive definite".into()
         })?;
-        for (i, p) in self.params.iter().enumerate().filter(|(_, p)| p.uniform) {
+        for (i, p) in self
+            .params
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.uniform || p.is_categorical())
+        {
             check((0..n).all(|j| j == i || self.covariance[i][j] == 0.0), || {
-                format!("parameter `{}` is uniform and correlated", p.name)
+                format!("parameter `{}` is uniform or discrete and correlated", p.name)
             })?;
         }
+        self.validate_discrete()?;
         self.validate_world(n)?;
         self.validate_tasks(n)
     }
@@ -331,6 +390,14 @@ impl TaskTree {
                             tolerance.is_finite() && *tolerance > 0.0 && *above > 0.0 && *above < 1.0,
                             || format!("{what} has an invalid mass threshold"),
                         )?;
+                    }
+                    Termination::Mode { param, above } => {
+                        check(self.params.get(*param).is_some_and(|p| p.is_categorical()), || {
+                            format!("{what} has a `prob(..)` of a parameter that is not discrete")
+                        })?;
+                        check(*above > 0.0 && *above < 1.0, || {
+                            format!("{what} has a probability threshold outside (0, 1)")
+                        })?;
                     }
                     Termination::Budget(b) => {
                         check(*b as u64 <= MAX_BUDGET, || format!("{what}'s budget is over the limit"))?

@@ -10,6 +10,8 @@ use std::collections::BTreeMap;
 pub struct Narrator {
     names: Vec<String>,
     angles: Vec<bool>,
+    /// Each discrete parameter's value names (empty for a continuous one).
+    values: Vec<Vec<String>>,
     quiet: bool,
 }
 
@@ -27,15 +29,26 @@ impl Narrator {
                 .iter()
                 .map(|p| p.dimension == seqasub::tree::Dimension::Angle)
                 .collect(),
+            values: tree
+                .params
+                .iter()
+                .map(|p| p.categories.iter().map(|c| c.name.clone()).collect())
+                .collect(),
             quiet,
         }
     }
 
-    /// Every parameter's spread in its unit.
-    fn stds(&self, std: &[f64]) -> String {
-        (self.names.iter().zip(&self.angles).zip(std))
-            .map(|((n, angle), s)| {
-                if *angle {
+    /// Every parameter's spread in its unit; a discrete parameter's values' probabilities
+    /// (`kind: mug 0.40, can 0.35`) when the summary has them.
+    fn stds(&self, std: &[f64], probabilities: &[Vec<f64>]) -> String {
+        (self.names.iter().zip(&self.angles).zip(std).enumerate())
+            .map(|(i, ((n, angle), s))| {
+                let values = self.values.get(i).filter(|v| !v.is_empty());
+                if let Some(values) = values {
+                    let p = probabilities.get(i).map_or(&[][..], Vec::as_slice);
+                    let shown: Vec<String> = values.iter().zip(p).map(|(v, q)| format!("{v} {q:.2}")).collect();
+                    format!("{n}: {}", shown.join(" "))
+                } else if *angle {
                     format!("{n} {:.2} deg", s.to_degrees())
                 } else {
                     format!("{n} {:.1} mm", s * 1000.0)
@@ -55,10 +68,20 @@ impl Narrator {
     ) {
         println!("seqasub run {file} (seed {seed}, {particles} particles)");
         if let Some(truth) = truth {
-            let t: Vec<String> = truth.iter().map(|(k, v)| format!("{k}={v:.4}")).collect();
+            let shown = |k: &str, v: f64| {
+                let values = self.names.iter().position(|n| n == k).and_then(|i| self.values.get(i));
+                match values
+                    .filter(|v| !v.is_empty())
+                    .and_then(|values| values.get(v as usize))
+                {
+                    Some(name) if v >= 0.0 && v.fract() == 0.0 => format!("{k}={name}"),
+                    _ => format!("{k}={v:.4}"),
+                }
+            };
+            let t: Vec<String> = truth.iter().map(|(k, v)| shown(k, *v)).collect();
             println!("  truth: {}", t.join(", "));
         }
-        println!("  prior std: {}", self.stds(&prior.std));
+        println!("  prior std: {}", self.stds(&prior.std, &prior.probabilities));
     }
 
     fn task_entered(&self, task: &str, depth: usize, candidates: Option<usize>) {
@@ -122,7 +145,7 @@ impl Narrator {
         if tail < seqasub::SURPRISING_TAIL {
             println!("         surprising: tail probability {tail:.1e} under the belief before it");
         }
-        println!("         std: {}", self.stds(&belief.std));
+        println!("         std: {}", self.stds(&belief.std, &belief.probabilities));
     }
 
     fn assimilated(
@@ -166,7 +189,7 @@ impl Narrator {
             share * 100.0
         );
         if std_before != std_after {
-            println!("         std: {}", self.stds(std_after));
+            println!("         std: {}", self.stds(std_after, &[]));
         }
     }
 

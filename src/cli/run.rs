@@ -120,8 +120,10 @@ pub fn parse_truth(tree: &TaskTree, text: Option<&str>, seed: u64) -> Result<(Ve
                 }
             }
             None => notes.push(format!(
-                "note: `{}` not given in --truth; drawn from the prior: {}={:.4}",
-                p.name, p.name, truth[i]
+                "note: `{}` not given in --truth; drawn from the prior: {}={}",
+                p.name,
+                p.name,
+                tree.show_value(i, &truth)
             )),
         }
     }
@@ -692,8 +694,18 @@ fn print_summary(report: &RunReport) {
             .truth
             .as_ref()
             .and_then(|t| t.get(name))
-            .map_or(String::new(), |t| format!(" (truth {t:.4})"));
-        println!("  {name} = {:.4} +- {:.4}{truth}", estimate.mean, estimate.std);
+            .map_or(String::new(), |t| format!(" (truth {t})"));
+        match &estimate.values {
+            Some(values) => {
+                let shown: Vec<String> = values.iter().map(|(v, p)| format!("{v} {p:.3}")).collect();
+                println!(
+                    "  {name} = {} ({}){truth}",
+                    estimate.mode().unwrap_or("?"),
+                    shown.join(", ")
+                );
+            }
+            None => println!("  {name} = {:.4} +- {:.4}{truth}", estimate.mean, estimate.std),
+        }
     }
     for warning in &report.warnings {
         println!("  warning: {warning}");

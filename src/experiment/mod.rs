@@ -221,6 +221,15 @@ impl Collector<'_> {
             probe,
         });
         for (i, p) in self.tree.params.iter().enumerate() {
+            // A discrete parameter's row is its most probable value's index and the probability
+            // that it is not that value (as a report's `Estimate` has them).
+            let (mean, std) = match summary.probabilities.get(i).filter(|q| !q.is_empty()) {
+                Some(q) => {
+                    let e = crate::interp::Estimate::discrete(q.iter().map(|&q| (String::new(), q)).collect());
+                    (e.mean, e.std)
+                }
+                None => (summary.mean[i], summary.std[i]),
+            };
             self.params.push(ParamRow {
                 policy: self.policy,
                 run: self.run,
@@ -228,8 +237,8 @@ impl Collector<'_> {
                 step,
                 param: p.name.clone(),
                 truth: self.truth[i],
-                mean: summary.mean[i],
-                std: summary.std[i],
+                mean,
+                std,
             });
         }
     }

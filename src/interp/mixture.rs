@@ -403,6 +403,36 @@ impl Mixture {
     }
 }
 
+/// The mode census of a set that may hold discrete parameters: `modes` over the continuous
+/// parameters of `of` (every continuous one when `of` names none), plus, for each discrete
+/// parameter of `of`, one more mode for every value past the first that holds more than
+/// `MODE_MASS` of the weight (a belief split between two kinds of object has two modes).
+pub fn census(belief: &Belief, of: &[usize]) -> usize {
+    let Some((view, kept)) = belief.continuous_view() else {
+        return modes(belief, of);
+    };
+    let of: Vec<usize> = if of.is_empty() {
+        (0..belief.dim).collect()
+    } else {
+        of.to_vec()
+    };
+    let continuous: Vec<usize> = of.iter().filter_map(|p| kept.iter().position(|k| k == p)).collect();
+    let split: usize = of
+        .iter()
+        .filter(|p| !kept.contains(p))
+        .map(|&p| {
+            let held = belief.probabilities(p).iter().filter(|&&q| q > MODE_MASS).count();
+            held.saturating_sub(1)
+        })
+        .sum();
+    let continuous_modes = if continuous.is_empty() || view.dim == 0 {
+        1
+    } else {
+        modes(&view, &continuous)
+    };
+    continuous_modes + split
+}
+
 /// The mode census of a weighted set over the parameters `of` (every one when empty): the
 /// clusters of its mixture (`Mixture::fit`), each with its own weight, mean and covariance, are
 /// merged pair by pair, the closest pair first, while the closest pair's centres are within
@@ -503,6 +533,7 @@ mod tests {
             resolution: vec![1e-4; d],
             uniform: vec![false; d],
             constraints: Vec::new(),
+            categories: Vec::new(),
         };
         b.normalise();
         b

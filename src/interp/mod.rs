@@ -220,13 +220,121 @@ pub struct TaskReport {
     pub actions: usize,
 }
 
-/// A parameter's posterior: the belief's weighted mean and standard deviation.
+/// A parameter's posterior: the belief's weighted mean and standard deviation, as JSON
+/// `{"mean": .., "std": ..}`; for a discrete parameter its values' probabilities, as JSON
+/// `{"mode": "mug", "probabilities": {"mug": 0.98, "can": 0.02}}` (in the file's order).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "EstimateForm", into = "EstimateForm")]
 pub struct Estimate {
-    /// The weighted mean (SI units).
+    /// The weighted mean (SI units); for a discrete parameter the index of its most probable
+    /// value.
     pub mean: f64,
-    /// The weighted standard deviation (SI units).
+    /// The weighted standard deviation (SI units); for a discrete parameter the probability
+    /// that it is not its most probable value.
     pub std: f64,
+    /// A discrete parameter's values and their probabilities, in the file's order.
+    pub values: Option<Vec<(String, f64)>>,
+}
+
+impl Estimate {
+    /// A discrete parameter's estimate from its values' probabilities.
+    pub fn discrete(values: Vec<(String, f64)>) -> Estimate {
+        let (mode, p) = values
+            .iter()
+            .enumerate()
+            .fold((0, f64::NEG_INFINITY), |a, (i, v)| if v.1 > a.1 { (i, v.1) } else { a });
+        Estimate {
+            mean: mode as f64,
+            std: (1.0 - p).max(0.0),
+            values: Some(values),
+        }
+    }
+
+    /// A discrete parameter's most probable value.
+    pub fn mode(&self) -> Option<&str> {
+        self.values.as_ref()?.get(self.mean as usize).map(|v| v.0.as_str())
+    }
+}
+
+/// `Estimate` as JSON.
+#[derive(Serialize, Deserialize)]
+#[serde(untagged)]
+enum EstimateForm {
+    Discrete {
+        mode: String,
+        #[serde(with = "crate::log::ordered_map")]
+        probabilities: Vec<(String, f64)>,
+    },
+    Continuous {
+        mean: f64,
+        std: f64,
+    },
+}
+
+impl From<EstimateForm> for Estimate {
+    fn from(form: EstimateForm) -> Estimate {
+        match form {
+            EstimateForm::Continuous { mean, std } => Estimate {
+                mean,
+                std,
+                values: None,
+            },
+            EstimateForm::Discrete { mode, probabilities } => {
+                let index = probabilities.iter().position(|v| v.0 == mode).unwrap_or(0);
+                let p = probabilities.get(index).map_or(0.0, |v| v.1);
+                Estimate {
+                    mean: index as f64,
+                    std: (1.0 - p).max(0.0),
+                    values: Some(probabilities),
+                }
+            }
+        }
+    }
+}
+
+impl From<Estimate> for EstimateForm {
+    fn from(e: Estimate) -> EstimateForm {
+        match e.values {
+            None => EstimateForm::Continuous {
+                mean: e.mean,
+                std: e.std,
+            },
+            Some(probabilities) => EstimateForm::Discrete {
+                mode: probabilities
+                    .get(e.mean as usize)
+                    .map_or_else(String::new, |v| v.0.clone()),
+                probabilities,
+            },
+        }
+    }
+}
+
+/// A parameter's true value in a report: a number (SI units), or a discrete parameter's value
+/// by name.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum TrueValue {
+    Number(f64),
+    Named(String),
+}
+
+impl TrueValue {
+    /// The number, or `None` for a named value.
+    pub fn number(&self) -> Option<f64> {
+        match self {
+            TrueValue::Number(v) => Some(*v),
+            TrueValue::Named(_) => None,
+        }
+    }
+}
+
+impl std::fmt::Display for TrueValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TrueValue::Number(v) => write!(f, "{v:.4}"),
+            TrueValue::Named(name) => write!(f, "{name}"),
+        }
+    }
 }
 
 /// The outcome of a run; its JSON form is `seqasub run --format json`.
@@ -275,8 +383,8 @@ pub struct RunReport {
     /// unmet threshold.
     #[serde(default)]
     pub warnings: Vec<String>,
-    /// The true parameters, when known.
-    pub truth: Option<BTreeMap<String, f64>>,
+    /// The true parameters, when known (a discrete parameter's by its value's name).
+    pub truth: Option<BTreeMap<String, TrueValue>>,
     /// Every parameter's posterior at the end.
     pub posterior: BTreeMap<String, Estimate>,
     /// Every task that ran, in the order they ended.
@@ -610,8 +718,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         let prior_cov = DMatrix::from_fn(d, d, |i, j| tree.covariance[i][j]);
         let mut prior_precision = prior_cov.try_inverse().unwrap_or_else(|| DMatrix::zeros(d, d));
         // A uniform prior is flat over its bounds (which the Metropolis moves keep): no quadratic
-        // term. It is correlated with nothing, so its row and column stand alone.
-        for i in (0..d).filter(|&i| tree.params[i].uniform) {
+        // term; a discrete parameter's prior is its value's probability (`Posterior::log_prior`).
+        // Neither is correlated with anything, so its row and column stand alone.
+        for i in (0..d).filter(|&i| tree.params[i].uniform || tree.params[i].is_categorical()) {
             for j in 0..d {
                 prior_precision[(i, j)] = 0.0;
                 prior_precision[(j, i)] = 0.0;
@@ -686,6 +795,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             std: self.assimilation.belief.std(),
             entropy: self.assimilation.belief.entropy(&all),
             ess: self.assimilation.belief.ess(),
+            probabilities: if self.assimilation.belief.discrete().is_empty() {
+                Vec::new()
+            } else {
+                all.iter().map(|&p| self.assimilation.belief.probabilities(p)).collect()
+            },
         }
     }
 
@@ -777,19 +891,45 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         }
         let std = self.assimilation.belief.std();
         let posterior = self
-            .names()
-            .into_iter()
+            .tree
+            .params
+            .iter()
             .enumerate()
-            .map(|(i, name)| {
-                (
-                    name,
+            .map(|(i, p)| {
+                let estimate = if p.is_categorical() {
+                    let probabilities = self.assimilation.belief.probabilities(i);
+                    Estimate::discrete(
+                        p.categories
+                            .iter()
+                            .zip(probabilities)
+                            .map(|(c, q)| (c.name.clone(), q))
+                            .collect(),
+                    )
+                } else {
                     Estimate {
                         mean: estimate[i],
                         std: std[i],
-                    },
-                )
+                        values: None,
+                    }
+                };
+                (p.name.clone(), estimate)
             })
             .collect();
+        let truth = self.options.truth.as_ref().map(|t| {
+            self.tree
+                .params
+                .iter()
+                .zip(t)
+                .enumerate()
+                .map(|(i, (p, &v))| {
+                    let value = match self.tree.category(i, t) {
+                        Some(k) if p.is_categorical() => TrueValue::Named(p.categories[k].name.clone()),
+                        _ => TrueValue::Number(v),
+                    };
+                    (p.name.clone(), value)
+                })
+                .collect()
+        });
         Ok(RunReport {
             seed: self.options.seed,
             particles: self.options.particles,
@@ -1048,6 +1188,53 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         Ok(Ok(candidates))
     }
 
+    /// With `when` blocks, the weights of the particles whose world reads every one of `params`
+    /// (`TaskTree::params_in_world`), the others' zero: a parameter used only under one value of
+    /// a discrete parameter is localised among the worlds that have it. Empty when those worlds
+    /// hold at most `mixture::MODE_MASS` of the weight (the parameter is absent, and a threshold
+    /// on it holds); `None` without `when` blocks (every world reads every parameter).
+    fn weights_reading(&self, params: &[usize]) -> Option<Vec<f64>> {
+        if self.tree.conditions.is_empty() {
+            return None;
+        }
+        let belief = &self.assimilation.belief;
+        let discrete = belief.discrete();
+        let mut reads: std::collections::HashMap<Vec<u64>, bool> = std::collections::HashMap::new();
+        let weights: Vec<f64> = (0..belief.len())
+            .map(|i| {
+                let x = belief.particle(i);
+                let key: Vec<u64> = discrete.iter().map(|&k| x[k].to_bits()).collect();
+                let read = *reads.entry(key).or_insert_with(|| {
+                    let used = self.tree.params_in_world(x);
+                    params.iter().all(|p| used.contains(p))
+                });
+                if read { belief.weights[i] } else { 0.0 }
+            })
+            .collect();
+        let total: f64 = weights.iter().sum();
+        if total <= mixture::MODE_MASS {
+            return Some(Vec::new());
+        }
+        Some(weights.into_iter().map(|w| w / total).collect())
+    }
+
+    /// The spread of `f` over the particles under `weights` (adding up to one); `None` for no
+    /// weights (an absent parameter, whose threshold holds).
+    fn weighted_std(&self, weights: &[f64], f: impl Fn(&[f64]) -> f64) -> Option<f64> {
+        if weights.is_empty() {
+            return None;
+        }
+        let belief = &self.assimilation.belief;
+        let values: Vec<f64> = (0..belief.len()).map(|i| f(belief.particle(i))).collect();
+        let mean: f64 = weights.iter().zip(&values).map(|(w, v)| w * v).sum();
+        let variance: f64 = weights
+            .iter()
+            .zip(&values)
+            .map(|(w, v)| w * (v - mean) * (v - mean))
+            .sum();
+        Some(variance.max(0.0).sqrt())
+    }
+
     /// A threshold in the unit of the parameters it is about (mm for lengths, degrees for angles).
     fn quantity(&self, params: &[usize], value: f64) -> String {
         let dimension = params
@@ -1088,7 +1275,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     fn modes(&self, params: &[usize]) -> usize {
-        mixture::modes(&self.assimilation.belief, params)
+        mixture::census(&self.assimilation.belief, params)
     }
 
     /// The first localisation term that holds, described.
@@ -1111,7 +1298,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         match term {
             Termination::Std { params, below } => {
                 let std = self.assimilation.belief.std();
-                (params.iter().all(|&p| std[p] < *below) && single(params))
+                let spread = |p: usize| match self.weights_reading(&[p]) {
+                    None => Some(std[p]),
+                    Some(w) => self.weighted_std(&w, |x| x[p]),
+                };
+                (params.iter().all(|&p| spread(p).is_none_or(|s| s < *below)) && single(params))
                     .then(|| format!("std({}) < {}", names(params), self.quantity(params, *below)))
             }
             Termination::StdOf {
@@ -1120,8 +1311,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 dimension,
                 below,
             } => {
-                let std = self.assimilation.belief.std_of(expr);
-                (std < *below && single(&expr.params()))
+                let std = match self.weights_reading(&expr.params()) {
+                    None => Some(self.assimilation.belief.std_of(expr)),
+                    Some(w) => self.weighted_std(&w, |x| expr.eval(x)),
+                };
+                (std.is_none_or(|s| s < *below) && single(&expr.params()))
                     .then(|| format!("std({text}) < {}", quantity(*dimension, *below)))
             }
             Termination::Entropy { params, below } => (self.assimilation.belief.entropy(params) < *below
@@ -1132,15 +1326,29 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 tolerance,
                 above,
             } => {
-                let mean = self.assimilation.belief.mean();
-                let mass: f64 = (0..self.assimilation.belief.len())
-                    .filter(|&i| {
-                        params
-                            .iter()
-                            .all(|&p| (self.assimilation.belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
-                    })
-                    .map(|i| self.assimilation.belief.weights[i])
-                    .sum();
+                let belief = &self.assimilation.belief;
+                let within = |i: usize, mean: &[f64]| {
+                    params
+                        .iter()
+                        .all(|&p| (belief.particle(i)[p] - mean[p]).abs() <= *tolerance)
+                };
+                let mass: f64 = match self.weights_reading(params) {
+                    None => {
+                        let mean = belief.mean();
+                        (0..belief.len())
+                            .filter(|&i| within(i, &mean))
+                            .map(|i| belief.weights[i])
+                            .sum()
+                    }
+                    // Absent from every world that carries weight: nothing to localise.
+                    Some(w) if w.is_empty() => 1.0,
+                    Some(w) => {
+                        let mean: Vec<f64> = (0..belief.dim)
+                            .map(|p| (0..belief.len()).map(|i| w[i] * belief.particle(i)[p]).sum())
+                            .collect();
+                        (0..belief.len()).filter(|&i| within(i, &mean)).map(|i| w[i]).sum()
+                    }
+                };
                 (mass > *above && single(params)).then(|| {
                     format!(
                         "p({} +- {}) > {}",
@@ -1155,6 +1363,17 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 reasons.map(|r| r.join(" and "))
             }
             Termination::Any(terms) => terms.iter().find_map(|t| self.holds(t)),
+            Termination::Mode { param, above } => {
+                let probabilities = self.assimilation.belief.probabilities(*param);
+                let (best, p) = probabilities
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+                let p_name = &self.tree.params[*param];
+                let value = p_name.categories.get(best).map_or("?", |c| c.name.as_str());
+                (p > *above).then(|| format!("prob({}) > {above} ({value}: {p:.3})", p_name.name))
+            }
             Termination::Budget(_) | Termination::Gain(_) => None,
         }
     }
@@ -1545,7 +1764,7 @@ fn score_in(
     use rayon::prelude::*;
     let radius = tree.probe.radius;
     let (values, resolution) = gain_inputs(belief, params);
-    let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
+    let prepared = Prepared::new(&belief.weights, &values, resolution.len(), &resolution);
     let unexecuted: Vec<usize> = (0..candidates.len()).filter(|&a| !executed[a]).collect();
     let planner = TransferPlanner::over(tree, worlds, &belief.weights);
     let planned = plan_candidates(&planner, candidates, &unexecuted, at);
@@ -1694,10 +1913,50 @@ fn unsafe_count(planned: &[Option<Planned>]) -> usize {
 
 /// What the gain of any candidate over `params` needs from the belief: the parameters centred on
 /// their weighted mean, and their entropy resolutions.
+///
+/// A discrete parameter of `K` values enters as the indicators of its first `K - 1` values (the
+/// last is one minus their sum): their Gaussian entropy is `1/2 ln prod_v p_v` plus a constant,
+/// the same for every pair of values told apart, where the index itself would count telling the
+/// first from the last as more than telling neighbours apart. Their resolution is
+/// `RESOLUTION_FRACTION` of each indicator's prior spread.
 fn gain_inputs(belief: &Belief, params: &[usize]) -> (Vec<f64>, Vec<f64>) {
-    let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
-    let resolution = params.iter().map(|&p| belief.resolution[p]).collect();
-    (values, resolution)
+    if params
+        .iter()
+        .all(|&p| belief.categories.get(p).is_none_or(Vec::is_empty))
+    {
+        let values = centred_values(&belief.weights, &belief.particles, belief.dim, params);
+        let resolution = params.iter().map(|&p| belief.resolution[p]).collect();
+        return (values, resolution);
+    }
+    // Columns: (parameter, None) for a continuous one, (parameter, Some(v)) for value v's indicator.
+    let mut columns: Vec<(usize, Option<usize>)> = Vec::new();
+    let mut resolution = Vec::new();
+    for &p in params {
+        match belief.categories.get(p).filter(|c| !c.is_empty()) {
+            None => {
+                columns.push((p, None));
+                resolution.push(belief.resolution[p]);
+            }
+            Some(probabilities) => {
+                for (v, q) in probabilities.iter().enumerate().take(probabilities.len() - 1) {
+                    columns.push((p, Some(v)));
+                    resolution.push((q * (1.0 - q)).sqrt() * crate::belief::RESOLUTION_FRACTION);
+                }
+            }
+        }
+    }
+    let k = columns.len();
+    let n = belief.len();
+    let mut raw = Vec::with_capacity(n * k);
+    for i in 0..n {
+        let x = belief.particle(i);
+        raw.extend(columns.iter().map(|&(p, v)| match v {
+            None => x[p],
+            Some(v) => f64::from(x[p] == v as f64),
+        }));
+    }
+    let all: Vec<usize> = (0..k).collect();
+    (centred_values(&belief.weights, &raw, k, &all), resolution)
 }
 
 /// Candidates per block of a selection step (`score_candidates`).
@@ -1719,7 +1978,7 @@ pub fn gains(
 ) -> Vec<Option<f64>> {
     use rayon::prelude::*;
     let (values, resolution) = gain_inputs(belief, params);
-    let prepared = Prepared::new(&belief.weights, &values, params.len(), &resolution);
+    let prepared = Prepared::new(&belief.weights, &values, resolution.len(), &resolution);
     (0..candidates.len())
         .into_par_iter()
         .map(|a| {

@@ -65,6 +65,9 @@ pub const EARLY_MARGIN: f64 = 1e-9;
 pub const INDEPENDENT_FRACTION: f64 = 0.5;
 /// The independent proposals' spread, as a multiple of the fit's standard deviations.
 pub const INDEPENDENT_WIDTH: f64 = 1.25;
+/// With discrete parameters, the share of the other moves that propose another value of one of
+/// them (`switch_value`) instead of a random-walk step.
+pub const SWITCH_FRACTION: f64 = 0.3;
 /// An observation whose posterior-predictive tail probability under the set is below this is
 /// re-filtered from the prior. Under a right model and a sound set about one observation in a
 /// hundred is; the re-filtering then only replaces the set by an equivalent one.
@@ -109,6 +112,8 @@ pub(super) struct Posterior<'a> {
     /// The prior's precision, row-major.
     prior_precision: Vec<f64>,
     bounds: &'a [Option<(f64, f64)>],
+    /// Each discrete parameter and the logarithms of its values' prior probabilities.
+    discrete: Vec<(usize, Vec<f64>)>,
 }
 
 impl Posterior<'_> {
@@ -122,7 +127,7 @@ impl Posterior<'_> {
         // row by row from a flat copy; with the parameter count a constant for the common counts,
         // so that the loops unroll (the same operations in the same order).
         let (p, m, bounds) = (&self.prior_precision[..], self.prior_mean, self.bounds);
-        match x.len() {
+        let continuous = match x.len() {
             1 => log_prior_k::<1>(p, m, bounds, x),
             2 => log_prior_k::<2>(p, m, bounds, x),
             3 => log_prior_k::<3>(p, m, bounds, x),
@@ -133,7 +138,19 @@ impl Posterior<'_> {
             8 => log_prior_k::<8>(p, m, bounds, x),
             _ => None,
         }
-        .unwrap_or_else(|| log_prior_any(p, m, bounds, x))
+        .unwrap_or_else(|| log_prior_any(p, m, bounds, x));
+        // A discrete parameter's term is the log of its value's probability (its row of the
+        // precision is zero); a value that is not one of its indices is impossible.
+        self.discrete.iter().fold(continuous, |sum, (i, logs)| {
+            match x
+                .get(*i)
+                .filter(|v| v.fract() == 0.0 && **v >= 0.0)
+                .and_then(|v| logs.get(*v as usize))
+            {
+                Some(l) => sum + l,
+                None => f64::NEG_INFINITY,
+            }
+        })
     }
 
     /// The exponent of step `k` of the history.
@@ -194,6 +211,36 @@ impl Posterior<'_> {
             prior
         }
     }
+}
+
+/// Propose another value for a discrete parameter whose prior probabilities are `prior`: value
+/// `w` other than the current `v` with probability `p_w / (1 - p_v)` (`u` uniform in `[0, 1)`),
+/// written into `value`. Returns the Hastings correction `ln q(v | w) - ln q(w | v)`, that is
+/// `ln(p_v / (1 - p_w)) - ln(p_w / (1 - p_v))`; 0 (and `value` unchanged) when there is no other
+/// value or `v` is not one of them.
+pub(super) fn switch_value(prior: &[f64], value: &mut f64, u: f64) -> f64 {
+    let v = *value;
+    if !(v >= 0.0 && v.fract() == 0.0 && (v as usize) < prior.len()) || prior.len() < 2 {
+        return 0.0;
+    }
+    let v = v as usize;
+    let others = 1.0 - prior[v];
+    if others <= 0.0 {
+        return 0.0;
+    }
+    let target = u * others;
+    let mut cumulative = 0.0;
+    let mut chosen = None;
+    for (w, p) in prior.iter().enumerate().filter(|&(w, _)| w != v) {
+        cumulative += p;
+        chosen = Some(w);
+        if target < cumulative {
+            break;
+        }
+    }
+    let Some(w) = chosen else { return 0.0 };
+    *value = w as f64;
+    (prior[v] / (1.0 - prior[w])).ln() - (prior[w] / others).ln()
 }
 
 /// A matrix's entries row by row (the flat layout the unrolled functions read).
@@ -407,6 +454,12 @@ impl Assimilation {
             prior_mean: &a.prior_mean,
             prior_precision: row_major(&a.prior_precision),
             bounds: &a.belief.bounds,
+            discrete: a
+                .belief
+                .discrete()
+                .into_iter()
+                .map(|i| (i, a.belief.categories[i].iter().map(|p| p.ln()).collect()))
+                .collect(),
         }
     }
 
@@ -596,8 +649,13 @@ impl Assimilation {
         }
         let l: DMatrix<f64> = cholesky(&cov);
         let l_flat = row_major(&l);
-        // The mixture fitted to it: the independent proposal.
-        let mixture = super::mixture::Mixture::fit(&self.belief, INDEPENDENT_WIDTH);
+        // The mixture fitted to it: the independent proposal. With discrete parameters it is
+        // fitted to the continuous ones (`kept`), and an independent draw keeps the particle's
+        // values: its density, and so its Hastings correction, is the continuous part's alone.
+        let discrete = self.belief.discrete();
+        let view = self.belief.continuous_view();
+        let mixture = super::mixture::Mixture::fit(view.as_ref().map_or(&self.belief, |v| &v.0), INDEPENDENT_WIDTH);
+        let kept: Option<Vec<usize>> = view.map(|v| v.1);
         // The moves need every particle's predictions of the history to the horizon; steps past it
         // (while re-filtering) would go stale as particles move.
         let horizon = self.horizon;
@@ -617,7 +675,15 @@ impl Assimilation {
         }
         use rayon::prelude::*;
         // The independent proposal's log density up to a constant.
-        let log_fit = |x: &[f64]| -> f64 { mixture.log_density(x) };
+        let log_fit = |x: &[f64]| -> f64 {
+            match &kept {
+                None => mixture.log_density(x),
+                Some(kept) => {
+                    let part: Vec<f64> = kept.iter().map(|&k| x[k]).collect();
+                    mixture.log_density(&part)
+                }
+            }
+        };
         let mut current: Vec<(f64, f64)> = {
             let posterior = self.posterior(tree);
             let particles = &self.belief.particles;
@@ -647,6 +713,7 @@ impl Assimilation {
                 let posterior = self.posterior(tree);
                 let particles = &self.belief.particles;
                 let (current, l, mixture, log_fit) = (&current, &l_flat, &mixture, &log_fit);
+                let (discrete, kept, categories) = (&discrete, &kept, &self.belief.categories);
                 outcomes
                     .par_iter_mut()
                     .zip(proposals.par_chunks_mut(dd))
@@ -657,20 +724,50 @@ impl Assimilation {
                         |(world, z), (i, ((out, proposal), predicted))| {
                             let mut rng = SplitMix(derive_seed(sweep_seed, i as u64));
                             let independent = rng.random::<f64>() < INDEPENDENT_FRACTION;
+                            let switch = !discrete.is_empty() && !independent && rng.random::<f64>() < SWITCH_FRACTION;
                             z.clear();
                             z.extend((0..d).map(|_| -> f64 { StandardNormal.sample(&mut rng) }));
                             let x = &particles[i * d..(i + 1) * d];
                             let proposal = &mut proposal[..d];
+                            // A switch's Hastings correction, ln q(x | x') - ln q(x' | x).
+                            let mut switched = 0.0;
                             if independent {
-                                mixture.draw(rng.random(), z, proposal);
+                                match kept {
+                                    None => mixture.draw(rng.random(), z, proposal),
+                                    Some(kept) => {
+                                        let mut part = vec![0.0; kept.len()];
+                                        mixture.draw(rng.random(), &z[..kept.len()], &mut part);
+                                        proposal.copy_from_slice(x);
+                                        for (k, v) in kept.iter().zip(part) {
+                                            proposal[*k] = v;
+                                        }
+                                    }
+                                }
+                            } else if switch {
+                                proposal.copy_from_slice(x);
+                                let which =
+                                    discrete[(rng.random::<f64>() * discrete.len() as f64) as usize % discrete.len()];
+                                switched = switch_value(&categories[which], &mut proposal[which], rng.random());
                             } else {
                                 propose(l, x, scale, z, proposal);
+                                // The walk moves the continuous parameters; the values stay.
+                                for &k in discrete.iter() {
+                                    proposal[k] = x[k];
+                                }
                             }
                             let u: f64 = rng.random();
                             // The independent draw's Hastings correction: q(x) / q(x'). A random
-                            // walk's proposal needs its density only once it is accepted.
+                            // walk's proposal needs its density only once it is accepted; a
+                            // switch leaves the continuous part, and so its density, as it was.
                             let mut fit = if independent { log_fit(proposal) } else { 0.0 };
-                            let correction = if independent { current[i].1 - fit } else { 0.0 };
+                            let correction = if independent {
+                                current[i].1 - fit
+                            } else if switch {
+                                fit = current[i].1;
+                                switched
+                            } else {
+                                0.0
+                            };
                             // Accepted when the target exceeds this; a proposal sure to fall
                             // short is rejected before the rest of its history is observed.
                             let floor = u.ln() + current[i].0 - correction;
@@ -678,11 +775,12 @@ impl Assimilation {
                                 .log_target_above(proposal, world, &mut predicted[..horizon], floor)
                                 .unwrap_or(f64::NEG_INFINITY);
                             let accepted = target.is_finite() && u.ln() < target - current[i].0 + correction;
-                            if accepted && !independent {
+                            if accepted && !independent && !switch {
                                 fit = log_fit(proposal);
                             }
                             *out = Outcome {
                                 independent,
+                                switch,
                                 accepted,
                                 target,
                                 fit,
@@ -693,7 +791,8 @@ impl Assimilation {
             let mut walk = (0usize, 0usize);
             let mut accepted_here = 0usize;
             for (i, out) in outcomes.iter().enumerate() {
-                if !out.independent {
+                let walked = !out.independent && !out.switch;
+                if walked {
                     walk.1 += 1;
                 }
                 if out.accepted {
@@ -704,7 +803,7 @@ impl Assimilation {
                     current[i] = (out.target, out.fit);
                     accepted_here += 1;
                     moved[i] = true;
-                    if !out.independent {
+                    if walked {
                         walk.0 += 1;
                     }
                 }
@@ -1080,6 +1179,8 @@ fn ess_after(log_weights: &[f64], log_likelihood: &[f64], delta: f64) -> f64 {
 #[derive(Clone, Copy, Debug, Default)]
 struct Outcome {
     independent: bool,
+    /// A switch of a discrete parameter's value (`switch_value`), not a random-walk step.
+    switch: bool,
     accepted: bool,
     target: f64,
     fit: f64,

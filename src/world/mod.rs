@@ -488,6 +488,9 @@ impl World {
             Some(k) => frames.get(k).copied().flatten().map(|f| f.then(&own)),
         };
         for (index, shape) in tree.shapes.iter().enumerate() {
+            if !tree.conditions.is_empty() && !tree.exists(index, params) {
+                continue;
+            }
             let solid = match shape {
                 Shape::Floor { height, .. } => {
                     let h = height.eval(params);

@@ -318,6 +318,15 @@ impl Compiler<'_> {
                 if self.param_failed.get(index).copied().unwrap_or(false) {
                     return None;
                 }
+                if self.param_values.get(index).is_some_and(|v| !v.is_empty()) {
+                    return self.fail(
+                        Problem::DiscreteInExpression {
+                            param: ident.name.clone(),
+                            place: "an expression",
+                        },
+                        ident.span,
+                    );
+                }
                 if outside_estimate {
                     return self.fail(
                         Problem::NeedsEstimate {

@@ -203,6 +203,8 @@ pub(crate) struct Compiler<'a> {
     param_dims: Vec<Dimension>,
     /// Parameters whose declaration had an error: references to them report nothing more.
     param_failed: Vec<bool>,
+    /// Each parameter's value names (`categorical(..)`), empty for a continuous one.
+    param_values: Vec<Vec<String>>,
     /// Every `let`'s name, declared or not yet.
     let_names: std::collections::HashSet<&'a str>,
     /// The `let`s lowered so far (`None`: it had an error, and its uses report nothing more).
@@ -290,7 +292,11 @@ impl<'a> Compiler<'a> {
             Some(w) => self.world(w, &file.lets),
             None => {
                 self.lets(&file.lets);
-                (Some(Vec::new()), Some(Vec::new()), Some((Vec::new(), Vec::new())))
+                (
+                    Some(Vec::new()),
+                    Some(Vec::new()),
+                    Some((Vec::new(), Vec::new(), Vec::new())),
+                )
             }
         };
         let constraints = match world {
@@ -322,7 +328,8 @@ impl<'a> Compiler<'a> {
             covariance: covariance?,
             constraints: constraints?,
             frames: shapes.as_ref()?.0.clone(),
-            shapes: shapes?.1,
+            shapes: shapes.as_ref()?.1.clone(),
+            conditions: shapes?.2,
             probe: probe?,
             belief: belief?,
             tasks: tasks.as_ref()?.0.clone(),

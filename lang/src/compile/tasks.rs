@@ -175,6 +175,24 @@ impl<'a> Compiler<'a> {
         ok.then_some(out)
     }
 
+    /// The listed parameters, if none is discrete: a spread or an entropy of a value's index
+    /// would mean nothing (`prob(kind) > P` is the discrete parameter's threshold).
+    pub(super) fn continuous(
+        &mut self,
+        params: Vec<(ParamId, Span)>,
+        place: &'static str,
+    ) -> Option<Vec<(ParamId, Span)>> {
+        let mut ok = true;
+        for (id, span) in &params {
+            if self.param_values.get(*id).is_some_and(|v| !v.is_empty()) {
+                let param = self.param_names.get(*id).cloned().unwrap_or_default();
+                self.report(Problem::DiscreteInExpression { param, place }, *span);
+                ok = false;
+            }
+        }
+        ok.then_some(params)
+    }
+
     /// The one dimension shared by the listed parameters, for a threshold's unit.
     pub(super) fn shared_dim(&mut self, params: &[(ParamId, Span)], term: &'static str) -> Option<Dim> {
         let (first_id, _) = *params.first()?;
@@ -230,6 +248,7 @@ impl<'a> Compiler<'a> {
         match &term.kind {
             TermKind::Std { params, below } => {
                 let params = self.params_of(params)?;
+                let params = self.continuous(params, "a `std` threshold")?;
                 let dim = self.shared_dim(&params, "std")?;
                 let below = self.positive(below, "a standard-deviation threshold", dim)?;
                 Some((
@@ -296,6 +315,7 @@ impl<'a> Compiler<'a> {
             }
             TermKind::Entropy { params, below } => {
                 let params = self.params_of(params)?;
+                let params = self.continuous(params, "an `entropy` threshold")?;
                 let below = self.constant(below, "an entropy threshold (nats)", Dim::NONE)?;
                 Some((
                     Termination::Entropy {
@@ -311,6 +331,7 @@ impl<'a> Compiler<'a> {
                 above,
             } => {
                 let params = self.params_of(params)?;
+                let params = self.continuous(params, "a `p(.. +- ..)` threshold")?;
                 let dim = self.shared_dim(&params, "p")?;
                 let tolerance = self.positive(tolerance, "a tolerance", dim);
                 let above = self.in_range(
@@ -329,6 +350,28 @@ impl<'a> Compiler<'a> {
                     },
                     params,
                 ))
+            }
+            TermKind::Mode { param, above } => {
+                let found = self.params_of(std::slice::from_ref(param))?;
+                let (id, span) = *found.first()?;
+                if self.param_values.get(id).is_none_or(|v| v.is_empty()) {
+                    return self.fail(
+                        Problem::NotDiscrete {
+                            what: "`prob(..)`",
+                            param: param.name.clone(),
+                        },
+                        span,
+                    );
+                }
+                let above = self.in_range(
+                    above,
+                    "a probability threshold",
+                    Dim::NONE,
+                    (0.0, 1.0, "(0, 1)"),
+                    false,
+                    false,
+                )?;
+                Some((Termination::Mode { param: id, above }, found))
             }
             TermKind::Budget(e) => Some((
                 Termination::Budget(self.count(e, "a budget", MAX_BUDGET)? as u32),

@@ -67,7 +67,7 @@ impl<'a> Compiler<'a> {
     ) -> (
         Option<Vec<Param>>,
         Option<Vec<Vec<f64>>>,
-        Option<(Vec<Frame>, Vec<Shape>)>,
+        Option<(Vec<Frame>, Vec<Shape>, Vec<Condition>)>,
     ) {
         // Register names first, so that shapes may use any parameter.
         for decl in &world.params {
@@ -94,6 +94,10 @@ impl<'a> Compiler<'a> {
             self.param_names.push(decl.name.name.clone());
             self.param_dims.push(Dimension::Dimensionless);
             self.param_failed.push(false);
+            self.param_values.push(match &decl.prior {
+                ast::PriorDecl::Categorical { values, .. } => values.iter().map(|(v, _)| v.name.clone()).collect(),
+                _ => Vec::new(),
+            });
         }
         // The dimension of each parameter comes from its prior.
         let mut params = Vec::new();
@@ -122,6 +126,7 @@ impl<'a> Compiler<'a> {
                         std: 1.0,
                         bounds: None,
                         uniform: false,
+                        categories: Vec::new(),
                     });
                 }
             }
@@ -131,8 +136,9 @@ impl<'a> Compiler<'a> {
         self.lets(lets);
         let (frames, placed) = self.frames(world);
         let shapes = self.shapes(world, &placed);
-        let shapes = match (frames, shapes) {
-            (Some(frames), Some(shapes)) => Some((frames, shapes)),
+        let conditions = self.conditions(world);
+        let shapes = match (frames, shapes, conditions) {
+            (Some(frames), Some(shapes), Some(conditions)) => Some((frames, shapes, conditions)),
             _ => None,
         };
         (ok.then_some(params), covariance, shapes)
@@ -190,8 +196,13 @@ impl<'a> Compiler<'a> {
     }
 
     pub(super) fn param(&mut self, decl: &ast::ParamDecl) -> Option<Param> {
+        let (first, second, uniform) = match &decl.prior {
+            ast::PriorDecl::Categorical { values, span } => return self.categorical_param(decl, values, *span),
+            ast::PriorDecl::Normal { mean, std } => (mean, std, false),
+            ast::PriorDecl::Uniform { low, high } => (low, high, true),
+        };
         let bounds = decl.bounds.iter().flat_map(|(a, b, _)| [a, b]);
-        for e in [&decl.mean, &decl.std].into_iter().chain(bounds) {
+        for e in [first, second].into_iter().chain(bounds) {
             if let Some(name) = expr::first_name(e) {
                 return self.fail(
                     Problem::NotConstant {
@@ -202,8 +213,8 @@ impl<'a> Compiler<'a> {
                 );
             }
         }
-        let mean = self.lower(&decl.mean);
-        let std = self.lower(&decl.std);
+        let mean = self.lower(first);
+        let std = self.lower(second);
         let (mean, std) = (mean?, std?);
         let (Value::Scalar(mean_expr, mean_dim), Value::Scalar(std_expr, std_dim)) = (mean, std) else {
             return self.fail(
@@ -212,7 +223,7 @@ impl<'a> Compiler<'a> {
                     expected: "numbers".into(),
                     found: "a vector".into(),
                 },
-                decl.mean.span.to(decl.std.span),
+                first.span.to(second.span),
             );
         };
         let dim = match (mean_dim, std_dim) {
@@ -223,7 +234,7 @@ impl<'a> Compiler<'a> {
                         left: a.to_string(),
                         right: b.to_string(),
                     },
-                    decl.mean.span.to(decl.std.span),
+                    first.span.to(second.span),
                 );
             }
             (DimOrAny::Is(a), _) | (_, DimOrAny::Is(a)) => a,
@@ -241,22 +252,22 @@ impl<'a> Compiler<'a> {
                         hint: UnitHint::Length,
                         found: other.to_string(),
                     },
-                    decl.mean.span,
+                    first.span,
                 );
             }
         };
         let _ = (mean_expr, std_expr);
-        if decl.uniform {
-            return self.uniform_param(decl, dim, dimension);
+        if uniform {
+            return self.uniform_param(decl, (first, second), dim, dimension);
         }
-        let mean = self.constant(&decl.mean, "a prior's mean", dim);
-        let std = self.positive(&decl.std, "a prior's standard deviation", dim);
+        let mean = self.constant(first, "a prior's mean", dim);
+        let std = self.positive(second, "a prior's standard deviation", dim);
         let (mean, std) = (mean?, std?);
         // The covariance squares the spread: a plain-number prior is held to the bound too (with a
         // unit, `constant` did it already).
         if dim == Dim::NONE {
-            self.bounded(mean, "a prior's mean", decl.mean.span)?;
-            self.bounded(std, "a prior's standard deviation", decl.std.span)?;
+            self.bounded(mean, "a prior's mean", first.span)?;
+            self.bounded(std, "a prior's standard deviation", second.span)?;
         }
         let bounds = match &decl.bounds {
             None => None,
@@ -293,18 +304,25 @@ impl<'a> Compiler<'a> {
             std,
             bounds,
             uniform: false,
+            categories: Vec::new(),
         })
     }
 
     /// `uniform(LOW, HIGH) [in [A, B]]`: uniform over the ends, cut to the bounds if given; its
     /// mean and standard deviation are the uniform's, `(lo + hi) / 2` and `(hi - lo) / sqrt(12)`.
-    pub(super) fn uniform_param(&mut self, decl: &ast::ParamDecl, dim: Dim, dimension: Dimension) -> Option<Param> {
-        let low = self.constant(&decl.mean, "a uniform prior's low end", dim);
-        let high = self.constant(&decl.std, "a uniform prior's high end", dim);
+    pub(super) fn uniform_param(
+        &mut self,
+        decl: &ast::ParamDecl,
+        (first, second): (&ast::Expr, &ast::Expr),
+        dim: Dim,
+        dimension: Dimension,
+    ) -> Option<Param> {
+        let low = self.constant(first, "a uniform prior's low end", dim);
+        let high = self.constant(second, "a uniform prior's high end", dim);
         let (mut low, mut high) = (low?, high?);
         if dim == Dim::NONE {
-            self.bounded(low, "a uniform prior's low end", decl.mean.span)?;
-            self.bounded(high, "a uniform prior's high end", decl.std.span)?;
+            self.bounded(low, "a uniform prior's low end", first.span)?;
+            self.bounded(high, "a uniform prior's high end", second.span)?;
         }
         if low >= high {
             return self.fail(
@@ -312,7 +330,7 @@ impl<'a> Compiler<'a> {
                     param: decl.name.name.clone(),
                     reason: format!("the uniform prior's low end {low} is not below its high end {high}"),
                 },
-                decl.mean.span.to(decl.std.span),
+                first.span.to(second.span),
             );
         }
         if let Some((a, b, span)) = &decl.bounds {
@@ -338,7 +356,146 @@ impl<'a> Compiler<'a> {
             std: (high - low) / 12f64.sqrt(),
             bounds: Some((low, high)),
             uniform: true,
+            categories: Vec::new(),
         })
+    }
+
+    /// `categorical(NAME = P, ..)`: distinct value names, each probability in (0, 1], adding up
+    /// to one (within 1e-6; they are then scaled to add up exactly). Its value is an index into
+    /// them: `mean` and `std` are the index's under the prior, `bounds` `(0, K - 1)`.
+    pub(super) fn categorical_param(
+        &mut self,
+        decl: &ast::ParamDecl,
+        values: &[(ast::Ident, ast::Expr)],
+        span: Span,
+    ) -> Option<Param> {
+        if let Some((_, _, bounds)) = &decl.bounds {
+            return self.fail(
+                Problem::DiscreteInExpression {
+                    param: decl.name.name.clone(),
+                    place: "truncation bounds",
+                },
+                *bounds,
+            );
+        }
+        let mut categories: Vec<Category> = Vec::new();
+        let mut ok = true;
+        let mut seen: HashMap<&str, Span> = HashMap::new();
+        for (name, p) in values {
+            if let Some(first) = seen.get(name.name.as_str()) {
+                let first = *first;
+                self.diagnostics.push(
+                    Diagnostic::new(
+                        Problem::DuplicateField {
+                            section: "categorical",
+                            field: name.name.clone(),
+                        },
+                        name.span,
+                    )
+                    .with_related(first, "first given here"),
+                );
+                ok = false;
+                continue;
+            }
+            seen.insert(name.name.as_str(), name.span);
+            match self.in_range(p, "a value's probability", Dim::NONE, (0.0, 1.0, "(0, 1]"), false, true) {
+                Some(probability) => categories.push(Category {
+                    name: name.name.clone(),
+                    probability,
+                }),
+                None => ok = false,
+            }
+        }
+        if !ok {
+            return None;
+        }
+        if categories.len() < 2 {
+            return self.fail(
+                Problem::OutOfRange {
+                    what: "the number of a categorical prior's values",
+                    value: categories.len() as f64,
+                    range: "at least 2".into(),
+                },
+                span,
+            );
+        }
+        let sum: f64 = categories.iter().map(|c| c.probability).sum();
+        if (sum - 1.0).abs() > 1e-6 {
+            return self.fail(
+                Problem::OutOfRange {
+                    what: "the probabilities of a categorical prior, added up,",
+                    value: sum,
+                    range: "[0.999999, 1.000001]".into(),
+                },
+                span,
+            );
+        }
+        for c in &mut categories {
+            c.probability /= sum;
+        }
+        let mean: f64 = categories
+            .iter()
+            .enumerate()
+            .map(|(i, c)| i as f64 * c.probability)
+            .sum();
+        let variance: f64 = categories
+            .iter()
+            .enumerate()
+            .map(|(i, c)| c.probability * (i as f64 - mean).powi(2))
+            .sum();
+        Some(Param {
+            name: decl.name.name.clone(),
+            doc: decl.doc.clone(),
+            dimension: Dimension::Dimensionless,
+            mean,
+            // A single value has no spread; the covariance still needs a positive one.
+            std: variance.sqrt().max(0.5),
+            bounds: Some((0.0, (categories.len() - 1) as f64)),
+            uniform: false,
+            categories,
+        })
+    }
+
+    /// The `when PARAM == VALUE { .. }` blocks' conditions on their solids.
+    pub(super) fn conditions(&mut self, world: &ast::World) -> Option<Vec<Condition>> {
+        let mut out = Vec::new();
+        let mut ok = true;
+        for when in &world.whens {
+            let Some(param) = self.param_ref(&when.param) else {
+                ok = false;
+                continue;
+            };
+            let values = self.param_values.get(param).cloned().unwrap_or_default();
+            if values.is_empty() {
+                if !self.param_failed.get(param).copied().unwrap_or(false) {
+                    self.report(
+                        Problem::NotDiscrete {
+                            what: "`when`",
+                            param: when.param.name.clone(),
+                        },
+                        when.param.span,
+                    );
+                }
+                ok = false;
+                continue;
+            }
+            let Some(value) = values.iter().position(|v| *v == when.value.name) else {
+                let suggestion = suggest(&when.value.name, values.iter().map(String::as_str));
+                self.report(
+                    Problem::UnknownValue {
+                        param: when.param.name.clone(),
+                        value: when.value.name.clone(),
+                        values: values.iter().map(|v| format!("`{v}`")).collect(),
+                        suggestion,
+                    },
+                    when.value.span,
+                );
+                ok = false;
+                continue;
+            };
+            out.extend(when.shapes.iter().map(|&shape| Condition { shape, param, value }));
+        }
+        ok.then_some(out)
     }
 
     pub(super) fn covariance(&mut self, world: &'a ast::World, params: &[Param]) -> Option<Vec<Vec<f64>>> {
@@ -364,6 +521,20 @@ impl<'a> Compiler<'a> {
                 ok = false;
                 continue;
             };
+            if let Some(discrete) = [(a, &decl.first), (b, &decl.second)]
+                .into_iter()
+                .find(|(i, _)| params.get(*i).is_some_and(|p| p.is_categorical()))
+            {
+                ok = false;
+                self.report(
+                    Problem::DiscreteInExpression {
+                        param: discrete.1.name.clone(),
+                        place: "a correlation",
+                    },
+                    discrete.1.span,
+                );
+                continue;
+            }
             if let Some(uniform) = [(a, &decl.first), (b, &decl.second)]
                 .into_iter()
                 .find(|(i, _)| params.get(*i).is_some_and(|p| p.uniform))
@@ -438,7 +609,10 @@ impl<'a> Compiler<'a> {
             let smallest = (0..n).min_by(|&a, &b| params[a].std.total_cmp(&params[b].std));
             let span = smallest
                 .and_then(|i| world.params.get(i))
-                .map_or(world.keyword, |d| if d.uniform { d.span } else { d.std.span });
+                .map_or(world.keyword, |d| match &d.prior {
+                    ast::PriorDecl::Normal { std, .. } => std.span,
+                    _ => d.span,
+                });
             self.report(
                 Problem::OutOfRange {
                     what: "a prior's standard deviation",

@@ -121,6 +121,19 @@ pub struct World {
     pub constraints: Vec<ConstraintDecl>,
     pub frames: Vec<FrameDecl>,
     pub shapes: Vec<ShapeDecl>,
+    /// Each `when PARAM == VALUE { .. }` block, with the indices in `shapes` of its solids.
+    pub whens: Vec<WhenDecl>,
+}
+
+/// `when PARAM == VALUE { SOLID* }`: the solids exist only where the discrete parameter has the
+/// value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WhenDecl {
+    pub param: Ident,
+    pub value: Ident,
+    /// The indices in `World::shapes` of the solids it holds.
+    pub shapes: Vec<usize>,
+    pub span: Span,
 }
 
 /// `frame NAME [in FRAME] { center VEC roll A pitch A yaw A }`.
@@ -138,12 +151,20 @@ pub struct FrameDecl {
 pub struct ParamDecl {
     pub doc: Option<String>,
     pub name: Ident,
-    /// `uniform(LOW, HIGH)`: `mean` is the low end and `std` the high end.
-    pub uniform: bool,
-    pub mean: Expr,
-    pub std: Expr,
+    pub prior: PriorDecl,
     pub bounds: Option<(Expr, Expr, Span)>,
     pub span: Span,
+}
+
+/// A parameter's prior as written.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PriorDecl {
+    /// `normal(MEAN, STD)`.
+    Normal { mean: Expr, std: Expr },
+    /// `uniform(LOW, HIGH)`.
+    Uniform { low: Expr, high: Expr },
+    /// `categorical(NAME = P, ..)`, with the span of the whole call.
+    Categorical { values: Vec<(Ident, Expr)>, span: Span },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -377,6 +398,11 @@ pub enum TermKind {
     Mass {
         params: Vec<Ident>,
         tolerance: Expr,
+        above: Expr,
+    },
+    /// `prob(kind) > P`: the most probable value of a discrete parameter has more than `P`.
+    Mode {
+        param: Ident,
         above: Expr,
     },
     Budget(Expr),

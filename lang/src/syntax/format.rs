@@ -6,7 +6,7 @@
 //! lines, kept at most one, and line breaks inside brackets), so formatting is idempotent.
 //!
 //! The layout: items at column 0 with a blank line between them; `world`, `probe`, `belief`,
-//! tasks and `actions` blocks one clause a line, indented by two spaces; the keys of `probe` and
+//! tasks, `actions` and `when` blocks one clause a line, indented by two spaces; the keys of `probe` and
 //! `belief` fields padded so that their values align; a solid's fields and a task's `sensor` on
 //! one line, two spaces apart, unless that line would pass 100 columns; trailing comments of
 //! neighbouring lines aligned.
@@ -99,9 +99,9 @@ fn tokens(source: &str) -> Vec<Token> {
             }
             Kind::Word
         } else if (b == b'+' && bytes.get(i + 1) == Some(&b'-'))
-            || ((b == b'<' || b == b'>') && bytes.get(i + 1) == Some(&b'='))
+            || ((b == b'<' || b == b'>' || b == b'=') && bytes.get(i + 1) == Some(&b'='))
         {
-            // `+-`, `<=` and `>=` are one token each.
+            // `+-`, `<=`, `>=` and `==` are one token each.
             i += 2;
             Kind::Punct
         } else {
@@ -201,6 +201,8 @@ fn describe(source: &str, pair: Pair<Rule>, shape: &mut Shape) {
         | Rule::correlate
         | Rule::constraint
         | Rule::frame_decl
+        | Rule::when_block
+        | Rule::when_shape
         | Rule::shape
         | Rule::children
         | Rule::after
@@ -242,7 +244,9 @@ fn describe(source: &str, pair: Pair<Rule>, shape: &mut Shape) {
     }
     let span = (pair.as_span().start(), pair.as_span().end());
     match rule {
-        Rule::world | Rule::probe | Rule::belief | Rule::task | Rule::actions => shape.block_spans.push(span),
+        Rule::world | Rule::probe | Rule::belief | Rule::task | Rule::actions | Rule::when_block => {
+            shape.block_spans.push(span)
+        }
         Rule::solid_shape | Rule::frame_decl | Rule::sensor => shape.inline_spans.push(span),
         _ => {}
     }
@@ -278,6 +282,8 @@ fn describe(source: &str, pair: Pair<Rule>, shape: &mut Shape) {
         rule,
         Rule::normal_prior
             | Rule::uniform_prior
+            | Rule::categorical_prior
+            | Rule::term_mode
             | Rule::start_uniform
             | Rule::start_linspace
             | Rule::start_grid

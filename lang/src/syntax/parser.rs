@@ -285,6 +285,9 @@ fn glued_words(source: &str, file: &Pair<Rule>) -> Option<Diagnostic> {
                     | Rule::toward_kw
                     | Rule::after_kw
                     | Rule::frame_kw
+                    | Rule::categorical_kw
+                    | Rule::when_kw
+                    | Rule::prob_kw
                     | Rule::pomdp_key
             )
         })
@@ -643,6 +646,7 @@ fn build_world(pair: Pair<Rule>) -> World {
         constraints: Vec::new(),
         frames: Vec::new(),
         shapes: Vec::new(),
+        whens: Vec::new(),
     };
     for item in pair.into_inner() {
         let item_span = span(&item);
@@ -652,10 +656,30 @@ fn build_world(pair: Pair<Rule>) -> World {
                 let doc = docs(next(&mut inner));
                 let name = ident(next(&mut inner));
                 let kind = next(&mut next(&mut inner).into_inner());
-                let uniform = kind.as_rule() == Rule::uniform_prior;
-                let mut prior = kind.into_inner();
-                let mean = build_expr(next(&mut prior));
-                let std = build_expr(next(&mut prior));
+                let kind_span = span(&kind);
+                let prior = match kind.as_rule() {
+                    Rule::categorical_prior => PriorDecl::Categorical {
+                        values: kind
+                            .into_inner()
+                            .filter(|p| p.as_rule() == Rule::category)
+                            .map(|c| {
+                                let mut c = c.into_inner();
+                                let name = ident(next(&mut c));
+                                (name, build_expr(next(&mut c)))
+                            })
+                            .collect(),
+                        span: kind_span,
+                    },
+                    rule => {
+                        let mut prior = kind.into_inner();
+                        let (a, b) = (build_expr(next(&mut prior)), build_expr(next(&mut prior)));
+                        if rule == Rule::uniform_prior {
+                            PriorDecl::Uniform { low: a, high: b }
+                        } else {
+                            PriorDecl::Normal { mean: a, std: b }
+                        }
+                    }
+                };
                 let bounds = inner.next().map(|b| {
                     let bounds_span = span(&b);
                     let mut b = b.into_inner();
@@ -664,10 +688,27 @@ fn build_world(pair: Pair<Rule>) -> World {
                 world.params.push(ParamDecl {
                     doc,
                     name,
-                    uniform,
-                    mean,
-                    std,
+                    prior,
                     bounds,
+                    span: item_span,
+                });
+            }
+            Rule::when_block => {
+                let mut inner = item.into_inner();
+                let _keyword = next(&mut inner);
+                let param = ident(next(&mut inner));
+                let value = ident(next(&mut inner));
+                let mut shapes = Vec::new();
+                for solid in inner {
+                    let mut parts = solid.into_inner();
+                    let doc = docs(next(&mut parts));
+                    shapes.push(world.shapes.len());
+                    world.shapes.push(build_solid(doc, next(&mut parts)));
+                }
+                world.whens.push(WhenDecl {
+                    param,
+                    value,
+                    shapes,
                     span: item_span,
                 });
             }
@@ -715,27 +756,7 @@ fn build_world(pair: Pair<Rule>) -> World {
                 let body = next(&mut inner);
                 let body_span = span(&body);
                 match body.as_rule() {
-                    Rule::solid_shape => {
-                        let mut inner = body.into_inner();
-                        let kind = match next(&mut inner).as_str() {
-                            "cylinder" => SolidKind::Cylinder,
-                            "capsule" => SolidKind::Capsule,
-                            "sphere" => SolidKind::Sphere,
-                            "convex" => SolidKind::Convex,
-                            "mesh" => SolidKind::Mesh,
-                            _ => SolidKind::Box,
-                        };
-                        let name = ident(next(&mut inner));
-                        let (within, fields) = placed_fields(inner);
-                        world.shapes.push(ShapeDecl::Solid {
-                            kind,
-                            doc,
-                            name,
-                            within,
-                            fields,
-                            span: body_span,
-                        });
-                    }
+                    Rule::solid_shape => world.shapes.push(build_solid(doc, body)),
                     _ => {
                         let height = build_expr(next(&mut body.into_inner()));
                         world.shapes.push(ShapeDecl::Floor {
@@ -750,6 +771,30 @@ fn build_world(pair: Pair<Rule>) -> World {
         }
     }
     world
+}
+
+/// A `solid_shape` pair as a shape, with the documentation before it.
+fn build_solid(doc: Option<String>, body: Pair<Rule>) -> ShapeDecl {
+    let body_span = span(&body);
+    let mut inner = body.into_inner();
+    let kind = match next(&mut inner).as_str() {
+        "cylinder" => SolidKind::Cylinder,
+        "capsule" => SolidKind::Capsule,
+        "sphere" => SolidKind::Sphere,
+        "convex" => SolidKind::Convex,
+        "mesh" => SolidKind::Mesh,
+        _ => SolidKind::Box,
+    };
+    let name = ident(next(&mut inner));
+    let (within, fields) = placed_fields(inner);
+    ShapeDecl::Solid {
+        kind,
+        doc,
+        name,
+        within,
+        fields,
+        span: body_span,
+    }
 }
 
 fn build_field(pair: Pair<Rule>) -> Field {
@@ -1055,6 +1100,13 @@ fn build_term(pair: Pair<Rule>) -> TermDecl {
             tolerance: build_expr(next(&mut inner)),
             above: build_expr(next(&mut inner)),
         },
+        Rule::term_mode => {
+            let _keyword = next(&mut inner);
+            TermKind::Mode {
+                param: ident(next(&mut inner)),
+                above: build_expr(next(&mut inner)),
+            }
+        }
         Rule::term_budget => TermKind::Budget(build_expr(next(&mut inner))),
         _ => TermKind::Gain(build_expr(next(&mut inner))),
     };
