@@ -179,6 +179,32 @@ fn run_rejects_bad_truth_and_bad_files_clearly() {
         "{}",
         stderr(&o)
     );
+    // A discrete parameter's value is one of its names.
+    let o = seqasub(&["run", "hierarchies/which_object.hier", "--truth", "kind=cup"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("value `cup` for `kind` is not one of its values (`mug`, `can`, `bracket`)"),
+        "{}",
+        stderr(&o)
+    );
+    let o = seqasub(&[
+        "run",
+        "hierarchies/which_object.hier",
+        "--truth",
+        "kind=can,x=1cm",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("a JSON report");
+    assert_eq!(report["truth"]["kind"], "can");
+    assert_eq!(report["posterior"]["kind"]["mode"], "can");
+    assert!(
+        report["posterior"]["kind"]["probabilities"]["can"]
+            .as_f64()
+            .is_some_and(|p| p > 0.99)
+    );
+    assert!(stderr(&o).contains("drawn from the prior: y="), "{}", stderr(&o));
     let o = seqasub(&["run", "tests/data/err/where_rarely_holds.hier"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(

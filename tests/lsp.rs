@@ -503,3 +503,47 @@ fn an_editor_knows_frames_and_waits() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A discrete parameter: its hover gives its values and their probabilities, and completion after
+/// `when kind == ` offers its values.
+#[test]
+fn an_editor_knows_discrete_parameters() {
+    let text = std::fs::read_to_string("hierarchies/which_object.hier").expect("read");
+    let dir = std::env::temp_dir().join(format!("seqasub-lsp-discrete-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("assets")).expect("dir");
+    std::fs::copy("hierarchies/assets/bracket.obj", dir.join("assets/bracket.obj")).expect("the mesh");
+    let uri = format!("file://{}/which_object.hier", dir.display());
+    let mut c = Client::start();
+    c.request(
+        "initialize",
+        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+    );
+    c.notify("initialized", json!({}));
+    c.notify(
+        "textDocument/didOpen",
+        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
+    );
+    assert!(c.diagnostics(&uri).is_empty());
+    let doc = json!({ "uri": uri });
+    let h = c.request(
+        "textDocument/hover",
+        json!({ "textDocument": doc, "position": at(&text, "when kind == mug", 6) }),
+    );
+    let shown = h["contents"]["value"].as_str().expect("markdown");
+    assert!(
+        shown.contains("categorical(mug = 0.4, can = 0.35, bracket = 0.25)") && shown.contains("discrete"),
+        "{shown}"
+    );
+    let found: Vec<String> = c
+        .request(
+            "textDocument/completion",
+            json!({ "textDocument": doc, "position": at(&text, "when kind == ", 13) }),
+        )
+        .as_array()
+        .expect("items")
+        .iter()
+        .filter_map(|i| i["label"].as_str().map(str::to_string))
+        .collect();
+    assert_eq!(found, ["mug", "can", "bracket"], "the values after `when kind ==`");
+    let _ = std::fs::remove_dir_all(&dir);
+}

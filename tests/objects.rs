@@ -6,7 +6,10 @@
 //! touches aimed with `estimate(..)` from four samplers of one task; a capsule lying on its side
 //! (`tests/data/ok/capsule.hier`) within 3 mm along its axis and in height in at least 18, and
 //! every goal within 1 cm; the part in the tilted tray (frames) within 3 mm and 2 deg in at least 19,
-//! with no run claiming success outside that. Mesh files that are missing or that changed since a log was written are
+//! with no run claiming success outside that; which object (`hierarchies/which_object.hier`: a mug,
+//! a can or a bracket mesh), over seeds 1-50 with the truth drawn from the prior, the kind right and
+//! the position within 3 mm (and the bracket's yaw within 2 deg) in at least 48, no run claiming
+//! success with the wrong kind. Mesh files that are missing or that changed since a log was written are
 //! refused.
 
 mod common;
@@ -63,6 +66,63 @@ fn the_part_in_the_tilted_tray() {
     let (good, _, wrong) = accurate_and_confident("hierarchies/tray.hier", &within, &["a", "b", "t"]);
     assert!(good >= 19, "{good} of 20 runs within 3 mm and 2 deg");
     assert_eq!(wrong, 0, "runs that claimed success outside the tolerance");
+}
+
+/// Which object, and where: the kind is right and every parameter its world reads (x and y; psi
+/// only for the bracket) within 3 mm / 2 deg in at least 48 of 50 runs whose truth is drawn from
+/// the prior, and no run claims success with the wrong kind.
+#[test]
+fn which_object_and_where() {
+    let file = "hierarchies/which_object.hier";
+    let (mut good, mut wrong_kind_success, mut kinds) = (0, 0, std::collections::BTreeMap::new());
+    let mut misses = Vec::new();
+    for seed in 1..=50 {
+        let o = seqasub(&["run", file, "--seed", &seed.to_string(), "--format", "json"]);
+        let report: serde_json::Value =
+            serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{file} seed {seed}: {e}\n{}", stderr(&o)));
+        let truth = report["truth"]["kind"]
+            .as_str()
+            .expect("the true kind, by name")
+            .to_string();
+        let mode = report["posterior"]["kind"]["mode"]
+            .as_str()
+            .expect("the most probable kind");
+        // The report writes the values in the file's order (read from the text: serde_json's map
+        // would sort them).
+        let text = stdout(&o);
+        let at = |v: &str| text.find(&format!("\"{v}\":")).expect("a probability of every value");
+        assert!(
+            at("mug") < at("can") && at("can") < at("bracket"),
+            "the values in the file's order"
+        );
+        *kinds.entry(truth.clone()).or_insert(0) += 1;
+        let mut ok = mode == truth;
+        let mut read = vec![("x", 0.003, false), ("y", 0.003, false)];
+        if truth == "bracket" {
+            read.push(("psi", 2.0, true));
+        }
+        for (name, tolerance, angle) in read {
+            let t = report["truth"][name].as_f64().expect("a true value");
+            let m = report["posterior"][name]["mean"].as_f64().expect("an estimate");
+            let error = if angle {
+                (m - t).abs().to_degrees()
+            } else {
+                (m - t).abs()
+            };
+            ok &= error <= tolerance;
+        }
+        good += usize::from(ok);
+        if !ok {
+            misses.push(seed);
+        }
+        wrong_kind_success += usize::from(mode != truth && report["succeeded"].as_bool() == Some(true));
+    }
+    assert!(kinds.len() == 3, "the prior drew every kind over 50 seeds: {kinds:?}");
+    assert!(
+        good >= 48,
+        "{good} of 50 runs right and within tolerance (missed: {misses:?})"
+    );
+    assert_eq!(wrong_kind_success, 0, "runs that claimed success with the wrong kind");
 }
 
 #[test]

@@ -183,6 +183,24 @@ fn pages_of_objects_and_baselines_render_without_errors() {
     }
 }
 
+/// A discrete parameter's chart is each value's probability against the step, and the step's
+/// notes give the probabilities.
+#[test]
+fn the_page_of_a_discrete_parameter_shows_its_probabilities() {
+    let Some(browser) = chromium() else { return };
+    let dir = temp_dir("discrete");
+    let html = page(&dir, "hierarchies/which_object.hier", &["--truth", "kind=can"]);
+    let shown = load(&browser, &html, 2);
+    for value in ["mug", "can", "bracket"] {
+        assert!(
+            shown.contains(&format!("data-value=\"{value}\"")),
+            "a line for `{value}`"
+        );
+    }
+    assert!(shown.contains("can (truth)"), "the true value is marked");
+    assert!(shown.contains("kind: mug "), "the step's probabilities in its notes");
+}
+
 #[test]
 fn a_page_is_self_contained_and_its_data_cannot_close_the_script() {
     let dir = temp_dir("contained");

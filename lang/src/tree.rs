@@ -203,7 +203,21 @@ impl TaskTree {
 
     /// Whether a truth meets the world's constraints; `Err` names the first it violates and the
     /// values it reads ("the truth (w=0.05, l=0.06) violates the world's constraint `where w > l`").
+    /// A discrete parameter's value must be one of its values' indices.
     pub fn check_constraints(&self, truth: &[f64]) -> Result<(), String> {
+        if let Some((i, p)) = self
+            .params
+            .iter()
+            .enumerate()
+            .find(|(i, p)| p.is_categorical() && self.category(*i, truth).is_none())
+        {
+            return Err(format!(
+                "the truth gives the discrete parameter `{}` the value {}, not the index of one of its {} values",
+                p.name,
+                truth.get(i).copied().unwrap_or(f64::NAN),
+                p.categories.len()
+            ));
+        }
         let Some(c) = self.violated(truth) else {
             return Ok(());
         };

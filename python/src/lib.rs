@@ -380,6 +380,12 @@ fn run<'py>(
             };
             // A number in SI units, or a text with a unit as `--truth` takes it ("70 cm").
             values[i] = match (v.extract::<f64>(), v.extract::<String>()) {
+                (Ok(_), _) if t.params[i].is_categorical() => {
+                    return Err(PyValueError::new_err(format!(
+                        "truth: `{name}` is a discrete parameter: give its value by name, such as \"{}\"",
+                        t.params[i].categories.first().map_or("", |c| c.name.as_str())
+                    )));
+                }
                 (Ok(x), _) if x.is_finite() && x.abs() <= seqasub_lang::MAX_COORDINATE => x,
                 (Ok(x), _) => {
                     return Err(PyValueError::new_err(format!(

@@ -71,6 +71,21 @@ def test_a_sim_run_is_the_command_lines_json():
     assert canonical(ours) == canonical(theirs)
 
 
+def test_a_discrete_truth_is_given_by_name_as_on_the_command_line():
+    tree = seqasub.load(str(ROOT / "hierarchies" / "which_object.hier"))
+    ours = seqasub.run(tree, seed=4, truth={"kind": "bracket", "x": "1 cm"})
+    theirs = json.loads(cli("run", "hierarchies/which_object.hier", "--seed", "4", "--truth", "kind=bracket,x=1cm",
+                            "--format", "json"))
+    assert canonical(ours) == canonical(theirs)
+    assert ours["truth"]["kind"] == "bracket"
+    assert ours["posterior"]["kind"]["mode"] == "bracket"
+    assert list(ours["posterior"]["kind"]["probabilities"]) == ["mug", "can", "bracket"]
+    with pytest.raises(ValueError, match="not one of its values"):
+        seqasub.run(tree, truth={"kind": "cup"})
+    with pytest.raises(ValueError, match="give its value by name"):
+        seqasub.run(tree, truth={"kind": 1})
+
+
 class Table:
     """A table seen through the protocol's messages: a ball of 1 cm touching down on its top and
     sliding off its edges, with 2 mm of Gaussian noise on every distance."""

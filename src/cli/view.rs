@@ -54,6 +54,9 @@ struct ParamView {
     /// Display unit and the factor from SI to it.
     unit: &'static str,
     scale: f64,
+    /// A discrete parameter's value names (empty for a continuous one).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    values: Vec<String>,
 }
 
 #[derive(Serialize, Default)]
@@ -78,6 +81,8 @@ struct StepView {
     /// The belief after the step (the prior at step 0).
     mean: Vec<f64>,
     std: Vec<f64>,
+    /// Each discrete parameter's values' probabilities (empty without discrete parameters).
+    probabilities: Vec<Vec<f64>>,
     hypotheses: Vec<Shapes>,
     action: Option<ActionView>,
     candidates: Vec<CandidateView>,
@@ -342,6 +347,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
         step: 0,
         mean: prior.mean.clone(),
         std: prior.std.clone(),
+        probabilities: prior.probabilities.clone(),
         hypotheses: sample(0),
         states: states.clone(),
         ..StepView::default()
@@ -412,6 +418,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                     step: *step,
                     mean: belief.mean.clone(),
                     std: belief.std.clone(),
+                    probabilities: belief.probabilities.clone(),
                     hypotheses: sample(*step),
                     action: Some(ActionView {
                         task: task.clone(),
@@ -502,6 +509,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                     name: p.name.clone(),
                     unit,
                     scale,
+                    values: p.categories.iter().map(|c| c.name.clone()).collect(),
                 }
             })
             .collect(),

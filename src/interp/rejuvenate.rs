@@ -1224,6 +1224,58 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
 
+    /// The switch proposal keeps the prior of a discrete parameter: a Metropolis chain whose
+    /// target is the prior alone (no observation), moving only by `switch_value` and accepting
+    /// with its correction, visits each value as often as its probability says, for uneven priors
+    /// of two to four values. Without the correction the chain would visit the rare values too
+    /// often (with three or more; with two the proposal is symmetric): the test also runs that
+    /// chain and finds it off, so that it can fail.
+    #[test]
+    fn the_switch_and_its_correction_keep_the_prior() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(36);
+        for prior in [vec![0.8, 0.2], vec![0.6, 0.3, 0.1], vec![0.5, 0.25, 0.15, 0.1]] {
+            let run = |corrected: bool, rng: &mut rand_chacha::ChaCha8Rng| {
+                let mut counts = vec![0usize; prior.len()];
+                let mut v = 0.0;
+                let steps = 200_000;
+                for _ in 0..steps {
+                    let mut w = v;
+                    let correction = switch_value(&prior, &mut w, rng.random());
+                    assert_ne!(w, v, "a switch proposes another value");
+                    let ratio = (prior[w as usize] / prior[v as usize]).ln() + if corrected { correction } else { 0.0 };
+                    if rng.random::<f64>().ln() < ratio {
+                        v = w;
+                    }
+                    counts[v as usize] += 1;
+                }
+                counts.iter().map(|&c| c as f64 / steps as f64).collect::<Vec<f64>>()
+            };
+            let kept = run(true, &mut rng);
+            for (f, p) in kept.iter().zip(&prior) {
+                assert!((f - p).abs() < 0.01, "prior {prior:?}: frequencies {kept:?}");
+            }
+            if prior.len() == 2 {
+                // Two values: the other is proposed for sure either way, and the correction is 0.
+                continue;
+            }
+            let uncorrected = run(false, &mut rng);
+            let off = uncorrected
+                .iter()
+                .zip(&prior)
+                .map(|(f, p)| (f - p).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                off > 0.03,
+                "prior {prior:?}: the uncorrected chain too ({uncorrected:?})"
+            );
+        }
+        // Nothing to switch to, or a value that is not an index: unchanged, no correction.
+        let mut v = 0.0;
+        assert_eq!(switch_value(&[1.0], &mut v, 0.5), 0.0);
+        let mut v = 2.5;
+        assert_eq!((switch_value(&[0.5, 0.5], &mut v, 0.5), v), (0.0, 2.5));
+    }
+
     /// The proposal `centre + width L z` and the fit's norm with the parameter count a constant
     /// are the bits of the loops over any count (negative zeros included).
     #[test]

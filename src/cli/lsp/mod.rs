@@ -380,7 +380,14 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
                         Dimension::Dimensionless => ("", 1.0),
                     };
                     let v = |x: f64| format!("{}{unit}", short(x * scale));
-                    let prior = if q.uniform {
+                    let prior = if q.is_categorical() {
+                        let values: Vec<String> = q
+                            .categories
+                            .iter()
+                            .map(|c| format!("{} = {}", c.name, short(c.probability)))
+                            .collect();
+                        format!("categorical({})", values.join(", "))
+                    } else if q.uniform {
                         format!(
                             "uniform({}, {})",
                             v(q.bounds.map_or(q.mean, |b| b.0)),
@@ -389,13 +396,14 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
                     } else {
                         format!("normal({}, {})", v(q.mean), v(q.std))
                     };
-                    let bounds = match (q.uniform, q.bounds) {
+                    let bounds = match (q.uniform || q.is_categorical(), q.bounds) {
                         (false, Some((lo, hi))) => format!(" in [{}, {}]", v(lo), v(hi)),
                         _ => String::new(),
                     };
                     lines.push(format!("**parameter** `{}` ~ {prior}{bounds}", q.name));
                     lines.push(
                         match q.dimension {
+                            _ if q.is_categorical() => "a discrete parameter: one of its values, chosen by `when`",
                             Dimension::Length => "a length",
                             Dimension::Angle => "an angle",
                             Dimension::Dimensionless => "a number",
@@ -538,6 +546,27 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
             .filter(|s| s.kind == SymbolKind::Frame)
             .map(|s| item(&s.name, CompletionItemKind::MODULE, Some("frame".into())))
             .collect();
+    }
+    // `when kind == V` names one of the discrete parameter's values.
+    if words.len() == 3 && words[0] == "when" && words[2] == "==" && before.ends_with(' ') {
+        let param = doc
+            .tree
+            .as_ref()
+            .and_then(|t| t.params.iter().find(|q| q.name == words[1]));
+        return param
+            .map(|q| {
+                q.categories
+                    .iter()
+                    .map(|c| {
+                        item(
+                            &c.name,
+                            CompletionItemKind::ENUM_MEMBER,
+                            Some(format!("p = {}", short(c.probability))),
+                        )
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
     }
     // `children A, B`, `after A` and `start at T.contact` name tasks.
     if before.starts_with("children")
