@@ -99,6 +99,11 @@ impl TaskTree {
             return Err(format!("no parameter {id}"));
         };
         let name = p.name.clone();
+        if p.is_categorical() {
+            return Err(format!(
+                "`{name}` is a discrete parameter: a normal prior cannot replace its values"
+            ));
+        }
         if !(mean.is_finite() && std.is_finite() && std > 0.0) {
             return Err(format!(
                 "the prior given for `{name}` is normal({mean}, {std}): its mean must be finite and its standard deviation positive"

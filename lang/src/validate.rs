@@ -54,7 +54,9 @@ impl TaskTree {
         for p in self.params.iter().filter(|p| p.is_categorical()) {
             let what = format!("discrete parameter `{}`", p.name);
             let k = p.categories.len();
-            check(k >= 2, || format!("{what} has fewer than two values"))?;
+            check((2..=crate::compile::MAX_VALUES).contains(&k), || {
+                format!("{what} has {k} values, not 2 to {}", crate::compile::MAX_VALUES)
+            })?;
             check(
                 p.categories
                     .iter()

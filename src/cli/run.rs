@@ -206,6 +206,18 @@ pub fn parse_overrides(
         }
         let mut unused = Vec::new();
         for (name, estimate) in posterior {
+            // A discrete parameter's posterior (`{"mode": .., "probabilities": ..}`) is no normal
+            // prior: the file's keeps.
+            if estimate.get("probabilities").is_some()
+                || tree
+                    .param_by_name(name)
+                    .is_some_and(|i| tree.params[i].is_categorical())
+            {
+                notes.push(format!(
+                    "note: `{name}` is a discrete parameter; its prior from the file is kept (`--priors-from` gives normal priors)"
+                ));
+                continue;
+            }
             let number = |field: &str| estimate.get(field).and_then(serde_json::Value::as_f64);
             let (Some(mean), Some(std)) = (number("mean"), number("std")) else {
                 return Err(format!(

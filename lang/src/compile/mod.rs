@@ -40,6 +40,8 @@ pub const MAX_KNOWN: usize = 256;
 pub const MAX_INLINED: usize = 1 << 18;
 /// The most points a convex hull may list.
 pub const MAX_HULL_POINTS: usize = 1000;
+/// The most values a discrete parameter (`categorical(..)`) has.
+pub const MAX_VALUES: usize = 64;
 /// The most memory the belief of a run may need, by [`TaskTree::belief_bytes`]: 4 GiB.
 pub const MAX_BELIEF_BYTES: u64 = 4 << 30;
 pub use crate::tree::MAX_COORDINATE;

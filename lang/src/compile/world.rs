@@ -378,6 +378,16 @@ impl<'a> Compiler<'a> {
                 *bounds,
             );
         }
+        if values.len() > MAX_VALUES {
+            return self.fail(
+                Problem::OverLimit {
+                    what: "the number of a discrete parameter's values",
+                    value: values.len() as f64,
+                    limit: MAX_VALUES as u64,
+                },
+                span,
+            );
+        }
         let mut categories: Vec<Category> = Vec::new();
         let mut ok = true;
         let mut seen: HashMap<&str, Span> = HashMap::new();
@@ -414,7 +424,7 @@ impl<'a> Compiler<'a> {
                 Problem::OutOfRange {
                     what: "the number of a categorical prior's values",
                     value: categories.len() as f64,
-                    range: "at least 2".into(),
+                    range: "[2, 64]".into(),
                 },
                 span,
             );
@@ -649,7 +659,19 @@ impl<'a> Compiler<'a> {
         let mut shapes = Vec::new();
         let mut ok = true;
         let mut names: HashMap<&str, Span> = frames.spans.clone();
-        for decl in &world.shapes {
+        // Each shape's `when`, as written: solids of one name may stand under different values of
+        // one discrete parameter (`when kind == mug { cylinder body .. }`, `when kind == can {
+        // cylinder body .. }`), since no world has two of them.
+        let mut under: Vec<Option<(&str, &str)>> = vec![None; world.shapes.len()];
+        for when in &world.whens {
+            for &i in &when.shapes {
+                if let Some(u) = under.get_mut(i) {
+                    *u = Some((when.param.name.as_str(), when.value.name.as_str()));
+                }
+            }
+        }
+        let mut named: HashMap<&str, Vec<Option<(&str, &str)>>> = HashMap::new();
+        for (index, decl) in world.shapes.iter().enumerate() {
             match decl {
                 ast::ShapeDecl::Floor { doc, height, .. } => {
                     match self.scalar(height, "the floor's height", Dim::LENGTH) {
@@ -668,7 +690,17 @@ impl<'a> Compiler<'a> {
                     fields,
                     ..
                 } => {
-                    if let Some(first) = names.get(name.name.as_str()) {
+                    let mine = under.get(index).copied().flatten();
+                    let exclusive = |other: &Option<(&str, &str)>| match (mine, other) {
+                        (Some((p, v)), Some((q, w))) => p == *q && v != *w,
+                        _ => false,
+                    };
+                    let others = named.entry(name.name.as_str()).or_default();
+                    let apart = !others.is_empty() && others.iter().all(exclusive);
+                    others.push(mine);
+                    if let Some(first) = names.get(name.name.as_str())
+                        && !apart
+                    {
                         let first = *first;
                         self.diagnostics.push(
                             Diagnostic::new(
