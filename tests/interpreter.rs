@@ -394,3 +394,50 @@ fn a_constrained_prior_is_the_truncated_prior_and_runs_stay_inside_it() {
         "{why}"
     );
 }
+
+/// The gain counts the information about a discrete parameter: of two touches, one on a plate both
+/// kinds share and one where only the block stands, a task that localises `kind` alone chooses
+/// the second first, whichever kind is true, and then knows it.
+#[test]
+fn the_gain_chooses_the_touch_that_tells_the_kinds_apart() {
+    let text = r#"
+world {
+  param kind ~ categorical(block = 0.5, post = 0.5)
+  param x ~ normal(0 m, 2 mm)
+  box plate { center [x - 5 cm, 0, 0.7 m]  size [6 cm, 6 cm, 2 cm] }
+  when kind == block { box body { center [x + 5 cm, 0, 0.72 m]  size [6 cm, 6 cm, 6 cm] } }
+  when kind == post { cylinder body { center [x + 12 cm, 0, 0.72 m]  radius 1 cm  height 6 cm } }
+  floor at 0 m
+}
+probe { ball 5 mm  noise 1 mm  home [0, 0, 1 m] }
+root task Which {
+  localizes kind
+  actions 2 {
+    start linspace([-5 cm, 0, 0.9 m], [5 cm, 0, 0.9 m])
+    move down until contact within 40 cm
+  }
+  until prob(kind) > 0.99 or budget 2
+  goal reach [0, 0, 1 m]
+}
+"#;
+    let tree = seqasub::compile(text).unwrap_or_else(|d| panic!("{d:?}"));
+    for (kind, seed) in [(0.0, 1), (1.0, 2)] {
+        let mut recorder = Recorder::default();
+        let r = run_with(&tree, seed, vec![kind, 0.0], vec![&mut recorder]);
+        let first = recorder.0.iter().find_map(|e| match e {
+            Event::Action { index, .. } => Some(*index),
+            _ => None,
+        });
+        assert_eq!(
+            first,
+            Some(1),
+            "kind {kind}: the touch over the block's place comes first"
+        );
+        let estimate = &r.posterior["kind"];
+        assert_eq!(
+            estimate.mean, kind,
+            "kind {kind}: the most probable value is the true one"
+        );
+        assert!(estimate.std < 0.01, "kind {kind}: {estimate:?}");
+    }
+}
