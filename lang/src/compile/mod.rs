@@ -258,6 +258,12 @@ impl<'a> Compiler<'a> {
         self.diagnostics.push(Diagnostic::new(problem, span));
     }
 
+    /// A second declaration of something, with where the first one was.
+    fn report_again(&mut self, problem: Problem, span: Span, first: Span, label: &str) {
+        self.diagnostics
+            .push(Diagnostic::new(problem, span).with_related(first, label));
+    }
+
     fn fail<T>(&mut self, problem: Problem, span: Span) -> Option<T> {
         self.report(problem, span);
         None

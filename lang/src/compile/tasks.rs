@@ -175,6 +175,18 @@ impl<'a> Compiler<'a> {
         ok.then_some(out)
     }
 
+    /// A probability to exceed (`p(..) > Q`, `prob(..) > Q`), in (0, 1).
+    fn probability_threshold(&mut self, e: &ast::Expr) -> Option<f64> {
+        self.in_range(
+            e,
+            "a probability threshold",
+            Dim::NONE,
+            (0.0, 1.0, "(0, 1)"),
+            false,
+            false,
+        )
+    }
+
     /// The listed parameters, if none is discrete: a spread or an entropy of a value's index
     /// would mean nothing (`prob(kind) > P` is the discrete parameter's threshold).
     pub(super) fn continuous(
@@ -334,14 +346,7 @@ impl<'a> Compiler<'a> {
                 let params = self.continuous(params, "a `p(.. +- ..)` threshold")?;
                 let dim = self.shared_dim(&params, "p")?;
                 let tolerance = self.positive(tolerance, "a tolerance", dim);
-                let above = self.in_range(
-                    above,
-                    "a probability threshold",
-                    Dim::NONE,
-                    (0.0, 1.0, "(0, 1)"),
-                    false,
-                    false,
-                );
+                let above = self.probability_threshold(above);
                 Some((
                     Termination::Mass {
                         params: params.iter().map(|p| p.0).collect(),
@@ -363,14 +368,7 @@ impl<'a> Compiler<'a> {
                         span,
                     );
                 }
-                let above = self.in_range(
-                    above,
-                    "a probability threshold",
-                    Dim::NONE,
-                    (0.0, 1.0, "(0, 1)"),
-                    false,
-                    false,
-                )?;
+                let above = self.probability_threshold(above)?;
                 Some((Termination::Mode { param: id, above }, found))
             }
             TermKind::Budget(e) => Some((

@@ -393,17 +393,11 @@ impl<'a> Compiler<'a> {
         let mut seen: HashMap<&str, Span> = HashMap::new();
         for (name, p) in values {
             if let Some(first) = seen.get(name.name.as_str()) {
-                let first = *first;
-                self.diagnostics.push(
-                    Diagnostic::new(
-                        Problem::DuplicateField {
-                            section: "categorical",
-                            field: name.name.clone(),
-                        },
-                        name.span,
-                    )
-                    .with_related(first, "first given here"),
-                );
+                let problem = Problem::DuplicateField {
+                    section: "categorical",
+                    field: name.name.clone(),
+                };
+                self.report_again(problem, name.span, *first, "first given here");
                 ok = false;
                 continue;
             }
@@ -701,16 +695,10 @@ impl<'a> Compiler<'a> {
                     if let Some(first) = names.get(name.name.as_str())
                         && !apart
                     {
-                        let first = *first;
-                        self.diagnostics.push(
-                            Diagnostic::new(
-                                Problem::DuplicateShape {
-                                    name: name.name.clone(),
-                                },
-                                name.span,
-                            )
-                            .with_related(first, "first declared here"),
-                        );
+                        let problem = Problem::DuplicateShape {
+                            name: name.name.clone(),
+                        };
+                        self.report_again(problem, name.span, *first, "first declared here");
                         ok = false;
                         continue;
                     }
