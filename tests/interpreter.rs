@@ -441,3 +441,31 @@ root task Which {
         assert!(estimate.std < 0.01, "kind {kind}: {estimate:?}");
     }
 }
+
+/// A parent scores a child that localises a discrete parameter by its values' own entropy: the
+/// entropy of the belief's probabilities now less that of the child's `prob(kind) > 0.99` (the
+/// most probable value at 0.99, the rest even). At the prior of which_object.hier that is
+/// H(0.4, 0.35, 0.25) - H(0.99, 0.005, 0.005), within what 1500 prior draws move it.
+#[test]
+fn a_parent_scores_a_discrete_child_by_its_values_entropy() {
+    let path = std::path::Path::new("hierarchies/which_object.hier");
+    let tree = seqasub::load::load(&seqasub::files::Disk, path)
+        .expect("the file and its mesh")
+        .tree;
+    let mut recorder = Recorder::default();
+    let truth = truth_from_prior(&tree, 4);
+    run_with(&tree, 4, truth, vec![&mut recorder]);
+    let gain = recorder
+        .0
+        .iter()
+        .find_map(|e| match e {
+            Event::Choice { task, scores, .. } if task == "Find" => {
+                scores.iter().find(|s| s.child == "Which").map(|s| s.gain)
+            }
+            _ => None,
+        })
+        .expect("the root's first choice");
+    let h = |p: &[f64]| -> f64 { p.iter().map(|q| -q * q.ln()).sum() };
+    let expected = h(&[0.4, 0.35, 0.25]) - h(&[0.99, 0.005, 0.005]);
+    assert!((gain - expected).abs() < 0.02, "gain {gain}, expected {expected}");
+}

@@ -143,8 +143,51 @@ impl Interpreter<'_, '_> {
         Ok((succeeded, reason, runs))
     }
 
-    /// `Delta(T)`: the entropy reduction over `params` if `child` localises its parameters.
+    /// `Delta(T)`: the entropy reduction over `params` if `child` localises its parameters. A
+    /// discrete parameter counts apart, by its values' own entropy (`discrete_gain`); the rest by
+    /// the Gaussian approximation.
     fn task_gain(&self, params: &[usize], child: TaskId) -> f64 {
+        let belief = &self.assimilation.belief;
+        let is_discrete = |p: usize| belief.categories.get(p).is_some_and(|c| !c.is_empty());
+        if params.iter().any(|&p| is_discrete(p)) {
+            let continuous: Vec<usize> = params.iter().copied().filter(|&p| !is_discrete(p)).collect();
+            let discrete: f64 = params
+                .iter()
+                .filter(|&&p| is_discrete(p) && self.tree.tasks[child].localizes.contains(&p))
+                .map(|&p| self.discrete_gain(child, p))
+                .sum();
+            return discrete + self.continuous_gain(&continuous, child);
+        }
+        self.continuous_gain(params, child)
+    }
+
+    /// A discrete parameter's share of `Delta(T)`: its values' entropy `-sum p ln p` now, less
+    /// its entropy once `child` holds its `prob(..) > Q` (the most probable value at `Q`, the rest
+    /// spread evenly; `Q` 0.99 without such a term), at least 0.
+    fn discrete_gain(&self, child: TaskId, param: usize) -> f64 {
+        let probabilities = self.assimilation.belief.probabilities(param);
+        let k = probabilities.len();
+        if k < 2 {
+            return 0.0;
+        }
+        let now: f64 = probabilities.iter().filter(|&&q| q > 0.0).map(|q| -q * q.ln()).sum();
+        let mut q = 0.0f64;
+        for term in self.tree.tasks[child].until.iter().flat_map(Termination::leaves) {
+            if let Termination::Mode { param: p, above } = term
+                && *p == param
+            {
+                q = q.max(*above);
+            }
+        }
+        let q = if q > 0.0 { q } else { 0.99 };
+        let rest = (1.0 - q) / (k - 1) as f64;
+        let then = -q * q.ln() - if rest > 0.0 { (1.0 - q) * rest.ln() } else { 0.0 };
+        (now - then).max(0.0)
+    }
+
+    /// `Delta(T)` over continuous parameters: the Gaussian entropy reduction if `child` localises
+    /// its parameters.
+    fn continuous_gain(&self, params: &[usize], child: TaskId) -> f64 {
         let c = &self.tree.tasks[child];
         let k = params.len();
         if k == 0 {
