@@ -258,6 +258,20 @@ impl<'a> Compiler<'a> {
         self.diagnostics.push(Diagnostic::new(problem, span));
     }
 
+    /// Whether `count` is over `limit`, reported (`seqasub::over_limit`, at `span()`) when it is.
+    fn over_limit(&mut self, what: &'static str, count: usize, limit: usize, span: impl FnOnce() -> Span) -> bool {
+        if count <= limit {
+            return false;
+        }
+        let problem = Problem::OverLimit {
+            what,
+            value: count as f64,
+            limit: limit as u64,
+        };
+        self.report(problem, span());
+        true
+    }
+
     /// A second declaration of something, with where the first one was.
     fn report_again(&mut self, problem: Problem, span: Span, first: Span, label: &str) {
         self.diagnostics

@@ -6,16 +6,10 @@ use super::*;
 
 impl<'a> Compiler<'a> {
     pub(super) fn tasks(&mut self, decls: &'a [ast::TaskDecl]) -> Option<(Vec<Task>, TaskId)> {
-        if decls.len() > MAX_TASKS {
-            let span = decls[MAX_TASKS].name.span;
-            return self.fail(
-                Problem::OverLimit {
-                    what: "the number of tasks",
-                    value: decls.len() as f64,
-                    limit: MAX_TASKS as u64,
-                },
-                span,
-            );
+        if self.over_limit("the number of tasks", decls.len(), MAX_TASKS, || {
+            decls[MAX_TASKS].name.span
+        }) {
+            return None;
         }
         let mut pending = Vec::new();
         let mut index: HashMap<&str, usize> = HashMap::new();

@@ -6,55 +6,19 @@ use super::*;
 impl<'a> Compiler<'a> {
     /// At most `MAX_PARAMETERS` parameters and `MAX_SHAPES` shapes, checked before any is compiled.
     pub(super) fn world_within_limits(&mut self, world: &ast::World) -> bool {
-        let over = |count: usize, limit: usize| count > limit;
-        if over(world.params.len(), MAX_PARAMETERS) {
-            self.report(
-                Problem::OverLimit {
-                    what: "the number of parameters",
-                    value: world.params.len() as f64,
-                    limit: MAX_PARAMETERS as u64,
-                },
-                world.params[MAX_PARAMETERS].name.span,
-            );
-            return false;
-        }
-        if over(world.shapes.len(), MAX_SHAPES) {
-            let span = match &world.shapes[MAX_SHAPES] {
-                ast::ShapeDecl::Solid { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
-            };
-            self.report(
-                Problem::OverLimit {
-                    what: "the number of shapes",
-                    value: world.shapes.len() as f64,
-                    limit: MAX_SHAPES as u64,
-                },
-                span,
-            );
-            return false;
-        }
-        if over(world.frames.len(), MAX_SHAPES) {
-            self.report(
-                Problem::OverLimit {
-                    what: "the number of frames",
-                    value: world.frames.len() as f64,
-                    limit: MAX_SHAPES as u64,
-                },
-                world.frames[MAX_SHAPES].span,
-            );
-            return false;
-        }
-        if over(world.constraints.len(), MAX_SHAPES) {
-            self.report(
-                Problem::OverLimit {
-                    what: "the number of constraints",
-                    value: world.constraints.len() as f64,
-                    limit: MAX_SHAPES as u64,
-                },
-                world.constraints[MAX_SHAPES].span,
-            );
-            return false;
-        }
-        true
+        let shape_span = |shape: &ast::ShapeDecl| match shape {
+            ast::ShapeDecl::Solid { span, .. } | ast::ShapeDecl::Floor { span, .. } => *span,
+        };
+        let over = self.over_limit("the number of parameters", world.params.len(), MAX_PARAMETERS, || {
+            world.params[MAX_PARAMETERS].name.span
+        }) || self.over_limit("the number of shapes", world.shapes.len(), MAX_SHAPES, || {
+            shape_span(&world.shapes[MAX_SHAPES])
+        }) || self.over_limit("the number of frames", world.frames.len(), MAX_SHAPES, || {
+            world.frames[MAX_SHAPES].span
+        }) || self.over_limit("the number of constraints", world.constraints.len(), MAX_SHAPES, || {
+            world.constraints[MAX_SHAPES].span
+        });
+        !over
     }
 
     // ------------------------------------------------------------ world
@@ -378,15 +342,13 @@ impl<'a> Compiler<'a> {
                 *bounds,
             );
         }
-        if values.len() > MAX_VALUES {
-            return self.fail(
-                Problem::OverLimit {
-                    what: "the number of a discrete parameter's values",
-                    value: values.len() as f64,
-                    limit: MAX_VALUES as u64,
-                },
-                span,
-            );
+        if self.over_limit(
+            "the number of a discrete parameter's values",
+            values.len(),
+            MAX_VALUES,
+            || span,
+        ) {
+            return None;
         }
         let mut categories: Vec<Category> = Vec::new();
         let mut ok = true;
@@ -983,15 +945,13 @@ impl<'a> Compiler<'a> {
                 e.span,
             );
         };
-        if items.len() > MAX_HULL_POINTS {
-            return self.fail(
-                Problem::OverLimit {
-                    what: "the number of a convex hull's points",
-                    value: items.len() as f64,
-                    limit: MAX_HULL_POINTS as u64,
-                },
-                e.span,
-            );
+        if self.over_limit(
+            "the number of a convex hull's points",
+            items.len(),
+            MAX_HULL_POINTS,
+            || e.span,
+        ) {
+            return None;
         }
         let mut points = Vec::with_capacity(items.len());
         let mut ok = true;
