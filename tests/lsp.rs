@@ -31,6 +31,21 @@ struct Client {
 }
 
 impl Client {
+    /// A server, initialised, with one document open.
+    fn opened(uri: &str, text: &str) -> Client {
+        let mut c = Client::start();
+        c.request(
+            "initialize",
+            json!({ "processId": null, "rootUri": null, "capabilities": {} }),
+        );
+        c.notify("initialized", json!({}));
+        c.notify(
+            "textDocument/didOpen",
+            json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
+        );
+        c
+    }
+
     fn start() -> Client {
         let mut child = server(Stdio::piped(), Stdio::inherit());
         let stdin = child.stdin.take().expect("stdin");
@@ -279,16 +294,7 @@ fn garbage_on_stdin_ends_the_server_with_an_error_not_a_panic() {
 fn multi_byte_text_and_oversized_messages_are_answered() {
     let text = std::fs::read_to_string("tests/data/trust/lsp_multibyte.hier").expect("read");
     let uri = "file:///tmp/seqasub-lsp-multibyte.hier";
-    let mut c = Client::start();
-    c.request(
-        "initialize",
-        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
-    );
-    c.notify("initialized", json!({}));
-    c.notify(
-        "textDocument/didOpen",
-        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
-    );
+    let mut c = Client::opened(uri, &text);
     c.diagnostics(uri);
     let doc = json!({ "uri": uri });
     // Every position of the file's lines, one UTF-16 unit past each end too.
@@ -454,16 +460,7 @@ fn an_editor_knows_frames_and_waits() {
     let dir = std::env::temp_dir().join(format!("seqasub-lsp-frames-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     let uri = format!("file://{}/tray.hier", dir.display());
-    let mut c = Client::start();
-    c.request(
-        "initialize",
-        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
-    );
-    c.notify("initialized", json!({}));
-    c.notify(
-        "textDocument/didOpen",
-        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
-    );
+    let mut c = Client::opened(&uri, &text);
     assert!(c.diagnostics(&uri).is_empty());
     let doc = json!({ "uri": uri });
     let h = c.request(
@@ -513,16 +510,7 @@ fn an_editor_knows_discrete_parameters() {
     std::fs::create_dir_all(dir.join("assets")).expect("dir");
     std::fs::copy("hierarchies/assets/bracket.obj", dir.join("assets/bracket.obj")).expect("the mesh");
     let uri = format!("file://{}/which_object.hier", dir.display());
-    let mut c = Client::start();
-    c.request(
-        "initialize",
-        json!({ "processId": null, "rootUri": null, "capabilities": {} }),
-    );
-    c.notify("initialized", json!({}));
-    c.notify(
-        "textDocument/didOpen",
-        json!({ "textDocument": { "uri": uri, "languageId": "seqasub", "version": 1, "text": text } }),
-    );
+    let mut c = Client::opened(&uri, &text);
     assert!(c.diagnostics(&uri).is_empty());
     let doc = json!({ "uri": uri });
     let h = c.request(
