@@ -234,6 +234,15 @@ fn run_text_narrates_the_hierarchy() {
     }
     let quiet = seqasub(&["run", "hierarchies/peg_in_hole.hier", "--seed", "1", "--quiet"]);
     assert!(stdout(&quiet).lines().count() < 10);
+    // Without `--quiet` every value drawn from the prior is noted; with it, none is.
+    assert!(stderr(&o).contains("not given in --truth; drawn from the prior"));
+    assert!(!stderr(&quiet).contains("drawn from the prior"), "{}", stderr(&quiet));
+}
+
+#[test]
+fn quiet_keeps_the_warning_of_a_truth_outside_the_bounds() {
+    let o = seqasub(&["run", "hierarchies/hand_table.hier", "--truth", "z=1.5m", "--quiet"]);
+    assert!(stderr(&o).contains("lies outside the prior's bounds"), "{}", stderr(&o));
 }
 
 #[test]

@@ -3,8 +3,9 @@
 //! `.hier` file: no token with a scope the grammar does not define, no comment text outside a
 //! comment scope, no keyword unscoped, no unit after a number without the unit scope
 //! (`editors/vscode/test/tokenize.js`). The tokeniser needs Node and the two packages
-//! (`SEQASUB_NODE_MODULES`, their `node_modules`); without them it says so loudly and passes,
-//! except under `SEQASUB_REQUIRE_EDITOR_GRAMMAR`, which `.ci/run` sets once it installed them.
+//! (`SEQASUB_NODE_MODULES`, their `node_modules`), so it is `#[ignore]`d: cargo reports it as
+//! ignored where they may be missing, never as passed. `-- --ignored` runs it, and missing, they
+//! fail it; `.ci/run` installs them and runs it.
 
 use std::process::Command;
 
@@ -34,23 +35,15 @@ fn the_extension_declares_the_language_its_grammar_and_the_server() {
 }
 
 #[test]
+#[ignore = "needs node and vscode-textmate: SEQASUB_NODE_MODULES=DIR cargo test --release --test editor_grammar -- --ignored"]
 fn the_grammar_scopes_every_shipped_hierarchy() {
-    let modules = std::env::var_os("SEQASUB_NODE_MODULES");
     let node = Command::new("node")
         .arg("--version")
         .output()
         .is_ok_and(|o| o.status.success());
-    let required = std::env::var_os("SEQASUB_REQUIRE_EDITOR_GRAMMAR").is_some();
-    let Some(modules) = modules.filter(|_| node) else {
-        assert!(
-            !required,
-            "SEQASUB_REQUIRE_EDITOR_GRAMMAR is set, but node or SEQASUB_NODE_MODULES is missing"
-        );
-        eprintln!(
-            "*** no node or no SEQASUB_NODE_MODULES (npm install vscode-textmate vscode-oniguruma): the editor grammar test is SKIPPED ***"
-        );
-        return;
-    };
+    assert!(node, "no node on the path");
+    let modules = std::env::var_os("SEQASUB_NODE_MODULES")
+        .expect("SEQASUB_NODE_MODULES names the node_modules of vscode-textmate and vscode-oniguruma");
     let mut files: Vec<String> = std::fs::read_dir("hierarchies")
         .expect("hierarchies")
         .filter_map(|e| e.ok())

@@ -195,6 +195,11 @@ fn fmt_writes_in_place_and_check_lists_what_would_change() {
     let o = seqasub(&["fmt", &m, &t]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(std::fs::read_to_string(&messy).expect("read"), shipped);
+    assert_eq!(
+        stdout(&o).trim(),
+        format!("reformatted {m}"),
+        "the changed file is named, the tidy one not"
+    );
     let o = seqasub(&["fmt", "--check", &m, &t]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
 

@@ -1,9 +1,10 @@
 //! The MuJoCo bridges as child processes: contact from a physics engine seqasub did not write,
 //! on a floating ball (`examples/bridges/mujoco_table.py`) and on an arm driven through its
 //! joints (`examples/bridges/mujoco_arm.py`). `.ci/run` installs `mujoco` into a virtual environment
-//! and sets `SEQASUB_PYTHON` to its interpreter; then every test here must pass. Without it, the
-//! tests look for `python3` with `mujoco` importable, and are skipped with a loud message where
-//! there is none.
+//! and sets `SEQASUB_PYTHON` to its interpreter, then runs these tests. They are `#[ignore]`d, so
+//! that where Python with `mujoco` may be missing cargo reports them as ignored, never as passed:
+//! `SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored` runs them (with `python3`
+//! when `SEQASUB_PYTHON` is unset), and a Python without `mujoco` then fails them.
 
 mod common;
 
@@ -11,29 +12,23 @@ use common::{seqasub, stderr, stdout};
 
 const BRIDGE: &str = "examples/bridges/mujoco_table.py";
 
-/// The Python that runs the bridge, or `None` (with the reason printed) to skip.
-fn python() -> Option<String> {
-    let (python, required) = match std::env::var("SEQASUB_PYTHON") {
-        Ok(p) if !p.is_empty() => (p, true),
-        _ => ("python3".to_string(), false),
-    };
+/// The Python that runs the bridge: `SEQASUB_PYTHON`, else `python3`. These tests are ignored
+/// unless asked for (`-- --ignored`), and asked for, a Python without `mujoco` fails them.
+fn python() -> String {
+    let python = std::env::var("SEQASUB_PYTHON")
+        .ok()
+        .filter(|p| !p.is_empty())
+        .unwrap_or_else(|| "python3".to_string());
     let probe = std::process::Command::new(&python)
         .args(["-c", "import mujoco, numpy; print(mujoco.__version__)"])
         .output();
     match probe {
-        Ok(o) if o.status.success() => Some(python),
-        Ok(o) if required => panic!(
-            "SEQASUB_PYTHON={python} cannot import mujoco: {}",
+        Ok(o) if o.status.success() => python,
+        Ok(o) => panic!(
+            "{python} cannot import mujoco (pip install mujoco, then SEQASUB_PYTHON=that python): {}",
             String::from_utf8_lossy(&o.stderr)
         ),
-        Err(e) if required => panic!("SEQASUB_PYTHON={python} does not run: {e}"),
-        _ => {
-            eprintln!(
-                "\n*** SKIPPED: the MuJoCo bridge tests need Python with `mujoco` (pip install mujoco); \
-                 .ci/run installs it into a virtual environment and sets SEQASUB_PYTHON ***\n"
-            );
-            None
-        }
+        Err(e) => panic!("{python} does not run: {e}"),
     }
 }
 
@@ -47,8 +42,9 @@ fn temp(name: &str) -> String {
 /// Issue 13's table on MuJoCo: without calibration the table comes out about 12 mm too large;
 /// after `calibrate_release.hier` and `--priors-from`, unbiased, with honest spreads.
 #[test]
+#[ignore = "needs Python with mujoco: SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored"]
 fn calibration_removes_the_bias_mujoco_shows() {
-    let Some(python) = python() else { return };
+    let python = python();
     let calibration = temp("cal.json");
     let (plain, calibrated) = common::calibration::experiment(
         |table, thickness, seed| {
@@ -65,8 +61,9 @@ fn calibration_removes_the_bias_mujoco_shows() {
 /// normal and force; motions outside its workspace are `infeasible` and the run goes on with the
 /// next best; a ball of another size is refused at the handshake; the log replays.
 #[test]
+#[ignore = "needs Python with mujoco: SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored"]
 fn the_mujoco_bridge_speaks_version_2() {
-    let Some(python) = python() else { return };
+    let python = python();
     let table = "--table=0.01,-0.02,0.72,0.85,1.15";
     let log = temp("v2.jsonl");
     // Detect_Z's starts are within 10 cm of the origin: a workspace that ends at x = 0.05 m
@@ -153,8 +150,9 @@ fn run_logged(file: &str, cmd: &str, log: &str) -> std::process::Output {
 /// the release offset grows the outline on both sides, so its error counts twice in `w` and `l`,
 /// and the file's own 0.7 mm would leave them 1.4 mm apart from run to run on its own.
 #[test]
+#[ignore = "needs Python with mujoco: SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored"]
 fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
-    let Some(python) = python() else { return };
+    let python = python();
     let source = std::fs::read_to_string("hierarchies/calibrate_release.hier").expect("the calibration file");
     let finer = source
         .replace("actions 12 {", "actions 48 {")
@@ -260,8 +258,9 @@ fn on_the_arm_a_calibration_removes_the_bias_of_45_degree_slides() {
 /// off a table of 0.8 x 1.2 m reach past the arm's 1.1 m. Each refusal is an `infeasible` reply naming the point and the reason; the run goes on
 /// with the next best candidate and ends without an error.
 #[test]
+#[ignore = "needs Python with mujoco: SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored"]
 fn the_arm_refuses_what_its_joints_cannot_reach() {
-    let Some(python) = python() else { return };
+    let python = python();
     let log = temp("arm-reach.jsonl");
     let cmd = format!("{python} {ARM} --table=0,0,0.7,0.8,1.2 --thickness 0.04 --press 0 --base=-0.6,0,0.9");
     let o = run_logged("hierarchies/peg_in_hole.hier", &cmd, &log);
@@ -288,8 +287,9 @@ fn the_arm_refuses_what_its_joints_cannot_reach() {
 /// early, and the bridge's protective stop ends the run with an error naming the goal motion and
 /// where it hit; the log keeps every action before it.
 #[test]
+#[ignore = "needs Python with mujoco: SEQASUB_PYTHON=PY cargo test --release --test mujoco -- --ignored"]
 fn the_arm_stops_when_it_runs_into_what_the_belief_does_not_hold() {
-    let Some(python) = python() else { return };
+    let python = python();
     let log = temp("arm-stop.jsonl");
     let cmd = format!("{python} {ARM} --table=0,0,0.8,0.4,0.3 --thickness 0.05");
     let o = run_logged("hierarchies/calibrate_release.hier", &cmd, &log);

@@ -2,8 +2,9 @@
 //! `chromium`; `SEQASUB_CHROMIUM` names another) loads the page of a shipped run: any console
 //! message fails the test (the page logs none unless something broke), the page must report it
 //! rendered the step its address asks for, and screenshots at two steps must not be blank and
-//! must differ. Without a browser the browser tests say so loudly and pass; `.ci/run` installs
-//! Chromium and sets `SEQASUB_REQUIRE_CHROMIUM`, under which a missing browser fails them.
+//! must differ. The browser tests are `#[ignore]`d, so that where there may be no browser cargo
+//! reports them as ignored, never as passed: `cargo test --release --test view -- --ignored` runs
+//! them, and a missing browser then fails them. `.ci/run` installs Chromium and runs them.
 
 mod common;
 
@@ -17,10 +18,12 @@ fn temp_dir(name: &str) -> PathBuf {
     dir
 }
 
-/// The browser, or `None` (said loudly) when there is none and none is required.
-fn chromium() -> Option<PathBuf> {
+/// The browser: `SEQASUB_CHROMIUM`, else the first of Chromium's usual names on the path. The
+/// browser tests are ignored unless asked for (`-- --ignored`), and asked for, a missing browser
+/// fails them.
+fn chromium() -> PathBuf {
     if let Some(p) = std::env::var_os("SEQASUB_CHROMIUM") {
-        return Some(PathBuf::from(p));
+        return PathBuf::from(p);
     }
     for name in ["chromium", "chromium-browser", "google-chrome"] {
         if let Ok(o) = Command::new("sh").args(["-c", &format!("command -v {name}")]).output()
@@ -28,18 +31,11 @@ fn chromium() -> Option<PathBuf> {
         {
             let path = String::from_utf8_lossy(&o.stdout).trim().to_string();
             if !path.is_empty() {
-                return Some(PathBuf::from(path));
+                return PathBuf::from(path);
             }
         }
     }
-    assert!(
-        std::env::var_os("SEQASUB_REQUIRE_CHROMIUM").is_none(),
-        "SEQASUB_REQUIRE_CHROMIUM is set but no Chromium was found"
-    );
-    eprintln!(
-        "*** no Chromium (install Debian's `chromium`, or set SEQASUB_CHROMIUM): the viewer's browser test is SKIPPED ***"
-    );
-    None
+    panic!("no Chromium: install Debian's `chromium`, or set SEQASUB_CHROMIUM to a browser")
 }
 
 /// Run a hierarchy with a log and write its page.
@@ -149,8 +145,9 @@ fn inked(rgba: &[u8]) -> f64 {
 }
 
 #[test]
+#[ignore = "needs Chromium: cargo test --release --test view -- --ignored"]
 fn the_page_of_a_shipped_run_renders_in_a_real_browser() {
-    let Some(browser) = chromium() else { return };
+    let browser = chromium();
     let dir = temp_dir("peg");
     let html = page(&dir, "hierarchies/peg_in_hole.hier", &[]);
     for step in [0, 1, 3, 5] {
@@ -169,8 +166,9 @@ fn the_page_of_a_shipped_run_renders_in_a_real_browser() {
 }
 
 #[test]
+#[ignore = "needs Chromium: cargo test --release --test view -- --ignored"]
 fn pages_of_objects_and_baselines_render_without_errors() {
-    let Some(browser) = chromium() else { return };
+    let browser = chromium();
     let dir = temp_dir("others");
     for (hier, extra, step) in [
         ("hierarchies/bracket_6dof.hier", &[][..], 6),
@@ -186,8 +184,9 @@ fn pages_of_objects_and_baselines_render_without_errors() {
 /// A discrete parameter's chart is each value's probability against the step, and the step's
 /// notes give the probabilities.
 #[test]
+#[ignore = "needs Chromium: cargo test --release --test view -- --ignored"]
 fn the_page_of_a_discrete_parameter_shows_its_probabilities() {
-    let Some(browser) = chromium() else { return };
+    let browser = chromium();
     let dir = temp_dir("discrete");
     let html = page(&dir, "hierarchies/which_object.hier", &["--truth", "kind=can"]);
     let shown = load(&browser, &html, 2);
@@ -271,7 +270,23 @@ fn an_experiments_index_shows_its_summary_and_figures() {
         assert!(index.contains(&format!(">{figure}</a>")), "{figure} is shown");
     }
     assert_eq!(index.matches("<svg").count(), index.matches("</svg>").count());
-    let Some(browser) = chromium() else { return };
+}
+
+#[test]
+#[ignore = "needs Chromium: cargo test --release --test view -- --ignored"]
+fn an_experiments_index_loads_in_a_real_browser() {
+    let browser = chromium();
+    let out = temp_dir("experiment-browser").join("exp");
+    let o = seqasub(&[
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "--runs",
+        "2",
+        "--no-timing",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let page = dom(&browser, &format!("file://{}", out.join("index.html").display()));
     assert!(page.contains("<table>"), "the page loaded");
 }

@@ -97,8 +97,9 @@ pub fn parse(path: &std::path::Path, emit: Emit) -> ExitCode {
     }
 }
 
-/// `seqasub fmt`: each file in the canonical layout, written in place (or, with `check`, only
-/// listed when it would change); `-` reads stdin and writes stdout.
+/// `seqasub fmt`: each file in the canonical layout, written in place and named on stdout
+/// (`reformatted FILE`) when it changed (or, with `check`, only listed when it would change);
+/// `-` reads stdin and writes stdout.
 pub fn fmt(files: &[PathBuf], check: bool) -> ExitCode {
     let mut worst = 0u8;
     for path in files {
@@ -144,6 +145,8 @@ pub fn fmt(files: &[PathBuf], check: bool) -> ExitCode {
             } else if let Err(e) = std::fs::write(path, &formatted) {
                 eprintln!("error: cannot write `{name}`: {e}");
                 worst = 2;
+            } else {
+                println!("reformatted {name}");
             }
         }
     }

@@ -57,7 +57,7 @@ enum Command {
     },
     /// Write hierarchy files in the canonical layout, or check that they are
     #[command(
-        after_help = "Examples:\n  seqasub fmt hierarchies/*.hier\n  seqasub fmt --check my.hier\n  seqasub fmt - < my.hier   (stdin to stdout)\n\nOne layout: items at column 0 a blank line apart, one clause a line, two spaces an indentation level, the values of `probe` and `belief` fields and trailing comments aligned. Every comment is kept, the file compiles to the same tree, and formatting twice changes nothing.\n\nExit status: 0 when every file is formatted (with --check: already was), 1 when a file has syntax errors (with --check: or would change, each listed on stdout), 2 on usage or IO errors."
+        after_help = "Examples:\n  seqasub fmt hierarchies/*.hier\n  seqasub fmt --check my.hier\n  seqasub fmt - < my.hier   (stdin to stdout)\n\nOne layout: items at column 0 a blank line apart, one clause a line, two spaces an indentation level, the values of `probe` and `belief` fields and trailing comments aligned. Every comment is kept, the file compiles to the same tree, and formatting twice changes nothing.\n\nEach file it changes is named on stdout (`reformatted FILE`).\n\nExit status: 0 when every file is formatted (with --check: already was), 1 when a file has syntax errors (with --check: or would change, each listed on stdout), 2 on usage or IO errors."
     )]
     Fmt {
         /// The `.hier` files to format in place (`-`: read stdin, write stdout)

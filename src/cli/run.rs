@@ -45,7 +45,8 @@ pub struct RunArgs {
     /// `text` narrates the run; `json` prints one JSON document at the end
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
-    /// Print only the final summary (text format)
+    /// Print only the final summary (text format), without the notes of truths drawn from the
+    /// prior (warnings stay)
     #[arg(long)]
     pub quiet: bool,
     /// The run log to replay, with `--backend replay`
@@ -481,7 +482,8 @@ fn plan(args: &RunArgs) -> Result<Plan, Failure> {
         None if args.backend == BackendKind::Process && args.truth.is_none() => None,
         None => {
             let (truth, notes) = parse_truth(&tree, args.truth.as_deref(), seed).map_err(Failure::usage)?;
-            for note in &notes {
+            // `--quiet` keeps the warnings and drops the notes of values drawn from the prior.
+            for note in notes.iter().filter(|n| !(args.quiet && n.starts_with("note:"))) {
                 eprintln!("{note}");
             }
             Some(truth)

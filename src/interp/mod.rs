@@ -576,6 +576,18 @@ pub struct Interpreter<'a, 'o> {
     planner: Planner,
     assimilation: Assimilation,
     ledger: Ledger,
+    /// The mode censuses of the belief they were last taken of (`Interpreter::modes`).
+    census: std::sync::Mutex<Census>,
+}
+
+/// The mode censuses taken of one belief: a census fits a mixture to the whole set, and a step's
+/// threshold checks, warnings and summary ask for it several times over the same particles.
+#[derive(Default)]
+struct Census {
+    particles: Vec<f64>,
+    weights: Vec<f64>,
+    /// The parameters asked about, and the count.
+    counts: Vec<(Vec<usize>, usize)>,
 }
 
 /// Where backing out along a motion from `start` along `direction` ends, for a probe that
@@ -755,6 +767,7 @@ impl<'a, 'o> Interpreter<'a, 'o> {
                 doubt: None,
                 predicted: Vec::new(),
             },
+            census: std::sync::Mutex::new(Census::default()),
             ledger: Ledger {
                 step: 0,
                 total_cost: 0.0,
@@ -1275,7 +1288,22 @@ impl<'a, 'o> Interpreter<'a, 'o> {
     }
 
     fn modes(&self, params: &[usize]) -> usize {
-        mixture::census(&self.assimilation.belief, params)
+        let belief = &self.assimilation.belief;
+        let Ok(mut cache) = self.census.lock() else {
+            return mixture::census(belief, params);
+        };
+        // The same particles and weights, to the bit: the same census.
+        if cache.particles != belief.particles || cache.weights != belief.weights {
+            cache.particles.clone_from(&belief.particles);
+            cache.weights.clone_from(&belief.weights);
+            cache.counts.clear();
+        }
+        if let Some((_, count)) = cache.counts.iter().find(|(p, _)| p == params) {
+            return *count;
+        }
+        let count = mixture::census(belief, params);
+        cache.counts.push((params.to_vec(), count));
+        count
     }
 
     /// The first localisation term that holds, described.
