@@ -226,8 +226,11 @@ fn an_editor_gets_diagnostics_hover_definition_completion_and_formatting() {
         .iter()
         .filter_map(|i| i["label"].as_str())
         .collect();
-    assert!(labels.contains(&"Detect_E") && labels.contains(&"Root"), "{labels:?}");
-    assert!(!labels.contains(&"w"), "only tasks after `children`: {labels:?}");
+    assert_eq!(
+        labels,
+        ["Detect_E"],
+        "after `children`, only the other tasks not yet listed (not the root itself)"
+    );
     let items = c.request("textDocument/completion", line_end("  goal reach [x, y, "));
     let labels: Vec<&str> = items
         .as_array()
@@ -534,4 +537,88 @@ fn an_editor_knows_discrete_parameters() {
         .collect();
     assert_eq!(found, ["mug", "can", "bracket"], "the values after `when kind ==`");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The words an editor offers depend on where the cursor is, and hover keeps reading the file
+/// while it has errors: a declaration as it is written now, a keyword's line of the reference.
+#[test]
+fn completion_goes_by_position_and_hover_reads_a_file_with_errors() {
+    let text = std::fs::read_to_string("hierarchies/peg_in_hole.hier").expect("read");
+    let uri = "untitled:position.hier";
+    let mut c = Client::opened(uri, &text);
+    assert!(c.diagnostics(uri).is_empty());
+    let doc = json!({ "uri": uri });
+    let labels = |c: &mut Client, text: &str, needle: &str, into: usize| -> Vec<String> {
+        c.request(
+            "textDocument/completion",
+            json!({ "textDocument": doc, "position": at(text, needle, into) }),
+        )
+        .as_array()
+        .expect("items")
+        .iter()
+        .filter_map(|i| i["label"].as_str().map(str::to_string))
+        .collect()
+    };
+    // At the start of a line of `probe { }`: its fields, and nothing else.
+    let probe = labels(&mut c, &text, "  noise", 2);
+    assert!(
+        probe.contains(&"ball".to_string()) && probe.contains(&"clearance".to_string()),
+        "{probe:?}"
+    );
+    assert!(
+        !probe.iter().any(|l| l == "particles" || l == "children" || l == "z"),
+        "{probe:?}"
+    );
+    // In `belief { }`, the belief's; in a task, its clauses; at the top, the items.
+    let belief = labels(&mut c, &text, "  particles", 2);
+    assert!(
+        belief.contains(&"jitter".to_string()) && !belief.contains(&"ball".to_string()),
+        "{belief:?}"
+    );
+    let task = labels(&mut c, &text, "  localizes z", 2);
+    assert!(
+        task.contains(&"until".to_string()) && !task.contains(&"ball".to_string()),
+        "{task:?}"
+    );
+    let top = labels(&mut c, &text, "task Detect_Z", 0);
+    assert!(
+        top.contains(&"probe".to_string()) && !top.contains(&"until".to_string()),
+        "{top:?}"
+    );
+
+    // Keywords: their line of docs/language.md.
+    let hover = |c: &mut Client, text: &str, needle: &str, into: usize| -> String {
+        let h = c.request(
+            "textDocument/hover",
+            json!({ "textDocument": doc, "position": at(text, needle, into) }),
+        );
+        h["contents"]["value"].as_str().unwrap_or("").to_string()
+    };
+    let shown = hover(&mut c, &text, "  noise", 3);
+    assert!(shown.starts_with("`noise S`: standard deviation"), "{shown}");
+    let shown = hover(&mut c, &text, "cost expected_actions", 8);
+    assert!(
+        shown.contains("expected_actions") && shown.contains("eq. 16"),
+        "{shown}"
+    );
+
+    // With an error in the file, the prior as it is written now, not the last compiled one's.
+    let broken = text
+        .replace("param z ~ normal(", "param z ~ normal(1 + ")
+        .replace("until std(z) < 5 mm", "until std(q) < 5 mm");
+    c.notify(
+        "textDocument/didChange",
+        json!({ "textDocument": { "uri": uri, "version": 2 }, "contentChanges": [{ "text": broken }] }),
+    );
+    assert!(!c.diagnostics(uri).is_empty(), "the edit has an error");
+    let shown = hover(&mut c, &broken, "param z", 6);
+    assert!(
+        shown.contains("param z ~ normal(1 + "),
+        "the declaration as written: {shown}"
+    );
+    let shown = hover(&mut c, &broken, "task Detect_Z", 6);
+    assert!(
+        shown.contains("localizes z") && shown.contains("until std(q) < 5 mm"),
+        "{shown}"
+    );
 }

@@ -144,6 +144,23 @@ pub const FRAME_FIELDS: &[&str] = &["center", "roll", "pitch", "yaw"];
 /// The top-level items.
 pub const ITEMS: &[&str] = &["world", "probe", "belief", "root", "task", "let"];
 
+/// What a `world { }` holds besides solids: parameters, correlations, constraints, frames,
+/// conditional solids and the floor.
+pub const WORLD_ITEMS: &[&str] = &["param", "correlate", "where", "frame", "when", "floor"];
+
+/// The clauses of a task.
+pub const TASK_CLAUSES: &[&str] = &[
+    "children",
+    "select",
+    "goal",
+    "localizes",
+    "actions",
+    "cost",
+    "until",
+    "sensor",
+    "after",
+];
+
 /// The other words: of the world, the tasks' clauses, samplers, directions, guards, costs and
 /// terminations.
 pub const OTHER_WORDS: &[&str] = &[
@@ -259,5 +276,20 @@ mod tests {
         let kinds: Vec<&str> = alternatives.split('"').skip(1).step_by(2).collect();
         let table: Vec<&str> = SOLIDS.iter().map(|s| s.word).collect();
         assert_eq!(kinds, table, "the grammar's solid kinds, in the table's order");
+        // A task's clauses are the grammar's `task_field` alternatives, in its order.
+        let line = grammar
+            .lines()
+            .find(|l| l.starts_with("task_field = "))
+            .expect("the grammar's task_field rule");
+        let clauses: Vec<&str> = line
+            .split(['{', '}', '|'])
+            .skip(1)
+            .map(str::trim)
+            .filter(|w| !w.is_empty())
+            .collect();
+        assert_eq!(clauses, TASK_CLAUSES, "the grammar's task clauses");
+        for w in WORLD_ITEMS {
+            assert!(grammar.contains(&format!("\"{w}\"")), "`{w}` is not in the grammar");
+        }
     }
 }

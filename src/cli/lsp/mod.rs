@@ -31,8 +31,11 @@ const MAX_DOCUMENT: usize = 8 << 20;
 /// One open document.
 struct Document {
     text: String,
-    /// The last tree the text compiled to (hover keeps working while the text is broken).
+    /// The last tree the text compiled to.
     tree: Option<TaskTree>,
+    /// Whether `tree` is the current text's: while the text has errors, hover reads the
+    /// declarations as they are written now instead of the stale tree.
+    fresh: bool,
 }
 
 pub fn lsp() -> ExitCode {
@@ -175,7 +178,14 @@ fn update(documents: &mut HashMap<String, Document>, n: Notification) -> Option<
     let set = |documents: &mut HashMap<String, Document>, uri: &Uri, text: String| {
         let text = if text.len() > MAX_DOCUMENT { String::new() } else { text };
         let tree = documents.remove(uri.as_str()).and_then(|d| d.tree);
-        documents.insert(uri.as_str().to_string(), Document { text, tree });
+        documents.insert(
+            uri.as_str().to_string(),
+            Document {
+                text,
+                tree,
+                fresh: false,
+            },
+        );
         Some(uri.as_str().to_string())
     };
     match n.method.as_str() {
@@ -208,9 +218,13 @@ fn diagnose(uri: &str, doc: &mut Document) -> Vec<Diagnostic> {
                 None => Vec::new(),
             };
             doc.tree = Some(tree);
+            doc.fresh = true;
             meshes
         }
-        Err(error) => error.into_diagnostics(),
+        Err(error) => {
+            doc.fresh = false;
+            error.into_diagnostics()
+        }
     };
     found.iter().map(|d| to_lsp(&doc.text, d)).collect()
 }
@@ -366,9 +380,15 @@ fn symbol_at<'d>(doc: &Document, p: Position, all: &'d [Symbol]) -> Option<&'d S
 
 fn hover(doc: &Document, p: Position) -> Option<Hover> {
     let all = symbols(&doc.text);
-    let s = symbol_at(doc, p, &all)?;
+    let Some(s) = symbol_at(doc, p, &all) else {
+        // Not a declared name: a keyword's line of the language reference.
+        let (_, word) = word_at(&doc.text, offset(&doc.text, p))?;
+        return keyword_doc(word).map(markdown);
+    };
     let mut lines = Vec::new();
-    let tree = doc.tree.as_ref();
+    // The compiled tree while it is the text's; while the text has errors, the declaration as
+    // it is written now (`declared`).
+    let tree = doc.tree.as_ref().filter(|_| doc.fresh);
     match s.kind {
         SymbolKind::Parameter => {
             let param = tree.and_then(|t| t.params.iter().find(|q| q.name == s.name));
@@ -411,7 +431,10 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
                         .to_string(),
                     );
                 }
-                None => lines.push(format!("**parameter** `{}`", s.name)),
+                None => {
+                    lines.push(format!("**parameter** `{}`", s.name));
+                    lines.extend(declared(&doc.text, s));
+                }
             }
         }
         SymbolKind::Task => {
@@ -458,10 +481,16 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
                         ));
                     }
                 }
-                None => lines.push(format!("**task** `{}`", s.name)),
+                None => {
+                    lines.push(format!("**task** `{}`", s.name));
+                    lines.extend(declared(&doc.text, s));
+                }
             }
         }
-        SymbolKind::Shape => lines.push(format!("**{}** `{}`", s.detail.unwrap_or("shape"), s.name)),
+        SymbolKind::Shape => {
+            lines.push(format!("**{}** `{}`", s.detail.unwrap_or("shape"), s.name));
+            lines.extend(declared(&doc.text, s));
+        }
         SymbolKind::Frame => {
             lines.push(format!("**frame** `{}`", s.name));
             if let Some(t) = tree
@@ -487,17 +516,83 @@ fn hover(doc: &Document, p: Position) -> Option<Hover> {
                 }
             }
         }
-        SymbolKind::Let => lines.push(format!("**let** `{}`", s.name)),
+        SymbolKind::Let => {
+            lines.push(format!("**let** `{}`", s.name));
+            lines.extend(declared(&doc.text, s));
+        }
     }
     if let Some(doc) = &s.doc {
         lines.push(doc.clone());
     }
-    Some(Hover {
+    Some(markdown(lines.join("\n\n")))
+}
+
+fn markdown(value: String) -> Hover {
+    Hover {
         contents: HoverContents::Markup(MarkupContent {
             kind: MarkupKind::Markdown,
-            value: lines.join("\n\n"),
+            value,
         }),
         range: None,
+    }
+}
+
+/// Longest line of a declaration a hover quotes.
+const QUOTED_LINE: usize = 200;
+
+/// A declaration as the text writes it, for a hover while the text does not compile: its line
+/// and, for a task, its clauses' lines (children, localizes, cost, ...), in a code block.
+fn declared(text: &str, s: &Symbol) -> Option<String> {
+    let start = s.span.start.min(text.len());
+    if !text.is_char_boundary(start) {
+        return None;
+    }
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    let clip = |line: &str| -> String { line.trim().chars().take(QUOTED_LINE).collect() };
+    let mut quoted = vec![clip(&text[line_start..line_end])];
+    if s.kind == SymbolKind::Task {
+        // The task's own clauses: the lines at depth one of its braces.
+        let mut depth = 0usize;
+        for line in text[line_start..].lines() {
+            let trimmed = line.trim();
+            if depth == 1
+                && seqasub_lang::words::TASK_CLAUSES
+                    .iter()
+                    .any(|c| trimmed.split_whitespace().next() == Some(c))
+                && !trimmed.starts_with("actions")
+            {
+                quoted.push(clip(trimmed));
+            }
+            depth += line.matches('{').count();
+            depth = depth.saturating_sub(line.matches('}').count());
+            if depth == 0 && line.contains('}') {
+                break;
+            }
+        }
+    }
+    Some(format!("```hier\n{}\n```", quoted.join("\n")))
+}
+
+/// The language reference, whose tables give each keyword's line.
+const REFERENCE: &str = include_str!("../../../docs/language.md");
+
+/// A keyword's row of the language reference's tables: the form it is written in, and what it
+/// means (`noise S`: standard deviation of the measured distance).
+fn keyword_doc(word: &str) -> Option<String> {
+    if !seqasub_lang::words::all().contains(&word) {
+        return None;
+    }
+    REFERENCE.lines().filter(|l| l.starts_with("| `")).find_map(|row| {
+        let cells: Vec<&str> = row.trim().trim_matches('|').split(" | ").map(str::trim).collect();
+        let (first, rest) = cells.split_first()?;
+        // The forms the first cell writes in backticks, each named by its first word.
+        let form = first
+            .split('`')
+            .skip(1)
+            .step_by(2)
+            .find(|form| form.split(|c: char| !is_word(c)).next() == Some(word))?;
+        Some(format!("`{form}`: {}", rest.join(" | ")))
     })
 }
 
@@ -532,12 +627,6 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
         detail,
         ..CompletionItem::default()
     };
-    let tasks = || {
-        all.iter()
-            .filter(|s| s.kind == SymbolKind::Task)
-            .map(|s| item(&s.name, CompletionItemKind::CLASS, Some("task".into())))
-            .collect::<Vec<_>>()
-    };
     // `KIND NAME in F` names a frame.
     let words: Vec<&str> = before.split_whitespace().collect();
     if before.ends_with(' ') && words.len() == 3 && words[2] == "in" && words[0] != "param" {
@@ -568,13 +657,60 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
             })
             .unwrap_or_default();
     }
-    // `children A, B`, `after A` and `start at T.contact` name tasks.
+    let blocks = open_blocks(&doc.text, at);
+    let header = |b: &str| b.split_whitespace().next().unwrap_or("").to_string();
+    let inner = blocks.last().map(|b| header(b)).unwrap_or_default();
+    // The task being edited: `task NAME {` or `root task NAME {` among the open blocks.
+    let editing = blocks.iter().find_map(|b| {
+        let mut w = b.split_whitespace().skip_while(|w| *w == "root");
+        (w.next() == Some("task")).then(|| w.next().unwrap_or("").to_string())
+    });
+    // `children A, B`, `after A` and `start at T.contact` name tasks: other tasks than the one
+    // being edited (and the root, which is nobody's child), each once.
     if before.starts_with("children")
         || before.starts_with("after")
         || before.ends_with("at ")
         || before.contains(" at ") && !before.contains('.')
     {
-        return tasks();
+        let listed: Vec<&str> = before
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|w| !w.is_empty())
+            .collect();
+        let root = root_task(&doc.text);
+        return all
+            .iter()
+            .filter(|s| s.kind == SymbolKind::Task)
+            .filter(|s| editing.as_deref() != Some(s.name.as_str()))
+            .filter(|s| !(before.starts_with("children") && root.as_deref() == Some(s.name.as_str())))
+            .filter(|s| !listed.contains(&s.name.as_str()))
+            .map(|s| item(&s.name, CompletionItemKind::CLASS, Some("task".into())))
+            .collect();
+    }
+    // At the start of a clause, the words the enclosing block takes there.
+    let clause_start = words.is_empty() || words.len() == 1 && !before.ends_with(' ');
+    if clause_start {
+        use seqasub_lang::words;
+        let field = |label: &str| item(label, CompletionItemKind::FIELD, Some(format!("{inner} field")));
+        let fields: Option<Vec<&str>> = match inner.as_str() {
+            "" => Some(words::ITEMS.to_vec()),
+            "probe" => Some(words::PROBE_FIELDS.to_vec()),
+            "belief" => Some(words::BELIEF_FIELDS.to_vec()),
+            "sensor" => Some(words::SENSOR_FIELDS.to_vec()),
+            "frame" => Some(words::FRAME_FIELDS.to_vec()),
+            "world" | "when" => Some(
+                words::WORLD_ITEMS
+                    .iter()
+                    .copied()
+                    .chain(words::SOLIDS.iter().map(|k| k.word))
+                    .collect(),
+            ),
+            "task" | "root" => Some(words::TASK_CLAUSES.to_vec()),
+            "actions" => Some(vec!["start", "move"]),
+            kind => words::solid(kind).map(|k| k.fields.to_vec()),
+        };
+        if let Some(fields) = fields {
+            return fields.into_iter().map(field).collect();
+        }
     }
     let mut items: Vec<CompletionItem> = seqasub_lang::words::all()
         .into_iter()
@@ -588,6 +724,57 @@ fn complete(doc: &Document, p: Position) -> Vec<CompletionItem> {
         }
     }
     items
+}
+
+/// The headers of the blocks open at byte `at` (`probe`, `task Detect_Z`, `actions 10`, `box
+/// table`, ...), outermost first: the text before each unmatched `{` back to the line's start or
+/// the previous brace, comments and strings skipped.
+fn open_blocks(text: &str, at: usize) -> Vec<String> {
+    let mut at = at.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
+    }
+    let mut stack: Vec<String> = Vec::new();
+    let mut header_start = 0usize;
+    let bytes = &text.as_bytes()[..at];
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'\n' => header_start = i + 1,
+            b'{' => {
+                stack.push(text[header_start..i].trim().to_string());
+                header_start = i + 1;
+            }
+            b'}' => {
+                stack.pop();
+                header_start = i + 1;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    stack
+}
+
+/// The name of the task declared `root task NAME`, if any.
+fn root_task(text: &str) -> Option<String> {
+    text.lines().find_map(|l| {
+        let mut w = l.split_whitespace();
+        (w.next() == Some("root") && w.next() == Some("task"))
+            .then(|| w.next().map(|n| n.trim_end_matches('{').to_string()))?
+    })
 }
 
 fn format(doc: &Document) -> Option<Vec<TextEdit>> {
