@@ -1060,3 +1060,24 @@ fn a_heading_reads_the_estimate_when_the_task_starts() {
     assert_eq!(drawn["directions"][6], serde_json::json!([-1.0, 0.0, 0.0]));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A bridge that cannot start is reported at its handshake, before any task is planned or
+/// narrated, not after the first selection.
+#[test]
+fn a_bridge_that_cannot_start_is_reported_before_the_run_begins() {
+    let o = seqasub(&[
+        "run",
+        "hierarchies/hand_table.hier",
+        "--backend",
+        "process",
+        "--cmd",
+        "/nonexistent/bridge",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("backend failed before the first motion") && stderr(&o).contains("during the handshake"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!stdout(&o).contains("> Root"), "no task was narrated: {}", stdout(&o));
+}

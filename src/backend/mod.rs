@@ -137,6 +137,12 @@ impl std::error::Error for BackendError {
 pub trait Backend {
     /// A short name for logs (`sim`, `replay`, `process`).
     fn name(&self) -> &str;
+    /// Get ready before the run's first request: a bridge's handshake, which the command line
+    /// asks for before the narration begins, so that a bridge that cannot start or refuses the
+    /// hierarchy is reported at once. The default: nothing to do.
+    fn connect(&mut self) -> Result<(), BackendError> {
+        Ok(())
+    }
     /// Execute step `step` (counted from 1) and report what was felt.
     fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError>;
     /// Move to the goal.

@@ -182,9 +182,10 @@ impl Process {
     /// Shake hands, once, before the first request: the version (one of `PROTOCOL_VERSIONS`),
     /// the guards the hierarchy needs among the bridge's capabilities, and its probe's radius,
     /// press and offsets, where it states them, within `PROBE_TOLERANCE` of the hierarchy's (or,
-    /// with `allow_probe_mismatch`, a warning). Done lazily, so that the run log's header is
-    /// written first and a failed handshake leaves a log to resume.
-    fn connect(&mut self) -> Result<(), BackendError> {
+    /// with `allow_probe_mismatch`, a warning). Done once, by `Backend::connect` (the command line
+    /// calls it after the run log's header is written, so that a failed handshake leaves a log
+    /// to resume) or else by the first request.
+    fn handshake(&mut self) -> Result<(), BackendError> {
         if self.protocol.is_some() {
             return Ok(());
         }
@@ -404,8 +405,12 @@ impl Backend for Process {
         "process"
     }
 
+    fn connect(&mut self) -> Result<(), BackendError> {
+        self.handshake()
+    }
+
     fn execute(&mut self, step: usize, t: &Trajectory) -> Result<Observation, BackendError> {
-        self.connect()?;
+        self.handshake()?;
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("step {step} (request id {id})");
@@ -450,12 +455,12 @@ impl Backend for Process {
     }
 
     fn position(&mut self, _step: usize) -> Result<Option<[f64; 3]>, BackendError> {
-        self.connect()?;
+        self.handshake()?;
         Ok(self.at.take())
     }
 
     fn reach(&mut self, target: [f64; 3]) -> Result<GoalReport, BackendError> {
-        self.connect()?;
+        self.handshake()?;
         let id = self.next_id;
         self.next_id += 1;
         let at = format!("the goal motion (request id {id})");

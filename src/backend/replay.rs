@@ -135,6 +135,14 @@ impl Backend for Resume {
         self.live.name()
     }
 
+    fn connect(&mut self) -> Result<(), BackendError> {
+        self.live.connect()
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.live.warnings()
+    }
+
     fn execute(&mut self, step: usize, trajectory: &Trajectory) -> Result<Observation, BackendError> {
         if self.replay.has_next() {
             self.replay.execute(step, trajectory)

@@ -465,6 +465,9 @@ pub enum RunError {
         /// What went wrong.
         error: BackendError,
     },
+    /// The backend could not get ready before the first motion (a bridge that did not start, or
+    /// refused the hierarchy at its handshake).
+    Connect(BackendError),
     /// The backend failed during the goal motion (an infeasible goal among the reasons).
     Goal(BackendError),
     /// An observer (the log file, a callback) failed to take an event.
@@ -485,6 +488,7 @@ impl std::fmt::Display for RunError {
                 write!(f, "the goal motion is infeasible for the robot: {reason}")
             }
             RunError::Goal(error) => write!(f, "backend failed during the goal motion: {error}"),
+            RunError::Connect(error) => write!(f, "backend failed before the first motion: {error}"),
             RunError::Log(e) => write!(f, "run log: {e}"),
             RunError::Config(m) | RunError::Policy(m) => f.write_str(m),
             RunError::Internal(m) => write!(f, "internal error: {m}; this is a bug in seqasub, please report it"),
@@ -495,7 +499,7 @@ impl std::fmt::Display for RunError {
 impl std::error::Error for RunError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            RunError::Backend { error, .. } | RunError::Goal(error) => Some(error),
+            RunError::Backend { error, .. } | RunError::Goal(error) | RunError::Connect(error) => Some(error),
             RunError::Log(e) => Some(e),
             _ => None,
         }
@@ -846,6 +850,9 @@ impl<'a, 'o> Interpreter<'a, 'o> {
         };
         self.emit(header)?;
         self.options.policy.check(self.tree).map_err(RunError::Policy)?;
+        // A bridge's handshake before any task is planned: a bridge that cannot start, or
+        // refuses the hierarchy, is reported at once (the log holds the header, to resume from).
+        self.backend.connect().map_err(RunError::Connect)?;
         self.snapshot("start");
         let root = self.tree.root;
         match self.options.policy {
