@@ -90,8 +90,9 @@ mod world;
 
 pub use backend::{Backend, BackendError, GoalReport, Motion, Observation, Simulator, Trajectory};
 pub use interp::{
-    CONSISTENCY_P, CollisionReport, DEFAULT_MIN_GAIN, EXPLAINED_SIGMA, Estimate, Interpreter, Policy, RunConfig,
-    RunError, RunMetadata, RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Selection, Snapshot, TaskReport, draw_truth,
+    CONSISTENCY_P, CollisionReport, DEFAULT_MIN_GAIN, EXPLAINED_SIGMA, Estimate, FinalBelief, Interpreter, Policy,
+    RunConfig, RunError, RunMetadata, RunReport, SNAPSHOT_PARTICLES, SURPRISING_TAIL, Selection, Snapshot, TaskReport,
+    draw_truth,
 };
 pub use log::{Event, Observer};
 pub use motion::{Collision, Leg};

@@ -1,6 +1,105 @@
 """seqasub from Python: compile hierarchy files, run them against the simulator or a Python
-backend, replay logs. The engine is the same Rust code as the `seqasub` command line."""
+backend, replay logs. The engine is the same Rust code as the `seqasub` command line.
 
-from ._seqasub import CompileError, Tree, compile, experiment, load, replay, run
+    >>> import seqasub
+    >>> tree = seqasub.load("hierarchies/hand_table.hier")
+    >>> run = seqasub.run(tree, truth={"z": "70 cm"})
+    >>> run["succeeded"], run.particles.shape
+    (True, (1000, 1))
+"""
 
-__all__ = ["CompileError", "Tree", "compile", "experiment", "load", "replay", "run"]
+from typing import Any, Callable, Optional, Protocol, Union
+
+import numpy as np
+
+from . import _seqasub
+from ._seqasub import CompileError, Tree, compile, experiment, load, replay
+
+__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run"]
+
+
+class Backend(Protocol):
+    """A contact backend for `seqasub.run(tree, backend=...)`: its dicts are the protocol's
+    messages (docs/protocol.md). `execute` gets an `execute` request (the motion, its guards)
+    and returns an `observation`; `reach` gets a `goal` request and returns `reached`."""
+
+    def execute(self, request: dict[str, Any]) -> dict[str, Any]: ...
+
+    def reach(self, request: dict[str, Any]) -> dict[str, Any]: ...
+
+
+class Run(dict):  # type: ignore[type-arg]
+    """The outcome of `seqasub.run`: the report `seqasub run --format json` prints, as a dict
+    (so `json.dumps(run)` and `run["posterior"]` work as they always did), with the final belief
+    and its history as numpy arrays.
+
+    - `particles`: the final belief's particles, an N x P array (P parameters in the order of
+      `names`; a discrete parameter as its value's index).
+    - `weights`: their normalised weights, N values adding up to 1.
+    - `names`: the parameters' names, the columns of `particles`.
+    - `history`: a dict of arrays: `step` (0 for the prior, then each primitive action), and
+      `mean` and `std` (one row per step, one column per parameter), in SI units.
+    """
+
+    particles: np.ndarray
+    weights: np.ndarray
+    names: list[str]
+    history: dict[str, np.ndarray]
+
+    def __repr__(self) -> str:
+        state = "localised" if self.get("succeeded") else "NOT localised"
+        steps = self.get("primitive_actions", 0)
+        return f"<seqasub.Run: {state} after {steps} primitive action{'s' if steps != 1 else ''}, {len(self.weights)} particles>"
+
+
+def run(
+    tree: Tree,
+    *,
+    backend: Union[str, Backend, None] = None,
+    seed: Optional[int] = None,
+    truth: Optional[dict[str, Union[float, str]]] = None,
+    particles: Optional[int] = None,
+    policy: str = "hierarchical",
+    log: Optional[str] = None,
+    on_event: Optional[Callable[[dict[str, Any]], None]] = None,
+) -> Run:
+    """Run a compiled tree, as `seqasub run` does, and return a `Run`: the dict that
+    `seqasub run --format json` prints for the same inputs, with the final belief as numpy arrays.
+
+    - `backend`: None or "sim" for the built-in simulator (the truth from `truth`, the rest drawn
+      from the prior with the seed); else an object with `execute(request)` and `reach(request)`
+      taking and returning the protocol's messages as dicts (docs/protocol.md).
+    - `seed`: the run's seed; None takes the file's `belief { seed }` (0 if it has none), as the
+      command line does.
+    - `truth`: parameters by name, each a number in SI units or a text with a unit ("70 cm",
+      "15 deg"), or a discrete parameter's value by name ("mug"), as `--truth` takes them.
+    - `particles`: the particle count (the file's when None).
+    - `policy`: "hierarchical" (SeqASUB), "flat", "pomdp-qmdp", "dual-execution" or "random".
+    - `log`: a path to write the run log to (what `seqasub view` and `seqasub replay` read).
+    - `on_event`: called with every event of the log, as a dict, while the run goes on.
+
+    Raises ValueError for a bad argument (naming it), RuntimeError when the run stops at a fault
+    (a backend's error, an infeasible motion), and whatever `on_event` or the backend raised.
+    """
+    report, dim, particle_bytes, weight_bytes, steps, means, stds = _seqasub.run(
+        tree,
+        backend=backend,
+        seed=seed,
+        truth=truth,
+        particles=particles,
+        policy=policy,
+        log=log,
+        on_event=on_event,
+    )
+    out = Run(report)
+    names = [p["name"] for p in tree.parameters]
+    weights = np.frombuffer(weight_bytes, dtype="<f8").copy()
+    out.weights = weights
+    out.particles = np.frombuffer(particle_bytes, dtype="<f8").copy().reshape(len(weights), dim)
+    out.names = names
+    out.history = {
+        "step": np.asarray(steps, dtype=np.int64),
+        "mean": np.frombuffer(means, dtype="<f8").copy().reshape(len(steps), len(names)),
+        "std": np.frombuffer(stds, dtype="<f8").copy().reshape(len(steps), len(names)),
+    }
+    return out

@@ -1,10 +1,15 @@
-from typing import Any, Callable, Optional, Protocol, Union
+from typing import Any, Callable, Optional, Protocol, Union, final
+
+import numpy as np
+
+__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run"]
 
 class CompileError(Exception):
     """A file that does not compile. `str()` is the rendered text of `seqasub check`."""
     diagnostics: list[dict[str, Any]]
     """Each diagnostic: `code`, `message`, `line`, `column` (1-based), `help` (or None)."""
 
+@final
 class Tree:
     """A compiled hierarchy."""
     @property
@@ -31,6 +36,18 @@ def load(path: str) -> Tree:
     line's limits and messages; raises OSError when a file cannot be read, CompileError on
     diagnostics."""
 
+class Run(dict[str, Any]):
+    """The outcome of `seqasub.run`: the report `seqasub run --format json` prints, as a dict,
+    with the final belief and its history as numpy arrays."""
+    particles: np.ndarray
+    """The final belief's particles, N x P (the columns in the order of `names`)."""
+    weights: np.ndarray
+    """Their normalised weights (N, adding up to 1)."""
+    names: list[str]
+    """The parameters' names: the columns of `particles`."""
+    history: dict[str, np.ndarray]
+    """`step` (0: the prior), `mean` and `std` (a row per step, a column per parameter)."""
+
 def run(
     tree: Tree,
     *,
@@ -41,8 +58,9 @@ def run(
     policy: str = "hierarchical",
     log: Optional[str] = None,
     on_event: Optional[Callable[[dict[str, Any]], None]] = None,
-) -> dict[str, Any]:
-    """Run the tree: the dict `seqasub run --format json` prints for the same inputs.
+) -> Run:
+    """Run the tree: a `Run`, the dict `seqasub run --format json` prints for the same inputs
+    with the final belief as numpy arrays.
 
     `backend` is the built-in simulator when None or "sim", else an object with execute() and
     reach(); `seed` is the file's `belief { seed }` when None (0 if the file has none), as on

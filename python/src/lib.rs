@@ -311,14 +311,22 @@ impl Backend for PyBackend {
     }
 }
 
-/// Hands every event to a Python callable (and checks for Ctrl-C at each).
+/// Hands every event to a Python callable (and checks for Ctrl-C at each), and keeps the
+/// belief's summary before the first step and after each (`Run.history`).
 struct PyObserver {
     callback: Option<Py<PyAny>>,
     raised: Raised,
+    /// The step (0: the prior), and each parameter's mean and standard deviation.
+    history: Vec<(usize, Vec<f64>, Vec<f64>)>,
 }
 
 impl Observer for PyObserver {
     fn event(&mut self, event: &Event) -> std::io::Result<()> {
+        match event {
+            Event::Header { prior, .. } => self.history.push((0, prior.mean.clone(), prior.std.clone())),
+            Event::Action { step, belief, .. } => self.history.push((*step, belief.mean.clone(), belief.std.clone())),
+            _ => {}
+        }
         let text = match &self.callback {
             Some(_) => serde_json::to_string(event).map_err(std::io::Error::other)?,
             None => String::new(),
@@ -337,7 +345,9 @@ impl Observer for PyObserver {
     }
 }
 
-/// Run a tree: the dict `seqasub run --format json` prints for the same inputs.
+/// Run a tree (`seqasub.run` wraps it): the report `seqasub run --format json` prints for the
+/// same inputs, the final belief's parameter count, particles and weights (little-endian
+/// float64 bytes), and each step's number with the belief's means and standard deviations.
 #[pyfunction]
 #[pyo3(signature = (tree, *, backend = None, seed = None, truth = None, particles = None, policy = "hierarchical", log = None, on_event = None))]
 #[allow(clippy::too_many_arguments)]
@@ -409,7 +419,8 @@ fn run<'py>(
     let known_truth = backend_object.is_none() || truth.is_some();
     let mut config = RunConfig::new(seed, particles.unwrap_or(t.belief.particles))
         .map_err(|e| PyValueError::new_err(e.to_string()))?
-        .with_policy(policy);
+        .with_policy(policy)
+        .with_final_belief(true);
     if known_truth {
         config = config.with_truth(values.clone());
     }
@@ -429,6 +440,7 @@ fn run<'py>(
     let mut observer = PyObserver {
         callback: on_event,
         raised: raised.clone(),
+        history: Vec::new(),
     };
     let result = py.detach(|| {
         let mut sim;
@@ -467,7 +479,22 @@ fn run<'py>(
     }
     let report = result.map_err(PyRuntimeError::new_err)?;
     let text = serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-    loads(py, &text)
+    let belief = report.belief.unwrap_or_default();
+    // The arrays as little-endian float64 bytes, for numpy.frombuffer.
+    let bytes = |values: &[f64]| -> Vec<u8> { values.iter().flat_map(|v| v.to_le_bytes()).collect() };
+    let steps: Vec<usize> = observer.history.iter().map(|h| h.0).collect();
+    let means: Vec<f64> = observer.history.iter().flat_map(|h| h.1.iter().copied()).collect();
+    let stds: Vec<f64> = observer.history.iter().flat_map(|h| h.2.iter().copied()).collect();
+    let out = (
+        loads(py, &text)?,
+        belief.dim,
+        pyo3::types::PyBytes::new(py, &bytes(&belief.particles)),
+        pyo3::types::PyBytes::new(py, &bytes(&belief.weights)),
+        steps,
+        pyo3::types::PyBytes::new(py, &bytes(&means)),
+        pyo3::types::PyBytes::new(py, &bytes(&stds)),
+    );
+    out.into_pyobject(py).map(|t| t.into_any())
 }
 
 /// Run a log again against its own observations (as `seqasub replay` does, with the same

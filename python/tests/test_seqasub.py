@@ -71,6 +71,37 @@ def test_a_sim_run_is_the_command_lines_json():
     assert canonical(ours) == canonical(theirs)
 
 
+def test_a_run_is_its_report_with_the_final_belief_and_its_history_as_arrays():
+    import numpy as np
+
+    tree = seqasub.load(str(PEG))
+    run = seqasub.run(tree, seed=4)
+    assert isinstance(run, dict) and isinstance(run, seqasub.Run)
+    assert json.loads(json.dumps(run)) == json.loads(cli("run", "hierarchies/peg_in_hole.hier", "--seed", "4", "--format", "json"))
+    names = [p["name"] for p in tree.parameters]
+    assert run.names == names
+    assert run.particles.shape == (1000, len(names)) and run.particles.dtype == np.float64
+    assert run.weights.shape == (1000,) and math.isclose(run.weights.sum(), 1.0, rel_tol=1e-9)
+    # The arrays are the report's belief: its weighted means and spreads.
+    mean = run.weights @ run.particles
+    std = np.sqrt(run.weights @ (run.particles - mean) ** 2)
+    for i, name in enumerate(names):
+        assert math.isclose(mean[i], run["posterior"][name]["mean"], rel_tol=1e-9, abs_tol=1e-12)
+        assert math.isclose(std[i], run["posterior"][name]["std"], rel_tol=1e-6, abs_tol=1e-12)
+    # The history: the prior, then each primitive action, the last the final belief's.
+    h = run.history
+    assert list(h["step"]) == list(range(run["primitive_actions"] + 1))
+    assert h["mean"].shape == h["std"].shape == (len(h["step"]), len(names))
+    assert (h["std"][-1] < h["std"][0]).all(), "every spread shrank"
+    assert "localised" in repr(run)
+
+
+def test_the_package_documents_itself():
+    assert "numpy" in seqasub.run.__doc__ and "truth" in seqasub.run.__doc__
+    assert len(seqasub.run.__doc__.splitlines()) > 10
+    assert seqasub.Run.__doc__ and seqasub.Backend.__doc__
+
+
 def test_a_discrete_truth_is_given_by_name_as_on_the_command_line():
     tree = seqasub.load(str(ROOT / "hierarchies" / "which_object.hier"))
     ours = seqasub.run(tree, seed=4, truth={"kind": "bracket", "x": "1 cm"})

@@ -59,6 +59,7 @@ pub struct RunConfig {
     snapshots: bool,
     step_snapshots: bool,
     selections: bool,
+    final_belief: bool,
 }
 
 impl RunConfig {
@@ -80,6 +81,7 @@ impl RunConfig {
             snapshots: false,
             step_snapshots: false,
             selections: false,
+            final_belief: false,
         })
     }
 
@@ -94,6 +96,7 @@ impl RunConfig {
             snapshots: false,
             step_snapshots: false,
             selections: false,
+            final_belief: false,
         }
     }
 
@@ -126,6 +129,13 @@ impl RunConfig {
     /// ([`RunReport::snapshots`]).
     pub fn with_snapshots(mut self, snapshots: bool) -> RunConfig {
         self.snapshots = snapshots;
+        self
+    }
+
+    /// Keep the whole final belief: every particle and its weight ([`RunReport::belief`]; the
+    /// Python package's `Run.particles`).
+    pub fn with_final_belief(mut self, final_belief: bool) -> RunConfig {
+        self.final_belief = final_belief;
         self
     }
 
@@ -415,6 +425,21 @@ pub struct RunReport {
     /// Every greedy selection step's inputs, when asked for ([`RunConfig::with_selections`]).
     #[serde(skip)]
     pub selections: Vec<Selection>,
+    /// The final belief, when asked for ([`RunConfig::with_final_belief`]).
+    #[serde(skip)]
+    pub belief: Option<FinalBelief>,
+}
+
+/// The final belief of a run: every particle (a parameter vector, in the tree's order, a discrete
+/// parameter's as its value's index) and its normalised weight.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FinalBelief {
+    /// The parameters per particle.
+    pub dim: usize,
+    /// The particles, row after row (`len() == weights.len() * dim`).
+    pub particles: Vec<f64>,
+    /// The weights, adding up to 1.
+    pub weights: Vec<f64>,
 }
 
 /// The inputs of one greedy selection step: the belief it scored against, the task's parameters,
@@ -977,6 +1002,11 @@ impl<'a, 'o> Interpreter<'a, 'o> {
             decisions: self.ledger.decisions,
             snapshots: std::mem::take(&mut self.ledger.snapshots),
             selections: std::mem::take(&mut self.ledger.selections),
+            belief: self.options.final_belief.then(|| FinalBelief {
+                dim: self.assimilation.belief.dim,
+                particles: self.assimilation.belief.particles.clone(),
+                weights: self.assimilation.belief.weights.clone(),
+            }),
         })
     }
 
