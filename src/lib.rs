@@ -85,6 +85,7 @@ pub mod reopen;
 pub mod seed;
 mod sweep;
 mod trajectory;
+pub mod view;
 #[allow(missing_docs)]
 mod world;
 

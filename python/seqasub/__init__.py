@@ -10,12 +10,15 @@ backend, replay logs. The engine is the same Rust code as the `seqasub` command 
 
 from typing import Any, Callable, Optional, Protocol, Union
 
+import html as _html
+import os
+
 import numpy as np
 
 from . import _seqasub
 from ._seqasub import CompileError, Tree, compile, experiment, load, replay
 
-__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run"]
+__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run", "view"]
 
 
 class Backend(Protocol):
@@ -45,6 +48,17 @@ class Run(dict):  # type: ignore[type-arg]
     weights: np.ndarray
     names: list[str]
     history: dict[str, np.ndarray]
+
+    _log: str
+
+    def _repr_html_(self) -> str:
+        """The viewer's page of the run (`seqasub.view`), inline in a notebook: in an iframe, so
+        that its script and styles stay its own."""
+        page = view(self)
+        return (
+            f'<iframe srcdoc="{_html.escape(page, quote=True)}" '
+            'style="width: 100%; height: 820px; border: 0;" title="seqasub run"></iframe>'
+        )
 
     def __repr__(self) -> str:
         state = "localised" if self.get("succeeded") else "NOT localised"
@@ -81,7 +95,7 @@ def run(
     Raises ValueError for a bad argument (naming it), RuntimeError when the run stops at a fault
     (a backend's error, an infeasible motion), and whatever `on_event` or the backend raised.
     """
-    report, dim, particle_bytes, weight_bytes, steps, means, stds = _seqasub.run(
+    report, dim, particle_bytes, weight_bytes, steps, means, stds, log_text = _seqasub.run(
         tree,
         backend=backend,
         seed=seed,
@@ -102,4 +116,18 @@ def run(
         "mean": np.frombuffer(means, dtype="<f8").copy().reshape(len(steps), len(names)),
         "std": np.frombuffer(stds, dtype="<f8").copy().reshape(len(steps), len(names)),
     }
+    out._log = log_text
     return out
+
+
+def view(log_or_run: Union[str, "os.PathLike[str]", Run]) -> str:
+    """The page `seqasub view` writes, as a string of HTML: of a run log's path, or of a `Run`
+    (whose log `seqasub.run` keeps in memory). The log is run again against its own observations
+    to recover the hypotheses of every step, as the command line does; a page that cannot show
+    them says why at its top. Raises OSError when the log cannot be read, ValueError when it is
+    not a log of this seqasub."""
+    if isinstance(log_or_run, Run):
+        page, _ = _seqasub.view(log_text=log_or_run._log)
+    else:
+        page, _ = _seqasub.view(log_path=os.fspath(log_or_run))
+    return str(page)

@@ -1,8 +1,10 @@
 from typing import Any, Callable, Optional, Protocol, Union, final
 
+import os
+
 import numpy as np
 
-__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run"]
+__all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run", "view"]
 
 class CompileError(Exception):
     """A file that does not compile. `str()` is the rendered text of `seqasub check`."""
@@ -47,6 +49,8 @@ class Run(dict[str, Any]):
     """The parameters' names: the columns of `particles`."""
     history: dict[str, np.ndarray]
     """`step` (0: the prior), `mean` and `std` (a row per step, a column per parameter)."""
+    def _repr_html_(self) -> str:
+        """The viewer's page, inline in a notebook."""
 
 def run(
     tree: Tree,
@@ -66,6 +70,9 @@ def run(
     reach(); `seed` is the file's `belief { seed }` when None (0 if the file has none), as on
     the command line. `truth` gives parameters in SI units or as texts with a unit ("70 cm"),
     as `--truth` does."""
+
+def view(log_or_run: Union[str, os.PathLike[str], Run]) -> str:
+    """The page `seqasub view` writes, as HTML: of a run log's path, or of a `Run`."""
 
 def replay(log_path: str) -> dict[str, Any]:
     """Run a log again against its own observations, with the checks of `seqasub replay`;

@@ -347,7 +347,8 @@ impl Observer for PyObserver {
 
 /// Run a tree (`seqasub.run` wraps it): the report `seqasub run --format json` prints for the
 /// same inputs, the final belief's parameter count, particles and weights (little-endian
-/// float64 bytes), and each step's number with the belief's means and standard deviations.
+/// float64 bytes), each step's number with the belief's means and standard deviations, and the
+/// run's log (JSON Lines).
 #[pyfunction]
 #[pyo3(signature = (tree, *, backend = None, seed = None, truth = None, particles = None, policy = "hierarchical", log = None, on_event = None))]
 #[allow(clippy::too_many_arguments)]
@@ -437,6 +438,8 @@ fn run<'py>(
         None => None,
     };
     let raised: Raised = Arc::new(Mutex::new(None));
+    // The run's log, kept in memory for `seqasub.view(run)` and `Run._repr_html_`.
+    let mut kept = JsonLines::new(Vec::<u8>::new());
     let mut observer = PyObserver {
         callback: on_event,
         raised: raised.clone(),
@@ -464,7 +467,7 @@ fn run<'py>(
                 &mut python
             }
         };
-        let mut observers: Vec<&mut dyn Observer> = vec![&mut observer];
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut observer, &mut kept];
         if let Some(l) = log_file.as_mut() {
             observers.push(l);
         }
@@ -485,6 +488,7 @@ fn run<'py>(
     let steps: Vec<usize> = observer.history.iter().map(|h| h.0).collect();
     let means: Vec<f64> = observer.history.iter().flat_map(|h| h.1.iter().copied()).collect();
     let stds: Vec<f64> = observer.history.iter().flat_map(|h| h.2.iter().copied()).collect();
+    let log_text = String::from_utf8_lossy(&kept.into_inner()).into_owned();
     let out = (
         loads(py, &text)?,
         belief.dim,
@@ -493,6 +497,7 @@ fn run<'py>(
         steps,
         pyo3::types::PyBytes::new(py, &bytes(&means)),
         pyo3::types::PyBytes::new(py, &bytes(&stds)),
+        log_text,
     );
     out.into_pyobject(py).map(|t| t.into_any())
 }
@@ -506,6 +511,60 @@ fn replay<'py>(py: Python<'py>, log_path: PathBuf) -> PyResult<Bound<'py, PyAny>
     let report = verified.map_err(|e| log_error(py, &e))?.report;
     let text = serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     loads(py, &text)
+}
+
+/// The files of the disk, and one log held in memory under `path`.
+struct WithLog {
+    path: PathBuf,
+    text: Vec<u8>,
+}
+
+impl seqasub::files::Files for WithLog {
+    fn read(&self, path: &Path, limit: u64, what: &str) -> Result<Vec<u8>, seqasub::files::FileError> {
+        if path == self.path {
+            Ok(self.text.clone())
+        } else {
+            Disk.read(path, limit, what)
+        }
+    }
+
+    fn read_below(
+        &self,
+        directory: &Path,
+        relative: &str,
+        limit: u64,
+        what: &str,
+    ) -> Result<Vec<u8>, seqasub::files::FileError> {
+        Disk.read_below(directory, relative, limit, what)
+    }
+}
+
+/// The viewer's page (`seqasub view`) of the log at `log_path`, or of `log_text` (a log held in
+/// memory, such as a `Run`'s): the page's HTML, and why it shows no hypotheses when it does not.
+#[pyfunction]
+#[pyo3(signature = (log_path = None, log_text = None))]
+fn view(py: Python<'_>, log_path: Option<PathBuf>, log_text: Option<String>) -> PyResult<(String, Option<String>)> {
+    let reopened = match (log_path, log_text) {
+        (Some(path), None) => seqasub::reopen::open(&Disk, &path, None),
+        (None, Some(text)) => {
+            let path = PathBuf::from("<run>");
+            let files = WithLog {
+                path: path.clone(),
+                text: text.into_bytes(),
+            };
+            seqasub::reopen::open(&files, &path, None)
+        }
+        _ => {
+            return Err(PyValueError::new_err(
+                "view: give a log's path or a log's text, not both",
+            ));
+        }
+    }
+    .map_err(|e| log_error(py, &e))?;
+    let viewed = py
+        .detach(|| seqasub::view::page_of(&reopened))
+        .map_err(PyRuntimeError::new_err)?;
+    Ok((viewed.html, viewed.notice))
 }
 
 /// Many simulated runs of one file under several policies (`seqasub experiment`): the summary
@@ -615,6 +674,7 @@ fn _seqasub(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(replay, m)?)?;
+    m.add_function(wrap_pyfunction!(view, m)?)?;
     m.add_function(wrap_pyfunction!(experiment, m)?)?;
     Ok(())
 }

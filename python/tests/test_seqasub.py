@@ -96,6 +96,24 @@ def test_a_run_is_its_report_with_the_final_belief_and_its_history_as_arrays():
     assert "localised" in repr(run)
 
 
+def test_the_viewer_of_a_run_is_the_command_lines_page(tmp_path, monkeypatch):
+    # The page names the file as the run was given it: relative to the checkout, as below.
+    monkeypatch.chdir(ROOT)
+    log = tmp_path / "run.jsonl"
+    cli("run", "hierarchies/peg_in_hole.hier", "--seed", "2", "--log", str(log), "--quiet")
+    page = tmp_path / "run.html"
+    cli("view", str(log), "-o", str(page))
+    expected = page.read_text()
+    # Of a log on the disk, and of a Run (its log kept in memory): the same bytes.
+    assert seqasub.view(str(log)) == expected
+    run = seqasub.run(seqasub.load("hierarchies/peg_in_hole.hier"), seed=2)
+    assert seqasub.view(run) == expected
+    inline = run._repr_html_()
+    assert inline.startswith("<iframe srcdoc=") and "&lt;!DOCTYPE html&gt;" in inline
+    with pytest.raises(OSError):
+        seqasub.view(str(tmp_path / "missing.jsonl"))
+
+
 def test_the_package_documents_itself():
     assert "numpy" in seqasub.run.__doc__ and "truth" in seqasub.run.__doc__
     assert len(seqasub.run.__doc__.splitlines()) > 10
