@@ -6,10 +6,10 @@
 //! parameter's mean and standard deviation against the step, and the task tree's states with
 //! the higher-level scores.
 
+use crate::interp::{RunReport, Selection};
 use crate::log::Event;
 use crate::reopen::Reopened;
-use crate::tree::{Dimension, TaskKind, TaskTree};
-use crate::{RunReport, Selection};
+use seqasub_lang::tree::{Dimension, TaskKind, TaskTree};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -200,7 +200,7 @@ fn unit(d: Dimension) -> (&'static str, f64) {
 }
 
 fn shapes(tree: &TaskTree, params: &[f64]) -> Shapes {
-    let world = crate::kernels::World::new(tree, params);
+    let world = crate::world::World::new(tree, params);
     let outline = |axes: [usize; 2]| -> Vec<Vec<[f32; 2]>> {
         world
             .solids
@@ -302,7 +302,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
         .collect();
     // Hypotheses per step: the last snapshot taken at that step (a task's end comes after its
     // last action's), and the selection that chose each step's action.
-    let mut hypotheses: BTreeMap<usize, &crate::Snapshot> = BTreeMap::new();
+    let mut hypotheses: BTreeMap<usize, &crate::interp::Snapshot> = BTreeMap::new();
     let mut selections: BTreeMap<usize, &Selection> = BTreeMap::new();
     if let Some(r) = report {
         for s in &r.snapshots {
@@ -414,8 +414,8 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                         end: observation.end,
                         fired: observation.fired,
                         guard: match trajectory.guard {
-                            crate::tree::Guard::Contact => "contact",
-                            crate::tree::Guard::Release => "release",
+                            seqasub_lang::tree::Guard::Contact => "contact",
+                            seqasub_lang::tree::Guard::Release => "release",
                         },
                         distance: observation.distance,
                         tail: *tail,
@@ -501,7 +501,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
             .collect(),
         truth_shapes: truth.as_ref().map(|t| shapes(tree, t)),
         truth,
-        floor: crate::kernels::World::new(tree, &prior.mean).floor,
+        floor: crate::world::World::new(tree, &prior.mean).floor,
         tasks,
         steps,
         goal,

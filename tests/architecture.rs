@@ -185,6 +185,7 @@ fn the_engines_modules_are_layered() {
             &["mesh", "backend"],
             &["load", "interp"],
             &["reopen", "experiment"],
+            &["view"],
         ],
     );
 }
