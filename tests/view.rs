@@ -123,7 +123,7 @@ fn screenshot(browser: &Path, html: &Path, step: usize, out: &Path) -> Vec<u8> {
     assert!(out.exists(), "no screenshot: {}", String::from_utf8_lossy(&o.stderr));
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out).expect("open")));
     let mut reader = decoder.read_info().expect("a PNG");
-    let mut buf = vec![0; reader.output_buffer_size()];
+    let mut buf = vec![0; reader.output_buffer_size().expect("a screenshot's size fits in memory")];
     let info = reader.next_frame(&mut buf).expect("a frame");
     buf.truncate(info.buffer_size());
     let rgba: Vec<u8> = match info.color_type {
