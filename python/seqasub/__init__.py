@@ -16,7 +16,7 @@ import os
 import numpy as np
 
 from . import _seqasub
-from ._seqasub import CompileError, Tree, compile, experiment, load, replay
+from ._seqasub import CompileError, Tree, compile, load, replay
 
 __all__ = ["Backend", "CompileError", "Run", "Tree", "compile", "experiment", "load", "replay", "run", "view"]
 
@@ -131,3 +131,93 @@ def view(log_or_run: Union[str, "os.PathLike[str]", Run]) -> str:
     else:
         page, _ = _seqasub.view(log_path=os.fspath(log_or_run))
     return str(page)
+
+
+def experiment(
+    path: Union[str, "os.PathLike[str]"],
+    *,
+    policies: Optional[list[str]] = None,
+    runs: int = 20,
+    seed: int = 1,
+    out: Optional[str] = None,
+    particles: Optional[int] = None,
+    budget: Optional[int] = None,
+    tolerance: float = 0.01,
+    jobs: Optional[int] = None,
+    timing: bool = True,
+    executor: Any = None,
+    shards: Optional[int] = None,
+) -> dict[str, Any]:
+    """Many simulated runs of a file under several policies, as `seqasub experiment` makes them.
+    Returns a dict: `summary` (summary.md's text), `runs` (runs.csv's rows as dicts),
+    `failures` (the runs that stopped at a fault, with their message) and `files` (the names
+    written to `out`; none when `out` is None).
+
+    - `policies`: names as `--policies` takes them; None runs every policy the file allows.
+    - `runs`, `seed`, `particles`, `budget`, `tolerance` (metres): as on the command line.
+    - `jobs`: threads for the runs (None: every core; with an executor: 1 per shard).
+    - `timing`: False writes 0 for the planning time, so that outputs repeat byte for byte.
+    - `executor`: run the experiment's runs elsewhere: a `concurrent.futures.Executor` (a
+      `ProcessPoolExecutor`, say) or a Dask `distributed.Client`, or anything with
+      `submit(fn, *args)` returning a future with `.result()`. The runs are split into `shards`
+      contiguous shards (as `--shard i/n`; default: the executor's workers, or its threads for a
+      Dask client), each run by one task, and merged here as `seqasub experiment merge` merges
+      them: the result and the files are byte-identical to one machine's (with `timing=False`).
+      The workers must see the file (and its meshes) at `path`: a manifest records the file's
+      hash, and shards of differing files are refused at the merge.
+
+    Raises ValueError for a bad argument or a shard that cannot be merged, OSError when the
+    file cannot be read or `out` written, CompileError when it does not compile.
+    """
+    options: dict[str, Any] = {
+        "policies": policies,
+        "runs": runs,
+        "seed": seed,
+        "particles": particles,
+        "budget": budget,
+        "tolerance": tolerance,
+        "timing": timing,
+    }
+    if executor is None:
+        if shards is not None:
+            raise ValueError("shards needs an executor to run them on")
+        return dict(_seqasub.experiment(os.fspath(path), out=out, jobs=jobs, **options))
+    if shards is None:
+        shards = _workers_of(executor)
+    if not isinstance(shards, int) or shards < 1:
+        raise ValueError(f"shards must be a positive whole number, not {shards!r}")
+    count = min(shards, runs) if isinstance(runs, int) and runs >= 1 else shards
+    futures = [
+        executor.submit(_experiment_shard, os.fspath(path), options, 1 if jobs is None else jobs, i, count)
+        for i in range(1, count + 1)
+    ]
+    try:
+        parts = [f.result() for f in futures]
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        raise
+    failures = [failure for part in parts for failure in part["failures"]]
+    merged = _seqasub.experiment_merge([part["parts"] for part in parts], failures, out=out)
+    return dict(merged)
+
+
+def _experiment_shard(path: str, options: dict[str, Any], jobs: int, i: int, n: int) -> dict[str, Any]:
+    """Shard `i` of `n` of an experiment, run where the executor puts it: its failures and its
+    data files (`parts`), for `experiment_merge`."""
+    result = _seqasub.experiment(path, jobs=jobs, shard=(i, n), **options)
+    return {"failures": result["failures"], "parts": result["parts"]}
+
+
+def _workers_of(executor: Any) -> int:
+    """How many tasks `executor` runs at once: a Dask client's threads, a pool's workers."""
+    nthreads = getattr(executor, "nthreads", None)
+    if callable(nthreads):
+        try:
+            return max(1, sum(int(n) for n in nthreads().values()))
+        except Exception:
+            pass
+    workers = getattr(executor, "_max_workers", None)
+    if isinstance(workers, int) and workers >= 1:
+        return workers
+    return os.cpu_count() or 1

@@ -80,7 +80,7 @@ def replay(log_path: str) -> dict[str, Any]:
     cannot be read."""
 
 def experiment(
-    path: str,
+    path: Union[str, os.PathLike[str]],
     *,
     policies: Optional[list[str]] = None,
     runs: int = 20,
@@ -91,6 +91,10 @@ def experiment(
     tolerance: float = 0.01,
     jobs: Optional[int] = None,
     timing: bool = True,
+    executor: Any = None,
+    shards: Optional[int] = None,
 ) -> dict[str, Any]:
     """Many simulated runs of a file under several policies (`seqasub experiment`): `summary`
-    (summary.md's text), `runs` (runs.csv's rows), `failures`, and `files` written to `out`."""
+    (summary.md's text), `runs` (runs.csv's rows), `failures`, and `files` written to `out`.
+    With `executor` (a `concurrent.futures.Executor` or a Dask `distributed.Client`) the runs
+    are split into `shards` and merged, byte-identical to one machine's result."""

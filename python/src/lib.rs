@@ -568,9 +568,11 @@ fn view(py: Python<'_>, log_path: Option<PathBuf>, log_text: Option<String>) -> 
 }
 
 /// Many simulated runs of one file under several policies (`seqasub experiment`): the summary
-/// (Markdown), every run's row, the failures, and the files written to `out` when given.
+/// (Markdown), every run's row, the failures, and the files written to `out` when given. With
+/// `shard = (i, n)` only shard `i` of `n` runs (as `--shard i/n`), and `parts` holds its data
+/// files by name, for `experiment_merge`.
 #[pyfunction]
-#[pyo3(signature = (path, *, policies = None, runs = 20, seed = 1, out = None, particles = None, budget = None, tolerance = 0.01, jobs = None, timing = true))]
+#[pyo3(signature = (path, *, policies = None, runs = 20, seed = 1, out = None, particles = None, budget = None, tolerance = 0.01, jobs = None, timing = true, shard = None))]
 #[allow(clippy::too_many_arguments)]
 fn experiment<'py>(
     py: Python<'py>,
@@ -584,6 +586,7 @@ fn experiment<'py>(
     tolerance: f64,
     jobs: Option<usize>,
     timing: bool,
+    shard: Option<(usize, usize)>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let tree = load(py, path)?;
     if runs == 0 || runs > 100_000 {
@@ -591,6 +594,18 @@ fn experiment<'py>(
     }
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(PyValueError::new_err("tolerance must be a positive length in metres"));
+    }
+    if let Some((i, n)) = shard {
+        if i == 0 || i > n {
+            return Err(PyValueError::new_err(format!(
+                "shard ({i}, {n}) must be (i, n) with 1 <= i <= n"
+            )));
+        }
+        if n > runs {
+            return Err(PyValueError::new_err(format!(
+                "shard (.., {n}) splits {runs} runs into more shards than runs"
+            )));
+        }
     }
     let policies: Vec<Policy> = match policies {
         Some(names) => names
@@ -613,7 +628,7 @@ fn experiment<'py>(
         budget,
         tolerance_m: tolerance,
         timing,
-        shard: None,
+        shard: shard.map(|(i, n)| [i, n]),
     };
     let jobs = jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
@@ -622,12 +637,72 @@ fn experiment<'py>(
     let (results, failures) = py
         .detach(|| seqasub::experiment::run(t, &plan, jobs, &|_, _| {}))
         .map_err(PyValueError::new_err)?;
-    let files = match &out {
+    let failed: Vec<serde_json::Value> = failures
+        .iter()
+        .map(|f| serde_json::json!({ "policy": f.policy.name(), "run": f.run, "seed": f.seed, "message": f.message }))
+        .collect();
+    let mut value = experiment_report(&results, t, out.as_deref(), failed)?;
+    if shard.is_some() {
+        let parts: serde_json::Map<String, serde_json::Value> = results
+            .data_files(t)
+            .map_err(PyRuntimeError::new_err)?
+            .into_iter()
+            .map(|(name, text)| (name.to_string(), serde_json::Value::String(text)))
+            .collect();
+        value["parts"] = serde_json::Value::Object(parts);
+    }
+    loads(py, &value.to_string())
+}
+
+/// Merge shards' `parts` (from `experiment(..., shard=(i, n))`) into the experiment they split,
+/// as `seqasub experiment merge` does: the summary, the rows, and the files written to `out`.
+/// `failures` are passed through, in the shards' order.
+#[pyfunction]
+#[pyo3(signature = (parts, failures, *, out = None))]
+fn experiment_merge<'py>(
+    py: Python<'py>,
+    parts: Vec<HashMap<String, String>>,
+    failures: Bound<'py, PyAny>,
+    out: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut shards = Vec::new();
+    for (k, files) in parts.iter().enumerate() {
+        let name = format!("shard {}", k + 1);
+        let read = |path: &Path| {
+            let file = path.file_name().and_then(|f| f.to_str()).unwrap_or_default();
+            files
+                .get(file)
+                .cloned()
+                .ok_or_else(|| format!("{name} has no `{file}`"))
+        };
+        let results = seqasub::experiment::Results::read(Path::new(&name), read).map_err(PyValueError::new_err)?;
+        shards.push((name, results));
+    }
+    let merged = seqasub::experiment::merge(shards).map_err(|e| PyValueError::new_err(format!("cannot merge: {e}")))?;
+    let file = merged.manifest.file.clone();
+    let directory = seqasub::load::directory_of(Path::new(&file));
+    let tree =
+        seqasub::load::compile_at(&Disk, &merged.manifest.source, &file, directory).map_err(|e| load_error(py, &e))?;
+    let failed: Vec<serde_json::Value> = serde_json::from_str(&dumps(&failures)?)
+        .map_err(|e| PyValueError::new_err(format!("failures must be a list of dicts: {e}")))?;
+    let value = experiment_report(&merged, &tree, out.as_deref(), failed)?;
+    loads(py, &value.to_string())
+}
+
+/// What `experiment` returns: the summary, every run's row, the failures, and the names of the
+/// files written to `out` (none when it is not given).
+fn experiment_report(
+    results: &seqasub::experiment::Results,
+    tree: &TaskTree,
+    out: Option<&Path>,
+    failures: Vec<serde_json::Value>,
+) -> PyResult<serde_json::Value> {
+    let files = match out {
         Some(dir) => {
             std::fs::create_dir_all(dir)
                 .map_err(|e| PyOSError::new_err(format!("cannot create `{}`: {e}", dir.display())))?;
             let mut written = Vec::new();
-            for (name, text) in results.files(t).map_err(PyRuntimeError::new_err)? {
+            for (name, text) in results.files(tree).map_err(PyRuntimeError::new_err)? {
                 let file = dir.join(name);
                 std::fs::write(&file, text)
                     .map_err(|e| PyOSError::new_err(format!("cannot write `{}`: {e}", file.display())))?;
@@ -653,17 +728,12 @@ fn experiment<'py>(
             })
         })
         .collect();
-    let failed: Vec<serde_json::Value> = failures
-        .iter()
-        .map(|f| serde_json::json!({ "policy": f.policy.name(), "run": f.run, "seed": f.seed, "message": f.message }))
-        .collect();
-    let value = serde_json::json!({
-        "summary": results.summary(t),
+    Ok(serde_json::json!({
+        "summary": results.summary(tree),
         "runs": rows,
-        "failures": failed,
+        "failures": failures,
         "files": files,
-    });
-    loads(py, &value.to_string())
+    }))
 }
 
 #[pymodule]
@@ -676,5 +746,6 @@ fn _seqasub(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(replay, m)?)?;
     m.add_function(wrap_pyfunction!(view, m)?)?;
     m.add_function(wrap_pyfunction!(experiment, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment_merge, m)?)?;
     Ok(())
 }

@@ -246,6 +246,74 @@ def test_an_experiment_writes_what_the_command_line_writes(tmp_path, monkeypatch
     assert ours["failures"] == []
 
 
+def one_machine(tmp_path, **options):
+    """The experiment the sharded tests split: run here, its files written under `whole`."""
+    return seqasub.experiment("hierarchies/peg_in_hole.hier", out=str(tmp_path / "whole"), **options)
+
+
+def same_files(tmp_path, ours, name):
+    assert ours["files"], "no files written"
+    for file in ours["files"]:
+        assert (tmp_path / name / file).read_bytes() == (tmp_path / "whole" / file).read_bytes(), file
+
+
+SHARDED = dict(policies=["hierarchical", "random"], runs=5, seed=3, timing=False)
+
+
+def test_an_experiment_on_an_executor_is_one_machines_byte_for_byte(tmp_path, monkeypatch):
+    import concurrent.futures
+    import multiprocessing
+
+    monkeypatch.chdir(ROOT)
+    whole = one_machine(tmp_path, **SHARDED)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        threads = seqasub.experiment("hierarchies/peg_in_hole.hier", out=str(tmp_path / "threads"),
+                                     executor=pool, shards=3, **SHARDED)
+    assert threads == whole
+    same_files(tmp_path, threads, "threads")
+    # Processes: each shard pickled to a fresh interpreter that imports seqasub itself.
+    spawn = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(max_workers=2, mp_context=spawn) as pool:
+        processes = seqasub.experiment("hierarchies/peg_in_hole.hier", out=str(tmp_path / "processes"),
+                                       executor=pool, **SHARDED)
+    assert processes == whole
+    same_files(tmp_path, processes, "processes")
+
+
+def test_a_failed_shard_or_a_bad_shard_count_is_reported(tmp_path, monkeypatch):
+    import concurrent.futures
+
+    monkeypatch.chdir(ROOT)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        with pytest.raises(ValueError, match="shards must be a positive whole number"):
+            seqasub.experiment("hierarchies/peg_in_hole.hier", executor=pool, shards=0, **SHARDED)
+        with pytest.raises(ValueError, match="policy"):
+            seqasub.experiment("hierarchies/peg_in_hole.hier", executor=pool, policies=["nonsense"], runs=2)
+        with pytest.raises(OSError):
+            seqasub.experiment("hierarchies/no_such_file.hier", executor=pool, runs=2)
+    with pytest.raises(ValueError, match="shards needs an executor"):
+        seqasub.experiment("hierarchies/peg_in_hole.hier", shards=2, runs=2)
+    # Shards of two different experiments are refused, naming what differs.
+    a = seqasub._seqasub.experiment("hierarchies/peg_in_hole.hier", runs=4, seed=1, shard=(1, 2), timing=False)
+    b = seqasub._seqasub.experiment("hierarchies/peg_in_hole.hier", runs=4, seed=2, shard=(2, 2), timing=False)
+    with pytest.raises(ValueError, match="seed differs"):
+        seqasub._seqasub.experiment_merge([a["parts"], b["parts"]], [])
+    with pytest.raises(ValueError, match="runs 3, 4 are in none"):
+        seqasub._seqasub.experiment_merge([a["parts"]], [])
+
+
+def test_an_experiment_on_a_dask_cluster_is_one_machines_byte_for_byte(tmp_path, monkeypatch):
+    distributed = pytest.importorskip("distributed", reason="needs dask's `distributed` (.ci/run installs it)")
+    monkeypatch.chdir(ROOT)
+    whole = one_machine(tmp_path, **SHARDED)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            ours = seqasub.experiment("hierarchies/peg_in_hole.hier", out=str(tmp_path / "dask"),
+                                      executor=client, **SHARDED)
+    assert ours == whole
+    same_files(tmp_path, ours, "dask")
+
+
 def test_ctrl_c_interrupts_a_run_and_keeps_its_log(tmp_path):
     import signal
     import sys

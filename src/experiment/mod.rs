@@ -436,10 +436,10 @@ impl Results {
         all
     }
 
-    /// Every file of the experiment directory, by name, in the order they are listed (the
-    /// library writes nothing: the front ends do).
-    pub fn files(&self, tree: &TaskTree) -> Result<Vec<(&'static str, String)>, String> {
-        let mut files: Vec<(&'static str, String)> = vec![
+    /// The files that hold the rows (the manifest and the CSV files): what [`Results::read`]
+    /// reads back, and all a shard needs to send for [`merge`].
+    pub fn data_files(&self, tree: &TaskTree) -> Result<Vec<(&'static str, String)>, String> {
+        Ok(vec![
             (
                 "manifest.json",
                 serde_json::to_string_pretty(&self.manifest).map_err(|e| e.to_string())? + "\n",
@@ -448,8 +448,14 @@ impl Results {
             ("steps.csv", self.steps_csv()),
             ("params.csv", self.params_csv()),
             ("hypotheses.csv", self.hypotheses_csv(tree)),
-            ("summary.md", self.summary(tree)),
-        ];
+        ])
+    }
+
+    /// Every file of the experiment directory, by name, in the order they are listed (the
+    /// library writes nothing: the front ends do).
+    pub fn files(&self, tree: &TaskTree) -> Result<Vec<(&'static str, String)>, String> {
+        let mut files = self.data_files(tree)?;
+        files.push(("summary.md", self.summary(tree)));
         let figures = figures::all(self, tree);
         files.push((
             "index.html",
