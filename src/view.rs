@@ -2,9 +2,11 @@
 //! `seqasub view LOG` and the Python package's `seqasub.view`. The log is run again against its
 //! own observations (as `replay` does) to recover what it does not record: a weighted sample of
 //! the hypotheses after every step and the geometry of every selection's candidates. The page
-//! draws the world from above and from the side, a step slider (arrow keys, `#step=N`), each
-//! parameter's mean and standard deviation against the step, and the task tree's states with
-//! the higher-level scores.
+//! gives the run's verdict (localised or not, consistent, each unmet threshold), draws the world
+//! in 3D (three.js, inlined: the true solids and meshes, the hypotheses, the probe's path with
+//! flights dashed, contacts, releases and blocked slides apart), and from above and from the
+//! side, a step slider (arrow keys, `#step=N`), each parameter's mean and standard deviation
+//! against the step, and the task tree's states with the higher-level scores.
 
 use crate::interp::{RunReport, Selection};
 use crate::log::Event;
@@ -31,6 +33,12 @@ struct Page {
     /// The true world's outlines, from above and from the side, when the log knows it.
     truth_shapes: Option<Shapes>,
     floor: Option<f64>,
+    /// The probe ball's radius (m).
+    probe_radius: f64,
+    /// The surfaces the 3D scene draws, each once; solids refer to them by index.
+    surfaces: Vec<SurfaceView>,
+    /// The run's verdict, from the replay's report (absent when the log does not replay).
+    verdict: Option<Verdict>,
     tasks: Vec<TaskView>,
     steps: Vec<StepView>,
     goal: Option<GoalView>,
@@ -55,6 +63,68 @@ struct Shapes {
     top: Vec<Vec<[f32; 2]>>,
     /// Per solid, its outline on x-z.
     side: Vec<Vec<[f32; 2]>>,
+    /// Per solid, its surface (an index into `Page::surfaces`) and placement, for the 3D scene.
+    solids: Vec<Placed>,
+}
+
+/// A solid of the 3D scene: which surface, and the rows `[A | b]` of `world = A local + b`,
+/// flattened.
+#[derive(Serialize)]
+struct Placed {
+    s: usize,
+    m: [f32; 12],
+}
+
+/// Triangles in a solid's own frame: `v` the vertices' coordinates (x, y, z, x, ...), `t` the
+/// triangles' vertex indices.
+#[derive(Serialize)]
+struct SurfaceView {
+    v: Vec<f32>,
+    t: Vec<u32>,
+}
+
+/// Every surface drawn, each once, by its shape key.
+#[derive(Default)]
+struct Surfaces {
+    index: BTreeMap<crate::world::ShapeKey, usize>,
+    list: Vec<SurfaceView>,
+}
+
+impl Surfaces {
+    fn place(&mut self, solid: &crate::world::Solid) -> Placed {
+        let key = solid.shape_key();
+        let s = match self.index.get(&key) {
+            Some(&s) => s,
+            None => {
+                let surface = solid.surface();
+                self.list.push(SurfaceView {
+                    v: surface.vertices.iter().flatten().map(|&x| x as f32).collect(),
+                    t: surface.triangles.iter().flatten().copied().collect(),
+                });
+                self.index.insert(key, self.list.len() - 1);
+                self.list.len() - 1
+            }
+        };
+        let a = solid.placement();
+        Placed {
+            s,
+            // To the micrometre (and a millionth of the rotation's entries): enough to draw, and
+            // short in the page.
+            m: std::array::from_fn(|k| ((a[k / 4][k % 4] * 1e6).round() / 1e6) as f32),
+        }
+    }
+}
+
+/// What the run concluded: localised (every threshold met and consistent) or not, and why not.
+#[derive(Serialize)]
+struct Verdict {
+    localised: bool,
+    thresholds_met: bool,
+    consistent: bool,
+    consistency_p: f64,
+    modes: usize,
+    /// The report's warnings: each unmet threshold (with its value), each inconsistency.
+    warnings: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -94,6 +164,10 @@ struct ActionView {
     end: [f64; 3],
     fired: bool,
     guard: &'static str,
+    /// A slide that ran into something rather than losing its support.
+    blocked: bool,
+    /// Where the contact was, when the backend says.
+    contact: Option<[f64; 3]>,
     distance: Option<f64>,
     tail: f64,
 }
@@ -186,9 +260,38 @@ fn render(json: &str, title: &str) -> String {
             c => c.to_string(),
         })
         .collect();
-    include_str!("view.html")
-        .replace("{{TITLE}}", &title)
-        .replace("{{DATA}}", &safe)
+    fill(
+        include_str!("view.html"),
+        &[("{{TITLE}}", &title), ("{{THREE}}", THREE), ("{{DATA}}", &safe)],
+    )
+}
+
+/// three.js as the page inlines it: the part of the library the page uses, bundled from npm by
+/// `src/viewer/bundle.sh` (MIT licence, `src/viewer/LICENSE-three`).
+const THREE: &str = include_str!("viewer/three.bundle.js");
+
+/// `template` with each placeholder replaced once, in one pass: a value that contains another
+/// placeholder's text is never replaced again.
+fn fill(template: &str, values: &[(&str, &str)]) -> String {
+    let mut out = String::with_capacity(template.len() + values.iter().map(|(_, v)| v.len()).sum::<usize>());
+    let mut rest = template;
+    loop {
+        let next = values
+            .iter()
+            .filter_map(|(key, value)| rest.find(key).map(|at| (at, *key, *value)))
+            .min_by_key(|(at, _, _)| *at);
+        match next {
+            Some((at, key, value)) => {
+                out.push_str(&rest[..at]);
+                out.push_str(value);
+                rest = &rest[at + key.len()..];
+            }
+            None => {
+                out.push_str(rest);
+                return out;
+            }
+        }
+    }
 }
 
 fn unit(d: Dimension) -> (&'static str, f64) {
@@ -199,7 +302,7 @@ fn unit(d: Dimension) -> (&'static str, f64) {
     }
 }
 
-fn shapes(tree: &TaskTree, params: &[f64]) -> Shapes {
+fn shapes(tree: &TaskTree, params: &[f64], surfaces: &mut Surfaces) -> Shapes {
     let world = crate::world::World::new(tree, params);
     let outline = |axes: [usize; 2]| -> Vec<Vec<[f32; 2]>> {
         world
@@ -211,6 +314,7 @@ fn shapes(tree: &TaskTree, params: &[f64]) -> Shapes {
     Shapes {
         top: outline([0, 1]),
         side: outline([0, 2]),
+        solids: world.solids.iter().map(|s| surfaces.place(s)).collect(),
     }
 }
 
@@ -314,6 +418,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
             selections.insert(s.step + 1, s);
         }
     }
+    let surfaces = std::cell::RefCell::new(Surfaces::default());
     let sample = |step: usize| -> Vec<Shapes> {
         hypotheses
             .get(&step)
@@ -323,7 +428,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                     .iter()
                     .step_by(every)
                     .take(HYPOTHESES)
-                    .map(|p| shapes(tree, p))
+                    .map(|p| shapes(tree, p, &mut surfaces.borrow_mut()))
                     .collect()
             })
             .unwrap_or_default()
@@ -417,6 +522,8 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                             seqasub_lang::tree::Guard::Contact => "contact",
                             seqasub_lang::tree::Guard::Release => "release",
                         },
+                        blocked: observation.blocked,
+                        contact: observation.contact_point,
                         distance: observation.distance,
                         tail: *tail,
                     }),
@@ -499,9 +606,19 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                 }
             })
             .collect(),
-        truth_shapes: truth.as_ref().map(|t| shapes(tree, t)),
+        truth_shapes: truth.as_ref().map(|t| shapes(tree, t, &mut surfaces.borrow_mut())),
         truth,
         floor: crate::world::World::new(tree, &prior.mean).floor,
+        probe_radius: tree.probe.radius,
+        surfaces: std::mem::take(&mut surfaces.borrow_mut().list),
+        verdict: report.map(|r| Verdict {
+            localised: r.thresholds_met && r.consistent,
+            thresholds_met: r.thresholds_met,
+            consistent: r.consistent,
+            consistency_p: r.consistency_p,
+            modes: r.modes,
+            warnings: r.warnings.clone(),
+        }),
         tasks,
         steps,
         goal,

@@ -51,6 +51,7 @@ mod container;
 mod convex;
 mod cuboid;
 mod cylinder;
+mod drawing;
 mod frame;
 mod mesh;
 mod set;
@@ -58,6 +59,7 @@ mod solid;
 mod sphere;
 mod transfer;
 
+pub use drawing::ShapeKey;
 pub use frame::Frame;
 pub use mesh::ParryMesh;
 pub use set::{Shared, WorldSet};

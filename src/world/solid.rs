@@ -140,7 +140,7 @@ impl Solid {
     }
 
     /// The solid's pose for parry.
-    fn pose(&self) -> Pose {
+    pub(super) fn pose(&self) -> Pose {
         match self {
             Solid::Box { frame, .. }
             | Solid::Capsule { frame, .. }
@@ -155,7 +155,7 @@ impl Solid {
     }
 
     /// `f` of the solid as a parry shape, in its `pose` (no copy of a hull).
-    fn with_parry<R>(&self, f: impl FnOnce(&dyn ParryShape) -> R) -> R {
+    pub(super) fn with_parry<R>(&self, f: impl FnOnce(&dyn ParryShape) -> R) -> R {
         match self {
             Solid::Box { half, .. } => f(&Cuboid::new(Vector::new(half[0], half[1], half[2]))),
             Solid::Cylinder {
