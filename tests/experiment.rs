@@ -84,7 +84,7 @@ fn outputs_have_their_headers_and_one_row_per_run_and_step() {
     let (header, runs) = csv(&read(&dir, "runs.csv"));
     assert_eq!(
         header,
-        "policy,run,seed,primitive_actions,total_cost,goal_error_m,succeeded,plan_time_s"
+        "policy,run,seed,primitive_actions,total_cost,goal_error_m,succeeded,plan_time_s,localised,collisions"
     );
     assert_eq!(runs.len(), 5 * 4);
     let (header, steps) = csv(&read(&dir, "steps.csv"));
@@ -396,5 +396,124 @@ fn the_hierarchy_localises_faster_than_the_flat_baseline_on_peg_in_hole() {
     assert!(
         flat < hierarchical - 0.1,
         "flat reaches {flat}, hierarchical {hierarchical}"
+    );
+}
+
+/// Several files: each file's directory is the experiment of that file alone, byte for byte, and
+/// the summary's rows are what each directory's runs.csv says (counted here from the CSV).
+#[test]
+fn several_files_give_a_directory_each_and_one_summary_across_them() {
+    let dir = scratch("exp_several");
+    let out = dir.join("all");
+    let common = [
+        "--policies",
+        "hierarchical",
+        "--runs",
+        "3",
+        "--seed",
+        "4",
+        "--particles",
+        "300",
+        "--no-timing",
+    ];
+    let mut args = vec![
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "hierarchies/yawed_box.hier",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ];
+    args.extend_from_slice(&common);
+    let o = seqasub(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let alone = dir.join("alone");
+    let mut args = vec![
+        "experiment",
+        "hierarchies/yawed_box.hier",
+        "--out",
+        alone.to_str().expect("utf-8"),
+    ];
+    args.extend_from_slice(&common);
+    let o = seqasub(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_same_files(&out.join("yawed_box"), &alone);
+    for f in FILES {
+        assert!(out.join("hand_table").join(f).exists(), "hand_table/{f}");
+    }
+    let summary = read(&out, "summary.md");
+    assert!(summary.starts_with("# Experiments over 2 files"), "{summary}");
+    assert!(
+        read(&out, "index.html").contains("<svg"),
+        "the figure on the index page"
+    );
+    assert!(read(&out, "error_against_touches.svg").contains("hand_table/"));
+    let (header, rows) = csv(&read(&out, "files.csv"));
+    assert!(
+        header.starts_with("file,policy,runs,failed,successes,confidently_wrong,"),
+        "{header}"
+    );
+    assert_eq!(rows.len(), 2, "a row per file (one policy)");
+    for (row, name) in rows.iter().zip(["hand_table", "yawed_box"]) {
+        assert_eq!(row[0], format!("{name}/"));
+        let (_, runs) = csv(&read(&out.join(name), "runs.csv"));
+        let successes = runs.iter().filter(|r| r[6] == "true").count();
+        let wrong = runs.iter().filter(|r| r[8] == "true" && r[6] == "false").count();
+        let mut touches: Vec<f64> = runs.iter().map(|r| r[3].parse().expect("touches")).collect();
+        touches.sort_by(f64::total_cmp);
+        assert_eq!(row[2], "3");
+        assert_eq!(row[4], successes.to_string(), "{name}: successes");
+        assert_eq!(row[5], wrong.to_string(), "{name}: confident wrong answers");
+        assert_eq!(row[9].parse::<f64>().expect("median touches"), touches[1], "{name}");
+        assert!(
+            summary.contains(&format!("| `{name}/` | hierarchical | 3 | {successes}/3 | {wrong} |")),
+            "{summary}"
+        );
+    }
+    // An angle error for the yawed box's theta, none for the table's height.
+    assert_eq!(rows[0][8], "", "hand_table has no angle");
+    assert!(
+        rows[1][8].parse::<f64>().is_ok(),
+        "yawed_box's angle error: {:?}",
+        rows[1]
+    );
+}
+
+#[test]
+fn several_files_of_one_name_are_numbered_and_shards_take_one_file() {
+    let dir = scratch("exp_same_name");
+    let out = dir.join("all");
+    let o = seqasub(&[
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "hierarchies/hand_table.hier",
+        "--runs",
+        "2",
+        "--policies",
+        "hierarchical",
+        "--particles",
+        "200",
+        "--no-timing",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        read(&out.join("hand_table"), "runs.csv"),
+        read(&out.join("hand_table-2"), "runs.csv")
+    );
+    let o = seqasub(&[
+        "experiment",
+        "hierarchies/hand_table.hier",
+        "hierarchies/yawed_box.hier",
+        "--shard",
+        "1/2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("`--shard` splits one file's runs, and 2 files are given"),
+        "{}",
+        stderr(&o)
     );
 }

@@ -725,6 +725,8 @@ fn experiment_report(
                 "goal_error_m": r.goal_error_m,
                 "succeeded": r.succeeded,
                 "plan_time_s": r.plan_time_s,
+                "localised": r.localised,
+                "collisions": r.collisions,
             })
         })
         .collect();

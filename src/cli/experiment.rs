@@ -34,9 +34,10 @@ pub enum ExperimentCommand {
 
 #[derive(clap::Args)]
 pub struct RunExperiment {
-    /// The `.hier` file
+    /// The `.hier` files. One: its experiment in `--out`. Several: each file's experiment in a
+    /// directory of its own under `--out` (named after the file), and one summary across them
     #[arg(required = true)]
-    pub file: Option<PathBuf>,
+    pub file: Vec<PathBuf>,
     /// Comma-separated policies: hierarchical, flat, pomdp-qmdp, dual-execution, random
     /// [default: every policy that can run on the file]
     #[arg(long, value_delimiter = ',')]
@@ -93,62 +94,79 @@ pub fn experiment(args: &ExperimentArgs) -> ExitCode {
     }
 }
 
-fn run(args: &RunExperiment) -> ExitCode {
-    let (Some(file), Some(out)) = (&args.file, &args.out) else {
-        eprintln!("error: `seqasub experiment` needs a FILE and `--out DIR`");
-        return ExitCode::from(2);
-    };
-    let (text, tree) = match source::load(file) {
-        Ok(loaded) => loaded,
-        Err(error) => return ExitCode::from(source::report(&error)),
-    };
-    let usage = |message: String| {
-        eprintln!("{message}");
-        ExitCode::from(2)
-    };
+/// What every file of one command shares, checked once.
+struct Settings {
+    shard: Option<[usize; 2]>,
+    tolerance: f64,
+    jobs: usize,
+}
+
+fn usage(message: String) -> ExitCode {
+    eprintln!("{message}");
+    ExitCode::from(2)
+}
+
+fn settings(args: &RunExperiment) -> Result<Settings, ExitCode> {
     if args.runs == 0 || args.runs > MAX_RUNS {
-        return usage(format!(
+        return Err(usage(format!(
             "error: `--runs {}` must be between 1 and {MAX_RUNS}",
             args.runs
-        ));
+        )));
     }
-    let shard = match args.shard.as_deref().map(parse_shard).transpose() {
-        Ok(s) => s,
-        Err(message) => return usage(message),
-    };
+    let shard = args.shard.as_deref().map(parse_shard).transpose().map_err(usage)?;
     if let Some([_, n]) = shard
         && n > args.runs
     {
-        return usage(format!(
+        return Err(usage(format!(
             "error: `--shard .../{n}` splits {} runs into more shards than runs",
             args.runs
-        ));
+        )));
+    }
+    if shard.is_some() && args.file.len() > 1 {
+        return Err(usage(format!(
+            "error: `--shard` splits one file's runs, and {} files are given: run each file's shards on its own",
+            args.file.len()
+        )));
     }
     if args.jobs.is_some_and(|j| j == 0 || j > super::MAX_JOBS) {
-        return usage(format!("error: `--jobs` must be between 1 and {}", super::MAX_JOBS));
+        return Err(usage(format!(
+            "error: `--jobs` must be between 1 and {}",
+            super::MAX_JOBS
+        )));
     }
     if args.budget == Some(0) {
-        return usage("error: `--budget` must be at least 1".into());
+        return Err(usage("error: `--budget` must be at least 1".into()));
     }
-    if let Some(n) = args.particles
-        && let Err(message) = source::check_particles(n)
-    {
-        return usage(message);
+    if let Some(n) = args.particles {
+        source::check_particles(n).map_err(usage)?;
     }
     let tolerance = match source::parse_quantity(&args.tolerance) {
         Some(t) if t > 0.0 && t.is_finite() => t,
         _ => {
-            return usage(format!(
+            return Err(usage(format!(
                 "error: `--tolerance {}` must be a positive length (e.g. `1cm`, `5mm`, `0.01`)",
                 args.tolerance
-            ));
+            )));
         }
     };
+    let jobs = args
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    Ok(Settings { shard, tolerance, jobs })
+}
+
+/// One file's experiment, run: its rows, its tree and the runs that failed.
+type Ran = (Results, seqasub::TaskTree, Vec<experiment::RunFailure>);
+
+fn experiment_of(args: &RunExperiment, file: &std::path::Path, settings: &Settings) -> Result<Ran, ExitCode> {
+    let (text, tree) = source::load(file).map_err(|error| ExitCode::from(source::report(&error)))?;
+    let several = args.file.len() > 1;
     let policies = if args.policies.is_empty() {
         let mut chosen = Vec::new();
         for p in Policy::ALL {
             match p.check(&tree) {
                 Ok(()) => chosen.push(p),
+                Err(why) if several => eprintln!("note: {}: leaving out {p}: {why}", file.display()),
                 Err(why) => eprintln!("note: leaving out {p}: {why}"),
             }
         }
@@ -157,10 +175,14 @@ fn run(args: &RunExperiment) -> ExitCode {
         let mut seen = Vec::new();
         for p in &args.policies {
             if seen.contains(p) {
-                return usage(format!("error: `--policies` lists `{p}` twice"));
+                return Err(usage(format!("error: `--policies` lists `{p}` twice")));
             }
             if let Err(why) = p.check(&tree) {
-                return usage(format!("error: {why}"));
+                return Err(usage(if several {
+                    format!("error: {}: {why}", file.display())
+                } else {
+                    format!("error: {why}")
+                }));
             }
             seen.push(*p);
         }
@@ -174,13 +196,10 @@ fn run(args: &RunExperiment) -> ExitCode {
         seed: args.seed,
         particles: args.particles,
         budget: args.budget,
-        tolerance_m: tolerance,
+        tolerance_m: settings.tolerance,
         timing: !args.no_timing,
-        shard,
+        shard: settings.shard,
     };
-    let jobs = args
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     // Runs done, their rate and the time left, on a terminal only (indicatif draws nothing on a
     // pipe).
     let bar = if std::io::stderr().is_terminal() {
@@ -188,7 +207,14 @@ fn run(args: &RunExperiment) -> ExitCode {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    if let Ok(style) = indicatif::ProgressStyle::with_template("[{bar:30}] {pos}/{len} runs, {per_sec}, {eta} left") {
+    let prefix = if several {
+        format!("{} ", file.display())
+    } else {
+        String::new()
+    };
+    if let Ok(style) = indicatif::ProgressStyle::with_template(&format!(
+        "{prefix}[{{bar:30}}] {{pos}}/{{len}} runs, {{per_sec}}, {{eta}} left"
+    )) {
         bar.set_style(style.progress_chars("#> "));
     }
     let progress = |done: usize, total: usize| {
@@ -198,27 +224,124 @@ fn run(args: &RunExperiment) -> ExitCode {
             bar.finish_and_clear();
         }
     };
-    let (results, failures) = match experiment::run(&tree, &plan, jobs, &progress) {
-        Ok(r) => r,
-        Err(message) => return usage(format!("error: {message}")),
-    };
-    let code = finish(&results, &tree, out);
-    for f in &failures {
+    let (results, failures) = experiment::run(&tree, &plan, settings.jobs, &progress)
+        .map_err(|message| usage(format!("error: {message}")))?;
+    Ok((results, tree, failures))
+}
+
+/// Print each failed run; whether any did.
+fn report_failures(file: Option<&std::path::Path>, failures: &[experiment::RunFailure]) -> bool {
+    let of = file.map_or(String::new(), |f| format!(" of `{}`", f.display()));
+    for f in failures {
         eprintln!(
-            "error: run {} (seed {}) of policy {} failed: {}",
+            "error: run {} (seed {}){of} of policy {} failed: {}",
             f.run, f.seed, f.policy, f.message
         );
     }
-    if !failures.is_empty() {
-        eprintln!(
-            "error: {} of {} runs failed; the others are in `{}`",
-            failures.len(),
-            failures.len() + results.runs.len(),
-            out.display()
-        );
+    !failures.is_empty()
+}
+
+fn run(args: &RunExperiment) -> ExitCode {
+    let Some(out) = &args.out else {
+        eprintln!("error: `seqasub experiment` needs a FILE and `--out DIR`");
+        return ExitCode::from(2);
+    };
+    let settings = match settings(args) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    match args.file.as_slice() {
+        [] => {
+            eprintln!("error: `seqasub experiment` needs a FILE and `--out DIR`");
+            ExitCode::from(2)
+        }
+        [file] => {
+            let (results, tree, failures) = match experiment_of(args, file, &settings) {
+                Ok(ran) => ran,
+                Err(code) => return code,
+            };
+            let code = finish(&results, &tree, out);
+            if report_failures(None, &failures) {
+                eprintln!(
+                    "error: {} of {} runs failed; the others are in `{}`",
+                    failures.len(),
+                    failures.len() + results.runs.len(),
+                    out.display()
+                );
+                return ExitCode::from(1);
+            }
+            code
+        }
+        files => several(args, files, &settings, out),
+    }
+}
+
+/// Several files: each file's experiment in `out/NAME` (the file's stem, numbered when two
+/// share one), then the summary across them in `out`.
+fn several(args: &RunExperiment, files: &[PathBuf], settings: &Settings, out: &std::path::Path) -> ExitCode {
+    let mut names: Vec<String> = Vec::new();
+    for file in files {
+        let stem = file
+            .file_stem()
+            .map_or("file".to_string(), |s| s.to_string_lossy().into_owned());
+        let mut name = stem.clone();
+        let mut k = 1;
+        while names.contains(&name) {
+            k += 1;
+            name = format!("{stem}-{k}");
+        }
+        names.push(name);
+    }
+    let mut ran = Vec::new();
+    let mut any_failed = false;
+    for (file, name) in files.iter().zip(&names) {
+        let (results, tree, failures) = match experiment_of(args, file, settings) {
+            Ok(r) => r,
+            Err(code) => return code,
+        };
+        if let Err(message) = write_files(&results, &tree, &out.join(name)) {
+            eprintln!("error: {message}");
+            return ExitCode::from(2);
+        }
+        any_failed |= report_failures(Some(file), &failures);
+        ran.push((name.clone(), results, tree, failures.len()));
+    }
+    let parts: Vec<experiment::across::Part> = ran
+        .iter()
+        .map(|(name, results, tree, failed)| experiment::across::Part {
+            name: format!("{name}/"),
+            results,
+            tree,
+            failed: *failed,
+        })
+        .collect();
+    if let Err(message) = std::fs::create_dir_all(out).map_err(|e| format!("cannot create `{}`: {e}", out.display())) {
+        eprintln!("error: {message}");
+        return ExitCode::from(2);
+    }
+    let mut written = Vec::new();
+    for (name, text) in experiment::across::files(&parts) {
+        let path = out.join(name);
+        if let Err(e) = std::fs::write(&path, &text) {
+            eprintln!("error: cannot write `{}`: {e}", path.display());
+            return ExitCode::from(2);
+        }
+        if name == "summary.md" {
+            print!("{text}");
+        }
+        written.push(name);
+    }
+    eprintln!(
+        "wrote {} and a directory per file ({}) to `{}`",
+        written.join(", "),
+        names.join(", "),
+        out.display()
+    );
+    if any_failed {
+        eprintln!("error: some runs failed; the others are in `{}`", out.display());
         return ExitCode::from(1);
     }
-    code
+    ExitCode::SUCCESS
 }
 
 /// Write the directory and print the summary.

@@ -11,6 +11,7 @@
 //! file is rendered from the rows alone (`Results::write`), so merged and unsharded outputs are
 //! byte-identical.
 
+pub mod across;
 mod figures;
 mod index;
 mod stats;
@@ -26,7 +27,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// Version of the experiment directory's layout (`manifest.json`).
-pub const EXPERIMENT_VERSION: u32 = 1;
+pub const EXPERIMENT_VERSION: u32 = 2;
 /// The stream of an experiment's seed from which run `k`'s seed is derived.
 const STREAM_RUNS: u64 = 0x5eed_0000;
 
@@ -87,6 +88,18 @@ pub struct RunRow {
     /// The goal error is at most the manifest's tolerance.
     pub succeeded: bool,
     pub plan_time_s: f64,
+    /// The run called itself localised (`RunReport::succeeded`: every threshold met, consistent);
+    /// with `succeeded` false, a confident wrong answer.
+    pub localised: bool,
+    /// Contacts that were not a guard's (`RunReport::collisions`).
+    pub collisions: usize,
+}
+
+impl RunRow {
+    /// The run reported success with the goal farther than the tolerance from the truth's.
+    pub fn confidently_wrong(&self) -> bool {
+        self.localised && !self.succeeded
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -344,6 +357,8 @@ fn run_one(tree: &TaskTree, manifest: &Manifest, policy: Policy, run: usize) -> 
         goal_error_m: report.goal_error_m.unwrap_or(f64::NAN),
         succeeded: report.goal_error_m.is_some_and(|e| e <= manifest.tolerance_m),
         plan_time_s: if manifest.timing { report.plan_time_s } else { 0.0 },
+        localised: report.succeeded,
+        collisions: report.collisions.len(),
     };
     Ok(Results {
         manifest: manifest.clone(),
@@ -470,12 +485,23 @@ impl Results {
     }
 
     pub fn runs_csv(&self) -> String {
-        let mut s = String::from("policy,run,seed,primitive_actions,total_cost,goal_error_m,succeeded,plan_time_s\n");
+        let mut s = String::from(
+            "policy,run,seed,primitive_actions,total_cost,goal_error_m,succeeded,plan_time_s,localised,collisions\n",
+        );
         for r in &self.runs {
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{},{}",
-                r.policy, r.run, r.seed, r.primitive_actions, r.total_cost, r.goal_error_m, r.succeeded, r.plan_time_s
+                "{},{},{},{},{},{},{},{},{},{}",
+                r.policy,
+                r.run,
+                r.seed,
+                r.primitive_actions,
+                r.total_cost,
+                r.goal_error_m,
+                r.succeeded,
+                r.plan_time_s,
+                r.localised,
+                r.collisions
             );
         }
         s
@@ -654,7 +680,7 @@ impl Results {
             params: Vec::new(),
             hypotheses: Vec::new(),
         };
-        for (line, f) in rows(dir, "runs.csv", &read("runs.csv")?, 8)? {
+        for (line, f) in rows(dir, "runs.csv", &read("runs.csv")?, 10)? {
             out.runs.push(RunRow {
                 policy: f.policy(0, line)?,
                 run: f.num(1, line)?,
@@ -664,6 +690,8 @@ impl Results {
                 goal_error_m: f.num(5, line)?,
                 succeeded: f.num(6, line)?,
                 plan_time_s: f.num(7, line)?,
+                localised: f.num(8, line)?,
+                collisions: f.num(9, line)?,
             });
         }
         for (line, f) in rows(dir, "steps.csv", &read("steps.csv")?, 11)? {
