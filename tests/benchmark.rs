@@ -45,7 +45,11 @@ fn meshes_are_small_licensed_and_not_from_the_held_out_half() {
     let mut meshes = 0;
     for entry in std::fs::read_dir(format!("{DIR}/meshes")).expect("meshes") {
         let path = entry.expect("an entry").path();
-        let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default().to_string();
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_string();
         if let Some(k) = name.strip_prefix("random_") {
             let k: usize = k.parse().expect("random_NNN");
             assert!(k < 500, "{name}: random_urdfs 500-999 stay out of the shipped set");
