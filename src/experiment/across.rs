@@ -3,7 +3,7 @@
 //! collisions, time), the same rows as `files.csv`, and every file's error against the touches in
 //! one figure. Each file's own experiment directory holds the rows these are computed from.
 
-use super::svg::{Chart, Series, colour};
+use super::svg::{Chart, PALETTE, Series, colour};
 use super::{Results, RunRow};
 use crate::interp::Policy;
 use seqasub_lang::tree::{Dimension, TaskTree};
@@ -240,7 +240,10 @@ pub fn figure(parts: &[Part]) -> String {
             } else {
                 part.name.clone()
             };
-            series.push(Series::line(&name, colour(series.len()), points));
+            // Past the palette's colours the lines are dashed, so that every series differs.
+            let mut line = Series::line(&name, colour(series.len()), points);
+            line.dashed = (series.len() / PALETTE.len()) % 2 == 1;
+            series.push(line);
         }
     }
     Chart {
