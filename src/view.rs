@@ -418,8 +418,8 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
             selections.insert(s.step + 1, s);
         }
     }
-    let surfaces = std::cell::RefCell::new(Surfaces::default());
-    let sample = |step: usize| -> Vec<Shapes> {
+    let mut surfaces = Surfaces::default();
+    let mut sample = |step: usize| -> Vec<Shapes> {
         hypotheses
             .get(&step)
             .map(|s| {
@@ -428,7 +428,7 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                     .iter()
                     .step_by(every)
                     .take(HYPOTHESES)
-                    .map(|p| shapes(tree, p, &mut surfaces.borrow_mut()))
+                    .map(|p| shapes(tree, p, &mut surfaces))
                     .collect()
             })
             .unwrap_or_default()
@@ -606,11 +606,11 @@ fn page(tree: &TaskTree, events: &[Event], report: Option<&RunReport>, notice: O
                 }
             })
             .collect(),
-        truth_shapes: truth.as_ref().map(|t| shapes(tree, t, &mut surfaces.borrow_mut())),
+        truth_shapes: truth.as_ref().map(|t| shapes(tree, t, &mut surfaces)),
         truth,
         floor: crate::world::World::new(tree, &prior.mean).floor,
         probe_radius: tree.probe.radius,
-        surfaces: std::mem::take(&mut surfaces.borrow_mut().list),
+        surfaces: surfaces.list,
         verdict: report.map(|r| Verdict {
             localised: r.thresholds_met && r.consistent,
             thresholds_met: r.thresholds_met,

@@ -315,22 +315,19 @@ fn several(args: &RunExperiment, files: &[PathBuf], settings: &Settings, out: &s
             failed: *failed,
         })
         .collect();
-    if let Err(message) = std::fs::create_dir_all(out).map_err(|e| format!("cannot create `{}`: {e}", out.display())) {
-        eprintln!("error: {message}");
-        return ExitCode::from(2);
-    }
-    let mut written = Vec::new();
-    for (name, text) in experiment::across::files(&parts) {
-        let path = out.join(name);
-        if let Err(e) = std::fs::write(&path, &text) {
-            eprintln!("error: cannot write `{}`: {e}", path.display());
+    let files = experiment::across::files(&parts);
+    let summary = files
+        .iter()
+        .find(|(name, _)| *name == "summary.md")
+        .map(|(_, text)| text.clone());
+    let written = match write_named(out, files) {
+        Ok(written) => written,
+        Err(message) => {
+            eprintln!("error: {message}");
             return ExitCode::from(2);
         }
-        if name == "summary.md" {
-            print!("{text}");
-        }
-        written.push(name);
-    }
+    };
+    print!("{}", summary.unwrap_or_default());
     eprintln!(
         "wrote {} and a directory per file ({}) to `{}`",
         written.join(", "),
@@ -406,9 +403,14 @@ fn merge(dirs: &[PathBuf], out: &std::path::Path) -> ExitCode {
 
 /// Write an experiment's files into `dir` (created if needed); their names.
 pub fn write_files(results: &Results, tree: &seqasub::TaskTree, dir: &std::path::Path) -> Result<Vec<String>, String> {
+    write_named(dir, results.files(tree)?)
+}
+
+/// Write `files` (name, text) into `dir` (created if needed); their names.
+fn write_named(dir: &std::path::Path, files: Vec<(&'static str, String)>) -> Result<Vec<String>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
     let mut written = Vec::new();
-    for (name, text) in results.files(tree)? {
+    for (name, text) in files {
         let path = dir.join(name);
         std::fs::write(&path, text).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
         written.push(name.to_string());

@@ -3,10 +3,12 @@
 //! collisions, time), the same rows as `files.csv`, and every file's error against the touches in
 //! one figure. Each file's own experiment directory holds the rows these are computed from.
 
+use super::stats::{median, quantile};
 use super::svg::{Chart, PALETTE, Series, colour};
 use super::{Results, RunRow};
 use crate::interp::Policy;
 use seqasub_lang::tree::{Dimension, TaskTree};
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 /// The most touches the figure's x axis shows.
@@ -39,68 +41,63 @@ pub struct Row {
     pub plan_time_s: Option<f64>,
 }
 
-/// The median of the finite values, `None` when there are none.
-fn median(values: &[f64]) -> Option<f64> {
-    quantile(values, 0.5)
-}
-
-/// The `q` quantile of the finite values (linear between order statistics).
-fn quantile(values: &[f64], q: f64) -> Option<f64> {
-    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let at = q * (v.len() - 1) as f64;
-    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
-    Some(v[lo] + (v[hi] - v[lo]) * (at - lo as f64))
-}
-
 /// An angle's distance from zero, wrapped: in [0, pi].
 fn wrapped(a: f64) -> f64 {
     let t = a.rem_euclid(std::f64::consts::TAU);
     t.min(std::f64::consts::TAU - t)
 }
 
-/// Per step of one run, the error of the posterior mean in the length parameters (Euclidean, m)
-/// and, at the end, the largest angle error (rad; `None` without angle parameters).
-fn run_errors(r: &Results, tree: &TaskTree, row: &RunRow) -> (Vec<f64>, Option<f64>) {
-    let dimension = |name: &str| tree.params.iter().find(|p| p.name == name).map(|p| p.dimension);
-    let mut length: Vec<f64> = Vec::new();
-    let mut last_angle: Vec<(String, f64)> = Vec::new();
-    for p in r.params.iter().filter(|p| p.policy == row.policy && p.run == row.run) {
-        match dimension(&p.param) {
+/// One run's errors: per step, the posterior mean's error in the length parameters (Euclidean,
+/// m), and at the end the largest angle error (rad; `None` without angle parameters).
+#[derive(Default)]
+struct RunErrors {
+    length: Vec<f64>,
+    angle: Option<f64>,
+}
+
+/// Every run's errors, by policy and run, from one pass over the parameter rows.
+fn errors(r: &Results, tree: &TaskTree) -> BTreeMap<(Policy, usize), RunErrors> {
+    let dimension: BTreeMap<&str, Dimension> = tree.params.iter().map(|p| (p.name.as_str(), p.dimension)).collect();
+    let mut squares: BTreeMap<(Policy, usize), Vec<f64>> = BTreeMap::new();
+    // The last row of each angle parameter of each run (rows come in step order within a run).
+    let mut last_angle: BTreeMap<(Policy, usize, &str), f64> = BTreeMap::new();
+    for p in &r.params {
+        match dimension.get(p.param.as_str()) {
             Some(Dimension::Length) => {
+                let length = squares.entry((p.policy, p.run)).or_default();
                 if length.len() <= p.step {
                     length.resize(p.step + 1, 0.0);
                 }
                 length[p.step] += (p.mean - p.truth).powi(2);
             }
             Some(Dimension::Angle) => {
-                let e = wrapped(p.mean - p.truth);
-                match last_angle.iter_mut().find(|(n, _)| *n == p.param) {
-                    Some(slot) => slot.1 = e,
-                    None => last_angle.push((p.param.clone(), e)),
-                }
+                last_angle.insert((p.policy, p.run, p.param.as_str()), wrapped(p.mean - p.truth));
             }
             _ => {}
         }
     }
-    let angle = last_angle.iter().map(|(_, e)| *e).reduce(f64::max);
-    (length.into_iter().map(f64::sqrt).collect(), angle)
+    let mut out: BTreeMap<(Policy, usize), RunErrors> = BTreeMap::new();
+    for (key, length) in squares {
+        out.entry(key).or_default().length = length.into_iter().map(f64::sqrt).collect();
+    }
+    for ((policy, run, _), e) in last_angle {
+        let slot = &mut out.entry((policy, run)).or_default().angle;
+        *slot = Some(slot.map_or(e, |a: f64| a.max(e)));
+    }
+    out
 }
 
-/// The rows: every file under each of its policies, in the order given.
-pub fn rows(parts: &[Part]) -> Vec<Row> {
+/// The rows: every file under each of its policies, in the order given (`errors` per part).
+fn rows(parts: &[Part], errors: &[BTreeMap<(Policy, usize), RunErrors>]) -> Vec<Row> {
     let mut out = Vec::new();
-    for part in parts {
+    for (part, errors) in parts.iter().zip(errors) {
         let r = part.results;
         for &policy in &r.manifest.policies {
             let runs: Vec<&RunRow> = r.runs.iter().filter(|x| x.policy == policy).collect();
             let goal: Vec<f64> = runs.iter().map(|x| x.goal_error_m * 1000.0).collect();
             let angles: Vec<f64> = runs
                 .iter()
-                .filter_map(|x| run_errors(r, part.tree, x).1)
+                .filter_map(|x| errors.get(&(x.policy, x.run)).and_then(|e| e.angle))
                 .map(f64::to_degrees)
                 .collect();
             let touches: Vec<f64> = runs.iter().map(|x| x.primitive_actions as f64).collect();
@@ -128,7 +125,7 @@ fn or_dash(v: Option<f64>, digits: usize) -> String {
 }
 
 /// `summary.md` of the whole: the settings, the table, the figure.
-pub fn summary(parts: &[Part]) -> String {
+fn summary(parts: &[Part], rows: &[Row]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Experiments over {} files\n", parts.len());
     if let Some(first) = parts.first() {
@@ -151,7 +148,7 @@ pub fn summary(parts: &[Part]) -> String {
         "| file | policy | runs | success | confident wrong | goal error (mm) | angle error (deg) | touches | runs with a collision | plan time per run (s) |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
-    for row in rows(parts) {
+    for row in rows {
         let failed = if row.failed > 0 {
             format!(" ({} failed)", row.failed)
         } else {
@@ -184,12 +181,12 @@ pub fn summary(parts: &[Part]) -> String {
 }
 
 /// `files.csv`: the summary's rows, one per file and policy.
-pub fn csv(parts: &[Part]) -> String {
+fn csv(rows: &[Row]) -> String {
     let mut s = String::from(
         "file,policy,runs,failed,successes,confidently_wrong,median_goal_error_mm,p90_goal_error_mm,median_angle_error_deg,median_touches,runs_with_collisions,median_plan_time_s\n",
     );
     let num = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-    for row in rows(parts) {
+    for row in rows {
         let _ = writeln!(
             s,
             "{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -212,20 +209,20 @@ pub fn csv(parts: &[Part]) -> String {
 
 /// `error_against_touches.svg`: per file and policy, the median over runs of the length
 /// parameters' error (mm) after k touches.
-pub fn figure(parts: &[Part]) -> String {
+fn figure(parts: &[Part], errors: &[BTreeMap<(Policy, usize), RunErrors>]) -> String {
     let mut series = Vec::new();
     let several = parts.iter().any(|p| p.results.manifest.policies.len() > 1);
-    for part in parts {
+    for (part, errors) in parts.iter().zip(errors) {
         let r = part.results;
         for &policy in &r.manifest.policies {
-            let curves: Vec<Vec<f64>> = r
+            let curves: Vec<&Vec<f64>> = r
                 .runs
                 .iter()
                 .filter(|x| x.policy == policy)
-                .map(|x| run_errors(r, part.tree, x).0)
+                .filter_map(|x| errors.get(&(x.policy, x.run)).map(|e| &e.length))
                 .filter(|c| !c.is_empty())
                 .collect();
-            let longest = curves.iter().map(Vec::len).max().unwrap_or(0).min(MAX_TOUCHES + 1);
+            let longest = curves.iter().map(|c| c.len()).max().unwrap_or(0).min(MAX_TOUCHES + 1);
             if longest == 0 {
                 continue;
             }
@@ -261,8 +258,10 @@ pub fn figure(parts: &[Part]) -> String {
 /// Every file of the whole's directory, by name: `summary.md`, `files.csv`,
 /// `error_against_touches.svg` and `index.html` (the summary and the figure on one page).
 pub fn files(parts: &[Part]) -> Vec<(&'static str, String)> {
-    let summary = summary(parts);
-    let figure = figure(parts);
+    let errors: Vec<_> = parts.iter().map(|p| errors(p.results, p.tree)).collect();
+    let rows = rows(parts, &errors);
+    let summary = summary(parts, &rows);
+    let figure = figure(parts, &errors);
     let index = super::index::page(
         &format!("Experiments over {} files", parts.len()),
         &summary,
@@ -270,7 +269,7 @@ pub fn files(parts: &[Part]) -> Vec<(&'static str, String)> {
     );
     vec![
         ("summary.md", summary),
-        ("files.csv", csv(parts)),
+        ("files.csv", csv(&rows)),
         ("error_against_touches.svg", figure),
         ("index.html", index),
     ]
@@ -279,15 +278,6 @@ pub fn files(parts: &[Part]) -> Vec<(&'static str, String)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn quantiles_interpolate_and_skip_what_is_not_finite() {
-        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
-        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
-        assert_eq!(median(&[f64::NAN, 5.0]), Some(5.0));
-        assert_eq!(median(&[f64::NAN]), None);
-        assert_eq!(quantile(&[0.0, 10.0], 0.9), Some(9.0));
-    }
 
     #[test]
     fn angle_errors_wrap() {

@@ -62,6 +62,23 @@ pub fn wilson(k: usize, n: usize) -> (f64, f64) {
     ((centre - half).max(0.0), (centre + half).min(1.0))
 }
 
+/// The median of the finite values, `None` when there are none.
+pub fn median(values: &[f64]) -> Option<f64> {
+    quantile(values, 0.5)
+}
+
+/// The `q` quantile of the finite values (linear between order statistics).
+pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let at = q * (v.len() - 1) as f64;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    Some(v[lo] + (v[hi] - v[lo]) * (at - lo as f64))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -79,5 +96,14 @@ mod tests {
         assert_eq!(format_ci(0.0123, 0.0004), "0.01230 ± 0.00040");
         assert_eq!(format_ci(5.0, 0.0), "5.00 ± 0.00");
         assert_eq!(format_ci(120.1, 31.6), "120 ± 32");
+    }
+
+    #[test]
+    fn quantiles_interpolate_and_skip_what_is_not_finite() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
+        assert_eq!(median(&[f64::NAN, 5.0]), Some(5.0));
+        assert_eq!(median(&[f64::NAN]), None);
+        assert_eq!(quantile(&[0.0, 10.0], 0.9), Some(9.0));
     }
 }
